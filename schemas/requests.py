@@ -1,0 +1,204 @@
+"""Request bodies of the public contract (``shared/API.md``), as Pydantic v2 models.
+
+Numbers are strict (no booleans, no numeric strings) and finite; unknown fields
+are rejected. Rules between fields that are about which fields are given (weight
+or mass, a force or an acceleration, one form of the brake distribution) live
+here; rules about the numbers themselves across fields (the wheelbase equals
+``a + b``, the coupled suspension matrix is positive definite) live with the
+physics, so that they hold for every point of a sweep as well.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+__all__ = [
+    "StrictModel", "Vehicle", "InstantCentre", "Axle", "ModalAxle", "Suspension",
+    "ModalSuspension", "Longitudinal", "SteadyStateRequest", "BatchRequest",
+]
+
+
+class StrictModel(BaseModel):
+    """Base of every request model: strict, finite numbers; unknown fields rejected."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False)
+
+
+def _given(model: BaseModel, *names: str) -> list[str]:
+    return [name for name in names if getattr(model, name) is not None]
+
+
+def _exactly_one(model: BaseModel, names: tuple[str, ...], what: str) -> None:
+    given = _given(model, *names)
+    if len(given) != 1:
+        listed = ", ".join(f"'{n}'" for n in names)
+        found = f"; got {', '.join(given)}" if given else ""
+        raise ValueError(f"give exactly one of {listed} for {what}{found}")
+
+
+
+
+class Vehicle(StrictModel):
+    """The rigid body: weight or mass, pitch inertia, c.g. position."""
+
+    weight: float | None = Field(
+        None, gt=0, description="Vehicle weight W; or give mass instead [N]")
+    mass: float | None = Field(
+        None, gt=0, description="Vehicle mass M = W/g; or give weight instead [kg]")
+    pitch_inertia: float | None = Field(
+        None, gt=0,
+        description="Pitch mass moment of inertia I_y about the c.g.; needed for dynamics "
+                    "[kg m^2]")
+    a: float = Field(gt=0, description="Distance a from the c.g. to the front axle [m]")
+    b: float = Field(gt=0, description="Distance b from the c.g. to the rear axle [m]")
+    wheelbase: float | None = Field(
+        None, gt=0, description="Wheelbase L; optional, must equal a + b within 1 mm [m]")
+    cg_height: float = Field(gt=0, description="Height h of the c.g. above the ground [m]")
+
+    @model_validator(mode="after")
+    def _weight_or_mass(self):
+        if self.weight is not None and self.mass is not None:
+            raise ValueError("give weight or mass, not both")
+        return self
+
+
+class InstantCentre(StrictModel):
+    """The side-view instant centre (SVIC) of a wheel."""
+
+    distance: float = Field(
+        gt=0, description="Horizontal distance of the SVIC from the tyre contact patch, "
+                          "towards the c.g. [m]")
+    height: float = Field(description="Height of the SVIC above the ground [m]")
+
+
+class ModalAxle(StrictModel):
+    """One axle's spring and damper; geometry optional (ignored by the dynamics)."""
+
+    stiffness: float = Field(
+        gt=0, description="Effective spring stiffness at the wheel, K1 or K2 (1K1 or 2K2 "
+                          "when coupled) [N/m]")
+    damping: float | None = Field(
+        None, ge=0, description="Damping coefficient C1 or C2; optional for steady state "
+                                "[N s/m]")
+    derivative: float | None = Field(
+        None, description="Suspension derivative dX/dZ of the axle; or give instant_centre "
+                          "[-]")
+    instant_centre: InstantCentre | None = Field(
+        None, description="Side-view instant centre, instead of derivative")
+    torque_reaction: Literal["outboard", "inboard"] | None = Field(
+        None, description="With instant_centre: 'outboard' (torque reacted by the upright, "
+                          "the default) or 'inboard' (by the body; needs wheel_radius)")
+    wheel_radius: float | None = Field(
+        None, gt=0, description="Loaded wheel radius, for an inboard torque reaction [m]")
+
+    @model_validator(mode="after")
+    def _geometry(self):
+        if self.derivative is not None and self.instant_centre is not None:
+            raise ValueError("give derivative or instant_centre, not both")
+        if self.instant_centre is None and _given(self, "torque_reaction", "wheel_radius"):
+            raise ValueError("torque_reaction and wheel_radius go with instant_centre")
+        if self.torque_reaction == "inboard" and self.wheel_radius is None:
+            raise ValueError("an 'inboard' torque_reaction needs wheel_radius")
+        return self
+
+
+class Axle(ModalAxle):
+    """One axle's spring, damper and geometry (derivative or instant centre)."""
+
+    @model_validator(mode="after")
+    def _derivative_or_centre(self):
+        if self.derivative is None and self.instant_centre is None:
+            raise ValueError("give derivative or instant_centre")
+        return self
+
+
+class _SuspensionBase(StrictModel):
+    type: Literal["conventional", "coupled"] = Field(
+        description="'conventional' (independent axles) or 'coupled' (front-rear "
+                    "interconnected)")
+    coupling_stiffness: float | None = Field(
+        None, ge=0, description="Coupling stiffness 1K2 = 2K1 = Kc; required for 'coupled', "
+                                "not allowed for 'conventional' [N/m]")
+
+    @model_validator(mode="after")
+    def _coupling(self):
+        if self.type == "coupled" and self.coupling_stiffness is None:
+            raise ValueError("a 'coupled' suspension needs coupling_stiffness")
+        if self.type == "conventional" and self.coupling_stiffness is not None:
+            raise ValueError("coupling_stiffness is only for a 'coupled' suspension")
+        return self
+
+
+class Suspension(_SuspensionBase):
+    """Front and rear axles, and the coupling of a coupled suspension."""
+
+    front: Axle = Field(description="Front axle (index 1)")
+    rear: Axle = Field(description="Rear axle (index 2)")
+
+
+class ModalSuspension(_SuspensionBase):
+    """Front and rear axles for the dynamics: geometry optional."""
+
+    front: ModalAxle = Field(description="Front axle (index 1)")
+    rear: ModalAxle = Field(description="Rear axle (index 2)")
+
+
+class Longitudinal(StrictModel):
+    """The longitudinal ground force and its front-rear distribution."""
+
+    force: float | None = Field(
+        None, description="Total longitudinal ground force Fx = Fx1 + Fx2, negative when "
+                          "braking [N]")
+    acceleration_g: float | None = Field(
+        None, description="Longitudinal acceleration instead of force, Fx = acceleration_g "
+                          "W; negative when braking; needs weight or mass [g]")
+    force_ratio: float | None = Field(
+        None, ge=0, description="Force ratio lambda = Fx1/Fx2, front over rear (the paper's "
+                                "Table 2 definition) [-]")
+    front_fraction: float | None = Field(
+        None, ge=0, le=1, description="Front share of the force, Fx1/Fx, in [0, 1] [-]")
+    front_force: float | None = Field(
+        None, description="Front axle force Fx1, with rear_force, instead of force and a "
+                          "distribution [N]")
+    rear_force: float | None = Field(
+        None, description="Rear axle force Fx2, with front_force [N]")
+
+    @model_validator(mode="after")
+    def _one_form(self):
+        axle_forces = _given(self, "front_force", "rear_force")
+        if axle_forces:
+            if len(axle_forces) == 1:
+                raise ValueError("give front_force and rear_force together")
+            extra = _given(self, "force", "acceleration_g", "force_ratio", "front_fraction")
+            if extra:
+                raise ValueError(
+                    f"front_force and rear_force replace {', '.join(extra)}: give one form")
+            return self
+        _exactly_one(self, ("force", "acceleration_g"), "the longitudinal force")
+        _exactly_one(self, ("force_ratio", "front_fraction"), "the force distribution "
+                     "(or give front_force and rear_force)")
+        return self
+
+
+class SteadyStateRequest(StrictModel):
+    """A vehicle, its suspension and a constant longitudinal force."""
+
+    vehicle: Vehicle
+    suspension: Suspension
+    longitudinal: Longitudinal
+
+    @model_validator(mode="after")
+    def _acceleration_needs_weight(self):
+        if (self.longitudinal.acceleration_g is not None
+                and self.vehicle.weight is None and self.vehicle.mass is None):
+            raise ValueError("longitudinal.acceleration_g needs vehicle.weight or vehicle.mass")
+        return self
+
+
+class BatchRequest(StrictModel):
+    """Many steady-state requests at once."""
+
+    items: list[SteadyStateRequest] = Field(
+        description="Steady-state requests; answered in the same order")

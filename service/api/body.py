@@ -1,0 +1,39 @@
+"""Reading a JSON request body straight from bytes into a Pydantic model."""
+
+from __future__ import annotations
+
+from typing import TypeVar
+
+from fastapi import Request
+from fastapi.exceptions import RequestValidationError
+from pydantic import BaseModel, ValidationError
+
+from .problems import ProblemError
+
+__all__ = ["read_json"]
+
+M = TypeVar("M", bound=BaseModel)
+
+
+def _is_json(content_type: str) -> bool:
+    media = content_type.split(";", 1)[0].strip().lower()
+    return media == "application/json" or (media.startswith("application/")
+                                            and media.endswith("+json"))
+
+
+async def read_json(request: Request, model: type[M]) -> M:
+    """Validate the body of ``request`` as ``model``.
+
+    Raises a 415 problem for a non-JSON content type and a
+    :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise).
+    """
+    if not _is_json(request.headers.get("content-type", "")):
+        raise ProblemError(415, "the body must be JSON, sent as 'Content-Type: application/json'")
+    raw = await request.body()
+    try:
+        return model.model_validate_json(raw)
+    except ValidationError as exc:
+        errors = exc.errors(include_url=False, include_input=False, include_context=False)
+        for error in errors:
+            error["loc"] = ("body", *error["loc"])
+        raise RequestValidationError(errors) from None

@@ -1,0 +1,120 @@
+"""The one home of error responses: every failure becomes RFC 9457 problem+json.
+
+Routes raise; the handlers installed by :func:`install` answer. Validation errors
+are reported as ``{loc, msg, type}`` without echoing the input (an echoed NaN
+would not even encode as JSON).
+"""
+
+from __future__ import annotations
+
+import logging
+from http import HTTPStatus
+from typing import Any, Iterable
+
+import orjson
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.responses import Response
+
+from service.model import ModelInputError
+
+from .openapi import PROBLEM_MEDIA_TYPE
+
+__all__ = ["ProblemError", "too_large", "problem_response", "install", "model_error"]
+
+log = logging.getLogger("service.errors")
+
+def too_large(limit: int | None) -> str:
+    """Detail of a 413 for a body over ``limit`` bytes."""
+    return f"the request body is larger than the service accepts ({limit} bytes)"
+
+
+class ProblemError(Exception):
+    """An error response to send: status, detail and optional validation errors."""
+
+    def __init__(self, status: int, detail: str, errors: list[dict] | None = None,
+                 headers: dict[str, str] | None = None) -> None:
+        super().__init__(detail)
+        self.status = status
+        self.detail = detail
+        self.errors = errors
+        self.headers = headers
+
+
+def problem_response(status: int, detail: str, *, instance: str | None = None,
+                     errors: list[dict] | None = None,
+                     headers: dict[str, str] | None = None) -> Response:
+    body: dict[str, Any] = {"type": "about:blank", "title": HTTPStatus(status).phrase,
+                            "status": status, "detail": detail}
+    if instance is not None:
+        body["instance"] = instance
+    if errors is not None:
+        body["errors"] = errors
+    return Response(orjson.dumps(body), status_code=status, media_type=PROBLEM_MEDIA_TYPE,
+                    headers=headers)
+
+
+def _loc(loc: Iterable) -> list:
+    return [part if isinstance(part, int) else str(part) for part in loc]
+
+
+def _summary(errors: list[dict]) -> str:
+    first = errors[0]
+    where = ".".join(str(p) for p in first["loc"][1:]) or "body"
+    more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+    return f"{where}: {first['msg']}{more}"
+
+
+def model_error(exc: ModelInputError, prefix: tuple = ()) -> ProblemError:
+    """The 422 of a physics-domain error, located in the request body."""
+    loc = _loc(("body", *prefix, *exc.loc))
+    errors = [{"loc": loc, "msg": str(exc), "type": "value_error"}]
+    return ProblemError(422, _summary(errors), errors)
+
+
+async def _on_validation(request: Request, exc: RequestValidationError) -> Response:
+    raw = exc.errors()
+    malformed = [e for e in raw if e.get("type") == "json_invalid"]
+    if malformed:
+        return problem_response(400, f"the body is not valid JSON: {malformed[0]['msg']}",
+                                instance=request.url.path)
+    errors = [{"loc": _loc(e.get("loc", ())), "msg": str(e.get("msg", "")),
+               "type": str(e.get("type", ""))} for e in raw]
+    return problem_response(422, _summary(errors) if errors else "invalid input",
+                            instance=request.url.path, errors=errors)
+
+
+async def _on_problem(request: Request, exc: ProblemError) -> Response:
+    return problem_response(exc.status, exc.detail, instance=request.url.path,
+                            errors=exc.errors, headers=exc.headers)
+
+
+async def _on_model_error(request: Request, exc: ModelInputError) -> Response:
+    return await _on_problem(request, model_error(exc))
+
+
+async def _on_http(request: Request, exc: StarletteHTTPException) -> Response:
+    detail = exc.detail if isinstance(exc.detail, str) else HTTPStatus(exc.status_code).phrase
+    if exc.status_code == 404 and detail == "Not Found":
+        detail = f"no resource at {request.url.path}"
+    elif exc.status_code == 405:
+        detail = f"{request.method} is not allowed on {request.url.path}"
+    elif exc.status_code == 413:
+        detail = too_large(request.app.max_body_size)
+    return problem_response(exc.status_code, detail, instance=request.url.path,
+                            headers=getattr(exc, "headers", None))
+
+
+async def _on_unexpected(request: Request, exc: Exception) -> Response:
+    log.exception("unhandled error on %s %s", request.method, request.url.path)
+    return problem_response(500, "internal error", instance=request.url.path)
+
+
+def install(app: FastAPI) -> None:
+    """Register the problem+json handlers on ``app``."""
+    app.add_exception_handler(RequestValidationError, _on_validation)
+    app.add_exception_handler(ProblemError, _on_problem)
+    app.add_exception_handler(ModelInputError, _on_model_error)
+    app.add_exception_handler(StarletteHTTPException, _on_http)
+    app.add_exception_handler(Exception, _on_unexpected)

@@ -1,0 +1,325 @@
+"""Steady-state bounce and pitch of a two-axle vehicle under a longitudinal force.
+
+The two-degree-of-freedom pitch-and-bounce model of [1]: a rigid body on a front
+and a rear spring, optionally interconnected (a coupled suspension, eq. (16) of
+[1]), loaded by the longitudinal ground forces of braking or driving. The
+suspension geometry enters through the suspension derivative ``dX/dZ`` of each
+axle, the fore-and-aft travel of the wheel per unit of vertical travel.
+
+Sign conventions (SAE J670, as in [1]): x forward, z down. Bounce ``Z`` is positive
+downwards (suspensions compress), pitch ``theta`` positive nose-up, the front wheel
+deflection is ``Z - a theta`` and the rear ``Z + b theta`` (eq. (1)). A longitudinal
+force is negative when braking.
+
+Every function here is plain arithmetic, so that it takes Python floats (fast for
+one request) or numpy arrays of any broadcastable shapes (fast for a million grid
+points) alike. :func:`solve_stiffness_system` is the general matrix formulation
+that the closed forms are checked against.
+
+References
+----------
+.. [1] "The effect of suspension geometry on a vehicle ride characteristics during
+   deceleration and acceleration". Corrected equations: ``docs/ERRATA.md``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "ModelInputError",
+    "axle_forces",
+    "steady_state",
+    "closed_form",
+    "solve_stiffness_system",
+    "stiffness_matrix",
+    "generalized_forces",
+    "check_suspension",
+]
+
+#: Standard gravity g [m/s^2] (ISO 80000-3), used to convert weight and mass.
+STANDARD_GRAVITY = 9.80665
+
+
+class ModelInputError(ValueError):
+    """Inputs outside the model's domain.
+
+    ``loc`` is the path of the offending input in a request body, as a tuple of
+    keys (``("suspension", "coupling_stiffness")``); ``index`` is the flat position
+    of the first offending point when the inputs are arrays (a sweep), else None.
+    """
+
+    def __init__(self, message: str, loc: tuple = (), index: int | None = None) -> None:
+        super().__init__(message)
+        self.loc = tuple(loc)
+        self.index = index
+
+
+def first_true_index(bad: Any) -> int | None:
+    """Flat index of the first True in ``bad`` (bool or bool array), else None."""
+    if isinstance(bad, (bool, np.bool_)):
+        return 0 if bad else None
+    flat = np.flatnonzero(np.ravel(bad))
+    return int(flat[0]) if flat.size else None
+
+
+def check_suspension(front_stiffness, rear_stiffness, coupling_stiffness=0.0) -> None:
+    """Raise :class:`ModelInputError` unless the suspension matrix is positive definite.
+
+    The suspension matrix ``Ks = [[K1, Kc], [Kc, K2]]`` (eq. (16) with Maxwell
+    reciprocity ``1K2 = 2K1 = Kc``) is positive definite when ``K1 > 0`` and
+    ``K1 K2 > Kc^2``; only then does the body have a unique static attitude.
+
+    Parameters
+    ----------
+    front_stiffness : float or array
+        Front effective stiffness K1 (1K1 when coupled) [N/m].
+    rear_stiffness : float or array
+        Rear effective stiffness K2 (2K2 when coupled) [N/m].
+    coupling_stiffness : float or array
+        Coupling stiffness Kc = 1K2 = 2K1 [N/m]; 0 for a conventional suspension.
+    """
+    k1, k2, kc = front_stiffness, rear_stiffness, coupling_stiffness
+    index = first_true_index(np.logical_not(np.logical_and(k1 > 0, k1 * k2 > kc * kc)))
+    if index is not None:
+        raise ModelInputError(
+            "the suspension matrix [[K1, Kc], [Kc, K2]] must be positive definite "
+            "(K1 > 0 and K1*K2 > Kc^2): the coupling stiffness is too large for the "
+            "axle stiffnesses",
+            loc=("suspension", "coupling_stiffness"),
+            index=index,
+        )
+
+
+def axle_forces(force, *, force_ratio=None, front_fraction=None):
+    """Split a total longitudinal force between the axles.
+
+    Parameters
+    ----------
+    force : float or array
+        Total longitudinal ground force Fx = Fx1 + Fx2 [N], negative when braking.
+    force_ratio : float or array, optional
+        Brake (or drive) force ratio lambda = Fx1/Fx2 [-], as defined in the
+        nomenclature and Table 2 of [1]; then ``Fx1 = lambda Fx / (1 + lambda)``.
+        (Eq. (11) of [1] substitutes the reciprocal: erratum 1.)
+    front_fraction : float or array, optional
+        Front share Fx1/Fx [-], in [0, 1]. Give exactly one of the two.
+
+    Returns
+    -------
+    tuple
+        ``(Fx1, Fx2)`` front and rear longitudinal forces [N].
+    """
+    if (force_ratio is None) == (front_fraction is None):
+        raise ModelInputError(
+            "give exactly one of force_ratio and front_fraction", loc=("longitudinal",)
+        )
+    if front_fraction is None:
+        front_fraction = force_ratio / (1.0 + force_ratio)
+    front = force * front_fraction
+    return front, force - front
+
+
+def stiffness_matrix(a, b, front_stiffness, rear_stiffness, coupling_stiffness=0.0):
+    """Body stiffness matrix ``K = T^T Ks T`` for ``q = (Z, theta)`` [N/m, N, N m/rad].
+
+    ``T = [[1, -a], [1, b]]`` maps ``q`` to the wheel deflections (eq. (1)) and
+    ``Ks = [[K1, Kc], [Kc, K2]]`` the deflections to the suspension forces
+    (eq. (16)). With ``Kc = 0`` this is the stiffness part of eq. (9); with the
+    coupling it is the corrected stiffness part of eq. (19) (erratum 6).
+    Scalars only: this is the reference formulation.
+    """
+    t = np.array([[1.0, -a], [1.0, b]])
+    ks = np.array(
+        [[front_stiffness, coupling_stiffness], [coupling_stiffness, rear_stiffness]]
+    )
+    return t.T @ ks @ t
+
+
+def generalized_forces(a, b, cg_height, front_force, rear_force, front_derivative,
+                       rear_derivative):
+    """Generalized forces ``Q = (Q_z, Q_theta)`` from virtual work [N, N m].
+
+    From eqs. (4)-(6) of [1]: ``dW = Fx1 dX/dZ|1 dZ1 + Fx2 dX/dZ|2 dZ2 + Fx h dtheta``
+    with ``dZ1 = dZ - a dtheta`` and ``dZ2 = dZ + b dtheta``, so
+    ``Q_z = Fx1 dX/dZ|1 + Fx2 dX/dZ|2`` (eq. (7)) and
+    ``Q_theta = -a Fx1 dX/dZ|1 + b Fx2 dX/dZ|2 + Fx h`` (eq. (8), corrected sign of
+    the front term: erratum 2). Scalars only: this is the reference formulation.
+    """
+    g1 = front_force * front_derivative
+    g2 = rear_force * rear_derivative
+    return np.array([g1 + g2, -a * g1 + b * g2 + (front_force + rear_force) * cg_height])
+
+
+def solve_stiffness_system(a, b, cg_height, front_stiffness, rear_stiffness,
+                           coupling_stiffness, front_force, rear_force,
+                           front_derivative, rear_derivative):
+    """Reference steady state: solve ``K q = Q`` (eq. (10), and eq. (19) at rest).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(Z, theta)``: bounce [m] (down positive) and pitch [rad] (nose-up positive).
+    """
+    k = stiffness_matrix(a, b, front_stiffness, rear_stiffness, coupling_stiffness)
+    q = generalized_forces(a, b, cg_height, front_force, rear_force, front_derivative,
+                           rear_derivative)
+    return np.linalg.solve(k, q)
+
+
+def _percent(numerator, denominator):
+    """``100 numerator / denominator``, NaN where the denominator is 0."""
+    if isinstance(denominator, np.ndarray) or isinstance(numerator, np.ndarray):
+        numerator, denominator = np.broadcast_arrays(
+            np.asarray(numerator, float), np.asarray(denominator, float)
+        )
+        out = np.full(numerator.shape, np.nan)
+        np.divide(100.0 * numerator, denominator, out=out, where=denominator != 0)
+        return out
+    return math.nan if denominator == 0 else 100.0 * numerator / denominator
+
+
+def steady_state(**parameters) -> dict:
+    """Steady-state attitude under constant longitudinal axle forces, checked finite.
+
+    Takes the parameters of :func:`closed_form` and returns its results, after
+    checking that no result overflowed (:class:`ModelInputError` otherwise).
+    """
+    result = closed_form(**parameters)
+    _check_finite(result)
+    return result
+
+
+def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
+                coupling_stiffness=0.0, front_force, rear_force,
+                front_derivative=0.0, rear_derivative=0.0) -> dict:
+    """Steady-state attitude under constant longitudinal axle forces.
+
+    Each axle carries the vertical force of its geometry and its share of the load
+    transfer, ``f1 = Fx1 dX/dZ|1 - Fx h/L`` and ``f2 = Fx2 dX/dZ|2 + Fx h/L``; the
+    wheel deflections are ``d = Ks^-1 f`` and the attitude follows from eq. (1):
+    ``theta = (d2 - d1)/L``, ``Z = (b d1 + a d2)/L``. This is the closed-form
+    solution of ``K q = Q`` (eqs. (10)-(13) for ``Kc = 0``, (19)-(22) coupled, as
+    corrected in errata 1-8); a symbolic test proves the identity.
+
+    Parameters
+    ----------
+    a : float or array
+        Distance from the c.g. to the front axle [m].
+    b : float or array
+        Distance from the c.g. to the rear axle [m].
+    cg_height : float or array
+        Height h of the c.g. above the ground [m].
+    front_stiffness : float or array
+        Front effective spring stiffness K1 (1K1 when coupled) [N/m].
+    rear_stiffness : float or array
+        Rear effective spring stiffness K2 (2K2 when coupled) [N/m].
+    coupling_stiffness : float or array
+        Coupling stiffness Kc = 1K2 = 2K1 [N/m]; 0 for a conventional suspension.
+    front_force, rear_force : float or array
+        Longitudinal ground forces Fx1 and Fx2 [N], negative when braking.
+    front_derivative, rear_derivative : float or array
+        Suspension derivatives dX/dZ|1 and dX/dZ|2 [-].
+
+    Returns
+    -------
+    dict
+        ``bounce`` Z [m]; ``pitch`` theta [rad]; ``theta0`` (load transfer),
+        ``theta1`` (front geometry), ``theta2`` (rear geometry) with
+        ``theta = theta0 + theta1 + theta2`` [rad]; ``front_effectiveness`` and
+        ``rear_effectiveness`` ``100 theta1/theta0`` and ``100 theta2/theta0`` [%]
+        (NaN where theta0 = 0); ``front_vertical_force``, ``rear_vertical_force`` f1,
+        f2 [N]; ``front_deflection``, ``rear_deflection`` d1, d2 [m], compression
+        positive; ``front_anti_percent`` ``100 (Fx1/Fx) dX/dZ|1 L/h`` and
+        ``rear_anti_percent`` ``-100 (Fx2/Fx) dX/dZ|2 L/h`` [%] (NaN where Fx = 0).
+
+    Notes
+    -----
+    With ``D = K1 K2 - Kc^2``:
+    ``theta0 = Fx h (K1 + K2 + 2 Kc) / (L^2 D)``,
+    ``theta1 = -Fx1 (K2 + Kc) dX/dZ|1 / (L D)``,
+    ``theta2 = Fx2 (K1 + Kc) dX/dZ|2 / (L D)``.
+    """
+    k1, k2, kc, h = front_stiffness, rear_stiffness, coupling_stiffness, cg_height
+    wheelbase = a + b
+    fx = front_force + rear_force
+    g1 = front_force * front_derivative        # vertical force of the front geometry
+    g2 = rear_force * rear_derivative          # vertical force of the rear geometry
+    transfer = fx * h / wheelbase              # load transfer, onto the front when braking
+    det = k1 * k2 - kc * kc
+
+    f1 = g1 - transfer
+    f2 = g2 + transfer
+    d1 = (k2 * f1 - kc * f2) / det
+    d2 = (k1 * f2 - kc * f1) / det
+    theta0 = transfer * (k1 + k2 + 2.0 * kc) / (wheelbase * det)
+    theta1 = -g1 * (k2 + kc) / (wheelbase * det)
+    theta2 = g2 * (k1 + kc) / (wheelbase * det)
+    anti_scale = wheelbase / h
+    return {
+        "bounce": (b * d1 + a * d2) / wheelbase,
+        "pitch": (d2 - d1) / wheelbase,
+        "theta0": theta0,
+        "theta1": theta1,
+        "theta2": theta2,
+        "front_effectiveness": _percent(theta1, theta0),
+        "rear_effectiveness": _percent(theta2, theta0),
+        "front_vertical_force": f1,
+        "rear_vertical_force": f2,
+        "front_deflection": d1,
+        "rear_deflection": d2,
+        "front_anti_percent": _percent(g1 * anti_scale, fx),
+        "rear_anti_percent": _percent(-g2 * anti_scale, fx),
+    }
+
+
+#: Results that are NaN by definition where their denominator is zero (theta0 or Fx).
+UNDEFINED_WHEN_ZERO = frozenset(
+    {"front_effectiveness", "rear_effectiveness", "front_anti_percent", "rear_anti_percent"}
+)
+
+
+def _check_finite(result: dict) -> None:
+    """Raise :class:`ModelInputError` if inputs of extreme magnitude overflowed.
+
+    Every result must be finite, except the ratios of :data:`UNDEFINED_WHEN_ZERO`,
+    which are NaN (not infinite) where their denominator vanishes.
+    """
+    for name, value in result.items():
+        if name in UNDEFINED_WHEN_ZERO:
+            bad = np.isinf(value)
+        else:
+            bad = np.logical_not(np.isfinite(value))
+        index = first_true_index(bad)
+        if index is not None:
+            raise ModelInputError(
+                f"the inputs are of a magnitude that makes {name} overflow to a "
+                "non-finite number; use physical values",
+                loc=(),
+                index=index,
+            )
+
+
+def longitudinal_force(acceleration_g, *, weight=None, mass=None):
+    """Total longitudinal force of a given acceleration, ``Fx = (a_x/g) W`` [N].
+
+    Parameters
+    ----------
+    acceleration_g : float or array
+        Longitudinal acceleration in units of g [-], negative when braking.
+    weight : float or array, optional
+        Vehicle weight W [N].
+    mass : float or array, optional
+        Vehicle mass M [kg], used when no weight is given (``W = M g``).
+    """
+    if weight is None:
+        if mass is None:
+            raise ModelInputError(
+                "longitudinal.acceleration_g needs vehicle.weight or vehicle.mass",
+                loc=("vehicle",),
+            )
+        weight = mass * STANDARD_GRAVITY
+    return acceleration_g * weight

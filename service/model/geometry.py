@@ -1,0 +1,72 @@
+"""Suspension derivatives from the side-view instant centre (SVIC) of each wheel.
+
+In side view, a wheel moves about its instant centre. For a small vertical travel
+the fore-and-aft travel of the point where the longitudinal force acts, per unit
+vertical travel, is the suspension derivative ``dX/dZ`` of [1]. The force acts at
+the contact patch when the brake or drive torque is reacted by the upright
+(outboard brakes, a live axle: ``outboard``) and, in effect, at the wheel centre
+when it is reacted by the body (inboard brakes, half-shafts: ``inboard``). With
+``phi`` the angle of the line from that point to the SVIC,
+
+- front: ``dX/dZ|1 = +tan(phi)``, anti-dive under braking, anti-lift under drive;
+- rear: ``dX/dZ|2 = -tan(phi)``, anti-lift under braking, anti-squat under drive.
+
+``tan(phi) = height / distance`` (outboard) or ``(height - wheel_radius) / distance``
+(inboard), ``distance`` measured horizontally from the contact patch towards the
+c.g. A sketch with the signs is in ``docs/GEOMETRY.md``.
+
+The resulting anti percentage of an axle is ``100 (Fx_axle/Fx) tan(phi) L/h``
+(see :func:`service.model.attitude.steady_state`): the classical anti-dive and
+anti-squat percentages of Milliken & Milliken, *Race Car Vehicle Dynamics*, ch. 17.
+"""
+
+from __future__ import annotations
+
+__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic"]
+
+OUTBOARD = "outboard"
+INBOARD = "inboard"
+
+
+def svic_slope(distance, height, torque_reaction=OUTBOARD, wheel_radius=None):
+    """Slope ``tan(phi)`` of the line to the side-view instant centre [-].
+
+    Parameters
+    ----------
+    distance : float or array
+        Horizontal distance of the SVIC from the contact patch, towards the c.g. [m], > 0.
+    height : float or array
+        Height of the SVIC above the ground [m].
+    torque_reaction : {"outboard", "inboard"}
+        Where the brake or drive torque is reacted: the line starts at the contact
+        patch (``outboard``) or at the wheel centre (``inboard``).
+    wheel_radius : float or array, optional
+        Loaded wheel radius [m]; required for ``inboard``.
+    """
+    if torque_reaction == OUTBOARD:
+        return height / distance
+    if torque_reaction == INBOARD:
+        if wheel_radius is None:
+            raise ValueError("an inboard torque reaction needs the wheel radius")
+        return (height - wheel_radius) / distance
+    raise ValueError(f"unknown torque reaction {torque_reaction!r}")
+
+
+def derivative_from_svic(axle, distance, height, torque_reaction=OUTBOARD,
+                         wheel_radius=None):
+    """Suspension derivative ``dX/dZ`` of an axle from its SVIC [-].
+
+    Parameters
+    ----------
+    axle : {"front", "rear"}
+        Which axle: the derivative is ``+tan(phi)`` at the front, ``-tan(phi)`` at
+        the rear, so an SVIC above the line resists dive, lift and squat.
+    distance, height, torque_reaction, wheel_radius
+        As for :func:`svic_slope`.
+    """
+    slope = svic_slope(distance, height, torque_reaction, wheel_radius)
+    if axle == "front":
+        return slope
+    if axle == "rear":
+        return -slope
+    raise ValueError(f"unknown axle {axle!r}")

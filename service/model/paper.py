@@ -1,0 +1,102 @@
+"""Published data of [1]: Table 1's vehicles, Table 2's brake ratios, the study grid.
+
+Units are SI. Table 1 prints damping as "N/ms" (it is N s/m) and the pitch inertia
+as "25400 N/m^2": a weight moment of inertia ``W k^2`` [N m^2], so the mass moment
+of inertia is ``25400/g = 2590.1 kg m^2`` (radius of gyration 1.30 m, dynamic index
+1.01). Table 2's axle forces add up to about 1000 N, not to the 9000 N of the 0.6 g
+stop of the text: only its ratios are used. See ``docs/ERRATA.md``.
+
+References
+----------
+.. [1] "The effect of suspension geometry on a vehicle ride characteristics during
+   deceleration and acceleration", Tables 1 and 2.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+
+from .attitude import STANDARD_GRAVITY
+
+__all__ = [
+    "WEIGHT", "PITCH_INERTIA", "TABLE1", "TABLE2_FORCE_RATIOS", "STUDY_DERIVATIVES",
+    "STUDY_ACCELERATION_G", "PRESETS", "preset_request", "study_grid",
+]
+
+#: Vehicle weight W [N] (Table 1).
+WEIGHT = 15000.0
+#: Pitch mass moment of inertia I_y = 25400 N m^2 / g [kg m^2] (Table 1, erratum 9).
+PITCH_INERTIA = 25400.0 / STANDARD_GRAVITY
+#: Deceleration of the paper's study [g] (negative: braking).
+STUDY_ACCELERATION_G = -0.6
+#: Table 2's brake force ratios lambda = Fx1/Fx2 [-].
+TABLE2_FORCE_RATIOS = (1.0, 1.2, 1.4, 1.5, 1.7)
+#: The suspension derivatives of the study, front and rear alike [-].
+STUDY_DERIVATIVES = (-0.5, 0.0, 0.5)
+
+#: Table 1, per system: stiffnesses [N/m], damping [N s/m], lengths [m].
+TABLE1 = {
+    "conventional": {
+        "front_stiffness": 42000.0, "rear_stiffness": 60000.0, "coupling_stiffness": 0.0,
+        "front_damping": 8000.0, "rear_damping": 9000.0,
+        "a": 1.2, "b": 1.4, "wheelbase": 2.6, "cg_height": 0.6,
+    },
+    "coupled": {
+        "front_stiffness": 30000.0, "rear_stiffness": 40000.0, "coupling_stiffness": 16000.0,
+        "front_damping": 8000.0, "rear_damping": 9000.0,
+        "a": 1.2, "b": 1.4, "wheelbase": 2.6, "cg_height": 0.6,
+    },
+}
+
+
+def _request(system: str) -> dict:
+    t = TABLE1[system]
+    suspension = {
+        "type": system,
+        "front": {"stiffness": t["front_stiffness"], "damping": t["front_damping"],
+                  "derivative": -0.5},
+        "rear": {"stiffness": t["rear_stiffness"], "damping": t["rear_damping"],
+                 "derivative": 0.5},
+    }
+    if system == "coupled":
+        suspension["coupling_stiffness"] = t["coupling_stiffness"]
+    return {
+        "vehicle": {
+            "weight": WEIGHT, "pitch_inertia": round(PITCH_INERTIA, 1),
+            "a": t["a"], "b": t["b"], "wheelbase": t["wheelbase"], "cg_height": t["cg_height"],
+        },
+        "suspension": suspension,
+        "longitudinal": {"acceleration_g": STUDY_ACCELERATION_G, "force_ratio": 1.5},
+    }
+
+
+#: The paper's vehicles as ready-to-post request bodies, by preset id.
+PRESETS = {
+    "paper-conventional": {
+        "title": "Table 1, conventional suspension",
+        "description": "The paper's medium saloon on independent front and rear springs, "
+                       "braking at 0.6 g with lambda = Fx1/Fx2 = 1.5 (Table 2, no. 4), "
+                       "front derivative -0.5, rear derivative 0.5.",
+        "request": _request("conventional"),
+    },
+    "paper-coupled": {
+        "title": "Table 1, coupled (interconnected) suspension",
+        "description": "The paper's medium saloon on a front-rear interconnected "
+                       "suspension (1K1 = 30 kN/m, 2K2 = 40 kN/m, 1K2 = 2K1 = 16 kN/m), "
+                       "braking at 0.6 g with lambda = 1.5, derivatives -0.5 and 0.5.",
+        "request": _request("coupled"),
+    },
+}
+
+
+def preset_request(preset_id: str) -> dict:
+    """A deep copy of a preset's request body (raises KeyError for an unknown id)."""
+    return copy.deepcopy(PRESETS[preset_id]["request"])
+
+
+def study_grid():
+    """The 90 cases of the paper's study as ``(system, lambda, dXdZ1, dXdZ2)`` tuples."""
+    return list(itertools.product(
+        TABLE1, TABLE2_FORCE_RATIOS, STUDY_DERIVATIVES, STUDY_DERIVATIVES
+    ))

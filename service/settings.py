@@ -1,0 +1,31 @@
+"""Service settings, read from the environment with the prefix ``ATTITUDE_``."""
+
+from __future__ import annotations
+
+from pydantic import Field, SecretStr
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+__all__ = ["Settings"]
+
+
+class Settings(BaseSettings):
+    """Every knob of the service; e.g. ``ATTITUDE_PORT=9000``."""
+
+    model_config = SettingsConfigDict(env_prefix="ATTITUDE_", extra="ignore")
+
+    host: str = Field("127.0.0.1", description="Interface to listen on")
+    port: int = Field(8000, ge=1, le=65535, description="TCP port")
+    workers: int = Field(1, ge=1, description="Number of uvicorn worker processes")
+    log_level: str = Field("info", description="Log level: debug, info, warning, error")
+    max_body_bytes: int = Field(8 * 1024 * 1024, ge=0, description="Largest request body [B]")
+    batch_max_items: int = Field(10_000, ge=1, description="Most items in one batch request")
+    sweep_max_points: int = Field(1_000_000, ge=1, description="Largest sweep grid")
+    response_max_samples: int = Field(
+        100_000, ge=2, description="Most time samples in one time response")
+    cors_origins: list[str] = Field(
+        default_factory=list, description="Origins allowed by CORS; empty: CORS off")
+    api_key: SecretStr | None = Field(
+        None, description="When set, /v1/* requires 'Authorization: Bearer <key>'")
+    keep_alive_seconds: int = Field(75, ge=1, description="HTTP keep-alive timeout [s]")
+    graceful_shutdown_seconds: int = Field(
+        20, ge=1, description="How long in-flight requests may run after SIGTERM [s]")

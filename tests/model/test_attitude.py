@@ -1,0 +1,194 @@
+"""Closed forms against the matrix solve, worked values, and invariants."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+
+from service.model import ModelInputError, steady_state, steady_state_inputs
+from service.model.attitude import (
+    axle_forces, check_suspension, longitudinal_force, solve_stiffness_system,
+)
+from service.model.paper import TABLE1, preset_request, study_grid
+
+FX = -9000.0  # 0.6 g of 15 000 N
+
+
+def paper_case(system, force_ratio, x1, x2, force=FX):
+    t = TABLE1[system]
+    fx1, fx2 = axle_forces(force, force_ratio=force_ratio)
+    return dict(a=t["a"], b=t["b"], cg_height=t["cg_height"],
+                front_stiffness=t["front_stiffness"], rear_stiffness=t["rear_stiffness"],
+                coupling_stiffness=t["coupling_stiffness"], front_force=fx1, rear_force=fx2,
+                front_derivative=x1, rear_derivative=x2)
+
+
+@pytest.mark.parametrize("case", study_grid(), ids=lambda c: str(c))
+def test_paper_study_closed_form_equals_matrix_solve(case):
+    p = paper_case(*case)
+    z, theta = solve_stiffness_system(**p)
+    result = steady_state(**p)
+    assert_allclose([result["bounce"], result["pitch"]], [z, theta], rtol=1e-12, atol=1e-15)
+    assert_allclose(result["theta0"] + result["theta1"] + result["theta2"], theta, rtol=1e-12)
+
+
+def test_whole_study_at_once_as_arrays_equals_case_by_case():
+    cases = study_grid()
+    columns = {k: np.array([paper_case(*c)[k] for c in cases]) for k in paper_case(*cases[0])}
+    vectorized = steady_state(**columns)
+    for i, case in enumerate(cases):
+        single = steady_state(**paper_case(*case))
+        for key, value in single.items():
+            assert_allclose(vectorized[key][i], value, rtol=1e-14, equal_nan=True)
+
+
+def test_table1_conventional_worked_by_hand():
+    """Fx = -9000 N, lambda = 1.5: Fx1 = -5400 N, Fx2 = -3600 N; eq. (13) corrected."""
+    r = steady_state(**paper_case("conventional", 1.5, -0.5, 0.5))
+    L, h, k1, k2 = 2.6, 0.6, 42000.0, 60000.0
+    assert_allclose(r["theta0"], FX * h * (k1 + k2) / (k1 * k2 * L**2), rtol=1e-12)
+    assert_allclose(r["theta1"], 5400 * k2 * -0.5 / (k1 * k2 * L), rtol=1e-12)
+    assert_allclose(r["theta2"], -3600 * k1 * 0.5 / (k1 * k2 * L), rtol=1e-12)
+    # The contract's published example (shared/API.md)
+    assert_allclose(r["bounce"], 0.031420, atol=5e-7)
+    assert_allclose(r["pitch"], -0.068597, atol=5e-7)
+    assert_allclose(r["front_effectiveness"], 76.47, atol=5e-3)
+    assert_allclose(r["rear_effectiveness"], 35.69, atol=5e-3)
+    assert_allclose(r["front_deflection"], 0.113736, atol=5e-7)
+    assert_allclose(r["rear_deflection"], -0.064615, atol=5e-7)
+    assert_allclose(r["front_anti_percent"], -130.0, rtol=1e-12)
+    assert_allclose(r["rear_anti_percent"], -86.67, atol=5e-3)
+
+
+def test_pure_load_transfer_deflections():
+    """dX/dZ = 0: front -Fx h/(L K1), rear Fx h/(L K2) (shared/PAPER_NOTES.md)."""
+    r = steady_state(**paper_case("conventional", 1.5, 0.0, 0.0))
+    assert_allclose(r["front_deflection"], -FX * 0.6 / (2.6 * 42000), rtol=1e-12)
+    assert_allclose(r["rear_deflection"], FX * 0.6 / (2.6 * 60000), rtol=1e-12)
+    assert r["theta1"] == 0 and r["theta2"] == 0
+    assert r["front_effectiveness"] == 0 and r["rear_effectiveness"] == 0
+
+
+def test_coupled_with_zero_coupling_is_conventional():
+    p = paper_case("coupled", 1.4, 0.5, -0.5)
+    conventional = steady_state(**{**p, "coupling_stiffness": 0.0})
+    p.pop("coupling_stiffness")
+    assert steady_state(**p) == conventional
+
+
+def test_zero_force_gives_no_motion_and_undefined_ratios():
+    r = steady_state(**paper_case("coupled", 1.5, -0.5, 0.5, force=0.0))
+    assert r["bounce"] == 0 and r["pitch"] == 0
+    for key in ("front_effectiveness", "rear_effectiveness", "front_anti_percent",
+                "rear_anti_percent"):
+        assert math.isnan(r[key])
+
+
+def test_three_distribution_forms_and_two_magnitude_forms_agree():
+    body = preset_request("paper-coupled")
+    reference = steady_state(**steady_state_inputs(body))
+    variants = [
+        {"force": -9000.0, "force_ratio": 1.5},
+        {"force": -9000.0, "front_fraction": 0.6},
+        {"acceleration_g": -0.6, "front_fraction": 0.6},
+        {"front_force": -5400.0, "rear_force": -3600.0},
+    ]
+    for longitudinal in variants:
+        result = steady_state(**steady_state_inputs({**body, "longitudinal": longitudinal}))
+        for key, value in reference.items():
+            assert_allclose(result[key], value, rtol=1e-12, err_msg=str(longitudinal))
+    by_mass = {**body, "vehicle": {**body["vehicle"], "weight": None, "mass": 15000 / 9.80665}}
+    assert_allclose(steady_state(**steady_state_inputs(by_mass))["pitch"], reference["pitch"],
+                    rtol=1e-12)
+
+
+def test_force_ratio_is_front_over_rear():
+    """Table 2: lambda = Fx1/Fx2 = 600/400 = 1.5 (erratum 1)."""
+    assert axle_forces(-1000.0, force_ratio=1.5) == pytest.approx((-600.0, -400.0))
+
+
+def test_acceleration_needs_weight_or_mass():
+    with pytest.raises(ModelInputError):
+        longitudinal_force(-0.6)
+    assert longitudinal_force(-0.6, mass=1000.0) == pytest.approx(-0.6 * 9806.65)
+
+
+def test_indefinite_coupling_is_rejected_with_its_location():
+    with pytest.raises(ModelInputError) as info:
+        check_suspension(30000.0, 40000.0, 40000.0)
+    assert info.value.loc == ("suspension", "coupling_stiffness")
+    with pytest.raises(ModelInputError) as info:
+        check_suspension(np.array([3.0, 3.0, 3.0]), 4.0, np.array([1.0, 2.0, 4.0]))
+    assert info.value.index == 2
+
+
+def test_overflow_is_an_input_error_not_an_infinity():
+    p = paper_case("conventional", 1.5, -0.5, 0.5)
+    with pytest.raises(ModelInputError):
+        steady_state(**{**p, "front_force": 1e308, "rear_force": 1e308})
+
+
+def test_wheelbase_must_match():
+    body = preset_request("paper-conventional")
+    body["vehicle"]["wheelbase"] = 2.7
+    with pytest.raises(ModelInputError) as info:
+        steady_state_inputs(body)
+    assert info.value.loc == ("vehicle", "wheelbase")
+
+
+positive = st.floats(min_value=1e3, max_value=1e6)
+length = st.floats(min_value=0.3, max_value=3.0)
+derivative = st.floats(min_value=-2.0, max_value=2.0)
+force = st.floats(min_value=-5e4, max_value=5e4)
+
+
+@settings(max_examples=200, deadline=None)
+@given(a=length, b=length, h=st.floats(min_value=0.1, max_value=2.0), k1=positive,
+       k2=positive, share=st.floats(min_value=0.0, max_value=0.95), fx1=force, fx2=force,
+       x1=derivative, x2=derivative, scale=st.floats(min_value=-10, max_value=10))
+def test_properties_over_physical_ranges(a, b, h, k1, k2, share, fx1, fx2, x1, x2, scale):
+    kc = share * math.sqrt(k1 * k2)
+    p = dict(a=a, b=b, cg_height=h, front_stiffness=k1, rear_stiffness=k2,
+             coupling_stiffness=kc, front_force=fx1, rear_force=fx2,
+             front_derivative=x1, rear_derivative=x2)
+    r = steady_state(**p)
+    z, theta = solve_stiffness_system(**p)
+    scale_z = max(abs(z), 1e-12)
+    assert_allclose(r["bounce"], z, rtol=1e-7, atol=1e-9 * scale_z + 1e-15)
+    assert_allclose(r["pitch"], theta, rtol=1e-7, atol=1e-9 * max(abs(theta), 1e-12) + 1e-15)
+    # Linear in the forces
+    scaled = steady_state(**{**p, "front_force": scale * fx1, "rear_force": scale * fx2})
+    assert_allclose(scaled["pitch"], scale * r["pitch"], rtol=1e-9, atol=1e-15)
+    assert_allclose(scaled["bounce"], scale * r["bounce"], rtol=1e-9, atol=1e-15)
+    # Eq. (1): the deflections are those of the body's attitude
+    assert_allclose(r["front_deflection"], r["bounce"] - a * r["pitch"], rtol=1e-9, atol=1e-12)
+    assert_allclose(r["rear_deflection"], r["bounce"] + b * r["pitch"], rtol=1e-9, atol=1e-12)
+    # Force balance: the suspension forces carry the vertical forces of geometry and transfer
+    f1 = k1 * r["front_deflection"] + kc * r["rear_deflection"]
+    f2 = kc * r["front_deflection"] + k2 * r["rear_deflection"]
+    assert_allclose([f1, f2], [r["front_vertical_force"], r["rear_vertical_force"]],
+                    rtol=1e-7, atol=1e-6 * (abs(fx1) + abs(fx2)) + 1e-9)
+
+
+@settings(max_examples=100, deadline=None)
+@given(a=length, b=length, h=st.floats(min_value=0.1, max_value=2.0), k1=positive,
+       k2=positive, share=st.floats(min_value=0.0, max_value=0.95),
+       front=st.floats(min_value=0.05, max_value=0.95),
+       fx=st.floats(min_value=-5e4, max_value=-10.0))
+def test_hundred_percent_anti_at_both_axles_holds_the_body_level(a, b, h, k1, k2, share,
+                                                                 front, fx):
+    L = a + b
+    fx1, fx2 = fx * front, fx * (1 - front)
+    p = dict(a=a, b=b, cg_height=h, front_stiffness=k1, rear_stiffness=k2,
+             coupling_stiffness=share * math.sqrt(k1 * k2), front_force=fx1, rear_force=fx2,
+             front_derivative=fx * h / (L * fx1), rear_derivative=-fx * h / (L * fx2))
+    r = steady_state(**p)
+    assert_allclose([r["front_anti_percent"], r["rear_anti_percent"]], [100, 100], rtol=1e-9)
+    transfer = abs(fx) * h / L / min(k1, k2)
+    assert abs(r["bounce"]) <= 1e-9 * transfer
+    assert abs(r["pitch"]) <= 1e-9 * transfer / L
