@@ -19,7 +19,7 @@ from .attitude import (
     check_suspension,
     longitudinal_force,
 )
-from .geometry import derivative_from_svic
+from .geometry import OUTBOARD, derivative_from_svic
 
 __all__ = ["WHEELBASE_TOLERANCE", "axle_derivative", "steady_state_inputs"]
 
@@ -35,7 +35,7 @@ def axle_derivative(axle: str, data: dict):
     centre = data["instant_centre"]
     return derivative_from_svic(
         axle, centre["distance"], centre["height"],
-        data.get("torque_reaction") or "outboard", data.get("wheel_radius"),
+        data.get("torque_reaction") or OUTBOARD, data.get("wheel_radius"),
     )
 
 
@@ -83,7 +83,9 @@ def steady_state_inputs(body: dict) -> dict:
     vehicle, suspension = body["vehicle"], body["suspension"]
     _check_wheelbase(vehicle)
     front, rear = suspension["front"], suspension["rear"]
-    coupling = suspension.get("coupling_stiffness") or 0.0
+    coupling = suspension.get("coupling_stiffness")
+    if coupling is None:
+        coupling = 0.0
     check_suspension(front["stiffness"], rear["stiffness"], coupling)
     front_force, rear_force = _longitudinal(vehicle, body["longitudinal"])
     return {

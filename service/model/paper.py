@@ -16,12 +16,16 @@ from __future__ import annotations
 
 import copy
 import itertools
+import math
+
+import numpy as np
 
 from .attitude import STANDARD_GRAVITY
 
 __all__ = [
     "WEIGHT", "PITCH_INERTIA", "TABLE1", "TABLE2_FORCE_RATIOS", "STUDY_DERIVATIVES",
-    "STUDY_ACCELERATION_G", "PRESETS", "preset_request", "study_grid",
+    "STUDY_ACCELERATION_G", "STUDY_ASSUMPTIONS", "PRESETS", "preset_request", "study_grid",
+    "study",
 ]
 
 #: Vehicle weight W [N] (Table 1).
@@ -100,3 +104,50 @@ def study_grid():
     return list(itertools.product(
         TABLE1, TABLE2_FORCE_RATIOS, STUDY_DERIVATIVES, STUDY_DERIVATIVES
     ))
+
+
+#: The study's stated assumptions (returned with its cases).
+STUDY_ASSUMPTIONS = {
+    "longitudinal_force": STUDY_ACCELERATION_G * WEIGHT,
+    "acceleration_g": STUDY_ACCELERATION_G,
+    "weight": WEIGHT,
+    "force_ratio_definition": "lambda = Fx1/Fx2 (front over rear, the paper's Table 2); "
+                              "Fx1 = lambda Fx/(1+lambda)",
+    "force_ratios": list(TABLE2_FORCE_RATIOS),
+    "derivatives": list(STUDY_DERIVATIVES),
+    "equations": "corrected; see docs/ERRATA.md",
+    "table1": TABLE1,
+}
+
+
+def study() -> list[dict]:
+    """The paper's 90 cases, recomputed with the corrected equations.
+
+    Each case: ``system``, ``force_ratio``, ``front_derivative``, ``rear_derivative``,
+    ``bounce`` [m], ``pitch`` [rad], ``pitch_deg`` [deg],
+    ``effectiveness_front_percent`` and ``effectiveness_rear_percent`` [%].
+    """
+    from .sweep import evaluate, grid
+
+    cases = []
+    for system in TABLE1:
+        ratios, fronts, rears = grid([np.asarray(TABLE2_FORCE_RATIOS),
+                                      np.asarray(STUDY_DERIVATIVES),
+                                      np.asarray(STUDY_DERIVATIVES)])
+        body = preset_request(f"paper-{system}")
+        _, r = evaluate(body, {"longitudinal.force_ratio": ratios,
+                               "suspension.front.derivative": fronts,
+                               "suspension.rear.derivative": rears})
+        for i in range(ratios.size):
+            cases.append({
+                "system": system,
+                "force_ratio": float(ratios[i]),
+                "front_derivative": float(fronts[i]),
+                "rear_derivative": float(rears[i]),
+                "bounce": float(r["bounce"][i]),
+                "pitch": float(r["pitch"][i]),
+                "pitch_deg": math.degrees(r["pitch"][i]),
+                "effectiveness_front_percent": float(r["front_effectiveness"][i]),
+                "effectiveness_rear_percent": float(r["rear_effectiveness"][i]),
+            })
+    return cases

@@ -18,3 +18,11 @@ def test_schemas_import_no_web_framework_or_numpy():
             "if m in sys.modules); print(bad); raise SystemExit(1 if bad else 0)")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
+
+
+def test_start_up_loads_no_plotting_or_scipy():
+    code = ("import sys, service.main; "
+            "bad = sorted(m for m in ('matplotlib', 'scipy', 'sympy') if m in sys.modules); "
+            "print(bad); raise SystemExit(1 if bad else 0)")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr

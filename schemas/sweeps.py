@@ -1,0 +1,93 @@
+"""Sweeps: a base request and axes over its numeric fields."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, Field, model_validator
+from pydantic.fields import FieldInfo
+
+from .requests import StrictModel, SteadyStateRequest
+
+__all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse", "field_at",
+           "is_number_field"]
+
+
+class Axis(StrictModel):
+    """One swept parameter: explicit ``values``, or ``start``/``stop``/``num``."""
+
+    parameter: str = Field(
+        description="Dotted path of a numeric field of the base request, e.g. "
+                    "'longitudinal.force_ratio' or 'suspension.front.instant_centre.height'")
+    values: list[float] | None = Field(
+        None, min_length=1, description="The values, in the field's unit [as the field]")
+    start: float | None = Field(None, description="First value, inclusive [as the field]")
+    stop: float | None = Field(None, description="Last value, inclusive [as the field]")
+    num: int | None = Field(None, ge=1, description="Number of evenly spaced values [-]")
+
+    @model_validator(mode="after")
+    def _one_form(self):
+        linspace = [self.start, self.stop, self.num]
+        if self.values is not None:
+            if any(v is not None for v in linspace):
+                raise ValueError("give values, or start, stop and num, not both")
+        elif any(v is None for v in linspace):
+            raise ValueError("give values, or all of start, stop and num")
+        return self
+
+
+class SweepRequest(StrictModel):
+    """A Cartesian grid of steady states around a base request."""
+
+    base: SteadyStateRequest = Field(description="The request every grid point starts from")
+    axes: list[Axis] = Field(
+        min_length=1, max_length=8, description="Swept parameters; the first varies slowest")
+    outputs: list[str] | None = Field(
+        None, min_length=1,
+        description="Output columns to return, by dotted response path; default all")
+
+    @model_validator(mode="after")
+    def _distinct(self):
+        names = [axis.parameter for axis in self.axes]
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        if repeated:
+            raise ValueError(f"each parameter may be swept once; repeated: {', '.join(repeated)}")
+        return self
+
+
+class SweepPlotRequest(SweepRequest):
+    """A sweep drawn as curves of ``y`` against ``x``, one per value of ``series``."""
+
+    x: str = Field(description="The axis parameter on the horizontal axis")
+    y: str = Field(description="The output column on the vertical axis")
+    series: str | None = Field(None, description="Another axis parameter: one curve per value")
+
+
+class SweepResponse(BaseModel):
+    """Columns of equal length: the swept parameters and the outputs."""
+
+    size: int = Field(description="Number of grid points [-]")
+    columns: dict[str, list[float | None]] = Field(
+        description="One array per swept parameter (by its path) and per output (by its "
+                    "dotted response path); null where an output is undefined")
+
+
+def field_at(model: type[BaseModel], path: str) -> FieldInfo:
+    """The field of ``model`` at dotted ``path`` (KeyError if there is none)."""
+    *parents, last = path.split(".")
+    for name in parents:
+        field = model.model_fields[name]
+        nested = [t for t in _types(field.annotation) if isinstance(t, type)
+                  and issubclass(t, BaseModel)]
+        if not nested:
+            raise KeyError(path)
+        model = nested[0]
+    return model.model_fields[last]
+
+
+def _types(annotation) -> list:
+    args = getattr(annotation, "__args__", None)
+    return list(args) if args else [annotation]
+
+
+def is_number_field(field: FieldInfo) -> bool:
+    """Whether the field holds a float (possibly optional)."""
+    return float in _types(field.annotation)

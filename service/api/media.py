@@ -1,0 +1,50 @@
+"""Content negotiation and encoders for JSON, CSV and images."""
+
+from __future__ import annotations
+
+import numpy as np
+import orjson
+from fastapi import Request
+from starlette.responses import Response
+
+__all__ = ["accepts", "json_response", "csv_bytes", "CSV", "PNG", "SVG"]
+
+CSV = "text/csv"
+PNG = "image/png"
+SVG = "image/svg+xml"
+
+
+def accepts(request: Request, media_type: str) -> bool:
+    """Whether the Accept header names ``media_type`` (exactly, with any parameters)."""
+    accept = request.headers.get("accept", "")
+    return any(part.split(";", 1)[0].strip().lower() == media_type
+               for part in accept.split(","))
+
+
+def json_response(body, status_code: int = 200) -> Response:
+    """JSON of dicts, lists, floats and numpy arrays (NaN is written as null)."""
+    return Response(orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY),
+                    status_code=status_code, media_type="application/json")
+
+
+def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
+    """Columns as CSV with a header row; shortest round-trip floats, empty where NaN.
+
+    orjson writes the rows as one 2-D JSON array, ``[[..],[..]]``; numpy then turns
+    each ``],[`` into a line break on the bytes: no Python loop per row.
+    """
+    header = ",".join(columns).encode() + b"\n"
+    size = len(next(iter(columns.values()))) if columns else 0
+    if size == 0:
+        return header
+    table = np.column_stack([np.asarray(v, dtype=float) for v in columns.values()])
+    text = orjson.dumps(np.ascontiguousarray(table), option=orjson.OPT_SERIALIZE_NUMPY)
+    data = np.frombuffer(text, dtype=np.uint8)[2:-1].copy()   # 'a,b],[c,d]'
+    ends = np.flatnonzero(data == ord("]"))                   # one per row
+    data[ends] = ord("\n")
+    keep = np.ones(data.size, dtype=bool)
+    keep[ends[:-1, None] + (1, 2)] = False                    # the ',[' after each row
+    rows = data[keep].tobytes()
+    if np.isnan(table).any():
+        rows = rows.replace(b"null", b"")
+    return header + rows

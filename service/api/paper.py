@@ -1,0 +1,53 @@
+"""``GET /v1/paper/study`` and ``GET /v1/paper/figures/{n}``: the paper's results, corrected."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from anyio import to_thread
+from fastapi import APIRouter, Request
+from starlette.responses import Response
+
+from service.model.paper import STUDY_ASSUMPTIONS, study
+
+from .media import PNG, SVG, accepts, json_response
+from .openapi import problems, returns
+from .problems import ProblemError
+
+router = APIRouter(prefix="/v1/paper", tags=["paper"])
+
+FIRST, LAST = 3, 16
+
+
+@lru_cache(maxsize=1)
+def _study() -> dict:
+    return {"assumptions": STUDY_ASSUMPTIONS, "cases": study()}
+
+
+@router.get("/study", summary="The paper's 90 cases, recomputed",
+            responses=returns(None, media_types={"application/json": {"schema": {
+                "type": "object"}}}))
+async def paper_study() -> Response:
+    """Both Table 1 systems at Fx = -9000 N, Table 2's ratios, derivatives -0.5, 0, 0.5."""
+    return json_response(_study())
+
+
+@lru_cache(maxsize=2 * (LAST - FIRST + 1))
+def _figure(number: int, fmt: str) -> bytes:
+    from service.plots.figures import paper_figure
+
+    return paper_figure(number, _study()["cases"], fmt)
+
+
+@router.get("/figures/{number}", summary="One of the paper's Figures 3-16, redrawn",
+            responses={**returns(None, media_types={SVG: {"schema": {"type": "string"}},
+                                                    PNG: {"schema": {"type": "string",
+                                                                     "format": "binary"}}}),
+                       **problems(404)})
+async def paper_figure(number: int, request: Request) -> Response:
+    """SVG, or PNG with ``Accept: image/png``."""
+    if not FIRST <= number <= LAST:
+        raise ProblemError(404, f"the paper has Figures {FIRST} to {LAST}; no Figure {number}")
+    fmt = "png" if accepts(request, PNG) else "svg"
+    image = await to_thread.run_sync(_figure, number, fmt)
+    return Response(image, media_type=PNG if fmt == "png" else SVG)

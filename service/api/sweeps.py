@@ -1,0 +1,197 @@
+"""``POST /v1/sweeps`` and ``POST /v1/sweeps/plot``: parameter grids."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from annotated_types import Ge, Gt, Le, Lt
+from anyio import to_thread
+from fastapi import APIRouter, Request
+from starlette.responses import Response
+
+from schemas import SteadyStateRequest
+from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse, field_at, is_number_field
+from service.model import ModelInputError
+from service.model.paper import PRESETS
+from service.model.sweep import axis_values, evaluate, first_out_of_bounds, grid
+
+from .body import read_json
+from .media import CSV, PNG, SVG, accepts, csv_bytes, json_response
+from .openapi import json_body, problems, returns
+from .problems import ProblemError, model_error
+from .results import OUTPUTS, output_columns
+
+router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
+
+#: Grids larger than this are computed off the event loop.
+THREAD_THRESHOLD = 20_000
+
+_EXAMPLE = {
+    "paper-grid": {
+        "base": PRESETS["paper-conventional"]["request"],
+        "axes": [
+            {"parameter": "longitudinal.force_ratio", "values": [1.0, 1.2, 1.4, 1.5, 1.7]},
+            {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5, "num": 3},
+        ],
+    }
+}
+_BOUNDS = {Gt: "gt", Ge: "ge", Lt: "lt", Le: "le"}
+_WORDS = {"gt": "greater than", "ge": "at least", "lt": "less than", "le": "at most"}
+
+
+def _invalid(loc: list, msg: str) -> ProblemError:
+    where = ".".join(str(p) for p in loc)
+    return ProblemError(422, f"{where}: {msg}", [{"loc": ["body", *loc], "msg": msg,
+                                                  "type": "value_error"}])
+
+
+def _lookup(body: dict, path: str):
+    node = body
+    for key in path.split("."):
+        if not isinstance(node, dict) or node.get(key) is None:
+            return None
+        node = node[key]
+    return node
+
+
+def _axis(base: dict, index: int, axis) -> np.ndarray:
+    path = axis.parameter
+    loc = ["axes", index, "parameter"]
+    try:
+        field = field_at(SteadyStateRequest, path)
+    except KeyError:
+        raise _invalid(loc, f"'{path}' is not a field of the steady-state request") from None
+    if not is_number_field(field):
+        raise _invalid(loc, f"'{path}' is not a numeric field")
+    if _lookup(base, path) is None:
+        raise _invalid(loc, f"'{path}' is not set in the base request; set it there to "
+                            "sweep it")
+    values = axis_values(axis.values, axis.start, axis.stop, axis.num)
+    bounds = {_BOUNDS[type(m)]: getattr(m, _BOUNDS[type(m)]) for m in field.metadata
+              if type(m) in _BOUNDS}
+    bad = first_out_of_bounds(values, **bounds)
+    if bad is not None:
+        limits = " and ".join(f"{_WORDS[k]} {v:g}" for k, v in bounds.items())
+        raise _invalid(["axes", index, "values" if axis.values is not None else "start"],
+                       f"value {values[bad]:g} at position {bad} is out of range for "
+                       f"'{path}': it must be {limits}")
+    return values
+
+
+@dataclass
+class Sweep:
+    """A computed grid: the swept columns and the output columns."""
+
+    size: int
+    parameters: dict[str, np.ndarray]
+    outputs: dict[str, np.ndarray]
+
+    def columns(self) -> dict[str, np.ndarray]:
+        return {**self.parameters, **self.outputs}
+
+
+def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.ndarray], int]:
+    base = request.base.model_dump()
+    sizes = [len(a.values) if a.values is not None else a.num for a in request.axes]
+    size = math.prod(sizes)
+    if size > max_points:
+        raise _invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
+                                 "points per sweep")
+    for name in request.outputs or ():
+        if name not in OUTPUTS:
+            raise _invalid(["outputs"], f"'{name}' is not an output; outputs are "
+                                        f"{', '.join(OUTPUTS)}")
+    axes = [_axis(base, i, axis) for i, axis in enumerate(request.axes)]
+    columns = dict(zip((a.parameter for a in request.axes), grid(axes)))
+    return base, columns, size
+
+
+def _compute(request: SweepRequest, max_points: int) -> Sweep:
+    base, columns, size = _plan(request, max_points)
+    try:
+        inputs, result = evaluate(base, columns)
+    except ModelInputError as exc:
+        index = exc.index or 0
+        point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())
+        problem = model_error(exc, prefix=("base",))
+        problem.detail = f"grid point {index} ({point}): {exc}"
+        raise problem from None
+    outputs = output_columns(inputs, result, request.outputs, size=size)
+    return Sweep(size, columns, outputs)
+
+
+async def _run(function, *args, size: int):
+    if size > THREAD_THRESHOLD:
+        return await to_thread.run_sync(function, *args)
+    return function(*args)
+
+
+def _encode(sweep: Sweep, csv: bool) -> Response:
+    if csv:
+        return Response(csv_bytes(sweep.columns()), media_type=CSV)
+    return json_response({"size": sweep.size, "columns": sweep.columns()})
+
+
+def _sweep_response(request: SweepRequest, max_points: int, csv: bool) -> Response:
+    return _encode(_compute(request, max_points), csv)
+
+
+def _grid_size(request: SweepRequest) -> int:
+    return math.prod(len(a.values) if a.values is not None else a.num for a in request.axes)
+
+
+@router.post(
+    "",
+    summary="Steady states over a Cartesian grid of parameters",
+    openapi_extra=json_body(SweepRequest, _EXAMPLE),
+    responses={**returns(SweepResponse, media_types={CSV: {"schema": {"type": "string"}}}),
+               **problems(400, 413, 415, 422)},
+)
+async def sweep(request: Request) -> Response:
+    """Every output as a column over the grid; ``Accept: text/csv`` for CSV."""
+    body = await read_json(request, SweepRequest)
+    limit = request.app.state.settings.sweep_max_points
+    return await _run(_sweep_response, body, limit, accepts(request, CSV),
+                      size=_grid_size(body))
+
+
+def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
+    from service.plots.sweep import plot_sweep
+
+    parameters = [axis.parameter for axis in request.axes]
+    if request.x not in parameters:
+        raise _invalid(["x"], f"'{request.x}' is not one of the axes: {', '.join(parameters)}")
+    if request.series is not None and (request.series not in parameters
+                                       or request.series == request.x):
+        raise _invalid(["series"], f"'{request.series}' must be another of the axes")
+    if request.y not in OUTPUTS:
+        raise _invalid(["y"], f"'{request.y}' is not an output; outputs are "
+                              f"{', '.join(OUTPUTS)}")
+    for index, axis in enumerate(request.axes):
+        count = len(axis.values) if axis.values is not None else axis.num
+        if axis.parameter not in (request.x, request.series) and count != 1:
+            raise _invalid(["axes", index], f"'{axis.parameter}' is neither x nor series, so "
+                                            "it must hold a single value")
+    sweep = _compute(request.model_copy(update={"outputs": [request.y]}), max_points)
+    image = plot_sweep(sweep.parameters, sweep.outputs[request.y], x=request.x, y=request.y,
+                       series=request.series, base=request.base.model_dump(),
+                       fmt="png" if png else "svg")
+    return Response(image, media_type=PNG if png else SVG)
+
+
+@router.post(
+    "/plot",
+    summary="A sweep drawn as curves",
+    openapi_extra=json_body(SweepPlotRequest),
+    responses={**returns(None, media_types={SVG: {"schema": {"type": "string"}},
+                                            PNG: {"schema": {"type": "string",
+                                                             "format": "binary"}}}),
+               **problems(400, 413, 415, 422)},
+)
+async def sweep_plot(request: Request) -> Response:
+    """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
+    body = await read_json(request, SweepPlotRequest)
+    limit = request.app.state.settings.sweep_max_points
+    return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))

@@ -1,0 +1,48 @@
+"""One way to draw a set of curves to SVG or PNG bytes."""
+
+from __future__ import annotations
+
+import io
+
+import matplotlib
+
+matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "suspension-attitude"  # stable ids in SVG output
+matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text: searchable and small
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+__all__ = ["Curve", "draw", "WIDTH_IN", "HEIGHT_IN", "DPI"]
+
+WIDTH_IN, HEIGHT_IN, DPI = 7.0, 4.5, 100
+
+
+class Curve(tuple):
+    """``(x, y, label)``: arrays and a legend label (or None)."""
+
+    def __new__(cls, x, y, label=None):
+        return super().__new__(cls, (x, y, label))
+
+
+def draw(curves: list[Curve], *, xlabel: str, ylabel: str, title: str, fmt: str = "svg",
+         subtitle: str | None = None) -> bytes:
+    """Draw ``curves`` with labelled axes, a legend (if labelled) and a title."""
+    figure = Figure(figsize=(WIDTH_IN, HEIGHT_IN), dpi=DPI)
+    FigureCanvasAgg(figure)
+    axes = figure.add_subplot()
+    for x, y, label in curves:
+        axes.plot(x, y, marker="o", markersize=3, label=label)
+    axes.set_xlabel(xlabel)
+    axes.set_ylabel(ylabel)
+    axes.grid(True, alpha=0.3)
+    axes.set_title(title, fontsize=11)
+    if subtitle:
+        figure.text(0.5, 0.005, subtitle, ha="center", va="bottom", fontsize=7, wrap=True)
+    if any(label for _, _, label in curves):
+        axes.legend(fontsize=8)
+    figure.tight_layout(rect=(0, 0.05 if subtitle else 0, 1, 1))
+    buffer = io.BytesIO()
+    metadata = {"Date": None} if fmt == "svg" else {}
+    figure.savefig(buffer, format=fmt, metadata=metadata)
+    return buffer.getvalue()
