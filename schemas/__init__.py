@@ -3,14 +3,18 @@
 from .problems import ErrorItem, Problem
 from .requests import (
     Axle, BatchRequest, InstantCentre, Longitudinal, ModalAxle, ModalSuspension,
-    SteadyStateRequest, Suspension, Vehicle,
+    ModesRequest, ResponseRequest, Simulation, SteadyStateRequest, Suspension, Vehicle,
 )
 from .results import (
-    AxleResult, BatchResponse, Effectiveness, PitchComponents, Preset, SteadyStateResponse,
+    AttitudePair, AxleResult, BatchResponse, Effectiveness, ModeResult, ModesResponse,
+    ModeShape, OptionalAttitudePair, PitchComponents, Preset, Ride, SteadyStateResponse,
+    TimeResponse,
 )
 
 __all__ = [
     "Axle", "AxleResult", "BatchRequest", "BatchResponse", "Effectiveness", "ErrorItem",
     "InstantCentre", "Longitudinal", "ModalAxle", "ModalSuspension", "PitchComponents",
     "Preset", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
+    "ModesRequest", "ResponseRequest", "Simulation", "AttitudePair", "ModeResult",
+    "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse",
 ]

@@ -16,7 +16,8 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "Axle", "ModalAxle", "Suspension",
-    "ModalSuspension", "Longitudinal", "SteadyStateRequest", "BatchRequest",
+    "ModalSuspension", "Longitudinal", "SteadyStateRequest", "BatchRequest", "ModesRequest",
+    "Simulation", "ResponseRequest",
 ]
 
 
@@ -202,3 +203,36 @@ class BatchRequest(StrictModel):
 
     items: list[SteadyStateRequest] = Field(
         description="Steady-state requests; answered in the same order")
+
+
+class ModesRequest(StrictModel):
+    """A vehicle and its suspension, for the vibration modes.
+
+    Mass (or weight) and pitch_inertia are required; absent damping is 0; any
+    suspension geometry is accepted and not used.
+    """
+
+    vehicle: Vehicle
+    suspension: ModalSuspension
+
+
+class Simulation(StrictModel):
+    """Time grid and force history of a time response."""
+
+    duration: float = Field(gt=0, description="Length of the simulated run [s]")
+    time_step: float = Field(gt=0, description="Interval between output samples [s]")
+    rise_time: float = Field(
+        0.0, ge=0, description="Time over which the force rises linearly from 0; 0 is a "
+                               "step [s]")
+
+    @model_validator(mode="after")
+    def _step_within_run(self):
+        if self.time_step > self.duration:
+            raise ValueError("time_step must not exceed duration")
+        return self
+
+
+class ResponseRequest(SteadyStateRequest):
+    """A steady-state request plus the time grid of the response from rest."""
+
+    simulation: Simulation

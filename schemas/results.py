@@ -6,7 +6,8 @@ from pydantic import BaseModel, Field
 
 __all__ = [
     "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse",
-    "BatchResponse", "Preset",
+    "BatchResponse", "Preset", "ModeShape", "ModeResult", "Ride", "ModesResponse",
+    "AttitudePair", "OptionalAttitudePair", "TimeResponse",
 ]
 
 
@@ -74,3 +75,73 @@ class Preset(BaseModel):
     title: str = Field(description="Short title")
     description: str = Field(description="What the preset is and where it comes from")
     request: dict = Field(description="Steady-state request body, ready to POST")
+
+
+class ModeShape(BaseModel):
+    """A mode shape, scaled to bounce 1 (or pitch 1 for a pure pitch)."""
+
+    bounce: float = Field(description="Bounce component of the shape [m]")
+    pitch: float = Field(description="Pitch component of the shape [rad]")
+
+
+class ModeResult(BaseModel):
+    """One vibration mode of the body."""
+
+    name: str = Field(description="'bounce' (node farther from the c.g.) or 'pitch'")
+    natural_frequency: float = Field(description="Undamped natural frequency [Hz]")
+    damping_ratio: float = Field(description="zeta = -Re(s)/|s| of the mode's poles [-]")
+    damped_frequency: float = Field(
+        description="|Im(s)|/(2 pi); 0 when the mode is overdamped [Hz]")
+    shape: ModeShape
+    node: float | None = Field(
+        description="Centre of oscillation, forward of the c.g. positive; null for a "
+                    "pure bounce [m]")
+
+
+class Ride(BaseModel):
+    """The numbers behind Olley's ride criteria."""
+
+    front_frequency: float = Field(
+        description="Front uncoupled ride frequency sqrt(K/m_axle)/(2 pi) [Hz]")
+    rear_frequency: float = Field(
+        description="Rear uncoupled ride frequency sqrt(K/m_axle)/(2 pi) [Hz]")
+    pitch_to_bounce_ratio: float = Field(
+        description="Pitch mode frequency over bounce mode frequency [-]")
+    dynamic_index: float = Field(description="I_y/(M a b) [-]")
+
+
+class ModesResponse(BaseModel):
+    """Vibration modes by rising frequency, and ride indices."""
+
+    modes: list[ModeResult]
+    ride: Ride
+
+
+class AttitudePair(BaseModel):
+    """A bounce and a pitch value."""
+
+    bounce: float = Field(description="Bounce Z, down positive [m]")
+    pitch: float = Field(description="Pitch theta, nose-up positive [rad]")
+
+
+class OptionalAttitudePair(BaseModel):
+    """A bounce and a pitch quantity that may be undefined."""
+
+    bounce: float | None = Field(description="For bounce; null where undefined [as named]")
+    pitch: float | None = Field(description="For pitch; null where undefined [as named]")
+
+
+class TimeResponse(BaseModel):
+    """Bounce and pitch from rest under a ramped, then held, longitudinal force."""
+
+    time: list[float] = Field(description="Sample times [s]")
+    bounce: list[float] = Field(description="Bounce Z at each sample, down positive [m]")
+    pitch: list[float] = Field(description="Pitch theta at each sample, nose-up positive [rad]")
+    steady_state: AttitudePair
+    peak: AttitudePair
+    overshoot_percent: OptionalAttitudePair = Field(
+        description="How far each goes past its steady state; null if that is 0 [%]")
+    settling_time: OptionalAttitudePair = Field(
+        description="Time after which each stays within 2 % of its steady state; null if "
+                    "not within the run, or never (no damping) [s]")
+    settles: bool = Field(description="False when the system has no damping: it never settles")

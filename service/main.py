@@ -8,7 +8,7 @@ from fastapi import FastAPI
 from fastapi.routing import APIRoute
 
 from service import __version__
-from service.api import health, paper, presets, problems, steady_state, sweeps
+from service.api import dynamics, health, paper, presets, problems, steady_state, sweeps
 from service.api.openapi import build_openapi
 from service.settings import Settings
 
@@ -70,7 +70,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.ready = False
     problems.install(app)
-    for module in (steady_state, sweeps, presets, paper, health):
+    for module in (steady_state, sweeps, dynamics, presets, paper, health):
         app.include_router(module.router)
     app.openapi = lambda: app.openapi_schema or _cache(app)
     return app

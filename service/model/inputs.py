@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from .attitude import (
+    STANDARD_GRAVITY,
     ModelInputError,
     first_true_index,
     axle_forces,
@@ -21,7 +22,7 @@ from .attitude import (
 )
 from .geometry import OUTBOARD, derivative_from_svic
 
-__all__ = ["WHEELBASE_TOLERANCE", "axle_derivative", "steady_state_inputs"]
+__all__ = ["WHEELBASE_TOLERANCE", "axle_derivative", "steady_state_inputs", "dynamics_inputs"]
 
 #: How far a given wheelbase may differ from ``a + b`` [m].
 WHEELBASE_TOLERANCE = 1e-3
@@ -49,6 +50,16 @@ def _check_wheelbase(vehicle: dict) -> None:
             f"wheelbase must equal a + b within {WHEELBASE_TOLERANCE * 1000:g} mm",
             loc=("vehicle", "wheelbase"), index=index,
         )
+
+
+def _stiffnesses(suspension: dict):
+    """``(K1, K2, Kc)`` [N/m] of the suspension data, checked positive definite."""
+    coupling = suspension.get("coupling_stiffness")
+    if coupling is None:
+        coupling = 0.0
+    front, rear = suspension["front"]["stiffness"], suspension["rear"]["stiffness"]
+    check_suspension(front, rear, coupling)
+    return front, rear, coupling
 
 
 def _longitudinal(vehicle: dict, longitudinal: dict):
@@ -82,21 +93,52 @@ def steady_state_inputs(body: dict) -> dict:
     """
     vehicle, suspension = body["vehicle"], body["suspension"]
     _check_wheelbase(vehicle)
+    front_stiffness, rear_stiffness, coupling = _stiffnesses(suspension)
     front, rear = suspension["front"], suspension["rear"]
-    coupling = suspension.get("coupling_stiffness")
-    if coupling is None:
-        coupling = 0.0
-    check_suspension(front["stiffness"], rear["stiffness"], coupling)
     front_force, rear_force = _longitudinal(vehicle, body["longitudinal"])
     return {
         "a": vehicle["a"],
         "b": vehicle["b"],
         "cg_height": vehicle["cg_height"],
-        "front_stiffness": front["stiffness"],
-        "rear_stiffness": rear["stiffness"],
+        "front_stiffness": front_stiffness,
+        "rear_stiffness": rear_stiffness,
         "coupling_stiffness": coupling,
         "front_force": front_force,
         "rear_force": rear_force,
         "front_derivative": axle_derivative("front", front),
         "rear_derivative": axle_derivative("rear", rear),
+    }
+
+
+def dynamics_inputs(body: dict) -> dict:
+    """Keyword arguments of :func:`service.model.dynamics.modes` for a request.
+
+    Mass from ``mass`` or ``weight/g``; absent damping is 0.
+
+    Raises
+    ------
+    ModelInputError
+        Mass or pitch inertia missing, the wheelbase differs from ``a + b``, or the
+        suspension matrix is not positive definite.
+    """
+    vehicle, suspension = body["vehicle"], body["suspension"]
+    _check_wheelbase(vehicle)
+    mass = vehicle.get("mass")
+    if mass is None and vehicle.get("weight") is not None:
+        mass = vehicle["weight"] / STANDARD_GRAVITY
+    if mass is None or vehicle.get("pitch_inertia") is None:
+        raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
+                              "vehicle.weight", loc=("vehicle",))
+    front_stiffness, rear_stiffness, coupling = _stiffnesses(suspension)
+    front, rear = suspension["front"], suspension["rear"]
+    return {
+        "mass": mass,
+        "pitch_inertia": vehicle["pitch_inertia"],
+        "a": vehicle["a"],
+        "b": vehicle["b"],
+        "front_stiffness": front_stiffness,
+        "rear_stiffness": rear_stiffness,
+        "coupling_stiffness": coupling,
+        "front_damping": front.get("damping") or 0.0,
+        "rear_damping": rear.get("damping") or 0.0,
     }

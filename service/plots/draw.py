@@ -13,7 +13,7 @@ matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text: searchable and 
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-__all__ = ["Curve", "draw", "WIDTH_IN", "HEIGHT_IN", "DPI"]
+__all__ = ["Curve", "draw", "new_figure", "save", "WIDTH_IN", "HEIGHT_IN", "DPI"]
 
 WIDTH_IN, HEIGHT_IN, DPI = 7.0, 4.5, 100
 
@@ -28,9 +28,7 @@ class Curve(tuple):
 def draw(curves: list[Curve], *, xlabel: str, ylabel: str, title: str, fmt: str = "svg",
          subtitle: str | None = None) -> bytes:
     """Draw ``curves`` with labelled axes, a legend (if labelled) and a title."""
-    figure = Figure(figsize=(WIDTH_IN, HEIGHT_IN), dpi=DPI)
-    FigureCanvasAgg(figure)
-    axes = figure.add_subplot()
+    figure, (axes,) = new_figure()
     for x, y, label in curves:
         axes.plot(x, y, marker="o", markersize=3, label=label)
     axes.set_xlabel(xlabel)
@@ -42,6 +40,19 @@ def draw(curves: list[Curve], *, xlabel: str, ylabel: str, title: str, fmt: str 
     if any(label for _, _, label in curves):
         axes.legend(fontsize=8)
     figure.tight_layout(rect=(0, 0.05 if subtitle else 0, 1, 1))
+    return save(figure, fmt)
+
+
+def new_figure(rows: int = 1) -> tuple[Figure, list]:
+    """A figure of the standard size with ``rows`` stacked axes sharing x."""
+    figure = Figure(figsize=(WIDTH_IN, HEIGHT_IN * (1 if rows == 1 else 1.4)), dpi=DPI)
+    FigureCanvasAgg(figure)
+    axes = figure.subplots(rows, 1, sharex=True, squeeze=False)[:, 0]
+    return figure, list(axes)
+
+
+def save(figure: Figure, fmt: str) -> bytes:
+    """The figure as SVG (no timestamp, stable ids) or PNG bytes."""
     buffer = io.BytesIO()
     metadata = {"Date": None} if fmt == "svg" else {}
     figure.savefig(buffer, format=fmt, metadata=metadata)

@@ -1,0 +1,156 @@
+"""Modes and time responses against independent derivations."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from service.model import steady_state
+from service.model.dynamics import modes, response_summary, ride_indices, time_response
+from service.model.paper import PITCH_INERTIA, TABLE1, WEIGHT
+
+G = 9.80665
+
+
+def characteristic_roots(m, i, a, b, k1, k2):
+    """Undamped frequencies [Hz] and nodes [m] from det(K - w^2 M) = 0, by hand.
+
+    K = [[k1 + k2, b k2 - a k1], [b k2 - a k1, a^2 k1 + b^2 k2]]; the determinant is
+    m i w^4 - (m Ktt + i Kzz) w^2 + (Kzz Ktt - Kzt^2) = 0, and the first row gives the
+    shape Z/theta = -Kzt/(Kzz - m w^2): the node, forward of the c.g.
+    """
+    kzz, kzt, ktt = k1 + k2, b * k2 - a * k1, a * a * k1 + b * b * k2
+    p, q, r = m * i, -(m * ktt + i * kzz), kzz * ktt - kzt * kzt
+    roots = sorted(((-q - s * math.sqrt(q * q - 4 * p * r)) / (2 * p)) for s in (1, -1))
+    return [(math.sqrt(w2) / (2 * math.pi), -kzt / (kzz - m * w2)) for w2 in roots]
+
+
+def test_worked_two_axle_example():
+    """M = 1600 kg, k = 0.95 m, a = 1.3 m, b = 1.6 m, 38 and 34 kN/m, undamped."""
+    m, i, a, b, k1, k2 = 1600.0, 1600.0 * 0.95**2, 1.3, 1.6, 38000.0, 34000.0
+    (f1, node1), (f2, node2) = characteristic_roots(m, i, a, b, k1, k2)
+    assert f1 == pytest.approx(1.0655, abs=5e-5) and node1 == pytest.approx(-17.31, abs=5e-3)
+    assert f2 == pytest.approx(1.6303, abs=5e-5) and node2 == pytest.approx(0.052, abs=5e-4)
+    bounce, pitch = modes(m, i, a, b, k1, k2)
+    assert (bounce.name, pitch.name) == ("bounce", "pitch")
+    assert bounce.natural_frequency == pytest.approx(f1, rel=1e-12)
+    assert pitch.natural_frequency == pytest.approx(f2, rel=1e-12)
+    assert bounce.node == pytest.approx(node1, rel=1e-9)
+    assert pitch.node == pytest.approx(node2, rel=1e-9)
+    assert bounce.damping_ratio == 0 and pitch.damping_ratio == 0
+    assert bounce.damped_frequency == bounce.natural_frequency
+    assert bounce.shape[0] == 1.0 and bounce.shape[1] == pytest.approx(1 / node1)
+
+
+@pytest.mark.parametrize("c1,c2", [(0.0, 0.0), (1500.0, 900.0), (30000.0, 2000.0)])
+def test_dynamic_index_one_decouples_the_axles(c1, c2):
+    """I_y = M a b: each axle is a single-degree-of-freedom system of its static mass."""
+    m, a, b, k1, k2 = 1400.0, 1.1, 1.5, 30000.0, 36000.0
+    L = a + b
+    result = modes(m, m * a * b, a, b, k1, k2, 0.0, c1, c2)
+    ride = ride_indices(m, m * a * b, a, b, k1, k2, modal=result)
+    assert ride["dynamic_index"] == pytest.approx(1.0)
+    m1, m2 = m * b / L, m * a / L
+    expected = sorted([(math.sqrt(k1 / m1) / (2 * math.pi), -b, c1 / (2 * math.sqrt(k1 * m1))),
+                       (math.sqrt(k2 / m2) / (2 * math.pi), a, c2 / (2 * math.sqrt(k2 * m2)))])
+    for mode, (frequency, node, zeta) in zip(result, expected):
+        assert mode.natural_frequency == pytest.approx(frequency, rel=1e-10)
+        assert mode.node == pytest.approx(node, rel=1e-9)        # at the other axle
+        assert mode.damping_ratio == pytest.approx(zeta, rel=1e-9)
+        wd = frequency * math.sqrt(max(0.0, 1 - zeta * zeta))
+        assert mode.damped_frequency == pytest.approx(wd, rel=1e-7, abs=1e-12)
+    assert ride["front_frequency"] == pytest.approx(expected[[e[1] for e in expected].index(-b)][0])
+
+
+def test_zero_coupling_equals_conventional():
+    args = (1500.0, 2600.0, 1.2, 1.4, 30000.0, 40000.0)
+    assert modes(*args, 0.0, 8000.0, 9000.0) == modes(*args, coupling_stiffness=0.0,
+                                                      front_damping=8000.0, rear_damping=9000.0)
+    conventional = modes(*args, front_damping=8000.0, rear_damping=9000.0)
+    coupled = modes(*args, 0.0, 8000.0, 9000.0)
+    assert conventional == coupled
+
+
+def paper_parameters(system, **extra):
+    t = TABLE1[system]
+    return dict(mass=WEIGHT / G, pitch_inertia=PITCH_INERTIA, a=t["a"], b=t["b"],
+                front_stiffness=t["front_stiffness"], rear_stiffness=t["rear_stiffness"],
+                coupling_stiffness=t["coupling_stiffness"], front_damping=t["front_damping"],
+                rear_damping=t["rear_damping"], **extra)
+
+
+FORCES = dict(cg_height=0.6, front_force=-5400.0, rear_force=-3600.0, front_derivative=-0.5,
+              rear_derivative=0.5)
+
+
+def steady(system):
+    p = paper_parameters(system, **FORCES)
+    return steady_state(**{k: p[k] for k in ("a", "b", "cg_height", "front_stiffness",
+                                             "rear_stiffness", "coupling_stiffness",
+                                             "front_force", "rear_force", "front_derivative",
+                                             "rear_derivative")})
+
+
+def reference_integration(p, t_eval, rise_time):
+    """scipy's solve_ivp at tight tolerance, on the second-order equations directly."""
+    from scipy.integrate import solve_ivp
+
+    from service.model.attitude import generalized_forces
+    from service.model.dynamics import system_matrices
+
+    m, c, k = system_matrices(p["mass"], p["pitch_inertia"], p["a"], p["b"],
+                              p["front_stiffness"], p["rear_stiffness"],
+                              p["coupling_stiffness"], p["front_damping"], p["rear_damping"])
+    q = generalized_forces(p["a"], p["b"], p["cg_height"], p["front_force"], p["rear_force"],
+                           p["front_derivative"], p["rear_derivative"])
+    m_inv = np.linalg.inv(m)
+
+    def rhs(t, x):
+        r = min(t / rise_time, 1.0) if rise_time > 0 else 1.0
+        return np.concatenate([x[2:], m_inv @ (q * r - c @ x[2:] - k @ x[:2])])
+
+    sol = solve_ivp(rhs, (0, t_eval[-1]), np.zeros(4), t_eval=t_eval, rtol=1e-11, atol=1e-14,
+                    method="DOP853", max_step=rise_time / 4 if rise_time else np.inf)
+    return sol.y[0], sol.y[1]
+
+
+@pytest.mark.parametrize("system", ["conventional", "coupled"])
+@pytest.mark.parametrize("rise_time", [0.0, 0.2, 0.2137])
+def test_response_agrees_with_an_independent_integration(system, rise_time):
+    p = paper_parameters(system, **FORCES)
+    run = time_response(**p, duration=6.0, time_step=0.01, rise_time=rise_time)
+    z, theta = reference_integration(p, run["time"], rise_time)
+    assert_allclose(run["bounce"], z, atol=1e-8 * abs(z).max())
+    assert_allclose(run["pitch"], theta, atol=1e-8 * abs(theta).max())
+
+
+@pytest.mark.parametrize("system", ["conventional", "coupled"])
+def test_response_settles_to_the_steady_state(system):
+    p = paper_parameters(system, **FORCES)
+    run = time_response(**p, duration=8.0, time_step=0.005, rise_time=0.2)
+    target = steady(system)
+    after = run["time"] >= 6.0
+    for key in ("bounce", "pitch"):
+        assert np.all(np.abs(run[key][after] - target[key]) <= 0.005 * abs(target[key]))
+
+
+def test_undamped_response_never_settles():
+    p = paper_parameters("conventional", **FORCES)
+    p.update(front_damping=0.0, rear_damping=0.0)
+    run = time_response(**p, duration=3.0, time_step=0.01)
+    target = steady("conventional")
+    summary = response_summary(run["time"], run["bounce"], target["bounce"], settles=False)
+    assert summary["settling_time"] is None
+    assert summary["overshoot_percent"] > 50      # a step on an undamped system overshoots
+
+
+def test_response_summary_by_hand():
+    time = np.arange(6.0)
+    series = np.array([0.0, -1.5, -0.9, -1.01, -1.0, -1.0])
+    summary = response_summary(time, series, -1.0, settles=True)
+    assert summary["peak"] == -1.5
+    assert summary["overshoot_percent"] == pytest.approx(50.0)
+    assert summary["settling_time"] == 3.0
