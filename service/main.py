@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
+import gc
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
-from fastapi.routing import APIRoute
 
 from service import __version__
 from service.api import dynamics, health, paper, presets, problems, steady_state, sweeps
@@ -13,6 +13,9 @@ from service.api.openapi import build_openapi
 from service.settings import Settings
 
 __all__ = ["create_app", "app"]
+
+#: The resource modules, each with its ``router``, in the order routes are matched.
+RESOURCES = (steady_state, sweeps, dynamics, presets, paper, health)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -22,10 +25,6 @@ DESCRIPTION = (
     "nose-up); a longitudinal force is negative when braking. Errors are "
     "application/problem+json (RFC 9457)."
 )
-
-
-def _operation_id(route: APIRoute) -> str:
-    return route.name
 
 
 class AttitudeApp(FastAPI):
@@ -55,23 +54,29 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
+        # Everything loaded at start-up lives as long as the process: keep it out of
+        # the garbage collector's scans, so that collections stay cheap per request.
+        gc.freeze()
         app.state.ready = True
         yield
         app.state.ready = False
 
+    # The resources' routes are served flat, not through include_router: an included
+    # router adds a layer of matching to every request (about 14 us of the ~100 us a
+    # small request costs here, see bench/). Each APIRouter still gives its routes
+    # their prefix, tags and operation ids.
+    routes = [route for module in RESOURCES for route in module.router.routes]
     app = AttitudeApp(
+        routes=routes,
         title="Suspension Attitude Service",
         version=__version__,
         description=DESCRIPTION,
         lifespan=lifespan,
-        generate_unique_id_function=_operation_id,
         max_body_size=settings.max_body_bytes,
     )
     app.state.settings = settings
     app.state.ready = False
     problems.install(app)
-    for module in (steady_state, sweeps, dynamics, presets, paper, health):
-        app.include_router(module.router)
     app.openapi = lambda: app.openapi_schema or _cache(app)
     return app
 

@@ -8,6 +8,8 @@ from fastapi import Request
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
+from schemas.columns import UNION_TAGS
+
 from .problems import ProblemError
 
 __all__ = ["read_json"]
@@ -35,5 +37,5 @@ async def read_json(request: Request, model: type[M]) -> M:
     except ValidationError as exc:
         errors = exc.errors(include_url=False, include_input=False, include_context=False)
         for error in errors:
-            error["loc"] = ("body", *error["loc"])
+            error["loc"] = ("body", *(p for p in error["loc"] if p not in UNION_TAGS))
         raise RequestValidationError(errors) from None

@@ -17,10 +17,11 @@ from service.model.paper import PRESETS
 
 from .body import read_json
 from .media import PNG, SVG, accepts, json_response
-from .openapi import json_body, problems, returns
+from .openapi import operation_id, json_body, problems, returns
 from .problems import ProblemError
 
-router = APIRouter(prefix="/v1", tags=["dynamics"])
+router = APIRouter(prefix="/v1", tags=["dynamics"],
+                   generate_unique_id_function=operation_id)
 
 _ERRORS = problems(400, 413, 415, 422)
 _MODES_EXAMPLES = {pid: {"vehicle": p["request"]["vehicle"],

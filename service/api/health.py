@@ -5,7 +5,10 @@ from __future__ import annotations
 from fastapi import APIRouter, Request
 from starlette.responses import JSONResponse
 
-router = APIRouter(tags=["operations"])
+from .openapi import operation_id
+
+router = APIRouter(tags=["operations"],
+                   generate_unique_id_function=operation_id)
 
 
 @router.get("/healthz", summary="Liveness probe")

@@ -2,14 +2,19 @@
 
 from __future__ import annotations
 
+import io
+
 import numpy as np
 import orjson
 from fastapi import Request
 from starlette.responses import Response
 
-__all__ = ["accepts", "json_response", "csv_bytes", "CSV", "PNG", "SVG"]
+__all__ = ["accepts", "json_response", "csv_bytes", "npz_bytes", "columns_response",
+           "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PNG", "SVG", "JSON"]
 
+JSON = "application/json"
 CSV = "text/csv"
+NPZ = "application/x-npz"
 PNG = "image/png"
 SVG = "image/svg+xml"
 
@@ -48,3 +53,32 @@ def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
     if np.isnan(table).any():
         rows = rows.replace(b"null", b"")
     return header + rows
+
+
+def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
+    """Columns as an uncompressed numpy ``.npz`` archive, one float64 array each."""
+    buffer = io.BytesIO()
+    np.savez(buffer, **{name: np.asarray(v, dtype=float) for name, v in columns.items()})
+    return buffer.getvalue()
+
+
+#: OpenAPI content of a column answer other than JSON.
+COLUMN_MEDIA = {CSV: {"schema": {"type": "string"}},
+                NPZ: {"schema": {"type": "string", "format": "binary"}}}
+
+
+def column_media_type(request: Request) -> str:
+    """CSV or NPZ when the Accept header names it, else JSON."""
+    for media_type in (CSV, NPZ):
+        if accepts(request, media_type):
+            return media_type
+    return JSON
+
+
+def columns_response(size: int, columns: dict[str, np.ndarray], media_type: str) -> Response:
+    """``{"size", "columns"}`` as JSON, or the columns as CSV or NPZ."""
+    if media_type == CSV:
+        return Response(csv_bytes(columns), media_type=CSV)
+    if media_type == NPZ:
+        return Response(npz_bytes(columns), media_type=NPZ)
+    return json_response({"size": size, "columns": columns})

@@ -19,11 +19,17 @@ from pydantic.json_schema import models_json_schema
 
 from schemas import Problem
 
-__all__ = ["json_body", "returns", "problems", "build_openapi", "PROBLEM_MEDIA_TYPE"]
+__all__ = ["json_body", "returns", "problems", "build_openapi", "operation_id",
+           "PROBLEM_MEDIA_TYPE"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
 _MODELS: dict[tuple[type[BaseModel], str], None] = {}
+
+
+def operation_id(route) -> str:
+    """A route's stable operation id: its function's name."""
+    return route.name
 
 
 def _ref(model: type[BaseModel], mode: str) -> dict:

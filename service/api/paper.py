@@ -11,10 +11,11 @@ from starlette.responses import Response
 from service.model.paper import STUDY_ASSUMPTIONS, study
 
 from .media import PNG, SVG, accepts, json_response
-from .openapi import problems, returns
+from .openapi import operation_id, problems, returns
 from .problems import ProblemError
 
-router = APIRouter(prefix="/v1/paper", tags=["paper"])
+router = APIRouter(prefix="/v1/paper", tags=["paper"],
+                   generate_unique_id_function=operation_id)
 
 FIRST, LAST = 3, 16
 

@@ -10,10 +10,11 @@ import orjson
 from schemas import Preset
 from service.model.paper import PRESETS, preset_request
 
-from .openapi import problems, returns
+from .openapi import operation_id, problems, returns
 from .problems import ProblemError
 
-router = APIRouter(prefix="/v1/presets", tags=["presets"])
+router = APIRouter(prefix="/v1/presets", tags=["presets"],
+                   generate_unique_id_function=operation_id)
 
 
 class PresetList(RootModel[list[Preset]]):

@@ -1,63 +1,82 @@
 """Model results to the response layout of the contract.
 
-:data:`OUTPUTS` is the one table of output quantities, named by their dotted
-response paths: a single response nests them, a batch nests them per item, a sweep
-returns them as columns. Each entry is plain arithmetic on the model's inputs and
-results, so it takes floats or arrays alike.
+:func:`response_tree` is the one home of the response layout: plain arithmetic on
+the model's inputs and results, so it builds a single response from floats and a
+whole sweep's columns from arrays alike. Outputs are named by their dotted paths
+in that tree (:data:`OUTPUTS`).
 """
 
 from __future__ import annotations
 
 import math
-from typing import Callable
 
 import numpy as np
 
-__all__ = ["OUTPUTS", "NULLABLE", "output_columns", "steady_state_response",
+__all__ = ["OUTPUTS", "NULLABLE", "response_tree", "output_columns", "steady_state_response",
            "steady_state_responses"]
 
 _DEG = 180.0 / math.pi
 
-Output = Callable[[dict, dict], object]
 
-#: Every output quantity, by dotted response path: ``f(inputs, result)``.
-OUTPUTS: dict[str, Output] = {
-    "bounce": lambda i, r: r["bounce"],
-    "pitch": lambda i, r: r["pitch"],
-    "pitch_deg": lambda i, r: r["pitch"] * _DEG,
-    "longitudinal_force": lambda i, r: i["front_force"] + i["rear_force"],
-    "pitch_components.load_transfer": lambda i, r: r["theta0"],
-    "pitch_components.front_geometry": lambda i, r: r["theta1"],
-    "pitch_components.rear_geometry": lambda i, r: r["theta2"],
-    "effectiveness.front_percent": lambda i, r: r["front_effectiveness"],
-    "effectiveness.rear_percent": lambda i, r: r["rear_effectiveness"],
-    "front.longitudinal_force": lambda i, r: i["front_force"],
-    "front.derivative": lambda i, r: i["front_derivative"],
-    "front.vertical_force": lambda i, r: r["front_vertical_force"],
-    "front.deflection": lambda i, r: r["front_deflection"],
-    "front.anti_percent": lambda i, r: r["front_anti_percent"],
-    "rear.longitudinal_force": lambda i, r: i["rear_force"],
-    "rear.derivative": lambda i, r: i["rear_derivative"],
-    "rear.vertical_force": lambda i, r: r["rear_vertical_force"],
-    "rear.deflection": lambda i, r: r["rear_deflection"],
-    "rear.anti_percent": lambda i, r: r["rear_anti_percent"],
-}
+def response_tree(inputs: dict, result: dict) -> dict:
+    """The steady-state response, leaves as floats or arrays (NaN where undefined)."""
+    pitch = result["pitch"]
+    return {
+        "bounce": result["bounce"],
+        "pitch": pitch,
+        "pitch_deg": pitch * _DEG,
+        "longitudinal_force": inputs["front_force"] + inputs["rear_force"],
+        "pitch_components": {
+            "load_transfer": result["theta0"],
+            "front_geometry": result["theta1"],
+            "rear_geometry": result["theta2"],
+        },
+        "effectiveness": {
+            "front_percent": result["front_effectiveness"],
+            "rear_percent": result["rear_effectiveness"],
+        },
+        "front": {
+            "longitudinal_force": inputs["front_force"],
+            "derivative": inputs["front_derivative"],
+            "vertical_force": result["front_vertical_force"],
+            "deflection": result["front_deflection"],
+            "anti_percent": result["front_anti_percent"],
+        },
+        "rear": {
+            "longitudinal_force": inputs["rear_force"],
+            "derivative": inputs["rear_derivative"],
+            "vertical_force": result["rear_vertical_force"],
+            "deflection": result["rear_deflection"],
+            "anti_percent": result["rear_anti_percent"],
+        },
+    }
 
-#: Outputs that are null where undefined (theta0 = 0, or Fx = 0).
-NULLABLE = frozenset({"effectiveness.front_percent", "effectiveness.rear_percent",
-                      "front.anti_percent", "rear.anti_percent"})
 
-# (group, key, path) for nesting, in the order of OUTPUTS
-_NESTING = [tuple(path.split(".", 1)) if "." in path else (None, path) for path in OUTPUTS]
+def _flatten(tree: dict, prefix: str = "") -> dict:
+    flat = {}
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            flat.update(_flatten(value, f"{prefix}{key}."))
+        else:
+            flat[prefix + key] = value
+    return flat
 
 
-def output_columns(inputs: dict, result: dict, names=None, size: int | None = None) -> dict:
-    """The outputs ``names`` (default all) as values or, with ``size``, arrays of that size."""
-    names = OUTPUTS if names is None else names
-    columns = {name: OUTPUTS[name](inputs, result) for name in names}
-    if size is not None:
-        columns = {name: _column(value, size) for name, value in columns.items()}
-    return columns
+def _outputs() -> tuple[str, ...]:
+    keys = ("front_force", "rear_force", "front_derivative", "rear_derivative", "pitch",
+            "bounce", "theta0", "theta1", "theta2", "front_effectiveness",
+            "rear_effectiveness", "front_vertical_force", "rear_vertical_force",
+            "front_deflection", "rear_deflection", "front_anti_percent", "rear_anti_percent")
+    sample = dict.fromkeys(keys, 1.0)
+    return tuple(_flatten(response_tree(sample, sample)))
+
+
+#: Every output quantity, by dotted response path, in response order.
+OUTPUTS = _outputs()
+
+#: Outputs that are null where undefined (theta0 = 0, or Fx = 0), as (group, key).
+NULLABLE = (("effectiveness", "front_percent"), ("effectiveness", "rear_percent"),
+            ("front", "anti_percent"), ("rear", "anti_percent"))
 
 
 def _column(value, size: int) -> np.ndarray:
@@ -68,24 +87,26 @@ def _column(value, size: int) -> np.ndarray:
     return np.full(size, array)
 
 
-def _nest(values: list) -> dict:
-    body: dict = {}
-    for (group, key), path, value in zip(_NESTING, OUTPUTS, values):
-        if path in NULLABLE and value != value:  # NaN: undefined
-            value = None
-        if group is None:
-            body[key] = value
-        else:
-            body.setdefault(group, {})[key] = value
-    return body
+def output_columns(inputs: dict, result: dict, names=None, size: int = 1) -> dict:
+    """The outputs ``names`` (default all) as float arrays of ``size``."""
+    flat = _flatten(response_tree(inputs, result))
+    return {name: _column(flat[name], size) for name in (OUTPUTS if names is None else names)}
 
 
 def steady_state_response(inputs: dict, result: dict) -> dict:
-    """The ``/v1/steady-state`` response of one point (floats in ``inputs`` and ``result``)."""
-    return _nest([output(inputs, result) for output in OUTPUTS.values()])
+    """The ``/v1/steady-state`` response of one point (floats), undefined ratios null."""
+    body = response_tree(inputs, result)
+    for group, key in NULLABLE:
+        if math.isnan(body[group][key]):
+            body[group][key] = None
+    return body
 
 
 def steady_state_responses(inputs: dict, result: dict, size: int) -> list[dict]:
     """One response per point of column arrays ``inputs`` and ``result``."""
-    columns = [column.tolist() for column in output_columns(inputs, result, size=size).values()]
-    return [_nest(values) for values in zip(*columns)]
+    def rows(columns: dict) -> list[dict]:
+        lists = {k: np.broadcast_to(np.asarray(v, dtype=float), (size,)).tolist()
+                 for k, v in columns.items()}
+        return [dict(zip(lists, values)) for values in zip(*lists.values())]
+
+    return [steady_state_response(i, r) for i, r in zip(rows(inputs), rows(result))]

@@ -8,15 +8,20 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
+from schemas.columns import ColumnsRequest
+from schemas.sweeps import SweepResponse
 from service.model import ModelInputError, steady_state, steady_state_inputs
 from service.model.paper import PRESETS
 
 from .body import read_json
-from .openapi import json_body, problems, returns
+from .columns import array_leaves, evaluate_located
+from .media import COLUMN_MEDIA, column_media_type, columns_response
+from .openapi import operation_id, json_body, problems, returns
 from .problems import ProblemError, model_error
-from .results import steady_state_response, steady_state_responses
+from .results import output_columns, steady_state_response, steady_state_responses
 
-router = APIRouter(prefix="/v1", tags=["steady state"])
+router = APIRouter(prefix="/v1", tags=["steady state"],
+                   generate_unique_id_function=operation_id)
 
 _EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
 _ERRORS = problems(400, 413, 415, 422)
@@ -71,3 +76,42 @@ async def steady_state_batch(request: Request) -> Response:
     except ModelInputError as exc:
         raise model_error(exc, prefix=("items", exc.index or 0)) from None
     return _json({"results": steady_state_responses(inputs, result, len(body.items))})
+
+
+def _rows(columns: dict[str, np.ndarray], limit: int) -> int:
+    sizes = {path: values.size for path, values in columns.items()}
+    size = max(sizes.values(), default=1)
+    for path, length in sizes.items():
+        if length != size:
+            loc = ["body", *path.split(".")]
+            raise ProblemError(422, f"{path}: {length} values, but other columns have {size}; "
+                                    "every array must have one value per row",
+                               [{"loc": loc, "msg": f"expected {size} values", "type":
+                                 "value_error"}])
+    if size > limit:
+        raise ProblemError(413, f"a column request holds at most {limit} rows; got {size}")
+    return size
+
+
+@router.post(
+    "/steady-state/columns",
+    summary="Many steady states in column form",
+    openapi_extra=json_body(ColumnsRequest),
+    responses={**returns(SweepResponse, media_types=COLUMN_MEDIA), **_ERRORS},
+)
+async def steady_state_columns(request: Request) -> Response:
+    """A steady-state request whose numbers may be arrays, one value per row.
+
+    Scalars apply to every row. The answer holds one array per output, named by its
+    dotted response path, as for sweeps (``Accept: text/csv`` or
+    ``application/x-npz`` too). For many rows this is far cheaper to parse, compute
+    and write than a batch of objects; use a batch when rows differ in structure
+    (suspension type, derivative or instant centre, distribution form).
+    """
+    body = await read_json(request, ColumnsRequest)
+    data = body.model_dump()
+    columns = array_leaves(data)
+    size = _rows(columns, request.app.state.settings.sweep_max_points)
+    inputs, result = evaluate_located(data, columns, (), "row")
+    return columns_response(size, output_columns(inputs, result, size=size),
+                            column_media_type(request))

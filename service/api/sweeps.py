@@ -13,17 +13,18 @@ from starlette.responses import Response
 
 from schemas import SteadyStateRequest
 from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse, field_at, is_number_field
-from service.model import ModelInputError
 from service.model.paper import PRESETS
-from service.model.sweep import axis_values, evaluate, first_out_of_bounds, grid
+from service.model.sweep import axis_values, first_out_of_bounds, grid
 
 from .body import read_json
-from .media import CSV, PNG, SVG, accepts, csv_bytes, json_response
-from .openapi import json_body, problems, returns
-from .problems import ProblemError, model_error
+from .columns import evaluate_located
+from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
+from .openapi import operation_id, json_body, problems, returns
+from .problems import ProblemError
 from .results import OUTPUTS, output_columns
 
-router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
+router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"],
+                   generate_unique_id_function=operation_id)
 
 #: Grids larger than this are computed off the event loop.
 THREAD_THRESHOLD = 20_000
@@ -110,14 +111,7 @@ def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.nd
 
 def _compute(request: SweepRequest, max_points: int) -> Sweep:
     base, columns, size = _plan(request, max_points)
-    try:
-        inputs, result = evaluate(base, columns)
-    except ModelInputError as exc:
-        index = exc.index or 0
-        point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())
-        problem = model_error(exc, prefix=("base",))
-        problem.detail = f"grid point {index} ({point}): {exc}"
-        raise problem from None
+    inputs, result = evaluate_located(base, columns, ("base",), "grid point")
     outputs = output_columns(inputs, result, request.outputs, size=size)
     return Sweep(size, columns, outputs)
 
@@ -128,14 +122,9 @@ async def _run(function, *args, size: int):
     return function(*args)
 
 
-def _encode(sweep: Sweep, csv: bool) -> Response:
-    if csv:
-        return Response(csv_bytes(sweep.columns()), media_type=CSV)
-    return json_response({"size": sweep.size, "columns": sweep.columns()})
-
-
-def _sweep_response(request: SweepRequest, max_points: int, csv: bool) -> Response:
-    return _encode(_compute(request, max_points), csv)
+def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> Response:
+    sweep = _compute(request, max_points)
+    return columns_response(sweep.size, sweep.columns(), media_type)
 
 
 def _grid_size(request: SweepRequest) -> int:
@@ -146,14 +135,17 @@ def _grid_size(request: SweepRequest) -> int:
     "",
     summary="Steady states over a Cartesian grid of parameters",
     openapi_extra=json_body(SweepRequest, _EXAMPLE),
-    responses={**returns(SweepResponse, media_types={CSV: {"schema": {"type": "string"}}}),
-               **problems(400, 413, 415, 422)},
+    responses={**returns(SweepResponse, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
 )
 async def sweep(request: Request) -> Response:
-    """Every output as a column over the grid; ``Accept: text/csv`` for CSV."""
+    """Every output as a column over the grid.
+
+    ``Accept: text/csv`` for CSV, ``Accept: application/x-npz`` for numpy's
+    uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
+    """
     body = await read_json(request, SweepRequest)
     limit = request.app.state.settings.sweep_max_points
-    return await _run(_sweep_response, body, limit, accepts(request, CSV),
+    return await _run(_sweep_response, body, limit, column_media_type(request),
                       size=_grid_size(body))
 
 

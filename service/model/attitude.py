@@ -66,6 +66,13 @@ def first_true_index(bad: Any) -> int | None:
     return int(flat[0]) if flat.size else None
 
 
+def first_false_index(ok: Any) -> int | None:
+    """Flat index of the first False in ``ok`` (bool or bool array), else None."""
+    if isinstance(ok, (bool, np.bool_)):
+        return None if ok else 0
+    return first_true_index(np.logical_not(ok))
+
+
 def check_suspension(front_stiffness, rear_stiffness, coupling_stiffness=0.0) -> None:
     """Raise :class:`ModelInputError` unless the suspension matrix is positive definite.
 
@@ -83,7 +90,7 @@ def check_suspension(front_stiffness, rear_stiffness, coupling_stiffness=0.0) ->
         Coupling stiffness Kc = 1K2 = 2K1 [N/m]; 0 for a conventional suspension.
     """
     k1, k2, kc = front_stiffness, rear_stiffness, coupling_stiffness
-    index = first_true_index(np.logical_not(np.logical_and(k1 > 0, k1 * k2 > kc * kc)))
+    index = first_false_index((k1 > 0) & (k1 * k2 > kc * kc))
     if index is not None:
         raise ModelInputError(
             "the suspension matrix [[K1, Kc], [Kc, K2]] must be positive definite "
@@ -289,11 +296,13 @@ def _check_finite(result: dict) -> None:
     which are NaN (not infinite) where their denominator vanishes.
     """
     for name, value in result.items():
-        if name in UNDEFINED_WHEN_ZERO:
-            bad = np.isinf(value)
+        if type(value) is float:            # one point: plain floats, no numpy
+            index = 0 if (math.isinf(value) if name in UNDEFINED_WHEN_ZERO
+                          else not math.isfinite(value)) else None
+        elif name in UNDEFINED_WHEN_ZERO:
+            index = first_true_index(np.isinf(value))
         else:
-            bad = np.logical_not(np.isfinite(value))
-        index = first_true_index(bad)
+            index = first_false_index(np.isfinite(value))
         if index is not None:
             raise ModelInputError(
                 f"the inputs are of a magnitude that makes {name} overflow to a "

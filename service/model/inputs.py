@@ -10,7 +10,6 @@ array form, so that they hold for every point of a sweep as well.
 
 from __future__ import annotations
 
-import numpy as np
 
 from .attitude import (
     STANDARD_GRAVITY,
@@ -44,7 +43,7 @@ def _check_wheelbase(vehicle: dict) -> None:
     wheelbase = vehicle.get("wheelbase")
     if wheelbase is None:
         return
-    index = first_true_index(np.abs(wheelbase - (vehicle["a"] + vehicle["b"])) > WHEELBASE_TOLERANCE)
+    index = first_true_index(abs(wheelbase - (vehicle["a"] + vehicle["b"])) > WHEELBASE_TOLERANCE)
     if index is not None:
         raise ModelInputError(
             f"wheelbase must equal a + b within {WHEELBASE_TOLERANCE * 1000:g} mm",

@@ -1,0 +1,411 @@
+"""Benchmarks: the service side by side with the framework floor, as ratios.
+
+Every figure is a ratio against a bare baseline measured in the same run, A and B
+alternating, because these machines are noisy: min/median/max over the runs.
+Traffic goes to 127.0.0.1 only; every load is bounded in time and stops by itself.
+
+    python bench/run.py           # full run, checks the targets (exit 1 if one is missed)
+    python bench/run.py --tiny    # seconds: keeps the script working, checks nothing
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import json
+import os
+import re
+import shutil
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+import httpx  # noqa: E402
+import numpy as np  # noqa: E402
+import orjson  # noqa: E402
+
+from service.model.paper import preset_request  # noqa: E402
+
+LOCALHOST = "127.0.0.1"
+
+
+# ---------------------------------------------------------------- processes
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind((LOCALHOST, 0))
+        return s.getsockname()[1]
+
+
+def wait_for_port(port: int, process: subprocess.Popen, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if process.poll() is not None:
+            raise RuntimeError(f"server exited with {process.returncode}")
+        try:
+            with socket.create_connection((LOCALHOST, port), timeout=0.5):
+                return
+        except OSError:
+            time.sleep(0.05)
+    raise RuntimeError(f"nothing listens on port {port}")
+
+
+def serve(app: str, port: int, env: dict | None = None) -> subprocess.Popen:
+    """One uvicorn worker (uvloop, httptools) serving ``app`` on loopback."""
+    command = [sys.executable, "-m", "uvicorn", app, "--host", LOCALHOST, "--port", str(port),
+               "--workers", "1", "--loop", "uvloop", "--http", "httptools",
+               "--log-level", "warning", "--no-access-log"]
+    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, **(env or {})})
+    wait_for_port(port, process)
+    return process
+
+
+def rss_mib(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+# ---------------------------------------------------------------- load
+
+def ensure_wrk() -> str:
+    found = shutil.which("wrk")
+    if found:
+        return found
+    if os.geteuid() == 0 and shutil.which("apt-get"):
+        subprocess.run(["apt-get", "install", "-y", "-qq", "wrk"], check=False,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        if not shutil.which("wrk"):
+            subprocess.run(["apt-get", "update", "-qq"], check=False,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            subprocess.run(["apt-get", "install", "-y", "-qq", "wrk"], check=False,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    found = shutil.which("wrk")
+    if not found:
+        raise SystemExit("bench needs wrk (Debian package 'wrk')")
+    return found
+
+
+_UNITS = {"us": 1e-3, "ms": 1.0, "s": 1e3}
+
+
+def wrk(url: str, body_file: Path, seconds: float, connections: int) -> dict:
+    """Requests per second, p99 latency [ms] and failures of a bounded wrk run."""
+    run = subprocess.run(
+        [ensure_wrk(), "-t1", f"-c{connections}", f"-d{max(1, round(seconds))}s",
+         "--timeout", "10s", "--latency", "-s", str(ROOT / "bench" / "post.lua"), url],
+        capture_output=True, text=True, env={**os.environ, "BODY_FILE": str(body_file)},
+        timeout=seconds + 60)
+    out = run.stdout
+    rps = float(re.search(r"Requests/sec:\s+([\d.]+)", out).group(1))
+    p99 = re.search(r"99%\s+([\d.]+)(us|ms|s)\b", out)
+    failures = sum(int(n) for n in re.findall(r"(?:connect|read|write|timeout) (\d+)", out))
+    non2xx = re.search(r"Non-2xx or 3xx responses: (\d+)", out)
+    return {"rps": rps, "p99_ms": float(p99.group(1)) * _UNITS[p99.group(2)] if p99 else None,
+            "failures": failures + (int(non2xx.group(1)) if non2xx else 0)}
+
+
+def timed_posts(url: str, body: bytes, count: int) -> list[float]:
+    """Wall time of each of ``count`` sequential POSTs, response read in full [s]."""
+    times = []
+    with httpx.Client(timeout=120) as client:
+        for _ in range(count):
+            start = time.perf_counter()
+            response = client.post(url, content=body, headers={"content-type": "application/json"})
+            response.read()
+            times.append(time.perf_counter() - start)
+            assert response.status_code == 200, response.text[:300]
+    return times
+
+
+# ---------------------------------------------------------------- in-process ASGI
+
+async def asgi_post(app, path: str, body: bytes, accept: str = "application/json") -> bytes:
+    """Drive the ASGI app directly (no network): the whole app path, in this process."""
+    chunks: list[bytes] = []
+    sent = False
+
+    async def receive():
+        nonlocal sent
+        if not sent:
+            sent = True
+            return {"type": "http.request", "body": body, "more_body": False}
+        return {"type": "http.disconnect"}
+
+    status = {}
+
+    async def send(message):
+        if message["type"] == "http.response.start":
+            status["code"] = message["status"]
+        elif message["type"] == "http.response.body":
+            chunks.append(message.get("body", b""))
+
+    scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1",
+             "method": "POST", "scheme": "http", "path": path, "raw_path": path.encode(),
+             "query_string": b"", "root_path": "", "client": (LOCALHOST, 1),
+             "server": (LOCALHOST, 80),
+             "headers": [(b"content-type", b"application/json"), (b"accept", accept.encode()),
+                         (b"content-length", str(len(body)).encode())]}
+    await app(scope, receive, send)
+    assert status.get("code") == 200, b"".join(chunks)[:300]
+    return b"".join(chunks)
+
+
+def sweep_baseline(force_ratio, rear_derivative, base: dict) -> bytes:
+    """The same columns computed with plain numpy and written with orjson."""
+    v, s = base["vehicle"], base["suspension"]
+    a, b, h = v["a"], v["b"], v["cg_height"]
+    k1, k2 = s["front"]["stiffness"], s["rear"]["stiffness"]
+    kc = s.get("coupling_stiffness") or 0.0
+    x1 = s["front"]["derivative"]
+    L, fx = a + b, base["longitudinal"]["acceleration_g"] * v["weight"]
+    fx1 = fx * force_ratio / (1 + force_ratio)
+    fx2 = fx - fx1
+    g1, g2 = fx1 * x1, fx2 * rear_derivative
+    tr = fx * h / L
+    det = k1 * k2 - kc * kc
+    f1, f2 = g1 - tr, g2 + tr
+    d1, d2 = (k2 * f1 - kc * f2) / det, (k1 * f2 - kc * f1) / det
+    t0 = tr * (k1 + k2 + 2 * kc) / (L * det)
+    t1 = -g1 * (k2 + kc) / (L * det)
+    t2 = g2 * (k1 + kc) / (L * det)
+    pitch = (d2 - d1) / L
+    full = lambda x: np.full(force_ratio.size, x)  # noqa: E731
+    columns = {
+        "longitudinal.force_ratio": force_ratio, "suspension.rear.derivative": rear_derivative,
+        "bounce": (b * d1 + a * d2) / L, "pitch": pitch, "pitch_deg": np.degrees(pitch),
+        "longitudinal_force": full(fx),
+        "pitch_components.load_transfer": t0, "pitch_components.front_geometry": t1,
+        "pitch_components.rear_geometry": t2,
+        "effectiveness.front_percent": 100 * t1 / t0, "effectiveness.rear_percent": 100 * t2 / t0,
+        "front.longitudinal_force": fx1, "front.derivative": full(x1),
+        "front.vertical_force": f1, "front.deflection": d1,
+        "front.anti_percent": 100 * g1 * L / h / fx,
+        "rear.longitudinal_force": fx2, "rear.derivative": rear_derivative,
+        "rear.vertical_force": f2, "rear.deflection": d2,
+        "rear.anti_percent": -100 * g2 * L / h / fx,
+    }
+    return orjson.dumps({"size": force_ratio.size, "columns": columns},
+                        option=orjson.OPT_SERIALIZE_NUMPY)
+
+
+# ---------------------------------------------------------------- report
+
+def spread(values: list[float]) -> str:
+    return (f"min {min(values):.3f}  median {statistics.median(values):.3f}  "
+            f"max {max(values):.3f}")
+
+
+class Report:
+    def __init__(self, check: bool) -> None:
+        self.check = check
+        self.missed: list[str] = []
+
+    def ratio(self, name: str, ratios: list[float], target: float | None, higher: bool) -> None:
+        verdict = ""
+        if target is not None:
+            ok = (statistics.median(ratios) >= target) if higher else (
+                statistics.median(ratios) <= target)
+            verdict = f"  target {'>=' if higher else '<='} {target:g}: " + (
+                "met" if ok else "MISSED")
+            if not ok and self.check:
+                self.missed.append(name)
+        print(f"{name:<48} {spread(ratios)}{verdict}", flush=True)
+
+    def value(self, name: str, text: str) -> None:
+        print(f"{name:<48} {text}", flush=True)
+
+
+# ---------------------------------------------------------------- benchmarks
+
+def bench_requests(report: Report, args, service_port: int, floor_port: int, tmp: Path) -> None:
+    single = tmp / "single.json"
+    single.write_bytes(orjson.dumps(preset_request("paper-conventional")))
+    floor = f"http://{LOCALHOST}:{floor_port}/floor"
+    rps = {"service": [], "typed": [], "raw": []}
+    for _ in range(args.runs):
+        for name, url in (("raw", f"{floor}/raw/steady-state"),
+                          ("service", f"http://{LOCALHOST}:{service_port}/v1/steady-state"),
+                          ("typed", f"{floor}/typed/steady-state")):
+            rps[name].append(wrk(url, single, args.seconds, 16)["rps"])
+    for name, values in rps.items():
+        report.value(f"single request: {name} [req/s]", spread(values))
+    report.ratio("single request: service/typed floor req/s",
+                 [s / f for s, f in zip(rps["service"], rps["typed"])], 0.90, higher=True)
+    report.ratio("single request: service/raw floor req/s",
+                 [s / f for s, f in zip(rps["service"], rps["raw"])], None, higher=True)
+
+    load = wrk(f"http://{LOCALHOST}:{service_port}/v1/steady-state", single, args.seconds * 2, 64)
+    report.value("under load, 64 connections", f"{load['rps']:.0f} req/s, p99 "
+                 f"{load['p99_ms']:.2f} ms, failed requests {load['failures']}")
+    if load["failures"] and report.check:
+        report.missed.append("under load")
+
+
+def batch_bodies(count: int) -> tuple[bytes, bytes]:
+    items = []
+    for i in range(count):
+        item = preset_request("paper-coupled")
+        item["longitudinal"]["force_ratio"] = 1.0 + (i % 8) / 10
+        item["suspension"]["rear"]["derivative"] = (i % 11) / 10 - 0.5
+        items.append(item)
+    objects = orjson.dumps({"items": items})
+    return objects, orjson.dumps(columns_body(items))
+
+
+def columns_body(items: list[dict]) -> dict:
+    """The same items as one column request: every number that varies as an array.
+
+    The items must share their structure (suspension type, forms of input).
+    """
+    def merge(nodes):
+        first = nodes[0]
+        if isinstance(first, dict):
+            keys = set().union(*nodes)
+            return {k: merge([n.get(k) for n in nodes]) for k in sorted(keys)}
+        if all(n == first for n in nodes) or not isinstance(first, float):
+            return first
+        return list(nodes)
+
+    return merge(items)
+
+
+def bench_batch(report: Report, args, service_port: int, floor_port: int) -> None:
+    objects, columns = batch_bodies(args.batch)
+    with httpx.Client() as client:
+        answer = client.post(f"http://{LOCALHOST}:{service_port}/v1/steady-state/batch",
+                             content=objects, headers={"content-type": "application/json"})
+        assert answer.status_code == 200, answer.text[:300]
+    service = f"http://{LOCALHOST}:{service_port}/v1/steady-state"
+    floor = f"http://{LOCALHOST}:{floor_port}/floor"
+    runs = {"objects": [], "objects raw": [], "columns": []}
+    for _ in range(args.runs):
+        def median_time(url, body):
+            return statistics.median(timed_posts(url, body, 3))
+        typed = median_time(f"{floor}/typed/batch", objects)
+        raw = median_time(f"{floor}/raw/batch", objects)
+        ours = median_time(f"{service}/batch", objects)
+        typed_columns = median_time(f"{floor}/typed/columns", columns)
+        ours_columns = median_time(f"{service}/columns", columns)
+        runs["objects"].append(ours / typed)
+        runs["objects raw"].append(ours / raw)
+        runs["columns"].append(ours_columns / typed_columns)
+    report.value(f"batch of {args.batch}: body sizes", f"objects {len(objects) / 1e6:.2f} MB, "
+                 f"columns {len(columns) / 1e6:.2f} MB, answer {len(answer.content) / 1e6:.2f} MB")
+    report.ratio(f"batch of {args.batch}, objects: service/typed floor time", runs["objects"],
+                 1.5, higher=False)
+    report.ratio(f"batch of {args.batch}, objects: service/raw floor time",
+                 runs["objects raw"], None, higher=False)
+    report.ratio(f"batch of {args.batch}, columns: service/typed floor time", runs["columns"],
+                 1.5, higher=False)
+
+
+def bench_sweep(report: Report, args) -> None:
+    from service.main import create_app
+    from service.settings import Settings
+
+    app = create_app(Settings())
+    side = int(round(args.sweep ** 0.5))
+    base = preset_request("paper-conventional")
+    body = orjson.dumps({"base": base, "axes": [
+        {"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0, "num": side},
+        {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5, "num": side}]})
+    ratios, rates, times = [], {"json": [], "csv": [], "npz": []}, {}
+    media = {"json": "application/json", "csv": "text/csv", "npz": "application/x-npz"}
+    for _ in range(args.runs):
+        start = time.perf_counter()
+        ratio_grid, rear_grid = [m.ravel() for m in np.meshgrid(
+            np.linspace(0.5, 2.0, side), np.linspace(-0.5, 0.5, side), indexing="ij")]
+        baseline = sweep_baseline(ratio_grid, rear_grid, base)
+        floor = time.perf_counter() - start
+        for name, accept in media.items():
+            start = time.perf_counter()
+            out = asyncio.run(asgi_post(app, "/v1/sweeps", body, accept))
+            elapsed = time.perf_counter() - start
+            rates[name].append(side * side / elapsed / 1e6)
+            times[name] = (elapsed, len(out))
+            if name == "json":
+                ratios.append(elapsed / floor)
+    report.value(f"sweep of {side * side} points, sizes",
+                 ", ".join(f"{k} {v[1] / 1e6:.1f} MB in {v[0]:.2f} s" for k, v in times.items())
+                 + f"; numpy+orjson baseline {len(baseline) / 1e6:.1f} MB")
+    report.ratio("sweep, JSON: service/numpy+orjson time", ratios, 1.5, higher=False)
+    for name in media:
+        report.ratio(f"sweep, {name}: million points per second", rates[name],
+                     2.0 if name == "npz" else None, higher=True)
+
+
+def import_time(code: str) -> float:
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
+    return time.perf_counter() - start
+
+
+def bench_startup(report: Report, args, service_pid: int) -> None:
+    ratios = []
+    for _ in range(max(3, args.runs)):
+        bare = import_time("import fastapi; fastapi.FastAPI()")
+        ours = import_time("import service.main")
+        ratios.append(ours / bare)
+    report.ratio("start-up: import service.main / bare FastAPI", ratios, 1.5, higher=False)
+    report.value("idle memory of the service (RSS)", f"{rss_mib(service_pid):.1f} MiB")
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tiny", action="store_true", help="a few seconds; check nothing")
+    parser.add_argument("--only", choices=["requests", "batch", "startup", "sweep"],
+                        action="append", help="run only these parts (repeatable)")
+    args = parser.parse_args(argv)
+    parts = set(args.only or ["requests", "batch", "startup", "sweep"])
+    args.runs, args.seconds = (1, 1) if args.tiny else (5, 3)
+    args.batch, args.sweep = (100, 10_000) if args.tiny else (10_000, 1_000_000)
+    report = Report(check=not args.tiny)
+
+    print(f"machine: {os.cpu_count()} cores, python {sys.version.split()[0]}; "
+          f"{'tiny mode' if args.tiny else 'full run'}", flush=True)
+    objects, columns = batch_bodies(args.batch)
+    sizes = {"steady": None, "batch": None, "columns": None}
+    service_port, floor_port = free_port(), free_port()
+    service = serve("service.main:app", service_port,
+                    {"ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_ACCESS_LOG": "false"})
+    try:
+        with httpx.Client(base_url=f"http://{LOCALHOST}:{service_port}", timeout=120) as c:
+            sizes["steady"] = len(c.post("/v1/steady-state",
+                                         json=preset_request("paper-conventional")).content)
+            for name, path, body in (("batch", "batch", objects), ("columns", "columns", columns)):
+                sizes[name] = len(c.post(f"/v1/steady-state/{path}", content=body,
+                                         headers={"content-type": "application/json"}).content)
+        floor = serve("bench.floor:app", floor_port, {"FLOOR_SIZES": json.dumps(sizes)})
+        try:
+            if "requests" in parts:
+                with tempfile.TemporaryDirectory() as tmp:
+                    bench_requests(report, args, service_port, floor_port, Path(tmp))
+            if "batch" in parts:
+                bench_batch(report, args, service_port, floor_port)
+        finally:
+            floor.terminate()
+            floor.wait(timeout=30)
+        if "startup" in parts:
+            bench_startup(report, args, service.pid)
+    finally:
+        service.terminate()
+        service.wait(timeout=30)
+    if "sweep" in parts:
+        bench_sweep(report, args)
+    if report.missed:
+        print("missed: " + ", ".join(report.missed))
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))

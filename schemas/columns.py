@@ -1,0 +1,70 @@
+"""The column form of a request: any number may be an array, one value per row.
+
+:func:`columnar` derives it from a request model, so the two forms share every
+field, description, bound and rule: a float field ``x`` becomes ``x: float |
+list[float]`` with the same bounds on each element.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+import re
+from typing import Annotated, Optional, Union
+
+from pydantic import BaseModel, Discriminator, Field, Tag, create_model
+from pydantic.fields import FieldInfo
+
+from .requests import SteadyStateRequest
+
+__all__ = ["columnar", "ColumnsRequest", "UNION_TAGS"]
+
+#: Tags of the number-or-array union; they are not fields, so error locations omit them.
+UNION_TAGS = frozenset({"<number>", "<array>"})
+_UNIT = re.compile(r"\s*(\[[^\]]+\])\s*$")
+
+
+def _kind(value) -> str:
+    return "<array>" if isinstance(value, list) else "<number>"
+
+
+def _nested_model(annotation):
+    args = getattr(annotation, "__args__", None) or (annotation,)
+    models = [a for a in args if isinstance(a, type) and issubclass(a, BaseModel)]
+    return models[0] if models else None
+
+
+def _column_field(field: FieldInfo):
+    args = getattr(field.annotation, "__args__", None) or (field.annotation,)
+    element = Annotated[(float, *field.metadata)] if field.metadata else float
+    column = Annotated[list[element], Field(min_length=1)]
+    annotation = Annotated[Union[Annotated[element, Tag("<number>")],
+                                 Annotated[column, Tag("<array>")]], Discriminator(_kind)]
+    if type(None) in args:
+        annotation = Optional[annotation]
+    text = field.description or ""
+    unit = _UNIT.search(text)
+    head, tail = (text[:unit.start()], " " + unit.group(1)) if unit else (text, "")
+    description = f"{head}; or an array of such values, one per row{tail}"
+    default = ... if field.is_required() else field.default
+    return annotation, Field(default, description=description)
+
+
+@lru_cache(maxsize=None)
+def columnar(model: type[BaseModel]) -> type[BaseModel]:
+    """The column form of ``model`` (cached: one class per model)."""
+    fields = {}
+    for name, field in model.model_fields.items():
+        nested = _nested_model(field.annotation)
+        if nested is not None:
+            inner = columnar(nested)
+            args = getattr(field.annotation, "__args__", None) or ()
+            annotation = inner | None if type(None) in args else inner
+            default = ... if field.is_required() else field.default
+            fields[name] = (annotation, Field(default, description=field.description))
+        elif float in (getattr(field.annotation, "__args__", None) or (field.annotation,)):
+            fields[name] = _column_field(field)
+    return create_model(f"Columns{model.__name__}", __base__=model, __doc__=(
+        f"{model.__doc__ or model.__name__} Column form: numbers may be arrays."), **fields)
+
+
+ColumnsRequest = columnar(SteadyStateRequest)
