@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import json
 import os
 import re
 import shutil
@@ -157,6 +156,15 @@ async def asgi_post(app, path: str, body: bytes, accept: str = "application/json
     await app(scope, receive, send)
     assert status.get("code") == 200, b"".join(chunks)[:300]
     return b"".join(chunks)
+
+
+async def asgi_post_size(app, path: str, body: bytes, accept: str) -> int:
+    """Length of the answer of :func:`asgi_post`.
+
+    (The coroutine given to ``asyncio.run`` must not return a large object: Python
+    3.11's runner may format its task's repr, result included, on the way out.)
+    """
+    return len(await asgi_post(app, path, body, accept))
 
 
 def sweep_baseline(force_ratio, rear_derivative, base: dict) -> bytes:
@@ -328,10 +336,10 @@ def bench_sweep(report: Report, args) -> None:
         floor = time.perf_counter() - start
         for name, accept in media.items():
             start = time.perf_counter()
-            out = asyncio.run(asgi_post(app, "/v1/sweeps", body, accept))
+            size = asyncio.run(asgi_post_size(app, "/v1/sweeps", body, accept))
             elapsed = time.perf_counter() - start
             rates[name].append(side * side / elapsed / 1e6)
-            times[name] = (elapsed, len(out))
+            times[name] = (elapsed, size)
             if name == "json":
                 ratios.append(elapsed / floor)
     report.value(f"sweep of {side * side} points, sizes",
@@ -373,18 +381,20 @@ def main(argv: list[str]) -> int:
     print(f"machine: {os.cpu_count()} cores, python {sys.version.split()[0]}; "
           f"{'tiny mode' if args.tiny else 'full run'}", flush=True)
     objects, columns = batch_bodies(args.batch)
-    sizes = {"steady": None, "batch": None, "columns": None}
     service_port, floor_port = free_port(), free_port()
     service = serve("service.main:app", service_port,
                     {"ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_ACCESS_LOG": "false"})
     try:
+        answers = {}
         with httpx.Client(base_url=f"http://{LOCALHOST}:{service_port}", timeout=120) as c:
-            sizes["steady"] = len(c.post("/v1/steady-state",
-                                         json=preset_request("paper-conventional")).content)
-            for name, path, body in (("batch", "batch", objects), ("columns", "columns", columns)):
-                sizes[name] = len(c.post(f"/v1/steady-state/{path}", content=body,
-                                         headers={"content-type": "application/json"}).content)
-        floor = serve("bench.floor:app", floor_port, {"FLOOR_SIZES": json.dumps(sizes)})
+            answers["steady"] = len(c.post("/v1/steady-state",
+                                           json=preset_request("paper-conventional")).content)
+            for name, body in (("batch", objects), ("columns", columns)):
+                answers[name] = c.post(f"/v1/steady-state/{name}", content=body,
+                                       headers={"content-type": "application/json"}).json()
+        answers_file = Path(tempfile.mkstemp(suffix=".json")[1])
+        answers_file.write_bytes(orjson.dumps(answers))
+        floor = serve("bench.floor:app", floor_port, {"FLOOR_ANSWERS": str(answers_file)})
         try:
             if "requests" in parts:
                 with tempfile.TemporaryDirectory() as tmp:
@@ -394,6 +404,7 @@ def main(argv: list[str]) -> int:
         finally:
             floor.terminate()
             floor.wait(timeout=30)
+            answers_file.unlink()
         if "startup" in parts:
             bench_startup(report, args, service.pid)
     finally:

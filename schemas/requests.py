@@ -22,9 +22,13 @@ __all__ = [
 
 
 class StrictModel(BaseModel):
-    """Base of every request model: strict, finite numbers; unknown fields rejected."""
+    """Base of every request model: strict, finite numbers; unknown fields rejected.
 
-    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False)
+    Validators are built on first use (``defer_build``), which keeps start-up short.
+    """
+
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False,
+                              defer_build=True)
 
 
 def _given(model: BaseModel, *names: str) -> list[str]:

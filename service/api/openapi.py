@@ -19,7 +19,7 @@ from pydantic.json_schema import models_json_schema
 
 from schemas import Problem
 
-__all__ = ["json_body", "returns", "problems", "build_openapi", "operation_id",
+__all__ = ["json_body", "returns", "problems", "build_openapi", "operation_id", "path_parameter",
            "PROBLEM_MEDIA_TYPE"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
@@ -30,6 +30,17 @@ _MODELS: dict[tuple[type[BaseModel], str], None] = {}
 def operation_id(route) -> str:
     """A route's stable operation id: its function's name."""
     return route.name
+
+
+def path_parameter(name: str, schema: dict, description: str) -> dict:
+    """``openapi_extra`` documenting a path parameter the route reads itself.
+
+    Routes take path parameters from ``request.path_params`` rather than as typed
+    function arguments: FastAPI's analysis of a typed argument imports its
+    pydantic v1 compatibility layer, about 15 ms of start-up.
+    """
+    return {"parameters": [{"name": name, "in": "path", "required": True,
+                            "schema": schema, "description": description}]}
 
 
 def _ref(model: type[BaseModel], mode: str) -> dict:

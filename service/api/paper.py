@@ -11,7 +11,7 @@ from starlette.responses import Response
 from service.model.paper import STUDY_ASSUMPTIONS, study
 
 from .media import PNG, SVG, accepts, json_response
-from .openapi import operation_id, problems, returns
+from .openapi import operation_id, path_parameter, problems, returns
 from .problems import ProblemError
 
 router = APIRouter(prefix="/v1/paper", tags=["paper"],
@@ -44,9 +44,18 @@ def _figure(number: int, fmt: str) -> bytes:
             responses={**returns(None, media_types={SVG: {"schema": {"type": "string"}},
                                                     PNG: {"schema": {"type": "string",
                                                                      "format": "binary"}}}),
-                       **problems(404)})
-async def paper_figure(number: int, request: Request) -> Response:
+                       **problems(404, 422)},
+            openapi_extra=path_parameter("number", {"type": "integer"},
+                                         f"Figure number, {FIRST} to {LAST}"))
+async def paper_figure(request: Request) -> Response:
     """SVG, or PNG with ``Accept: image/png``."""
+    text = request.path_params["number"]
+    try:
+        number = int(text)
+    except ValueError:
+        raise ProblemError(422, f"number: '{text}' is not an integer", [
+            {"loc": ["path", "number"], "msg": "Input should be a valid integer",
+             "type": "int_parsing"}]) from None
     if not FIRST <= number <= LAST:
         raise ProblemError(404, f"the paper has Figures {FIRST} to {LAST}; no Figure {number}")
     fmt = "png" if accepts(request, PNG) else "svg"

@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter
+import orjson
+from fastapi import APIRouter, Request
 from pydantic import RootModel
 from starlette.responses import Response
 
-import orjson
 from schemas import Preset
 from service.model.paper import PRESETS, preset_request
 
-from .openapi import operation_id, problems, returns
+from .openapi import operation_id, path_parameter, problems, returns
 from .problems import ProblemError
 
 router = APIRouter(prefix="/v1/presets", tags=["presets"],
@@ -37,9 +37,11 @@ async def list_presets() -> Response:
 
 
 @router.get("/{preset_id}", summary="One of the paper's vehicles",
-            responses={**returns(Preset), **problems(404)})
-async def get_preset(preset_id: str) -> Response:
+            responses={**returns(Preset), **problems(404)},
+            openapi_extra=path_parameter("preset_id", {"type": "string"}, "Preset id"))
+async def get_preset(request: Request) -> Response:
     """One preset by id: ``paper-conventional`` or ``paper-coupled``."""
+    preset_id = request.path_params["preset_id"]
     if preset_id not in PRESETS:
         known = ", ".join(PRESETS)
         raise ProblemError(404, f"no preset '{preset_id}'; known presets: {known}")

@@ -12,8 +12,7 @@ import math
 
 import numpy as np
 
-__all__ = ["OUTPUTS", "NULLABLE", "response_tree", "output_columns", "steady_state_response",
-           "steady_state_responses"]
+__all__ = ["OUTPUTS", "NULLABLE", "response_tree", "output_columns", "steady_state_response"]
 
 _DEG = 180.0 / math.pi
 
@@ -100,13 +99,3 @@ def steady_state_response(inputs: dict, result: dict) -> dict:
         if math.isnan(body[group][key]):
             body[group][key] = None
     return body
-
-
-def steady_state_responses(inputs: dict, result: dict, size: int) -> list[dict]:
-    """One response per point of column arrays ``inputs`` and ``result``."""
-    def rows(columns: dict) -> list[dict]:
-        lists = {k: np.broadcast_to(np.asarray(v, dtype=float), (size,)).tolist()
-                 for k, v in columns.items()}
-        return [dict(zip(lists, values)) for values in zip(*lists.values())]
-
-    return [steady_state_response(i, r) for i, r in zip(rows(inputs), rows(result))]

@@ -18,7 +18,7 @@ from .columns import array_leaves, evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response
 from .openapi import operation_id, json_body, problems, returns
 from .problems import ProblemError, model_error
-from .results import output_columns, steady_state_response, steady_state_responses
+from .results import output_columns, steady_state_response
 
 router = APIRouter(prefix="/v1", tags=["steady state"],
                    generate_unique_id_function=operation_id)
@@ -44,16 +44,12 @@ async def steady_state_single(request: Request) -> Response:
     return _json(steady_state_response(inputs, steady_state(**inputs)))
 
 
-def _batch_inputs(items: list[SteadyStateRequest]) -> dict:
-    columns: dict[str, list] = {}
-    for index, item in enumerate(items):
-        try:
-            inputs = steady_state_inputs(item.model_dump())
-        except ModelInputError as exc:
-            raise model_error(exc, prefix=("items", index)) from None
-        for key, value in inputs.items():
-            columns.setdefault(key, []).append(value)
-    return {key: np.asarray(values, dtype=float) for key, values in columns.items()}
+def _one(item: SteadyStateRequest, index: int) -> dict:
+    try:
+        inputs = steady_state_inputs(item.model_dump())
+        return steady_state_response(inputs, steady_state(**inputs))
+    except ModelInputError as exc:
+        raise model_error(exc, prefix=("items", index)) from None
 
 
 @router.post(
@@ -68,14 +64,9 @@ async def steady_state_batch(request: Request) -> Response:
     limit = request.app.state.settings.batch_max_items
     if len(body.items) > limit:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
-    if not body.items:
-        return _json({"results": []})
-    inputs = _batch_inputs(body.items)
-    try:
-        result = steady_state(**inputs)
-    except ModelInputError as exc:
-        raise model_error(exc, prefix=("items", exc.index or 0)) from None
-    return _json({"results": steady_state_responses(inputs, result, len(body.items))})
+    # One point at a time on floats: at a few microseconds a point this is cheaper than
+    # gathering columns for numpy and scattering them back into objects (measured).
+    return _json({"results": [_one(item, i) for i, item in enumerate(body.items)]})
 
 
 def _rows(columns: dict[str, np.ndarray], limit: int) -> int:

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import copy
-
 import numpy as np
 
 from .attitude import first_true_index, steady_state
@@ -46,6 +44,11 @@ def _set(body: dict, path: str, value) -> None:
     node[last] = value
 
 
+def _copy_dicts(tree: dict) -> dict:
+    """A copy of the nested dicts of ``tree``, sharing its leaves (no deep copy of lists)."""
+    return {k: _copy_dicts(v) if isinstance(v, dict) else v for k, v in tree.items()}
+
+
 def evaluate(body: dict, columns: dict[str, np.ndarray]):
     """Steady state of ``body`` with each dotted path of ``columns`` set to its array.
 
@@ -53,7 +56,7 @@ def evaluate(body: dict, columns: dict[str, np.ndarray]):
     :func:`service.model.attitude.steady_state`; a :class:`ModelInputError` carries
     the flat ``index`` of the first invalid point.
     """
-    body = copy.deepcopy(body)
+    body = _copy_dicts(body)
     for path, values in columns.items():
         _set(body, path, values)
     inputs = steady_state_inputs(body)
