@@ -1,5 +1,8 @@
 # syntax=docker/dockerfile:1
-# Build stage: the project and its dependencies as wheels.
+# Suspension Attitude Service. Build: docker build -t suspension-attitude .
+# Run:   docker run -p 8000:8000 suspension-attitude
+
+# Stage 1: the project and all its dependencies as wheels.
 FROM python:3.11-slim AS build
 WORKDIR /src
 COPY pyproject.toml README.md ./
@@ -7,18 +10,20 @@ COPY service ./service
 COPY schemas ./schemas
 RUN pip wheel --no-cache-dir --wheel-dir /wheels .
 
-# Run stage: only the wheels, installed for a non-root user.
+# Stage 2: only the wheels, installed offline, run by an unprivileged user.
 FROM python:3.11-slim
 ENV PYTHONDONTWRITEBYTECODE=1 \
     PYTHONUNBUFFERED=1 \
     ATTITUDE_HOST=0.0.0.0 \
-    ATTITUDE_PORT=8000
+    ATTITUDE_PORT=8000 \
+    ATTITUDE_WORKERS=1 \
+    MPLCONFIGDIR=/tmp/matplotlib
 COPY --from=build /wheels /wheels
-RUN pip install --no-cache-dir --no-index --find-links=/wheels suspension-attitude \
+RUN pip install --no-cache-dir --no-index --find-links=/wheels /wheels/suspension_attitude-*.whl \
     && rm -rf /wheels \
     && useradd --uid 10001 --no-create-home --shell /usr/sbin/nologin app
 USER 10001
 EXPOSE 8000
 HEALTHCHECK --interval=15s --timeout=3s --start-period=10s --retries=3 \
-    CMD ["python", "-c", "import urllib.request; urllib.request.urlopen('http://127.0.0.1:8000/healthz', timeout=2)"]
+    CMD ["python", "-c", "import os, urllib.request; urllib.request.urlopen('http://127.0.0.1:%s/healthz' % os.environ.get('ATTITUDE_PORT', '8000'), timeout=2)"]
 CMD ["python", "-m", "service"]

@@ -8,7 +8,7 @@ from .requests import (
 from .results import (
     AttitudePair, AxleResult, BatchResponse, Effectiveness, ModeResult, ModesResponse,
     ModeShape, OptionalAttitudePair, PitchComponents, Preset, Ride, SteadyStateResponse,
-    TimeResponse,
+    Study, StudyCase, TimeResponse,
 )
 
 __all__ = [
@@ -16,5 +16,6 @@ __all__ = [
     "InstantCentre", "Longitudinal", "ModalAxle", "ModalSuspension", "PitchComponents",
     "Preset", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
     "ModesRequest", "ResponseRequest", "Simulation", "AttitudePair", "ModeResult",
-    "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse",
+    "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse", "Study",
+    "StudyCase",
 ]

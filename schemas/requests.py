@@ -92,9 +92,9 @@ class ModalAxle(StrictModel):
                           "[-]")
     instant_centre: InstantCentre | None = Field(
         None, description="Side-view instant centre, instead of derivative")
-    torque_reaction: Literal["outboard", "inboard"] | None = Field(
-        None, description="With instant_centre: 'outboard' (torque reacted by the upright, "
-                          "the default) or 'inboard' (by the body; needs wheel_radius)")
+    torque_reaction: Literal["outboard", "inboard"] = Field(
+        "outboard", description="With instant_centre: 'outboard' (torque reacted by the "
+                                "upright) or 'inboard' (by the body; needs wheel_radius)")
     wheel_radius: float | None = Field(
         None, gt=0, description="Loaded wheel radius, for an inboard torque reaction [m]")
 
@@ -102,7 +102,8 @@ class ModalAxle(StrictModel):
     def _geometry(self):
         if self.derivative is not None and self.instant_centre is not None:
             raise ValueError("give derivative or instant_centre, not both")
-        if self.instant_centre is None and _given(self, "torque_reaction", "wheel_radius"):
+        if self.instant_centre is None and (
+                "torque_reaction" in self.model_fields_set or self.wheel_radius is not None):
             raise ValueError("torque_reaction and wheel_radius go with instant_centre")
         if self.torque_reaction == "inboard" and self.wheel_radius is None:
             raise ValueError("an 'inboard' torque_reaction needs wheel_radius")

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 from pydantic import BaseModel, Field
 
+from .requests import SteadyStateRequest
+
 __all__ = [
     "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse",
     "BatchResponse", "Preset", "ModeShape", "ModeResult", "Ride", "ModesResponse",
-    "AttitudePair", "OptionalAttitudePair", "TimeResponse",
+    "AttitudePair", "OptionalAttitudePair", "TimeResponse", "StudyCase", "Study",
 ]
 
 
@@ -74,7 +76,7 @@ class Preset(BaseModel):
     id: str = Field(description="Preset id")
     title: str = Field(description="Short title")
     description: str = Field(description="What the preset is and where it comes from")
-    request: dict = Field(description="Steady-state request body, ready to POST")
+    request: SteadyStateRequest = Field(description="Steady-state request body, ready to POST")
 
 
 class ModeShape(BaseModel):
@@ -145,3 +147,24 @@ class TimeResponse(BaseModel):
         description="Time after which each stays within 2 % of its steady state; null if "
                     "not within the run, or never (no damping) [s]")
     settles: bool = Field(description="False when the system has no damping: it never settles")
+
+
+class StudyCase(BaseModel):
+    """One case of the paper's study, recomputed."""
+
+    system: str = Field(description="'conventional' or 'coupled' (Table 1)")
+    force_ratio: float = Field(description="lambda = Fx1/Fx2 (Table 2) [-]")
+    front_derivative: float = Field(description="dX/dZ|1 [-]")
+    rear_derivative: float = Field(description="dX/dZ|2 [-]")
+    bounce: float = Field(description="Steady-state bounce Z_ss, down positive [m]")
+    pitch: float = Field(description="Steady-state pitch theta_ss, nose-up positive [rad]")
+    pitch_deg: float = Field(description="Steady-state pitch theta_ss [deg]")
+    effectiveness_front_percent: float = Field(description="theta1/theta0*100 [%]")
+    effectiveness_rear_percent: float = Field(description="theta2/theta0*100 [%]")
+
+
+class Study(BaseModel):
+    """The paper's whole study with its stated assumptions."""
+
+    assumptions: dict = Field(description="Force, lambda definition, Table 1 values")
+    cases: list[StudyCase]

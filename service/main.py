@@ -6,16 +6,19 @@ import gc
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
 
 from service import __version__
-from service.api import dynamics, health, paper, presets, problems, steady_state, sweeps
+from service.api import dynamics, operations, paper, presets, problems, steady_state, sweeps
+from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
+from service.api.telemetry import Metrics, Telemetry
 from service.settings import Settings
 
 __all__ = ["create_app", "app"]
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, dynamics, presets, paper, health)
+RESOURCES = (steady_state, sweeps, dynamics, presets, paper, operations)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -27,25 +30,42 @@ DESCRIPTION = (
 )
 
 
+TAGS = [
+    {"name": "steady state", "description": "Steady-state bounce, pitch and its breakdown"},
+    {"name": "sweeps", "description": "Parameter grids, as columns or curves"},
+    {"name": "dynamics", "description": "Vibration modes and time responses"},
+    {"name": "presets", "description": "The paper's Table 1 vehicles, ready to post"},
+    {"name": "paper", "description": "The paper's study and figures, recomputed"},
+    {"name": "operations", "description": "Probes and metrics"},
+]
+
+
 class AttitudeApp(FastAPI):
-    """FastAPI, answering a declared over-size body with a problem+json 413 at once.
+    """FastAPI behind the service's edge: telemetry, the optional API key, and an
+    immediate problem+json 413 for a body whose ``Content-Length`` is over the limit.
 
     FastAPI's body limit (``max_body_size``) stops a body that grows past the limit;
     for one whose ``Content-Length`` already says so, Starlette would send a plain
-    text 413, so this answers that case before any reading starts.
+    text 413, so :meth:`guarded` answers that case before any reading starts.
     """
 
+    edge = None  # the ASGI callable requests enter by; set by create_app
+
     async def __call__(self, scope, receive, send) -> None:
+        await (self.edge or self.guarded)(scope, receive, send)
+
+    async def guarded(self, scope, receive, send) -> None:
         if scope["type"] == "http" and self.max_body_size is not None:
             for name, value in scope["headers"]:
                 if name == b"content-length":
                     if value.isdigit() and int(value) > self.max_body_size:
                         response = problems.problem_response(
-                            413, problems.too_large(self.max_body_size), instance=scope.get("path"))
+                            413, problems.too_large(self.max_body_size),
+                            instance=scope.get("path"))
                         await response(scope, receive, send)
                         return
                     break
-        await super().__call__(scope, receive, send)
+        await FastAPI.__call__(self, scope, receive, send)
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -67,16 +87,28 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     # their prefix, tags and operation ids.
     routes = [route for module in RESOURCES for route in module.router.routes]
     app = AttitudeApp(
-        routes=routes,
+        routes=[*routes, operations.assets],
         title="Suspension Attitude Service",
         version=__version__,
         description=DESCRIPTION,
+        openapi_tags=TAGS,
         lifespan=lifespan,
         max_body_size=settings.max_body_bytes,
+        docs_url=None,
+        redoc_url=None,
     )
     app.state.settings = settings
     app.state.ready = False
+    app.state.metrics = Metrics()
     problems.install(app)
+    if settings.cors_origins:
+        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
+                           allow_methods=["GET", "POST"], allow_headers=["*"],
+                           expose_headers=["X-Request-ID"])
+    inner = app.guarded
+    if settings.api_key is not None:
+        inner = ApiKey(inner, settings.api_key.get_secret_value())
+    app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log)
     app.openapi = lambda: app.openapi_schema or _cache(app)
     return app
 

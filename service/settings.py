@@ -26,6 +26,11 @@ class Settings(BaseSettings):
         default_factory=list, description="Origins allowed by CORS; empty: CORS off")
     api_key: SecretStr | None = Field(
         None, description="When set, /v1/* requires 'Authorization: Bearer <key>'")
-    keep_alive_seconds: int = Field(75, ge=1, description="HTTP keep-alive timeout [s]")
+    access_log: bool = Field(True, description="One JSON log line per request")
+    keep_alive_seconds: int = Field(
+        75, ge=1, description="HTTP keep-alive timeout, above common proxy idle timeouts [s]")
+    drain_seconds: float = Field(
+        5.0, ge=0, description="After SIGTERM: how long /readyz answers 503 while requests "
+                               "are still served, before shutdown starts [s]")
     graceful_shutdown_seconds: int = Field(
-        20, ge=1, description="How long in-flight requests may run after SIGTERM [s]")
+        20, ge=1, description="How long in-flight requests may run once shutdown starts [s]")

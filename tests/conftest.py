@@ -53,7 +53,7 @@ def live_server():
     """Base URL of `python -m service` serving on a free loopback port."""
     port = free_port()
     env = {**os.environ, "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_PORT": str(port),
-           "ATTITUDE_LOG_LEVEL": "warning"}
+           "ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_DRAIN_SECONDS": "0"}
     process = subprocess.Popen([sys.executable, "-m", "service"], env=env)
     url = f"http://127.0.0.1:{port}"
     try:

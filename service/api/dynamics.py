@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import math
 
 from anyio import to_thread
 from fastapi import APIRouter, Request
@@ -11,14 +10,15 @@ from starlette.responses import Response
 
 from schemas import ModesRequest, ModesResponse, ResponseRequest, TimeResponse
 from service.model import steady_state, steady_state_inputs
-from service.model.dynamics import modes, response_summary, ride_indices, time_response
+from service.model.dynamics import (
+    modes, response_summary, ride_indices, sample_count, time_response,
+)
 from service.model.inputs import dynamics_inputs
 from service.model.paper import PRESETS
 
 from .body import read_json
 from .media import PNG, SVG, accepts, json_response
 from .openapi import operation_id, json_body, problems, returns
-from .problems import ProblemError
 
 router = APIRouter(prefix="/v1", tags=["dynamics"],
                    generate_unique_id_function=operation_id)
@@ -53,13 +53,7 @@ async def vibration_modes(request: Request) -> Response:
 
 def _response(request: ResponseRequest, max_samples: int, image: str | None) -> Response:
     simulation = request.simulation
-    samples = math.floor(simulation.duration / simulation.time_step + 1e-9) + 1
-    if samples > max_samples:
-        raise ProblemError(422, f"simulation: {samples} samples are over the cap of "
-                                f"{max_samples} samples; use a longer time_step or a shorter "
-                                "duration",
-                           [{"loc": ["body", "simulation"], "type": "value_error",
-                             "msg": f"at most {max_samples} samples"}])
+    sample_count(simulation.duration, simulation.time_step, max_samples)
     body = request.model_dump()
     forces = steady_state_inputs(body)
     dynamic = dynamics_inputs(body)

@@ -3,8 +3,10 @@
 Routes read their bodies as raw bytes and validate them with Pydantic (no JSON
 round trip through Python objects), so FastAPI does not see the models. Each
 route states its body and responses with :func:`json_body` and :func:`returns`;
-:func:`build_openapi` then adds every model so named to the components, in the
-mode in which it is used (requests: validation, responses: serialization).
+:func:`build_openapi` then adds every model so named to the components. All are
+described in pydantic's validation mode, so that a model used both in a request and
+in a response (a preset's request) is one component, not an -Input/-Output pair,
+and a field that may be absent from an answer (a problem's ``errors``) is optional.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ __all__ = ["json_body", "returns", "problems", "build_openapi", "operation_id", 
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
-_MODELS: dict[tuple[type[BaseModel], str], None] = {}
+_MODELS: dict[type[BaseModel], None] = {}
 
 
 def operation_id(route) -> str:
@@ -43,14 +45,14 @@ def path_parameter(name: str, schema: dict, description: str) -> dict:
                             "schema": schema, "description": description}]}
 
 
-def _ref(model: type[BaseModel], mode: str) -> dict:
-    _MODELS[(model, mode)] = None
-    return {"$ref": f"#/x-models/{mode}/{model.__name__}"}
+def _ref(model: type[BaseModel]) -> dict:
+    _MODELS[model] = None
+    return {"$ref": f"#/x-models/{model.__name__}"}
 
 
 def json_body(model: type[BaseModel], examples: dict[str, Any] | None = None) -> dict:
     """``openapi_extra`` of a route whose JSON body is ``model``."""
-    content: dict[str, Any] = {"schema": _ref(model, "validation")}
+    content: dict[str, Any] = {"schema": _ref(model)}
     if examples:
         content["examples"] = {
             name: {"summary": name, "value": value} for name, value in examples.items()
@@ -63,7 +65,7 @@ def returns(model: type[BaseModel] | None = None, description: str = "Success",
     """The 200 entry of a route's ``responses``: JSON of ``model`` and/or other media."""
     content = dict(media_types or {})
     if model is not None:
-        content["application/json"] = {"schema": _ref(model, "serialization")}
+        content["application/json"] = {"schema": _ref(model)}
     return {200: {"description": description, "content": content}}
 
 
@@ -72,7 +74,7 @@ def problems(*statuses: int) -> dict:
     titles = {400: "Malformed JSON", 401: "Unauthorized", 404: "Not found",
               413: "Request too large", 415: "Unsupported media type",
               422: "Invalid input"}
-    schema = _ref(Problem, "serialization")
+    schema = _ref(Problem)
     return {status: {"description": titles[status],
                      "content": {PROBLEM_MEDIA_TYPE: {"schema": schema}}}
             for status in statuses}
@@ -104,9 +106,9 @@ def build_openapi(app: FastAPI) -> dict:
     doc = get_openapi(title=app.title, version=app.version, description=app.description,
                       routes=app.routes, tags=app.openapi_tags)
     problem_422 = problems(422)[422]
-    keys = list(_MODELS)
+    keys = [(model, "validation") for model in _MODELS]
     refs, defs = models_json_schema(keys, ref_template=_REF)
-    names = {f"#/x-models/{mode}/{model.__name__}": refs[(model, mode)]["$ref"]
+    names = {f"#/x-models/{model.__name__}": refs[(model, mode)]["$ref"]
              for model, mode in keys}
     _problems_for_validation(doc, problem_422)
     doc = _resolve(doc, names)

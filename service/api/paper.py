@@ -8,6 +8,7 @@ from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
+from schemas import Study
 from service.model.paper import STUDY_ASSUMPTIONS, study
 
 from .media import PNG, SVG, accepts, json_response
@@ -25,9 +26,7 @@ def _study() -> dict:
     return {"assumptions": STUDY_ASSUMPTIONS, "cases": study()}
 
 
-@router.get("/study", summary="The paper's 90 cases, recomputed",
-            responses=returns(None, media_types={"application/json": {"schema": {
-                "type": "object"}}}))
+@router.get("/study", summary="The paper's 90 cases, recomputed", responses=returns(Study))
 async def paper_study() -> Response:
     """Both Table 1 systems at Fx = -9000 N, Table 2's ratios, derivatives -0.5, 0, 0.5."""
     return json_response(_study())

@@ -27,7 +27,7 @@ import numpy as np
 from .attitude import ModelInputError, generalized_forces, stiffness_matrix
 
 __all__ = ["system_matrices", "Mode", "modes", "ride_indices", "time_response",
-           "response_summary", "SETTLING_BAND"]
+           "response_summary", "sample_count", "SETTLING_BAND"]
 
 #: Band around the steady state that counts as settled [-] (2 %).
 SETTLING_BAND = 0.02
@@ -170,6 +170,21 @@ def ride_indices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
             "dynamic_index": pitch_inertia / (mass * a * b)}
 
 
+def sample_count(duration: float, time_step: float, limit: int | None = None) -> int:
+    """Number of samples ``0, h, 2h, ... <= duration`` of a run.
+
+    Raises :class:`ModelInputError` when there would be more than ``limit`` (or the
+    ratio is not even finite).
+    """
+    ratio = duration / time_step
+    if not math.isfinite(ratio) or (limit is not None and ratio + 1 > limit):
+        shown = f"{ratio + 1:.4g}" if math.isfinite(ratio) else "too many"
+        cap = f" over the cap of {limit} samples" if limit is not None else ""
+        raise ModelInputError(f"{shown} samples are{cap}; use a longer time_step or a "
+                              "shorter duration", loc=("simulation",))
+    return int(math.floor(ratio + 1e-9)) + 1
+
+
 def _augmented(m, c, k, q):
     """System of ``x = (q, q', r, r')`` with the load ``Q r(t)`` and ``r''= 0``."""
     m_inv = np.linalg.inv(m)
@@ -205,7 +220,7 @@ def time_response(*, mass, pitch_inertia, a, b, cg_height, front_stiffness, rear
     q = generalized_forces(a, b, cg_height, front_force, rear_force, front_derivative,
                            rear_derivative)
     aug = _augmented(m, c, k, q)
-    count = int(math.floor(duration / time_step + 1e-9)) + 1
+    count = sample_count(duration, time_step)
     time = np.arange(count) * time_step
     states = np.empty((count, 6))
     x = np.zeros(6)

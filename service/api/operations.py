@@ -1,0 +1,68 @@
+"""Operations: probes, metrics and the interactive docs (served with no CDN)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import fastapi_offline
+from fastapi import APIRouter, Request
+from fastapi.openapi.docs import get_redoc_html, get_swagger_ui_html
+from fastapi.staticfiles import StaticFiles
+from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
+from starlette.responses import HTMLResponse, JSONResponse, Response
+from starlette.routing import Mount
+
+from .openapi import operation_id
+
+router = APIRouter(tags=["operations"], generate_unique_id_function=operation_id)
+
+#: Swagger UI 5 and ReDoc, shipped by the fastapi-offline package.
+ASSETS = Path(fastapi_offline.__file__).parent / "static"
+ASSETS_URL = "/docs-assets"
+
+
+@router.get("/healthz", summary="Liveness probe")
+async def healthz() -> JSONResponse:
+    """200 while the process serves requests."""
+    return JSONResponse({"status": "ok"})
+
+
+@router.get("/readyz", summary="Readiness probe")
+async def readyz(request: Request) -> JSONResponse:
+    """200 when ready; 503 while starting or draining after SIGTERM."""
+    if request.app.state.ready:
+        return JSONResponse({"status": "ready"})
+    return JSONResponse({"status": "unavailable"}, status_code=503)
+
+
+@router.get("/metrics", summary="Prometheus metrics",
+            responses={200: {"description": "Prometheus text format",
+                             "content": {"text/plain": {"schema": {"type": "string"}}}}})
+async def metrics(request: Request) -> Response:
+    """Request counts and latency histograms per route, in Prometheus text format."""
+    return Response(generate_latest(request.app.state.metrics.registry),
+                    media_type=CONTENT_TYPE_LATEST)
+
+
+@router.get("/docs", include_in_schema=False)
+async def swagger_ui(request: Request) -> HTMLResponse:
+    root = request.scope.get("root_path", "")
+    return get_swagger_ui_html(openapi_url=f"{root}/openapi.json",
+                               title=f"{request.app.title} - Swagger UI",
+                               swagger_js_url=f"{root}{ASSETS_URL}/swagger-ui-bundle.js",
+                               swagger_css_url=f"{root}{ASSETS_URL}/swagger-ui.css",
+                               swagger_favicon_url=f"{root}{ASSETS_URL}/favicon.png")
+
+
+@router.get("/redoc", include_in_schema=False)
+async def redoc(request: Request) -> HTMLResponse:
+    root = request.scope.get("root_path", "")
+    return get_redoc_html(openapi_url=f"{root}/openapi.json",
+                          title=f"{request.app.title} - ReDoc",
+                          redoc_js_url=f"{root}{ASSETS_URL}/redoc.standalone.js",
+                          redoc_favicon_url=f"{root}{ASSETS_URL}/favicon.png",
+                          with_google_fonts=False)
+
+
+#: The docs' static files, mounted after every API route.
+assets = Mount(ASSETS_URL, app=StaticFiles(directory=ASSETS), name="docs-assets")

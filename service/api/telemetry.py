@@ -1,0 +1,86 @@
+"""Per-request telemetry as one pure ASGI middleware: request id, metrics, access log.
+
+- ``X-Request-ID``: taken from the request when it is sensible (printable ASCII, at
+  most 128 characters), else generated; echoed on the response.
+- Prometheus metrics: ``http_requests_total{method, route, status}`` and
+  ``http_request_duration_seconds{method, route}``, labelled by route template
+  (``/v1/presets/{preset_id}``), never by raw path, so that label sets stay few.
+- One JSON access-log line per request: method, route, path, status, duration, id.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+
+from prometheus_client import CollectorRegistry, Counter, Histogram
+
+from service.logs import ACCESS_LOGGER
+
+__all__ = ["Telemetry", "Metrics"]
+
+_HEADER = b"x-request-id"
+_BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0,
+            10.0, 30.0)
+
+
+class Metrics:
+    """The service's Prometheus metrics, in a registry of their own."""
+
+    def __init__(self) -> None:
+        self.registry = CollectorRegistry()
+        self.requests = Counter("http_requests_total", "HTTP requests answered",
+                                ("method", "route", "status"), registry=self.registry)
+        self.duration = Histogram("http_request_duration_seconds",
+                                  "Time from request to the end of the response [s]",
+                                  ("method", "route"), buckets=_BUCKETS,
+                                  registry=self.registry)
+
+
+def _request_id(headers) -> bytes:
+    for name, value in headers:
+        if name == _HEADER:
+            if 0 < len(value) <= 128 and value.isascii() and all(33 <= c < 127 for c in value):
+                return value
+            break
+    return os.urandom(8).hex().encode()
+
+
+class Telemetry:
+    """ASGI middleware: request id, metrics and the access log of every HTTP request."""
+
+    def __init__(self, app, metrics: Metrics, access_log: bool = True) -> None:
+        self.app = app
+        self.metrics = metrics
+        self.log = logging.getLogger(ACCESS_LOGGER) if access_log else None
+
+    async def __call__(self, scope, receive, send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        start = time.perf_counter()
+        request_id = _request_id(scope["headers"])
+        status = 500
+
+        async def send_with_id(message) -> None:
+            nonlocal status
+            if message["type"] == "http.response.start":
+                status = message["status"]
+                message["headers"] = [*message.get("headers", ()), (_HEADER, request_id)]
+            await send(message)
+
+        try:
+            await self.app(scope, receive, send_with_id)
+        finally:
+            duration = time.perf_counter() - start
+            route = scope.get("route")
+            template = getattr(route, "path", None) or "unmatched"
+            method = scope["method"]
+            self.metrics.requests.labels(method, template, str(status)).inc()
+            self.metrics.duration.labels(method, template).observe(duration)
+            if self.log is not None and self.log.isEnabledFor(logging.INFO):
+                self.log.info("request", extra={"fields": {
+                    "method": method, "route": template, "path": scope["path"],
+                    "status": status, "duration_ms": round(duration * 1000, 3),
+                    "request_id": request_id.decode()}})

@@ -1,0 +1,68 @@
+"""Property-based fuzzing of every operation with schemathesis: in-process and live.
+
+Checks: no 5xx, responses conform to the documented schema, content types match.
+The limits are set small (they are settings), so that generated grids and time
+runs stay quick.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import pytest
+import schemathesis
+from hypothesis import HealthCheck, settings
+from schemathesis.specs.openapi.checks import (
+    content_type_conformance, response_schema_conformance,
+)
+from schemathesis.checks import not_a_server_error
+
+from service.main import create_app
+from service.settings import Settings
+
+from .conftest import free_port, wait_until_up
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+LIMITS = {"sweep_max_points": 2000, "response_max_samples": 2000, "batch_max_items": 50}
+CHECKS = (not_a_server_error, response_schema_conformance, content_type_conformance)
+FUZZ = settings(max_examples=int(os.environ.get("FUZZ_EXAMPLES", "25")), deadline=None,
+                suppress_health_check=list(HealthCheck), derandomize=True)
+
+in_process = schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings(**LIMITS)))
+
+
+@in_process.parametrize()
+@FUZZ
+def test_every_operation_in_process(case):
+    case.call_and_validate(checks=CHECKS)
+
+
+@pytest.fixture(scope="module")
+def small_live_server():
+    port = free_port()
+    env = {**os.environ, "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_PORT": str(port),
+           "ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_DRAIN_SECONDS": "0",
+           **{f"ATTITUDE_{k.upper()}": str(v) for k, v in LIMITS.items()}}
+    process = subprocess.Popen([sys.executable, "-m", "service"], env=env,
+                               stdout=subprocess.DEVNULL)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        wait_until_up(url, process)
+        yield url
+    finally:
+        process.terminate()
+        process.wait(timeout=30)
+
+
+committed = schemathesis.openapi.from_dict(
+    json.loads((ROOT / "openapi" / "openapi.json").read_text()))
+
+
+@committed.parametrize()
+@settings(FUZZ, max_examples=max(1, FUZZ.max_examples // 3))
+def test_every_operation_live(case, small_live_server):
+    case.call_and_validate(base_url=small_live_server, checks=CHECKS)

@@ -1,0 +1,74 @@
+"""`python -m service` as a live process: configuration, drain and graceful shutdown."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import httpx
+
+from service.model.paper import preset_request
+from service.server import config
+from service.settings import Settings
+
+from .conftest import free_port, wait_until_up
+
+
+def test_uvicorn_configuration():
+    cfg = config(Settings(workers=3, port=9123))
+    assert (cfg.loop, cfg.http, cfg.workers, cfg.port) == ("uvloop", "httptools", 3, 9123)
+    assert cfg.timeout_keep_alive == 75 and cfg.timeout_graceful_shutdown == 20
+    assert cfg.access_log is False          # the service writes its own JSON access log
+
+
+def start(port: int, **env) -> subprocess.Popen:
+    environment = {**os.environ, "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_PORT": str(port),
+                   **{f"ATTITUDE_{k.upper()}": str(v) for k, v in env.items()}}
+    return subprocess.Popen([sys.executable, "-m", "service"], env=environment,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def test_sigterm_drains_then_finishes_in_flight_requests():
+    port = free_port()
+    process = start(port, drain_seconds=1.5)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        wait_until_up(url, process)
+        assert httpx.get(url + "/readyz").status_code == 200
+        body = {"base": preset_request("paper-coupled"), "axes": [
+            {"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0, "num": 1000},
+            {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
+             "num": 1000}]}
+        result = {}
+
+        def slow_request():
+            with httpx.Client(timeout=60) as c:
+                response = c.post(url + "/v1/sweeps", json=body)
+                result["status"], result["size"] = response.status_code, len(response.content)
+
+        worker = threading.Thread(target=slow_request)
+        worker.start()
+        time.sleep(0.3)                                  # the sweep is under way
+        process.send_signal(signal.SIGTERM)
+        time.sleep(0.2)
+        draining = httpx.get(url + "/readyz", timeout=10)
+        assert draining.status_code == 503               # still serving, not ready
+        assert httpx.get(url + "/healthz", timeout=10).status_code == 200
+        worker.join(timeout=60)
+        assert result.get("status") == 200 and result["size"] > 100_000_000
+        # uvicorn ends by re-raising the signal it caught, once shutdown is complete
+        assert process.wait(timeout=30) in (0, -signal.SIGTERM)
+    finally:
+        if process.poll() is None:
+            process.kill()
+        out, _ = process.communicate(timeout=10)
+    lines = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+    access = [line for line in lines if line.get("logger") == "service.access"]
+    assert any(line["route"] == "/v1/sweeps" and line["status"] == 200 for line in access)
+    assert all({"method", "route", "status", "duration_ms", "request_id"} <= set(line)
+               for line in access)
