@@ -1,17 +1,20 @@
-"""The framework floor: bare FastAPI routes that parse a body and answer fixed bytes.
+"""The framework floor: routes that parse a body and answer, and do nothing else.
 
-Each route reads the body, parses it and answers; nothing else (no middleware, no
-model, no physics). A single request gets fixed bytes of the size the service
-answers. A batch or column request gets an answer of the same size and shape as the
-service's, written anew by orjson on every request (a list of objects, or numpy
-columns), since writing a large answer is work any route that returns one does.
-Two kinds of parsing:
+Two floors, each with the same routes:
 
-- ``/floor/raw/...``: JSON only (orjson), the absolute floor;
-- ``/floor/typed/...``: into the same Pydantic request model the service validates
-  against, the floor of any route that accepts a typed body in this framework.
+- ``app``: the service's own application (``create_app()``: the same middleware,
+  telemetry, error handlers and body limit), with each floor route placed right
+  after the service route it stands beside, so that routing costs both the same.
+  This isolates what a route itself costs: the benchmark's targets use it.
+- ``bare``: a bare FastAPI app with only these routes (and the same body limit),
+  the absolute floor of the framework, reported for information.
 
-The body limit is the service's default (8 MiB), a framework feature both use.
+Each route reads the body, parses it and answers. A single request gets fixed bytes
+of the size the service answers. A batch or column request gets an answer of the
+same size and shape as the service's, written anew by orjson on every request (a
+list of objects, or numpy columns), since writing a large answer is work any route
+that returns one does. Two kinds of parsing: ``raw`` (orjson, JSON only) and
+``typed`` (into the same Pydantic request model the service validates against).
 """
 
 from __future__ import annotations
@@ -21,11 +24,12 @@ from pathlib import Path
 
 import numpy as np
 import orjson
-from fastapi import FastAPI, Request
+from fastapi import APIRouter, FastAPI, Request
 from starlette.responses import Response
 
 from schemas import BatchRequest, SteadyStateRequest
 from schemas.columns import ColumnsRequest
+from service.main import create_app
 
 
 def _padded(size: int) -> bytes:
@@ -53,34 +57,56 @@ def _write(answer) -> Response:
     return Response(orjson.dumps(answer, option=orjson.OPT_SERIALIZE_NUMPY),
                     media_type="application/json")
 
-app = FastAPI(max_body_size=8 * 1024 * 1024)
+floor = APIRouter(prefix="/floor")
 
 
-@app.post("/floor/raw/steady-state")
+@floor.post("/raw/steady-state")
 async def raw_steady_state(request: Request) -> Response:
     orjson.loads(await request.body())
     return Response(FIXED_STEADY, media_type="application/json")
 
 
-@app.post("/floor/typed/steady-state")
+@floor.post("/typed/steady-state")
 async def typed_steady_state(request: Request) -> Response:
     SteadyStateRequest.model_validate_json(await request.body())
     return Response(FIXED_STEADY, media_type="application/json")
 
 
-@app.post("/floor/raw/batch")
+@floor.post("/raw/batch")
 async def raw_batch(request: Request) -> Response:
     orjson.loads(await request.body())
     return _write(ANSWERS["batch"])
 
 
-@app.post("/floor/typed/batch")
+@floor.post("/typed/batch")
 async def typed_batch(request: Request) -> Response:
     BatchRequest.model_validate_json(await request.body())
     return _write(ANSWERS["batch"])
 
 
-@app.post("/floor/typed/columns")
+@floor.post("/typed/columns")
 async def typed_columns(request: Request) -> Response:
     ColumnsRequest.model_validate_json(await request.body())
     return _write(ANSWERS["columns"])
+
+
+#: Each floor route goes right after the service route of the same kind.
+BESIDE = {"/v1/steady-state": ("/floor/raw/steady-state", "/floor/typed/steady-state"),
+          "/v1/steady-state/batch": ("/floor/raw/batch", "/floor/typed/batch"),
+          "/v1/steady-state/columns": ("/floor/typed/columns",)}
+
+
+def _in_service_app() -> FastAPI:
+    service = create_app()
+    by_path = {route.path: route for route in floor.routes}
+    routes = []
+    for route in service.router.routes:
+        routes.append(route)
+        routes.extend(by_path[p] for p in BESIDE.get(getattr(route, "path", None), ()))
+    service.router.routes[:] = routes
+    return service
+
+
+app = _in_service_app()
+bare = FastAPI(max_body_size=8 * 1024 * 1024)
+bare.router.routes.extend(floor.routes)

@@ -56,12 +56,22 @@ def wait_for_port(port: int, process: subprocess.Popen, timeout: float = 30.0) -
     raise RuntimeError(f"nothing listens on port {port}")
 
 
-def serve(app: str, port: int, env: dict | None = None) -> subprocess.Popen:
-    """One uvicorn worker (uvloop, httptools) serving ``app`` on loopback."""
-    command = [sys.executable, "-m", "uvicorn", app, "--host", LOCALHOST, "--port", str(port),
-               "--workers", "1", "--loop", "uvloop", "--http", "httptools",
-               "--log-level", "warning", "--no-access-log"]
-    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, **(env or {})})
+def serve(app: str | None, port: int, env: dict | None = None) -> subprocess.Popen:
+    """One uvicorn worker (uvloop, httptools) serving ``app`` on loopback.
+
+    ``app=None`` runs the service's own start command, ``python -m service``, whose
+    JSON access log is on (written to /dev/null here).
+    """
+    if app is None:
+        command = [sys.executable, "-m", "service"]
+        env = {"ATTITUDE_HOST": LOCALHOST, "ATTITUDE_PORT": str(port),
+               "ATTITUDE_DRAIN_SECONDS": "0", **(env or {})}
+    else:
+        command = [sys.executable, "-m", "uvicorn", app, "--host", LOCALHOST, "--port",
+                   str(port), "--workers", "1", "--loop", "uvloop", "--http", "httptools",
+                   "--log-level", "warning", "--no-access-log"]
+    process = subprocess.Popen(command, cwd=ROOT, env={**os.environ, **(env or {})},
+                               stdout=subprocess.DEVNULL)
     wait_for_port(port, process)
     return process
 
@@ -234,24 +244,37 @@ class Report:
 
 # ---------------------------------------------------------------- benchmarks
 
-def bench_requests(report: Report, args, service_port: int, floor_port: int, tmp: Path) -> None:
+def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     single = tmp / "single.json"
     single.write_bytes(orjson.dumps(preset_request("paper-conventional")))
-    floor = f"http://{LOCALHOST}:{floor_port}/floor"
-    rps = {"service": [], "typed": [], "raw": []}
+    floor = f"http://{LOCALHOST}:{ports['floor']}/floor"
+    bare = f"http://{LOCALHOST}:{ports['bare']}/floor"
+    service = f"http://{LOCALHOST}:{ports['service']}/v1/steady-state"
+    logged = f"http://{LOCALHOST}:{ports['logged']}/v1/steady-state"
+    urls = {"service": service, "typed floor": f"{floor}/typed/steady-state",
+            "raw floor": f"{floor}/raw/steady-state", "bare typed": f"{bare}/typed/steady-state",
+            "service, JSON access log on": logged}
+    rps = {name: [] for name in urls}
     for _ in range(args.runs):
-        for name, url in (("raw", f"{floor}/raw/steady-state"),
-                          ("service", f"http://{LOCALHOST}:{service_port}/v1/steady-state"),
-                          ("typed", f"{floor}/typed/steady-state")):
+        for name, url in urls.items():
             rps[name].append(wrk(url, single, args.seconds, 16)["rps"])
     for name, values in rps.items():
         report.value(f"single request: {name} [req/s]", spread(values))
-    report.ratio("single request: service/typed floor req/s",
-                 [s / f for s, f in zip(rps["service"], rps["typed"])], 0.90, higher=True)
-    report.ratio("single request: service/raw floor req/s",
-                 [s / f for s, f in zip(rps["service"], rps["raw"])], None, higher=True)
 
-    load = wrk(f"http://{LOCALHOST}:{service_port}/v1/steady-state", single, args.seconds * 2, 64)
+    def ratios(name):
+        return [s / f for s, f in zip(rps["service"], rps[name])]
+
+    report.ratio("single request: service/typed floor req/s", ratios("typed floor"), 0.90,
+                 higher=True)
+    report.ratio("single request: service/raw floor req/s", ratios("raw floor"), None,
+                 higher=True)
+    report.ratio("single request: service/bare FastAPI typed req/s", ratios("bare typed"),
+                 None, higher=True)
+    report.ratio("single request: access log on/off req/s",
+                 [a / b for a, b in zip(rps["service, JSON access log on"], rps["service"])],
+                 None, higher=True)
+
+    load = wrk(service, single, args.seconds * 2, 64)
     report.value("under load, 64 connections", f"{load['rps']:.0f} req/s, p99 "
                  f"{load['p99_ms']:.2f} ms, failed requests {load['failures']}")
     if load["failures"] and report.check:
@@ -286,7 +309,8 @@ def columns_body(items: list[dict]) -> dict:
     return merge(items)
 
 
-def bench_batch(report: Report, args, service_port: int, floor_port: int) -> None:
+def bench_batch(report: Report, args, ports: dict) -> None:
+    service_port, floor_port = ports["service"], ports["floor"]
     objects, columns = batch_bodies(args.batch)
     with httpx.Client() as client:
         answer = client.post(f"http://{LOCALHOST}:{service_port}/v1/steady-state/batch",
@@ -381,35 +405,35 @@ def main(argv: list[str]) -> int:
     print(f"machine: {os.cpu_count()} cores, python {sys.version.split()[0]}; "
           f"{'tiny mode' if args.tiny else 'full run'}", flush=True)
     objects, columns = batch_bodies(args.batch)
-    service_port, floor_port = free_port(), free_port()
-    service = serve("service.main:app", service_port,
-                    {"ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_ACCESS_LOG": "false"})
+    ports = {name: free_port() for name in ("service", "floor", "bare", "logged")}
+    service = serve("service.main:app", ports["service"])
+    others = []
+    answers_file = Path(tempfile.mkstemp(suffix=".json")[1])
     try:
         answers = {}
-        with httpx.Client(base_url=f"http://{LOCALHOST}:{service_port}", timeout=120) as c:
+        with httpx.Client(base_url=f"http://{LOCALHOST}:{ports['service']}", timeout=120) as c:
             answers["steady"] = len(c.post("/v1/steady-state",
                                            json=preset_request("paper-conventional")).content)
             for name, body in (("batch", objects), ("columns", columns)):
                 answers[name] = c.post(f"/v1/steady-state/{name}", content=body,
                                        headers={"content-type": "application/json"}).json()
-        answers_file = Path(tempfile.mkstemp(suffix=".json")[1])
         answers_file.write_bytes(orjson.dumps(answers))
-        floor = serve("bench.floor:app", floor_port, {"FLOOR_ANSWERS": str(answers_file)})
-        try:
-            if "requests" in parts:
-                with tempfile.TemporaryDirectory() as tmp:
-                    bench_requests(report, args, service_port, floor_port, Path(tmp))
-            if "batch" in parts:
-                bench_batch(report, args, service_port, floor_port)
-        finally:
-            floor.terminate()
-            floor.wait(timeout=30)
-            answers_file.unlink()
+        floor_env = {"FLOOR_ANSWERS": str(answers_file)}
+        others = [serve("bench.floor:app", ports["floor"], floor_env),
+                  serve("bench.floor:bare", ports["bare"], floor_env),
+                  serve(None, ports["logged"])]
+        if "requests" in parts:
+            with tempfile.TemporaryDirectory() as tmp:
+                bench_requests(report, args, ports, Path(tmp))
+        if "batch" in parts:
+            bench_batch(report, args, ports)
         if "startup" in parts:
             bench_startup(report, args, service.pid)
     finally:
-        service.terminate()
-        service.wait(timeout=30)
+        for process in (service, *others):
+            process.terminate()
+            process.wait(timeout=30)
+        answers_file.unlink()
     if "sweep" in parts:
         bench_sweep(report, args)
     if report.missed:

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 __all__ = ["ErrorItem", "Problem"]
 
 
 class ErrorItem(BaseModel):
     """One validation error."""
+
+    model_config = ConfigDict(defer_build=True)
 
     loc: list[str | int] = Field(description="Path of the offending input, from 'body'")
     msg: str = Field(description="What is wrong")
@@ -17,6 +19,8 @@ class ErrorItem(BaseModel):
 
 class Problem(BaseModel):
     """Problem details (RFC 9457), served as application/problem+json."""
+
+    model_config = ConfigDict(defer_build=True)
 
     type: str = Field("about:blank", description="URI reference of the problem type")
     title: str = Field(description="Short summary of the problem type")

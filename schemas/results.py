@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 from .requests import SteadyStateRequest
 
@@ -13,7 +13,14 @@ __all__ = [
 ]
 
 
-class PitchComponents(BaseModel):
+class ResultModel(BaseModel):
+    """Base of the response models (documentation and client-side checks; the service
+    writes its answers directly). Built on first use, which keeps start-up short."""
+
+    model_config = ConfigDict(defer_build=True)
+
+
+class PitchComponents(ResultModel):
     """The breakdown theta_ss = theta0 + theta1 + theta2 (eq. (13), (22))."""
 
     load_transfer: float = Field(
@@ -24,7 +31,7 @@ class PitchComponents(BaseModel):
         description="theta2, pitch due to the rear suspension derivative [rad]")
 
 
-class Effectiveness(BaseModel):
+class Effectiveness(ResultModel):
     """Relative effectiveness of the geometry (eqs. (14), (15), (23), (24), corrected)."""
 
     front_percent: float | None = Field(
@@ -33,7 +40,7 @@ class Effectiveness(BaseModel):
         description="theta2/theta0*100; null when theta0 = 0 [%]")
 
 
-class AxleResult(BaseModel):
+class AxleResult(ResultModel):
     """One axle's forces, deflection and anti percentage."""
 
     longitudinal_force: float = Field(
@@ -50,7 +57,7 @@ class AxleResult(BaseModel):
                     "(anti-dive, anti-lift or anti-squat); null when Fx = 0 [%]")
 
 
-class SteadyStateResponse(BaseModel):
+class SteadyStateResponse(ResultModel):
     """Steady-state attitude and its breakdown."""
 
     bounce: float = Field(description="Steady-state bounce Z_ss, down positive [m]")
@@ -64,13 +71,13 @@ class SteadyStateResponse(BaseModel):
     rear: AxleResult
 
 
-class BatchResponse(BaseModel):
+class BatchResponse(ResultModel):
     """Steady-state results in the order of the request's items."""
 
     results: list[SteadyStateResponse]
 
 
-class Preset(BaseModel):
+class Preset(ResultModel):
     """A published vehicle as a ready-to-post steady-state request."""
 
     id: str = Field(description="Preset id")
@@ -79,14 +86,14 @@ class Preset(BaseModel):
     request: SteadyStateRequest = Field(description="Steady-state request body, ready to POST")
 
 
-class ModeShape(BaseModel):
+class ModeShape(ResultModel):
     """A mode shape, scaled to bounce 1 (or pitch 1 for a pure pitch)."""
 
     bounce: float = Field(description="Bounce component of the shape [m]")
     pitch: float = Field(description="Pitch component of the shape [rad]")
 
 
-class ModeResult(BaseModel):
+class ModeResult(ResultModel):
     """One vibration mode of the body."""
 
     name: str = Field(description="'bounce' (node farther from the c.g.) or 'pitch'")
@@ -100,7 +107,7 @@ class ModeResult(BaseModel):
                     "pure bounce [m]")
 
 
-class Ride(BaseModel):
+class Ride(ResultModel):
     """The numbers behind Olley's ride criteria."""
 
     front_frequency: float = Field(
@@ -112,28 +119,28 @@ class Ride(BaseModel):
     dynamic_index: float = Field(description="I_y/(M a b) [-]")
 
 
-class ModesResponse(BaseModel):
+class ModesResponse(ResultModel):
     """Vibration modes by rising frequency, and ride indices."""
 
     modes: list[ModeResult]
     ride: Ride
 
 
-class AttitudePair(BaseModel):
+class AttitudePair(ResultModel):
     """A bounce and a pitch value."""
 
     bounce: float = Field(description="Bounce Z, down positive [m]")
     pitch: float = Field(description="Pitch theta, nose-up positive [rad]")
 
 
-class OptionalAttitudePair(BaseModel):
+class OptionalAttitudePair(ResultModel):
     """A bounce and a pitch quantity that may be undefined."""
 
     bounce: float | None = Field(description="For bounce; null where undefined [as named]")
     pitch: float | None = Field(description="For pitch; null where undefined [as named]")
 
 
-class TimeResponse(BaseModel):
+class TimeResponse(ResultModel):
     """Bounce and pitch from rest under a ramped, then held, longitudinal force."""
 
     time: list[float] = Field(description="Sample times [s]")
@@ -149,7 +156,7 @@ class TimeResponse(BaseModel):
     settles: bool = Field(description="False when the system has no damping: it never settles")
 
 
-class StudyCase(BaseModel):
+class StudyCase(ResultModel):
     """One case of the paper's study, recomputed."""
 
     system: str = Field(description="'conventional' or 'coupled' (Table 1)")
@@ -163,7 +170,7 @@ class StudyCase(BaseModel):
     effectiveness_rear_percent: float = Field(description="theta2/theta0*100 [%]")
 
 
-class Study(BaseModel):
+class Study(ResultModel):
     """The paper's whole study with its stated assumptions."""
 
     assumptions: dict = Field(description="Force, lambda definition, Table 1 values")

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pydantic import BaseModel, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 from pydantic.fields import FieldInfo
 
 from .requests import StrictModel, SteadyStateRequest
@@ -63,6 +63,8 @@ class SweepPlotRequest(SweepRequest):
 
 class SweepResponse(BaseModel):
     """Columns of equal length: the swept parameters and the outputs."""
+
+    model_config = ConfigDict(defer_build=True)
 
     size: int = Field(description="Number of grid points [-]")
     columns: dict[str, list[float | None]] = Field(

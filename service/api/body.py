@@ -17,10 +17,14 @@ __all__ = ["read_json"]
 M = TypeVar("M", bound=BaseModel)
 
 
-def _is_json(content_type: str) -> bool:
-    media = content_type.split(";", 1)[0].strip().lower()
-    return media == "application/json" or (media.startswith("application/")
-                                            and media.endswith("+json"))
+def _is_json(headers: list[tuple[bytes, bytes]]) -> bool:
+    """Whether the raw ASGI headers declare a JSON body (``application/json``, ``+json``)."""
+    for name, value in headers:
+        if name == b"content-type":
+            media = value.split(b";", 1)[0].strip().lower()
+            return media == b"application/json" or (media.startswith(b"application/")
+                                                    and media.endswith(b"+json"))
+    return False
 
 
 async def read_json(request: Request, model: type[M]) -> M:
@@ -29,7 +33,7 @@ async def read_json(request: Request, model: type[M]) -> M:
     Raises a 415 problem for a non-JSON content type and a
     :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise).
     """
-    if not _is_json(request.headers.get("content-type", "")):
+    if not _is_json(request.scope["headers"]):
         raise ProblemError(415, "the body must be JSON, sent as 'Content-Type: application/json'")
     raw = await request.body()
     try:

@@ -40,13 +40,13 @@ def _json(body) -> Response:
 async def steady_state_single(request: Request) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results."""
     body = await read_json(request, SteadyStateRequest)
-    inputs = steady_state_inputs(body.model_dump())
+    inputs = steady_state_inputs(body.model_dump(exclude_none=True))
     return _json(steady_state_response(inputs, steady_state(**inputs)))
 
 
 def _one(item: SteadyStateRequest, index: int) -> dict:
     try:
-        inputs = steady_state_inputs(item.model_dump())
+        inputs = steady_state_inputs(item.model_dump(exclude_none=True))
         return steady_state_response(inputs, steady_state(**inputs))
     except ModelInputError as exc:
         raise model_error(exc, prefix=("items", index)) from None

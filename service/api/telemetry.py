@@ -36,6 +36,18 @@ class Metrics:
                                   "Time from request to the end of the response [s]",
                                   ("method", "route"), buckets=_BUCKETS,
                                   registry=self.registry)
+        self._children: dict[tuple, tuple] = {}
+
+    def record(self, method: str, route: str, status: int, seconds: float) -> None:
+        """Count one request and observe its duration (label children cached)."""
+        key = (method, route, status)
+        children = self._children.get(key)
+        if children is None:
+            children = (self.requests.labels(method, route, str(status)),
+                        self.duration.labels(method, route))
+            self._children[key] = children
+        children[0].inc()
+        children[1].observe(seconds)
 
 
 def _request_id(headers) -> bytes:
@@ -77,8 +89,7 @@ class Telemetry:
             route = scope.get("route")
             template = getattr(route, "path", None) or "unmatched"
             method = scope["method"]
-            self.metrics.requests.labels(method, template, str(status)).inc()
-            self.metrics.duration.labels(method, template).observe(duration)
+            self.metrics.record(method, template, status, duration)
             if self.log is not None and self.log.isEnabledFor(logging.INFO):
                 self.log.info("request", extra={"fields": {
                     "method": method, "route": template, "path": scope["path"],
