@@ -381,14 +381,13 @@ def import_time(code: str) -> float:
     return time.perf_counter() - start
 
 
-def bench_startup(report: Report, args, service_pid: int) -> None:
+def bench_startup(report: Report, args) -> None:
     ratios = []
     for _ in range(max(3, args.runs)):
         bare = import_time("import fastapi; fastapi.FastAPI()")
         ours = import_time("import service.main")
         ratios.append(ours / bare)
     report.ratio("start-up: import service.main / bare FastAPI", ratios, 1.5, higher=False)
-    report.value("idle memory of the service (RSS)", f"{rss_mib(service_pid):.1f} MiB")
 
 
 def main(argv: list[str]) -> int:
@@ -407,6 +406,7 @@ def main(argv: list[str]) -> int:
     objects, columns = batch_bodies(args.batch)
     ports = {name: free_port() for name in ("service", "floor", "bare", "logged")}
     service = serve("service.main:app", ports["service"])
+    idle_rss = rss_mib(service.pid)
     others = []
     answers_file = Path(tempfile.mkstemp(suffix=".json")[1])
     try:
@@ -428,7 +428,9 @@ def main(argv: list[str]) -> int:
         if "batch" in parts:
             bench_batch(report, args, ports)
         if "startup" in parts:
-            bench_startup(report, args, service.pid)
+            bench_startup(report, args)
+            report.value("memory of the service (RSS)", f"idle after start {idle_rss:.1f} MiB, "
+                         f"after the runs above {rss_mib(service.pid):.1f} MiB")
     finally:
         for process in (service, *others):
             process.terminate()

@@ -16,5 +16,5 @@ def test_bench_runs_in_tiny_mode():
     for line in ("single request: service/typed floor req/s", "under load, 64 connections",
                  "objects: service/typed floor time", "columns: service/typed floor time",
                  "sweep, JSON: service/numpy+orjson time", "sweep, npz: million points",
-                 "start-up: import service.main / bare FastAPI", "idle memory"):
+                 "start-up: import service.main / bare FastAPI", "memory of the service"):
         assert line in run.stdout, run.stdout

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import numpy as np
+from service.lazy import numpy as np
 
 from service.model import ModelInputError
 from service.model.sweep import evaluate

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import io
 
-import numpy as np
+from service.lazy import numpy as np
 import orjson
 from fastapi import Request
 from starlette.responses import Response

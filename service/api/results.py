@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
+from service.lazy import numpy as np
 
 __all__ = ["OUTPUTS", "NULLABLE", "response_tree", "output_columns", "steady_state_response"]
 

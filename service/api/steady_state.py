@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import numpy as np
+from service.lazy import numpy as np
 import orjson
 from fastapi import APIRouter, Request
 from starlette.responses import Response

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
+from service.lazy import numpy as np
 from annotated_types import Ge, Gt, Le, Lt
 from anyio import to_thread
 from fastapi import APIRouter, Request

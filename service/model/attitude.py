@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import numpy as np
+from service.lazy import numpy as np
 
 __all__ = [
     "ModelInputError",

@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
+from service.lazy import numpy as np
 
 from .attitude import ModelInputError, generalized_forces, stiffness_matrix
 

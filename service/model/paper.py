@@ -18,7 +18,7 @@ import copy
 import itertools
 import math
 
-import numpy as np
+from service.lazy import numpy as np
 
 from .attitude import STANDARD_GRAVITY
 

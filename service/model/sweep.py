@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import numpy as np
+from service.lazy import numpy as np
 
 from .attitude import first_true_index, steady_state
 from .inputs import steady_state_inputs
