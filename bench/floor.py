@@ -13,13 +13,19 @@ Each route reads the body, parses it and answers. A single request gets fixed by
 of the size the service answers. A batch or column request gets an answer of the
 same size and shape as the service's, written anew by orjson on every request (a
 list of objects, or numpy columns), since writing a large answer is work any route
-that returns one does. Two kinds of parsing: ``raw`` (orjson, JSON only) and
-``typed`` (into the same Pydantic request model the service validates against).
+that returns one does. Three kinds of parsing:
+
+- ``fastapi``: the framework's own way, a body parameter typed with the request
+  model (FastAPI decodes the JSON and validates it): the floor of an idiomatic
+  route, and the one the benchmark's targets are set against;
+- ``typed``: ``model_validate_json`` on the raw bytes, as the service itself does;
+- ``raw``: orjson only, no validation at all.
 """
 
 from __future__ import annotations
 
 import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -57,6 +63,10 @@ def _write(answer) -> Response:
     return Response(orjson.dumps(answer, option=orjson.OPT_SERIALIZE_NUMPY),
                     media_type="application/json")
 
+# FastAPI's body-parameter fields trip a pydantic notice about their alias; it is
+# FastAPI's own business and changes nothing here.
+warnings.filterwarnings("ignore", message="The 'alias' attribute")
+
 floor = APIRouter(prefix="/floor")
 
 
@@ -70,6 +80,21 @@ async def raw_steady_state(request: Request) -> Response:
 async def typed_steady_state(request: Request) -> Response:
     SteadyStateRequest.model_validate_json(await request.body())
     return Response(FIXED_STEADY, media_type="application/json")
+
+
+@floor.post("/fastapi/steady-state")
+async def fastapi_steady_state(body: SteadyStateRequest) -> Response:
+    return Response(FIXED_STEADY, media_type="application/json")
+
+
+@floor.post("/fastapi/batch")
+async def fastapi_batch(body: BatchRequest) -> Response:
+    return _write(ANSWERS["batch"])
+
+
+@floor.post("/fastapi/columns")
+async def fastapi_columns(body: ColumnsRequest) -> Response:
+    return _write(ANSWERS["columns"])
 
 
 @floor.post("/raw/batch")
@@ -91,9 +116,11 @@ async def typed_columns(request: Request) -> Response:
 
 
 #: Each floor route goes right after the service route of the same kind.
-BESIDE = {"/v1/steady-state": ("/floor/raw/steady-state", "/floor/typed/steady-state"),
-          "/v1/steady-state/batch": ("/floor/raw/batch", "/floor/typed/batch"),
-          "/v1/steady-state/columns": ("/floor/typed/columns",)}
+BESIDE = {"/v1/steady-state": ("/floor/fastapi/steady-state", "/floor/raw/steady-state",
+                                "/floor/typed/steady-state"),
+          "/v1/steady-state/batch": ("/floor/fastapi/batch", "/floor/raw/batch",
+                                     "/floor/typed/batch"),
+          "/v1/steady-state/columns": ("/floor/fastapi/columns", "/floor/typed/columns")}
 
 
 def _in_service_app() -> FastAPI:

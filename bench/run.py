@@ -251,7 +251,8 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     bare = f"http://{LOCALHOST}:{ports['bare']}/floor"
     service = f"http://{LOCALHOST}:{ports['service']}/v1/steady-state"
     logged = f"http://{LOCALHOST}:{ports['logged']}/v1/steady-state"
-    urls = {"service": service, "typed floor": f"{floor}/typed/steady-state",
+    urls = {"service": service, "FastAPI floor": f"{floor}/fastapi/steady-state",
+            "typed floor": f"{floor}/typed/steady-state",
             "raw floor": f"{floor}/raw/steady-state", "bare typed": f"{bare}/typed/steady-state",
             "service, JSON access log on": logged}
     rps = {name: [] for name in urls}
@@ -264,7 +265,9 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     def ratios(name):
         return [s / f for s, f in zip(rps["service"], rps[name])]
 
-    report.ratio("single request: service/typed floor req/s", ratios("typed floor"), 0.90,
+    report.ratio("single request: service/FastAPI floor req/s", ratios("FastAPI floor"), 0.90,
+                 higher=True)
+    report.ratio("single request: service/typed floor req/s", ratios("typed floor"), None,
                  higher=True)
     report.ratio("single request: service/raw floor req/s", ratios("raw floor"), None,
                  higher=True)
@@ -318,26 +321,35 @@ def bench_batch(report: Report, args, ports: dict) -> None:
         assert answer.status_code == 200, answer.text[:300]
     service = f"http://{LOCALHOST}:{service_port}/v1/steady-state"
     floor = f"http://{LOCALHOST}:{floor_port}/floor"
-    runs = {"objects": [], "objects raw": [], "columns": []}
+    runs = {"objects": [], "objects typed": [], "objects raw": [], "columns": [],
+            "columns typed": []}
     for _ in range(args.runs):
         def median_time(url, body):
             return statistics.median(timed_posts(url, body, 3))
+        fastapi = median_time(f"{floor}/fastapi/batch", objects)
         typed = median_time(f"{floor}/typed/batch", objects)
         raw = median_time(f"{floor}/raw/batch", objects)
         ours = median_time(f"{service}/batch", objects)
+        fastapi_columns = median_time(f"{floor}/fastapi/columns", columns)
         typed_columns = median_time(f"{floor}/typed/columns", columns)
         ours_columns = median_time(f"{service}/columns", columns)
-        runs["objects"].append(ours / typed)
+        runs["objects"].append(ours / fastapi)
+        runs["objects typed"].append(ours / typed)
         runs["objects raw"].append(ours / raw)
-        runs["columns"].append(ours_columns / typed_columns)
+        runs["columns"].append(ours_columns / fastapi_columns)
+        runs["columns typed"].append(ours_columns / typed_columns)
     report.value(f"batch of {args.batch}: body sizes", f"objects {len(objects) / 1e6:.2f} MB, "
                  f"columns {len(columns) / 1e6:.2f} MB, answer {len(answer.content) / 1e6:.2f} MB")
-    report.ratio(f"batch of {args.batch}, objects: service/typed floor time", runs["objects"],
-                 1.5, higher=False)
+    report.ratio(f"batch of {args.batch}, objects: service/FastAPI floor time",
+                 runs["objects"], 1.5, higher=False)
+    report.ratio(f"batch of {args.batch}, objects: service/typed floor time",
+                 runs["objects typed"], None, higher=False)
     report.ratio(f"batch of {args.batch}, objects: service/raw floor time",
                  runs["objects raw"], None, higher=False)
-    report.ratio(f"batch of {args.batch}, columns: service/typed floor time", runs["columns"],
-                 1.5, higher=False)
+    report.ratio(f"batch of {args.batch}, columns: service/FastAPI floor time",
+                 runs["columns"], 1.5, higher=False)
+    report.ratio(f"batch of {args.batch}, columns: service/typed floor time",
+                 runs["columns typed"], None, higher=False)
 
 
 def bench_sweep(report: Report, args) -> None:

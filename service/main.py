@@ -17,6 +17,9 @@ from service.settings import Settings
 
 __all__ = ["create_app", "app"]
 
+#: Garbage-collector thresholds while serving (generation 0, 1, 2).
+GC_THRESHOLDS = (50_000, 20, 100)
+
 #: The resource modules, each with its ``router``, in the order routes are matched.
 RESOURCES = (steady_state, sweeps, dynamics, presets, paper, operations)
 
@@ -75,8 +78,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         # Everything loaded at start-up lives as long as the process: keep it out of
-        # the garbage collector's scans, so that collections stay cheap per request.
+        # the garbage collector's scans, and collect less often than the default of
+        # every 700 allocations: requests allocate much and make almost no cycles, so
+        # this costs little memory and saves 10-30 % of a large batch (see bench/).
         gc.freeze()
+        gc.set_threshold(*GC_THRESHOLDS)
         app.state.ready = True
         yield
         app.state.ready = False

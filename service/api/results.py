@@ -10,9 +10,12 @@ from __future__ import annotations
 
 import math
 
+import orjson
+
 from service.lazy import numpy as np
 
-__all__ = ["OUTPUTS", "NULLABLE", "response_tree", "output_columns", "steady_state_response"]
+__all__ = ["OUTPUTS", "NULLABLE", "response_tree", "output_columns", "steady_state_response",
+           "steady_state_responses_json"]
 
 _DEG = 180.0 / math.pi
 
@@ -61,17 +64,28 @@ def _flatten(tree: dict, prefix: str = "") -> dict:
     return flat
 
 
-def _outputs() -> tuple[str, ...]:
-    keys = ("front_force", "rear_force", "front_derivative", "rear_derivative", "pitch",
-            "bounce", "theta0", "theta1", "theta2", "front_effectiveness",
-            "rear_effectiveness", "front_vertical_force", "rear_vertical_force",
-            "front_deflection", "rear_deflection", "front_anti_percent", "rear_anti_percent")
-    sample = dict.fromkeys(keys, 1.0)
-    return tuple(_flatten(response_tree(sample, sample)))
-
+_KEYS = ("front_force", "rear_force", "front_derivative", "rear_derivative", "pitch",
+         "bounce", "theta0", "theta1", "theta2", "front_effectiveness",
+         "rear_effectiveness", "front_vertical_force", "rear_vertical_force",
+         "front_deflection", "rear_deflection", "front_anti_percent", "rear_anti_percent")
+_SAMPLE = dict.fromkeys(_KEYS, 1.0)
 
 #: Every output quantity, by dotted response path, in response order.
-OUTPUTS = _outputs()
+OUTPUTS = tuple(_flatten(response_tree(_SAMPLE, _SAMPLE)))
+
+
+def _template() -> bytes:
+    """The JSON of one response with a ``%b`` in place of each number, in OUTPUTS order."""
+    marker = "\u0000"
+    tree = response_tree(_SAMPLE, _SAMPLE)
+
+    def mark(node):
+        return {k: mark(v) if isinstance(v, dict) else marker for k, v in node.items()}
+
+    return orjson.dumps(mark(tree)).replace(orjson.dumps(marker), b"%b")
+
+
+_TEMPLATE = _template()
 
 #: Outputs that are null where undefined (theta0 = 0, or Fx = 0), as (group, key).
 NULLABLE = (("effectiveness", "front_percent"), ("effectiveness", "rear_percent"),
@@ -99,3 +113,21 @@ def steady_state_response(inputs: dict, result: dict) -> dict:
         if math.isnan(body[group][key]):
             body[group][key] = None
     return body
+
+
+def steady_state_responses_json(inputs: dict, result: dict, size: int) -> bytes:
+    """``{"results": [...]}`` for column arrays of ``size`` points, as JSON bytes.
+
+    The numbers of all points are written at once by orjson (as a 2-D array, NaN as
+    null) and spliced into the one-response template: no dicts per point.
+    """
+    if size == 0:
+        return b'{"results":[]}'
+    columns = output_columns(inputs, result, size=size)
+    table = np.ascontiguousarray(np.column_stack(list(columns.values())))
+    tokens = orjson.dumps(table, option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].replace(
+        b"],[", b",").split(b",")
+    width = len(columns)
+    template = _TEMPLATE
+    items = [template % tuple(tokens[i:i + width]) for i in range(0, len(tokens), width)]
+    return b'{"results":[' + b",".join(items) + b"]}"

@@ -18,7 +18,7 @@ from .columns import array_leaves, evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response
 from .openapi import operation_id, json_body, problems, returns
 from .problems import ProblemError, model_error
-from .results import output_columns, steady_state_response
+from .results import output_columns, steady_state_response, steady_state_responses_json
 
 router = APIRouter(prefix="/v1", tags=["steady state"],
                    generate_unique_id_function=operation_id)
@@ -44,12 +44,15 @@ async def steady_state_single(request: Request) -> Response:
     return _json(steady_state_response(inputs, steady_state(**inputs)))
 
 
-def _one(item: SteadyStateRequest, index: int) -> dict:
-    try:
-        inputs = steady_state_inputs(item.model_dump(exclude_none=True))
-        return steady_state_response(inputs, steady_state(**inputs))
-    except ModelInputError as exc:
-        raise model_error(exc, prefix=("items", index)) from None
+def _batch_inputs(items: list[dict]) -> dict[str, np.ndarray]:
+    """The model's parameters of every item, as columns (errors name the item)."""
+    rows = []
+    for index, item in enumerate(items):
+        try:
+            rows.append(steady_state_inputs(item))
+        except ModelInputError as exc:
+            raise model_error(exc, prefix=("items", index)) from None
+    return {key: np.array([row[key] for row in rows], dtype=float) for key in rows[0]}
 
 
 @router.post(
@@ -64,9 +67,15 @@ async def steady_state_batch(request: Request) -> Response:
     limit = request.app.state.settings.batch_max_items
     if len(body.items) > limit:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
-    # One point at a time on floats: at a few microseconds a point this is cheaper than
-    # gathering columns for numpy and scattering them back into objects (measured).
-    return _json({"results": [_one(item, i) for i, item in enumerate(body.items)]})
+    if not body.items:
+        return _json({"results": []})
+    inputs = _batch_inputs(body.model_dump(exclude_none=True)["items"])
+    try:
+        result = steady_state(**inputs)
+    except ModelInputError as exc:
+        raise model_error(exc, prefix=("items", exc.index or 0)) from None
+    return Response(steady_state_responses_json(inputs, result, len(body.items)),
+                    media_type="application/json")
 
 
 def _rows(columns: dict[str, np.ndarray], limit: int) -> int:
