@@ -57,18 +57,22 @@ def test_sigterm_drains_then_finishes_in_flight_requests():
         process.send_signal(signal.SIGTERM)
         time.sleep(0.2)
         draining = httpx.get(url + "/readyz", timeout=10)
-        assert draining.status_code == 503               # still serving, not ready
-        assert httpx.get(url + "/healthz", timeout=10).status_code == 200
+        healthy = httpx.get(url + "/healthz", timeout=10)
         worker.join(timeout=60)
-        assert result.get("status") == 200 and result["size"] > 100_000_000
         # uvicorn ends by re-raising the signal it caught, once shutdown is complete
-        assert process.wait(timeout=30) in (0, -signal.SIGTERM)
+        code = process.wait(timeout=30)
     finally:
         if process.poll() is None:
             process.kill()
-        out, _ = process.communicate(timeout=10)
+        out, err = process.communicate(timeout=10)
+    context = f"exit {process.returncode}; result {result}; stderr: {err[-3000:]}"
+    assert draining.status_code == 503, context          # still serving, not ready
+    assert healthy.status_code == 200, context
+    assert result.get("status") == 200 and result["size"] > 100_000_000, context
+    assert code in (0, -signal.SIGTERM), context
     lines = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
     access = [line for line in lines if line.get("logger") == "service.access"]
-    assert any(line["route"] == "/v1/sweeps" and line["status"] == 200 for line in access)
+    assert any(line["route"] == "/v1/sweeps" and line["status"] == 200 for line in access), (
+        context + out[-3000:])
     assert all({"method", "route", "status", "duration_ms", "request_id"} <= set(line)
                for line in access)
