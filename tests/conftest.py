@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import socket
 import subprocess
@@ -48,13 +49,25 @@ def wait_until_up(url: str, process: subprocess.Popen, timeout: float = 30.0) ->
     raise RuntimeError("server did not answer /healthz in time")
 
 
-@pytest.fixture(scope="session")
-def live_server():
-    """Base URL of `python -m service` serving on a free loopback port."""
-    port = free_port()
+def start_service(port: int, capture: bool = False, **settings) -> subprocess.Popen:
+    """`python -m service` on loopback ``port``, with ``ATTITUDE_*`` settings by keyword.
+
+    ``capture``: keep its output for ``communicate()`` (else it is discarded, so that a
+    long-lived server can never block on a full pipe).
+    """
     env = {**os.environ, "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_PORT": str(port),
-           "ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_DRAIN_SECONDS": "0"}
-    process = subprocess.Popen([sys.executable, "-m", "service"], env=env)
+           "ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_DRAIN_SECONDS": "0",
+           **{f"ATTITUDE_{k.upper()}": str(v) for k, v in settings.items()}}
+    output = subprocess.PIPE if capture else subprocess.DEVNULL
+    return subprocess.Popen([sys.executable, "-m", "service"], env=env, stdout=output,
+                            stderr=output, text=True)
+
+
+@contextlib.contextmanager
+def running_service(**settings):
+    """Base URL of a live `python -m service`, stopped on exit."""
+    port = free_port()
+    process = start_service(port, **settings)
     url = f"http://127.0.0.1:{port}"
     try:
         wait_until_up(url, process)
@@ -62,3 +75,10 @@ def live_server():
     finally:
         process.terminate()
         process.wait(timeout=30)
+
+
+@pytest.fixture(scope="session")
+def live_server():
+    """Base URL of `python -m service` serving on a free loopback port."""
+    with running_service() as url:
+        yield url

@@ -10,8 +10,6 @@ from __future__ import annotations
 import json
 import os
 import pathlib
-import subprocess
-import sys
 
 import pytest
 import schemathesis
@@ -24,7 +22,7 @@ from schemathesis.checks import not_a_server_error
 from service.main import create_app
 from service.settings import Settings
 
-from .conftest import free_port, wait_until_up
+from .conftest import running_service
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 LIMITS = {"sweep_max_points": 2000, "response_max_samples": 2000, "batch_max_items": 50}
@@ -43,19 +41,8 @@ def test_every_operation_in_process(case):
 
 @pytest.fixture(scope="module")
 def small_live_server():
-    port = free_port()
-    env = {**os.environ, "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_PORT": str(port),
-           "ATTITUDE_LOG_LEVEL": "warning", "ATTITUDE_DRAIN_SECONDS": "0",
-           **{f"ATTITUDE_{k.upper()}": str(v) for k, v in LIMITS.items()}}
-    process = subprocess.Popen([sys.executable, "-m", "service"], env=env,
-                               stdout=subprocess.DEVNULL)
-    url = f"http://127.0.0.1:{port}"
-    try:
-        wait_until_up(url, process)
+    with running_service(**LIMITS) as url:
         yield url
-    finally:
-        process.terminate()
-        process.wait(timeout=30)
 
 
 committed = schemathesis.openapi.from_dict(

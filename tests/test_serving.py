@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 import json
-import os
 import signal
-import subprocess
-import sys
 import threading
 import time
 
@@ -16,7 +13,7 @@ from service.model.paper import preset_request
 from service.server import config
 from service.settings import Settings
 
-from .conftest import free_port, wait_until_up
+from .conftest import free_port, start_service, wait_until_up
 
 
 def test_uvicorn_configuration():
@@ -26,16 +23,9 @@ def test_uvicorn_configuration():
     assert cfg.access_log is False          # the service writes its own JSON access log
 
 
-def start(port: int, **env) -> subprocess.Popen:
-    environment = {**os.environ, "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_PORT": str(port),
-                   **{f"ATTITUDE_{k.upper()}": str(v) for k, v in env.items()}}
-    return subprocess.Popen([sys.executable, "-m", "service"], env=environment,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-
-
 def test_sigterm_drains_then_finishes_in_flight_requests():
     port = free_port()
-    process = start(port, drain_seconds=1.5)
+    process = start_service(port, capture=True, drain_seconds=1.5, log_level="info")
     url = f"http://127.0.0.1:{port}"
     try:
         wait_until_up(url, process)
