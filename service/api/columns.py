@@ -7,7 +7,7 @@ from service.lazy import numpy as np
 from service.model import ModelInputError
 from service.model.sweep import evaluate
 
-from .problems import ProblemError, model_error
+from .problems import model_error
 
 __all__ = ["array_leaves", "evaluate_located"]
 

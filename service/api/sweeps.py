@@ -93,10 +93,17 @@ class Sweep:
         return {**self.parameters, **self.outputs}
 
 
+def _axis_length(axis) -> int:
+    return len(axis.values) if axis.values is not None else axis.num
+
+
+def _grid_size(request: SweepRequest) -> int:
+    return math.prod(_axis_length(axis) for axis in request.axes)
+
+
 def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.ndarray], int]:
     base = request.base.model_dump()
-    sizes = [len(a.values) if a.values is not None else a.num for a in request.axes]
-    size = math.prod(sizes)
+    size = _grid_size(request)
     if size > max_points:
         raise _invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
                                  "points per sweep")
@@ -125,10 +132,6 @@ async def _run(function, *args, size: int):
 def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> Response:
     sweep = _compute(request, max_points)
     return columns_response(sweep.size, sweep.columns(), media_type)
-
-
-def _grid_size(request: SweepRequest) -> int:
-    return math.prod(len(a.values) if a.values is not None else a.num for a in request.axes)
 
 
 @router.post(
@@ -162,8 +165,7 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
         raise _invalid(["y"], f"'{request.y}' is not an output; outputs are "
                               f"{', '.join(OUTPUTS)}")
     for index, axis in enumerate(request.axes):
-        count = len(axis.values) if axis.values is not None else axis.num
-        if axis.parameter not in (request.x, request.series) and count != 1:
+        if axis.parameter not in (request.x, request.series) and _axis_length(axis) != 1:
             raise _invalid(["axes", index], f"'{axis.parameter}' is neither x nor series, so "
                                             "it must hold a single value")
     sweep = _compute(request.model_copy(update={"outputs": [request.y]}), max_points)

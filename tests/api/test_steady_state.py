@@ -5,7 +5,6 @@ from __future__ import annotations
 import copy
 import math
 
-import pytest
 from numpy.testing import assert_allclose
 
 from schemas import BatchResponse, SteadyStateResponse
