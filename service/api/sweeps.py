@@ -28,6 +28,8 @@ router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"],
 
 #: Grids larger than this are computed off the event loop.
 THREAD_THRESHOLD = 20_000
+#: The most points one plot draws (more is unreadable, and slow to draw).
+PLOT_MAX_POINTS = 20_000
 
 _EXAMPLE = {
     "paper-grid": {
@@ -164,6 +166,9 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
     if request.y not in OUTPUTS:
         raise _invalid(["y"], f"'{request.y}' is not an output; outputs are "
                               f"{', '.join(OUTPUTS)}")
+    if _grid_size(request) > PLOT_MAX_POINTS:
+        raise _invalid(["axes"], f"a plot draws at most {PLOT_MAX_POINTS} points; this one has "
+                                 f"{_grid_size(request)}")
     for index, axis in enumerate(request.axes):
         if axis.parameter not in (request.x, request.series) and _axis_length(axis) != 1:
             raise _invalid(["axes", index], f"'{axis.parameter}' is neither x nor series, so "

@@ -225,6 +225,8 @@ async def test_plot_png_signature_and_size(client):
     ({"y": "wobble"}, ["y"]),
     ({"series": "longitudinal.force_ratio"}, ["series"]),
     ({"series": None}, ["axes", 1]),
+    ({"axes": [{"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0,
+                "num": 30_000}], "series": None}, ["axes"]),
 ])
 async def test_bad_plots_are_422(client, change, loc):
     response = await client.post("/v1/sweeps/plot", json={**PLOT, **change})
