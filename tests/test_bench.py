@@ -2,13 +2,22 @@
 
 from __future__ import annotations
 
+import os
 import pathlib
+import shutil
 import subprocess
 import sys
+
+import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
+CAN_GET_WRK = shutil.which("wrk") or (os.geteuid() == 0 and shutil.which("apt-get"))
+
+
+@pytest.mark.skipif(not CAN_GET_WRK and os.environ.get("CI") != "true",
+                    reason="wrk is not installed and cannot be (.ci/run installs it)")
 def test_bench_runs_in_tiny_mode():
     run = subprocess.run([sys.executable, "bench/run.py", "--tiny"], cwd=ROOT,
                          capture_output=True, text=True, timeout=300)
