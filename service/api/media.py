@@ -32,17 +32,16 @@ def json_response(body, status_code: int = 200) -> Response:
                     status_code=status_code, media_type="application/json")
 
 
-def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
-    """Columns as CSV with a header row; shortest round-trip floats, empty where NaN.
+#: Rows written per block: large blocks cost more in fresh memory than they save.
+CSV_BLOCK_ROWS = 65_536
+
+
+def _csv_rows(table: np.ndarray) -> bytes:
+    """The rows of a 2-D float array as CSV lines, empty where NaN.
 
     orjson writes the rows as one 2-D JSON array, ``[[..],[..]]``; numpy then turns
     each ``],[`` into a line break on the bytes: no Python loop per row.
     """
-    header = ",".join(columns).encode() + b"\n"
-    size = len(next(iter(columns.values()))) if columns else 0
-    if size == 0:
-        return header
-    table = np.column_stack([np.asarray(v, dtype=float) for v in columns.values()])
     text = orjson.dumps(np.ascontiguousarray(table), option=orjson.OPT_SERIALIZE_NUMPY)
     data = np.frombuffer(text, dtype=np.uint8)[2:-1].copy()   # 'a,b],[c,d]'
     ends = np.flatnonzero(data == ord("]"))                   # one per row
@@ -52,7 +51,17 @@ def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
     rows = data[keep].tobytes()
     if np.isnan(table).any():
         rows = rows.replace(b"null", b"")
-    return header + rows
+    return rows
+
+
+def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
+    """Columns as CSV with a header row; shortest round-trip floats, empty where NaN."""
+    header = ",".join(columns).encode() + b"\n"
+    size = len(next(iter(columns.values()))) if columns else 0
+    arrays = [np.asarray(v, dtype=float) for v in columns.values()]
+    blocks = [_csv_rows(np.column_stack([a[start:start + CSV_BLOCK_ROWS] for a in arrays]))
+              for start in range(0, size, CSV_BLOCK_ROWS)]
+    return header + b"".join(blocks)
 
 
 def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:

@@ -1,0 +1,31 @@
+"""The column encoders: CSV and .npz round-trip the numbers exactly."""
+
+from __future__ import annotations
+
+import csv
+import io
+
+import numpy as np
+
+from service.api.media import CSV_BLOCK_ROWS, csv_bytes, npz_bytes
+
+
+def test_csv_round_trips_across_blocks_with_nan_as_empty():
+    rng = np.random.default_rng(7)
+    size = 2 * CSV_BLOCK_ROWS + 11
+    a = rng.normal(size=size) * 10.0 ** rng.integers(-12, 12, size)
+    b = np.where(rng.random(size) < 0.01, np.nan, rng.random(size))
+    rows = list(csv.reader(io.StringIO(csv_bytes({"a": a, "b": b}).decode())))
+    assert rows[0] == ["a", "b"] and len(rows) == size + 1
+    parsed_a = np.array([float(r[0]) for r in rows[1:]])
+    parsed_b = np.array([float(r[1]) if r[1] else np.nan for r in rows[1:]])
+    assert np.array_equal(parsed_a, a)
+    assert np.array_equal(parsed_b, b, equal_nan=True)
+
+
+def test_npz_round_trips():
+    columns = {"front.deflection": np.linspace(0, 1, 5), "pitch": np.arange(5.0)}
+    with np.load(io.BytesIO(npz_bytes(columns))) as archive:
+        assert set(archive.files) == set(columns)
+        for name, values in columns.items():
+            assert np.array_equal(archive[name], values)
