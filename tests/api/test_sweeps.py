@@ -232,3 +232,58 @@ async def test_bad_plots_are_422(client, change, loc):
     response = await client.post("/v1/sweeps/plot", json={**PLOT, **change})
     assert response.status_code == 422
     assert response.json()["errors"][0]["loc"] == ["body", *loc]
+
+
+async def test_npz_holds_the_same_columns_as_json(client):
+    body = {"base": preset_request("paper-coupled"),
+            "axes": [{"parameter": "longitudinal.force_ratio", "values": [1.0, 1.5]},
+                     {"parameter": "suspension.front.derivative", "values": [-0.5, 0.5]}]}
+    as_json = (await client.post("/v1/sweeps", json=body)).json()["columns"]
+    response = await client.post("/v1/sweeps", json=body,
+                                 headers={"accept": "application/x-npz"})
+    assert response.status_code == 200
+    assert response.headers["content-type"] == "application/x-npz"
+    with np.load(io.BytesIO(response.content)) as archive:
+        assert set(archive.files) == set(as_json)
+        for name, values in as_json.items():
+            expected = np.array([np.nan if v is None else v for v in values])
+            assert np.array_equal(archive[name], expected, equal_nan=True)
+
+
+async def test_column_request_equals_single_requests(client):
+    body = preset_request("paper-coupled")
+    body["longitudinal"]["force_ratio"] = [1.0, 1.5, 1.7]
+    body["suspension"]["rear"]["derivative"] = [0.5, 0.0, -0.5]
+    response = await client.post("/v1/steady-state/columns", json=body)
+    assert response.status_code == 200
+    answer = response.json()
+    assert answer["size"] == 3 and set(answer["columns"]) == set(OUTPUTS)
+    for i, (ratio, rear) in enumerate([(1.0, 0.5), (1.5, 0.0), (1.7, -0.5)]):
+        single = preset_request("paper-coupled")
+        single["longitudinal"]["force_ratio"] = ratio
+        single["suspension"]["rear"]["derivative"] = rear
+        expected = flat((await client.post("/v1/steady-state", json=single)).json())
+        for name, value in expected.items():
+            got = answer["columns"][name][i]
+            assert (got is None) if value is None else math.isclose(got, value, rel_tol=1e-12,
+                                                                   abs_tol=1e-15), name
+
+
+async def test_column_request_errors_name_the_row_and_the_array(client):
+    body = preset_request("paper-coupled")
+    body["suspension"]["coupling_stiffness"] = [0.0, 16000.0, 50000.0]
+    response = await client.post("/v1/steady-state/columns", json=body)
+    assert response.status_code == 422
+    problem = response.json()
+    assert "row 2" in problem["detail"]
+    assert problem["errors"][0]["loc"] == ["body", "suspension", "coupling_stiffness"]
+    body["suspension"]["coupling_stiffness"] = [0.0, 16000.0]
+    body["vehicle"]["a"] = [1.2, 1.2, 1.2]
+    del body["vehicle"]["wheelbase"]
+    response = await client.post("/v1/steady-state/columns", json=body)
+    assert response.status_code == 422
+    assert "one value per row" in response.json()["detail"]
+    body["vehicle"]["a"] = [1.2, -1.0]
+    response = await client.post("/v1/steady-state/columns", json=body)
+    assert response.status_code == 422
+    assert response.json()["errors"][0]["loc"] == ["body", "vehicle", "a", 1]
