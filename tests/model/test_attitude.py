@@ -192,3 +192,19 @@ def test_hundred_percent_anti_at_both_axles_holds_the_body_level(a, b, h, k1, k2
     transfer = abs(fx) * h / L / min(k1, k2)
     assert abs(r["bounce"]) <= 1e-9 * transfer
     assert abs(r["pitch"]) <= 1e-9 * transfer / L
+
+
+@pytest.mark.parametrize("system", ["conventional", "coupled"])
+def test_bounce_is_independent_of_the_distribution_only_without_geometry(system):
+    """Z's geometry term, [(b K2 - a Kc) Fx1 + (a K1 - b Kc) Fx2] X / (L D) for equal
+    derivatives X, depends on the split unless b K2 - a Kc = a K1 - b Kc (not so in
+    Table 1); with X = 0 only the load transfer is left, which depends on Fx alone."""
+    t = TABLE1[system]
+    assert t["b"] * t["rear_stiffness"] - t["a"] * t["coupling_stiffness"] != (
+        t["a"] * t["front_stiffness"] - t["b"] * t["coupling_stiffness"])
+    for x in (-0.5, 0.0, 0.5):
+        bounces = [steady_state(**paper_case(system, r, x, x))["bounce"] for r in (1.0, 1.7)]
+        if x == 0.0:
+            assert bounces[0] == pytest.approx(bounces[1], rel=1e-12)
+        else:
+            assert abs(bounces[0] - bounces[1]) > 1e-3
