@@ -2,13 +2,35 @@
 
 from .problems import ErrorItem, Problem
 from .requests import (
-    Axle, BatchRequest, InstantCentre, Longitudinal, ModalAxle, ModalSuspension,
-    ModesRequest, ResponseRequest, Simulation, SteadyStateRequest, Suspension, Vehicle,
+    Axle,
+    BatchRequest,
+    InstantCentre,
+    Longitudinal,
+    ModalAxle,
+    ModalSuspension,
+    ModesRequest,
+    ResponseRequest,
+    Simulation,
+    SteadyStateRequest,
+    Suspension,
+    Vehicle,
 )
 from .results import (
-    AttitudePair, AxleResult, BatchResponse, Effectiveness, ModeResult, ModesResponse,
-    ModeShape, OptionalAttitudePair, PitchComponents, Preset, Ride, SteadyStateResponse,
-    Study, StudyCase, TimeResponse,
+    AttitudePair,
+    AxleResult,
+    BatchResponse,
+    Effectiveness,
+    ModeResult,
+    ModeShape,
+    ModesResponse,
+    OptionalAttitudePair,
+    PitchComponents,
+    Preset,
+    Ride,
+    SteadyStateResponse,
+    Study,
+    StudyCase,
+    TimeResponse,
 )
 
 __all__ = [

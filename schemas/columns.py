@@ -7,8 +7,8 @@ list[float]`` with the same bounds on each element.
 
 from __future__ import annotations
 
-from functools import lru_cache
 import re
+from functools import lru_cache
 from typing import Annotated, Optional, Union
 
 from pydantic import BaseModel, Discriminator, Field, Tag, create_model

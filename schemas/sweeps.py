@@ -5,7 +5,7 @@ from __future__ import annotations
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 from pydantic.fields import FieldInfo
 
-from .requests import StrictModel, SteadyStateRequest
+from .requests import SteadyStateRequest, StrictModel
 
 __all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse", "field_at",
            "is_number_field"]

@@ -36,7 +36,10 @@ def test_generated_client_against_a_live_server(generated, live_server):
     from attitude_client.api.presets import get_preset, list_presets
     from attitude_client.api.steady_state import steady_state_batch, steady_state_single
     from attitude_client.models import (
-        BatchRequest, Problem, SteadyStateRequest, SteadyStateResponse,
+        BatchRequest,
+        Problem,
+        SteadyStateRequest,
+        SteadyStateResponse,
     )
 
     client = generated.Client(base_url=live_server, raise_on_unexpected_status=True)

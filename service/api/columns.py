@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from service.lazy import numpy as np
-
 from service.model import ModelInputError
 from service.model.sweep import evaluate
 

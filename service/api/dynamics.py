@@ -11,14 +11,18 @@ from starlette.responses import Response
 from schemas import ModesRequest, ModesResponse, ResponseRequest, TimeResponse
 from service.model import steady_state, steady_state_inputs
 from service.model.dynamics import (
-    modes, response_summary, ride_indices, sample_count, time_response,
+    modes,
+    response_summary,
+    ride_indices,
+    sample_count,
+    time_response,
 )
 from service.model.inputs import dynamics_inputs
 from service.model.paper import PRESETS
 
 from .body import read_json
 from .media import PNG, SVG, accepts, json_response
-from .openapi import operation_id, json_body, problems, returns
+from .openapi import json_body, operation_id, problems, returns
 
 router = APIRouter(prefix="/v1", tags=["dynamics"],
                    generate_unique_id_function=operation_id)

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import io
 
-from service.lazy import numpy as np
 import orjson
 from fastapi import Request
 from starlette.responses import Response
+
+from service.lazy import numpy as np
 
 __all__ = ["accepts", "json_response", "csv_bytes", "npz_bytes", "columns_response",
            "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PNG", "SVG", "JSON"]

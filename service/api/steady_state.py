@@ -1,8 +1,7 @@
-"""``POST /v1/steady-state`` and ``POST /v1/steady-state/batch``."""
+"""``POST /v1/steady-state``, its batch form and its column form."""
 
 from __future__ import annotations
 
-from service.lazy import numpy as np
 import orjson
 from fastapi import APIRouter, Request
 from starlette.responses import Response
@@ -10,13 +9,14 @@ from starlette.responses import Response
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
 from schemas.columns import ColumnsRequest
 from schemas.sweeps import SweepResponse
+from service.lazy import numpy as np
 from service.model import ModelInputError, steady_state, steady_state_inputs
 from service.model.paper import PRESETS
 
 from .body import read_json
 from .columns import array_leaves, evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response
-from .openapi import operation_id, json_body, problems, returns
+from .openapi import json_body, operation_id, problems, returns
 from .problems import ProblemError, model_error
 from .results import output_columns, steady_state_response, steady_state_responses_json
 

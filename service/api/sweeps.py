@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from service.lazy import numpy as np
 from annotated_types import Ge, Gt, Le, Lt
 from anyio import to_thread
 from fastapi import APIRouter, Request
@@ -13,13 +12,14 @@ from starlette.responses import Response
 
 from schemas import SteadyStateRequest
 from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse, field_at, is_number_field
+from service.lazy import numpy as np
 from service.model.paper import PRESETS
 from service.model.sweep import axis_values, first_out_of_bounds, grid
 
 from .body import read_json
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
-from .openapi import operation_id, json_body, problems, returns
+from .openapi import json_body, operation_id, problems, returns
 from .problems import ProblemError
 from .results import OUTPUTS, output_columns
 

@@ -10,13 +10,12 @@ array form, so that they hold for every point of a sweep as well.
 
 from __future__ import annotations
 
-
 from .attitude import (
     STANDARD_GRAVITY,
     ModelInputError,
-    first_true_index,
     axle_forces,
     check_suspension,
+    first_true_index,
     longitudinal_force,
 )
 from .geometry import OUTBOARD, derivative_from_svic

@@ -12,7 +12,10 @@ from numpy.testing import assert_allclose
 
 from service.model import ModelInputError, steady_state, steady_state_inputs
 from service.model.attitude import (
-    axle_forces, check_suspension, longitudinal_force, solve_stiffness_system,
+    axle_forces,
+    check_suspension,
+    longitudinal_force,
+    solve_stiffness_system,
 )
 from service.model.paper import TABLE1, preset_request, study_grid
 
