@@ -3,14 +3,15 @@
 from __future__ import annotations
 
 import io
+from collections.abc import Iterator
 
 import orjson
 from fastapi import Request
-from starlette.responses import Response
+from starlette.responses import Response, StreamingResponse
 
 from service.lazy import numpy as np
 
-__all__ = ["accepts", "json_response", "csv_bytes", "npz_bytes", "columns_response",
+__all__ = ["accepts", "json_response", "csv_blocks", "csv_bytes", "npz_bytes", "columns_response",
            "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PNG", "SVG", "JSON"]
 
 JSON = "application/json"
@@ -55,14 +56,19 @@ def _csv_rows(table: np.ndarray) -> bytes:
     return rows
 
 
-def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
-    """Columns as CSV with a header row; shortest round-trip floats, empty where NaN."""
-    header = ",".join(columns).encode() + b"\n"
+def csv_blocks(columns: dict[str, np.ndarray]) -> Iterator[bytes]:
+    """Columns as CSV, block by block: the header row, then up to CSV_BLOCK_ROWS rows
+    at a time. Shortest round-trip floats, empty where NaN."""
+    yield ",".join(columns).encode() + b"\n"
     size = len(next(iter(columns.values()))) if columns else 0
     arrays = [np.asarray(v, dtype=float) for v in columns.values()]
-    blocks = [_csv_rows(np.column_stack([a[start:start + CSV_BLOCK_ROWS] for a in arrays]))
-              for start in range(0, size, CSV_BLOCK_ROWS)]
-    return header + b"".join(blocks)
+    for start in range(0, size, CSV_BLOCK_ROWS):
+        yield _csv_rows(np.column_stack([a[start:start + CSV_BLOCK_ROWS] for a in arrays]))
+
+
+def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
+    """The whole of :func:`csv_blocks` as one bytes object."""
+    return b"".join(csv_blocks(columns))
 
 
 def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
@@ -87,8 +93,8 @@ def column_media_type(request: Request) -> str:
 
 def columns_response(size: int, columns: dict[str, np.ndarray], media_type: str) -> Response:
     """``{"size", "columns"}`` as JSON, or the columns as CSV or NPZ."""
-    if media_type == CSV:
-        return Response(csv_bytes(columns), media_type=CSV)
+    if media_type == CSV:     # streamed: a big grid's CSV is never whole in memory
+        return StreamingResponse(csv_blocks(columns), media_type=CSV)
     if media_type == NPZ:
         return Response(npz_bytes(columns), media_type=NPZ)
     return json_response({"size": size, "columns": columns})
