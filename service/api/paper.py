@@ -13,7 +13,7 @@ from service.model.paper import STUDY_ASSUMPTIONS, study
 
 from .media import PNG, SVG, accepts, json_response
 from .openapi import operation_id, path_parameter, problems, returns
-from .problems import ProblemError
+from .problems import ProblemError, invalid
 
 router = APIRouter(prefix="/v1/paper", tags=["paper"],
                    generate_unique_id_function=operation_id)
@@ -52,9 +52,8 @@ async def paper_figure(request: Request) -> Response:
     try:
         number = int(text)
     except ValueError:
-        raise ProblemError(422, f"number: '{text}' is not an integer", [
-            {"loc": ["path", "number"], "msg": "Input should be a valid integer",
-             "type": "int_parsing"}]) from None
+        raise invalid(["number"], f"'{text}' is not an integer", type="int_parsing",
+                      where="path") from None
     if not FIRST <= number <= LAST:
         raise ProblemError(404, f"the paper has Figures {FIRST} to {LAST}; no Figure {number}")
     fmt = "png" if accepts(request, PNG) else "svg"

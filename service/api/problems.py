@@ -21,7 +21,7 @@ from service.model import ModelInputError
 
 from .openapi import PROBLEM_MEDIA_TYPE
 
-__all__ = ["ProblemError", "too_large", "problem_response", "install", "model_error"]
+__all__ = ["ProblemError", "too_large", "problem_response", "install", "invalid", "model_error"]
 
 log = logging.getLogger("service.errors")
 
@@ -61,16 +61,21 @@ def _loc(loc: Iterable) -> list:
 
 def _summary(errors: list[dict]) -> str:
     first = errors[0]
-    where = ".".join(str(p) for p in first["loc"][1:]) or "body"
+    where = ".".join(str(p) for p in first["loc"][1:]) or first["loc"][0]
     more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
     return f"{where}: {first['msg']}{more}"
 
 
+def invalid(loc: Iterable, msg: str, type: str = "value_error", where: str = "body",
+            detail: str | None = None) -> ProblemError:
+    """A 422 for one invalid input at ``loc`` within ``where`` ("body", "path")."""
+    errors = [{"loc": _loc((where, *loc)), "msg": msg, "type": type}]
+    return ProblemError(422, detail or _summary(errors), errors)
+
+
 def model_error(exc: ModelInputError, prefix: tuple = ()) -> ProblemError:
     """The 422 of a physics-domain error, located in the request body."""
-    loc = _loc(("body", *prefix, *exc.loc))
-    errors = [{"loc": loc, "msg": str(exc), "type": "value_error"}]
-    return ProblemError(422, _summary(errors), errors)
+    return invalid((*prefix, *exc.loc), str(exc))
 
 
 async def _on_validation(request: Request, exc: RequestValidationError) -> Response:

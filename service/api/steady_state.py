@@ -17,7 +17,7 @@ from .body import read_json
 from .columns import array_leaves, evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response
 from .openapi import json_body, operation_id, problems, returns
-from .problems import ProblemError, model_error
+from .problems import ProblemError, invalid, model_error
 from .results import output_columns, steady_state_response, steady_state_responses_json
 
 router = APIRouter(prefix="/v1", tags=["steady state"],
@@ -83,11 +83,9 @@ def _rows(columns: dict[str, np.ndarray], limit: int) -> int:
     size = max(sizes.values(), default=1)
     for path, length in sizes.items():
         if length != size:
-            loc = ["body", *path.split(".")]
-            raise ProblemError(422, f"{path}: {length} values, but other columns have {size}; "
-                                    "every array must have one value per row",
-                               [{"loc": loc, "msg": f"expected {size} values", "type":
-                                 "value_error"}])
+            raise invalid(path.split("."), f"expected {size} values",
+                          detail=f"{path}: {length} values, but other columns have {size}; "
+                                 "every array must have one value per row")
     if size > limit:
         raise ProblemError(413, f"a column request holds at most {limit} rows; got {size}")
     return size

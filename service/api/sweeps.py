@@ -20,7 +20,7 @@ from .body import read_json
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
 from .openapi import json_body, operation_id, problems, returns
-from .problems import ProblemError
+from .problems import invalid
 from .results import OUTPUTS, output_columns
 
 router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"],
@@ -44,12 +44,6 @@ _BOUNDS = {Gt: "gt", Ge: "ge", Lt: "lt", Le: "le"}
 _WORDS = {"gt": "greater than", "ge": "at least", "lt": "less than", "le": "at most"}
 
 
-def _invalid(loc: list, msg: str) -> ProblemError:
-    where = ".".join(str(p) for p in loc)
-    return ProblemError(422, f"{where}: {msg}", [{"loc": ["body", *loc], "msg": msg,
-                                                  "type": "value_error"}])
-
-
 def _lookup(body: dict, path: str):
     node = body
     for key in path.split("."):
@@ -65,11 +59,11 @@ def _axis(base: dict, index: int, axis) -> np.ndarray:
     try:
         field = field_at(SteadyStateRequest, path)
     except KeyError:
-        raise _invalid(loc, f"'{path}' is not a field of the steady-state request") from None
+        raise invalid(loc, f"'{path}' is not a field of the steady-state request") from None
     if not is_number_field(field):
-        raise _invalid(loc, f"'{path}' is not a numeric field")
+        raise invalid(loc, f"'{path}' is not a numeric field")
     if _lookup(base, path) is None:
-        raise _invalid(loc, f"'{path}' is not set in the base request; set it there to "
+        raise invalid(loc, f"'{path}' is not set in the base request; set it there to "
                             "sweep it")
     values = axis_values(axis.values, axis.start, axis.stop, axis.num)
     bounds = {_BOUNDS[type(m)]: getattr(m, _BOUNDS[type(m)]) for m in field.metadata
@@ -77,7 +71,7 @@ def _axis(base: dict, index: int, axis) -> np.ndarray:
     bad = first_out_of_bounds(values, **bounds)
     if bad is not None:
         limits = " and ".join(f"{_WORDS[k]} {v:g}" for k, v in bounds.items())
-        raise _invalid(["axes", index, "values" if axis.values is not None else "start"],
+        raise invalid(["axes", index, "values" if axis.values is not None else "start"],
                        f"value {values[bad]:g} at position {bad} is out of range for "
                        f"'{path}': it must be {limits}")
     return values
@@ -107,11 +101,11 @@ def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.nd
     base = request.base.model_dump()
     size = _grid_size(request)
     if size > max_points:
-        raise _invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
+        raise invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
                                  "points per sweep")
     for name in request.outputs or ():
         if name not in OUTPUTS:
-            raise _invalid(["outputs"], f"'{name}' is not an output; outputs are "
+            raise invalid(["outputs"], f"'{name}' is not an output; outputs are "
                                         f"{', '.join(OUTPUTS)}")
     axes = [_axis(base, i, axis) for i, axis in enumerate(request.axes)]
     columns = dict(zip((a.parameter for a in request.axes), grid(axes)))
@@ -159,19 +153,19 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
 
     parameters = [axis.parameter for axis in request.axes]
     if request.x not in parameters:
-        raise _invalid(["x"], f"'{request.x}' is not one of the axes: {', '.join(parameters)}")
+        raise invalid(["x"], f"'{request.x}' is not one of the axes: {', '.join(parameters)}")
     if request.series is not None and (request.series not in parameters
                                        or request.series == request.x):
-        raise _invalid(["series"], f"'{request.series}' must be another of the axes")
+        raise invalid(["series"], f"'{request.series}' must be another of the axes")
     if request.y not in OUTPUTS:
-        raise _invalid(["y"], f"'{request.y}' is not an output; outputs are "
+        raise invalid(["y"], f"'{request.y}' is not an output; outputs are "
                               f"{', '.join(OUTPUTS)}")
     if _grid_size(request) > PLOT_MAX_POINTS:
-        raise _invalid(["axes"], f"a plot draws at most {PLOT_MAX_POINTS} points; this one has "
+        raise invalid(["axes"], f"a plot draws at most {PLOT_MAX_POINTS} points; this one has "
                                  f"{_grid_size(request)}")
     for index, axis in enumerate(request.axes):
         if axis.parameter not in (request.x, request.series) and _axis_length(axis) != 1:
-            raise _invalid(["axes", index], f"'{axis.parameter}' is neither x nor series, so "
+            raise invalid(["axes", index], f"'{axis.parameter}' is neither x nor series, so "
                                             "it must hold a single value")
     sweep = _compute(request.model_copy(update={"outputs": [request.y]}), max_points)
     image = plot_sweep(sweep.parameters, sweep.outputs[request.y], x=request.x, y=request.y,
