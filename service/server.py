@@ -5,16 +5,20 @@ On SIGTERM the server first drains: ``/readyz`` answers 503 for
 sending new ones; then uvicorn's graceful shutdown lets in-flight requests finish
 (at most ``graceful_shutdown_seconds``) and the process exits. A second signal, or
 SIGINT (Ctrl-C), skips the drain.
+
+With more than one worker, this process binds the socket, starts the workers
+(each a draining server on the shared socket), passes SIGTERM and SIGINT on to them
+and exits when they all have, with a non-zero status if any of them failed.
 """
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 import signal
 import threading
 
 import uvicorn
-from uvicorn.supervisors import Multiprocess
-
 from service.logs import configure_logging
 from service.settings import Settings
 
@@ -58,13 +62,36 @@ def config(settings: Settings) -> uvicorn.Config:
     )
 
 
+def _worker(sockets) -> None:
+    """One worker process: a draining server on the shared socket."""
+    settings = Settings()
+    configure_logging(settings.log_level)
+    DrainingServer(config(settings), settings.drain_seconds).run(sockets=sockets)
+
+
+def _serve_workers(settings: Settings) -> int:
+    sockets = [config(settings).bind_socket()]
+    context = multiprocessing.get_context("spawn")
+    workers = [context.Process(target=_worker, args=(sockets,)) for _ in range(settings.workers)]
+    for worker in workers:
+        worker.start()
+
+    def pass_on(sig, frame) -> None:
+        for worker in workers:
+            if worker.is_alive():
+                os.kill(worker.pid, signal.SIGTERM)
+
+    signal.signal(signal.SIGTERM, pass_on)
+    signal.signal(signal.SIGINT, pass_on)
+    for worker in workers:
+        worker.join()
+    return 0 if all(w.exitcode in (0, -signal.SIGTERM) for w in workers) else 1
+
+
 def serve(settings: Settings | None = None) -> None:
     """Serve the API until stopped (what ``python -m service`` does)."""
     settings = settings or Settings()
     configure_logging(settings.log_level)
-    cfg = config(settings)
-    server = DrainingServer(cfg, settings.drain_seconds)
     if settings.workers > 1:
-        Multiprocess(cfg, target=server.run, sockets=[cfg.bind_socket()]).run()
-    else:
-        server.run()
+        raise SystemExit(_serve_workers(settings))
+    DrainingServer(config(settings), settings.drain_seconds).run()

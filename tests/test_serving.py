@@ -66,3 +66,20 @@ def test_sigterm_drains_then_finishes_in_flight_requests():
         context + out[-3000:])
     assert all({"method", "route", "status", "duration_ms", "request_id"} <= set(line)
                for line in access)
+
+
+def test_several_workers_drain_and_exit_together():
+    port = free_port()
+    process = start_service(port, workers=2, drain_seconds=1.0)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        wait_until_up(url, process)
+        assert all(httpx.get(url + "/readyz").status_code == 200 for _ in range(4))
+        process.send_signal(signal.SIGTERM)
+        time.sleep(0.3)
+        assert {httpx.get(url + "/readyz").status_code for _ in range(4)} == {503}
+        assert process.wait(timeout=30) == 0
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait(timeout=10)
