@@ -27,5 +27,10 @@ openapi: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/run.py
 
+lint: $(STAMP)
+	$(BIN)/ruff check --select F,E9,I service schemas tests bench scripts
+	$(BIN)/hadolint Dockerfile
+	$(BIN)/kubernetes-validate --strict --quiet deploy/*.yaml
+
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis
