@@ -19,6 +19,7 @@ import signal
 import threading
 
 import uvicorn
+
 from service.logs import configure_logging
 from service.settings import Settings
 
