@@ -1,10 +1,11 @@
 """numpy, loaded on first use rather than at import (stdlib ``importlib.util.LazyLoader``).
 
-The scalar path of a single request needs no numpy until its first array; loading
-numpy when the service's modules are imported would add about a sixth to start-up
-(see bench/). ``from service.lazy import numpy as np`` gives a module that loads
-itself the first time one of its attributes is used. Plotting and scipy, which load
-on first use too, import numpy normally; by then it is the same module.
+Importing the service's modules (for a tool, a test, a generated document) then
+costs no numpy, about a sixth of the import time (see bench/). ``from service.lazy
+import numpy as np`` gives a module that loads itself the first time one of its
+attributes is used. The server loads it in its start-up, before it reports ready
+(Python 3.11's lazy loading is not safe against two threads using the module first
+at once). Plotting and scipy import numpy normally; by then it is the same module.
 """
 
 from __future__ import annotations

@@ -13,6 +13,7 @@ from service.api import dynamics, operations, paper, presets, problems, steady_s
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.telemetry import Metrics, Telemetry
+from service.lazy import numpy as np
 from service.settings import Settings
 
 __all__ = ["create_app", "app"]
@@ -81,6 +82,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         # the garbage collector's scans, and collect less often than the default of
         # every 700 allocations: requests allocate much and make almost no cycles, so
         # this costs little memory and saves 10-30 % of a large batch (see bench/).
+        # numpy is loaded on first use (service/lazy.py); a server loads it here, once,
+        # before it reports ready: Python 3.11's lazy loading is not thread-safe, and
+        # the first request should not pay for it.
+        np.ndarray  # noqa: B018
         gc.freeze()
         gc.set_threshold(*GC_THRESHOLDS)
         app.state.ready = True
