@@ -110,6 +110,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     app.state.settings = settings
     app.state.ready = False
+    app.state.draining = False
     app.state.metrics = Metrics()
     problems.install(app)
     if settings.cors_origins:

@@ -31,7 +31,8 @@ APP = "service.main:app"
 def _mark_draining() -> None:
     import service.main
 
-    service.main.app.state.ready = False
+    # a flag of its own: a SIGTERM may come while start-up is still to set ``ready``
+    service.main.app.state.draining = True
 
 
 class DrainingServer(uvicorn.Server):

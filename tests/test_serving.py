@@ -23,9 +23,21 @@ def test_uvicorn_configuration():
     assert cfg.access_log is False          # the service writes its own JSON access log
 
 
+def readiness_after_signal(url: str, within: float, consecutive: int = 4) -> int:
+    """Poll /readyz until it answers 503 ``consecutive`` times in a row (or ``within``
+    seconds pass); the last status seen. Signals take a moment to reach a busy worker."""
+    deadline = time.monotonic() + within
+    streak, status = 0, None
+    while time.monotonic() < deadline and streak < consecutive:
+        status = httpx.get(url + "/readyz", timeout=10).status_code
+        streak = streak + 1 if status == 503 else 0
+        time.sleep(0.02)
+    return status if streak >= consecutive else 200
+
+
 def test_sigterm_drains_then_finishes_in_flight_requests():
     port = free_port()
-    process = start_service(port, capture=True, drain_seconds=1.5, log_level="info")
+    process = start_service(port, capture=True, drain_seconds=3, log_level="info")
     url = f"http://127.0.0.1:{port}"
     try:
         wait_until_up(url, process)
@@ -45,8 +57,7 @@ def test_sigterm_drains_then_finishes_in_flight_requests():
         worker.start()
         time.sleep(0.3)                                  # the sweep is under way
         process.send_signal(signal.SIGTERM)
-        time.sleep(0.2)
-        draining = httpx.get(url + "/readyz", timeout=10)
+        draining = readiness_after_signal(url, within=2.0)
         healthy = httpx.get(url + "/healthz", timeout=10)
         worker.join(timeout=60)
         # uvicorn ends by re-raising the signal it caught, once shutdown is complete
@@ -56,7 +67,7 @@ def test_sigterm_drains_then_finishes_in_flight_requests():
             process.kill()
         out, err = process.communicate(timeout=10)
     context = f"exit {process.returncode}; result {result}; stderr: {err[-3000:]}"
-    assert draining.status_code == 503, context          # still serving, not ready
+    assert draining == 503, context                      # still serving, not ready
     assert healthy.status_code == 200, context
     assert result.get("status") == 200 and result["size"] > 100_000_000, context
     assert code in (0, -signal.SIGTERM), context
@@ -70,14 +81,17 @@ def test_sigterm_drains_then_finishes_in_flight_requests():
 
 def test_several_workers_drain_and_exit_together():
     port = free_port()
-    process = start_service(port, workers=2, drain_seconds=1.0)
+    process = start_service(port, workers=2, drain_seconds=3)
     url = f"http://127.0.0.1:{port}"
     try:
         wait_until_up(url, process)
-        assert all(httpx.get(url + "/readyz").status_code == 200 for _ in range(4))
+        ready = 0
+        deadline = time.monotonic() + 20
+        while ready < 10 and time.monotonic() < deadline:      # both workers up, likely
+            ready = ready + 1 if httpx.get(url + "/readyz").status_code == 200 else 0
+        assert ready == 10
         process.send_signal(signal.SIGTERM)
-        time.sleep(0.3)
-        assert {httpx.get(url + "/readyz").status_code for _ in range(4)} == {503}
+        assert readiness_after_signal(url, within=2.0, consecutive=8) == 503
         assert process.wait(timeout=30) == 0
     finally:
         if process.poll() is None:

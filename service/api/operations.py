@@ -30,7 +30,8 @@ async def healthz() -> JSONResponse:
 @router.get("/readyz", summary="Readiness probe")
 async def readyz(request: Request) -> JSONResponse:
     """200 when ready; 503 while starting or draining after SIGTERM."""
-    if request.app.state.ready:
+    state = request.app.state
+    if state.ready and not state.draining:
         return JSONResponse({"status": "ready"})
     return JSONResponse({"status": "unavailable"}, status_code=503)
 

@@ -110,3 +110,12 @@ async def test_docs_pages_load_nothing_from_outside(client, path):
     for source in sources:
         asset = await client.get(source)
         assert asset.status_code == 200, source
+
+
+async def test_readyz_stays_503_once_draining_even_if_start_up_ends_after(make_app):
+    app = make_app()
+    app.state.draining = True                       # SIGTERM came during start-up
+    async with app.router.lifespan_context(app):
+        async with client_for(app) as c:
+            assert (await c.get("/readyz")).status_code == 503
+            assert (await c.get("/healthz")).status_code == 200
