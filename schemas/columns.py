@@ -14,6 +14,7 @@ from typing import Annotated, Optional, Union
 from pydantic import BaseModel, Discriminator, Field, Tag, create_model
 from pydantic.fields import FieldInfo
 
+from .fields import is_number_field, is_optional, nested_model
 from .requests import SteadyStateRequest
 
 __all__ = ["columnar", "ColumnsRequest", "UNION_TAGS"]
@@ -27,19 +28,12 @@ def _kind(value) -> str:
     return "<array>" if isinstance(value, list) else "<number>"
 
 
-def _nested_model(annotation):
-    args = getattr(annotation, "__args__", None) or (annotation,)
-    models = [a for a in args if isinstance(a, type) and issubclass(a, BaseModel)]
-    return models[0] if models else None
-
-
 def _column_field(field: FieldInfo):
-    args = getattr(field.annotation, "__args__", None) or (field.annotation,)
     element = Annotated[(float, *field.metadata)] if field.metadata else float
     column = Annotated[list[element], Field(min_length=1)]
     annotation = Annotated[Union[Annotated[element, Tag("<number>")],
                                  Annotated[column, Tag("<array>")]], Discriminator(_kind)]
-    if type(None) in args:
+    if is_optional(field):
         annotation = Optional[annotation]
     text = field.description or ""
     unit = _UNIT.search(text)
@@ -54,14 +48,13 @@ def columnar(model: type[BaseModel]) -> type[BaseModel]:
     """The column form of ``model`` (cached: one class per model)."""
     fields = {}
     for name, field in model.model_fields.items():
-        nested = _nested_model(field.annotation)
+        nested = nested_model(field)
         if nested is not None:
             inner = columnar(nested)
-            args = getattr(field.annotation, "__args__", None) or ()
-            annotation = inner | None if type(None) in args else inner
+            annotation = inner | None if is_optional(field) else inner
             default = ... if field.is_required() else field.default
             fields[name] = (annotation, Field(default, description=field.description))
-        elif float in (getattr(field.annotation, "__args__", None) or (field.annotation,)):
+        elif is_number_field(field):
             fields[name] = _column_field(field)
     return create_model(f"Columns{model.__name__}", __base__=model, __doc__=(
         f"{model.__doc__ or model.__name__} Column form: numbers may be arrays."), **fields)

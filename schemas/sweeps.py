@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
-from pydantic.fields import FieldInfo
 
 from .requests import SteadyStateRequest, StrictModel
 
-__all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse", "field_at",
-           "is_number_field"]
+__all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse"]
 
 
 class Axis(StrictModel):
@@ -70,26 +68,3 @@ class SweepResponse(BaseModel):
     columns: dict[str, list[float | None]] = Field(
         description="One array per swept parameter (by its path) and per output (by its "
                     "dotted response path); null where an output is undefined")
-
-
-def field_at(model: type[BaseModel], path: str) -> FieldInfo:
-    """The field of ``model`` at dotted ``path`` (KeyError if there is none)."""
-    *parents, last = path.split(".")
-    for name in parents:
-        field = model.model_fields[name]
-        nested = [t for t in _types(field.annotation) if isinstance(t, type)
-                  and issubclass(t, BaseModel)]
-        if not nested:
-            raise KeyError(path)
-        model = nested[0]
-    return model.model_fields[last]
-
-
-def _types(annotation) -> list:
-    args = getattr(annotation, "__args__", None)
-    return list(args) if args else [annotation]
-
-
-def is_number_field(field: FieldInfo) -> bool:
-    """Whether the field holds a float (possibly optional)."""
-    return float in _types(field.annotation)

@@ -11,7 +11,8 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import SteadyStateRequest
-from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse, field_at, is_number_field
+from schemas.fields import field_at, is_number_field
+from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse
 from service.lazy import numpy as np
 from service.model.paper import PRESETS
 from service.model.sweep import axis_values, first_out_of_bounds, grid

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 from schemas import SteadyStateRequest, SteadyStateResponse
-from schemas.sweeps import field_at
+from schemas.fields import field_at
 
 _UNIT = re.compile(r"\[([^\]]+)\]\s*$")
 
