@@ -116,13 +116,11 @@ def steady_state_response(inputs: dict, result: dict) -> dict:
 
 
 def steady_state_responses_json(inputs: dict, result: dict, size: int) -> bytes:
-    """``{"results": [...]}`` for column arrays of ``size`` points, as JSON bytes.
+    """``{"results": [...]}`` for column arrays of ``size`` (> 0) points, as JSON bytes.
 
     The numbers of all points are written at once by orjson (as a 2-D array, NaN as
     null) and spliced into the one-response template: no dicts per point.
     """
-    if size == 0:
-        return b'{"results":[]}'
     columns = output_columns(inputs, result, size=size)
     table = np.ascontiguousarray(np.column_stack(list(columns.values())))
     tokens = orjson.dumps(table, option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].replace(

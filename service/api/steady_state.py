@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import orjson
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -15,7 +14,7 @@ from service.model.paper import PRESETS
 
 from .body import read_json
 from .columns import array_leaves, evaluate_located
-from .media import COLUMN_MEDIA, column_media_type, columns_response
+from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
 from .openapi import json_body, operation_id, problems, returns
 from .problems import ProblemError, invalid, model_error
 from .results import output_columns, steady_state_response, steady_state_responses_json
@@ -25,10 +24,6 @@ router = APIRouter(prefix="/v1", tags=["steady state"],
 
 _EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
 _ERRORS = problems(400, 413, 415, 422)
-
-
-def _json(body) -> Response:
-    return Response(orjson.dumps(body), media_type="application/json")
 
 
 @router.post(
@@ -41,7 +36,7 @@ async def steady_state_single(request: Request) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results."""
     body = await read_json(request, SteadyStateRequest)
     inputs = steady_state_inputs(body.model_dump(exclude_none=True))
-    return _json(steady_state_response(inputs, steady_state(**inputs)))
+    return json_response(steady_state_response(inputs, steady_state(**inputs)))
 
 
 def _batch_inputs(items: list[dict]) -> dict[str, np.ndarray]:
@@ -68,7 +63,7 @@ async def steady_state_batch(request: Request) -> Response:
     if len(body.items) > limit:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
     if not body.items:
-        return _json({"results": []})
+        return json_response({"results": []})
     inputs = _batch_inputs(body.model_dump(exclude_none=True)["items"])
     try:
         result = steady_state(**inputs)
