@@ -30,7 +30,12 @@ import httpx  # noqa: E402
 import numpy as np  # noqa: E402
 import orjson  # noqa: E402
 
-from service.model.paper import preset_request  # noqa: E402
+from service.api.presets import preset_request  # noqa: E402
+from service.model.attitude import closed_form, linear_parameters  # noqa: E402
+from service.model.geometry import Constant  # noqa: E402
+from service.model.params import Axle, Body, Load, Vehicle  # noqa: E402
+from service.model.quantities import STEADY_STATE  # noqa: E402
+from service.model.springs import Linear  # noqa: E402
 
 LOCALHOST = "127.0.0.1"
 
@@ -178,41 +183,23 @@ async def asgi_post_size(app, path: str, body: bytes, accept: str) -> int:
 
 
 def sweep_baseline(force_ratio, rear_derivative, base: dict) -> bytes:
-    """The same columns computed with plain numpy and written with orjson."""
+    """The same columns from the model itself, with no HTTP, validation or request
+    handling: the closed form on numpy arrays, the registry's outputs, orjson."""
     v, s = base["vehicle"], base["suspension"]
-    a, b, h = v["a"], v["b"], v["cg_height"]
-    k1, k2 = s["front"]["stiffness"], s["rear"]["stiffness"]
-    kc = s.get("coupling_stiffness") or 0.0
-    x1 = s["front"]["derivative"]
-    L, fx = a + b, base["longitudinal"]["acceleration_g"] * v["weight"]
-    fx1 = fx * force_ratio / (1 + force_ratio)
-    fx2 = fx - fx1
-    g1, g2 = fx1 * x1, fx2 * rear_derivative
-    tr = fx * h / L
-    det = k1 * k2 - kc * kc
-    f1, f2 = g1 - tr, g2 + tr
-    d1, d2 = (k2 * f1 - kc * f2) / det, (k1 * f2 - kc * f1) / det
-    t0 = tr * (k1 + k2 + 2 * kc) / (L * det)
-    t1 = -g1 * (k2 + kc) / (L * det)
-    t2 = g2 * (k1 + kc) / (L * det)
-    pitch = (d2 - d1) / L
-    full = lambda x: np.full(force_ratio.size, x)  # noqa: E731
-    columns = {
-        "longitudinal.force_ratio": force_ratio, "suspension.rear.derivative": rear_derivative,
-        "bounce": (b * d1 + a * d2) / L, "pitch": pitch, "pitch_deg": np.degrees(pitch),
-        "longitudinal_force": full(fx),
-        "pitch_components.load_transfer": t0, "pitch_components.front_geometry": t1,
-        "pitch_components.rear_geometry": t2,
-        "effectiveness.front_percent": 100 * t1 / t0, "effectiveness.rear_percent": 100 * t2 / t0,
-        "front.longitudinal_force": fx1, "front.derivative": full(x1),
-        "front.vertical_force": f1, "front.deflection": d1,
-        "front.anti_percent": 100 * g1 * L / h / fx,
-        "rear.longitudinal_force": fx2, "rear.derivative": rear_derivative,
-        "rear.vertical_force": f2, "rear.deflection": d2,
-        "rear.anti_percent": -100 * g2 * L / h / fx,
-    }
-    return orjson.dumps({"size": force_ratio.size, "columns": columns},
-                        option=orjson.OPT_SERIALIZE_NUMPY)
+    vehicle = Vehicle(Body(v["a"], v["b"], v["cg_height"]),
+                      Axle(Linear(s["front"]["stiffness"]), Constant(s["front"]["derivative"])),
+                      Axle(Linear(s["rear"]["stiffness"]), Constant(rear_derivative)),
+                      s.get("coupling_stiffness") or 0.0)
+    load = Load.split(base["longitudinal"]["acceleration_g"] * v["weight"],
+                      force_ratio=force_ratio)
+    result = closed_form(**linear_parameters(vehicle, load))
+    size = force_ratio.size
+    columns = {"longitudinal.force_ratio": force_ratio,
+               "suspension.rear.derivative": rear_derivative}
+    for q in STEADY_STATE:
+        value = np.asarray(q.get(vehicle, load, result), dtype=float)
+        columns[q.path] = value if value.shape == (size,) else np.full(size, value)
+    return orjson.dumps({"size": size, "columns": columns}, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
 # ---------------------------------------------------------------- report

@@ -7,21 +7,19 @@ list[float]`` with the same bounds on each element.
 
 from __future__ import annotations
 
-import re
 from functools import lru_cache
 from typing import Annotated, Optional, Union
 
-from pydantic import BaseModel, Discriminator, Field, Tag, create_model
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, create_model
 from pydantic.fields import FieldInfo
 
-from .fields import is_number_field, is_optional, nested_model
+from .fields import is_number_field, is_optional, nested_models, split_unit
 from .requests import SteadyStateRequest
 
-__all__ = ["columnar", "ColumnsRequest", "UNION_TAGS"]
+__all__ = ["columnar", "ColumnsRequest", "ColumnsResponse", "UNION_TAGS"]
 
 #: Tags of the number-or-array union; they are not fields, so error locations omit them.
 UNION_TAGS = frozenset({"<number>", "<array>"})
-_UNIT = re.compile(r"\s*(\[[^\]]+\])\s*$")
 
 
 def _kind(value) -> str:
@@ -35,9 +33,8 @@ def _column_field(field: FieldInfo):
                                  Annotated[column, Tag("<array>")]], Discriminator(_kind)]
     if is_optional(field):
         annotation = Optional[annotation]
-    text = field.description or ""
-    unit = _UNIT.search(text)
-    head, tail = (text[:unit.start()], " " + unit.group(1)) if unit else (text, "")
+    head, unit = split_unit(field.description)
+    tail = f" [{unit}]" if unit else ""
     description = f"{head}; or an array of such values, one per row{tail}"
     default = ... if field.is_required() else field.default
     return annotation, Field(default, description=description)
@@ -48,12 +45,13 @@ def columnar(model: type[BaseModel]) -> type[BaseModel]:
     """The column form of ``model`` (cached: one class per model)."""
     fields = {}
     for name, field in model.model_fields.items():
-        nested = nested_model(field)
-        if nested is not None:
-            inner = columnar(nested)
-            annotation = inner | None if is_optional(field) else inner
+        nested = nested_models(field)
+        if nested:
+            inner = Union[tuple(columnar(model) for model in nested)]
+            annotation = Optional[inner] if is_optional(field) else inner
             default = ... if field.is_required() else field.default
-            fields[name] = (annotation, Field(default, description=field.description))
+            fields[name] = (annotation, Field(default, description=field.description,
+                                              discriminator=field.discriminator))
         elif is_number_field(field):
             fields[name] = _column_field(field)
     return create_model(f"Columns{model.__name__}", __base__=model, __doc__=(
@@ -61,3 +59,14 @@ def columnar(model: type[BaseModel]) -> type[BaseModel]:
 
 
 ColumnsRequest = columnar(SteadyStateRequest)
+
+
+class ColumnsResponse(BaseModel):
+    """The column answer: one array per output, one value per row."""
+
+    model_config = ConfigDict(defer_build=True)
+
+    size: int = Field(description="Number of rows [-]")
+    columns: dict[str, list[float | None]] = Field(
+        description="One array per output, by its dotted response path; null where an "
+                    "output is undefined")

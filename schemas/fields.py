@@ -1,16 +1,38 @@
-"""Looking into the models' fields: optional types unwrapped, nested models, paths."""
+"""Dotted paths into the request models and into their data: one home for both.
+
+A path names a field of a request by its keys, ``"suspension.front.stiffness"``.
+:func:`field_at` finds its :class:`~pydantic.fields.FieldInfo` in a model (looking
+into every model of a union, so that a choice of forms, a discriminated suspension
+or a choice of springs, is searched whole); :func:`get_in` and :func:`with_values`
+read and replace values at paths in the request's data (nested dicts, as
+``model_dump`` gives); :func:`array_leaves` finds the arrays of a column request.
+Sweeps, column requests and the design endpoint all use these.
+"""
 
 from __future__ import annotations
+
+import re
+import types
+import typing
+from typing import Any
 
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 
-__all__ = ["annotation_args", "is_optional", "nested_model", "is_number_field", "field_at"]
+__all__ = ["annotation_args", "is_optional", "nested_models", "is_number_field", "field_at",
+           "split_unit",
+           "get_in", "with_values", "array_leaves"]
 
 
 def annotation_args(annotation) -> tuple:
-    """The members of a union annotation (``X | None`` -> ``(X, None)``), else ``(X,)``."""
-    return getattr(annotation, "__args__", None) or (annotation,)
+    """The members of a union annotation, through ``Annotated`` and nested unions
+    (``X | None`` -> ``(X, None)``), else ``(X,)``."""
+    origin = typing.get_origin(annotation)
+    if origin is typing.Annotated:
+        return annotation_args(typing.get_args(annotation)[0])
+    if origin in (typing.Union, types.UnionType):
+        return tuple(m for arg in typing.get_args(annotation) for m in annotation_args(arg))
+    return (annotation,)
 
 
 def is_optional(field: FieldInfo) -> bool:
@@ -18,11 +40,10 @@ def is_optional(field: FieldInfo) -> bool:
     return type(None) in annotation_args(field.annotation)
 
 
-def nested_model(field: FieldInfo) -> type[BaseModel] | None:
-    """The model a field holds (possibly optional), or None for a plain value."""
-    models = [a for a in annotation_args(field.annotation)
-              if isinstance(a, type) and issubclass(a, BaseModel)]
-    return models[0] if models else None
+def nested_models(field: FieldInfo) -> list[type[BaseModel]]:
+    """The models a field may hold (every member of a union), empty for a plain value."""
+    return [a for a in annotation_args(field.annotation)
+            if isinstance(a, type) and issubclass(a, BaseModel)]
 
 
 def is_number_field(field: FieldInfo) -> bool:
@@ -31,10 +52,73 @@ def is_number_field(field: FieldInfo) -> bool:
 
 
 def field_at(model: type[BaseModel], path: str) -> FieldInfo:
-    """The field of ``model`` at dotted ``path`` (KeyError if there is none)."""
-    *parents, last = path.split(".")
-    for name in parents:
-        model = nested_model(model.model_fields[name])
-        if model is None:
-            raise KeyError(path)
-    return model.model_fields[last]
+    """The field of ``model`` at dotted ``path`` (KeyError if there is none).
+
+    Where a field holds a union of models, the path may continue into any of them;
+    the first that has it answers.
+    """
+    name, _, rest = path.partition(".")
+    field = model.model_fields.get(name)
+    if field is None:
+        raise KeyError(path)
+    if not rest:
+        return field
+    for inner in nested_models(field):
+        try:
+            return field_at(inner, rest)
+        except KeyError:
+            continue
+    raise KeyError(path)
+
+
+def get_in(data: dict, path: str) -> Any:
+    """The value at dotted ``path`` of nested dicts, None where any key is missing."""
+    node: Any = data
+    for key in path.split("."):
+        if not isinstance(node, dict) or node.get(key) is None:
+            return None
+        node = node[key]
+    return node
+
+
+def with_values(data: dict, values: dict[str, Any]) -> dict:
+    """A copy of nested dicts ``data`` with each dotted path of ``values`` set.
+
+    Only the dicts are copied; leaves (arrays, lists) are shared.
+    """
+    def copy(tree):
+        return {k: copy(v) if isinstance(v, dict) else v for k, v in tree.items()}
+
+    result = copy(data)
+    for path, value in values.items():
+        *parents, last = path.split(".")
+        node = result
+        for key in parents:
+            node = node[key]
+        node[last] = value
+    return result
+
+
+def array_leaves(data: dict, prefix: str = "") -> dict[str, list]:
+    """Every list of numbers in nested ``data``, by dotted path."""
+    leaves: dict[str, list] = {}
+    for key, value in data.items():
+        if isinstance(value, dict):
+            leaves.update(array_leaves(value, f"{prefix}{key}."))
+        elif isinstance(value, list):
+            leaves[prefix + key] = value
+    return leaves
+
+
+_UNIT = re.compile(r"\s*\[([^\]]+)\]\s*$")
+
+
+def split_unit(description: str | None) -> tuple[str, str | None]:
+    """A field description and its unit: ``"Mass [kg]"`` -> ``("Mass", "kg")``.
+
+    Every number of the contract has a description that ends with its unit in
+    brackets; this is the one place that reads it back.
+    """
+    text = description or ""
+    match = _UNIT.search(text)
+    return (text[:match.start()], match.group(1)) if match else (text, None)

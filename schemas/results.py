@@ -1,8 +1,15 @@
-"""Response bodies of the public contract (``shared/API.md``)."""
+"""Response bodies of the public contract (API.md in the project's docs).
+
+The steady-state response is generated from the quantity registry, so that an
+output declared there reaches this schema, the OpenAPI document, sweeps and CSV
+headers at once; the other responses are written out here.
+"""
 
 from __future__ import annotations
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, create_model
+
+from service.model import quantities
 
 from .requests import SteadyStateRequest
 
@@ -20,55 +27,34 @@ class ResultModel(BaseModel):
     model_config = ConfigDict(defer_build=True)
 
 
-class PitchComponents(ResultModel):
-    """The breakdown theta_ss = theta0 + theta1 + theta2 (eq. (13), (22))."""
-
-    load_transfer: float = Field(
-        description="theta0, pitch of the load transfer alone, nose-up positive [rad]")
-    front_geometry: float = Field(
-        description="theta1, pitch due to the front suspension derivative [rad]")
-    rear_geometry: float = Field(
-        description="theta2, pitch due to the rear suspension derivative [rad]")
-
-
-class Effectiveness(ResultModel):
-    """Relative effectiveness of the geometry (eqs. (14), (15), (23), (24), corrected)."""
-
-    front_percent: float | None = Field(
-        description="theta1/theta0*100; null when theta0 = 0 [%]")
-    rear_percent: float | None = Field(
-        description="theta2/theta0*100; null when theta0 = 0 [%]")
-
-
-class AxleResult(ResultModel):
-    """One axle's forces, deflection and anti percentage."""
-
-    longitudinal_force: float = Field(
-        description="Longitudinal ground force of the axle, Fx1 or Fx2, negative braking [N]")
-    derivative: float = Field(
-        description="Suspension derivative dX/dZ the model used for this axle [-]")
-    vertical_force: float = Field(
-        description="Vertical force on the axle's suspension from geometry and load "
-                    "transfer, compression positive [N]")
-    deflection: float = Field(
-        description="Steady-state suspension deflection, compression positive [m]")
-    anti_percent: float | None = Field(
-        description="Share of the axle's load-transfer deflection its geometry cancels "
-                    "(anti-dive, anti-lift or anti-squat); null when Fx = 0 [%]")
+def _registry_models() -> dict[str, type[ResultModel]]:
+    """The steady-state response and its nested objects, from the quantity registry
+    (:mod:`service.model.quantities`): one field per registered output."""
+    models: dict[str, type[ResultModel]] = {}
+    groups: dict[str, dict] = {}
+    top: dict = {}
+    for q in quantities.STEADY_STATE:
+        annotation = float | None if q.nullable else float
+        spec = (annotation, Field(description=q.field_description))
+        group, _, name = q.path.rpartition(".")
+        (groups.setdefault(group, {}) if group else top)[name or q.path] = spec
+    for group, fields in groups.items():
+        info = quantities.GROUPS[group]
+        if info.model not in models:
+            models[info.model] = create_model(info.model, __base__=ResultModel,
+                                              __doc__=info.description, **fields)
+        top[group] = (models[info.model], Field(description=info.description.rstrip(".")))
+    models["SteadyStateResponse"] = create_model(
+        "SteadyStateResponse", __base__=ResultModel,
+        __doc__="Steady-state attitude and its breakdown.", **top)
+    return models
 
 
-class SteadyStateResponse(ResultModel):
-    """Steady-state attitude and its breakdown."""
-
-    bounce: float = Field(description="Steady-state bounce Z_ss, down positive [m]")
-    pitch: float = Field(description="Steady-state pitch theta_ss, nose-up positive [rad]")
-    pitch_deg: float = Field(description="Steady-state pitch theta_ss [deg]")
-    longitudinal_force: float = Field(
-        description="Total longitudinal ground force Fx, negative braking [N]")
-    pitch_components: PitchComponents
-    effectiveness: Effectiveness
-    front: AxleResult
-    rear: AxleResult
+_MODELS = _registry_models()
+PitchComponents = _MODELS["PitchComponents"]
+Effectiveness = _MODELS["Effectiveness"]
+AxleResult = _MODELS["AxleResult"]
+SteadyStateResponse = _MODELS["SteadyStateResponse"]
 
 
 class BatchResponse(ResultModel):

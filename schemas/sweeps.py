@@ -2,9 +2,16 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from service.model.quantities import OUTPUTS
+
 from .requests import SteadyStateRequest, StrictModel
+
+#: An output column, by its dotted response path (the quantity registry's).
+Output = Literal[OUTPUTS]
 
 __all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse"]
 
@@ -38,7 +45,7 @@ class SweepRequest(StrictModel):
     base: SteadyStateRequest = Field(description="The request every grid point starts from")
     axes: list[Axis] = Field(
         min_length=1, max_length=8, description="Swept parameters; the first varies slowest")
-    outputs: list[str] | None = Field(
+    outputs: list[Output] | None = Field(
         None, min_length=1,
         description="Output columns to return, by dotted response path; default all")
 
@@ -55,7 +62,7 @@ class SweepPlotRequest(SweepRequest):
     """A sweep drawn as curves of ``y`` against ``x``, one per value of ``series``."""
 
     x: str = Field(description="The axis parameter on the horizontal axis")
-    y: str = Field(description="The output column on the vertical axis")
+    y: Output = Field(description="The output column on the vertical axis")
     series: str | None = Field(None, description="Another axis parameter: one curve per value")
 
 

@@ -17,20 +17,16 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from service.model.attitude import STANDARD_GRAVITY, axle_forces, steady_state  # noqa: E402
-from service.model.paper import PITCH_INERTIA, TABLE1, WEIGHT  # noqa: E402
+from service.model.attitude import STANDARD_GRAVITY, steady_state  # noqa: E402
+from service.model.paper import PITCH_INERTIA, TABLE1, WEIGHT, table1_vehicle  # noqa: E402
+from service.model.params import Load  # noqa: E402
 
 FX, X1, X2, LAM = -9000.0, -0.5, 0.5, 1.5
 BEGIN, END = "<!-- errata-effects:begin -->", "<!-- errata-effects:end -->"
 
 
 def correct(system, lam=LAM, x1=X1, x2=X2):
-    t = TABLE1[system]
-    fx1, fx2 = axle_forces(FX, force_ratio=lam)
-    return steady_state(a=t["a"], b=t["b"], cg_height=t["cg_height"],
-                        front_stiffness=t["front_stiffness"], rear_stiffness=t["rear_stiffness"],
-                        coupling_stiffness=t["coupling_stiffness"], front_force=fx1,
-                        rear_force=fx2, front_derivative=x1, rear_derivative=x2)
+    return steady_state(table1_vehicle(system, x1, x2), Load.split(FX, force_ratio=lam))
 
 
 def params(system):
@@ -57,7 +53,8 @@ def rows():
                 f"{math.degrees(good['pitch']):.3f} deg"))
 
     # 2. eq. (8): +a Fx1 dX/dZ|1 instead of -a
-    fx1, fx2 = axle_forces(FX, force_ratio=LAM)
+    load = Load.split(FX, force_ratio=LAM)
+    fx1, fx2 = load.front_force, load.rear_force
     k = [[k1 + k2, -a * k1 + b * k2], [-a * k1 + b * k2, a * a * k1 + b * b * k2]]
     q_printed = [fx1 * X1 + fx2 * X2, a * fx1 * X1 + b * fx2 * X2 + FX * h]
     _, theta_printed = solve(k, q_printed)

@@ -113,20 +113,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.draining = False
     app.state.metrics = Metrics()
     problems.install(app)
-    if settings.cors_origins:
-        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
-                           allow_methods=["GET", "POST"], allow_headers=["*"],
-                           expose_headers=["X-Request-ID"])
+    # From the outside in: telemetry, CORS, the API key, then the app. CORS sits
+    # outside the key check, so that a browser's preflight (which carries no
+    # credentials) and a 401 alike get their CORS headers.
     inner = app.guarded
     if settings.api_key is not None:
         inner = ApiKey(inner, settings.api_key.get_secret_value())
+    if settings.cors_origins:
+        inner = CORSMiddleware(inner, allow_origins=settings.cors_origins,
+                               allow_methods=["GET", "POST"], allow_headers=["*"],
+                               expose_headers=["X-Request-ID"])
     app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log)
     app.openapi = lambda: app.openapi_schema or _cache(app)
     return app
 
 
 def _cache(app: FastAPI) -> dict:
-    app.openapi_schema = build_openapi(app)
+    documented = [model for module in RESOURCES for model in getattr(module, "DOCUMENTED", ())]
+    app.openapi_schema = build_openapi(app, documented)
     return app.openapi_schema
 
 

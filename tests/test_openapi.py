@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import pathlib
+import re
 import subprocess
 import sys
 
@@ -52,3 +53,19 @@ def test_request_bodies_and_errors_are_documented():
     for status in ("400", "413", "415", "422"):
         assert "application/problem+json" in post["responses"][status]["content"]
 
+
+
+def test_every_reference_resolves():
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    text = json.dumps(doc)
+    names = set(re.findall(r'"#/components/schemas/([^"]+)"', text))
+    assert names <= set(doc["components"]["schemas"]), names - set(doc["components"]["schemas"])
+
+
+def test_sweep_outputs_are_the_registry_enum():
+    from service.model.quantities import OUTPUTS
+
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    outputs = doc["components"]["schemas"]["SweepRequest"]["properties"]["outputs"]
+    items = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]
+    assert items["enum"] == list(OUTPUTS)

@@ -9,7 +9,7 @@ import time
 
 import httpx
 
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 from service.server import config
 from service.settings import Settings
 

@@ -2,34 +2,28 @@
 
 from __future__ import annotations
 
+from schemas.fields import with_values
 from service.lazy import numpy as np
-from service.model import ModelInputError
-from service.model.sweep import evaluate
+from service.model.attitude import steady_state
+from service.model.errors import ModelInputError
 
+from .adapters import steady_state_params
 from .problems import model_error
 
-__all__ = ["array_leaves", "evaluate_located"]
+__all__ = ["evaluate_located"]
 
 
-def array_leaves(data: dict, prefix: str = "") -> dict[str, np.ndarray]:
-    """Every list of numbers in nested ``data``, by dotted path, as a float array."""
-    leaves = {}
-    for key, value in data.items():
-        if isinstance(value, dict):
-            leaves.update(array_leaves(value, f"{prefix}{key}."))
-        elif isinstance(value, list):
-            leaves[prefix + key] = np.asarray(value, dtype=float)
-    return leaves
+def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str):
+    """The steady state of request ``data`` with each dotted path of ``columns`` set to
+    its array: ``(vehicle, load, result)``, in one vectorized call.
 
-
-def evaluate_located(body: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str):
-    """:func:`service.model.sweep.evaluate`, its errors naming the first bad ``what``.
-
-    ``prefix`` locates ``body`` in the request (``("base",)`` for a sweep); ``what``
-    names a point ("grid point", "row") in the message, with its column values.
+    A model error becomes a 422 naming the first bad ``what`` ("grid point", "row")
+    with its column values; ``prefix`` locates ``data`` in the request (``("base",)``
+    for a sweep).
     """
     try:
-        return evaluate(body, columns)
+        vehicle, load = steady_state_params(with_values(data, columns))
+        return vehicle, load, steady_state(vehicle, load)
     except ModelInputError as exc:
         index = exc.index or 0
         point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())

@@ -9,7 +9,7 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import ModesRequest, ModesResponse, ResponseRequest, TimeResponse
-from service.model import steady_state, steady_state_inputs
+from service.model.attitude import steady_state
 from service.model.dynamics import (
     modes,
     response_summary,
@@ -17,14 +17,14 @@ from service.model.dynamics import (
     sample_count,
     time_response,
 )
-from service.model.inputs import dynamics_inputs
-from service.model.paper import PRESETS
 
-from .body import read_json
+from .adapters import dynamics_params, load_params
+from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
-from .openapi import json_body, operation_id, problems, returns
+from .openapi import examples, operation_id, problems, returns
+from .presets import PRESETS
 
-router = APIRouter(prefix="/v1", tags=["dynamics"],
+router = APIRouter(prefix="/v1", tags=["dynamics"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 _ERRORS = problems(400, 413, 415, 422)
@@ -37,21 +37,17 @@ _RESPONSE_EXAMPLES = {pid: {**p["request"], "simulation": {"duration": 4.0, "tim
 
 
 def _modes(body: dict) -> dict:
-    parameters = dynamics_inputs(body)
-    modal = modes(**parameters)
-    ride_parameters = {k: v for k, v in parameters.items() if not k.endswith("damping")}
-    return {"modes": [dataclasses.asdict(mode) | {"shape": dict(zip(("bounce", "pitch"),
-                                                                     mode.shape))}
-                      for mode in modal],
-            "ride": ride_indices(**ride_parameters, modal=modal)}
+    vehicle = dynamics_params(body)
+    modal = modes(vehicle)
+    return {"modes": [dataclasses.asdict(mode) for mode in modal],
+            "ride": ride_indices(vehicle, modal)}
 
 
 @router.post("/modes", summary="Vibration modes and ride indices",
-             openapi_extra=json_body(ModesRequest, _MODES_EXAMPLES),
-             responses={**returns(ModesResponse), **_ERRORS})
-async def vibration_modes(request: Request) -> Response:
+             response_model=ModesResponse, openapi_extra=examples(_MODES_EXAMPLES),
+             responses=_ERRORS)
+async def vibration_modes(body: ModesRequest) -> Response:
     """Natural and damped frequencies, damping ratios, shapes and nodes of both modes."""
-    body = await read_json(request, ModesRequest)
     return json_response(_modes(body.model_dump()))
 
 
@@ -59,12 +55,11 @@ def _response(request: ResponseRequest, max_samples: int, image: str | None) -> 
     simulation = request.simulation
     sample_count(simulation.duration, simulation.time_step, max_samples)
     body = request.model_dump()
-    forces = steady_state_inputs(body)
-    dynamic = dynamics_inputs(body)
-    steady = steady_state(**forces)
-    run = time_response(**{**forces, **dynamic}, duration=simulation.duration,
+    vehicle, load = dynamics_params(body), load_params(body)
+    steady = steady_state(vehicle, load)
+    run = time_response(vehicle, load, duration=simulation.duration,
                         time_step=simulation.time_step, rise_time=simulation.rise_time)
-    settles = dynamic["front_damping"] > 0 or dynamic["rear_damping"] > 0
+    settles = bool(vehicle.front.damping > 0 or vehicle.rear.damping > 0)
     if image is not None:
         from service.plots.response import plot_response
 
@@ -82,13 +77,12 @@ def _response(request: ResponseRequest, max_samples: int, image: str | None) -> 
 
 
 @router.post("/response", summary="Time response from rest to a ramped longitudinal force",
-             openapi_extra=json_body(ResponseRequest, _RESPONSE_EXAMPLES),
-             responses={**returns(TimeResponse, media_types={
+             response_model=TimeResponse, openapi_extra=examples(_RESPONSE_EXAMPLES),
+             responses={**returns(None, media_types={
                  SVG: {"schema": {"type": "string"}},
                  PNG: {"schema": {"type": "string", "format": "binary"}}}), **_ERRORS})
-async def time_response_route(request: Request) -> Response:
+async def time_response_route(request: Request, body: ResponseRequest) -> Response:
     """Bounce and pitch against time; ``Accept: image/svg+xml`` or ``image/png`` plots it."""
-    body = await read_json(request, ResponseRequest)
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
     limit = request.app.state.settings.response_max_samples
     return await to_thread.run_sync(_response, body, limit, image)

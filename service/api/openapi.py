@@ -1,18 +1,19 @@
-"""The OpenAPI document: request and response schemas straight from the Pydantic models.
+"""The OpenAPI document: FastAPI's own, plus what the raw-body routes declare.
 
-Routes read their bodies as raw bytes and validate them with Pydantic (no JSON
-round trip through Python objects), so FastAPI does not see the models. Each
-route states its body and responses with :func:`json_body` and :func:`returns`;
-:func:`build_openapi` then adds every model so named to the components. All are
-described in pydantic's validation mode, so that a model used both in a request and
-in a response (a preset's request) is one component, not an -Input/-Output pair,
-and a field that may be absent from an answer (a problem's ``errors``) is optional.
+Routes with typed bodies and ``response_model`` are documented by FastAPI. The two
+fast paths that read their bodies as bytes (batch and columns, see
+``steady_state.py``) and the problem+json errors refer to their schemas with
+:func:`ref`; each route module lists the models it so refers to in its
+``DOCUMENTED`` tuple, and :func:`build_openapi` adds them to the components. All
+schemas are in pydantic's validation mode, so that a model used both in a request
+and in a response (a preset's request) is one component, not an -Input/-Output
+pair, and a field that may be absent from an answer is optional.
 """
 
 from __future__ import annotations
 
 import json
-from typing import Any
+from typing import Any, Iterable
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
@@ -21,17 +22,21 @@ from pydantic.json_schema import models_json_schema
 
 from schemas import Problem
 
-__all__ = ["json_body", "returns", "problems", "build_openapi", "operation_id", "path_parameter",
-           "PROBLEM_MEDIA_TYPE"]
+__all__ = ["ref", "json_body", "examples", "returns", "problems", "build_openapi",
+           "operation_id", "path_parameter", "PROBLEM_MEDIA_TYPE"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
-_MODELS: dict[type[BaseModel], None] = {}
 
 
 def operation_id(route) -> str:
     """A route's stable operation id: its function's name."""
     return route.name
+
+
+def ref(model: type[BaseModel]) -> dict:
+    """A reference to ``model``'s component (list the model in ``DOCUMENTED``)."""
+    return {"$ref": _REF.format(model=model.__name__)}
 
 
 def path_parameter(name: str, schema: dict, description: str) -> dict:
@@ -45,18 +50,20 @@ def path_parameter(name: str, schema: dict, description: str) -> dict:
                             "schema": schema, "description": description}]}
 
 
-def _ref(model: type[BaseModel]) -> dict:
-    _MODELS[model] = None
-    return {"$ref": f"#/x-models/{model.__name__}"}
+def _examples(values: dict[str, Any]) -> dict:
+    return {name: {"summary": name, "value": value} for name, value in values.items()}
 
 
-def json_body(model: type[BaseModel], examples: dict[str, Any] | None = None) -> dict:
-    """``openapi_extra`` of a route whose JSON body is ``model``."""
-    content: dict[str, Any] = {"schema": _ref(model)}
-    if examples:
-        content["examples"] = {
-            name: {"summary": name, "value": value} for name, value in examples.items()
-        }
+def examples(values: dict[str, Any]) -> dict:
+    """``openapi_extra`` adding named examples to a typed JSON body."""
+    return {"requestBody": {"content": {"application/json": {"examples": _examples(values)}}}}
+
+
+def json_body(model: type[BaseModel], values: dict[str, Any] | None = None) -> dict:
+    """``openapi_extra`` of a route that reads its JSON body ``model`` itself."""
+    content: dict[str, Any] = {"schema": ref(model)}
+    if values:
+        content["examples"] = _examples(values)
     return {"requestBody": {"required": True, "content": {"application/json": content}}}
 
 
@@ -65,7 +72,7 @@ def returns(model: type[BaseModel] | None = None, description: str = "Success",
     """The 200 entry of a route's ``responses``: JSON of ``model`` and/or other media."""
     content = dict(media_types or {})
     if model is not None:
-        content["application/json"] = {"schema": _ref(model)}
+        content["application/json"] = {"schema": ref(model)}
     return {200: {"description": description, "content": content}}
 
 
@@ -74,25 +81,14 @@ def problems(*statuses: int) -> dict:
     titles = {400: "Malformed JSON", 401: "Unauthorized", 404: "Not found",
               413: "Request too large", 415: "Unsupported media type",
               422: "Invalid input"}
-    schema = _ref(Problem)
     return {status: {"description": titles[status],
-                     "content": {PROBLEM_MEDIA_TYPE: {"schema": schema}}}
+                     "content": {PROBLEM_MEDIA_TYPE: {"schema": ref(Problem)}}}
             for status in statuses}
 
 
-def _resolve(node: Any, names: dict[str, str]) -> Any:
-    if isinstance(node, dict):
-        ref = node.get("$ref")
-        if isinstance(ref, str) and ref.startswith("#/x-models/"):
-            return {"$ref": names[ref]}
-        return {key: _resolve(value, names) for key, value in node.items()}
-    if isinstance(node, list):
-        return [_resolve(value, names) for value in node]
-    return node
-
-
-def _problems_for_validation(doc: dict, problem_422: dict) -> None:
+def _problems_for_validation(doc: dict) -> None:
     """Document FastAPI's automatic 422 as the problem+json the service really sends."""
+    problem_422 = problems(422)[422]
     for operations in doc.get("paths", {}).values():
         for operation in operations.values():
             if "422" in operation.get("responses", {}):
@@ -101,16 +97,15 @@ def _problems_for_validation(doc: dict, problem_422: dict) -> None:
         doc.get("components", {}).get("schemas", {}).pop(name, None)
 
 
-def build_openapi(app: FastAPI) -> dict:
-    """The app's OpenAPI document with all the named models as components, sorted."""
+def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> dict:
+    """The app's OpenAPI document with the ``documented`` models as components, sorted."""
     doc = get_openapi(title=app.title, version=app.version, description=app.description,
-                      routes=app.routes, tags=app.openapi_tags)
-    problem_422 = problems(422)[422]
-    keys = [(model, "validation") for model in _MODELS]
-    refs, defs = models_json_schema(keys, ref_template=_REF)
-    names = {f"#/x-models/{model.__name__}": refs[(model, mode)]["$ref"]
-             for model, mode in keys}
-    _problems_for_validation(doc, problem_422)
-    doc = _resolve(doc, names)
-    doc.setdefault("components", {}).setdefault("schemas", {}).update(defs.get("$defs", {}))
+                      routes=app.routes, tags=app.openapi_tags,
+                      separate_input_output_schemas=False)
+    _problems_for_validation(doc)
+    models = list(dict.fromkeys([Problem, *documented]))
+    _, defs = models_json_schema([(model, "validation") for model in models], ref_template=_REF)
+    components = doc.setdefault("components", {}).setdefault("schemas", {})
+    for name, schema in defs.get("$defs", {}).items():
+        components.setdefault(name, schema)
     return json.loads(json.dumps(doc, sort_keys=True))

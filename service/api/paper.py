@@ -20,6 +20,9 @@ router = APIRouter(prefix="/v1/paper", tags=["paper"],
 
 FIRST, LAST = 3, 16
 
+#: Models the routes' documentation refers to (see openapi.py).
+DOCUMENTED = (Study,)
+
 
 @lru_cache(maxsize=1)
 def _study() -> dict:

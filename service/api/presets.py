@@ -1,6 +1,12 @@
-"""``GET /v1/presets`` and ``GET /v1/presets/{id}``: the paper's vehicles."""
+"""``GET /v1/presets`` and ``GET /v1/presets/{id}``: the paper's vehicles.
+
+The presets are Table 1's vehicles (``service.model.paper``) written as request
+bodies of the contract; the routes' examples are these bodies too.
+"""
 
 from __future__ import annotations
+
+import copy
 
 import orjson
 from fastapi import APIRouter, Request
@@ -8,10 +14,57 @@ from pydantic import RootModel
 from starlette.responses import Response
 
 from schemas import Preset
-from service.model.paper import PRESETS, preset_request
+from service.model.paper import PITCH_INERTIA, STUDY_ACCELERATION_G, TABLE1, WEIGHT
 
 from .openapi import operation_id, path_parameter, problems, returns
 from .problems import ProblemError
+
+
+def _request(system: str) -> dict:
+    t = TABLE1[system]
+    suspension = {
+        "type": system,
+        "front": {"stiffness": t["front_stiffness"], "damping": t["front_damping"],
+                  "derivative": -0.5},
+        "rear": {"stiffness": t["rear_stiffness"], "damping": t["rear_damping"],
+                 "derivative": 0.5},
+    }
+    if system == "coupled":
+        suspension["coupling_stiffness"] = t["coupling_stiffness"]
+    return {
+        "vehicle": {
+            "weight": WEIGHT, "pitch_inertia": round(PITCH_INERTIA, 1),
+            "a": t["a"], "b": t["b"], "wheelbase": t["wheelbase"], "cg_height": t["cg_height"],
+        },
+        "suspension": suspension,
+        "longitudinal": {"acceleration_g": STUDY_ACCELERATION_G, "force_ratio": 1.5},
+    }
+
+
+#: The paper's vehicles as ready-to-post request bodies, by preset id.
+PRESETS = {
+    "paper-conventional": {
+        "title": "Table 1, conventional suspension",
+        "description": "The paper's medium saloon on independent front and rear springs, "
+                       "braking at 0.6 g with lambda = Fx1/Fx2 = 1.5 (Table 2, no. 4), "
+                       "front derivative -0.5, rear derivative 0.5.",
+        "request": _request("conventional"),
+    },
+    "paper-coupled": {
+        "title": "Table 1, coupled (interconnected) suspension",
+        "description": "The paper's medium saloon on a front-rear interconnected "
+                       "suspension (1K1 = 30 kN/m, 2K2 = 40 kN/m, 1K2 = 2K1 = 16 kN/m), "
+                       "braking at 0.6 g with lambda = 1.5, derivatives -0.5 and 0.5.",
+        "request": _request("coupled"),
+    },
+}
+
+
+def preset_request(preset_id: str) -> dict:
+    """A deep copy of a preset's request body (raises KeyError for an unknown id)."""
+    return copy.deepcopy(PRESETS[preset_id]["request"])
+
+
 
 router = APIRouter(prefix="/v1/presets", tags=["presets"],
                    generate_unique_id_function=operation_id)
@@ -19,6 +72,10 @@ router = APIRouter(prefix="/v1/presets", tags=["presets"],
 
 class PresetList(RootModel[list[Preset]]):
     """All presets."""
+
+
+#: Models the routes' documentation refers to (see openapi.py).
+DOCUMENTED = (PresetList, Preset)
 
 
 def _preset(preset_id: str) -> dict:

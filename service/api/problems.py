@@ -17,8 +17,10 @@ from fastapi.exceptions import RequestValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.responses import Response
 
-from service.model import ModelInputError
+from schemas.columns import UNION_TAGS
+from service.model.errors import ModelInputError
 
+from .adapters import loc_of
 from .openapi import PROBLEM_MEDIA_TYPE
 
 __all__ = ["ProblemError", "too_large", "problem_response", "install", "invalid", "model_error"]
@@ -75,16 +77,28 @@ def invalid(loc: Iterable, msg: str, type: str = "value_error", where: str = "bo
 
 def model_error(exc: ModelInputError, prefix: tuple = ()) -> ProblemError:
     """The 422 of a physics-domain error, located in the request body."""
-    return invalid((*prefix, *exc.loc), str(exc))
+    return invalid((*prefix, *loc_of(exc.parameter)), str(exc))
+
+
+def _message(error: dict) -> str:
+    """An error's message; a choice not among the allowed names what was given (a short
+    string only: inputs are otherwise never echoed)."""
+    msg = str(error.get("msg", ""))
+    given = error.get("input")
+    if error.get("type") == "literal_error" and isinstance(given, str) and len(given) <= 64:
+        return f"{given!r} is not allowed. {msg}"
+    return msg
 
 
 async def _on_validation(request: Request, exc: RequestValidationError) -> Response:
     raw = exc.errors()
     malformed = [e for e in raw if e.get("type") == "json_invalid"]
     if malformed:
-        return problem_response(400, f"the body is not valid JSON: {malformed[0]['msg']}",
+        reason = (malformed[0].get("ctx") or {}).get("error") or malformed[0]["msg"]
+        return problem_response(400, f"the body is not valid JSON: {reason}",
                                 instance=request.url.path)
-    errors = [{"loc": _loc(e.get("loc", ())), "msg": str(e.get("msg", "")),
+    errors = [{"loc": _loc(p for p in e.get("loc", ()) if p not in UNION_TAGS),
+               "msg": _message(e),
                "type": str(e.get("type", ""))} for e in raw]
     return problem_response(422, _summary(errors) if errors else "invalid input",
                             instance=request.url.path, errors=errors)

@@ -2,25 +2,33 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
-from schemas.columns import ColumnsRequest
-from schemas.sweeps import SweepResponse
+from schemas.columns import ColumnsRequest, ColumnsResponse
+from schemas.fields import array_leaves
 from service.lazy import numpy as np
-from service.model import ModelInputError, steady_state, steady_state_inputs
-from service.model.paper import PRESETS
+from service.model.attitude import steady_state
+from service.model.errors import ModelInputError
+from service.model.params import Load, Vehicle
 
-from .body import read_json
-from .columns import array_leaves, evaluate_located
+from .adapters import steady_state_params
+from .body import JsonRoute, read_json
+from .columns import evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
-from .openapi import json_body, operation_id, problems, returns
+from .openapi import examples, json_body, operation_id, problems, returns
+from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
 from .results import output_columns, steady_state_response, steady_state_responses_json
 
-router = APIRouter(prefix="/v1", tags=["steady state"],
+router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
+
+#: Models the raw-body routes refer to (see openapi.py).
+DOCUMENTED = (BatchRequest, BatchResponse, ColumnsRequest, ColumnsResponse)
 
 _EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
 _ERRORS = problems(400, 413, 415, 422)
@@ -29,25 +37,36 @@ _ERRORS = problems(400, 413, 415, 422)
 @router.post(
     "/steady-state",
     summary="Steady-state bounce and pitch under a longitudinal force",
-    openapi_extra=json_body(SteadyStateRequest, _EXAMPLES),
-    responses={**returns(SteadyStateResponse), **_ERRORS},
+    response_model=SteadyStateResponse,
+    openapi_extra=examples(_EXAMPLES),
+    responses=_ERRORS,
 )
-async def steady_state_single(request: Request) -> Response:
+async def steady_state_single(body: SteadyStateRequest) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results."""
-    body = await read_json(request, SteadyStateRequest)
-    inputs = steady_state_inputs(body.model_dump(exclude_none=True))
-    return json_response(steady_state_response(inputs, steady_state(**inputs)))
+    vehicle, load = steady_state_params(body.model_dump(exclude_none=True))
+    return json_response(steady_state_response(vehicle, load, steady_state(vehicle, load)))
 
 
-def _batch_inputs(items: list[dict]) -> dict[str, np.ndarray]:
+def _stack(values: list):
+    """The items' parameter objects as one object of columns (None where all None)."""
+    first = values[0]
+    if dataclasses.is_dataclass(first):
+        return type(first)(**{f.name: _stack([getattr(v, f.name) for v in values])
+                              for f in dataclasses.fields(first)})
+    if all(v is None for v in values):
+        return None
+    return np.array([np.nan if v is None else v for v in values], dtype=float)
+
+
+def _batch_params(items: list[dict]) -> tuple[Vehicle, Load]:
     """The model's parameters of every item, as columns (errors name the item)."""
     rows = []
     for index, item in enumerate(items):
         try:
-            rows.append(steady_state_inputs(item))
+            rows.append(steady_state_params(item))
         except ModelInputError as exc:
             raise model_error(exc, prefix=("items", index)) from None
-    return {key: np.array([row[key] for row in rows], dtype=float) for key in rows[0]}
+    return _stack([vehicle for vehicle, _ in rows]), _stack([load for _, load in rows])
 
 
 @router.post(
@@ -58,23 +77,26 @@ def _batch_inputs(items: list[dict]) -> dict[str, np.ndarray]:
 )
 async def steady_state_batch(request: Request) -> Response:
     """The steady state of each item, in order. The item limit is a setting."""
+    # A fast path: the body is validated from bytes by model_validate_json, not as a
+    # typed FastAPI body (decoded to Python objects first, then validated), which the
+    # batch floors of `make bench` put at about 1.4x the time of this whole route.
     body = await read_json(request, BatchRequest)
     limit = request.app.state.settings.batch_max_items
     if len(body.items) > limit:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
     if not body.items:
         return json_response({"results": []})
-    inputs = _batch_inputs(body.model_dump(exclude_none=True)["items"])
+    vehicle, load = _batch_params(body.model_dump(exclude_none=True)["items"])
     try:
-        result = steady_state(**inputs)
+        result = steady_state(vehicle, load)
     except ModelInputError as exc:
         raise model_error(exc, prefix=("items", exc.index or 0)) from None
-    return Response(steady_state_responses_json(inputs, result, len(body.items)),
+    return Response(steady_state_responses_json(vehicle, load, result, len(body.items)),
                     media_type="application/json")
 
 
-def _rows(columns: dict[str, np.ndarray], limit: int) -> int:
-    sizes = {path: values.size for path, values in columns.items()}
+def _rows(columns: dict[str, list], limit: int) -> int:
+    sizes = {path: len(values) for path, values in columns.items()}
     size = max(sizes.values(), default=1)
     for path, length in sizes.items():
         if length != size:
@@ -90,7 +112,7 @@ def _rows(columns: dict[str, np.ndarray], limit: int) -> int:
     "/steady-state/columns",
     summary="Many steady states in column form",
     openapi_extra=json_body(ColumnsRequest),
-    responses={**returns(SweepResponse, media_types=COLUMN_MEDIA), **_ERRORS},
+    responses={**returns(ColumnsResponse, media_types=COLUMN_MEDIA), **_ERRORS},
 )
 async def steady_state_columns(request: Request) -> Response:
     """A steady-state request whose numbers may be arrays, one value per row.
@@ -101,10 +123,13 @@ async def steady_state_columns(request: Request) -> Response:
     and write than a batch of objects; use a batch when rows differ in structure
     (suspension type, derivative or instant centre, distribution form).
     """
+    # A fast path, as for the batch: a typed body of a million numbers would be
+    # decoded to Python objects before validation.
     body = await read_json(request, ColumnsRequest)
     data = body.model_dump()
     columns = array_leaves(data)
     size = _rows(columns, request.app.state.settings.sweep_max_points)
-    inputs, result = evaluate_located(data, columns, (), "row")
-    return columns_response(size, output_columns(inputs, result, size=size),
+    arrays = {path: np.asarray(values, dtype=float) for path, values in columns.items()}
+    vehicle, load, result = evaluate_located(data, arrays, (), "row")
+    return columns_response(size, output_columns(vehicle, load, result, size=size),
                             column_media_type(request))

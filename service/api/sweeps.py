@@ -4,27 +4,28 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Annotated
 
-from annotated_types import Ge, Gt, Le, Lt
 from anyio import to_thread
 from fastapi import APIRouter, Request
+from pydantic import TypeAdapter, ValidationError
 from starlette.responses import Response
 
 from schemas import SteadyStateRequest
-from schemas.fields import field_at, is_number_field
+from schemas.fields import field_at, get_in, is_number_field
 from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse
 from service.lazy import numpy as np
-from service.model.paper import PRESETS
-from service.model.sweep import axis_values, first_out_of_bounds, grid
+from service.model.sweep import axis_values, grid
 
-from .body import read_json
+from .body import JsonRoute
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
-from .openapi import json_body, operation_id, problems, returns
+from .openapi import examples, operation_id, problems, returns
+from .presets import PRESETS
 from .problems import invalid
-from .results import OUTPUTS, output_columns
+from .results import output_columns
 
-router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"],
+router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 #: Grids larger than this are computed off the event loop.
@@ -41,17 +42,12 @@ _EXAMPLE = {
         ],
     }
 }
-_BOUNDS = {Gt: "gt", Ge: "ge", Lt: "lt", Le: "le"}
-_WORDS = {"gt": "greater than", "ge": "at least", "lt": "less than", "le": "at most"}
 
 
-def _lookup(body: dict, path: str):
-    node = body
-    for key in path.split("."):
-        if not isinstance(node, dict) or node.get(key) is None:
-            return None
-        node = node[key]
-    return node
+def _values_adapter(field) -> TypeAdapter:
+    """Pydantic's own validator of a list of values of a request field."""
+    return TypeAdapter(list[Annotated[(float, *field.metadata)]] if field.metadata
+                       else list[float])
 
 
 def _axis(base: dict, index: int, axis) -> np.ndarray:
@@ -63,18 +59,24 @@ def _axis(base: dict, index: int, axis) -> np.ndarray:
         raise invalid(loc, f"'{path}' is not a field of the steady-state request") from None
     if not is_number_field(field):
         raise invalid(loc, f"'{path}' is not a numeric field")
-    if _lookup(base, path) is None:
+    if get_in(base, path) is None:
         raise invalid(loc, f"'{path}' is not set in the base request; set it there to "
                             "sweep it")
+    explicit = axis.values is not None
     values = axis_values(axis.values, axis.start, axis.stop, axis.num)
-    bounds = {_BOUNDS[type(m)]: getattr(m, _BOUNDS[type(m)]) for m in field.metadata
-              if type(m) in _BOUNDS}
-    bad = first_out_of_bounds(values, **bounds)
-    if bad is not None:
-        limits = " and ".join(f"{_WORDS[k]} {v:g}" for k, v in bounds.items())
-        raise invalid(["axes", index, "values" if axis.values is not None else "start"],
-                       f"value {values[bad]:g} at position {bad} is out of range for "
-                       f"'{path}': it must be {limits}")
+    # the field's bounds are an interval: a linspace is inside when its ends are
+    checked = axis.values if explicit else [axis.start, axis.stop]
+    try:
+        _values_adapter(field).validate_python(checked)
+    except ValidationError as exc:
+        error = exc.errors(include_url=False)[0]
+        position = error["loc"][0]
+        shown = checked[position]
+        where = f"at position {position}" if explicit else ("start" if position == 0
+                                                            else "stop")
+        raise invalid(["axes", index, "values" if explicit else "start"],
+                      f"value {shown:g} {where} is out of range for '{path}': "
+                      f"{error['msg'][0].lower()}{error['msg'][1:]}") from None
     return values
 
 
@@ -104,10 +106,6 @@ def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.nd
     if size > max_points:
         raise invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
                                  "points per sweep")
-    for name in request.outputs or ():
-        if name not in OUTPUTS:
-            raise invalid(["outputs"], f"'{name}' is not an output; outputs are "
-                                        f"{', '.join(OUTPUTS)}")
     axes = [_axis(base, i, axis) for i, axis in enumerate(request.axes)]
     columns = dict(zip((a.parameter for a in request.axes), grid(axes)))
     return base, columns, size
@@ -115,8 +113,8 @@ def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.nd
 
 def _compute(request: SweepRequest, max_points: int) -> Sweep:
     base, columns, size = _plan(request, max_points)
-    inputs, result = evaluate_located(base, columns, ("base",), "grid point")
-    outputs = output_columns(inputs, result, request.outputs, size=size)
+    vehicle, load, result = evaluate_located(base, columns, ("base",), "grid point")
+    outputs = output_columns(vehicle, load, result, request.outputs, size=size)
     return Sweep(size, columns, outputs)
 
 
@@ -134,16 +132,16 @@ def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> 
 @router.post(
     "",
     summary="Steady states over a Cartesian grid of parameters",
-    openapi_extra=json_body(SweepRequest, _EXAMPLE),
-    responses={**returns(SweepResponse, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
+    response_model=SweepResponse,
+    openapi_extra=examples(_EXAMPLE),
+    responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
 )
-async def sweep(request: Request) -> Response:
+async def sweep(request: Request, body: SweepRequest) -> Response:
     """Every output as a column over the grid.
 
     ``Accept: text/csv`` for CSV, ``Accept: application/x-npz`` for numpy's
     uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
     """
-    body = await read_json(request, SweepRequest)
     limit = request.app.state.settings.sweep_max_points
     return await _run(_sweep_response, body, limit, column_media_type(request),
                       size=_grid_size(body))
@@ -158,9 +156,6 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
     if request.series is not None and (request.series not in parameters
                                        or request.series == request.x):
         raise invalid(["series"], f"'{request.series}' must be another of the axes")
-    if request.y not in OUTPUTS:
-        raise invalid(["y"], f"'{request.y}' is not an output; outputs are "
-                              f"{', '.join(OUTPUTS)}")
     if _grid_size(request) > PLOT_MAX_POINTS:
         raise invalid(["axes"], f"a plot draws at most {PLOT_MAX_POINTS} points; this one has "
                                  f"{_grid_size(request)}")
@@ -178,14 +173,12 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
 @router.post(
     "/plot",
     summary="A sweep drawn as curves",
-    openapi_extra=json_body(SweepPlotRequest),
     responses={**returns(None, media_types={SVG: {"schema": {"type": "string"}},
                                             PNG: {"schema": {"type": "string",
                                                              "format": "binary"}}}),
                **problems(400, 413, 415, 422)},
 )
-async def sweep_plot(request: Request) -> Response:
+async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
     """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
-    body = await read_json(request, SweepPlotRequest)
     limit = request.app.state.settings.sweep_max_points
     return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))

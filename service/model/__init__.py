@@ -1,11 +1,9 @@
 """The physics of the service: pure functions on floats or numpy arrays.
 
-Nothing here imports FastAPI or Pydantic: ``attitude`` (steady state),
-``geometry`` (suspension derivatives from instant centres), ``inputs`` (request
-data to model parameters), ``paper`` (the published data).
+Nothing here imports FastAPI or Pydantic. ``params`` (the typed parameters),
+``springs`` and ``geometry`` (force and derivative against travel), ``attitude``
+(steady state), ``systems`` and ``dynamics`` (modes, time responses),
+``quantities`` (the registry of outputs), ``sweep`` (grids), ``paper`` (the
+published data). This package imports none of them, so that reading one module
+(the schemas read ``quantities``) loads no other.
 """
-
-from .attitude import STANDARD_GRAVITY, ModelInputError, steady_state
-from .inputs import steady_state_inputs
-
-__all__ = ["STANDARD_GRAVITY", "ModelInputError", "steady_state", "steady_state_inputs"]

@@ -25,109 +25,22 @@ References
 from __future__ import annotations
 
 import math
-from typing import Any
 
 from service.lazy import numpy as np
 
+from .errors import ModelInputError, first_false_index, first_true_index
+from .params import STANDARD_GRAVITY, Load, Vehicle
+
 __all__ = [
     "ModelInputError",
-    "axle_forces",
+    "STANDARD_GRAVITY",
     "steady_state",
     "closed_form",
     "solve_stiffness_system",
     "stiffness_matrix",
     "generalized_forces",
-    "check_suspension",
+    "longitudinal_force",
 ]
-
-#: Standard gravity g [m/s^2] (ISO 80000-3), used to convert weight and mass.
-STANDARD_GRAVITY = 9.80665
-
-
-class ModelInputError(ValueError):
-    """Inputs outside the model's domain.
-
-    ``loc`` is the path of the offending input in a request body, as a tuple of
-    keys (``("suspension", "coupling_stiffness")``); ``index`` is the flat position
-    of the first offending point when the inputs are arrays (a sweep), else None.
-    """
-
-    def __init__(self, message: str, loc: tuple = (), index: int | None = None) -> None:
-        super().__init__(message)
-        self.loc = tuple(loc)
-        self.index = index
-
-
-def first_true_index(bad: Any) -> int | None:
-    """Flat index of the first True in ``bad`` (bool or bool array), else None."""
-    if isinstance(bad, (bool, np.bool_)):
-        return 0 if bad else None
-    flat = np.flatnonzero(np.ravel(bad))
-    return int(flat[0]) if flat.size else None
-
-
-def first_false_index(ok: Any) -> int | None:
-    """Flat index of the first False in ``ok`` (bool or bool array), else None."""
-    if isinstance(ok, (bool, np.bool_)):
-        return None if ok else 0
-    return first_true_index(np.logical_not(ok))
-
-
-def check_suspension(front_stiffness, rear_stiffness, coupling_stiffness=0.0) -> None:
-    """Raise :class:`ModelInputError` unless the suspension matrix is positive definite.
-
-    The suspension matrix ``Ks = [[K1, Kc], [Kc, K2]]`` (eq. (16) with Maxwell
-    reciprocity ``1K2 = 2K1 = Kc``) is positive definite when ``K1 > 0`` and
-    ``K1 K2 > Kc^2``; only then does the body have a unique static attitude.
-
-    Parameters
-    ----------
-    front_stiffness : float or array
-        Front effective stiffness K1 (1K1 when coupled) [N/m].
-    rear_stiffness : float or array
-        Rear effective stiffness K2 (2K2 when coupled) [N/m].
-    coupling_stiffness : float or array
-        Coupling stiffness Kc = 1K2 = 2K1 [N/m]; 0 for a conventional suspension.
-    """
-    k1, k2, kc = front_stiffness, rear_stiffness, coupling_stiffness
-    index = first_false_index((k1 > 0) & (k1 * k2 > kc * kc))
-    if index is not None:
-        raise ModelInputError(
-            "the suspension matrix [[K1, Kc], [Kc, K2]] must be positive definite "
-            "(K1 > 0 and K1*K2 > Kc^2): the coupling stiffness is too large for the "
-            "axle stiffnesses",
-            loc=("suspension", "coupling_stiffness"),
-            index=index,
-        )
-
-
-def axle_forces(force, *, force_ratio=None, front_fraction=None):
-    """Split a total longitudinal force between the axles.
-
-    Parameters
-    ----------
-    force : float or array
-        Total longitudinal ground force Fx = Fx1 + Fx2 [N], negative when braking.
-    force_ratio : float or array, optional
-        Brake (or drive) force ratio lambda = Fx1/Fx2 [-], as defined in the
-        nomenclature and Table 2 of [1]; then ``Fx1 = lambda Fx / (1 + lambda)``.
-        (Eq. (11) of [1] substitutes the reciprocal: erratum 1.)
-    front_fraction : float or array, optional
-        Front share Fx1/Fx [-], in [0, 1]. Give exactly one of the two.
-
-    Returns
-    -------
-    tuple
-        ``(Fx1, Fx2)`` front and rear longitudinal forces [N].
-    """
-    if (force_ratio is None) == (front_fraction is None):
-        raise ModelInputError(
-            "give exactly one of force_ratio and front_fraction", loc=("longitudinal",)
-        )
-    if front_fraction is None:
-        front_fraction = force_ratio / (1.0 + force_ratio)
-    front = force * front_fraction
-    return front, force - front
 
 
 def stiffness_matrix(a, b, front_stiffness, rear_stiffness, coupling_stiffness=0.0):
@@ -189,13 +102,23 @@ def _percent(numerator, denominator):
     return math.nan if denominator == 0 else 100.0 * numerator / denominator
 
 
-def steady_state(**parameters) -> dict:
-    """Steady-state attitude under constant longitudinal axle forces, checked finite.
+def linear_parameters(vehicle: Vehicle, load: Load) -> dict:
+    """Keyword arguments of :func:`closed_form` for a linear vehicle and its load."""
+    body, front, rear = vehicle.body, vehicle.front, vehicle.rear
+    return {"a": body.a, "b": body.b, "cg_height": body.cg_height,
+            "front_stiffness": front.spring.stiffness, "rear_stiffness": rear.spring.stiffness,
+            "coupling_stiffness": vehicle.coupling_stiffness,
+            "front_force": load.front_force, "rear_force": load.rear_force,
+            "front_derivative": front.geometry.value, "rear_derivative": rear.geometry.value}
 
-    Takes the parameters of :func:`closed_form` and returns its results, after
-    checking that no result overflowed (:class:`ModelInputError` otherwise).
+
+def steady_state(vehicle: Vehicle, load: Load) -> dict:
+    """Steady-state attitude of ``vehicle`` under ``load``, checked finite.
+
+    Returns the results of :func:`closed_form`, after checking that no result
+    overflowed (:class:`ModelInputError` otherwise).
     """
-    result = closed_form(**parameters)
+    result = closed_form(**linear_parameters(vehicle, load))
     _check_finite(result)
     return result
 
@@ -307,7 +230,6 @@ def _check_finite(result: dict) -> None:
             raise ModelInputError(
                 f"the inputs are of a magnitude that makes {name} overflow to a "
                 "non-finite number; use physical values",
-                loc=(),
                 index=index,
             )
 
@@ -326,9 +248,7 @@ def longitudinal_force(acceleration_g, *, weight=None, mass=None):
     """
     if weight is None:
         if mass is None:
-            raise ModelInputError(
-                "longitudinal.acceleration_g needs vehicle.weight or vehicle.mass",
-                loc=("vehicle",),
-            )
+            raise ModelInputError("an acceleration needs the weight or the mass",
+                                  parameter="body.mass")
         weight = mass * STANDARD_GRAVITY
     return acceleration_g * weight

@@ -1,10 +1,9 @@
 """Ride dynamics of the pitch-and-bounce model: matrices, modes, time response.
 
-The equations of motion are eq. (9) of [1] (conventional) and eqs. (17)-(19)
-(coupled), as corrected in ``docs/ERRATA.md`` (errata 4-6): with ``q = (Z, theta)``,
-
-``M q'' + C q' + K q = Q(t)``,  ``M = diag(M, I_y)``,  ``C = T^T diag(C1, C2) T``,
-``K = T^T Ks T``,  ``T = [[1, -a], [1, b]]``,  ``Ks = [[K1, Kc], [Kc, K2]]``.
+The equations of motion ``M q'' + C q' + K q = Q(t)`` of a
+:class:`service.model.systems.System`: for the body, eq. (9) of [1] (conventional)
+and eqs. (17)-(19) (coupled), as corrected in ``docs/ERRATA.md`` (errata 4-6).
+Modes and time responses are written for any number of coordinates.
 
 Modal quantities follow python-control's ``damp``: for a pole ``s``,
 ``wn = |s|`` and ``zeta = -Re(s)/wn``. The time response to a longitudinal force
@@ -24,9 +23,11 @@ from dataclasses import dataclass
 
 from service.lazy import numpy as np
 
-from .attitude import ModelInputError, generalized_forces, stiffness_matrix
+from .errors import ModelInputError
+from .params import Load, Vehicle
+from .systems import System, body_system
 
-__all__ = ["system_matrices", "Mode", "modes", "ride_indices", "time_response",
+__all__ = ["Mode", "system_modes", "modes", "ride_indices", "time_response", "ramp_response",
            "response_summary", "sample_count", "SETTLING_BAND"]
 
 #: Band around the steady state that counts as settled [-] (2 %).
@@ -35,60 +36,41 @@ SETTLING_BAND = 0.02
 TWO_PI = 2.0 * math.pi
 
 
-def system_matrices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
-                    coupling_stiffness=0.0, front_damping=0.0, rear_damping=0.0):
-    """Mass, damping and stiffness matrices of ``q = (Z, theta)``.
-
-    Parameters
-    ----------
-    mass : float
-        Vehicle (sprung) mass M [kg].
-    pitch_inertia : float
-        Pitch moment of inertia I_y about the c.g. [kg m^2].
-    a, b : float
-        Distances from the c.g. to the front and rear axles [m].
-    front_stiffness, rear_stiffness, coupling_stiffness : float
-        K1, K2 and Kc [N/m] (Kc = 0 for a conventional suspension).
-    front_damping, rear_damping : float
-        C1 and C2 [N s/m].
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        ``(M, C, K)``, each 2 x 2.
-    """
-    t = np.array([[1.0, -a], [1.0, b]])
-    m = np.diag([float(mass), float(pitch_inertia)])
-    c = t.T @ np.diag([float(front_damping), float(rear_damping)]) @ t
-    k = stiffness_matrix(a, b, front_stiffness, rear_stiffness, coupling_stiffness)
-    return m, c, k
-
-
 @dataclass
 class Mode:
-    """One vibration mode of the body."""
+    """One vibration mode."""
 
     name: str
     natural_frequency: float      #: undamped natural frequency [Hz]
     damping_ratio: float          #: zeta = -Re(s)/|s| [-]
     damped_frequency: float       #: |Im(s)|/(2 pi) [Hz]; 0 when overdamped
-    shape: tuple[float, float]    #: (bounce [m], pitch [rad]), scaled to bounce 1 or pitch 1
+    shape: dict[str, float]       #: by coordinate, scaled to bounce 1 (or pitch 1)
     node: float | None            #: centre of oscillation, forward of the c.g. [m]; None: bounce
+
+
+def _finite(matrix):
+    """``matrix``, or :class:`ModelInputError` if inputs of extreme magnitude (a mass of
+    1e-300 kg, say) made it overflow."""
+    if not np.all(np.isfinite(matrix)):
+        raise ModelInputError("the inputs are of a magnitude that makes the equations of "
+                              "motion overflow to non-finite numbers; use physical values")
+    return matrix
 
 
 def _undamped(m, k):
     """Undamped angular frequencies [rad/s] and M-orthonormal shapes (columns)."""
     scale = 1.0 / np.sqrt(np.diag(m))
-    omega2, vectors = np.linalg.eigh(k * scale[:, None] * scale[None, :])
-    return np.sqrt(omega2), vectors * scale[:, None]
+    omega2, vectors = np.linalg.eigh(_finite(k * scale[:, None] * scale[None, :]))
+    return np.sqrt(np.clip(omega2, 0.0, None)), vectors * scale[:, None]
 
 
 def _damped_poles(m, c, k):
     """Poles of the damped system and the position part of their eigenvectors."""
+    n = m.shape[0]
     m_inv = np.linalg.inv(m)
-    state = np.block([[np.zeros((2, 2)), np.eye(2)], [-m_inv @ k, -m_inv @ c]])
-    poles, vectors = np.linalg.eig(state)
-    return poles, vectors[:2, :]
+    state = np.block([[np.zeros((n, n)), np.eye(n)], [-m_inv @ k, -m_inv @ c]])
+    poles, vectors = np.linalg.eig(_finite(state))
+    return poles, vectors[:n, :]
 
 
 def _pair_modal(poles):
@@ -99,55 +81,90 @@ def _pair_modal(poles):
         wn = abs(s)
         return wn, -s.real / wn, abs(s.imag)
     product = (s1 * s2).real                  # overdamped: (s - s1)(s - s2) = s^2 + 2 z wn s + wn^2
-    wn = math.sqrt(product)
+    wn = math.sqrt(max(product, 0.0))
     return wn, -(s1 + s2).real / (2.0 * wn), 0.0
 
 
-def modes(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness, coupling_stiffness=0.0,
-          front_damping=0.0, rear_damping=0.0) -> list[Mode]:
-    """The two modes, by rising undamped frequency, named ``bounce`` and ``pitch``.
+def _owners(m, shapes, vectors, poles):
+    """The undamped mode each pole belongs to: the one its eigenvector most resembles
+    (M-weighted cosine), two poles per mode; by closeness of ``|s|`` if ambiguous."""
+    n = m.shape[0]
+    weights = np.abs(shapes.T @ m @ vectors)
+    weights /= np.sqrt(np.real(np.einsum("ij,ik,kj->j", vectors.conj(), m, vectors)))
+    owner = np.argmax(weights, axis=0)
+    if any(np.count_nonzero(owner == i) != 2 for i in range(n)):
+        order = np.argsort(np.abs(poles))
+        owner = np.empty(2 * n, int)
+        for i in range(n):
+            owner[order[2 * i:2 * i + 2]] = i
+    return owner
 
-    Undamped frequencies and shapes solve ``(K - w^2 M) phi = 0``. Damping ratios and
-    damped frequencies come from the poles of the damped state matrix; each pole is
-    assigned to the undamped mode its eigenvector most resembles (M-weighted cosine),
-    a complex pair or two real (overdamped) poles per mode. The mode whose node lies
-    farther from the c.g. is ``bounce`` (a pure bounce has no node).
+
+def system_modes(system: System) -> list[Mode]:
+    """The modes of ``system`` by rising undamped frequency, not yet named.
+
+    Undamped frequencies and shapes solve ``(K - w^2 M) phi = 0``. Damping ratios
+    and damped frequencies come from the poles of the damped state matrix, each
+    assigned to the undamped mode its eigenvector most resembles, a complex pair or
+    two real (overdamped) poles per mode. Shapes are scaled to ``bounce`` 1 (or
+    ``pitch`` 1 where the bounce is nil); ``node`` is ``bounce/pitch``, the point
+    forward of the c.g. that does not move (None for a pure bounce).
     """
-    m, c, k = system_matrices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
-                              coupling_stiffness, front_damping, rear_damping)
+    m, c, k = system.mass, system.damping, system.stiffness
     omega, shapes = _undamped(m, k)
-    undamped = front_damping == 0 and rear_damping == 0
-    if not undamped:
+    if not system.undamped:
         poles, vectors = _damped_poles(m, c, k)
-        weights = np.abs(shapes.T @ m @ vectors)
-        weights /= np.sqrt(np.real(np.einsum("ij,ik,kj->j", vectors.conj(), m, vectors)))
-        owner = np.argmax(weights, axis=0)
-        if np.count_nonzero(owner == 0) != 2:   # ambiguous: pair by closeness of |s|
-            order = np.argsort(np.abs(poles))
-            owner = np.empty(4, int)
-            owner[order[:2]], owner[order[2:]] = 0, 1
+        owner = _owners(m, shapes, vectors, poles)
+    coordinates = system.coordinates
     result = []
-    for i in range(2):
-        z, theta = shapes[:, i]
-        if abs(z) >= 1e-12 * abs(theta):
-            shape, node = (1.0, theta / z), (z / theta if theta != 0 else None)
+    for i in range(len(coordinates)):
+        vector = dict(zip(coordinates, shapes[:, i]))
+        z, theta = vector["bounce"], vector["pitch"]
+        if abs(z) >= 1e-12 * np.max(np.abs(shapes[:, i])):
+            scale, node = z, (z / theta if theta != 0 else None)
         else:
-            shape, node = (0.0, 1.0), 0.0
-        if undamped:
+            scale, node = theta, 0.0
+        if system.undamped:
             wn, zeta, wd = omega[i], 0.0, omega[i]
         else:
             wn, zeta, wd = _pair_modal(poles[owner == i])
         result.append(Mode("", float(omega[i] / TWO_PI), float(zeta), float(wd / TWO_PI),
-                           (float(shape[0]), float(shape[1])),
+                           {name: float(value / scale) for name, value in vector.items()},
                            None if node is None else float(node)))
-    far = [math.inf if mode.node is None else abs(mode.node) for mode in result]
-    bounce = 0 if far[0] >= far[1] else 1
-    result[bounce].name, result[1 - bounce].name = "bounce", "pitch"
     return result
 
 
-def ride_indices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
-                 coupling_stiffness=0.0, modal=None) -> dict:
+def _name_body_modes(pair: list[Mode]) -> None:
+    """Name the two body modes: the one whose node lies farther from the c.g. is
+    ``bounce`` (a pure bounce has no node), the other ``pitch``."""
+    far = [math.inf if mode.node is None else abs(mode.node) for mode in pair]
+    bounce = 0 if far[0] >= far[1] else 1
+    pair[bounce].name, pair[1 - bounce].name = "bounce", "pitch"
+
+
+def modes(vehicle: Vehicle) -> list[Mode]:
+    """The two modes of the body, by rising frequency, named ``bounce`` and ``pitch``.
+
+    Raises :class:`ModelInputError` when the frequencies are not finite and positive
+    (inputs of extreme magnitude).
+    """
+    with np.errstate(all="ignore"):
+        modal = system_modes(body_system(vehicle))
+    _name_body_modes(modal)
+    _check_finite_modes(modal)
+    return modal
+
+
+def _check_finite_modes(modal: list[Mode]) -> None:
+    for mode in modal:
+        numbers = [mode.natural_frequency, mode.damping_ratio, mode.damped_frequency,
+                   *mode.shape.values(), 0.0 if mode.node is None else mode.node]
+        if not (all(math.isfinite(x) for x in numbers) and mode.natural_frequency > 0):
+            raise ModelInputError("the inputs are of a magnitude that makes the modes "
+                                  "overflow to non-finite numbers; use physical values")
+
+
+def ride_indices(vehicle: Vehicle, modal: list[Mode]) -> dict:
     """The numbers behind Olley's ride criteria.
 
     Returns
@@ -159,15 +176,20 @@ def ride_indices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
         ``K2 + Kc`` when coupled); ``pitch_to_bounce_ratio``, pitch over bounce mode
         frequency [-]; ``dynamic_index`` ``I_y/(M a b)`` [-].
     """
+    body, kc = vehicle.body, vehicle.coupling_stiffness
+    mass, a, b = (np.float64(x) for x in (body.mass, body.a, body.b))
     wheelbase = a + b
-    front = math.sqrt((front_stiffness + coupling_stiffness) / (mass * b / wheelbase)) / TWO_PI
-    rear = math.sqrt((rear_stiffness + coupling_stiffness) / (mass * a / wheelbase)) / TWO_PI
-    modal = modal or modes(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
-                           coupling_stiffness)
-    by_name = {mode.name: mode.natural_frequency for mode in modal}
-    return {"front_frequency": front, "rear_frequency": rear,
-            "pitch_to_bounce_ratio": float(by_name["pitch"] / by_name["bounce"]),
-            "dynamic_index": pitch_inertia / (mass * a * b)}
+    by_name = {mode.name: np.float64(mode.natural_frequency) for mode in modal}
+    with np.errstate(all="ignore"):
+        front = np.sqrt((vehicle.front.spring.static_rate + kc) / (mass * b / wheelbase))
+        rear = np.sqrt((vehicle.rear.spring.static_rate + kc) / (mass * a / wheelbase))
+        result = {"front_frequency": float(front / TWO_PI), "rear_frequency": float(rear / TWO_PI),
+                  "pitch_to_bounce_ratio": float(by_name["pitch"] / by_name["bounce"]),
+                  "dynamic_index": float(body.pitch_inertia / (mass * a * b))}
+    if not all(math.isfinite(v) for v in result.values()):
+        raise ModelInputError("the inputs are of a magnitude that makes the ride indices "
+                              "overflow to non-finite numbers; use physical values")
+    return result
 
 
 def sample_count(duration: float, time_step: float, limit: int | None = None) -> int:
@@ -181,53 +203,48 @@ def sample_count(duration: float, time_step: float, limit: int | None = None) ->
         shown = f"{ratio + 1:.4g}" if math.isfinite(ratio) else "too many"
         cap = f" over the cap of {limit} samples" if limit is not None else ""
         raise ModelInputError(f"{shown} samples are{cap}; use a longer time_step or a "
-                              "shorter duration", loc=("simulation",))
+                              "shorter duration", parameter="simulation")
     return int(math.floor(ratio + 1e-9)) + 1
 
 
 def _augmented(m, c, k, q):
-    """System of ``x = (q, q', r, r')`` with the load ``Q r(t)`` and ``r''= 0``."""
+    """System of ``x = (q, q', r, r')`` with the load ``Q r(t)`` and ``r'' = 0``."""
+    n = m.shape[0]
     m_inv = np.linalg.inv(m)
-    aug = np.zeros((6, 6))
-    aug[0:2, 2:4] = np.eye(2)
-    aug[2:4, 0:2] = -m_inv @ k
-    aug[2:4, 2:4] = -m_inv @ c
-    aug[2:4, 4] = m_inv @ q
-    aug[4, 5] = 1.0
-    return aug
+    aug = np.zeros((2 * n + 2, 2 * n + 2))
+    aug[0:n, n:2 * n] = np.eye(n)
+    aug[n:2 * n, 0:n] = -m_inv @ k
+    aug[n:2 * n, n:2 * n] = -m_inv @ c
+    aug[n:2 * n, 2 * n] = m_inv @ q
+    aug[2 * n, 2 * n + 1] = 1.0
+    return _finite(aug)
 
 
-def time_response(*, mass, pitch_inertia, a, b, cg_height, front_stiffness, rear_stiffness,
-                  coupling_stiffness=0.0, front_damping=0.0, rear_damping=0.0, front_force,
-                  rear_force, front_derivative=0.0, rear_derivative=0.0, duration,
-                  time_step, rise_time=0.0) -> dict:
-    """Bounce and pitch from rest as the longitudinal force ramps up and is held.
+def ramp_response(system: System, *, duration, time_step, rise_time=0.0) -> dict:
+    """``q(t)`` from rest as the load ``Q`` ramps up over ``rise_time`` and is held.
 
-    The axle forces rise linearly from 0 at ``t = 0`` to their values at
-    ``t = rise_time`` (a step when 0) and are then held. The state, augmented with
-    the ramp ``r(t)`` and its rate, evolves exactly by the matrix exponential over
-    each interval; the kink at ``rise_time`` is stepped to exactly.
+    The load rises linearly from 0 at ``t = 0`` to ``Q`` at ``t = rise_time`` (a step
+    when 0) and is then held. The state, augmented with the ramp ``r(t)`` and its
+    rate, evolves exactly by the matrix exponential over each interval; the kink at
+    ``rise_time`` is stepped to exactly.
 
     Returns
     -------
     dict
-        ``time`` [s], ``bounce`` [m], ``pitch`` [rad] arrays.
+        ``time`` [s] and one array per coordinate of the system.
     """
     from scipy.linalg import expm
 
-    m, c, k = system_matrices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
-                              coupling_stiffness, front_damping, rear_damping)
-    q = generalized_forces(a, b, cg_height, front_force, rear_force, front_derivative,
-                           rear_derivative)
-    aug = _augmented(m, c, k, q)
+    n = len(system.coordinates)
+    aug = _augmented(system.mass, system.damping, system.stiffness, system.forces)
     count = sample_count(duration, time_step)
     time = np.arange(count) * time_step
-    states = np.empty((count, 6))
-    x = np.zeros(6)
+    states = np.empty((count, 2 * n + 2))
+    x = np.zeros(2 * n + 2)
     if rise_time > 0:
-        x[5] = 1.0 / rise_time
+        x[2 * n + 1] = 1.0 / rise_time
     else:
-        x[4] = 1.0
+        x[2 * n] = 1.0
     step = expm(aug * time_step)
     states[0] = x
     t = 0.0
@@ -236,7 +253,7 @@ def time_response(*, mass, pitch_inertia, a, b, cg_height, front_stiffness, rear
         t_next = time[i]
         if ramping and t_next >= rise_time:
             x = expm(aug * (rise_time - t)) @ x
-            x[4], x[5] = 1.0, 0.0                   # held from here on
+            x[2 * n], x[2 * n + 1] = 1.0, 0.0         # held from here on
             x = expm(aug * (t_next - rise_time)) @ x
             ramping = False
         else:
@@ -245,8 +262,17 @@ def time_response(*, mass, pitch_inertia, a, b, cg_height, front_stiffness, rear
         t = t_next
     if not np.all(np.isfinite(states)):
         raise ModelInputError("the time response overflowed; use physical values",
-                              loc=("simulation",))
-    return {"time": time, "bounce": states[:, 0].copy(), "pitch": states[:, 1].copy()}
+                              parameter="simulation")
+    return {"time": time, **{name: states[:, i].copy()
+                             for i, name in enumerate(system.coordinates)}}
+
+
+def time_response(vehicle: Vehicle, load: Load, *, duration, time_step,
+                  rise_time=0.0) -> dict:
+    """Bounce [m] and pitch [rad] of the body from rest under a ramped ``load``
+    (:func:`ramp_response` of :func:`service.model.systems.body_system`)."""
+    return ramp_response(body_system(vehicle, load), duration=duration, time_step=time_step,
+                         rise_time=rise_time)
 
 
 def response_summary(time, series, steady, settles: bool) -> dict:

@@ -22,7 +22,10 @@ anti-squat percentages of Milliken & Milliken, *Race Car Vehicle Dynamics*, ch. 
 
 from __future__ import annotations
 
-__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic"]
+from dataclasses import dataclass
+from typing import Any
+
+__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "Constant"]
 
 OUTBOARD = "outboard"
 INBOARD = "inboard"
@@ -70,3 +73,32 @@ def derivative_from_svic(axle, distance, height, torque_reaction=OUTBOARD,
     if axle == "rear":
         return -slope
     raise ValueError(f"unknown axle {axle!r}")
+
+
+@dataclass(frozen=True)
+class Constant:
+    """Geometry whose suspension derivative does not vary with travel.
+
+    A geometry is an object with ``derivative(d)``, the suspension derivative
+    ``dX/dZ`` [-] at the deflection ``d`` [m], and ``slope(d)``, its rate of change
+    [1/m]; ``linear`` says whether the derivative is constant (the closed forms
+    apply). A derivative given directly and one from an instant centre
+    (:func:`derivative_from_svic`) are both constant.
+
+    Parameters
+    ----------
+    value : float or array
+        Suspension derivative dX/dZ [-].
+    """
+
+    value: Any
+
+    linear = True
+
+    def derivative(self, deflection):
+        """dX/dZ [-] at a deflection [m]."""
+        return self.value + 0.0 * deflection
+
+    def slope(self, deflection):
+        """d(dX/dZ)/dd [1/m] at a deflection [m]."""
+        return 0.0 * deflection

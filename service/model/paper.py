@@ -14,18 +14,20 @@ References
 
 from __future__ import annotations
 
-import copy
 import itertools
 import math
 
 from service.lazy import numpy as np
 
-from .attitude import STANDARD_GRAVITY
+from .attitude import steady_state
+from .geometry import Constant
+from .params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from .springs import Linear
+from .sweep import grid
 
 __all__ = [
     "WEIGHT", "PITCH_INERTIA", "TABLE1", "TABLE2_FORCE_RATIOS", "STUDY_DERIVATIVES",
-    "STUDY_ACCELERATION_G", "STUDY_ASSUMPTIONS", "PRESETS", "preset_request", "study_grid",
-    "study",
+    "STUDY_ACCELERATION_G", "STUDY_ASSUMPTIONS", "table1_vehicle", "study_grid", "study",
 ]
 
 #: Vehicle weight W [N] (Table 1).
@@ -54,51 +56,6 @@ TABLE1 = {
 }
 
 
-def _request(system: str) -> dict:
-    t = TABLE1[system]
-    suspension = {
-        "type": system,
-        "front": {"stiffness": t["front_stiffness"], "damping": t["front_damping"],
-                  "derivative": -0.5},
-        "rear": {"stiffness": t["rear_stiffness"], "damping": t["rear_damping"],
-                 "derivative": 0.5},
-    }
-    if system == "coupled":
-        suspension["coupling_stiffness"] = t["coupling_stiffness"]
-    return {
-        "vehicle": {
-            "weight": WEIGHT, "pitch_inertia": round(PITCH_INERTIA, 1),
-            "a": t["a"], "b": t["b"], "wheelbase": t["wheelbase"], "cg_height": t["cg_height"],
-        },
-        "suspension": suspension,
-        "longitudinal": {"acceleration_g": STUDY_ACCELERATION_G, "force_ratio": 1.5},
-    }
-
-
-#: The paper's vehicles as ready-to-post request bodies, by preset id.
-PRESETS = {
-    "paper-conventional": {
-        "title": "Table 1, conventional suspension",
-        "description": "The paper's medium saloon on independent front and rear springs, "
-                       "braking at 0.6 g with lambda = Fx1/Fx2 = 1.5 (Table 2, no. 4), "
-                       "front derivative -0.5, rear derivative 0.5.",
-        "request": _request("conventional"),
-    },
-    "paper-coupled": {
-        "title": "Table 1, coupled (interconnected) suspension",
-        "description": "The paper's medium saloon on a front-rear interconnected "
-                       "suspension (1K1 = 30 kN/m, 2K2 = 40 kN/m, 1K2 = 2K1 = 16 kN/m), "
-                       "braking at 0.6 g with lambda = 1.5, derivatives -0.5 and 0.5.",
-        "request": _request("coupled"),
-    },
-}
-
-
-def preset_request(preset_id: str) -> dict:
-    """A deep copy of a preset's request body (raises KeyError for an unknown id)."""
-    return copy.deepcopy(PRESETS[preset_id]["request"])
-
-
 def study_grid():
     """The 90 cases of the paper's study as ``(system, lambda, dXdZ1, dXdZ2)`` tuples."""
     return list(itertools.product(
@@ -120,6 +77,16 @@ STUDY_ASSUMPTIONS = {
 }
 
 
+def table1_vehicle(system: str, front_derivative=0.0, rear_derivative=0.0) -> Vehicle:
+    """Table 1's vehicle of ``system`` with the given derivatives [-] (floats or arrays)."""
+    t = TABLE1[system]
+    return Vehicle(
+        Body(t["a"], t["b"], t["cg_height"], WEIGHT / STANDARD_GRAVITY, PITCH_INERTIA),
+        Axle(Linear(t["front_stiffness"]), Constant(front_derivative), t["front_damping"]),
+        Axle(Linear(t["rear_stiffness"]), Constant(rear_derivative), t["rear_damping"]),
+        t["coupling_stiffness"])
+
+
 def study() -> list[dict]:
     """The paper's 90 cases, recomputed with the corrected equations.
 
@@ -127,17 +94,13 @@ def study() -> list[dict]:
     ``bounce`` [m], ``pitch`` [rad], ``pitch_deg`` [deg],
     ``effectiveness_front_percent`` and ``effectiveness_rear_percent`` [%].
     """
-    from .sweep import evaluate, grid
-
     cases = []
     for system in TABLE1:
         ratios, fronts, rears = grid([np.asarray(TABLE2_FORCE_RATIOS),
                                       np.asarray(STUDY_DERIVATIVES),
                                       np.asarray(STUDY_DERIVATIVES)])
-        body = preset_request(f"paper-{system}")
-        _, r = evaluate(body, {"longitudinal.force_ratio": ratios,
-                               "suspension.front.derivative": fronts,
-                               "suspension.rear.derivative": rears})
+        load = Load.split(STUDY_ACCELERATION_G * WEIGHT, force_ratio=ratios)
+        r = steady_state(table1_vehicle(system, fronts, rears), load)
         for i in range(ratios.size):
             cases.append({
                 "system": system,

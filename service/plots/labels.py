@@ -1,26 +1,22 @@
-"""Axis labels with units, taken from the contract's field descriptions."""
+"""Axis labels with units: outputs from the quantity registry, inputs from the schema."""
 
 from __future__ import annotations
 
-import re
-
-from schemas import SteadyStateRequest, SteadyStateResponse
-from schemas.fields import field_at
-
-_UNIT = re.compile(r"\[([^\]]+)\]\s*$")
+from schemas import SteadyStateRequest
+from schemas.fields import field_at, split_unit
+from service.model import quantities
 
 
 def unit(path: str) -> str:
-    """The unit of a request field or response output at dotted ``path``."""
-    for model in (SteadyStateResponse, SteadyStateRequest):
-        try:
-            description = field_at(model, path).description or ""
-        except KeyError:
-            continue
-        match = _UNIT.search(description)
-        if match:
-            return match.group(1)
-    return "-"
+    """The unit of a response output or a request field at dotted ``path``."""
+    try:
+        return quantities.by_path(path).unit
+    except KeyError:
+        pass
+    try:
+        return split_unit(field_at(SteadyStateRequest, path).description)[1] or "-"
+    except KeyError:
+        return "-"
 
 
 def label(path: str) -> str:

@@ -8,7 +8,7 @@ import httpx
 import pytest
 
 from schemas import ModesResponse, TimeResponse
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 
 SIMULATION = {"duration": 6.0, "time_step": 0.005, "rise_time": 0.2}
 

@@ -8,7 +8,7 @@ import httpx
 import pytest
 
 from schemas import Problem
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 
 JSON = {"content-type": "application/json"}
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 
 
 def with_centres(front, rear):

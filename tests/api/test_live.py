@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import httpx
 
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 
 
 def test_live_server_answers_the_readme_example(live_server):

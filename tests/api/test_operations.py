@@ -9,7 +9,7 @@ import re
 import httpx
 import pytest
 
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 
 
 def client_for(app):

@@ -7,7 +7,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 
 
 async def test_study_has_90_cases_equal_to_the_steady_state_endpoint(client):

@@ -8,7 +8,7 @@ import math
 from numpy.testing import assert_allclose
 
 from schemas import BatchResponse, SteadyStateResponse
-from service.model.paper import preset_request
+from service.api.presets import preset_request
 
 # shared/API.md, the paper-conventional preset with force_ratio 1.5
 CONTRACT_EXAMPLE = {

@@ -13,8 +13,8 @@ import httpx
 import numpy as np
 import pytest
 
+from service.api.presets import preset_request
 from service.api.results import OUTPUTS
-from service.model.paper import preset_request
 
 
 def flat(response: dict, prefix="") -> dict:
@@ -133,7 +133,7 @@ BAD_SWEEPS = [
     (sweep_body(parameter="suspension.coupling_stiffness", values=[0.0, 30000.0, 40000.0]),
      ["base", "suspension", "coupling_stiffness"], "grid point 2"),
     (sweep_body(parameter="longitudinal.force_ratio", values=[1.0, -0.5]),
-     ["axes", 0, "values"], "at least 0"),
+     ["axes", 0, "values"], "greater than or equal to 0"),
     (sweep_body(parameter="vehicle.a", values=[1.2, 1.3]), ["base", "vehicle", "wheelbase"],
      "grid point 1"),
     (sweep_body(parameter="vehicle.a", start=1.0, stop=1.3, num=2_000_000), ["axes"],
@@ -141,7 +141,7 @@ BAD_SWEEPS = [
     (sweep_body(parameter="vehicle.a", values=[1.2], start=1.0), ["axes", 0], "not both"),
     (sweep_body(parameter="vehicle.a", start=1.0, stop=2.0), ["axes", 0], "all of start"),
     ({"base": preset_request("paper-coupled"), "axes": []}, ["axes"], "at least 1"),
-    ({**sweep_body(parameter="vehicle.a", values=[1.2]), "outputs": ["wobble"]}, ["outputs"],
+    ({**sweep_body(parameter="vehicle.a", values=[1.2]), "outputs": ["wobble"]}, ["outputs", 0],
      "wobble"),
     ({"base": preset_request("paper-coupled"),
       "axes": [{"parameter": "vehicle.a", "values": [1.2]}] * 2}, [], "repeated: vehicle.a"),

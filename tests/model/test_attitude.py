@@ -10,16 +10,31 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from service.model import ModelInputError, steady_state, steady_state_inputs
-from service.model.attitude import (
-    axle_forces,
-    check_suspension,
-    longitudinal_force,
-    solve_stiffness_system,
-)
-from service.model.paper import TABLE1, preset_request, study_grid
+from service.api.adapters import steady_state_params
+from service.api.presets import preset_request
+from service.model.attitude import longitudinal_force, solve_stiffness_system
+from service.model.attitude import steady_state as solve
+from service.model.errors import ModelInputError
+from service.model.geometry import Constant
+from service.model.paper import TABLE1, study_grid
+from service.model.params import Axle, Body, Load, Vehicle, check_suspension
+from service.model.springs import Linear
 
 FX = -9000.0  # 0.6 g of 15 000 N
+
+
+def steady_state(**p):
+    """The model's steady state for the closed form's keyword parameters."""
+    vehicle = Vehicle(Body(p["a"], p["b"], p["cg_height"]),
+                      Axle(Linear(p["front_stiffness"]), Constant(p["front_derivative"])),
+                      Axle(Linear(p["rear_stiffness"]), Constant(p["rear_derivative"])),
+                      p["coupling_stiffness"])
+    return solve(vehicle, Load(p["front_force"], p["rear_force"]))
+
+
+def axle_forces(force, force_ratio=None, front_fraction=None):
+    load = Load.split(force, force_ratio=force_ratio, front_fraction=front_fraction)
+    return load.front_force, load.rear_force
 
 
 def paper_case(system, force_ratio, x1, x2, force=FX):
@@ -57,7 +72,7 @@ def test_table1_conventional_worked_by_hand():
     assert_allclose(r["theta0"], FX * h * (k1 + k2) / (k1 * k2 * L**2), rtol=1e-12)
     assert_allclose(r["theta1"], 5400 * k2 * -0.5 / (k1 * k2 * L), rtol=1e-12)
     assert_allclose(r["theta2"], -3600 * k1 * 0.5 / (k1 * k2 * L), rtol=1e-12)
-    # The contract's published example (shared/API.md)
+    # The contract's published example (the README's example)
     assert_allclose(r["bounce"], 0.031420, atol=5e-7)
     assert_allclose(r["pitch"], -0.068597, atol=5e-7)
     assert_allclose(r["front_effectiveness"], 76.47, atol=5e-3)
@@ -69,7 +84,7 @@ def test_table1_conventional_worked_by_hand():
 
 
 def test_pure_load_transfer_deflections():
-    """dX/dZ = 0: front -Fx h/(L K1), rear Fx h/(L K2) (shared/PAPER_NOTES.md)."""
+    """dX/dZ = 0: front -Fx h/(L K1), rear Fx h/(L K2) (docs/ERRATA.md)."""
     r = steady_state(**paper_case("conventional", 1.5, 0.0, 0.0))
     assert_allclose(r["front_deflection"], -FX * 0.6 / (2.6 * 42000), rtol=1e-12)
     assert_allclose(r["rear_deflection"], FX * 0.6 / (2.6 * 60000), rtol=1e-12)
@@ -77,11 +92,16 @@ def test_pure_load_transfer_deflections():
     assert r["front_effectiveness"] == 0 and r["rear_effectiveness"] == 0
 
 
-def test_coupled_with_zero_coupling_is_conventional():
-    p = paper_case("coupled", 1.4, 0.5, -0.5)
-    conventional = steady_state(**{**p, "coupling_stiffness": 0.0})
-    p.pop("coupling_stiffness")
-    assert steady_state(**p) == conventional
+def test_coupled_with_zero_coupling_is_the_conventional_closed_form():
+    """Kc = 0 in the coupled formulas gives eqs. (12)-(13), corrected, written out here:
+    theta0 = Fx h (K1 + K2)/(L^2 K1 K2), theta1 = -Fx1 X1/(L K1), theta2 = Fx2 X2/(L K2)."""
+    p = {**paper_case("coupled", 1.4, 0.5, -0.5), "coupling_stiffness": 0.0}
+    r = steady_state(**p)
+    L, h = p["a"] + p["b"], p["cg_height"]
+    k1, k2, fx1, fx2 = p["front_stiffness"], p["rear_stiffness"], p["front_force"], p["rear_force"]
+    assert_allclose(r["theta0"], (fx1 + fx2) * h * (k1 + k2) / (L**2 * k1 * k2), rtol=1e-12)
+    assert_allclose(r["theta1"], -fx1 * 0.5 / (L * k1), rtol=1e-12)
+    assert_allclose(r["theta2"], fx2 * -0.5 / (L * k2), rtol=1e-12)
 
 
 def test_zero_force_gives_no_motion_and_undefined_ratios():
@@ -94,7 +114,7 @@ def test_zero_force_gives_no_motion_and_undefined_ratios():
 
 def test_three_distribution_forms_and_two_magnitude_forms_agree():
     body = preset_request("paper-coupled")
-    reference = steady_state(**steady_state_inputs(body))
+    reference = solve(*steady_state_params(body))
     variants = [
         {"force": -9000.0, "force_ratio": 1.5},
         {"force": -9000.0, "front_fraction": 0.6},
@@ -102,11 +122,11 @@ def test_three_distribution_forms_and_two_magnitude_forms_agree():
         {"front_force": -5400.0, "rear_force": -3600.0},
     ]
     for longitudinal in variants:
-        result = steady_state(**steady_state_inputs({**body, "longitudinal": longitudinal}))
+        result = solve(*steady_state_params({**body, "longitudinal": longitudinal}))
         for key, value in reference.items():
             assert_allclose(result[key], value, rtol=1e-12, err_msg=str(longitudinal))
     by_mass = {**body, "vehicle": {**body["vehicle"], "weight": None, "mass": 15000 / 9.80665}}
-    assert_allclose(steady_state(**steady_state_inputs(by_mass))["pitch"], reference["pitch"],
+    assert_allclose(solve(*steady_state_params(by_mass))["pitch"], reference["pitch"],
                     rtol=1e-12)
 
 
@@ -124,7 +144,7 @@ def test_acceleration_needs_weight_or_mass():
 def test_indefinite_coupling_is_rejected_with_its_location():
     with pytest.raises(ModelInputError) as info:
         check_suspension(30000.0, 40000.0, 40000.0)
-    assert info.value.loc == ("suspension", "coupling_stiffness")
+    assert info.value.parameter == "coupling_stiffness"
     with pytest.raises(ModelInputError) as info:
         check_suspension(np.array([3.0, 3.0, 3.0]), 4.0, np.array([1.0, 2.0, 4.0]))
     assert info.value.index == 2
@@ -140,8 +160,8 @@ def test_wheelbase_must_match():
     body = preset_request("paper-conventional")
     body["vehicle"]["wheelbase"] = 2.7
     with pytest.raises(ModelInputError) as info:
-        steady_state_inputs(body)
-    assert info.value.loc == ("vehicle", "wheelbase")
+        steady_state_params(body)
+    assert info.value.parameter == "body.wheelbase"
 
 
 positive = st.floats(min_value=1e3, max_value=1e6)

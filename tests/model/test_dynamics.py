@@ -6,13 +6,36 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from service.model import steady_state
+from service.model.attitude import steady_state
 from service.model.dynamics import modes, response_summary, ride_indices, time_response
+from service.model.errors import ModelInputError
+from service.model.geometry import Constant
 from service.model.paper import PITCH_INERTIA, TABLE1, WEIGHT
+from service.model.params import Axle, Body, Load, Vehicle
+from service.model.springs import Linear
 
 G = 9.80665
+
+
+def car(m, i, a, b, k1, k2, kc=0.0, c1=0.0, c2=0.0, h=0.6, x1=0.0, x2=0.0):
+    return Vehicle(Body(a, b, h, m, i), Axle(Linear(k1), Constant(x1), c1),
+                   Axle(Linear(k2), Constant(x2), c2), kc)
+
+
+def body_matrices(p):
+    """M, C, K of q = (Z, theta) written out by hand (eq. (9); coupled, erratum 6)."""
+    a, b = p["a"], p["b"]
+    k1, k2, kc = p["front_stiffness"], p["rear_stiffness"], p["coupling_stiffness"]
+    c1, c2 = p["front_damping"], p["rear_damping"]
+    m = np.diag([p["mass"], p["pitch_inertia"]])
+    c = np.array([[c1 + c2, -a * c1 + b * c2], [-a * c1 + b * c2, a * a * c1 + b * b * c2]])
+    k = np.array([[k1 + k2 + 2 * kc, -a * k1 + b * k2 + (b - a) * kc],
+                  [-a * k1 + b * k2 + (b - a) * kc, a * a * k1 + b * b * k2 - 2 * a * b * kc]])
+    return m, c, k
 
 
 def characteristic_roots(m, i, a, b, k1, k2):
@@ -34,7 +57,7 @@ def test_worked_two_axle_example():
     (f1, node1), (f2, node2) = characteristic_roots(m, i, a, b, k1, k2)
     assert f1 == pytest.approx(1.0655, abs=5e-5) and node1 == pytest.approx(-17.31, abs=5e-3)
     assert f2 == pytest.approx(1.6303, abs=5e-5) and node2 == pytest.approx(0.052, abs=5e-4)
-    bounce, pitch = modes(m, i, a, b, k1, k2)
+    bounce, pitch = modes(car(m, i, a, b, k1, k2))
     assert (bounce.name, pitch.name) == ("bounce", "pitch")
     assert bounce.natural_frequency == pytest.approx(f1, rel=1e-12)
     assert pitch.natural_frequency == pytest.approx(f2, rel=1e-12)
@@ -42,7 +65,7 @@ def test_worked_two_axle_example():
     assert pitch.node == pytest.approx(node2, rel=1e-9)
     assert bounce.damping_ratio == 0 and pitch.damping_ratio == 0
     assert bounce.damped_frequency == bounce.natural_frequency
-    assert bounce.shape[0] == 1.0 and bounce.shape[1] == pytest.approx(1 / node1)
+    assert bounce.shape["bounce"] == 1.0 and bounce.shape["pitch"] == pytest.approx(1 / node1)
 
 
 @pytest.mark.parametrize("c1,c2", [(0.0, 0.0), (1500.0, 900.0), (30000.0, 2000.0)])
@@ -50,8 +73,9 @@ def test_dynamic_index_one_decouples_the_axles(c1, c2):
     """I_y = M a b: each axle is a single-degree-of-freedom system of its static mass."""
     m, a, b, k1, k2 = 1400.0, 1.1, 1.5, 30000.0, 36000.0
     L = a + b
-    result = modes(m, m * a * b, a, b, k1, k2, 0.0, c1, c2)
-    ride = ride_indices(m, m * a * b, a, b, k1, k2, modal=result)
+    vehicle = car(m, m * a * b, a, b, k1, k2, 0.0, c1, c2)
+    result = modes(vehicle)
+    ride = ride_indices(vehicle, result)
     assert ride["dynamic_index"] == pytest.approx(1.0)
     m1, m2 = m * b / L, m * a / L
     expected = sorted([(math.sqrt(k1 / m1) / (2 * math.pi), -b, c1 / (2 * math.sqrt(k1 * m1))),
@@ -65,13 +89,14 @@ def test_dynamic_index_one_decouples_the_axles(c1, c2):
     assert ride["front_frequency"] == pytest.approx(expected[[e[1] for e in expected].index(-b)][0])
 
 
-def test_zero_coupling_equals_conventional():
-    args = (1500.0, 2600.0, 1.2, 1.4, 30000.0, 40000.0)
-    assert modes(*args, 0.0, 8000.0, 9000.0) == modes(*args, coupling_stiffness=0.0,
-                                                      front_damping=8000.0, rear_damping=9000.0)
-    conventional = modes(*args, front_damping=8000.0, rear_damping=9000.0)
-    coupled = modes(*args, 0.0, 8000.0, 9000.0)
-    assert conventional == coupled
+def test_coupled_modes_against_an_eigen_solve_written_here():
+    """Table 1's coupled car: frequencies of det(K - w^2 M) = 0 with K by hand."""
+    p = paper_parameters("coupled")
+    m, _, k = body_matrices(p)
+    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(m, k)).real)
+    result = modes(vehicle_of(p))
+    assert_allclose([mode.natural_frequency for mode in result], np.sqrt(w2) / (2 * math.pi),
+                    rtol=1e-10)
 
 
 def paper_parameters(system, **extra):
@@ -86,26 +111,30 @@ FORCES = dict(cg_height=0.6, front_force=-5400.0, rear_force=-3600.0, front_deri
               rear_derivative=0.5)
 
 
+def vehicle_of(p):
+    return car(p["mass"], p["pitch_inertia"], p["a"], p["b"], p["front_stiffness"],
+               p["rear_stiffness"], p["coupling_stiffness"], p["front_damping"],
+               p["rear_damping"], p.get("cg_height", 0.6), p.get("front_derivative", 0.0),
+               p.get("rear_derivative", 0.0))
+
+
+def load_of(p):
+    return Load(p["front_force"], p["rear_force"])
+
+
 def steady(system):
     p = paper_parameters(system, **FORCES)
-    return steady_state(**{k: p[k] for k in ("a", "b", "cg_height", "front_stiffness",
-                                             "rear_stiffness", "coupling_stiffness",
-                                             "front_force", "rear_force", "front_derivative",
-                                             "rear_derivative")})
+    return steady_state(vehicle_of(p), load_of(p))
 
 
 def reference_integration(p, t_eval, rise_time):
     """scipy's solve_ivp at tight tolerance, on the second-order equations directly."""
     from scipy.integrate import solve_ivp
 
-    from service.model.attitude import generalized_forces
-    from service.model.dynamics import system_matrices
-
-    m, c, k = system_matrices(p["mass"], p["pitch_inertia"], p["a"], p["b"],
-                              p["front_stiffness"], p["rear_stiffness"],
-                              p["coupling_stiffness"], p["front_damping"], p["rear_damping"])
-    q = generalized_forces(p["a"], p["b"], p["cg_height"], p["front_force"], p["rear_force"],
-                           p["front_derivative"], p["rear_derivative"])
+    m, c, k = body_matrices(p)
+    g1, g2 = p["front_force"] * p["front_derivative"], p["rear_force"] * p["rear_derivative"]
+    q = np.array([g1 + g2, -p["a"] * g1 + p["b"] * g2
+                  + (p["front_force"] + p["rear_force"]) * p["cg_height"]])   # eqs. (7), (8)
     m_inv = np.linalg.inv(m)
 
     def rhs(t, x):
@@ -121,7 +150,7 @@ def reference_integration(p, t_eval, rise_time):
 @pytest.mark.parametrize("rise_time", [0.0, 0.2, 0.2137])
 def test_response_agrees_with_an_independent_integration(system, rise_time):
     p = paper_parameters(system, **FORCES)
-    run = time_response(**p, duration=6.0, time_step=0.01, rise_time=rise_time)
+    run = time_response(vehicle_of(p), load_of(p), duration=6.0, time_step=0.01, rise_time=rise_time)
     z, theta = reference_integration(p, run["time"], rise_time)
     assert_allclose(run["bounce"], z, atol=1e-8 * abs(z).max())
     assert_allclose(run["pitch"], theta, atol=1e-8 * abs(theta).max())
@@ -130,7 +159,7 @@ def test_response_agrees_with_an_independent_integration(system, rise_time):
 @pytest.mark.parametrize("system", ["conventional", "coupled"])
 def test_response_settles_to_the_steady_state(system):
     p = paper_parameters(system, **FORCES)
-    run = time_response(**p, duration=8.0, time_step=0.005, rise_time=0.2)
+    run = time_response(vehicle_of(p), load_of(p), duration=8.0, time_step=0.005, rise_time=0.2)
     target = steady(system)
     after = run["time"] >= 6.0
     for key in ("bounce", "pitch"):
@@ -140,7 +169,7 @@ def test_response_settles_to_the_steady_state(system):
 def test_undamped_response_never_settles():
     p = paper_parameters("conventional", **FORCES)
     p.update(front_damping=0.0, rear_damping=0.0)
-    run = time_response(**p, duration=3.0, time_step=0.01)
+    run = time_response(vehicle_of(p), load_of(p), duration=3.0, time_step=0.01)
     target = steady("conventional")
     summary = response_summary(run["time"], run["bounce"], target["bounce"], settles=False)
     assert summary["settling_time"] is None
@@ -154,3 +183,23 @@ def test_response_summary_by_hand():
     assert summary["peak"] == -1.5
     assert summary["overshoot_percent"] == pytest.approx(50.0)
     assert summary["settling_time"] == 3.0
+
+
+extreme = st.floats(min_value=5e-324, max_value=1e308, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=300, deadline=None)
+@given(m=extreme, i=extreme, a=extreme, b=extreme, k1=extreme, k2=extreme,
+       c1=st.one_of(st.just(0.0), extreme), c2=st.one_of(st.just(0.0), extreme))
+def test_modes_are_finite_or_an_input_error_for_any_positive_inputs(m, i, a, b, k1, k2, c1, c2):
+    """What the schema lets through (positive finite numbers) never crashes the modes."""
+    vehicle = car(m, i, a, b, k1, k2, 0.0, c1, c2)
+    try:
+        result = modes(vehicle)
+        ride = ride_indices(vehicle, result)
+    except ModelInputError:
+        return
+    for mode in result:
+        assert math.isfinite(mode.natural_frequency) and math.isfinite(mode.damping_ratio)
+        assert all(math.isfinite(v) for v in mode.shape.values())
+    assert all(math.isfinite(v) for v in ride.values())

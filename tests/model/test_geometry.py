@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from service.model import steady_state
+from service.model.attitude import closed_form
 from service.model.geometry import derivative_from_svic, svic_slope
 
 
@@ -40,7 +40,7 @@ def test_published_anti_dive_example():
     """
     distance = 1.8
     x1 = derivative_from_svic("front", distance, distance * math.tan(math.radians(5.6)))
-    r = steady_state(a=1.0, b=1.55, cg_height=0.6, front_stiffness=30000.0,
+    r = closed_form(a=1.0, b=1.55, cg_height=0.6, front_stiffness=30000.0,
                      rear_stiffness=30000.0, front_force=-6000.0, rear_force=-4000.0,
                      front_derivative=x1, rear_derivative=0.0)
     assert r["front_anti_percent"] == pytest.approx(25.0, abs=0.05)
@@ -50,7 +50,7 @@ def test_anti_squat_of_a_rear_drive_car_with_half_shafts():
     L, h, radius = 2.7, 0.55, 0.31
     distance, height = 3.0, 0.52
     x2 = derivative_from_svic("rear", distance, height, "inboard", radius)
-    r = steady_state(a=1.3, b=1.4, cg_height=h, front_stiffness=25000.0,
+    r = closed_form(a=1.3, b=1.4, cg_height=h, front_stiffness=25000.0,
                      rear_stiffness=28000.0, front_force=0.0, rear_force=5000.0,
                      front_derivative=0.0, rear_derivative=x2)
     phi = math.atan2(height - radius, distance)
@@ -65,7 +65,7 @@ def test_svics_on_the_hundred_percent_lines_hold_the_body_level(front_share):
     x1 = derivative_from_svic("front", 1.5, 1.5 * h / (front_share * L))
     x2 = derivative_from_svic("rear", 1.5, 1.5 * h / ((1 - front_share) * L))
     for kc in (0.0, 16000.0):
-        r = steady_state(a=a, b=b, cg_height=h, front_stiffness=30000.0, rear_stiffness=40000.0,
+        r = closed_form(a=a, b=b, cg_height=h, front_stiffness=30000.0, rear_stiffness=40000.0,
                          coupling_stiffness=kc, front_force=front_share * fx,
                          rear_force=(1 - front_share) * fx, front_derivative=x1,
                          rear_derivative=x2)

@@ -8,10 +8,13 @@ import pytest
 
 @pytest.mark.parametrize("modules,forbidden", [
     # the physics knows nothing of HTTP or of the schemas
-    ("service.model, service.model.geometry, service.model.paper, service.model.dynamics",
+    ("service.model.params, service.model.geometry, service.model.paper, "
+     "service.model.dynamics, service.model.systems, service.model.quantities",
      ("fastapi", "pydantic", "starlette")),
-    # the schemas are Pydantic models only
-    ("schemas", ("fastapi", "starlette", "numpy", "service")),
+    # the schemas are Pydantic models only; of the service they read the quantity
+    # registry alone (service.model.quantities, which imports nothing)
+    ("schemas", ("fastapi", "starlette", "numpy", "service.lazy", "service.model.attitude",
+                 "service.model.params", "service.api")),
     # start-up loads neither plotting nor scipy nor sympy, nor numpy before its first use
     ("service.main", ("matplotlib", "scipy", "sympy")),
 ])

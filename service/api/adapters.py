@@ -1,0 +1,115 @@
+"""From a validated request to the model's parameters: the only code that knows the
+request's shape.
+
+The request's data are nested dicts (``model_dump``); any number may be a numpy
+array instead (a sweep axis, a column of a column request), and the parameter
+objects then hold arrays: the model broadcasts. Model errors name parameters
+(:mod:`service.model.params`); :func:`loc_of` maps them back to the request field
+that a problem's ``loc`` names.
+"""
+
+from __future__ import annotations
+
+from service.model.attitude import longitudinal_force
+from service.model.errors import ModelInputError
+from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
+from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from service.model.springs import Linear
+
+__all__ = ["vehicle_params", "load_params", "steady_state_params", "dynamics_params",
+           "loc_of"]
+
+#: Request field of each model parameter that a model error may name.
+_LOCS = {
+    "": (),
+    "body.wheelbase": ("vehicle", "wheelbase"),
+    "body.mass": ("vehicle",),
+    "body.pitch_inertia": ("vehicle",),
+    "coupling_stiffness": ("suspension", "coupling_stiffness"),
+    "front.spring": ("suspension", "front", "stiffness"),
+    "rear.spring": ("suspension", "rear", "stiffness"),
+    "front.geometry": ("suspension", "front"),
+    "rear.geometry": ("suspension", "rear"),
+    "load": ("longitudinal",),
+    "simulation": ("simulation",),
+}
+
+
+def loc_of(parameter: str) -> tuple:
+    """The request path (``loc`` without ``"body"``) of a model parameter."""
+    if parameter in _LOCS:
+        return _LOCS[parameter]
+    axle, _, _ = parameter.partition(".")
+    return ("suspension", axle) if axle in ("front", "rear") else ()
+
+
+def _given(value, default):
+    """``value``, or ``default`` where the request leaves it out (None)."""
+    return default if value is None else value
+
+
+def _geometry(axle: str, data: dict) -> Constant:
+    derivative = data.get("derivative")
+    if derivative is None:
+        centre = data["instant_centre"]
+        derivative = derivative_from_svic(axle, centre["distance"], centre["height"],
+                                          _given(data.get("torque_reaction"), OUTBOARD),
+                                          data.get("wheel_radius"))
+    return Constant(derivative)
+
+
+def _axle(axle: str, data: dict) -> Axle:
+    has_geometry = data.get("derivative") is not None or data.get("instant_centre") is not None
+    return Axle(spring=Linear(data["stiffness"]),
+                geometry=_geometry(axle, data) if has_geometry else Constant(0.0),
+                damping=_given(data.get("damping"), 0.0))
+
+
+def _mass(vehicle: dict):
+    if vehicle.get("mass") is not None:
+        return vehicle["mass"]
+    if vehicle.get("weight") is not None:
+        return vehicle["weight"] / STANDARD_GRAVITY
+    return None
+
+
+def vehicle_params(data: dict) -> Vehicle:
+    """The :class:`Vehicle` of a request's ``vehicle`` and ``suspension``, checked
+    (wheelbase, positive definite suspension matrix)."""
+    vehicle, suspension = data["vehicle"], data["suspension"]
+    result = Vehicle(
+        body=Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle),
+                  vehicle.get("pitch_inertia")),
+        front=_axle("front", suspension["front"]),
+        rear=_axle("rear", suspension["rear"]),
+        coupling_stiffness=_given(suspension.get("coupling_stiffness"), 0.0),
+    )
+    result.check(vehicle.get("wheelbase"))
+    return result
+
+
+def load_params(data: dict) -> Load:
+    """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``)."""
+    longitudinal, vehicle = data["longitudinal"], data["vehicle"]
+    if longitudinal.get("front_force") is not None:
+        return Load(longitudinal["front_force"], longitudinal["rear_force"])
+    force = longitudinal.get("force")
+    if force is None:
+        force = longitudinal_force(longitudinal["acceleration_g"], weight=vehicle.get("weight"),
+                                   mass=vehicle.get("mass"))
+    return Load.split(force, force_ratio=longitudinal.get("force_ratio"),
+                      front_fraction=longitudinal.get("front_fraction"))
+
+
+def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
+    """Vehicle and load of a steady-state request."""
+    return vehicle_params(data), load_params(data)
+
+
+def dynamics_params(data: dict) -> Vehicle:
+    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required."""
+    vehicle = vehicle_params(data)
+    if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
+        raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
+                              "vehicle.weight", parameter="body.pitch_inertia")
+    return vehicle

@@ -1,0 +1,188 @@
+"""The model's parameters as typed objects: body, axles, suspension, load.
+
+Every field is a float or a numpy array (one value per point of a sweep, a batch or
+a column request): the model's functions broadcast. The objects only gather
+parameters (as pvlib's ``PVSystem`` does); the physics stays in pure functions.
+The service builds them from a validated request in one place
+(``service/api/adapters.py``). Model errors name parameters by their path here
+(``"front.spring"``, ``"coupling_stiffness"``, ``"body.wheelbase"``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from .errors import ModelInputError, first_false_index, first_true_index
+from .geometry import Constant
+
+__all__ = ["STANDARD_GRAVITY", "WHEELBASE_TOLERANCE", "Body", "Axle", "Vehicle", "Load",
+           "check_suspension"]
+
+#: Standard gravity g [m/s^2] (ISO 80000-3), used to convert weight and mass.
+STANDARD_GRAVITY = 9.80665
+#: How far a given wheelbase may differ from ``a + b`` [m].
+WHEELBASE_TOLERANCE = 1e-3
+
+
+@dataclass(frozen=True)
+class Body:
+    """The rigid (sprung) body.
+
+    Parameters
+    ----------
+    a, b : float or array
+        Distances from the c.g. to the front and rear axles [m].
+    cg_height : float or array
+        Height h of the c.g. above the ground [m].
+    mass : float or array, optional
+        Vehicle mass M [kg] (W/g when a weight is given); None when unknown.
+    pitch_inertia : float or array, optional
+        Pitch moment of inertia I_y about the c.g. [kg m^2]; None when unknown.
+    """
+
+    a: Any
+    b: Any
+    cg_height: Any
+    mass: Any = None
+    pitch_inertia: Any = None
+
+    @property
+    def wheelbase(self):
+        """L = a + b [m]."""
+        return self.a + self.b
+
+    @property
+    def weight(self):
+        """W = M g [N], or None when the mass is unknown."""
+        return None if self.mass is None else self.mass * STANDARD_GRAVITY
+
+
+@dataclass(frozen=True)
+class Axle:
+    """One axle (both wheels): spring, damper, geometry, tyres and unsprung mass.
+
+    Parameters
+    ----------
+    spring : :class:`service.model.springs.Linear` or another spring
+        The suspension spring at the wheel (1K1 or 2K2 when coupled).
+    geometry : :class:`service.model.geometry.Constant` or another geometry
+        The suspension derivative dX/dZ, possibly varying with travel.
+    damping : float or array
+        Damping coefficient C [N s/m]; 0 when not given.
+    tyre_stiffness : float or array, optional
+        Tyre vertical stiffness Kt in series with the suspension [N/m]; None: rigid.
+    tyre_damping : float or array
+        Tyre damping Ct [N s/m].
+    unsprung_mass : float or array, optional
+        Unsprung mass of the axle's wheels [kg]; None: no wheel degrees of freedom.
+    """
+
+    spring: Any
+    geometry: Any = field(default_factory=lambda: Constant(0.0))
+    damping: Any = 0.0
+    tyre_stiffness: Any = None
+    tyre_damping: Any = 0.0
+    unsprung_mass: Any = None
+
+    @property
+    def linear(self) -> bool:
+        """Whether spring and geometry are linear (the closed forms apply)."""
+        return self.spring.linear and self.geometry.linear
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """A body on a front and a rear axle, optionally interconnected.
+
+    Parameters
+    ----------
+    body : Body
+    front, rear : Axle
+        The front (index 1) and rear (index 2) axles.
+    coupling_stiffness : float or array
+        Coupling stiffness Kc = 1K2 = 2K1 [N/m]; 0 for a conventional suspension.
+    """
+
+    body: Body
+    front: Axle
+    rear: Axle
+    coupling_stiffness: Any = 0.0
+
+    @property
+    def linear(self) -> bool:
+        """Whether the steady state is the paper's linear closed form."""
+        return (self.front.linear and self.rear.linear and self.front.tyre_stiffness is None
+                and self.rear.tyre_stiffness is None)
+
+    def check(self, wheelbase=None) -> None:
+        """Raise :class:`ModelInputError` unless the vehicle has one static attitude.
+
+        ``wheelbase`` [m], when given, must equal ``a + b`` within
+        :data:`WHEELBASE_TOLERANCE`; the suspension matrix must be positive definite
+        (:func:`check_suspension`).
+        """
+        if wheelbase is not None:
+            index = first_true_index(abs(wheelbase - self.body.wheelbase) > WHEELBASE_TOLERANCE)
+            if index is not None:
+                raise ModelInputError(
+                    f"wheelbase must equal a + b within {WHEELBASE_TOLERANCE * 1000:g} mm",
+                    parameter="body.wheelbase", index=index)
+        check_suspension(self.front.spring.static_rate, self.rear.spring.static_rate,
+                         self.coupling_stiffness)
+
+
+@dataclass(frozen=True)
+class Load:
+    """Longitudinal ground forces of the axles, negative when braking.
+
+    Parameters
+    ----------
+    front_force, rear_force : float or array
+        Fx1 and Fx2 [N].
+    """
+
+    front_force: Any
+    rear_force: Any
+
+    @property
+    def force(self):
+        """Fx = Fx1 + Fx2 [N]."""
+        return self.front_force + self.rear_force
+
+    @classmethod
+    def split(cls, force, *, force_ratio=None, front_fraction=None) -> Load:
+        """Split a total force Fx [N] by ``force_ratio`` lambda = Fx1/Fx2 [-] (the
+        paper's Table 2 definition; its eq. (11) substitutes the reciprocal: erratum 1)
+        or by ``front_fraction`` Fx1/Fx [-]: exactly one of the two."""
+        if (force_ratio is None) == (front_fraction is None):
+            raise ModelInputError("give exactly one of force_ratio and front_fraction",
+                                  parameter="load")
+        if front_fraction is None:
+            front_fraction = force_ratio / (1.0 + force_ratio)
+        front = force * front_fraction
+        return cls(front, force - front)
+
+
+def check_suspension(front_stiffness, rear_stiffness, coupling_stiffness=0.0) -> None:
+    """Raise :class:`ModelInputError` unless the suspension matrix is positive definite.
+
+    The suspension matrix ``Ks = [[K1, Kc], [Kc, K2]]`` (eq. (16) with Maxwell
+    reciprocity ``1K2 = 2K1 = Kc``) is positive definite when ``K1 > 0`` and
+    ``K1 K2 > Kc^2``; only then does the body have a unique static attitude.
+
+    Parameters
+    ----------
+    front_stiffness, rear_stiffness : float or array
+        K1 and K2 (1K1 and 2K2 when coupled) [N/m].
+    coupling_stiffness : float or array
+        Kc = 1K2 = 2K1 [N/m]; 0 for a conventional suspension.
+    """
+    k1, k2, kc = front_stiffness, rear_stiffness, coupling_stiffness
+    index = first_false_index((k1 > 0) & (k1 * k2 > kc * kc))
+    if index is not None:
+        raise ModelInputError(
+            "the suspension matrix [[K1, Kc], [Kc, K2]] must be positive definite "
+            "(K1 > 0 and K1*K2 > Kc^2): the coupling stiffness is too large for the "
+            "axle stiffnesses",
+            parameter="coupling_stiffness", index=index)

@@ -1,0 +1,147 @@
+"""One registry of the steady state's output quantities: path, unit, description.
+
+Each :class:`Quantity` names an output by its dotted path in the response
+(``"front.deflection"``), with its unit, its description, whether it is null where
+undefined (NaN in the model) and how to compute it from the model's parameters and
+results. Everything that lists outputs derives from :data:`STEADY_STATE`: the
+response models (``schemas/results.py``), the sweep outputs (an enum in OpenAPI),
+the CSV headers and column answers, the plot labels and the benchmark. A new output
+is one entry here.
+
+Getters take ``(vehicle, load, result)``: the :class:`~service.model.params.Vehicle`,
+the :class:`~service.model.params.Load` and the result dict of
+:func:`service.model.attitude.steady_state`; they are plain arithmetic, so they
+return floats for one point and arrays for many. This module imports nothing, so
+that the schemas can read it without loading the physics.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable
+
+__all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
+           "by_path", "label"]
+
+#: The axles, in response order.
+AXLES = ("front", "rear")
+
+_DEG = 180.0 / math.pi
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One output: dotted response path, unit, description and getter."""
+
+    path: str
+    unit: str
+    description: str
+    get: Callable[[Any, Any, dict], Any]
+    nullable: bool = False       #: null in a response where NaN (undefined)
+
+    @property
+    def field_description(self) -> str:
+        """The description with its unit in brackets, as every schema field has."""
+        return f"{self.description} [{self.unit}]"
+
+
+@dataclass(frozen=True)
+class Group:
+    """A nested object of the response: its schema name and description."""
+
+    model: str
+    description: str
+
+
+def _axle(name: str, unit: str, description: str, get, nullable: bool = False):
+    """The quantity ``name`` of each axle; ``get(vehicle, load, result, axle)``."""
+    return tuple(Quantity(f"{axle}.{name}", unit, description,
+                          lambda v, l, r, axle=axle: get(v, l, r, axle), nullable)
+                 for axle in AXLES)
+
+
+def _per_axle(*quantities):
+    """Reorder per-axle tuples so that each axle's quantities stay together."""
+    return tuple(q for index in range(len(AXLES)) for pair in quantities for q in (pair[index],))
+
+
+def _axle_force(v, l, r, axle):
+    return l.front_force if axle == "front" else l.rear_force
+
+
+def _derivative(v, l, r, axle):
+    return getattr(v, axle).geometry.value
+
+
+#: The steady-state outputs, in response order.
+STEADY_STATE: tuple[Quantity, ...] = (
+    Quantity("bounce", "m", "Steady-state bounce Z_ss, down positive",
+             lambda v, l, r: r["bounce"]),
+    Quantity("pitch", "rad", "Steady-state pitch theta_ss, nose-up positive",
+             lambda v, l, r: r["pitch"]),
+    Quantity("pitch_deg", "deg", "Steady-state pitch theta_ss",
+             lambda v, l, r: r["pitch"] * _DEG),
+    Quantity("longitudinal_force", "N", "Total longitudinal ground force Fx, negative braking",
+             lambda v, l, r: l.front_force + l.rear_force),
+    Quantity("pitch_components.load_transfer", "rad",
+             "theta0, pitch of the load transfer alone, nose-up positive",
+             lambda v, l, r: r["theta0"]),
+    Quantity("pitch_components.front_geometry", "rad",
+             "theta1, pitch due to the front suspension derivative",
+             lambda v, l, r: r["theta1"]),
+    Quantity("pitch_components.rear_geometry", "rad",
+             "theta2, pitch due to the rear suspension derivative",
+             lambda v, l, r: r["theta2"]),
+    Quantity("effectiveness.front_percent", "%", "theta1/theta0*100; null when theta0 = 0",
+             lambda v, l, r: r["front_effectiveness"], nullable=True),
+    Quantity("effectiveness.rear_percent", "%", "theta2/theta0*100; null when theta0 = 0",
+             lambda v, l, r: r["rear_effectiveness"], nullable=True),
+    *_per_axle(
+        _axle("longitudinal_force", "N",
+              "Longitudinal ground force of the axle, Fx1 or Fx2, negative braking",
+              _axle_force),
+        _axle("derivative", "-", "Suspension derivative dX/dZ the model used for this axle",
+              _derivative),
+        _axle("vertical_force", "N",
+              "Vertical force on the axle's suspension from geometry and load transfer, "
+              "compression positive",
+              lambda v, l, r, axle: r[f"{axle}_vertical_force"]),
+        _axle("deflection", "m",
+              "Steady-state suspension deflection, compression positive",
+              lambda v, l, r, axle: r[f"{axle}_deflection"]),
+        _axle("anti_percent", "%",
+              "Share of the axle's load-transfer deflection its geometry cancels "
+              "(anti-dive, anti-lift or anti-squat); null when Fx = 0",
+              lambda v, l, r, axle: r[f"{axle}_anti_percent"], nullable=True),
+    ),
+)
+
+#: The nested objects of the response, by path.
+GROUPS: dict[str, Group] = {
+    "pitch_components": Group("PitchComponents",
+                              "The breakdown theta_ss = theta0 + theta1 + theta2 "
+                              "(eq. (13), (22))."),
+    "effectiveness": Group("Effectiveness",
+                           "Relative effectiveness of the geometry (eqs. (14), (15), (23), "
+                           "(24), corrected)."),
+    "front": Group("AxleResult", "One axle's forces, deflection and anti percentage."),
+    "rear": Group("AxleResult", "One axle's forces, deflection and anti percentage."),
+}
+
+#: Every output by dotted response path, in response order.
+OUTPUTS: tuple[str, ...] = tuple(q.path for q in STEADY_STATE)
+#: The outputs that are null where undefined.
+NULLABLE: frozenset[str] = frozenset(q.path for q in STEADY_STATE if q.nullable)
+
+_BY_PATH = {q.path: q for q in STEADY_STATE}
+
+
+def by_path(path: str) -> Quantity:
+    """The quantity at ``path`` (KeyError if none)."""
+    return _BY_PATH[path]
+
+
+def label(path: str) -> str:
+    """A plot label: the path with its unit, ``"pitch_deg [deg]"``."""
+    return f"{path} [{by_path(path).unit}]"
