@@ -85,10 +85,28 @@ def _undamped(m, k):
 
 def _damped_poles(m, c, k):
     """Poles of the damped system and the position part of their eigenvectors."""
+    n = m.shape[0]
     m_inv = np.linalg.inv(m)
-    state = np.block([[np.zeros((2, 2)), np.eye(2)], [-m_inv @ k, -m_inv @ c]])
+    state = np.block([[np.zeros((n, n)), np.eye(n)], [-m_inv @ k, -m_inv @ c]])
     poles, vectors = np.linalg.eig(state)
-    return poles, vectors[:2, :]
+    return poles, vectors[:n, :]
+
+
+def _pole_owners(m, shapes, poles, vectors):
+    """Index of the undamped mode (column of ``shapes``) that owns each damped pole.
+
+    Each pole goes to the undamped mode its eigenvector most resembles (M-weighted
+    cosine); unless that gives every mode two poles, the poles are paired by rising
+    ``|s|`` instead.
+    """
+    n = m.shape[0]
+    weights = np.abs(shapes.T @ m @ vectors)
+    weights /= np.sqrt(np.real(np.einsum("ij,ik,kj->j", vectors.conj(), m, vectors)))
+    owner = np.argmax(weights, axis=0)
+    if np.any(np.bincount(owner, minlength=n) != 2):   # ambiguous: pair by closeness of |s|
+        owner = np.empty(2 * n, int)
+        owner[np.argsort(np.abs(poles))] = np.repeat(np.arange(n), 2)
+    return owner
 
 
 def _pair_modal(poles):
@@ -119,13 +137,7 @@ def modes(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness, coupling_s
     undamped = front_damping == 0 and rear_damping == 0
     if not undamped:
         poles, vectors = _damped_poles(m, c, k)
-        weights = np.abs(shapes.T @ m @ vectors)
-        weights /= np.sqrt(np.real(np.einsum("ij,ik,kj->j", vectors.conj(), m, vectors)))
-        owner = np.argmax(weights, axis=0)
-        if np.count_nonzero(owner == 0) != 2:   # ambiguous: pair by closeness of |s|
-            order = np.argsort(np.abs(poles))
-            owner = np.empty(4, int)
-            owner[order[:2]], owner[order[2:]] = 0, 1
+        owner = _pole_owners(m, shapes, poles, vectors)
     result = []
     for i in range(2):
         z, theta = shapes[:, i]

@@ -1,0 +1,471 @@
+"""The pitch-plane half car on a rough road: 4-DOF (and 2-DOF) modes and ride.
+
+Coordinates (``docs/MODEL_NOTES`` section 2; z down, pitch nose-up, as everywhere):
+``q = (Z, theta, z1, z2)``, body bounce and pitch at the c.g. and the front and rear
+wheel (unsprung) displacements, from static. Suspension deflections
+``s = T q``, ``T = [[1, -a, -1, 0], [1, b, 0, -1]]`` (compression positive), tyre
+deflections ``t_i = z_i - r_i`` with ``r_i`` the road's downward displacement under
+wheel ``i``. With ``Ks = [[K1, Kc], [Kc, K2]]``, ``Cs = diag(C1, C2)``,
+``Kt = diag(Kt1, Kt2)``, ``Ct = diag(Ct1, Ct2)`` and ``E = [[0, 0], [0, 0], [1, 0], [0, 1]]``
+(the wheel rows):
+
+``M q'' + C q' + K q = Kr r + Cr r'``, ``M = diag(Ms, I_y, m1, m2)``,
+``K = T^T Ks T + E Kt E^T``, ``C = T^T Cs T + E Ct E^T``, ``Kr = E Kt``, ``Cr = E Ct``,
+
+``Ms = M - m1 - m2`` the sprung mass. Without unsprung masses (the 2-DOF body of
+:mod:`service.model.dynamics`) the road moves the spring and damper bases:
+``s = T2 q - r``, ``T2 = [[1, -a], [1, b]]``, so ``Kr = T2^T Ks`` and ``Cr = T2^T Cs``.
+
+On a single track the rear wheel meets the front wheel's road ``L/V`` later:
+``r2(t) = r1(t - L/V)``, ``r2 = exp(-i w L/V) r1`` in frequency. Frequency responses
+here are per metre of road *height* (up positive), i.e. ``r1 = -1``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from service.lazy import numpy as np
+
+from .attitude import STANDARD_GRAVITY, ModelInputError
+from .comfort import ISO_2631_BAND, PITCH_FACTOR, comfort_reactions, weighting_response
+from .dynamics import (
+    Mode,
+    _damped_poles,
+    _pair_modal,
+    _pole_owners,
+    _undamped,
+    ride_indices,
+    system_matrices,
+)
+from .road import check_speed, temporal_psd
+
+__all__ = ["RideSystem", "ride_system", "HalfCarMode", "modes", "ride_rates",
+           "frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY"]
+
+TWO_PI = 2.0 * math.pi
+
+#: Highest frequency a ride band may reach [Hz].
+MAX_BAND_FREQUENCY = 200.0
+
+#: Names of the four modes of the half car, as classified by :func:`modes`.
+MODE_NAMES = ("bounce", "pitch", "front_wheel_hop", "rear_wheel_hop")
+
+
+@dataclass(frozen=True)
+class RideSystem:
+    """Linear matrices of the half car about static (see the module notes).
+
+    ``m``, ``c``, ``k`` are n x n (n = 2 or 4), ``kr``, ``cr`` n x 2 (road inputs
+    ``r = (r1, r2)``, down positive). The suspension deflections are
+    ``s = travel @ q + travel_road @ r``. Tyre quantities are None for the 2-DOF body.
+    """
+
+    model: str                       #: "2-dof" or "4-dof"
+    m: object
+    c: object
+    k: object
+    kr: object
+    cr: object
+    travel: object                   #: 2 x n [-, m/rad]
+    travel_road: object              #: 2 x 2 [-]
+    a: float                         #: c.g. to front axle [m]
+    b: float                         #: c.g. to rear axle [m]
+    mass: float                      #: whole vehicle M [kg]
+    tyre_stiffness: tuple | None     #: (Kt1, Kt2) [N/m]
+    tyre_damping: tuple | None       #: (Ct1, Ct2) [N s/m]
+
+    @property
+    def wheelbase(self) -> float:
+        """L = a + b [m]."""
+        return self.a + self.b
+
+
+def _positive(value, loc, what) -> None:
+    if not (value is not None and math.isfinite(value) and value > 0):
+        raise ModelInputError(f"{what} must be a finite number > 0", loc=loc)
+
+
+def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
+                coupling_stiffness=0.0, front_damping=0.0, rear_damping=0.0,
+                front_tyre_stiffness=None, rear_tyre_stiffness=None,
+                front_tyre_damping=0.0, rear_tyre_damping=0.0,
+                front_unsprung_mass=None, rear_unsprung_mass=None) -> RideSystem:
+    """Matrices of the 4-DOF half car, or of the 2-DOF body without unsprung masses.
+
+    Parameters
+    ----------
+    mass : float
+        Whole vehicle mass M [kg] (sprung plus unsprung).
+    pitch_inertia : float
+        Pitch moment of inertia of the sprung body about its c.g. I_y [kg m^2].
+    a, b : float
+        Distances from the c.g. to the front and rear axles [m] (the sprung c.g. is
+        taken at the same place).
+    front_stiffness, rear_stiffness, coupling_stiffness : float
+        Suspension rates K1, K2 and Kc at the wheels [N/m] (Kc = 0 conventional).
+    front_damping, rear_damping : float
+        Suspension damping C1, C2 [N s/m].
+    front_tyre_stiffness, rear_tyre_stiffness : float, optional
+        Tyre rates Kt1, Kt2 [N/m]; required with unsprung masses, refused without.
+    front_tyre_damping, rear_tyre_damping : float
+        Tyre damping Ct1, Ct2 [N s/m].
+    front_unsprung_mass, rear_unsprung_mass : float, optional
+        Unsprung mass of each axle's wheels m1, m2 [kg]; both or neither.
+
+    Returns
+    -------
+    RideSystem
+        ``model`` "4-dof" with unsprung masses, else "2-dof".
+    """
+    front, rear = ("suspension", "front"), ("suspension", "rear")
+    if (front_unsprung_mass is None) != (rear_unsprung_mass is None):
+        missing = front if front_unsprung_mass is None else rear
+        raise ModelInputError("unsprung_mass must be given on both axles or on neither",
+                              loc=(*missing, "unsprung_mass"))
+    if front_unsprung_mass is None:
+        for side, kt in ((front, front_tyre_stiffness), (rear, rear_tyre_stiffness)):
+            if kt is not None:
+                raise ModelInputError("tyre_stiffness in dynamics needs unsprung_mass on "
+                                      "both axles (the 4-DOF half car)",
+                                      loc=(*side, "tyre_stiffness"))
+        m, c, k = system_matrices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
+                                  coupling_stiffness, front_damping, rear_damping)
+        t2 = np.array([[1.0, -a], [1.0, b]])
+        ks = np.array([[front_stiffness, coupling_stiffness],
+                       [coupling_stiffness, rear_stiffness]], dtype=float)
+        cs = np.diag([float(front_damping), float(rear_damping)])
+        return RideSystem("2-dof", m, c, k, t2.T @ ks, t2.T @ cs, t2, -np.eye(2),
+                          float(a), float(b), float(mass), None, None)
+    for side, value, what in ((front, front_unsprung_mass, "unsprung_mass"),
+                              (rear, rear_unsprung_mass, "unsprung_mass"),
+                              (front, front_tyre_stiffness, "tyre_stiffness"),
+                              (rear, rear_tyre_stiffness, "tyre_stiffness")):
+        _positive(value, (*side, what), what)
+    sprung = mass - front_unsprung_mass - rear_unsprung_mass
+    if not sprung > 0:
+        raise ModelInputError("the unsprung masses must be less than the vehicle mass",
+                              loc=(*front, "unsprung_mass"))
+    t = np.array([[1.0, -a, -1.0, 0.0], [1.0, b, 0.0, -1.0]])
+    wheels = np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    ks = np.array([[front_stiffness, coupling_stiffness],
+                   [coupling_stiffness, rear_stiffness]], dtype=float)
+    cs = np.diag([float(front_damping), float(rear_damping)])
+    kt = np.diag([float(front_tyre_stiffness), float(rear_tyre_stiffness)])
+    ct = np.diag([float(front_tyre_damping), float(rear_tyre_damping)])
+    m = np.diag([float(sprung), float(pitch_inertia), float(front_unsprung_mass),
+                 float(rear_unsprung_mass)])
+    k = t.T @ ks @ t + wheels @ kt @ wheels.T
+    c = t.T @ cs @ t + wheels @ ct @ wheels.T
+    return RideSystem("4-dof", m, c, k, wheels @ kt, wheels @ ct, t, np.zeros((2, 2)),
+                      float(a), float(b), float(mass),
+                      (float(front_tyre_stiffness), float(rear_tyre_stiffness)),
+                      (float(front_tyre_damping), float(rear_tyre_damping)))
+
+
+@dataclass
+class HalfCarMode(Mode):
+    """One vibration mode of the half car: a body :class:`Mode` plus the wheels.
+
+    ``shape`` is ``(bounce [m], pitch [rad])`` and ``wheels`` ``(front, rear)`` [m] in the
+    same scale: body modes scaled to bounce 1 (pitch 1 for a pure pitch), wheel-hop
+    modes to their own wheel 1. ``body_energy`` is the body's share of the mode's
+    kinetic energy [-].
+    """
+
+    wheels: tuple[float, float] = (0.0, 0.0)
+    body_energy: float = 1.0
+
+
+def modes(**parameters) -> list[HalfCarMode]:
+    """The four modes of the 4-DOF half car, by rising undamped frequency.
+
+    Takes the parameters of :func:`ride_system` (with unsprung masses). Undamped
+    frequencies and shapes solve ``(K - w^2 M) phi = 0``; damping ratios and damped
+    frequencies come from the damped poles, assigned to the modes as in
+    :func:`service.model.dynamics.modes`. The two modes with the largest body share
+    of kinetic energy (``Ms Z^2 + I_y theta^2`` over ``phi^T M phi``) are the body modes,
+    the one whose node lies farther from the c.g. ``bounce`` and the other ``pitch``; of
+    the wheel modes, the one with more front-wheel energy is ``front_wheel_hop``.
+
+    Returns
+    -------
+    list of HalfCarMode
+    """
+    system = ride_system(**parameters)
+    if system.model != "4-dof":
+        raise ModelInputError("the 4-DOF modes need unsprung_mass and tyre_stiffness on "
+                              "both axles", loc=("suspension", "front", "unsprung_mass"))
+    m, c, k = system.m, system.c, system.k
+    omega, shapes = _undamped(m, k)
+    undamped = not np.any(c)
+    if not undamped:
+        poles, vectors = _damped_poles(m, c, k)
+        owner = _pole_owners(m, shapes, poles, vectors)
+    mass_diag = np.diag(m)
+    energy = mass_diag[:, None] * shapes**2
+    body_share = (energy[0] + energy[1]) / energy.sum(axis=0)
+    body = np.sort(np.argsort(-body_share)[:2])
+    wheel = [i for i in range(4) if i not in body]
+    front_hop = wheel[0] if energy[2, wheel[0]] >= energy[2, wheel[1]] else wheel[1]
+    result = []
+    for i in range(4):
+        phi = shapes[:, i]
+        if i in body:
+            scale = phi[0] if abs(phi[0]) >= 1e-12 * abs(phi[1]) else phi[1]
+        else:
+            scale = phi[2] if i == front_hop else phi[3]
+        phi = phi / scale
+        node = None if phi[1] == 0 else float(phi[0] / phi[1])
+        if undamped:
+            wn, zeta, wd = omega[i], 0.0, omega[i]
+        else:
+            wn, zeta, wd = _pair_modal(poles[owner == i])
+        result.append(HalfCarMode("", float(omega[i] / TWO_PI), float(zeta), float(wd / TWO_PI),
+                                  (float(phi[0]), float(phi[1])), node,
+                                  (float(phi[2]), float(phi[3])), float(body_share[i])))
+    far = [math.inf if result[i].node is None else abs(result[i].node) for i in body]
+    bounce = body[0] if far[0] >= far[1] else body[1]
+    for i in range(4):
+        if i in body:
+            result[i].name = "bounce" if i == bounce else "pitch"
+        else:
+            result[i].name = "front_wheel_hop" if i == front_hop else "rear_wheel_hop"
+    return result
+
+
+def ride_rates(**parameters) -> dict:
+    """Ride rates, wheel-hop frequencies and Olley's ride indices of the 4-DOF car.
+
+    Takes the parameters of :func:`ride_system` (with unsprung masses).
+
+    Returns
+    -------
+    dict
+        ``front_ride_rate``, ``rear_ride_rate``: suspension and tyre in series,
+        ``K Kt/(K + Kt)`` [N/m], ``K`` the axle's rate in bounce (``K1 + Kc``,
+        ``K2 + Kc``); ``front_hop_frequency``, ``rear_hop_frequency``:
+        ``sqrt((K_i + Kt_i)/m_i)/(2 pi)`` [Hz], the wheel bouncing between its spring
+        (direct rate K1 or K2, the body held still) and its tyre; and the entries of
+        :func:`service.model.dynamics.ride_indices` computed with the ride rates on the
+        sprung mass ``Ms`` (``front_frequency``, ``rear_frequency`` [Hz],
+        ``pitch_to_bounce_ratio`` of the 4-DOF modes, ``dynamic_index`` ``I_y/(Ms a b)``).
+    """
+    system = ride_system(**parameters)
+    if system.model != "4-dof":
+        raise ModelInputError("ride rates need unsprung_mass and tyre_stiffness on both axles",
+                              loc=("suspension", "front", "unsprung_mass"))
+    p = parameters
+    kc = p.get("coupling_stiffness", 0.0)
+    kt1, kt2 = system.tyre_stiffness
+    k1, k2 = p["front_stiffness"] + kc, p["rear_stiffness"] + kc
+    rate1, rate2 = k1 * kt1 / (k1 + kt1), k2 * kt2 / (k2 + kt2)
+    hop1 = math.sqrt((p["front_stiffness"] + kt1) / p["front_unsprung_mass"]) / TWO_PI
+    hop2 = math.sqrt((p["rear_stiffness"] + kt2) / p["rear_unsprung_mass"]) / TWO_PI
+    indices = ride_indices(float(system.m[0, 0]), p["pitch_inertia"], p["a"], p["b"], rate1,
+                           rate2, 0.0, modal=modes(**parameters))
+    return {"front_ride_rate": rate1, "rear_ride_rate": rate2,
+            "front_hop_frequency": hop1, "rear_hop_frequency": hop2, **indices}
+
+
+def check_band(low, high) -> None:
+    """Raise :class:`ModelInputError` unless ``0 < low < high <= 200`` [Hz]."""
+    if not (math.isfinite(low) and 0 < low <= MAX_BAND_FREQUENCY):
+        raise ModelInputError(f"the band's low frequency must be in (0, "
+                              f"{MAX_BAND_FREQUENCY:g}] Hz", loc=("band", "low"))
+    if not (math.isfinite(high) and low < high <= MAX_BAND_FREQUENCY):
+        raise ModelInputError(f"the band's high frequency must be above low and at most "
+                              f"{MAX_BAND_FREQUENCY:g} Hz", loc=("band", "high"))
+
+
+def _check_damped(system, parameters) -> object:
+    """The damped poles [rad/s]; :class:`ModelInputError` if a mode is undamped."""
+    poles, _ = _damped_poles(system.m, system.c, system.k)
+    if np.all(poles.real < -1e-9 * np.abs(poles)):
+        return poles
+    for side in ("front", "rear"):
+        if not parameters.get(f"{side}_damping", 0.0) > 0:
+            loc = ("suspension", side, "damping")
+            break
+    else:
+        loc = ("suspension",)
+    raise ModelInputError("the ride on a rough road needs damping: a mode of the car is "
+                          "undamped, so its response to the road is unbounded", loc=loc)
+
+
+def _response(system, frequency, speed, seats=None) -> dict:
+    """Complex responses per metre of road height at ``frequency`` [Hz] (see
+    :func:`frequency_response`)."""
+    f = np.asarray(frequency, dtype=float)
+    w = TWO_PI * f
+    iw = 1j * w
+    delay = system.wheelbase / speed
+    road = -np.stack([np.ones_like(iw), np.exp(-iw * delay)], axis=-1)     # r per height
+    dynamic = (system.k[None] - (w**2)[:, None, None] * system.m[None]
+               + iw[:, None, None] * system.c[None])
+    forcing = (system.kr[None] + iw[:, None, None] * system.cr[None]) @ road[..., None]
+    q = np.linalg.solve(dynamic, forcing)[..., 0]
+    acceleration = -(w**2)[:, None] * q[:, :2]
+    travel = q @ system.travel.T + road @ system.travel_road.T
+    out = {"bounce_acceleration": acceleration[:, 0], "pitch_acceleration": acceleration[:, 1],
+           "front_suspension_travel": travel[:, 0], "rear_suspension_travel": travel[:, 1],
+           "front_tyre_load": None, "rear_tyre_load": None}
+    if system.model == "4-dof":
+        tyre = q[:, 2:4] - road
+        for i, side in enumerate(("front", "rear")):
+            out[f"{side}_tyre_load"] = (system.tyre_stiffness[i]
+                                        + iw * system.tyre_damping[i]) * tyre[:, i]
+    out["seats"] = {name: acceleration[:, 0] - x * acceleration[:, 1]
+                    for name, x in (seats or {}).items()}
+    return out
+
+
+def frequency_response(*, frequency, speed, seats=None, **parameters) -> dict:
+    """Complex frequency responses of the half car to the road, wheelbase delay included.
+
+    Parameters
+    ----------
+    frequency : array
+        Frequencies f [Hz], > 0.
+    speed : float
+        Forward speed V [m/s], > 0: the rear wheel's road lags by ``L/V``.
+    seats : dict, optional
+        Seat name -> position x forward of the c.g. [m].
+    **parameters
+        Those of :func:`ride_system`.
+
+    Returns
+    -------
+    dict
+        Per metre of road height under the front wheel (up positive), in the model's
+        signs (down positive, nose-up positive): ``bounce_acceleration`` Z'' [m/s^2 per m],
+        ``pitch_acceleration`` theta'' [rad/s^2 per m], ``front_suspension_travel``,
+        ``rear_suspension_travel`` (compression) [m per m], ``front_tyre_load``,
+        ``rear_tyre_load`` (the tyre's dynamic load, more load positive) [N per m], None
+        for the 2-DOF body; ``seats``: name -> vertical acceleration ``Z'' - x theta''``
+        [m/s^2 per m]. Complex arrays the shape of ``frequency``.
+    """
+    check_speed(speed)
+    return _response(ride_system(**parameters), frequency, speed, seats)
+
+
+def rms_grid(system, speed, band, poles=None):
+    """The internal frequency grid [Hz] on which :func:`ride` integrates its rms values.
+
+    The union of a log-spaced grid (1 % steps), about each lightly damped pole
+    ``s = -sigma +/- i w_d`` a grid ``f_d + (sigma/2 pi) sinh(u)`` out to 200 half-power
+    half-widths with steps of 0.1 of one at the peak, and, where the wheelbase filter
+    ``exp(-i w L/V)`` turns faster than the log grid follows, a uniform grid of 24
+    points per period ``V/L``. The trapezoidal rule on it is within 0.5 % of the
+    exact integral (tests compare it with adaptive quadrature).
+    """
+    low, high = band
+    parts = [np.geomspace(low, high, int(math.ceil(math.log(high / low) / math.log(1.01))) + 1)]
+    if poles is None:
+        poles = _damped_poles(system.m, system.c, system.k)[0]
+    u = np.sinh(np.linspace(-math.asinh(200.0), math.asinh(200.0), 121))
+    for s in poles[poles.imag > 0]:
+        parts.append(s.imag / TWO_PI + (-s.real / TWO_PI) * u)
+    step = speed / (24.0 * system.wheelbase)
+    start = max(low, 100.0 * step)                   # where 1 % of f exceeds the step
+    if start < high:
+        count = int(math.ceil((high - start) / step)) + 1
+        if count > 400_000:
+            raise ModelInputError("the speed is too low for the band: the wheelbase delay "
+                                  "makes the response too fine to integrate",
+                                  loc=("road", "speed"))
+        parts.append(np.linspace(start, high, count))
+    grid = np.unique(np.concatenate(parts))
+    return grid[(grid >= low) & (grid <= high)]
+
+
+def ride(*, speed, roughness, waviness=2.0, band=ISO_2631_BAND, seats=None,
+         frequency=None, **parameters) -> dict:
+    """Ride of the half car on an ISO 8608 road: transmissibilities, rms, comfort.
+
+    Every rms is ``sqrt(integral |H(f)|^2 G(f) df)`` over ``band``, with
+    ``G(f) = Gd(f/V)/V`` the road's PSD (:func:`service.model.road.temporal_psd`), on
+    the grid of :func:`rms_grid`. The comfort values weight the acceleration with
+    ISO 2631-1's Wk (vertical) and We (pitch): ``sqrt(integral |W|^2 |H|^2 G df)``.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed V [m/s], > 0.
+    roughness : float
+        Gd(n0) at n0 = 0.1 cycles/m [m^3] (:data:`service.model.road.ISO_8608_CLASSES`).
+    waviness : float
+        w [-].
+    band : tuple of float
+        ``(low, high)`` of the rms integrals [Hz], ``0 < low < high <= 200``.
+    seats : dict, optional
+        Seat name -> x forward of the c.g. [m].
+    frequency : array, optional
+        Frequencies [Hz] at which to return the transmissibilities.
+    **parameters
+        Those of :func:`ride_system`; the ride needs damping.
+
+    Returns
+    -------
+    dict
+        ``model``; ``frequency`` [Hz] and ``transmissibility`` (the magnitudes of
+        :func:`frequency_response` there, with ``seats``), when ``frequency`` is given;
+        ``rms``: ``bounce_acceleration`` [m/s^2], ``pitch_acceleration`` [rad/s^2],
+        ``front_suspension_travel``, ``rear_suspension_travel`` [m],
+        ``front_tyre_load``, ``rear_tyre_load`` [N] and ``front_load_ratio``,
+        ``rear_load_ratio`` (over the static axle loads ``M g b/L``, ``M g a/L``) [-],
+        the tyre entries None for the 2-DOF body; ``comfort``: ``vertical`` (Wk at the
+        c.g.) [m/s^2], ``pitch`` (We) [rad/s^2], ``total``
+        ``sqrt(vertical^2 + (0.4 pitch)^2)`` [m/s^2], ``reaction`` (ISO 2631-1 Annex C)
+        and ``seats``: name -> ``{vertical, total, reaction}``.
+    """
+    check_speed(speed)
+    check_band(*band)
+    if not (math.isfinite(roughness) and roughness > 0):
+        raise ModelInputError("the road roughness Gd(n0) must be > 0 [m^3]",
+                              loc=("road", "roughness"))
+    if not math.isfinite(waviness):
+        raise ModelInputError("the road waviness must be finite", loc=("road", "waviness"))
+    system = ride_system(**parameters)
+    poles = _check_damped(system, parameters)
+    grid = rms_grid(system, speed, band, poles)
+    road = temporal_psd(grid, speed, roughness, waviness)
+    h = _response(system, grid, speed, seats)
+
+    def rms(values, weight=None):
+        power = np.abs(values) ** 2 * road
+        if weight is not None:
+            power = power * np.abs(weight) ** 2
+        return float(math.sqrt(np.trapezoid(power, grid)))
+
+    names = ("bounce_acceleration", "pitch_acceleration", "front_suspension_travel",
+             "rear_suspension_travel", "front_tyre_load", "rear_tyre_load")
+    values = {name: None if h[name] is None else rms(h[name]) for name in names}
+    weight = system.mass * STANDARD_GRAVITY
+    static = {"front": weight * system.b / system.wheelbase,
+              "rear": weight * system.a / system.wheelbase}
+    for side in ("front", "rear"):
+        load = values[f"{side}_tyre_load"]
+        values[f"{side}_load_ratio"] = None if load is None else load / static[side]
+    wk, we = weighting_response("Wk", grid), weighting_response("We", grid)
+    vertical = rms(h["bounce_acceleration"], wk)
+    pitch = rms(h["pitch_acceleration"], we)
+    total = math.hypot(vertical, PITCH_FACTOR * pitch)
+    seat_comfort = {}
+    for name, response in h["seats"].items():
+        seat_vertical = rms(response, wk)
+        seat_total = math.hypot(seat_vertical, PITCH_FACTOR * pitch)
+        seat_comfort[name] = {"vertical": seat_vertical, "total": seat_total,
+                              "reaction": comfort_reactions(seat_total)}
+    result = {"model": system.model, "rms": values,
+              "comfort": {"vertical": vertical, "pitch": pitch, "total": total,
+                          "reaction": comfort_reactions(total), "seats": seat_comfort}}
+    if frequency is not None:
+        curves = _response(system, frequency, speed, seats)
+        result["frequency"] = np.asarray(frequency, dtype=float)
+        result["transmissibility"] = {
+            name: (value if value is None else np.abs(value)) if name != "seats"
+            else {seat: np.abs(v) for seat, v in value.items()}
+            for name, value in curves.items()}
+    return result
