@@ -217,7 +217,8 @@ def modes(**parameters) -> list[HalfCarMode]:
         else:
             scale = phi[2] if i == front_hop else phi[3]
         phi = phi / scale
-        node = None if phi[1] == 0 else float(phi[0] / phi[1])
+        pure_bounce = abs(phi[1]) * system.wheelbase <= 1e-12 * abs(phi[0])
+        node = None if pure_bounce else float(phi[0] / phi[1])
         if undamped:
             wn, zeta, wd = omega[i], 0.0, omega[i]
         else:
