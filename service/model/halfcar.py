@@ -37,12 +37,14 @@ from .dynamics import (
     _pole_owners,
     _undamped,
     ride_indices,
+    sample_count,
     system_matrices,
 )
 from .road import check_speed, temporal_psd
 
 __all__ = ["RideSystem", "ride_system", "HalfCarMode", "modes", "ride_rates",
-           "frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY"]
+           "frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY",
+           "road_displacements", "time_response"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -469,4 +471,136 @@ def ride(*, speed, roughness, waviness=2.0, band=ISO_2631_BAND, seats=None,
             name: (value if value is None else np.abs(value)) if name != "seats"
             else {seat: np.abs(v) for seat, v in value.items()}
             for name, value in curves.items()}
+    return result
+
+
+def road_displacements(time, speed, wheelbase, height):
+    """Road displacement under each wheel, down positive, from a profile of distance.
+
+    The front wheel is at distance ``V t`` and the rear wheel ``L`` behind it, so
+    ``r1 = -height(V t)`` and ``r2 = -height(V t - L)``.
+
+    Parameters
+    ----------
+    time : array
+        Times t [s].
+    speed : float
+        Forward speed V [m/s], > 0.
+    wheelbase : float
+        L [m].
+    height : callable
+        Road height [m], up positive, as a function of distance [m] (numpy arrays in and
+        out), e.g. :func:`service.model.road.cosine_bump` with its shape bound.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(len(time), 2)``: ``r1``, ``r2`` [m].
+    """
+    check_speed(speed)
+    x = speed * np.asarray(time, dtype=float)
+    return -np.stack([height(x), height(x - wheelbase)], axis=-1)
+
+
+def time_response(*, duration, time_step, road=None, force_scale=None, cg_height=0.0,
+                  front_force=0.0, rear_force=0.0, front_derivative=0.0,
+                  rear_derivative=0.0, **parameters) -> dict:
+    """Response of the linear half car from rest to a road and a longitudinal force.
+
+    ``M q'' + C q' + K q = Kr r(t) + Cr r'(t) + Q s(t)``: ``r`` the road under the wheels,
+    ``Q`` the generalized force of the full longitudinal force (virtual work,
+    ``Q = T^T (Fx1 D1, Fx2 D2) + (0, Fx h, 0, 0)``: the geometry forces act on the
+    suspension deflections, the load-transfer moment on pitch) and ``s`` its scale.
+    The inputs are linear between samples (first-order hold); the state, augmented with
+    each input and its rate over the step, evolves exactly by one matrix exponential
+    ``expm(A h)`` (as :func:`service.model.dynamics.time_response` does for its ramp),
+    so there is no integration error for such inputs. A smooth road sampled at ``h``
+    is followed to ``O(h^2)`` of its curvature.
+
+    Parameters
+    ----------
+    duration, time_step : float
+        Length of the run and sample interval h [s].
+    road : array, optional
+        ``(samples, 2)`` road displacements ``r1``, ``r2`` [m], down positive, at the
+        sample times (:func:`road_displacements`); level road by default.
+    force_scale : array, optional
+        Scale s of the longitudinal force at the sample times [-] (a ramp, a tabulated
+        profile); 1 throughout by default.
+    cg_height : float
+        Height h of the c.g. [m].
+    front_force, rear_force : float
+        Longitudinal axle forces Fx1, Fx2 at scale 1 [N], negative when braking.
+    front_derivative, rear_derivative : float
+        Suspension derivatives D1, D2 [-].
+    **parameters
+        Those of :func:`ride_system`.
+
+    Returns
+    -------
+    dict
+        ``model``; ``time`` [s]; ``bounce`` Z [m], ``pitch`` theta [rad],
+        ``bounce_acceleration`` [m/s^2], ``pitch_acceleration`` [rad/s^2];
+        ``front``, ``rear``: ``suspension_deflection`` (compression) [m], and for the
+        4-DOF car ``wheel`` (displacement, down positive) [m] and ``tyre_load_change``
+        (``Kt t + Ct t'``, more load positive) [N], else None.
+    """
+    from scipy.linalg import expm
+
+    system = ride_system(**parameters)
+    n = system.m.shape[0]
+    count = sample_count(duration, time_step)
+    time = np.arange(count) * time_step
+    r = np.zeros((count, 2)) if road is None else np.asarray(road, dtype=float)
+    if r.shape != (count, 2):
+        raise ModelInputError(f"the road needs ({count}, 2) samples", loc=("road",))
+    if force_scale is None:
+        force_scale = np.ones(count)
+    scale = np.asarray(force_scale, dtype=float)
+    if scale.shape != (count,):
+        raise ModelInputError(f"the force scale needs {count} samples",
+                              loc=("simulation", "force_profile"))
+    g = np.array([front_force * front_derivative, rear_force * rear_derivative])
+    q_force = system.travel.T @ g
+    q_force[1] += (front_force + rear_force) * cg_height
+    m_inv = np.linalg.inv(system.m)
+    inputs = np.column_stack([r, scale])                          # u = (r1, r2, s)
+    rates = np.zeros_like(inputs)
+    rates[:-1] = np.diff(inputs, axis=0) / time_step              # u' over each step
+    if count > 1:
+        rates[-1] = rates[-2]
+    b_u = m_inv @ np.column_stack([system.kr, q_force])           # q'' per u
+    b_du = m_inv @ np.column_stack([system.cr, np.zeros(n)])      # q'' per u'
+    size = 2 * n + 6
+    aug = np.zeros((size, size))
+    aug[:n, n:2 * n] = np.eye(n)
+    aug[n:2 * n, :n] = -m_inv @ system.k
+    aug[n:2 * n, n:2 * n] = -m_inv @ system.c
+    aug[n:2 * n, 2 * n:2 * n + 3] = b_u
+    aug[n:2 * n, 2 * n + 3:] = b_du
+    aug[2 * n:2 * n + 3, 2 * n + 3:] = np.eye(3)
+    step = expm(aug * time_step)
+    phi, gamma = step[:2 * n, :2 * n], step[:2 * n, 2 * n:]
+    forced = np.column_stack([inputs, rates]) @ gamma.T           # input part of each step
+    states = np.empty((count, 2 * n))
+    x = np.zeros(2 * n)
+    states[0] = x
+    for i in range(1, count):
+        x = phi @ x + forced[i - 1]
+        states[i] = x
+    if not np.all(np.isfinite(states)):
+        raise ModelInputError("the time response overflowed; use physical values",
+                              loc=("simulation",))
+    q, dq = states[:, :n], states[:, n:]
+    ddq = (-q @ system.k.T - dq @ system.c.T) @ m_inv.T + inputs @ b_u.T + rates @ b_du.T
+    travel = q @ system.travel.T + r @ system.travel_road.T
+    result = {"model": system.model, "time": time, "bounce": q[:, 0], "pitch": q[:, 1],
+              "bounce_acceleration": ddq[:, 0], "pitch_acceleration": ddq[:, 1]}
+    for i, side in enumerate(("front", "rear")):
+        series = {"suspension_deflection": travel[:, i], "wheel": None, "tyre_load_change": None}
+        if system.model == "4-dof":
+            series["wheel"] = q[:, 2 + i]
+            series["tyre_load_change"] = (system.tyre_stiffness[i] * (q[:, 2 + i] - r[:, i])
+                                          + system.tyre_damping[i] * (dq[:, 2 + i] - rates[:, i]))
+        result[side] = series
     return result

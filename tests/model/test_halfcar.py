@@ -1,18 +1,22 @@
-"""The 4-DOF half car against independent solves written here, and the ride integrals
-against adaptive quadrature."""
+"""The 4-DOF half car against independent solves written here: modes by an eigen-solve,
+transmissibilities by a direct complex solve, the ride integrals by adaptive quadrature,
+time responses by solve_ivp; and the steady state with tyres."""
 
 from __future__ import annotations
 
+import functools
 import math
 import subprocess
 import sys
 
 import numpy as np
 import pytest
-from scipy.integrate import quad_vec
+from scipy.integrate import quad_vec, solve_ivp
 from scipy.linalg import eig, eigh
 
 from service.model import ModelInputError
+from service.model.attitude import closed_form
+from service.model.dynamics import time_response as body_time_response
 from service.model.halfcar import (
     frequency_response,
     modes,
@@ -20,7 +24,10 @@ from service.model.halfcar import (
     ride_rates,
     ride_system,
     rms_grid,
+    road_displacements,
+    time_response,
 )
+from service.model.road import cosine_bump, tabulated_profile
 
 TWO_PI = 2 * math.pi
 
@@ -30,6 +37,7 @@ CAR = dict(mass=1500.0, pitch_inertia=2400.0, a=1.2, b=1.5, front_stiffness=3000
            front_tyre_stiffness=200000.0, rear_tyre_stiffness=210000.0,
            front_tyre_damping=100.0, rear_tyre_damping=120.0,
            front_unsprung_mass=80.0, rear_unsprung_mass=75.0)
+L = CAR["a"] + CAR["b"]
 
 
 def by_hand(p, coupling=0.0):
@@ -116,7 +124,7 @@ def test_dynamic_index_one_gives_two_quarter_cars():
     result = modes(**p)
     expected = sorted(front[:1] + rear[:1]) + [front[1], rear[1]]
     assert [m.natural_frequency for m in result] == pytest.approx(expected, rel=1e-10)
-    # front quarter car, sprung 761.1 kg... worked: ms = 1345 kg, front share 1345*1.5/2.7
+    # worked: Ms = 1500 - 80 - 75 = 1345 kg, front share 1345*1.5/2.7 = 747.22 kg
     assert ms * p["b"] / L == pytest.approx(747.22, abs=0.01)
 
 
@@ -354,3 +362,165 @@ def test_ride_physics_imports_no_web_layer():
             "print(bad); raise SystemExit(1 if bad else 0)")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
+
+
+
+
+def reference(p, t_end, knots, road, road_rate, force=None, rtol=1e-11):
+    """solve_ivp (DOP853) of M q'' + C q' + K q = (0, 0, Kt1 r1 + Ct1 r1', Kt2 r2 + Ct2 r2')
+    + Q, piecewise between ``knots`` where the road's slope changes."""
+    m, c, k = by_hand(p)
+    kt = np.array([p["front_tyre_stiffness"], p["rear_tyre_stiffness"]])
+    ct = np.array([p["front_tyre_damping"], p["rear_tyre_damping"]])
+    q_force = np.zeros(4) if force is None else force
+    m_inv = np.linalg.inv(m)
+
+    def rhs(t, y):
+        q, dq = y[:4], y[4:]
+        load = np.zeros(4)
+        load[2:] = kt * road(t) + ct * road_rate(t)
+        return np.concatenate([dq, m_inv @ (load + q_force - c @ dq - k @ q)])
+
+    edges = np.unique(np.concatenate([[0.0], np.clip(knots, 0, t_end), [t_end]]))
+    pieces = []
+    y = np.zeros(8)
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        piece = solve_ivp(rhs, (lo, hi), y, method="DOP853", rtol=rtol, atol=1e-14,
+                          dense_output=True)
+        y = piece.y[:, -1]
+        pieces.append(piece)
+
+    def state(t):
+        """(q, q') at t from the piece that holds it."""
+        i = min(max(np.searchsorted(edges, t, side="right") - 1, 0), len(pieces) - 1)
+        return pieces[i].sol(t)
+
+    return state
+
+
+def test_table_road_is_integrated_exactly():
+    """A trapezoid ramp whose knots fall on samples: the first-order hold is the road
+    itself, so the matrix exponential has no error left to make."""
+    speed, h, duration = 20.0, 1e-3, 1.0
+    distance, height = [5.0, 5.2, 5.6, 5.8], [0.0, 0.03, 0.03, 0.0]
+    shape = functools.partial(tabulated_profile, table_distance=distance, table_height=height)
+    count = int(round(duration / h)) + 1
+    time = np.arange(count) * h
+    got = time_response(duration=duration, time_step=h,
+                        road=road_displacements(time, speed, L, shape), **CAR)
+    slopes = np.diff(height) / np.diff(distance)
+
+    def road(t):
+        return -np.array([shape(speed * t), shape(speed * t - L)])
+
+    def road_rate(t):
+        out = []
+        for x in (speed * t, speed * t - L):
+            i = np.searchsorted(distance, x, side="right") - 1
+            out.append(-speed * slopes[i] if 0 <= i < len(slopes) else 0.0)
+        return np.array(out)
+
+    knots = np.concatenate([np.array(distance) / speed, (np.array(distance) + L) / speed])
+    solution = reference(CAR, duration, knots, road, road_rate)
+    want = np.array([solution(t) for t in time])
+    peak = np.abs(want[:, :4]).max(axis=0)
+    for i, name in enumerate(("bounce", "pitch")):
+        np.testing.assert_allclose(got[name], want[:, i], atol=1e-8 * peak[i])
+    np.testing.assert_allclose(got["front"]["wheel"], want[:, 2], atol=1e-8 * peak[2])
+    np.testing.assert_allclose(got["rear"]["wheel"], want[:, 3], atol=1e-8 * peak[3])
+    # accelerations from the equations of motion at the samples (right-hand slopes)
+    m, c, k = by_hand(CAR)
+    kt = np.array([CAR["front_tyre_stiffness"], CAR["rear_tyre_stiffness"]])
+    ct = np.array([CAR["front_tyre_damping"], CAR["rear_tyre_damping"]])
+    for j in (260, 300, 400, 420):
+        t = time[j]
+        load = np.zeros(4)
+        load[2:] = kt * road(t) + ct * road_rate(t + 1e-9)
+        ddq = np.linalg.solve(m, load - c @ want[j, 4:] - k @ want[j, :4])
+        assert got["bounce_acceleration"][j] == pytest.approx(ddq[0], rel=1e-6, abs=1e-9)
+        assert got["pitch_acceleration"][j] == pytest.approx(ddq[1], rel=1e-6, abs=1e-9)
+    # travel and tyre load from the states
+    s1 = want[:, 0] - CAR["a"] * want[:, 1] - want[:, 2]
+    np.testing.assert_allclose(got["front"]["suspension_deflection"], s1,
+                               atol=1e-8 * np.abs(s1).max())
+    assert np.abs(got["rear"]["tyre_load_change"]).max() > 1000       # the ramp is felt
+
+
+def test_cosine_bump_against_solve_ivp():
+    """A 5 cm bump, 0.6 m long, at 20 m/s (30 ms): the road sampled at h and held
+    linearly between samples, against solve_ivp on the exact cosine. The hold's error is
+    of order h^2: at 1 ms the body is within 5e-4 of its peak, the wheel within 2e-3,
+    and halving h divides the wheel's error by about 4."""
+    speed, duration = 20.0, 1.0
+    start, length, lift = 5.0, 0.6, 0.05
+    shape = functools.partial(cosine_bump, start=start, length=length, height=lift)
+
+    def road(t):
+        return -np.array([shape(speed * t), shape(speed * t - L)], dtype=float)
+
+    def road_rate(t):
+        out = []
+        for x in (speed * t, speed * t - L):
+            u = x - start
+            inside = 0 <= u <= length
+            out.append(-0.5 * lift * 2 * math.pi / length * math.sin(2 * math.pi * u / length)
+                       * speed if inside else 0.0)
+        return np.array(out)
+
+    knots = np.array([start, start + length, start + L, start + length + L]) / speed
+    solution = reference(CAR, duration, knots, road, road_rate, rtol=1e-10)
+    errors = []
+    for h in (1e-3, 5e-4):
+        time = np.arange(int(round(duration / h)) + 1) * h
+        got = time_response(duration=duration, time_step=h,
+                            road=road_displacements(time, speed, L, shape), **CAR)
+        want = np.array([solution(t) for t in time])
+        error = [np.abs(got[name] - want[:, i]).max() / np.abs(want[:, i]).max()
+                 for i, name in enumerate(("bounce", "pitch"))]
+        error.append(np.abs(got["front"]["wheel"] - want[:, 2]).max() / np.abs(want[:, 2]).max())
+        errors.append(error)
+        assert np.abs(want[:, 2]).max() > 0.01        # the wheel rides over most of the bump
+    assert errors[0][0] < 5e-4 and errors[0][1] < 5e-4 and errors[0][2] < 2e-3
+    assert 0.2 < errors[1][2] / errors[0][2] < 0.3
+
+
+def test_long_braking_run_settles_on_the_steady_state_with_tyres():
+    """MODEL_NOTES section 1: suspension deflections d = Ks^-1 f as for rigid tyres
+    (the paper's closed form), tyre deflections t_i = dW_i/Kt_i with dW1 = -Fx h/L,
+    dW2 = +Fx h/L, the body at the wheel z_i = d_i + t_i."""
+    h, fx1, fx2, d1, d2 = 0.55, -6000.0, -2500.0, 0.2, -0.3
+    got = time_response(duration=20.0, time_step=2e-3, cg_height=h, front_force=fx1,
+                        rear_force=fx2, front_derivative=d1, rear_derivative=d2, **CAR)
+    steady = closed_form(a=CAR["a"], b=CAR["b"], cg_height=h,
+                         front_stiffness=CAR["front_stiffness"],
+                         rear_stiffness=CAR["rear_stiffness"], front_force=fx1,
+                         rear_force=fx2, front_derivative=d1, rear_derivative=d2)
+    transfer = (fx1 + fx2) * h / L
+    t1 = -transfer / CAR["front_tyre_stiffness"]
+    t2 = transfer / CAR["rear_tyre_stiffness"]
+    z1, z2 = steady["front_deflection"] + t1, steady["rear_deflection"] + t2
+    assert got["pitch"][-1] == pytest.approx((z2 - z1) / L, rel=1e-6)
+    assert got["bounce"][-1] == pytest.approx((CAR["b"] * z1 + CAR["a"] * z2) / L, rel=1e-6)
+    assert got["front"]["suspension_deflection"][-1] == pytest.approx(
+        steady["front_deflection"], rel=1e-6)
+    assert got["front"]["wheel"][-1] == pytest.approx(t1, rel=1e-6)
+    assert got["front"]["tyre_load_change"][-1] == pytest.approx(-transfer, rel=1e-6)
+    assert got["rear"]["tyre_load_change"][-1] == pytest.approx(transfer, rel=1e-6)
+
+
+def test_two_dof_force_ramp_equals_the_body_response():
+    """Without unsprung masses the half car is the 2-DOF body of dynamics.time_response,
+    whose ramp is integrated exactly by its own augmented exponential."""
+    p = {k: v for k, v in CAR.items() if "tyre" not in k and "unsprung" not in k}
+    forces = dict(cg_height=0.5, front_force=-5000.0, rear_force=-2000.0,
+                  front_derivative=0.15, rear_derivative=-0.1)
+    h, rise = 2e-3, 0.1
+    time = np.arange(1501) * h
+    got = time_response(duration=3.0, time_step=h, force_scale=np.minimum(time / rise, 1.0),
+                        **forces, **p)
+    want = body_time_response(duration=3.0, time_step=h, rise_time=rise, **forces, **p)
+    assert got["model"] == "2-dof" and got["front"]["wheel"] is None
+    np.testing.assert_allclose(got["bounce"], want["bounce"], rtol=0,
+                               atol=1e-10 * np.abs(want["bounce"]).max())
+    np.testing.assert_allclose(got["pitch"], want["pitch"], rtol=0,
+                               atol=1e-10 * np.abs(want["pitch"]).max())
