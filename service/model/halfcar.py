@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 from service.lazy import numpy as np
 
-from .attitude import STANDARD_GRAVITY, ModelInputError
+from .attitude import STANDARD_GRAVITY, ModelInputError, check_suspension
 from .comfort import ISO_2631_BAND, PITCH_FACTOR, comfort_reactions, weighting_response
 from .dynamics import (
     Mode,
@@ -122,6 +122,14 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
         ``model`` "4-dof" with unsprung masses, else "2-dof".
     """
     front, rear = ("suspension", "front"), ("suspension", "rear")
+    _positive(mass, ("vehicle", "mass"), "the vehicle mass")
+    _positive(pitch_inertia, ("vehicle", "pitch_inertia"), "pitch_inertia")
+    check_suspension(front_stiffness, rear_stiffness, coupling_stiffness)
+    for loc, value in (((*front, "damping"), front_damping), ((*rear, "damping"), rear_damping),
+                       ((*front, "tyre_damping"), front_tyre_damping),
+                       ((*rear, "tyre_damping"), rear_tyre_damping)):
+        if not (math.isfinite(value) and value >= 0):
+            raise ModelInputError("damping must be a finite number >= 0", loc=loc)
     if (front_unsprung_mass is None) != (rear_unsprung_mass is None):
         missing = front if front_unsprung_mass is None else rear
         raise ModelInputError("unsprung_mass must be given on both axles or on neither",
@@ -283,18 +291,22 @@ def check_band(low, high) -> None:
 
 
 def _check_damped(system, parameters) -> object:
-    """The damped poles [rad/s]; :class:`ModelInputError` if a mode is undamped."""
-    poles, _ = _damped_poles(system.m, system.c, system.k)
-    if np.all(poles.real < -1e-9 * np.abs(poles)):
-        return poles
+    """The damped poles [rad/s], after checking that the ride is damped.
+
+    Both suspensions need damping (the body modes take theirs from it), and every pole
+    must lie left of the imaginary axis: an undamped mode's response to the road is
+    unbounded. :class:`ModelInputError` naming the damping otherwise.
+    """
     for side in ("front", "rear"):
         if not parameters.get(f"{side}_damping", 0.0) > 0:
-            loc = ("suspension", side, "damping")
-            break
-    else:
-        loc = ("suspension",)
-    raise ModelInputError("the ride on a rough road needs damping: a mode of the car is "
-                          "undamped, so its response to the road is unbounded", loc=loc)
+            raise ModelInputError("the ride on a rough road needs suspension damping > 0 "
+                                  "on both axles", loc=("suspension", side, "damping"))
+    poles, _ = _damped_poles(system.m, system.c, system.k)
+    if not np.all(poles.real < -1e-9 * np.abs(poles)):
+        raise ModelInputError("the ride on a rough road needs damping: a mode of the car is "
+                              "undamped, so its response to the road is unbounded",
+                              loc=("suspension",))
+    return poles
 
 
 def _response(system, frequency, speed, seats=None) -> dict:
@@ -430,6 +442,9 @@ def ride(*, speed, roughness, waviness=2.0, band=ISO_2631_BAND, seats=None,
                               loc=("road", "roughness"))
     if not math.isfinite(waviness):
         raise ModelInputError("the road waviness must be finite", loc=("road", "waviness"))
+    for name, x in (seats or {}).items():
+        if not math.isfinite(x):
+            raise ModelInputError(f"seat {name!r}: x must be finite [m]", loc=("seats",))
     system = ride_system(**parameters)
     poles = _check_damped(system, parameters)
     grid = rms_grid(system, speed, band, poles)
@@ -549,6 +564,10 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
 
     system = ride_system(**parameters)
     n = system.m.shape[0]
+    if not (math.isfinite(time_step) and time_step > 0):
+        raise ModelInputError("time_step must be > 0 [s]", loc=("simulation", "time_step"))
+    if not (math.isfinite(duration) and duration >= 0):
+        raise ModelInputError("duration must be >= 0 [s]", loc=("simulation", "duration"))
     count = sample_count(duration, time_step)
     time = np.arange(count) * time_step
     r = np.zeros((count, 2)) if road is None else np.asarray(road, dtype=float)

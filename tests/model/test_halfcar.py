@@ -336,6 +336,11 @@ def test_two_dof_ride_has_no_tyre_outputs():
     ({}, {"roughness": -1e-6}, ("road", "roughness")),
     ({"front_damping": 0.0, "rear_damping": 0.0, "front_tyre_damping": 0.0,
       "rear_tyre_damping": 0.0}, {}, ("suspension", "front", "damping")),
+    ({"rear_damping": 0.0}, {}, ("suspension", "rear", "damping")),
+    ({"rear_tyre_damping": -5.0}, {}, ("suspension", "rear", "tyre_damping")),
+    ({"mass": 0.0}, {}, ("vehicle", "mass")),
+    ({"pitch_inertia": math.nan}, {}, ("vehicle", "pitch_inertia")),
+    ({"coupling_stiffness": 40000.0}, {}, ("suspension", "coupling_stiffness")),
     ({"rear_unsprung_mass": None}, {}, ("suspension", "rear", "unsprung_mass")),
     ({"front_unsprung_mass": 1000.0, "rear_unsprung_mass": 600.0}, {},
      ("suspension", "front", "unsprung_mass")),
@@ -524,3 +529,17 @@ def test_two_dof_force_ramp_equals_the_body_response():
                                atol=1e-10 * np.abs(want["bounce"]).max())
     np.testing.assert_allclose(got["pitch"], want["pitch"], rtol=0,
                                atol=1e-10 * np.abs(want["pitch"]).max())
+
+
+@pytest.mark.parametrize("kwargs,loc", [
+    ({"time_step": 0.0}, ("simulation", "time_step")),
+    ({"time_step": -1e-3}, ("simulation", "time_step")),
+    ({"duration": math.nan}, ("simulation", "duration")),
+    ({"road": np.zeros((5, 2))}, ("road",)),
+    ({"force_scale": np.ones(3)}, ("simulation", "force_profile")),
+])
+def test_bad_time_response_input(kwargs, loc):
+    arguments = {"duration": 1.0, "time_step": 0.01, **kwargs}
+    with pytest.raises(ModelInputError) as error:
+        time_response(**arguments, **CAR)
+    assert error.value.loc == loc
