@@ -130,6 +130,9 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                        ((*rear, "tyre_damping"), rear_tyre_damping)):
         if not (math.isfinite(value) and value >= 0):
             raise ModelInputError("damping must be a finite number >= 0", loc=loc)
+    ks = np.array([[front_stiffness, coupling_stiffness],
+                   [coupling_stiffness, rear_stiffness]], dtype=float)
+    cs = np.diag([float(front_damping), float(rear_damping)])
     if (front_unsprung_mass is None) != (rear_unsprung_mass is None):
         missing = front if front_unsprung_mass is None else rear
         raise ModelInputError("unsprung_mass must be given on both axles or on neither",
@@ -143,9 +146,6 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
         m, c, k = system_matrices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                                   coupling_stiffness, front_damping, rear_damping)
         t2 = np.array([[1.0, -a], [1.0, b]])
-        ks = np.array([[front_stiffness, coupling_stiffness],
-                       [coupling_stiffness, rear_stiffness]], dtype=float)
-        cs = np.diag([float(front_damping), float(rear_damping)])
         return RideSystem("2-dof", m, c, k, t2.T @ ks, t2.T @ cs, t2, -np.eye(2),
                           float(a), float(b), float(mass), None, None)
     for side, value, what in ((front, front_unsprung_mass, "unsprung_mass"),
@@ -159,9 +159,6 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                               loc=(*front, "unsprung_mass"))
     t = np.array([[1.0, -a, -1.0, 0.0], [1.0, b, 0.0, -1.0]])
     wheels = np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
-    ks = np.array([[front_stiffness, coupling_stiffness],
-                   [coupling_stiffness, rear_stiffness]], dtype=float)
-    cs = np.diag([float(front_damping), float(rear_damping)])
     kt = np.diag([float(front_tyre_stiffness), float(rear_tyre_stiffness)])
     ct = np.diag([float(front_tyre_damping), float(rear_tyre_damping)])
     m = np.diag([float(sprung), float(pitch_inertia), float(front_unsprung_mass),
