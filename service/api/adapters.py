@@ -10,6 +10,8 @@ that a problem's ``loc`` names.
 
 from __future__ import annotations
 
+import dataclasses
+
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
@@ -58,11 +60,16 @@ def _geometry(axle: str, data: dict) -> Constant:
     return Constant(derivative)
 
 
+#: The axle's parameters that a request gives by the same name, as plain numbers.
+_PLAIN_AXLE = tuple(f.name for f in dataclasses.fields(Axle)
+                    if f.name not in ("spring", "geometry"))
+
+
 def _axle(axle: str, data: dict) -> Axle:
     has_geometry = data.get("derivative") is not None or data.get("instant_centre") is not None
+    plain = {name: data[name] for name in _PLAIN_AXLE if data.get(name) is not None}
     return Axle(spring=Linear(data["stiffness"]),
-                geometry=_geometry(axle, data) if has_geometry else Constant(0.0),
-                damping=_given(data.get("damping"), 0.0))
+                geometry=_geometry(axle, data) if has_geometry else Constant(0.0), **plain)
 
 
 def _mass(vehicle: dict):
