@@ -1,4 +1,4 @@
-"""Request bodies of the public contract (``shared/API.md``), as Pydantic v2 models.
+"""Request bodies of the public contract (openapi/openapi.json), as Pydantic v2 models.
 
 Numbers are strict (no booleans, no numeric strings) and finite; unknown fields
 are rejected. Rules between fields that are about which fields are given (weight

@@ -22,11 +22,26 @@ def make_app():
     return lambda **overrides: create_app(Settings(**overrides))
 
 
+def _client_for(app, **options) -> httpx.AsyncClient:
+    return httpx.AsyncClient(transport=httpx.ASGITransport(app=app),
+                             base_url="http://testserver", **options)
+
+
+@pytest.fixture
+def client_for():
+    """An httpx client that calls a given app in-process (use it with ``async with``)."""
+    return _client_for
+
+
+@pytest.fixture
+def client_with(make_app):
+    """An in-process client of an app with settings overridden by keyword."""
+    return lambda **overrides: _client_for(make_app(**overrides))
+
+
 @pytest.fixture
 async def client(make_app):
-    app = make_app()
-    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app),
-                                 base_url="http://testserver") as c:
+    async with _client_for(make_app()) as c:
         yield c
 
 
@@ -82,3 +97,17 @@ def live_server():
     """Base URL of `python -m service` serving on a free loopback port."""
     with running_service() as url:
         yield url
+
+
+#: Test modules that are not among the fast ones: live processes, browsers, linters,
+#: generated clients, the container recipe, benchmarks (``make test-fast`` skips them).
+_FAST_FOLDERS = ("model", "api")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark every test outside tests/model and tests/api as ``slow``; tests inside them
+    that start processes, draw figures or derive symbolically carry the mark themselves."""
+    for item in items:
+        folder = item.path.parent.name
+        if folder not in _FAST_FOLDERS:
+            item.add_marker(pytest.mark.slow)

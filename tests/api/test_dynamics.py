@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-import httpx
 import pytest
 
 from schemas import ModesResponse, TimeResponse
@@ -89,9 +88,8 @@ async def test_undamped_response_says_it_never_settles(client):
     assert result["settling_time"] == {"bounce": None, "pitch": None}
 
 
-async def test_sample_cap_is_a_setting(make_app):
-    app = make_app(response_max_samples=100)
-    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://t") as c:
+async def test_sample_cap_is_a_setting(client_with):
+    async with client_with(response_max_samples=100) as c:
         response = await c.post("/v1/response", json={**preset_request("paper-coupled"),
                                                       "simulation": SIMULATION})
     assert response.status_code == 422

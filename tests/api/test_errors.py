@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 
-import httpx
 import pytest
 
 from schemas import Problem
@@ -141,9 +140,8 @@ async def test_json_with_charset_is_accepted(client):
     assert response.status_code == 200
 
 
-async def test_body_over_the_limit_is_413(make_app):
-    app = make_app(max_body_bytes=1000)
-    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://t") as c:
+async def test_body_over_the_limit_is_413(client_with):
+    async with client_with(max_body_bytes=1000) as c:
         declared = await c.post("/v1/steady-state", content=b" " * 2000, headers=JSON)
         assert "1000 bytes" in problem(declared, 413)["detail"]
 

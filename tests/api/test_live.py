@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import httpx
+import pytest
 
 from service.api.presets import preset_request
+
+pytestmark = pytest.mark.slow  # a live server
 
 
 def test_live_server_answers_the_readme_example(live_server):

@@ -6,14 +6,9 @@ import json
 import logging
 import re
 
-import httpx
 import pytest
 
 from service.api.presets import preset_request
-
-
-def client_for(app):
-    return httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://t")
 
 
 async def test_healthz_and_readyz_before_start_up(client):
@@ -22,7 +17,7 @@ async def test_healthz_and_readyz_before_start_up(client):
     assert response.status_code == 503
 
 
-async def test_readyz_after_start_up(make_app):
+async def test_readyz_after_start_up(make_app, client_for):
     app = make_app()
     async with app.router.lifespan_context(app):
         async with client_for(app) as c:
@@ -73,7 +68,7 @@ async def test_one_structured_access_log_line_per_request(client, caplog):
     assert line["request_id"] == "log-1" and line["level"] == "info"
 
 
-async def test_api_key_guards_the_api_but_not_probes_or_docs(make_app):
+async def test_api_key_guards_the_api_but_not_probes_or_docs(make_app, client_for):
     app = make_app(api_key="s3cret")
     async with client_for(app) as c:
         body = preset_request("paper-conventional")
@@ -91,7 +86,7 @@ async def test_api_key_guards_the_api_but_not_probes_or_docs(make_app):
             assert (await c.get(path)).status_code in (200, 503), path
 
 
-async def test_cors_is_off_unless_configured(make_app):
+async def test_cors_is_off_unless_configured(make_app, client_for):
     preflight = {"Origin": "https://tools.example", "Access-Control-Request-Method": "POST"}
     async with client_for(make_app()) as c:
         response = await c.get("/healthz", headers={"Origin": "https://tools.example"})
@@ -112,10 +107,25 @@ async def test_docs_pages_load_nothing_from_outside(client, path):
         assert asset.status_code == 200, source
 
 
-async def test_readyz_stays_503_once_draining_even_if_start_up_ends_after(make_app):
+async def test_readyz_stays_503_once_draining_even_if_start_up_ends_after(make_app, client_for):
     app = make_app()
     app.state.draining = True                       # SIGTERM came during start-up
     async with app.router.lifespan_context(app):
         async with client_for(app) as c:
             assert (await c.get("/readyz")).status_code == 503
             assert (await c.get("/healthz")).status_code == 200
+
+
+async def test_preflight_gets_cors_headers_with_an_api_key_set(client_with):
+    """A browser's preflight carries no credentials: CORS answers it before the key check,
+    and a 401 to a cross-origin call carries CORS headers too, so the page can read it."""
+    origin = "https://tools.example"
+    async with client_with(api_key="s3cret", cors_origins=[origin]) as c:
+        preflight = await c.options("/v1/steady-state", headers={
+            "Origin": origin, "Access-Control-Request-Method": "POST",
+            "Access-Control-Request-Headers": "authorization, content-type"})
+        denied = await c.post("/v1/steady-state", json={}, headers={"Origin": origin})
+    assert preflight.status_code == 200
+    assert preflight.headers["access-control-allow-origin"] == origin
+    assert denied.status_code == 401
+    assert denied.headers["access-control-allow-origin"] == origin

@@ -42,6 +42,7 @@ async def test_study_has_90_cases_equal_to_the_steady_state_endpoint(client):
                             abs_tol=1e-12)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("number", range(3, 17))
 async def test_every_figure_renders_in_both_formats(client, number):
     svg = await client.get(f"/v1/paper/figures/{number}")

@@ -10,7 +10,7 @@ from numpy.testing import assert_allclose
 from schemas import BatchResponse, SteadyStateResponse
 from service.api.presets import preset_request
 
-# shared/API.md, the paper-conventional preset with force_ratio 1.5
+# The README's example: the paper-conventional preset with force_ratio 1.5
 CONTRACT_EXAMPLE = {
     "bounce": 0.031420, "pitch": -0.068597, "pitch_deg": -3.9303,
     "pitch_components": {"load_transfer": -0.032333, "front_geometry": -0.024725,
@@ -103,11 +103,8 @@ async def test_empty_batch(client):
     assert response.json() == {"results": []}
 
 
-async def test_batch_limit_is_a_setting(make_app):
-    import httpx
-    app = make_app(batch_max_items=2)
-    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app),
-                                 base_url="http://t") as c:
+async def test_batch_limit_is_a_setting(client_with):
+    async with client_with(batch_max_items=2) as c:
         items = [preset_request("paper-coupled")] * 3
         response = await c.post("/v1/steady-state/batch", json={"items": items})
     assert response.status_code == 413

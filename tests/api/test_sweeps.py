@@ -9,7 +9,6 @@ import itertools
 import math
 import xml.etree.ElementTree as ET
 
-import httpx
 import numpy as np
 import pytest
 
@@ -158,25 +157,23 @@ async def test_bad_sweeps_are_422_naming_the_offender(client, body, loc, words):
     assert words in problem["detail"] or any(words in e["msg"] for e in problem["errors"])
 
 
-async def test_grid_limit_is_a_setting(make_app):
-    app = make_app(sweep_max_points=10)
-    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://t") as c:
+async def test_grid_limit_is_a_setting(client_with):
+    async with client_with(sweep_max_points=10) as c:
         body = sweep_body(parameter="vehicle.cg_height", start=0.4, stop=0.8, num=11)
         response = await c.post("/v1/sweeps", json=body)
     assert response.status_code == 422
     assert "limit of 10 points" in response.json()["detail"]
 
 
-async def test_million_point_sweep_keeps_healthz_answering(make_app):
-    app = make_app()
+@pytest.mark.slow
+async def test_million_point_sweep_keeps_healthz_answering(make_app, client_for):
     body = {"base": preset_request("paper-coupled"),
             "axes": [{"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0,
                       "num": 1000},
                      {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
                       "num": 1000}],
             "outputs": ["pitch", "bounce"]}
-    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://t",
-                                 timeout=120) as c:
+    async with client_for(make_app(), timeout=120) as c:
         sweep = asyncio.create_task(c.post("/v1/sweeps", json=body))
         answered_during = 0
         while not sweep.done():

@@ -5,6 +5,8 @@ import sys
 
 import pytest
 
+pytestmark = pytest.mark.slow  # fresh interpreters
+
 
 @pytest.mark.parametrize("modules,forbidden", [
     # the physics knows nothing of HTTP or of the schemas

@@ -13,6 +13,8 @@ import sympy as sp
 
 from service.model.attitude import closed_form
 
+pytestmark = pytest.mark.slow  # symbolic derivations
+
 a, b, h, K1, K2, Kc = sp.symbols("a b h K1 K2 Kc", positive=True)
 Fx1, Fx2, X1, X2, Z, th = sp.symbols("Fx1 Fx2 X1 X2 Z theta", real=True)
 dZ, dth = sp.symbols("dZ dtheta")
