@@ -32,7 +32,8 @@ bench: $(STAMP)
 	$(BIN)/python bench/run.py
 
 lint: $(STAMP)
-	$(BIN)/ruff check --select F,E9,I service schemas tests bench scripts
+	$(BIN)/ruff check service schemas tests bench scripts
+	$(BIN)/mypy service schemas
 	$(BIN)/hadolint Dockerfile
 	$(BIN)/kubernetes-validate --strict --quiet deploy/*.yaml
 

@@ -7,8 +7,10 @@ list[float]`` with the same bounds on each element.
 
 from __future__ import annotations
 
-from functools import lru_cache
-from typing import Annotated, Optional, Union
+import functools
+import operator
+from functools import cache
+from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, create_model
 from pydantic.fields import FieldInfo
@@ -27,12 +29,13 @@ def _kind(value) -> str:
 
 
 def _column_field(field: FieldInfo):
-    element = Annotated[(float, *field.metadata)] if field.metadata else float
-    column = Annotated[list[element], Field(min_length=1)]
-    annotation = Annotated[Union[Annotated[element, Tag("<number>")],
-                                 Annotated[column, Tag("<array>")]], Discriminator(_kind)]
+    # Annotations built at run time from a field's bounds: not static types.
+    element: Any = Annotated[(float, *field.metadata)] if field.metadata else float
+    column: Any = Annotated[list[element], Field(min_length=1)]
+    choice = Annotated[element, Tag("<number>")] | Annotated[column, Tag("<array>")]
+    annotation: Any = Annotated[choice, Discriminator(_kind)]
     if is_optional(field):
-        annotation = Optional[annotation]
+        annotation = annotation | None
     head, unit = split_unit(field.description)
     tail = f" [{unit}]" if unit else ""
     description = f"{head}; or an array of such values, one per row{tail}"
@@ -40,22 +43,23 @@ def _column_field(field: FieldInfo):
     return annotation, Field(default, description=description)
 
 
-@lru_cache(maxsize=None)
+@cache
 def columnar(model: type[BaseModel]) -> type[BaseModel]:
     """The column form of ``model`` (cached: one class per model)."""
     fields = {}
     for name, field in model.model_fields.items():
         nested = nested_models(field)
         if nested:
-            inner = Union[tuple(columnar(model) for model in nested)]
-            annotation = Optional[inner] if is_optional(field) else inner
+            inner: Any = functools.reduce(operator.or_, (columnar(model) for model in nested))
+            annotation = inner | None if is_optional(field) else inner
             default = ... if field.is_required() else field.default
             fields[name] = (annotation, Field(default, description=field.description,
                                               discriminator=field.discriminator))
         elif is_number_field(field):
             fields[name] = _column_field(field)
     return create_model(f"Columns{model.__name__}", __base__=model, __doc__=(
-        f"{model.__doc__ or model.__name__} Column form: numbers may be arrays."), **fields)
+        f"{model.__doc__ or model.__name__} Column form: numbers may be arrays."),
+        **fields)  # type: ignore[call-overload]
 
 
 ColumnsRequest = columnar(SteadyStateRequest)

@@ -60,7 +60,7 @@ SteadyStateResponse = _MODELS["SteadyStateResponse"]
 class BatchResponse(ResultModel):
     """Steady-state results in the order of the request's items."""
 
-    results: list[SteadyStateResponse]
+    results: list[SteadyStateResponse]  # type: ignore[valid-type]  # built from the registry
 
 
 class Preset(ResultModel):

@@ -11,7 +11,7 @@ from service.model.quantities import OUTPUTS
 from .requests import SteadyStateRequest, StrictModel
 
 #: An output column, by its dotted response path (the quantity registry's).
-Output = Literal[OUTPUTS]
+Output = Literal[OUTPUTS]  # type: ignore[valid-type]  # built from the registry
 
 __all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse"]
 

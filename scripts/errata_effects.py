@@ -102,14 +102,16 @@ def rows():
                     + h * (k1 + k2 + 2 * kc) / (L * L * det))
     z20 = FX * (((a * k1 - b * kc) * X2 + (b * k2 - a * kc) * X1) / ((1 + LAM) * L * det)
                 + h * (a * k1 - b * k2 - (b - a) * kc) / (L * L * det))
-    out.append(("7", "eqs. (20), (21) as printed", "coupled, lambda = 1.5 (paper's sense): bounce / pitch",
+    out.append(("7", "eqs. (20), (21) as printed",
+                "coupled, lambda = 1.5 (paper's sense): bounce / pitch",
                 f"{z20 * 1000:.2f} mm / {math.degrees(theta21):.3f} deg",
                 f"{good_p['bounce'] * 1000:.2f} mm / {math.degrees(good_p['pitch']):.3f} deg"))
 
     # 8. eqs. (23), (24) as printed
     e23 = -(k1 + k2) * L * X1 / (h * (1 + LAM) * (k1 + k2 - 2 * k2)) * 100
     e24 = (k1 + k2) * X2 / (h * (1 + LAM) * (k1 + k2 - 2 * k2)) * 100
-    out.append(("8", "eqs. (23), (24) as printed", "coupled, lambda = 1.5 (paper's sense): front / rear effectiveness",
+    out.append(("8", "eqs. (23), (24) as printed",
+                "coupled, lambda = 1.5 (paper's sense): front / rear effectiveness",
                 f"{e23:.2f} % / {e24:.2f} %",
                 f"{good_p['front_effectiveness']:.2f} % / {good_p['rear_effectiveness']:.2f} %"))
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import importlib.util
 import sys
 from types import ModuleType
+from typing import TYPE_CHECKING
 
 __all__ = ["lazy_module", "numpy"]
 
@@ -22,6 +23,8 @@ def lazy_module(name: str) -> ModuleType:
     if name in sys.modules:
         return sys.modules[name]
     spec = importlib.util.find_spec(name)
+    if spec is None or spec.loader is None:
+        raise ModuleNotFoundError(name)
     loader = importlib.util.LazyLoader(spec.loader)
     spec.loader = loader
     module = importlib.util.module_from_spec(spec)
@@ -30,4 +33,7 @@ def lazy_module(name: str) -> ModuleType:
     return module
 
 
-numpy = lazy_module("numpy")
+if TYPE_CHECKING:
+    import numpy
+else:
+    numpy = lazy_module("numpy")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gc
+from collections.abc import Awaitable, Callable
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
@@ -53,7 +54,7 @@ class AttitudeApp(FastAPI):
     text 413, so :meth:`guarded` answers that case before any reading starts.
     """
 
-    edge = None  # the ASGI callable requests enter by; set by create_app
+    edge: Callable[..., Awaitable[None]] | None = None  # requests enter by it; see create_app
 
     async def __call__(self, scope, receive, send) -> None:
         await (self.edge or self.guarded)(scope, receive, send)
@@ -124,7 +125,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                                allow_methods=["GET", "POST"], allow_headers=["*"],
                                expose_headers=["X-Request-ID"])
     app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log)
-    app.openapi = lambda: app.openapi_schema or _cache(app)
+    app.openapi = lambda: app.openapi_schema or _cache(app)  # type: ignore[method-assign]
     return app
 
 

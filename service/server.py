@@ -80,7 +80,7 @@ def _serve_workers(settings: Settings) -> int:
 
     def pass_on(sig, frame) -> None:
         for worker in workers:
-            if worker.is_alive():
+            if worker.is_alive() and worker.pid is not None:
                 os.kill(worker.pid, signal.SIGTERM)
 
     signal.signal(signal.SIGTERM, pass_on)

@@ -66,7 +66,8 @@ def test_wheel_in_a_fresh_venv_serves_with_the_container_command(tmp_path):
 
     port = free_port()
     env = {**os.environ, **dockerfile_env(), "ATTITUDE_PORT": str(port),
-           "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_DRAIN_SECONDS": "0", "PATH": f"{venv / 'bin'}:{os.environ['PATH']}"}
+           "ATTITUDE_HOST": "127.0.0.1", "ATTITUDE_DRAIN_SECONDS": "0",
+           "PATH": f"{venv / 'bin'}:{os.environ['PATH']}"}
     env.pop("PYTHONPATH", None)
     command = json.loads(instruction("CMD")[4:])
     workdir = tmp_path / "elsewhere"

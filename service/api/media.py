@@ -74,7 +74,8 @@ def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
 def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
     """Columns as an uncompressed numpy ``.npz`` archive, one float64 array each."""
     buffer = io.BytesIO()
-    np.savez(buffer, **{name: np.asarray(v, dtype=float) for name, v in columns.items()})
+    arrays: dict = {name: np.asarray(v, dtype=float) for name, v in columns.items()}
+    np.savez(buffer, **arrays)
     return buffer.getvalue()
 
 

@@ -13,7 +13,8 @@ pair, and a field that may be absent from an answer is optional.
 from __future__ import annotations
 
 import json
-from typing import Any, Iterable
+from collections.abc import Iterable
+from typing import Any
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
@@ -103,7 +104,7 @@ def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> d
                       routes=app.routes, tags=app.openapi_tags,
                       separate_input_output_schemas=False)
     _problems_for_validation(doc)
-    models = list(dict.fromkeys([Problem, *documented]))
+    models: list[type[BaseModel]] = list(dict.fromkeys([Problem, *documented]))
     _, defs = models_json_schema([(model, "validation") for model in models], ref_template=_REF)
     components = doc.setdefault("components", {}).setdefault("schemas", {})
     for name, schema in defs.get("$defs", {}).items():

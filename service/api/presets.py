@@ -7,6 +7,7 @@ bodies of the contract; the routes' examples are these bodies too.
 from __future__ import annotations
 
 import copy
+from typing import Any
 
 import orjson
 from fastapi import APIRouter, Request
@@ -20,9 +21,9 @@ from .openapi import operation_id, path_parameter, problems, returns
 from .problems import ProblemError
 
 
-def _request(system: str) -> dict:
+def _request(system: str) -> dict[str, Any]:
     t = TABLE1[system]
-    suspension = {
+    suspension: dict[str, Any] = {
         "type": system,
         "front": {"stiffness": t["front_stiffness"], "damping": t["front_damping"],
                   "derivative": -0.5},
@@ -42,7 +43,7 @@ def _request(system: str) -> dict:
 
 
 #: The paper's vehicles as ready-to-post request bodies, by preset id.
-PRESETS = {
+PRESETS: dict[str, dict[str, Any]] = {
     "paper-conventional": {
         "title": "Table 1, conventional suspension",
         "description": "The paper's medium saloon on independent front and rear springs, "

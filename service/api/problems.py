@@ -8,8 +8,9 @@ would not even encode as JSON).
 from __future__ import annotations
 
 import logging
+from collections.abc import Iterable
 from http import HTTPStatus
-from typing import Any, Iterable
+from typing import Any
 
 import orjson
 from fastapi import FastAPI, Request
@@ -130,10 +131,17 @@ async def _on_unexpected(request: Request, exc: Exception) -> Response:
     return problem_response(500, "internal error", instance=request.url.path)
 
 
+#: Each exception class and its handler (Starlette types handlers by Exception alone).
+_HANDLERS: dict[type[Exception], Any] = {
+    RequestValidationError: _on_validation,
+    ProblemError: _on_problem,
+    ModelInputError: _on_model_error,
+    StarletteHTTPException: _on_http,
+    Exception: _on_unexpected,
+}
+
+
 def install(app: FastAPI) -> None:
     """Register the problem+json handlers on ``app``."""
-    app.add_exception_handler(RequestValidationError, _on_validation)
-    app.add_exception_handler(ProblemError, _on_problem)
-    app.add_exception_handler(ModelInputError, _on_model_error)
-    app.add_exception_handler(StarletteHTTPException, _on_http)
-    app.add_exception_handler(Exception, _on_unexpected)
+    for exception, handler in _HANDLERS.items():
+        app.add_exception_handler(exception, handler)

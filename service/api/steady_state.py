@@ -50,7 +50,7 @@ async def steady_state_single(body: SteadyStateRequest) -> Response:
 def _stack(values: list):
     """The items' parameter objects as one object of columns (None where all None)."""
     first = values[0]
-    if dataclasses.is_dataclass(first):
+    if dataclasses.is_dataclass(first) and not isinstance(first, type):
         return type(first)(**{f.name: _stack([getattr(v, f.name) for v in values])
                               for f in dataclasses.fields(first)})
     if all(v is None for v in values):

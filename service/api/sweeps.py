@@ -70,7 +70,7 @@ def _axis(base: dict, index: int, axis) -> np.ndarray:
         _values_adapter(field).validate_python(checked)
     except ValidationError as exc:
         error = exc.errors(include_url=False)[0]
-        position = error["loc"][0]
+        position = int(error["loc"][0])
         shown = checked[position]
         where = f"at position {position}" if explicit else ("start" if position == 0
                                                             else "stop")

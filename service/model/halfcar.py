@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from service.lazy import numpy as np
 
@@ -67,13 +68,13 @@ class RideSystem:
     """
 
     model: str                       #: "2-dof" or "4-dof"
-    m: object
-    c: object
-    k: object
-    kr: object
-    cr: object
-    travel: object                   #: 2 x n [-, m/rad]
-    travel_road: object              #: 2 x 2 [-]
+    m: Any
+    c: Any
+    k: Any
+    kr: Any
+    cr: Any
+    travel: Any                   #: 2 x n [-, m/rad]
+    travel_road: Any              #: 2 x 2 [-]
     a: float                         #: c.g. to front axle [m]
     b: float                         #: c.g. to rear axle [m]
     mass: float                      #: whole vehicle M [kg]
@@ -131,7 +132,8 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                        ((*front, "tyre_damping"), front_tyre_damping),
                        ((*rear, "tyre_damping"), rear_tyre_damping)):
         if not (math.isfinite(value) and value >= 0):
-            raise ModelInputError("damping must be a finite number >= 0", parameter=parameter_name(loc))
+            raise ModelInputError("damping must be a finite number >= 0",
+                                  parameter=parameter_name(loc))
     ks = np.array([[front_stiffness, coupling_stiffness],
                    [coupling_stiffness, rear_stiffness]], dtype=float)
     cs = np.diag([float(front_damping), float(rear_damping)])
@@ -180,9 +182,10 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
 class HalfCarMode(Mode):
     """One vibration mode of the half car: a body :class:`Mode` plus the wheels.
 
-    ``shape`` is ``(bounce [m], pitch [rad])`` and ``wheels`` ``(front, rear)`` [m] in the
-    same scale: body modes scaled to bounce 1 (pitch 1 for a pure pitch), wheel-hop
-    modes to their own wheel 1. ``body_energy`` is the body's share of the mode's
+    ``shape`` is ``{bounce [m], pitch [rad], front_wheel [m], rear_wheel [m]}`` and
+    ``wheels`` ``(front, rear)`` [m] in the same scale: body modes scaled to bounce 1
+    (pitch 1 for a pure pitch), wheel-hop modes to their own wheel 1. ``body_energy``
+    is the body's share of the mode's
     kinetic energy [-].
     """
 
@@ -236,7 +239,9 @@ def modes(**parameters) -> list[HalfCarMode]:
         else:
             wn, zeta, wd = _pair_modal(poles[owner == i])
         result.append(HalfCarMode("", float(omega[i] / TWO_PI), float(zeta), float(wd / TWO_PI),
-                                  (float(phi[0]), float(phi[1])), node,
+                                  {"bounce": float(phi[0]), "pitch": float(phi[1]),
+                                   "front_wheel": float(phi[2]), "rear_wheel": float(phi[3])},
+                                  node,
                                   (float(phi[2]), float(phi[3])), float(body_share[i])))
     far = [math.inf if result[i].node is None else abs(result[i].node) for i in body]
     bounce = body[0] if far[0] >= far[1] else body[1]
@@ -271,6 +276,7 @@ def ride_rates(**parameters) -> dict:
                               parameter="front.unsprung_mass")
     p = parameters
     kc = p.get("coupling_stiffness", 0.0)
+    assert system.tyre_stiffness is not None and system.tyre_damping is not None
     kt1, kt2 = system.tyre_stiffness
     k1, k2 = p["front_stiffness"] + kc, p["rear_stiffness"] + kc
     rate1, rate2 = k1 * kt1 / (k1 + kt1), k2 * kt2 / (k2 + kt2)
@@ -278,7 +284,7 @@ def ride_rates(**parameters) -> dict:
     hop2 = math.sqrt((p["rear_stiffness"] + kt2) / p["rear_unsprung_mass"]) / TWO_PI
     sprung = Vehicle(Body(p["a"], p["b"], 0.0, float(system.m[0, 0]), p["pitch_inertia"]),
                      Axle(Linear(rate1)), Axle(Linear(rate2)))
-    indices = ride_indices(sprung, modes(**parameters))
+    indices = ride_indices(sprung, list(modes(**parameters)))
     return {"front_ride_rate": rate1, "rear_ride_rate": rate2,
             "front_hop_frequency": hop1, "rear_hop_frequency": hop2, **indices}
 
@@ -303,7 +309,8 @@ def _check_damped(system, parameters) -> object:
     for side in ("front", "rear"):
         if not parameters.get(f"{side}_damping", 0.0) > 0:
             raise ModelInputError("the ride on a rough road needs suspension damping > 0 "
-                                  "on both axles", parameter=parameter_name(("suspension", side, "damping")))
+                                  "on both axles",
+                                  parameter=parameter_name(("suspension", side, "damping")))
     poles, _ = _damped_poles(system.m, system.c, system.k)
     if not np.all(poles.real < -1e-9 * np.abs(poles)):
         raise ModelInputError("the ride on a rough road needs damping: a mode of the car is "
@@ -620,7 +627,7 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
               "bounce_acceleration": ddq[:, 0], "pitch_acceleration": ddq[:, 1]}
     for i, side in enumerate(("front", "rear")):
         series = {"suspension_deflection": travel[:, i], "wheel": None, "tyre_load_change": None}
-        if system.model == "4-dof":
+        if system.tyre_stiffness is not None and system.tyre_damping is not None:
             series["wheel"] = q[:, 2 + i]
             series["tyre_load_change"] = (system.tyre_stiffness[i] * (q[:, 2 + i] - r[:, i])
                                           + system.tyre_damping[i] * (dq[:, 2 + i] - rates[:, i]))

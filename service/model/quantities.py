@@ -18,8 +18,9 @@ that the schemas can read it without loading the physics.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 __all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
            "by_path", "label"]
@@ -56,8 +57,10 @@ class Group:
 
 def _axle(name: str, unit: str, description: str, get, nullable: bool = False):
     """The quantity ``name`` of each axle; ``get(vehicle, load, result, axle)``."""
-    return tuple(Quantity(f"{axle}.{name}", unit, description,
-                          lambda v, l, r, axle=axle: get(v, l, r, axle), nullable)
+    def getter(axle: str) -> Callable[[Any, Any, dict], Any]:
+        return lambda v, l, r: get(v, l, r, axle)
+
+    return tuple(Quantity(f"{axle}.{name}", unit, description, getter(axle), nullable)
                  for axle in AXLES)
 
 

@@ -167,7 +167,8 @@ def check_table(distance, height, parameter="road.profile") -> None:
     distance = np.asarray(distance, dtype=float)
     height = np.asarray(height, dtype=float)
     if distance.ndim != 1 or distance.size < 2:
-        raise ModelInputError("a road profile needs at least 2 points", parameter=f"{parameter}.distance")
+        raise ModelInputError("a road profile needs at least 2 points",
+                              parameter=f"{parameter}.distance")
     if height.shape != distance.shape:
         raise ModelInputError("a road profile needs one height per distance",
                               parameter=f"{parameter}.height")
@@ -175,7 +176,8 @@ def check_table(distance, height, parameter="road.profile") -> None:
         raise ModelInputError("the profile's distances must be finite and strictly increasing",
                               parameter=f"{parameter}.distance")
     if not np.all(np.isfinite(height)):
-        raise ModelInputError("the profile's heights must be finite", parameter=f"{parameter}.height")
+        raise ModelInputError("the profile's heights must be finite",
+                              parameter=f"{parameter}.height")
 
 
 def tabulated_profile(distance, table_distance, table_height):

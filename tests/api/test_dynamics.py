@@ -28,7 +28,7 @@ async def test_modes_of_both_presets(client, preset):
     assert {first["name"], second["name"]} == {"bounce", "pitch"}
     assert body["ride"]["dynamic_index"] == pytest.approx(1.0079, abs=1e-4)
     for mode in body["modes"]:
-        assert 0 < mode["damping_ratio"]
+        assert mode["damping_ratio"] > 0
 
 
 async def test_worked_example_over_http(client):
@@ -38,7 +38,8 @@ async def test_worked_example_over_http(client):
                            "rear": {"stiffness": 34000.0}}}
     result = (await client.post("/v1/modes", json=body)).json()
     bounce, pitch = result["modes"]
-    assert bounce["name"] == "bounce" and bounce["natural_frequency"] == pytest.approx(1.0655, abs=5e-5)
+    assert bounce["name"] == "bounce"
+    assert bounce["natural_frequency"] == pytest.approx(1.0655, abs=5e-5)
     assert bounce["node"] == pytest.approx(-17.31, abs=5e-3)
     assert pitch["natural_frequency"] == pytest.approx(1.6303, abs=5e-5)
     assert pitch["node"] == pytest.approx(0.052, abs=5e-4)

@@ -128,7 +128,8 @@ async def test_extreme_magnitudes_are_422_never_infinite(client):
 
 async def test_unsupported_media_type_is_415(client):
     body = json.dumps(preset_request("paper-conventional"))
-    for headers in ({"content-type": "text/plain"}, {"content-type": "application/x-www-form-urlencoded"}, {}):
+    for headers in ({"content-type": "text/plain"},
+                    {"content-type": "application/x-www-form-urlencoded"}, {}):
         response = await client.post("/v1/steady-state", content=body, headers=headers)
         assert "application/json" in problem(response, 415)["detail"]
 

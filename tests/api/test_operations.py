@@ -19,9 +19,8 @@ async def test_healthz_and_readyz_before_start_up(client):
 
 async def test_readyz_after_start_up(make_app, client_for):
     app = make_app()
-    async with app.router.lifespan_context(app):
-        async with client_for(app) as c:
-            assert (await c.get("/readyz")).status_code == 200
+    async with app.router.lifespan_context(app), client_for(app) as c:
+        assert (await c.get("/readyz")).status_code == 200
     assert app.state.ready is False                 # shut down
 
 
@@ -110,10 +109,9 @@ async def test_docs_pages_load_nothing_from_outside(client, path):
 async def test_readyz_stays_503_once_draining_even_if_start_up_ends_after(make_app, client_for):
     app = make_app()
     app.state.draining = True                       # SIGTERM came during start-up
-    async with app.router.lifespan_context(app):
-        async with client_for(app) as c:
-            assert (await c.get("/readyz")).status_code == 503
-            assert (await c.get("/healthz")).status_code == 200
+    async with app.router.lifespan_context(app), client_for(app) as c:
+        assert (await c.get("/readyz")).status_code == 503
+        assert (await c.get("/healthz")).status_code == 200
 
 
 async def test_preflight_gets_cors_headers_with_an_api_key_set(client_with):

@@ -150,7 +150,8 @@ def reference_integration(p, t_eval, rise_time):
 @pytest.mark.parametrize("rise_time", [0.0, 0.2, 0.2137])
 def test_response_agrees_with_an_independent_integration(system, rise_time):
     p = paper_parameters(system, **FORCES)
-    run = time_response(vehicle_of(p), load_of(p), duration=6.0, time_step=0.01, rise_time=rise_time)
+    run = time_response(vehicle_of(p), load_of(p), duration=6.0, time_step=0.01,
+                        rise_time=rise_time)
     z, theta = reference_integration(p, run["time"], rise_time)
     assert_allclose(run["bounce"], z, atol=1e-8 * abs(z).max())
     assert_allclose(run["pitch"], theta, atol=1e-8 * abs(theta).max())

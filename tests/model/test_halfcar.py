@@ -95,7 +95,7 @@ def test_modes_against_an_eigen_solve():
         assert mode.natural_frequency == pytest.approx(f, rel=1e-10)
         assert mode.damping_ratio == pytest.approx(-s.real / abs(s), rel=1e-8)
         assert mode.damped_frequency == pytest.approx(s.imag / TWO_PI, rel=1e-8)
-        full = np.array([*mode.shape, *mode.wheels])
+        full = np.array([mode.shape[k] for k in ("bounce", "pitch", "front_wheel", "rear_wheel")])
         np.testing.assert_allclose(full, phi / (phi[0] if mode.name in ("bounce", "pitch")
                                                 else phi[2 if "front" in mode.name else 3]),
                                    rtol=1e-7, atol=1e-12)
