@@ -152,16 +152,20 @@ function describe(schema) {
   let nullable = false;
   const alternatives = s.oneOf || s.anyOf;
   if (Array.isArray(alternatives)) {
-    const options = alternatives.map((a) => resolve(a)).filter((a) => {
-      if (isNull(a)) { nullable = true; return false; }
-      return true;
-    });
+    const refs = [];
+    const options = [];
+    for (const alternative of alternatives) {
+      const resolved = resolve(alternative);
+      if (isNull(resolved)) { nullable = true; continue; }
+      options.push(resolved);
+      refs.push(alternative.$ref);
+    }
     if (options.length === 1) {
       s = {...options[0], description: own.description ?? options[0].description,
         title: own.title ?? options[0].title, default: own.default ?? options[0].default};
     } else if (options.length > 1) {
       const allObjects = options.every((o) => o.type === "object" || o.properties);
-      return {...own, nullable, discriminator: s.discriminator, options,
+      return {...own, nullable, discriminator: s.discriminator, options, refs,
         kind: allObjects ? "choice" : "json"};
     }
   }
@@ -195,9 +199,9 @@ function optionNames(info) {
   const prop = info.discriminator && info.discriminator.propertyName;
   const mapping = (info.discriminator && info.discriminator.mapping) || {};
   const byRef = {};
-  for (const [name, ref] of Object.entries(mapping)) byRef[resolve({$ref: ref}).title] = name;
+  for (const [name, ref] of Object.entries(mapping)) byRef[ref] = name;
   return info.options.map((option, i) => {
-    if (byRef[option.title]) return byRef[option.title];
+    if (info.refs[i] && byRef[info.refs[i]]) return byRef[info.refs[i]];
     for (const [name, sub] of Object.entries(option.properties || {})) {
       if (prop && name !== prop) continue;
       const d = describe(sub);
@@ -320,6 +324,7 @@ function objectNode(path, name, info, required, onChange, bare = false) {
     for (const [key, sub] of ordered(schema)) {
       const child = makeNode(path ? path + "." + key : key, key, sub, req.has(key), onChange);
       children[key] = child;
+      if (key === info.hideKey) child.el.hidden = true;  // a union's tag: its select shows it
       body.append(child.el);
       if (kept[key] !== undefined) child.set(kept[key]);
     }
@@ -363,7 +368,8 @@ function choiceNode(path, name, info, required, onChange) {
     current = null;
     if (index === "") return;
     const option = info.options[Number(index)];
-    current = objectNode(path, name, {...describe(option), schema: option}, true, onChange, true);
+    current = objectNode(path, name, {...describe(option), schema: option, hideKey: prop}, true,
+      onChange, true);
     current.set(value || {});
     box.append(current.el);
   };
@@ -445,12 +451,25 @@ function unitOf(schema, path) {
 // Messages beside fields, kept per source (each panel's request), so that one
 // panel's answer does not wipe another's messages.
 function clearErrors(root, source) {
-  for (const item of root.querySelectorAll(`.error-item[data-source="${source}"]`)) item.remove();
+  for (const item of root.querySelectorAll(`.error-item[data-source="${source}"]`)) {
+    const slot = item.parentElement;
+    item.remove();
+    tidy(slot);
+  }
   for (const field of root.querySelectorAll(".has-error")) {
     if (field.querySelector(":scope > .error").childElementCount) continue;
     field.classList.remove("has-error");
     const input = field.querySelector(":scope > input, :scope > select, :scope > textarea");
     if (input) input.removeAttribute("aria-invalid");
+  }
+}
+
+// The same message from several panels' requests is shown once.
+function tidy(slot) {
+  const seen = new Set();
+  for (const item of slot.children) {
+    item.hidden = seen.has(item.textContent);
+    seen.add(item.textContent);
   }
 }
 
@@ -477,8 +496,9 @@ function showProblem(source, problem, box, roots) {
     for (const root of roots) {
       const field = fieldFor(root, item.loc);
       if (!field) continue;
-      field.querySelector(":scope > .error").append(
-        el("span", {class: "error-item", "data-source": source, text: item.msg}));
+      const slot = field.querySelector(":scope > .error");
+      slot.append(el("span", {class: "error-item", "data-source": source, text: item.msg}));
+      tidy(slot);
       field.classList.add("has-error");
       const input = field.querySelector(":scope > input, :scope > select, :scope > textarea");
       if (input) input.setAttribute("aria-invalid", "true");
