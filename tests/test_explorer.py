@@ -58,6 +58,8 @@ async def test_page_and_assets_are_served_with_a_same_origin_policy(client):
     assert {"explorer/explorer.js", "explorer/explorer.css"} <= set(names)
     for name in names:
         assert not urlsplit(name).scheme and not name.startswith("//"), name
+        if name.startswith("#"):
+            continue
         asset = await client.get("/" + name)
         assert asset.status_code == 200, name
     script = await client.get("/explorer/explorer.js")

@@ -434,14 +434,18 @@ function numericLeaves(schema, prefix = "", depth = 0, out = []) {
   return out;
 }
 
+// A field's unit; "as named" (or none) takes the unit its enclosing object states.
 function unitOf(schema, path) {
   let s = resolve(schema);
+  let outer = "";
   for (const key of path.split(".")) {
     const sub = (s.properties || {})[key];
     if (!sub) return "";
     const info = describe(sub);
+    const unit = splitUnit(info.description).unit;
     s = info.schema || {};
-    if (info.kind !== "object") return splitUnit(info.description).unit;
+    if (info.kind !== "object") return unit && unit !== "as named" ? unit : outer || unit;
+    if (unit && unit !== "as named") outer = unit;
   }
   return "";
 }
@@ -514,6 +518,9 @@ function hideProblem(source, box, roots) {
 }
 
 function failed(error) { return error.name !== "AbortError"; }
+
+// A panel's last picture and tables, dimmed while its latest request is rejected.
+function stale(ids, yes) { for (const id of ids) document.getElementById(id).classList.toggle("stale", yes); }
 
 // ---------------------------------------------------------------- steady state
 
@@ -634,10 +641,10 @@ function drawSideView(answer, request) {
   if (!(a > 0 && b > 0 && h > 0)) return;
   const L = a + b;
   const W = 480;
-  const H = 230;
+  const H = 200;
   const margin = 24;
   const below = 0.35;  // metres of drawing below the ground, for lines that go down
-  const scale = Math.min((W - 2 * margin) / (L + 1.6), (H - 40) / (h + 0.9 + below));
+  const scale = Math.min((W - 2 * margin) / (L + 1.6), (H - 40) / (h + 0.5 + below));
   const X = (x) => W / 2 + (x - (a - b) / 2) * scale;
   const Y = (y) => H - 10 - (y + below) * scale;
   const Z = answer.bounce;
@@ -795,9 +802,12 @@ async function recomputeSweep() {
   try {
     const blob = await call("v1/sweeps/plot", {body, accept: "image/svg+xml", panel: "sweep"});
     hideProblem("sweep", box, sweepRoots());
+    stale(["sweep-img"], false);
     showImage(img, blob, `${y} against ${x}` + (series ? `, one curve per ${series}` : ""));
   } catch (error) {
-    if (failed(error)) showProblem("sweep", error.problem || {detail: String(error)}, box, sweepRoots());
+    if (!failed(error)) return;
+    showProblem("sweep", error.problem || {detail: String(error)}, box, sweepRoots());
+    stale(["sweep-img"], true);
   }
 }
 
@@ -852,19 +862,22 @@ async function recomputeResponse() {
       call("v1/response", {body, accept: "image/svg+xml", panel: "response-svg"}),
     ]);
     hideProblem("response", box, roots);
+    stale(["response-img", "response-table"], false);
     const schema = answerSchema("/v1/response");
     const table = document.getElementById("response-table");
     table.replaceChildren();
+    const scalars = {};
     for (const [key, value] of Object.entries(answer)) {
       if (value && typeof value === "object" && !Array.isArray(value)) {
         table.append(keyValueTable(key, value, (k) => unitOf(schema, key + "." + k)));
-      } else if (!Array.isArray(value)) {
-        table.append(keyValueTable(key, {[key]: value}, () => unitOf(schema, key)));
-      }
+      } else if (!Array.isArray(value)) scalars[key] = value;
     }
+    if (Object.keys(scalars).length) table.append(keyValueTable("more", scalars, (k) => unitOf(schema, k)));
     showImage(document.getElementById("response-img"), picture, "Bounce and pitch against time");
   } catch (error) {
-    if (failed(error)) showProblem("response", error.problem || {detail: String(error)}, box, roots);
+    if (!failed(error)) return;
+    showProblem("response", error.problem || {detail: String(error)}, box, roots);
+    stale(["response-img", "response-table"], true);
   }
 }
 
@@ -879,17 +892,22 @@ async function recomputeModes() {
   try {
     const answer = await call("v1/modes", {body, panel: "modes"});
     hideProblem("modes", box, [formRoot()]);
+    stale(["modes-table"], false);
     const schema = answerSchema("/v1/modes");
     const out = document.getElementById("modes-table");
     out.replaceChildren();
+    const scalars = {};
     for (const [key, value] of Object.entries(answer)) {
       if (Array.isArray(value)) out.append(listTable(key, value, schema));
       else if (value && typeof value === "object") {
         out.append(keyValueTable(key, value, (k) => unitOf(schema, key + "." + k)));
-      } else out.append(keyValueTable(key, {[key]: value}, () => unitOf(schema, key)));
+      } else scalars[key] = value;
     }
+    if (Object.keys(scalars).length) out.append(keyValueTable("more", scalars, (k) => unitOf(schema, k)));
   } catch (error) {
-    if (failed(error)) showProblem("modes", error.problem || {detail: String(error)}, box, [formRoot()]);
+    if (!failed(error)) return;
+    showProblem("modes", error.problem || {detail: String(error)}, box, [formRoot()]);
+    stale(["modes-table"], true);
   }
 }
 
