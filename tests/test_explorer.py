@@ -28,6 +28,8 @@ from playwright.sync_api import expect
 
 from service.api.explorer import WEB
 
+from .conftest import running_service
+
 ROOT = Path(__file__).resolve().parent.parent
 BROWSER = shutil.which("chromium") or shutil.which("chromium-browser")
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
@@ -315,6 +317,43 @@ def test_a_sweep_is_plotted_and_its_csv_holds_the_apis_columns(visit, live_serve
     for i, name in enumerate(rows[0]):
         assert [float(row[i]) for row in rows[1:]] == pytest.approx(columns[name], rel=1e-12)
     assert {"longitudinal.force_ratio", "suspension.rear.derivative"} <= set(rows[0])
+
+
+@needs_browser
+def test_a_bad_sweep_axis_shows_the_services_message_beside_that_control(visit, live_server):
+    v = visit()
+    page = v.open()
+    page.wait_for_function("() => document.getElementById('sweep-img').naturalWidth > 0")
+    with page.expect_request("**/v1/sweeps/plot") as sent:
+        page.locator("#sweep-num").fill("0")
+    problem = httpx.post(live_server + "/v1/sweeps/plot", json=sent.value.post_data_json)
+    assert problem.status_code == 422
+    error = problem.json()["errors"][0]
+    assert error["loc"] == ["body", "axes", 0, "num"]
+    slot = page.locator('#sweep-form [data-path="axes.0.num"] > .error')
+    slot.get_by_text(error["msg"]).wait_for()
+    assert page.locator("#sweep-img").get_attribute("class") == "stale"
+
+
+@needs_browser
+def test_a_service_with_an_api_key_asks_for_it(browser):
+    with running_service(api_key="s3cret") as base:
+        v = Visit(browser, base)
+        try:
+            v.page.goto(base + "/explorer")
+            v.page.locator("#api-key").wait_for()
+            assert "API key" in v.page.locator("#status").inner_text()
+            v.page.locator("#api-key").fill("s3cret")
+            v.page.locator("#api-key").press("Enter")
+            v.wait_for_result()
+            headers = {"Authorization": "Bearer s3cret"}
+            body = httpx.get(base + "/v1/presets/paper-conventional",
+                             headers=headers).json()["request"]
+            answer = httpx.post(base + "/v1/steady-state", json=body, headers=headers).json()
+            assert_shows(v.shown(), answer)
+            assert v.refused == [] and not v.errors
+        finally:
+            v.close()
 
 
 @needs_browser

@@ -96,11 +96,16 @@ async function call(path, {body, accept = "application/json", panel} = {}) {
   return accept === "application/json" ? response.json() : response.blob();
 }
 
+// A service started with ATTITUDE_API_KEY answers /v1/* with 401 until the key is sent.
+let afterKey = null;
 function askForKey() {
   if (document.getElementById("api-key")) return;
   const input = el("input", {id: "api-key", type: "password", autocomplete: "off"});
   const box = el("div", {class: "preset"}, el("label", {for: "api-key", text: "API key"}), input);
-  input.addEventListener("change", () => { apiKey = input.value.trim() || null; recomputeAll(); });
+  input.addEventListener("change", () => {
+    apiKey = input.value.trim() || null;
+    (afterKey || recomputeAll)();
+  });
   document.querySelector("header.top").append(box);
   input.focus();
 }
@@ -405,6 +410,7 @@ function choiceNode(path, name, info, required, onChange) {
 
 function makeNode(path, name, schema, required, onChange) {
   const info = describe(schema);
+  if (path.split(".").length > 12) return leafNode(path, name, {...info, kind: "json"}, required, onChange);
   if (info.kind === "object") return objectNode(path, name, info, required, onChange);
   if (info.kind === "choice") return choiceNode(path, name, info, required, onChange);
   return leafNode(path, name, info, required, onChange);
@@ -487,6 +493,7 @@ function fieldFor(root, loc) {
     const candidate = [...path, part].join(".");
     const hit = root.querySelector(`[data-path="${CSS.escape(candidate)}"]`);
     if (hit) { path = [...path, part]; found = hit; }
+    else if (root.querySelector(`[data-path^="${CSS.escape(candidate + ".")}"]`)) path = [...path, part];
   }
   return found;
 }
@@ -963,11 +970,21 @@ function indexFieldInfos(schema, prefix = "", depth = 0) {
 async function start() {
   try {
     doc = await call("openapi.json");
-    presets = await call("v1/presets");
   } catch (error) {
     setStatus("Could not load the API description: " + (error.message || error));
     return;
   }
+  try {
+    presets = await call("v1/presets");
+  } catch (error) {
+    const needsKey = error.problem && error.problem.status === 401;
+    setStatus(needsKey ? "This service needs an API key: enter it above."
+      : "Could not load the presets: " + (error.message || error));
+    if (needsKey) afterKey = start;
+    return;
+  }
+  afterKey = null;
+  if (form) { recomputeAll(); return; }
   const schema = bodySchema("/v1/steady-state");
   indexFieldInfos(schema);
   const sweepSchema = bodySchema("/v1/sweeps/plot");
