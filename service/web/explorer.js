@@ -17,7 +17,6 @@ let form = null;         // the steady-state request's form node
 let responseExtra = null;  // form node of the fields /v1/response adds
 let presets = [];
 let outputs = [];        // [{path, unit}] numeric outputs of a steady state
-let lastSteady = null;   // last good steady-state answer
 const controllers = {};  // in-flight request of each panel
 
 // ---------------------------------------------------------------- small helpers
@@ -503,7 +502,10 @@ function showProblem(source, problem, box, roots) {
   box.replaceChildren(el("strong", {text: `${problem.status || ""} ${problem.title || "Error"}: `}),
     problem.detail || "");
   for (const root of roots) clearErrors(root, source);
+  const unplaced = [];
   for (const item of problem.errors || []) {
+    const root = roots.find((r) => fieldFor(r, item.loc));
+    if (!root) unplaced.push(item);
     for (const root of roots) {
       const field = fieldFor(root, item.loc);
       if (!field) continue;
@@ -515,6 +517,11 @@ function showProblem(source, problem, box, roots) {
       if (input) input.setAttribute("aria-invalid", "true");
       break;
     }
+  }
+  // messages with no field on this page to stand beside
+  if (unplaced.length > 1 || (unplaced.length === 1 && !(problem.detail || "").includes(unplaced[0].msg))) {
+    box.append(el("ul", {}, ...unplaced.map((item) =>
+      el("li", {text: `${(item.loc || []).join(".")}: ${item.msg}`}))));
   }
 }
 
@@ -542,7 +549,6 @@ async function recomputeSteady() {
     const answer = await call("v1/steady-state", {body, panel: "steady"});
     hideProblem("steady", problemBox, [formRoot()]);
     document.getElementById("steady").classList.remove("stale");
-    lastSteady = answer;
     showSteady(answer, body);
     setStatus(`Computed by POST /v1/steady-state in ${Math.round(performance.now() - started)} ms`);
   } catch (error) {
