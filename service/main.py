@@ -9,7 +9,16 @@ from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
 from service import __version__
-from service.api import dynamics, operations, paper, presets, problems, steady_state, sweeps
+from service.api import (
+    braking,
+    dynamics,
+    operations,
+    paper,
+    presets,
+    problems,
+    steady_state,
+    sweeps,
+)
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.telemetry import Metrics, Telemetry
@@ -22,7 +31,7 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, dynamics, presets, paper, operations)
+RESOURCES = (steady_state, sweeps, dynamics, braking, presets, paper, operations)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -38,6 +47,8 @@ TAGS = [
     {"name": "steady state", "description": "Steady-state bounce, pitch and its breakdown"},
     {"name": "sweeps", "description": "Parameter grids, as columns or curves"},
     {"name": "dynamics", "description": "Vibration modes and time responses"},
+    {"name": "braking", "description": "Brake balance: adhesion utilisation, locking order "
+                                       "and the UN ECE R13 checks"},
     {"name": "presets", "description": "The paper's Table 1 vehicles, ready to post"},
     {"name": "paper", "description": "The paper's study and figures, recomputed"},
     {"name": "operations", "description": "Probes and metrics"},

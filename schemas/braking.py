@@ -1,0 +1,145 @@
+"""Brake balance (``POST /v1/braking``): request and response bodies."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from .requests import StrictModel, Suspension, Vehicle, _exactly_one
+
+__all__ = ["Distribution", "Decelerations", "BrakingRequest", "AxlePair",
+           "MaxDeceleration", "RegulationFailure", "Regulation", "BrakingAttitude",
+           "BrakingResponse"]
+
+#: The adhesion coefficients reported when the request names none [-].
+DEFAULT_ADHESION = (0.3, 0.5, 0.8, 1.0)
+
+
+class Distribution(StrictModel):
+    """The installed brake balance, in either form of ``longitudinal``."""
+
+    front_fraction: float | None = Field(
+        None, ge=0, le=1, description="Front share of the brake force, Fx1/Fx, in [0, 1] [-]")
+    force_ratio: float | None = Field(
+        None, ge=0, description="Brake force ratio lambda = Fx1/Fx2, front over rear (the "
+                                "paper's Table 2 definition) [-]")
+
+    @model_validator(mode="after")
+    def _one_form(self):
+        _exactly_one(self, ("front_fraction", "force_ratio"), "the brake distribution")
+        return self
+
+
+class Decelerations(StrictModel):
+    """Evenly spaced braking rates z, deceleration over g."""
+
+    start: float = Field(0.05, gt=0, description="First braking rate, inclusive [g]")
+    stop: float = Field(1.0, gt=0, description="Last braking rate, inclusive [g]")
+    num: int = Field(20, ge=1, le=1000, description="Number of rates [-]")
+
+    @model_validator(mode="after")
+    def _rising(self):
+        if self.stop < self.start:
+            raise ValueError("stop must not be below start")
+        if self.num == 1 and self.stop != self.start:
+            raise ValueError("one rate (num = 1) needs start = stop")
+        return self
+
+
+class BrakingRequest(StrictModel):
+    """A vehicle, its fixed brake balance, and what to evaluate it on."""
+
+    vehicle: Vehicle = Field(
+        description="The vehicle (one load state); weight or mass gives the axle loads "
+                    "and is needed with a suspension")
+    distribution: Distribution = Field(description="The installed brake balance")
+    decelerations: Decelerations = Field(
+        default_factory=Decelerations,
+        description="The braking rates of the curves; each must be below a/h, where the "
+                    "rear axle would carry no load")
+    adhesion: list[Annotated[float, Field(gt=0, le=2)]] = Field(
+        default_factory=lambda: list(DEFAULT_ADHESION), min_length=1, max_length=100,
+        description="Road adhesion coefficients mu, each > 0 and at most 2, for the "
+                    "largest rate with no axle locked [-]")
+    category: Literal["M1", "N1"] = Field(
+        "M1", description="The vehicle category of UN ECE R13 Annex 10: 'M1' (cars) or 'N1' "
+                          "(light goods vehicles)")
+    suspension: Suspension | None = Field(
+        None, description="With a suspension, the steady-state attitude at each rate")
+
+
+
+class ResultModel(BaseModel):
+    """Base of the response models, built on first use."""
+
+    model_config = ConfigDict(defer_build=True, populate_by_name=True)
+
+
+class AxlePair(ResultModel):
+    """One array per axle, at each braking rate."""
+
+    front: list[float] = Field(description="Front axle (index 1) [as named]")
+    rear: list[float] = Field(description="Rear axle (index 2) [as named]")
+
+
+class MaxDeceleration(ResultModel):
+    """The largest braking rate with no axle locked, on one road."""
+
+    adhesion: float = Field(description="Road adhesion coefficient mu [-]")
+    deceleration: float = Field(
+        description="min(mu b/(phi L - mu h), mu a/((1 - phi) L + mu h)), the first term "
+                    "only where phi L > mu h [g]")
+    locks: Literal["front", "rear", "both"] = Field(
+        description="The axle that locks at that rate ('both' at z*)")
+
+
+class RegulationFailure(ResultModel):
+    """A range of braking rates over which a rule fails, on the check grid."""
+
+    rule: Literal["k_line", "front_above_rear"] = Field(
+        description="'k_line': z >= 0.10 + 0.85 (k - 0.20) for k in [0.2, 0.8]; "
+                    "'front_above_rear': the front utilisation curve above the rear's")
+    from_: float = Field(alias="from", description="First failing rate of the grid [g]")
+    to: float = Field(description="Last failing rate of the grid [g]")
+
+
+class Regulation(ResultModel):
+    """UN ECE R13 Annex 10 3.1 (EU 71/320), checked on rates 0 to 0.8 every 0.005 g."""
+
+    category: Literal["M1", "N1"] = Field(description="The category checked")
+    passes: bool = Field(description="True when no rule fails anywhere")
+    failures: list[RegulationFailure] = Field(description="Failing ranges, by rule then rate")
+
+
+class BrakingAttitude(ResultModel):
+    """The steady-state attitude at each braking rate (``longitudinal.acceleration_g = -z``)."""
+
+    bounce: list[float] = Field(description="Steady-state bounce Z, down positive [m]")
+    pitch_deg: list[float] = Field(description="Steady-state pitch theta, nose-up positive "
+                                               "[deg]")
+
+
+class BrakingResponse(ResultModel):
+    """Brake balance of the distribution at each rate, its limits and its verdict."""
+
+    critical_deceleration: float | None = Field(
+        description="z* = (phi L - b)/h, where both axles lock together; null if not > 0 [g]")
+    deceleration: list[float] = Field(description="Braking rates z [g]")
+    axle_load: AxlePair | None = Field(
+        description="Axle normal loads N1 = W (b + z h)/L, N2 = W (a - z h)/L; null "
+                    "without weight or mass [N]")
+    ideal_front_fraction: list[float] = Field(
+        description="phi_ideal = (b + z h)/L, the front share at which both axles use the "
+                    "same adhesion [-]")
+    adhesion_utilisation: AxlePair = Field(
+        description="f1 = phi z L/(b + z h), f2 = (1 - phi) z L/(a - z h), the friction "
+                    "each axle needs [-]")
+    locks_first: list[Literal["front", "rear", "both"]] = Field(
+        description="The axle of higher utilisation, which locks first; 'both' at z*")
+    efficiency: list[float] = Field(description="Braking efficiency z/max(f1, f2) [-]")
+    max_deceleration: list[MaxDeceleration] = Field(
+        description="For each adhesion of the request")
+    regulation: Regulation
+    attitude: BrakingAttitude | None = Field(
+        description="With a suspension in the request; else null")

@@ -1,0 +1,127 @@
+"""``POST /v1/braking``: the brake balance of a fixed front-rear distribution."""
+
+from __future__ import annotations
+
+import math
+import warnings
+from typing import Annotated
+
+from anyio import to_thread
+from fastapi import APIRouter, Body, Depends, Request
+from pydantic.warnings import UnsupportedFieldAttributeWarning
+from starlette.responses import Response
+
+from schemas.braking import BrakingRequest, BrakingResponse
+from service.model import STANDARD_GRAVITY
+from service.model.attitude import axle_forces
+from service.model.braking import brake_balance
+from service.model.inputs import _check_wheelbase
+from service.model.paper import PRESETS
+from service.model.sweep import axis_values
+
+from .body import _is_json
+from .columns import evaluate_located
+from .media import PNG, SVG, accepts
+from .openapi import operation_id, problems
+from .problems import ProblemError, invalid
+
+# FastAPI gives a typed body's field the alias 'body'; pydantic >= 2.12 warns about it
+# although the alias works (pydantic issue 12356): a false alarm, silenced.
+warnings.filterwarnings("ignore", message="The 'alias' attribute with value 'body'",
+                        category=UnsupportedFieldAttributeWarning)
+
+router = APIRouter(prefix="/v1", tags=["braking"], generate_unique_id_function=operation_id)
+
+_DEG = 180.0 / math.pi
+_VEHICLE = {"weight": 15000.0, "a": 1.2, "b": 1.4, "cg_height": 0.6}
+_EXAMPLES = {
+    "car": {"summary": "A car with 70 % of the braking on the front axle",
+            "value": {"vehicle": _VEHICLE, "distribution": {"front_fraction": 0.7},
+                      "decelerations": {"start": 0.05, "stop": 1.0, "num": 20},
+                      "adhesion": [0.3, 0.5, 0.8, 1.0], "category": "M1"}},
+    "with-suspension": {
+        "summary": "The same, with the paper's conventional suspension: attitude too",
+        "value": {"vehicle": _VEHICLE, "distribution": {"force_ratio": 2.33},
+                  "suspension": PRESETS["paper-conventional"]["request"]["suspension"]}},
+}
+
+
+def _json_only(request: Request) -> None:
+    """A 415 for a body that is not declared JSON, as on every other route."""
+    if not _is_json(request.scope["headers"]):
+        raise ProblemError(415, "the body must be JSON, sent as 'Content-Type: application/json'")
+
+
+def _weight(vehicle: dict) -> float | None:
+    """W [N]: given, or ``M g``; None when neither is given."""
+    if vehicle.get("weight") is not None:
+        return vehicle["weight"]
+    if vehicle.get("mass") is not None:
+        return vehicle["mass"] * STANDARD_GRAVITY
+    return None
+
+
+def attitude(request: dict, front_fraction: float, z) -> dict:
+    """Steady-state bounce [m] and pitch [deg] at each braking rate ``z`` [g].
+
+    The one call of the steady-state model: a steady-state request (``vehicle``,
+    ``suspension``, ``longitudinal = {acceleration_g: -z, front_fraction}``)
+    evaluated with ``z`` as a column, as sweeps are.
+    """
+    if _weight(request["vehicle"]) is None:
+        raise invalid(("vehicle",), "the attitude (with a suspension) needs vehicle.weight "
+                                    "or vehicle.mass")
+    steady = {"vehicle": request["vehicle"], "suspension": request["suspension"],
+              "longitudinal": {"acceleration_g": 0.0, "front_fraction": front_fraction}}
+    _, result = evaluate_located(steady, {"longitudinal.acceleration_g": -z}, (),
+                                 "deceleration")
+    return {"bounce": result["bounce"].tolist(), "pitch_deg": (result["pitch"] * _DEG).tolist()}
+
+
+def _braking(request: dict) -> dict:
+    """The brake balance of a validated request (plain data), as the model returns it."""
+    vehicle = request["vehicle"]
+    _check_wheelbase(vehicle)
+    front_fraction = axle_forces(1.0, **request["distribution"])[0]
+    rates = request["decelerations"]
+    z = axis_values(start=rates["start"], stop=rates["stop"], num=rates["num"])
+    result = brake_balance(a=vehicle["a"], b=vehicle["b"], cg_height=vehicle["cg_height"],
+                           front_fraction=front_fraction, decelerations=z,
+                           adhesion=request["adhesion"], category=request["category"],
+                           weight=_weight(vehicle))
+    result["attitude"] = (attitude(request, front_fraction, z)
+                          if request.get("suspension") is not None else None)
+    return result
+
+
+def _lists(tree):
+    """The result with its arrays as lists, for the response model."""
+    if isinstance(tree, dict):
+        return {key: _lists(value) for key, value in tree.items()}
+    return tree.tolist() if hasattr(tree, "tolist") else tree
+
+
+@router.post(
+    "/braking",
+    summary="Brake balance: adhesion utilisation, locking, efficiency and UN ECE R13",
+    response_model=BrakingResponse,
+    dependencies=[Depends(_json_only)],
+    responses={200: {"content": {SVG: {"schema": {"type": "string"}},
+                                 PNG: {"schema": {"type": "string", "format": "binary"}}}},
+               **problems(400, 413, 415, 422)},
+)
+async def braking(body: Annotated[BrakingRequest, Body(openapi_examples=_EXAMPLES)],
+                  request: Request):
+    """Axle loads, each axle's adhesion utilisation, the ideal distribution, the
+    critical rate z*, which axle locks first, the efficiency, the largest rate on
+    each road, and the regulation's failing ranges; with a suspension, bounce and
+    pitch at each rate. ``Accept: image/svg+xml`` or ``image/png`` plots the
+    utilisation curves against the regulation's bounds."""
+    result = _braking(body.model_dump(exclude_none=True))
+    image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    if image is not None:
+        from service.plots.braking import plot_braking
+
+        picture = await to_thread.run_sync(plot_braking, result, image)
+        return Response(picture, media_type=PNG if image == "png" else SVG)
+    return _lists(result)
