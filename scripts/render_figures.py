@@ -1,4 +1,5 @@
-"""Render the paper's Figures 3-16 (corrected) into docs/figures/ as SVG."""
+"""Render the paper's Figures 3-16 (corrected), and the README's brake-balance example,
+into docs/figures/ as SVG."""
 
 from __future__ import annotations
 
@@ -8,8 +9,15 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from service.model.braking import brake_balance  # noqa: E402
 from service.model.paper import study  # noqa: E402
+from service.model.sweep import axis_values  # noqa: E402
+from service.plots.braking import plot_braking  # noqa: E402
 from service.plots.figures import FIGURES, paper_figure  # noqa: E402
+
+#: The README's brake-balance example: the request's defaults (20 rates 0.05..1 g, M1).
+BRAKING_EXAMPLE = {"a": 1.2, "b": 1.4, "cg_height": 0.6, "front_fraction": 0.7,
+                   "weight": 15000.0, "adhesion": [0.3, 0.5, 0.8, 1.0]}
 
 
 def main() -> int:
@@ -18,7 +26,10 @@ def main() -> int:
     cases = study()
     for number in FIGURES:
         (target / f"figure-{number:02d}.svg").write_bytes(paper_figure(number, cases, "svg"))
-    print(f"wrote {len(FIGURES)} figures to {target.relative_to(ROOT)}")
+    balance = brake_balance(**BRAKING_EXAMPLE, decelerations=axis_values(start=0.05, stop=1.0,
+                                                                          num=20))
+    (target / "braking.svg").write_bytes(plot_braking(balance, "svg"))
+    print(f"wrote {len(FIGURES)} figures and braking.svg to {target.relative_to(ROOT)}")
     return 0
 
 
