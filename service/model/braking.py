@@ -139,7 +139,8 @@ def critical_deceleration(a, b, cg_height, front_fraction):
     Returns
     -------
     float or None
-        z* [g]; None when it is not positive (the front locks first at every rate).
+        z* [g]; None when it is not positive (then the rear locks first at every
+        rate: ``f1 > f2`` exactly where ``z h < phi L - b``).
     """
     rate = (front_fraction * (a + b) - b) / cg_height
     return rate if rate > 0 else None

@@ -210,3 +210,11 @@ async def test_malformed_and_non_json_bodies(client):
                               headers={"content-type": "text/plain"}), 415)
     result = problem(await client.post("/v1/braking", content=b"[]", headers=JSON), 422)
     assert result["errors"][0]["loc"] == ["body"]
+
+
+async def test_no_critical_deceleration_is_null(client):
+    # phi = 0.5: phi L = 1.3 < b = 1.4, the rear is over-braked at every rate
+    body = {**BODY, "distribution": {"front_fraction": 0.5}}
+    result = (await client.post("/v1/braking", json=body)).json()
+    assert result["critical_deceleration"] is None
+    assert result["locks_first"] == ["rear", "rear", "rear"]

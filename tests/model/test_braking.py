@@ -88,10 +88,13 @@ def test_critical_deceleration_is_where_the_curves_cross(phi):
     assert ideal_front_fraction(A, B, H, crossing) == pytest.approx(phi, rel=1e-12)
 
 
-def test_no_critical_deceleration_when_the_front_always_locks_first():
-    # phi L <= b: the front is over-braked at every rate
+def test_no_critical_deceleration_when_the_rear_always_locks_first():
+    # phi L <= b: f1 > f2 needs z h < phi L - b <= 0, so the rear locks first at every rate
     assert critical_deceleration(A, B, H, 0.5) is None        # 0.5*2.6 = 1.3 < 1.4
     assert critical_deceleration(A, B, H, 0.4) is None
+    z = np.linspace(0.01, 1.9, 50)
+    f1, f2 = first_principles(z, 0.5)
+    assert np.all(f2 > f1) and set(locks_first(f1, f2).tolist()) == {"rear"}
     # just past it, a small positive z* is reported: (phi L - b)/h = 0.003
     assert critical_deceleration(A, B, H, (B + H * 0.003) / L) == pytest.approx(0.003)
 
