@@ -87,6 +87,8 @@ def _damped_poles(m, c, k):
     """Poles of the damped system and the position part of their eigenvectors."""
     m_inv = np.linalg.inv(m)
     state = np.block([[np.zeros((2, 2)), np.eye(2)], [-m_inv @ k, -m_inv @ c]])
+    if not np.isfinite(state).all():
+        raise _overflow("the modes")
     poles, vectors = np.linalg.eig(state)
     return poles, vectors[:2, :]
 
@@ -115,10 +117,14 @@ def modes(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness, coupling_s
     """
     m, c, k = system_matrices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                               coupling_stiffness, front_damping, rear_damping)
-    omega, shapes = _undamped(m, k)
+    with np.errstate(over="ignore", invalid="ignore"):
+        if not (np.isfinite(m).all() and np.isfinite(c).all() and np.isfinite(k).all()):
+            raise _overflow("the modes")
+        omega, shapes = _undamped(m, k)
     undamped = front_damping == 0 and rear_damping == 0
     if not undamped:
-        poles, vectors = _damped_poles(m, c, k)
+        with np.errstate(over="ignore", invalid="ignore"):
+            poles, vectors = _damped_poles(m, c, k)
         weights = np.abs(shapes.T @ m @ vectors)
         weights /= np.sqrt(np.real(np.einsum("ij,ik,kj->j", vectors.conj(), m, vectors)))
         owner = np.argmax(weights, axis=0)
@@ -140,6 +146,10 @@ def modes(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness, coupling_s
         result.append(Mode("", float(omega[i] / TWO_PI), float(zeta), float(wd / TWO_PI),
                            (float(shape[0]), float(shape[1])),
                            None if node is None else float(node)))
+    if not all(math.isfinite(x) for mode in result
+               for x in (mode.natural_frequency, mode.damping_ratio, mode.damped_frequency,
+                         *mode.shape)):
+        raise _overflow("the modes")
     far = [math.inf if mode.node is None else abs(mode.node) for mode in result]
     bounce = 0 if far[0] >= far[1] else 1
     result[bounce].name, result[1 - bounce].name = "bounce", "pitch"
@@ -165,9 +175,18 @@ def ride_indices(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
     modal = modal or modes(mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                            coupling_stiffness)
     by_name = {mode.name: mode.natural_frequency for mode in modal}
-    return {"front_frequency": front, "rear_frequency": rear,
-            "pitch_to_bounce_ratio": float(by_name["pitch"] / by_name["bounce"]),
-            "dynamic_index": pitch_inertia / (mass * a * b)}
+    indices = {"front_frequency": front, "rear_frequency": rear,
+               "pitch_to_bounce_ratio": float(by_name["pitch"] / by_name["bounce"])
+               if by_name["bounce"] > 0 else math.inf,
+               "dynamic_index": pitch_inertia / (mass * a * b)}
+    if not all(math.isfinite(value) for value in indices.values()):
+        raise _overflow("the ride indices")
+    return indices
+
+
+def _overflow(what: str) -> ModelInputError:
+    return ModelInputError(f"the inputs are of a magnitude that makes {what} overflow to "
+                           "non-finite numbers; use physical values")
 
 
 def sample_count(duration: float, time_step: float, limit: int | None = None) -> int:
