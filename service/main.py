@@ -11,6 +11,7 @@ from fastapi.middleware.cors import CORSMiddleware
 
 from service import __version__
 from service.api import (
+    braking,
     dynamics,
     explorer,
     operations,
@@ -32,7 +33,7 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, dynamics, presets, paper, operations, explorer)
+RESOURCES = (steady_state, sweeps, dynamics, braking, presets, paper, operations, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -48,6 +49,8 @@ TAGS = [
     {"name": "steady state", "description": "Steady-state bounce, pitch and its breakdown"},
     {"name": "sweeps", "description": "Parameter grids, as columns or curves"},
     {"name": "dynamics", "description": "Vibration modes and time responses"},
+    {"name": "braking", "description": "Brake balance: adhesion utilisation, locking order "
+                                       "and the UN ECE R13 checks"},
     {"name": "presets", "description": "The paper's Table 1 vehicles, ready to post"},
     {"name": "paper", "description": "The paper's study and figures, recomputed"},
     {"name": "operations", "description": "Probes and metrics"},

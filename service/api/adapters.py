@@ -18,7 +18,7 @@ from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
 from service.model.springs import Linear
 
-__all__ = ["vehicle_params", "load_params", "steady_state_params", "dynamics_params",
+__all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
            "loc_of"]
 
 #: Request field of each model parameter that a model error may name.
@@ -34,11 +34,17 @@ _LOCS = {
     "rear.geometry": ("suspension", "rear"),
     "load": ("longitudinal",),
     "simulation": ("simulation",),
+    "decelerations": ("decelerations",),
 }
+#: Parameters that a request gives as a list: their errors name the element.
+_LISTS = {"adhesion": ("adhesion",)}
 
 
-def loc_of(parameter: str) -> tuple:
-    """The request path (``loc`` without ``"body"``) of a model parameter."""
+def loc_of(parameter: str, index: int | None = None) -> tuple:
+    """The request path (``loc`` without ``"body"``) of a model parameter; for a list,
+    of its element ``index``."""
+    if parameter in _LISTS:
+        return (*_LISTS[parameter], *(() if index is None else (index,)))
     if parameter in _LOCS:
         return _LOCS[parameter]
     axle, _, _ = parameter.partition(".")
@@ -78,6 +84,14 @@ def _mass(vehicle: dict):
     if vehicle.get("weight") is not None:
         return vehicle["weight"] / STANDARD_GRAVITY
     return None
+
+
+def body_params(vehicle: dict) -> Body:
+    """The :class:`Body` of a request's ``vehicle``, its wheelbase checked."""
+    body = Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle),
+                vehicle.get("pitch_inertia"))
+    body.check(vehicle.get("wheelbase"))
+    return body
 
 
 def vehicle_params(data: dict) -> Vehicle:

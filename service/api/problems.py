@@ -78,7 +78,7 @@ def invalid(loc: Iterable, msg: str, type: str = "value_error", where: str = "bo
 
 def model_error(exc: ModelInputError, prefix: tuple = ()) -> ProblemError:
     """The 422 of a physics-domain error, located in the request body."""
-    return invalid((*prefix, *loc_of(exc.parameter)), str(exc))
+    return invalid((*prefix, *loc_of(exc.parameter, exc.index)), str(exc))
 
 
 def _message(error: dict) -> str:

@@ -57,6 +57,16 @@ class Body:
         """W = M g [N], or None when the mass is unknown."""
         return None if self.mass is None else self.mass * STANDARD_GRAVITY
 
+    def check(self, wheelbase=None) -> None:
+        """Raise :class:`ModelInputError` unless ``wheelbase`` [m], when given, equals
+        ``a + b`` within :data:`WHEELBASE_TOLERANCE`."""
+        if wheelbase is not None:
+            index = first_true_index(abs(wheelbase - self.wheelbase) > WHEELBASE_TOLERANCE)
+            if index is not None:
+                raise ModelInputError(
+                    f"wheelbase must equal a + b within {WHEELBASE_TOLERANCE * 1000:g} mm",
+                    parameter="body.wheelbase", index=index)
+
 
 @dataclass(frozen=True)
 class Axle:
@@ -122,12 +132,7 @@ class Vehicle:
         :data:`WHEELBASE_TOLERANCE`; the suspension matrix must be positive definite
         (:func:`check_suspension`).
         """
-        if wheelbase is not None:
-            index = first_true_index(abs(wheelbase - self.body.wheelbase) > WHEELBASE_TOLERANCE)
-            if index is not None:
-                raise ModelInputError(
-                    f"wheelbase must equal a + b within {WHEELBASE_TOLERANCE * 1000:g} mm",
-                    parameter="body.wheelbase", index=index)
+        self.body.check(wheelbase)
         check_suspension(self.front.spring.static_rate, self.rear.spring.static_rate,
                          self.coupling_stiffness)
 
