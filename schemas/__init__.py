@@ -9,10 +9,10 @@ from .requests import (
     ModalAxle,
     ModalSuspension,
     ModesRequest,
-    ResponseRequest,
     Simulation,
     SteadyStateRequest,
     Suspension,
+    TimeResponseRequest,
     Vehicle,
 )
 from .results import (
@@ -37,7 +37,7 @@ __all__ = [
     "Axle", "AxleResult", "BatchRequest", "BatchResponse", "Effectiveness", "ErrorItem",
     "InstantCentre", "Longitudinal", "ModalAxle", "ModalSuspension", "PitchComponents",
     "Preset", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
-    "ModesRequest", "ResponseRequest", "Simulation", "AttitudePair", "ModeResult",
+    "ModesRequest", "TimeResponseRequest", "Simulation", "AttitudePair", "ModeResult",
     "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse", "Study",
     "StudyCase",
 ]

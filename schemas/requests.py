@@ -17,7 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "Axle", "ModalAxle", "Suspension",
     "ModalSuspension", "Longitudinal", "SteadyStateRequest", "BatchRequest", "ModesRequest",
-    "Simulation", "ResponseRequest",
+    "Simulation", "TimeResponseRequest",
 ]
 
 
@@ -237,7 +237,7 @@ class Simulation(StrictModel):
         return self
 
 
-class ResponseRequest(SteadyStateRequest):
+class TimeResponseRequest(SteadyStateRequest):
     """A steady-state request plus the time grid of the response from rest."""
 
     simulation: Simulation

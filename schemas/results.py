@@ -7,6 +7,8 @@ headers at once; the other responses are written out here.
 
 from __future__ import annotations
 
+from typing import Literal
+
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from service.model import quantities
@@ -82,7 +84,8 @@ class ModeShape(ResultModel):
 class ModeResult(ResultModel):
     """One vibration mode of the body."""
 
-    name: str = Field(description="'bounce' (node farther from the c.g.) or 'pitch'")
+    name: Literal["bounce", "pitch"] = Field(
+        description="'bounce' (node farther from the c.g.) or 'pitch'")
     natural_frequency: float = Field(description="Undamped natural frequency [Hz]")
     damping_ratio: float = Field(description="zeta = -Re(s)/|s| of the mode's poles [-]")
     damped_frequency: float = Field(
@@ -145,7 +148,8 @@ class TimeResponse(ResultModel):
 class StudyCase(ResultModel):
     """One case of the paper's study, recomputed."""
 
-    system: str = Field(description="'conventional' or 'coupled' (Table 1)")
+    system: Literal["conventional", "coupled"] = Field(
+        description="'conventional' or 'coupled' (Table 1)")
     force_ratio: float = Field(description="lambda = Fx1/Fx2 (Table 2) [-]")
     front_derivative: float = Field(description="dX/dZ|1 [-]")
     rear_derivative: float = Field(description="dX/dZ|2 [-]")

@@ -43,6 +43,11 @@ TAGS = [
     {"name": "operations", "description": "Probes and metrics"},
 ]
 
+#: Relative, so that the document fits wherever the service is mounted.
+SERVERS = [{"url": "/", "description": "The server this document is served by"}]
+CONTACT = {"name": "Suspension Attitude Service maintainers"}
+LICENSE = {"name": "MIT", "identifier": "MIT"}
+
 
 class AttitudeApp(FastAPI):
     """FastAPI behind the service's edge: telemetry, the optional API key, and an
@@ -103,6 +108,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         version=__version__,
         description=DESCRIPTION,
         openapi_tags=TAGS,
+        servers=SERVERS,
+        contact=CONTACT,
+        license_info=LICENSE,
         lifespan=lifespan,
         max_body_size=settings.max_body_bytes,
         docs_url=None,

@@ -17,10 +17,15 @@ BIN = pathlib.Path(sys.executable).parent
 @pytest.fixture(scope="module")
 def generated(tmp_path_factory):
     out = tmp_path_factory.mktemp("client")
+    # The generator reads only JSON, text/plain and application/octet-stream bodies:
+    # it is told to read the images as the latter two.
+    config = out / "config.yaml"
+    config.write_text("content_type_overrides:\n  image/png: application/octet-stream\n"
+                      "  image/svg+xml: text/plain\n")
     run = subprocess.run(
         [str(BIN / "openapi-python-client"), "generate", "--path",
          str(ROOT / "openapi" / "openapi.json"), "--output-path", str(out / "attitude_client"),
-         "--meta", "none"],
+         "--meta", "none", "--config", str(config)],
         capture_output=True, text=True, env={**os.environ, "PATH": f"{BIN}:{os.environ['PATH']}"},
         timeout=300)
     assert run.returncode == 0, run.stdout + run.stderr

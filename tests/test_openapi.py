@@ -69,3 +69,93 @@ def test_sweep_outputs_are_the_registry_enum():
     outputs = doc["components"]["schemas"]["SweepRequest"]["properties"]["outputs"]
     items = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]
     assert items["enum"] == list(OUTPUTS)
+
+
+def _operations(doc):
+    return [(path, method, op) for path, ops in doc["paths"].items()
+            for method, op in ops.items()]
+
+
+def _walk(node):
+    if isinstance(node, dict):
+        yield node
+        for value in node.values():
+            yield from _walk(value)
+    elif isinstance(node, list):
+        for value in node:
+            yield from _walk(value)
+
+
+def test_document_fits_typed_clients_servers_licence_and_security():
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    assert doc["servers"] == [{"url": "/", "description": doc["servers"][0]["description"]}]
+    assert doc["info"]["license"]["identifier"] == "MIT" and doc["info"]["contact"]["name"]
+    scheme = doc["components"]["securitySchemes"]["apiKey"]
+    assert (scheme["type"], scheme["scheme"]) == ("http", "bearer")
+    assert "Optional" in scheme["description"]
+    for path, method, op in _operations(doc):
+        # /v1/* takes the key or nothing (it is optional); probes and metrics are open
+        expected = [{"apiKey": []}, {}] if path.startswith("/v1/") else []
+        assert op["security"] == expected, (method, path)
+
+
+def test_every_operation_documents_its_errors():
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    problem = {"$ref": "#/components/schemas/Problem"}
+    for path, method, op in _operations(doc):
+        responses = op["responses"]
+        assert {"413", "500"} <= set(responses), (method, path)
+        if path.startswith("/v1/"):
+            assert "401" in responses, (method, path)
+        if method == "post":
+            assert {"400", "413", "415", "422"} <= set(responses), (method, path)
+        for status, response in responses.items():
+            if status.startswith(("4", "5")) and path != "/readyz":
+                assert response["content"] == {"application/problem+json": {"schema": problem}}
+    assert "503" in doc["paths"]["/readyz"]["get"]["responses"]
+
+
+def test_only_media_types_the_server_sends():
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+
+    def ok(path, method="get"):
+        return set(doc["paths"][path][method]["responses"]["200"]["content"])
+
+    images = {"image/svg+xml", "image/png"}
+    assert ok("/v1/paper/figures/{number}") == images
+    assert ok("/v1/sweeps/plot", "post") == images
+    assert ok("/v1/response", "post") == images | {"application/json"}
+    assert ok("/metrics") == {"text/plain"}
+    png = doc["paths"]["/v1/paper/figures/{number}"]["get"]["responses"]["200"]["content"]
+    assert png["image/png"]["schema"] == {"type": "string", "contentMediaType": "image/png"}
+    for node in _walk(doc):
+        assert node.get("format") != "binary"
+        assert not ("default" in node and node["default"] is None)
+        # an empty schema {} (anything) is what FastAPI writes for an undeclared body
+        assert node.get("schema", {"type": "x"}) != {}
+
+
+def test_names_read_as_the_api():
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    ids = {op["operationId"] for _, _, op in _operations(doc)}
+    assert "time_response" in ids and "time_response_route" not in ids
+    schemas = doc["components"]["schemas"]
+    assert "TimeResponseRequest" in schemas and "ResponseRequest" not in schemas
+    body = doc["paths"]["/v1/response"]["post"]["requestBody"]["content"]["application/json"]
+    assert body["schema"] == {"$ref": "#/components/schemas/TimeResponseRequest"}
+    columns = doc["paths"]["/v1/steady-state/columns"]["post"]["responses"]["200"]["content"]
+    assert columns["application/json"]["schema"]["$ref"].endswith("/ColumnsResponse")
+    assert schemas["ModeResult"]["properties"]["name"]["enum"] == ["bounce", "pitch"]
+    assert schemas["StudyCase"]["properties"]["system"]["enum"] == ["conventional", "coupled"]
+
+
+async def test_a_probe_answers_413_for_an_oversized_content_length(make_app):
+    # what the document claims of every operation: the edge answers before routing
+    import httpx
+
+    app = make_app(max_body_bytes=100)
+    async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app),
+                                 base_url="http://testserver") as c:
+        response = await c.request("GET", "/healthz", content=b"x" * 101)
+    assert response.status_code == 413
+    assert response.headers["content-type"] == "application/problem+json"

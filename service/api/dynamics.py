@@ -8,20 +8,20 @@ from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
-from schemas import ModesRequest, ModesResponse, ResponseRequest, TimeResponse
+from schemas import ModesRequest, ModesResponse, TimeResponse, TimeResponseRequest
 from service.model.attitude import steady_state
 from service.model.dynamics import (
     modes,
     response_summary,
     ride_indices,
     sample_count,
-    time_response,
 )
+from service.model.dynamics import time_response as simulate
 
 from .adapters import dynamics_params, load_params
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
-from .openapi import examples, operation_id, problems, returns
+from .openapi import IMAGES, examples, operation_id, problems, returns
 from .presets import PRESETS
 
 router = APIRouter(prefix="/v1", tags=["dynamics"], route_class=JsonRoute,
@@ -51,13 +51,13 @@ async def vibration_modes(body: ModesRequest) -> Response:
     return json_response(_modes(body.model_dump()))
 
 
-def _response(request: ResponseRequest, max_samples: int, image: str | None) -> Response:
+def _response(request: TimeResponseRequest, max_samples: int, image: str | None) -> Response:
     simulation = request.simulation
     sample_count(simulation.duration, simulation.time_step, max_samples)
     body = request.model_dump()
     vehicle, load = dynamics_params(body), load_params(body)
     steady = steady_state(vehicle, load)
-    run = time_response(vehicle, load, duration=simulation.duration,
+    run = simulate(vehicle, load, duration=simulation.duration,
                         time_step=simulation.time_step, rise_time=simulation.rise_time)
     settles = bool(vehicle.front.damping > 0 or vehicle.rear.damping > 0)
     if image is not None:
@@ -78,10 +78,8 @@ def _response(request: ResponseRequest, max_samples: int, image: str | None) -> 
 
 @router.post("/response", summary="Time response from rest to a ramped longitudinal force",
              response_model=TimeResponse, openapi_extra=examples(_RESPONSE_EXAMPLES),
-             responses={**returns(None, media_types={
-                 SVG: {"schema": {"type": "string"}},
-                 PNG: {"schema": {"type": "string", "format": "binary"}}}), **_ERRORS})
-async def time_response_route(request: Request, body: ResponseRequest) -> Response:
+             responses={**returns(None, media_types=IMAGES), **_ERRORS})
+async def time_response(request: Request, body: TimeResponseRequest) -> Response:
     """Bounce and pitch against time; ``Accept: image/svg+xml`` or ``image/png`` plots it."""
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
     limit = request.app.state.settings.response_max_samples

@@ -80,7 +80,7 @@ def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
 
 #: OpenAPI content of a column answer other than JSON.
 COLUMN_MEDIA = {CSV: {"schema": {"type": "string"}},
-                NPZ: {"schema": {"type": "string", "format": "binary"}}}
+                NPZ: {"schema": {"type": "string", "contentMediaType": NPZ}}}
 
 
 def column_media_type(request: Request) -> str:

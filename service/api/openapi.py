@@ -22,11 +22,30 @@ from pydantic.json_schema import models_json_schema
 
 from schemas import Problem
 
+from .media import PNG, SVG
+
 __all__ = ["ref", "json_body", "examples", "returns", "problems", "build_openapi",
-           "operation_id", "path_parameter", "PROBLEM_MEDIA_TYPE"]
+           "operation_id", "path_parameter", "status_returns", "IMAGES", "PROBLEM_MEDIA_TYPE",
+           "SECURITY_SCHEME"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
+
+#: The images a figure or plot may be: SVG text, or PNG bytes (OpenAPI 3.1).
+IMAGES = {SVG: {"schema": {"type": "string"}},
+          PNG: {"schema": {"type": "string", "contentMediaType": PNG}}}
+
+#: The name of the optional bearer key's security scheme.
+SECURITY_SCHEME = "apiKey"
+_SECURITY_SCHEMES = {SECURITY_SCHEME: {
+    "type": "http", "scheme": "bearer",
+    "description": "Optional: only when the server is configured with an API key "
+                   "(ATTITUDE_API_KEY) do /v1/* operations need 'Authorization: Bearer "
+                   "<key>'; without one they are open. Probes, metrics and docs are always "
+                   "open."}}
+
+#: The path prefix the API key guards (see auth.py).
+_GUARDED = "/v1/"
 
 
 def operation_id(route) -> str:
@@ -78,12 +97,22 @@ def returns(model: type[BaseModel] | None = None, description: str = "Success",
 
 def problems(*statuses: int) -> dict:
     """``responses`` entries of the problem+json errors a route can return."""
-    titles = {400: "Malformed JSON", 401: "Unauthorized", 404: "Not found",
-              413: "Request too large", 415: "Unsupported media type",
-              422: "Invalid input"}
+    titles = {400: "Malformed JSON",
+              401: "Missing or wrong API key (only when the server has one)",
+              404: "Not found",
+              413: "Request too large (a body, or a Content-Length, over the limit)",
+              415: "Unsupported media type", 422: "Invalid input",
+              500: "Internal error"}
     return {status: {"description": titles[status],
                      "content": {PROBLEM_MEDIA_TYPE: {"schema": ref(Problem)}}}
             for status in statuses}
+
+
+def status_returns(*values: str, description: str = "Status") -> dict:
+    """The JSON ``{"status": ...}`` of a probe, one of ``values``."""
+    schema = {"type": "object", "required": ["status"], "additionalProperties": False,
+              "properties": {"status": {"type": "string", "enum": list(values)}}}
+    return {"description": description, "content": {"application/json": {"schema": schema}}}
 
 
 def _problems_for_validation(doc: dict) -> None:
@@ -97,15 +126,44 @@ def _problems_for_validation(doc: dict) -> None:
         doc.get("components", {}).get("schemas", {}).pop(name, None)
 
 
+def _edge_responses(doc: dict) -> None:
+    """Document what the service's edge adds to every operation, and who may call it.
+
+    Any request may get a 413 (its ``Content-Length`` over the limit, answered before
+    routing) or a 500; a ``/v1/*`` one a 401 when the server has an API key, which is
+    why its security is the bearer key *or* nothing.
+    """
+    doc.setdefault("components", {})["securitySchemes"] = _SECURITY_SCHEMES
+    for path, operations in doc.get("paths", {}).items():
+        guarded = path.startswith(_GUARDED)
+        for operation in operations.values():
+            responses = operation.setdefault("responses", {})
+            for status, response in problems(*((401,) if guarded else ()), 413, 500).items():
+                responses.setdefault(str(status), response)
+            operation["security"] = [{SECURITY_SCHEME: []}, {}] if guarded else []
+
+
+def _without_null_defaults(schema):
+    """``schema`` with no ``"default": null``: generators read one as "required"."""
+    if isinstance(schema, dict):
+        return {key: _without_null_defaults(value) for key, value in schema.items()
+                if not (key == "default" and value is None)}
+    if isinstance(schema, list):
+        return [_without_null_defaults(value) for value in schema]
+    return schema
+
+
 def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> dict:
     """The app's OpenAPI document with the ``documented`` models as components, sorted."""
     doc = get_openapi(title=app.title, version=app.version, description=app.description,
-                      routes=app.routes, tags=app.openapi_tags,
+                      routes=app.routes, tags=app.openapi_tags, servers=app.servers,
+                      contact=app.contact, license_info=app.license_info,
                       separate_input_output_schemas=False)
     _problems_for_validation(doc)
+    _edge_responses(doc)
     models = list(dict.fromkeys([Problem, *documented]))
     _, defs = models_json_schema([(model, "validation") for model in models], ref_template=_REF)
     components = doc.setdefault("components", {}).setdefault("schemas", {})
     for name, schema in defs.get("$defs", {}).items():
-        components.setdefault(name, schema)
+        components.setdefault(name, _without_null_defaults(schema))
     return json.loads(json.dumps(doc, sort_keys=True))

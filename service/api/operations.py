@@ -12,7 +12,7 @@ from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from starlette.responses import HTMLResponse, JSONResponse, Response
 from starlette.routing import Mount
 
-from .openapi import operation_id
+from .openapi import operation_id, status_returns
 
 router = APIRouter(tags=["operations"], generate_unique_id_function=operation_id)
 
@@ -21,13 +21,17 @@ ASSETS = Path(fastapi_offline.__file__).parent / "static"
 ASSETS_URL = "/docs-assets"
 
 
-@router.get("/healthz", summary="Liveness probe")
+@router.get("/healthz", summary="Liveness probe", response_class=Response,
+            responses={200: status_returns("ok", description="Serving")})
 async def healthz() -> JSONResponse:
     """200 while the process serves requests."""
     return JSONResponse({"status": "ok"})
 
 
-@router.get("/readyz", summary="Readiness probe")
+@router.get("/readyz", summary="Readiness probe", response_class=Response,
+            responses={200: status_returns("ready", description="Ready"),
+                       503: status_returns("unavailable",
+                                           description="Starting, or draining after SIGTERM")})
 async def readyz(request: Request) -> JSONResponse:
     """200 when ready; 503 while starting or draining after SIGTERM."""
     state = request.app.state
@@ -36,7 +40,7 @@ async def readyz(request: Request) -> JSONResponse:
     return JSONResponse({"status": "unavailable"}, status_code=503)
 
 
-@router.get("/metrics", summary="Prometheus metrics",
+@router.get("/metrics", summary="Prometheus metrics", response_class=Response,
             responses={200: {"description": "Prometheus text format",
                              "content": {"text/plain": {"schema": {"type": "string"}}}}})
 async def metrics(request: Request) -> Response:

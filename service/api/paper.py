@@ -12,7 +12,7 @@ from schemas import Study
 from service.model.paper import STUDY_ASSUMPTIONS, study
 
 from .media import PNG, SVG, accepts, json_response
-from .openapi import operation_id, path_parameter, problems, returns
+from .openapi import IMAGES, operation_id, path_parameter, problems, returns
 from .problems import ProblemError, invalid
 
 router = APIRouter(prefix="/v1/paper", tags=["paper"],
@@ -43,10 +43,8 @@ def _figure(number: int, fmt: str) -> bytes:
 
 
 @router.get("/figures/{number}", summary="One of the paper's Figures 3-16, redrawn",
-            responses={**returns(None, media_types={SVG: {"schema": {"type": "string"}},
-                                                    PNG: {"schema": {"type": "string",
-                                                                     "format": "binary"}}}),
-                       **problems(404, 422)},
+            response_class=Response,
+            responses={**returns(None, media_types=IMAGES), **problems(404, 422)},
             openapi_extra=path_parameter("number", {"type": "integer"},
                                          f"Figure number, {FIRST} to {LAST}"))
 async def paper_figure(request: Request) -> Response:

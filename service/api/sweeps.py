@@ -20,7 +20,7 @@ from service.model.sweep import axis_values, grid
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
-from .openapi import examples, operation_id, problems, returns
+from .openapi import IMAGES, examples, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import invalid
 from .results import output_columns
@@ -173,10 +173,8 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
 @router.post(
     "/plot",
     summary="A sweep drawn as curves",
-    responses={**returns(None, media_types={SVG: {"schema": {"type": "string"}},
-                                            PNG: {"schema": {"type": "string",
-                                                             "format": "binary"}}}),
-               **problems(400, 413, 415, 422)},
+    response_class=Response,
+    responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
 )
 async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
     """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
