@@ -6,7 +6,15 @@ STAMP  := $(VENV)/.installed-$(shell cksum pyproject.toml | cut -d' ' -f1)
 HOST   ?= 127.0.0.1
 PORT   ?= 8000
 
+NODE_STAMP := node_modules/.package-lock.json
+LINT_ENV   := REDOCLY_TELEMETRY=off REDOCLY_SUPPRESS_UPDATE_NOTICE=true NO_UPDATE_NOTIFIER=1
+
 .PHONY: run test openapi bench lint clean
+
+# The OpenAPI linters and the TypeScript client test's tools, pinned in package-lock.json.
+$(NODE_STAMP): package.json package-lock.json
+	npm ci --no-audit --no-fund
+	touch $@
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -27,10 +35,12 @@ openapi: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/run.py
 
-lint: $(STAMP)
+lint: $(STAMP) $(NODE_STAMP)
 	$(BIN)/ruff check --select F,E9,I service schemas tests bench scripts
+	$(LINT_ENV) node_modules/.bin/redocly lint --extends recommended openapi/openapi.json
+	$(LINT_ENV) node_modules/.bin/spectral lint -r .spectral.yaml --fail-severity hint openapi/openapi.json
 	$(BIN)/hadolint Dockerfile
 	$(BIN)/kubernetes-validate --strict --quiet deploy/*.yaml
 
 clean:
-	rm -rf $(VENV) .pytest_cache .hypothesis
+	rm -rf $(VENV) .pytest_cache .hypothesis node_modules
