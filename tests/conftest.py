@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import contextlib
 import os
+import pathlib
+import shutil
 import socket
 import subprocess
 import sys
@@ -82,3 +84,35 @@ def live_server():
     """Base URL of `python -m service` serving on a free loopback port."""
     with running_service() as url:
         yield url
+
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+#: No telemetry and no update check from the npm tools: tests make no network calls.
+NODE_ENV = {**os.environ, "REDOCLY_TELEMETRY": "off", "REDOCLY_SUPPRESS_UPDATE_NOTICE": "true",
+            "NO_UPDATE_NOTIFIER": "1"}
+
+
+@pytest.fixture(scope="session")
+def node_tools() -> pathlib.Path:
+    """``node_modules/.bin`` of package-lock.json's packages, ``npm ci`` when absent.
+
+    Outside CI, skips when node or npm is missing; in CI (``CI=true``; .ci/run installs
+    them) that is a failure.
+    """
+    if shutil.which("node") is None or shutil.which("npm") is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("node and npm are needed in CI (.ci/run installs them)")
+        pytest.skip("node or npm missing")
+    bin_dir = ROOT / "node_modules" / ".bin"
+    if not all((bin_dir / tool).exists() for tool in ("redocly", "spectral", "tsc",
+                                                      "openapi-typescript")):
+        run = subprocess.run(["npm", "ci", "--no-audit", "--no-fund"], cwd=ROOT, env=NODE_ENV,
+                             capture_output=True, text=True, timeout=600)
+        assert run.returncode == 0, run.stdout + run.stderr
+    return bin_dir
+
+
+@pytest.fixture(scope="session")
+def node_env() -> dict:
+    """The environment to run the npm tools in (see ``NODE_ENV``)."""
+    return NODE_ENV

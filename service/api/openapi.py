@@ -153,6 +153,25 @@ def _without_null_defaults(schema):
     return schema
 
 
+def _defaults_in_descriptions(components: dict) -> None:
+    """Move each property's ``default`` into its description.
+
+    Generators read a property with a default as one always present (openapi-typescript
+    with its default options types it as required), which a request need not be: an
+    omitted ``torque_reaction`` is ``'outboard'``. The description keeps the value,
+    before the unit in brackets if there is one.
+    """
+    for schema in components.values():
+        for spec in schema.get("properties", {}).values():
+            if "default" not in spec:
+                continue
+            note = f"default {json.dumps(spec.pop('default'))}"
+            text = spec.get("description", "").rstrip()
+            cut = text.rfind(" [") if text.endswith("]") else -1
+            spec["description"] = (f"{text[:cut]}; {note}{text[cut:]}" if cut >= 0
+                                   else f"{text}; {note}" if text else note.capitalize())
+
+
 def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> dict:
     """The app's OpenAPI document with the ``documented`` models as components, sorted."""
     doc = get_openapi(title=app.title, version=app.version, description=app.description,
@@ -166,4 +185,5 @@ def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> d
     components = doc.setdefault("components", {}).setdefault("schemas", {})
     for name, schema in defs.get("$defs", {}).items():
         components.setdefault(name, _without_null_defaults(schema))
+    _defaults_in_descriptions(components)
     return json.loads(json.dumps(doc, sort_keys=True))
