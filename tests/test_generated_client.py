@@ -68,3 +68,53 @@ def test_generated_client_against_a_live_server(generated, live_server):
     problem = response.parsed
     assert isinstance(problem, Problem)
     assert problem.status == 422 and problem.errors[0].loc == ["body", "vehicle", "a"]
+
+
+def test_generated_client_covers_every_json_operation(generated, live_server):
+    # the operations tests/typescript/client.mts calls too, with the same checks
+    from attitude_client.api.dynamics import time_response, vibration_modes
+    from attitude_client.api.operations import healthz, readyz
+    from attitude_client.api.paper import paper_study
+    from attitude_client.api.presets import get_preset
+    from attitude_client.api.steady_state import steady_state_columns, steady_state_single
+    from attitude_client.api.sweeps import sweep
+    from attitude_client.models import (
+        ColumnsSteadyStateRequest,
+        ModesRequest,
+        SweepRequest,
+        TimeResponseRequest,
+    )
+
+    client = generated.Client(base_url=live_server, raise_on_unexpected_status=True)
+    assert healthz.sync(client=client).status == "ok"
+    assert readyz.sync(client=client).status == "ready"
+    request = get_preset.sync(client=client, preset_id="paper-conventional").request
+    single = steady_state_single.sync(client=client, body=request)
+    body = request.to_dict()
+
+    columns_body = {**body, "longitudinal": {**body["longitudinal"], "force_ratio": [1.5, 1.0]}}
+    columns = steady_state_columns.sync(
+        client=client, body=ColumnsSteadyStateRequest.from_dict(columns_body))
+    assert columns.size == 2
+    assert abs(columns.columns["pitch"][0] - single.pitch) < 1e-12
+
+    grid = sweep.sync(client=client, body=SweepRequest.from_dict({
+        "base": body, "outputs": ["pitch"],
+        "axes": [{"parameter": "longitudinal.force_ratio", "values": [1.0, 1.2, 1.4, 1.5, 1.7]},
+                 {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
+                  "num": 3}]}))
+    assert grid.size == 15 and len(grid.columns["pitch"]) == 15  # 5 x 3 grid points
+
+    modal = vibration_modes.sync(client=client, body=ModesRequest.from_dict(
+        {"vehicle": body["vehicle"], "suspension": body["suspension"]}))
+    assert sorted(str(mode.name) for mode in modal.modes) == ["bounce", "pitch"]
+
+    run = time_response.sync(client=client, body=TimeResponseRequest.from_dict(
+        {**body, "simulation": {"duration": 1.0, "time_step": 0.01, "rise_time": 0.2}}))
+    assert run.time[0] == 0 and len(run.time) == len(run.pitch)
+    assert abs(run.time[-1] - 1.0) < 1e-9
+    assert abs(run.steady_state.pitch - single.pitch) < 1e-9
+
+    study = paper_study.sync(client=client)
+    assert len(study.cases) == 90
+    assert {str(case.system) for case in study.cases} == {"conventional", "coupled"}

@@ -133,6 +133,12 @@ def test_only_media_types_the_server_sends():
         assert not ("default" in node and node["default"] is None)
         # an empty schema {} (anything) is what FastAPI writes for an undeclared body
         assert node.get("schema", {"type": "x"}) != {}
+    for name, schema in doc["components"]["schemas"].items():
+        for field, spec in schema.get("properties", {}).items():
+            # generators type a property with a default as always present
+            assert "default" not in spec, f"{name}.{field}"
+    torque = doc["components"]["schemas"]["Axle"]["properties"]["torque_reaction"]
+    assert torque["description"].endswith('; default "outboard"')
 
 
 def test_names_read_as_the_api():
