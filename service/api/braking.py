@@ -18,7 +18,7 @@ from .adapters import body_params
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import PNG, SVG, accepts
-from .openapi import operation_id, problems
+from .openapi import IMAGES, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import invalid
 
@@ -82,9 +82,7 @@ def _lists(tree):
     "/braking",
     summary="Brake balance: adhesion utilisation, locking, efficiency and UN ECE R13",
     response_model=BrakingResponse,
-    responses={200: {"content": {SVG: {"schema": {"type": "string"}},
-                                 PNG: {"schema": {"type": "string", "format": "binary"}}}},
-               **problems(400, 413, 415, 422)},
+    responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
 )
 async def braking(body: Annotated[BrakingRequest, Body(openapi_examples=_EXAMPLES)],
                   request: Request):
