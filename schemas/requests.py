@@ -111,7 +111,12 @@ class ModalAxle(StrictModel):
 
 
 class Axle(ModalAxle):
-    """One axle's spring, damper and geometry (derivative or instant centre)."""
+    """One axle's spring, damper and geometry (derivative or instant centre), and
+    optionally its tyres."""
+
+    tyre_stiffness: float | None = Field(
+        None, gt=0, description="Tyre vertical stiffness Kt of the axle, in series with the "
+                                "suspension; absent: rigid tyres [N/m]")
 
     @model_validator(mode="after")
     def _derivative_or_centre(self):

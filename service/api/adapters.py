@@ -30,6 +30,8 @@ _LOCS = {
     "rear.spring": ("suspension", "rear", "stiffness"),
     "front.geometry": ("suspension", "front"),
     "rear.geometry": ("suspension", "rear"),
+    "front.tyre_stiffness": ("suspension", "front", "tyre_stiffness"),
+    "rear.tyre_stiffness": ("suspension", "rear", "tyre_stiffness"),
     "load": ("longitudinal",),
     "simulation": ("simulation",),
 }
@@ -62,7 +64,8 @@ def _axle(axle: str, data: dict) -> Axle:
     has_geometry = data.get("derivative") is not None or data.get("instant_centre") is not None
     return Axle(spring=Linear(data["stiffness"]),
                 geometry=_geometry(axle, data) if has_geometry else Constant(0.0),
-                damping=_given(data.get("damping"), 0.0))
+                damping=_given(data.get("damping"), 0.0),
+                tyre_stiffness=data.get("tyre_stiffness"))
 
 
 def _mass(vehicle: dict):
@@ -112,4 +115,9 @@ def dynamics_params(data: dict) -> Vehicle:
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
         raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
                               "vehicle.weight", parameter="body.pitch_inertia")
+    for axle in ("front", "rear"):
+        if getattr(vehicle, axle).tyre_stiffness is not None:
+            raise ModelInputError(
+                "the dynamics model rigid tyres: tyre_stiffness is for the steady state "
+                "only", parameter=f"{axle}.tyre_stiffness")
     return vehicle

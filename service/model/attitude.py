@@ -36,6 +36,8 @@ __all__ = [
     "STANDARD_GRAVITY",
     "steady_state",
     "closed_form",
+    "add_tyres",
+    "wheel_loads",
     "solve_stiffness_system",
     "stiffness_matrix",
     "generalized_forces",
@@ -92,14 +94,19 @@ def solve_stiffness_system(a, b, cg_height, front_stiffness, rear_stiffness,
 
 def _percent(numerator, denominator):
     """``100 numerator / denominator``, NaN where the denominator is 0."""
+    return _divide(100.0 * numerator, denominator)
+
+
+def _divide(numerator, denominator):
+    """``numerator / denominator``, NaN where the denominator is 0."""
     if isinstance(denominator, np.ndarray) or isinstance(numerator, np.ndarray):
         numerator, denominator = np.broadcast_arrays(
             np.asarray(numerator, float), np.asarray(denominator, float)
         )
         out = np.full(numerator.shape, np.nan)
-        np.divide(100.0 * numerator, denominator, out=out, where=denominator != 0)
+        np.divide(numerator, denominator, out=out, where=denominator != 0)
         return out
-    return math.nan if denominator == 0 else 100.0 * numerator / denominator
+    return math.nan if denominator == 0 else numerator / denominator
 
 
 def linear_parameters(vehicle: Vehicle, load: Load) -> dict:
@@ -115,12 +122,98 @@ def linear_parameters(vehicle: Vehicle, load: Load) -> dict:
 def steady_state(vehicle: Vehicle, load: Load) -> dict:
     """Steady-state attitude of ``vehicle`` under ``load``, checked finite.
 
-    Returns the results of :func:`closed_form`, after checking that no result
-    overflowed (:class:`ModelInputError` otherwise).
+    Returns the results of :func:`closed_form`, with the tyres in series
+    (:func:`add_tyres`) when an axle has a tyre stiffness, and the wheel loads and
+    gradients of :func:`wheel_loads`, after checking that no result overflowed and no
+    wheel lifts off (:class:`ModelInputError` otherwise).
     """
     result = closed_form(**linear_parameters(vehicle, load))
+    if vehicle.front.tyre_stiffness is not None or vehicle.rear.tyre_stiffness is not None:
+        add_tyres(result, vehicle, load)
+    result.update(wheel_loads(vehicle, load, result))
     _check_finite(result)
+    _check_wheel_loads(result)
     return result
+
+
+def _tyre_deflection(load_change, tyre_stiffness):
+    """``dW/Kt`` [m], 0 for a rigid tyre (``tyre_stiffness`` None)."""
+    return 0.0 if tyre_stiffness is None else load_change / tyre_stiffness
+
+
+def add_tyres(result: dict, vehicle: Vehicle, load: Load) -> None:
+    """Add the deflections of tyres in series to a suspension solution, in place.
+
+    The tyre load changes ``dW1 = -T``, ``dW2 = +T`` (``T = Fx h/L``) follow from the
+    equilibrium of the whole car, so the suspension deflections ``d_i`` do not change;
+    each tyre deflects by ``t_i = dW_i/Kt_i`` and the body moves at the wheel by
+    ``z_i = d_i + t_i`` (MODEL_NOTES section 1): ``theta = (z2 - z1)/L``,
+    ``Z = (b z1 + a z2)/L``. The geometry cannot cancel the tyres' part, which is
+    independent of it, so the symmetric split puts it in ``theta0``.
+    """
+    body = vehicle.body
+    wheelbase = body.wheelbase
+    transfer = load.force * body.cg_height / wheelbase
+    t1 = _tyre_deflection(-transfer, vehicle.front.tyre_stiffness)
+    t2 = _tyre_deflection(transfer, vehicle.rear.tyre_stiffness)
+    z1 = result["front_deflection"] + t1
+    z2 = result["rear_deflection"] + t2
+    theta0 = result["theta0"] + (t2 - t1) / wheelbase
+    result.update({
+        "bounce": (body.b * z1 + body.a * z2) / wheelbase,
+        "pitch": (z2 - z1) / wheelbase,
+        "theta0": theta0,
+        "front_effectiveness": _percent(result["theta1"], theta0),
+        "rear_effectiveness": _percent(result["theta2"], theta0),
+        "front_tyre_deflection": t1,
+        "rear_tyre_deflection": t2,
+    })
+
+
+def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
+    """Tyre load changes, wheel loads and the gradients of a steady state.
+
+    Returns
+    -------
+    dict
+        ``front_load_change``, ``rear_load_change``: ``-Fx h/L`` and ``+Fx h/L`` [N],
+        more load positive; ``front_wheel_load``, ``rear_wheel_load``: ``W b/L`` and
+        ``W a/L`` plus the load change [N] (NaN when the weight is unknown);
+        ``pitch_gradient`` ``pitch/(Fx/W)`` [rad/g] and ``bounce_gradient``
+        ``bounce/(Fx/W)`` [m/g] (NaN when the weight is unknown or Fx = 0);
+        ``front_tyre_deflection``, ``rear_tyre_deflection`` [m] kept when present,
+        else 0 (rigid tyres).
+    """
+    body = vehicle.body
+    wheelbase = body.wheelbase
+    fx = load.force
+    transfer = fx * body.cg_height / wheelbase
+    weight = body.weight
+    zero = 0.0 * result["pitch"]            # of the results' shape, as every result is
+    out = {"front_tyre_deflection": result.get("front_tyre_deflection", 0.0) + zero,
+           "rear_tyre_deflection": result.get("rear_tyre_deflection", 0.0) + zero,
+           "front_load_change": zero - transfer, "rear_load_change": zero + transfer}
+    if weight is None:
+        unknown = zero + math.nan
+        out.update(front_wheel_load=unknown, rear_wheel_load=unknown,
+                   pitch_gradient=unknown, bounce_gradient=unknown)
+        return out
+    acceleration_g = fx / weight
+    out.update(front_wheel_load=weight * body.b / wheelbase - transfer,
+               rear_wheel_load=weight * body.a / wheelbase + transfer,
+               pitch_gradient=_divide(result["pitch"], acceleration_g),
+               bounce_gradient=_divide(result["bounce"], acceleration_g))
+    return out
+
+
+def _check_wheel_loads(result: dict) -> None:
+    """Raise :class:`ModelInputError` naming the axle where a wheel lifts off."""
+    for axle in ("front", "rear"):
+        index = first_true_index(np.less(result[f"{axle}_wheel_load"], 0.0))
+        if index is not None:
+            raise ModelInputError(
+                f"the {axle} wheels would lift off (negative wheel load): the load "
+                "transfer exceeds the static axle load", parameter=axle, index=index)
 
 
 def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
@@ -206,9 +299,11 @@ def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
     }
 
 
-#: Results that are NaN by definition where their denominator is zero (theta0 or Fx).
+#: Results that are NaN by definition where their denominator is zero (theta0 or Fx) or
+#: where the weight is unknown (wheel loads, gradients).
 UNDEFINED_WHEN_ZERO = frozenset(
-    {"front_effectiveness", "rear_effectiveness", "front_anti_percent", "rear_anti_percent"}
+    {"front_effectiveness", "rear_effectiveness", "front_anti_percent", "rear_anti_percent",
+     "front_wheel_load", "rear_wheel_load", "pitch_gradient", "bounce_gradient"}
 )
 
 

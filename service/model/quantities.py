@@ -93,6 +93,12 @@ STEADY_STATE: tuple[Quantity, ...] = (
     Quantity("pitch_components.rear_geometry", "rad",
              "theta2, pitch due to the rear suspension derivative",
              lambda v, l, r: r["theta2"]),
+    Quantity("gradients.pitch_deg_per_g", "deg/g",
+             "Pitch gradient, the secant pitch_deg/(Fx/W); null when W is unknown or Fx = 0",
+             lambda v, l, r: r["pitch_gradient"] * _DEG, nullable=True),
+    Quantity("gradients.bounce_per_g", "m/g",
+             "Bounce gradient, the secant bounce/(Fx/W); null when W is unknown or Fx = 0",
+             lambda v, l, r: r["bounce_gradient"], nullable=True),
     Quantity("effectiveness.front_percent", "%", "theta1/theta0*100; null when theta0 = 0",
              lambda v, l, r: r["front_effectiveness"], nullable=True),
     Quantity("effectiveness.rear_percent", "%", "theta2/theta0*100; null when theta0 = 0",
@@ -114,6 +120,17 @@ STEADY_STATE: tuple[Quantity, ...] = (
               "Share of the axle's load-transfer deflection its geometry cancels "
               "(anti-dive, anti-lift or anti-squat); null when Fx = 0",
               lambda v, l, r, axle: r[f"{axle}_anti_percent"], nullable=True),
+        _axle("tyre_deflection", "m",
+              "Steady-state tyre deflection, compression positive; 0 for a rigid tyre",
+              lambda v, l, r, axle: r[f"{axle}_tyre_deflection"]),
+        _axle("load_change", "N",
+              "Tyre load change from the load transfer, more load positive: -Fx h/L front, "
+              "+Fx h/L rear",
+              lambda v, l, r, axle: r[f"{axle}_load_change"]),
+        _axle("wheel_load", "N",
+              "Vertical load on the axle's tyres, static W b/L or W a/L plus the load "
+              "change; null when neither weight nor mass is given",
+              lambda v, l, r, axle: r[f"{axle}_wheel_load"], nullable=True),
     ),
 )
 
@@ -125,8 +142,12 @@ GROUPS: dict[str, Group] = {
     "effectiveness": Group("Effectiveness",
                            "Relative effectiveness of the geometry (eqs. (14), (15), (23), "
                            "(24), corrected)."),
-    "front": Group("AxleResult", "One axle's forces, deflection and anti percentage."),
-    "rear": Group("AxleResult", "One axle's forces, deflection and anti percentage."),
+    "gradients": Group("Gradients",
+                       "Pitch and bounce per g of longitudinal acceleration (secants)."),
+    "front": Group("AxleResult", "One axle's forces, deflections, anti percentage and "
+                                 "wheel load."),
+    "rear": Group("AxleResult", "One axle's forces, deflections, anti percentage and "
+                                "wheel load."),
 }
 
 #: Every output by dotted response path, in response order.
