@@ -25,9 +25,12 @@ References
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from service.lazy import numpy as np
 
+from .equilibrium import solve as solve_equilibrium
+from .equilibrium import without_geometry
 from .errors import ModelInputError, first_false_index, first_true_index
 from .params import STANDARD_GRAVITY, Load, Vehicle
 
@@ -37,6 +40,7 @@ __all__ = [
     "steady_state",
     "closed_form",
     "add_tyres",
+    "nonlinear",
     "wheel_loads",
     "solve_stiffness_system",
     "stiffness_matrix",
@@ -127,13 +131,70 @@ def steady_state(vehicle: Vehicle, load: Load) -> dict:
     gradients of :func:`wheel_loads`, after checking that no result overflowed and no
     wheel lifts off (:class:`ModelInputError` otherwise).
     """
-    result = closed_form(**linear_parameters(vehicle, load))
+    if vehicle.front.linear and vehicle.rear.linear:
+        result = closed_form(**linear_parameters(vehicle, load))
+    else:
+        result = nonlinear(vehicle, load)
     if vehicle.front.tyre_stiffness is not None or vehicle.rear.tyre_stiffness is not None:
         add_tyres(result, vehicle, load)
     result.update(wheel_loads(vehicle, load, result))
     _check_finite(result)
     _check_wheel_loads(result)
     return result
+
+
+def nonlinear(vehicle: Vehicle, load: Load) -> dict:
+    """Steady state of a car with stops, spring curves or derivative curves, rigid tyres.
+
+    The deflections solve the axle equilibria (:func:`equilibrium.solve`); the
+    results are those of :func:`closed_form`, with the forces, derivatives and
+    anti percentages at the solution, and ``stop_force`` per axle [N]. The pitch
+    components are the symmetric (Shapley) split of MODEL_NOTES section 1: with
+    ``th(F, R)`` the pitch with the front / rear geometry on (1) or off (0),
+    ``theta0 = th(0, 0)``, ``theta1 = [th(1,0) - th(0,0) + th(1,1) - th(0,1)]/2``,
+    ``theta2 = [th(0,1) - th(0,0) + th(1,1) - th(1,0)]/2``; they sum to the pitch and
+    equal the paper's components for a linear car.
+    """
+    body, front, rear = vehicle.body, vehicle.front, vehicle.rear
+    wheelbase = body.wheelbase
+    fx = load.force
+    transfer = fx * body.cg_height / wheelbase
+
+    def pitch(front_on, rear_on):
+        switched = replace(vehicle, front=front if front_on else without_geometry(front),
+                           rear=rear if rear_on else without_geometry(rear))
+        d1, d2 = solve_equilibrium(switched, load)
+        return (d2 - d1) / wheelbase, d1, d2
+
+    th11, d1, d2 = pitch(True, True)
+    th00 = pitch(False, False)[0]
+    th10 = pitch(True, False)[0]
+    th01 = pitch(False, True)[0]
+    theta0 = th00
+    theta1 = (th10 - th00 + th11 - th01) / 2.0
+    theta2 = (th01 - th00 + th11 - th10) / 2.0
+    x1, x2 = front.geometry.derivative(d1), rear.geometry.derivative(d2)
+    g1, g2 = load.front_force * x1, load.rear_force * x2
+    anti_scale = wheelbase / body.cg_height
+    return {
+        "bounce": (body.b * d1 + body.a * d2) / wheelbase,
+        "pitch": th11,
+        "theta0": theta0,
+        "theta1": theta1,
+        "theta2": theta2,
+        "front_effectiveness": _percent(theta1, theta0),
+        "rear_effectiveness": _percent(theta2, theta0),
+        "front_vertical_force": g1 - transfer,
+        "rear_vertical_force": g2 + transfer,
+        "front_deflection": d1,
+        "rear_deflection": d2,
+        "front_anti_percent": _percent(g1 * anti_scale, fx),
+        "rear_anti_percent": _percent(-g2 * anti_scale, fx),
+        "front_derivative": x1,
+        "rear_derivative": x2,
+        "front_stop_force": front.spring.stop_force(d1),
+        "rear_stop_force": rear.spring.stop_force(d2),
+    }
 
 
 def _tyre_deflection(load_change, tyre_stiffness):
@@ -192,7 +253,9 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
     zero = 0.0 * result["pitch"]            # of the results' shape, as every result is
     out = {"front_tyre_deflection": result.get("front_tyre_deflection", 0.0) + zero,
            "rear_tyre_deflection": result.get("rear_tyre_deflection", 0.0) + zero,
-           "front_load_change": zero - transfer, "rear_load_change": zero + transfer}
+           "front_load_change": zero - transfer, "rear_load_change": zero + transfer,
+           "front_stop_force": result.get("front_stop_force", 0.0) + zero,
+           "rear_stop_force": result.get("rear_stop_force", 0.0) + zero}
     if weight is None:
         unknown = zero + math.nan
         out.update(front_wheel_load=unknown, rear_wheel_load=unknown,

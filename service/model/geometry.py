@@ -25,7 +25,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "Constant"]
+from service.lazy import numpy as np
+
+__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "Constant", "Curve"]
 
 OUTBOARD = "outboard"
 INBOARD = "inboard"
@@ -102,3 +104,47 @@ class Constant:
     def slope(self, deflection):
         """d(dX/dZ)/dd [1/m] at a deflection [m]."""
         return 0.0 * deflection
+
+    #: Deflections where the slope changes [m]: none.
+    breakpoints = ()
+
+
+@dataclass(frozen=True)
+class Curve:
+    """Geometry whose suspension derivative varies with travel: a table, linear between
+    points and held at the end values beyond.
+
+    Parameters
+    ----------
+    deflections : sequence of float
+        Suspension deflections [m], strictly increasing.
+    derivatives : sequence of float
+        dX/dZ [-] at those deflections.
+    """
+
+    deflections: Any
+    derivatives: Any
+
+    linear = False
+
+    def __post_init__(self):
+        object.__setattr__(self, "deflections", np.asarray(self.deflections, dtype=float))
+        object.__setattr__(self, "derivatives", np.asarray(self.derivatives, dtype=float))
+
+    @property
+    def breakpoints(self):
+        """The table's deflections [m]."""
+        return tuple(self.deflections)
+
+    def derivative(self, deflection):
+        """dX/dZ [-] at a deflection [m]."""
+        return np.interp(deflection, self.deflections, self.derivatives)
+
+    def slope(self, deflection):
+        """d(dX/dZ)/dd [1/m] at a deflection [m] (right-hand at a point; 0 beyond)."""
+        x = self.deflections
+        slopes = np.diff(self.derivatives) / np.diff(x)
+        d = np.asarray(deflection, dtype=float)
+        index = np.clip(np.searchsorted(x, d, side="right") - 1, 0, len(x) - 2)
+        inside = (d >= x[0]) & (d < x[-1])
+        return np.where(inside, slopes[index], 0.0)

@@ -71,7 +71,8 @@ def _axle_force(v, l, r, axle):
 
 
 def _derivative(v, l, r, axle):
-    return getattr(v, axle).geometry.value
+    key = f"{axle}_derivative"           # at the solution, when it varies with travel
+    return r[key] if key in r else getattr(v, axle).geometry.value
 
 
 #: The steady-state outputs, in response order.
@@ -127,6 +128,9 @@ STEADY_STATE: tuple[Quantity, ...] = (
               "Tyre load change from the load transfer, more load positive: -Fx h/L front, "
               "+Fx h/L rear",
               lambda v, l, r, axle: r[f"{axle}_load_change"]),
+        _axle("stop_force", "N",
+              "Force in the bump stop (> 0) or the rebound stop (< 0); 0 when clear",
+              lambda v, l, r, axle: r[f"{axle}_stop_force"]),
         _axle("wheel_load", "N",
               "Vertical load on the axle's tyres, static W b/L or W a/L plus the load "
               "change; null when neither weight nor mass is given",

@@ -3,7 +3,10 @@
 A spring is an object with ``force(d)`` [N] and ``rate(d)`` [N/m] of the deflection
 ``d`` from the static position (compression positive), and ``static_rate`` [N/m], the
 rate that linear analyses (modes, ride) use. Parameters may be floats or numpy arrays
-(a sweep), and so may ``d``: the arithmetic broadcasts.
+(a sweep), and so may ``d``: the arithmetic broadcasts. A piecewise-linear spring
+also lists its ``breakpoints`` (the deflections [m] where its rate changes), so that
+the steady state can be solved exactly segment by segment, and its ``stop_force(d)``
+[N] (0 without stops).
 """
 
 from __future__ import annotations
@@ -11,7 +14,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["Linear"]
+from service.lazy import numpy as np
+
+__all__ = ["Linear", "Curve", "Stop", "WithStops"]
 
 
 @dataclass(frozen=True)
@@ -41,3 +46,150 @@ class Linear:
     def rate(self, deflection):
         """Rate dF/dd [N/m] at a deflection [m]."""
         return self.stiffness + 0.0 * deflection
+
+    #: Deflections where the rate changes [m]: none.
+    breakpoints = ()
+
+    def stop_force(self, deflection):
+        """Force of the stops [N]: none."""
+        return 0.0 * deflection
+
+
+def _table_slopes(x, y):
+    """Slopes of the segments of a table [unit of y per unit of x]."""
+    return np.diff(y) / np.diff(x)
+
+
+@dataclass(frozen=True)
+class Curve:
+    """A tabulated spring: force change against deflection, linear between points and
+    continued with the end segments' slopes beyond.
+
+    Parameters
+    ----------
+    deflections : sequence of float
+        Deflections from the static position [m], strictly increasing, 0 among them.
+    forces : sequence of float
+        Force changes at the wheel [N], strictly increasing, 0 at deflection 0.
+    """
+
+    deflections: Any
+    forces: Any
+
+    linear = False
+
+    def __post_init__(self):
+        object.__setattr__(self, "deflections", np.asarray(self.deflections, dtype=float))
+        object.__setattr__(self, "forces", np.asarray(self.forces, dtype=float))
+
+    @property
+    def slopes(self):
+        """Slopes of the segments [N/m]."""
+        return _table_slopes(self.deflections, self.forces)
+
+    @property
+    def static_rate(self):
+        """Mean slope of the segments that meet at deflection 0 [N/m]."""
+        at = int(np.flatnonzero(self.deflections == 0.0)[0])
+        slopes = self.slopes
+        meeting = slopes[max(at - 1, 0):at + 1]
+        return float(np.mean(meeting))
+
+    @property
+    def breakpoints(self):
+        """The table's deflections [m]."""
+        return tuple(self.deflections)
+
+    def force(self, deflection):
+        """Force change [N] at a deflection [m]."""
+        x, f, slopes = self.deflections, self.forces, self.slopes
+        d = np.asarray(deflection, dtype=float)
+        return (np.interp(d, x, f) + slopes[0] * np.minimum(d - x[0], 0.0)
+                + slopes[-1] * np.maximum(d - x[-1], 0.0))
+
+    def rate(self, deflection):
+        """Rate dF/dd [N/m] at a deflection [m] (the right-hand slope at a point)."""
+        d = np.asarray(deflection, dtype=float)
+        index = np.clip(np.searchsorted(self.deflections, d, side="right") - 1, 0,
+                        len(self.deflections) - 2)
+        return self.slopes[index]
+
+    def stop_force(self, deflection):
+        """Force of the stops [N]: none."""
+        return 0.0 * np.asarray(deflection, dtype=float)
+
+
+@dataclass(frozen=True)
+class Stop:
+    """A bump or rebound stop at the wheel.
+
+    Parameters
+    ----------
+    clearance : float or array
+        Travel from the static position before the stop engages [m], >= 0.
+    stiffness : float or array
+        Rate of the stop at the wheel [N/m], > 0.
+    """
+
+    clearance: Any
+    stiffness: Any
+
+
+@dataclass(frozen=True)
+class WithStops:
+    """A spring with optional bump and rebound stops: the bump stop adds
+    ``k (d - c)`` for ``d > c``, the rebound stop ``k (d + c)`` for ``d < -c``.
+
+    Parameters
+    ----------
+    spring : Linear or Curve
+        The spring without its stops.
+    bump, rebound : Stop, optional
+        The stops; None when absent.
+    """
+
+    spring: Any
+    bump: Any = None
+    rebound: Any = None
+
+    linear = False
+
+    @property
+    def static_rate(self):
+        """The spring's static rate [N/m]: linear analyses do not see the stops."""
+        return self.spring.static_rate
+
+    @property
+    def breakpoints(self):
+        """The spring's breakpoints and the stops' engagement deflections [m]."""
+        points = tuple(self.spring.breakpoints)
+        if self.bump is not None:
+            points += (self.bump.clearance,)
+        if self.rebound is not None:
+            points += (-self.rebound.clearance,)
+        return points
+
+    def stop_force(self, deflection):
+        """Force of the stops [N]: > 0 in the bump stop, < 0 in the rebound stop."""
+        force = 0.0 * deflection
+        if self.bump is not None:
+            force = force + self.bump.stiffness * np.maximum(deflection - self.bump.clearance,
+                                                             0.0)
+        if self.rebound is not None:
+            force = force + self.rebound.stiffness * np.minimum(
+                deflection + self.rebound.clearance, 0.0)
+        return force
+
+    def force(self, deflection):
+        """Force change of spring and stops [N] at a deflection [m]."""
+        return self.spring.force(deflection) + self.stop_force(deflection)
+
+    def rate(self, deflection):
+        """Rate [N/m] at a deflection [m] (right-hand at a kink)."""
+        rate = self.spring.rate(deflection)
+        if self.bump is not None:
+            rate = rate + np.where(deflection >= self.bump.clearance, self.bump.stiffness, 0.0)
+        if self.rebound is not None:
+            rate = rate + np.where(deflection < -self.rebound.clearance,
+                                   self.rebound.stiffness, 0.0)
+        return rate

@@ -1,0 +1,169 @@
+"""The steady state of a nonlinear car: piecewise-linear springs, stops and geometry.
+
+Unknowns are the suspension deflections ``d1``, ``d2`` (compression positive). Each
+axle balances ``S_i(d) - Fx_i D_i(d_i) = dW_i`` (MODEL_NOTES section 1), with
+``S1 = spring1(d1) + Kc d2``, ``S2 = spring2(d2) + Kc d1``, ``D_i`` the derivative
+dX/dZ at the deflection, ``dW1 = -T``, ``dW2 = +T`` and ``T = Fx h/L``.
+
+Springs, stops and derivative tables are piecewise linear, so each axle's own
+residual ``r_i(d) = spring_i(d) - Fx_i D_i(d) - dW_i`` is piecewise linear with kinks
+at known breakpoints. A conventional axle is solved exactly: ``r_i`` is evaluated at
+all breakpoints at once (one array axis per breakpoint, the sweep's points along the
+others), the segment where it changes sign is picked and the root interpolated. A
+coupled pair is solved by a semismooth Newton iteration, with a backtracking
+safeguard, started from the linear solution at the static rates.
+
+The equilibrium is unique when every segment of each ``r_i`` has a positive slope
+(the axle's net rate ``dS/dd - Fx_i dD/dd``) and, coupled, when the smallest net
+rates ``m1``, ``m2`` satisfy ``m1 m2 > Kc^2`` (the Jacobian is then positive definite
+everywhere); otherwise :class:`ModelInputError`, never one root of several.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from service.lazy import numpy as np
+
+from .errors import ModelInputError, first_false_index, first_true_index
+from .geometry import Constant
+
+__all__ = ["TOLERANCE", "axle_residual", "solve"]
+
+#: Relative tolerance of each axle's equilibrium [-].
+TOLERANCE = 1e-9
+#: Newton iterations before the coupled solver gives up.
+MAX_ITERATIONS = 100
+
+
+def axle_residual(axle, force, load_change, deflection):
+    """``spring(d) - Fx_i D(d) - dW_i`` [N] of one axle without the coupling."""
+    return (axle.spring.force(deflection) - force * axle.geometry.derivative(deflection)
+            - load_change)
+
+
+def _net_rate(axle, force, deflection):
+    """``dS/dd - Fx_i dD/dd`` [N/m] of one axle without the coupling (right-hand)."""
+    return axle.spring.rate(deflection) - force * axle.geometry.slope(deflection)
+
+
+def _segments(axle, force, load_change):
+    """Breakpoints (axis 0, sorted, extended by 1 m at each end) and the residual there."""
+    breakpoints = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
+    shape = np.shape(axle_residual(axle, force, load_change, 0.0)
+                     + sum(0.0 * np.asarray(p, dtype=float) for p in breakpoints))
+    points = np.sort(np.stack([np.broadcast_to(np.asarray(p, dtype=float), shape)
+                               for p in breakpoints]), axis=0)
+    points = np.concatenate([points[:1] - 1.0, points, points[-1:] + 1.0])
+    return points, axle_residual(axle, force, load_change, points)
+
+
+def _min_rate(points, residuals, name):
+    """Smallest segment slope [N/m]; ModelInputError where one is not positive."""
+    width = np.diff(points, axis=0)
+    slope = np.where(width > 0, np.diff(residuals, axis=0) / np.where(width > 0, width, 1.0),
+                     np.inf)
+    smallest = np.min(slope, axis=0)
+    index = first_false_index(smallest > 0)
+    if index is not None:
+        raise ModelInputError(
+            f"the {name} equilibrium is not unique: its net rate dS/dd - Fx*dD/dd is not "
+            "positive everywhere (a falling spring curve or a derivative that rises too "
+            "fast with travel)", parameter=name, index=index)
+    return smallest
+
+
+def _root(points, residuals):
+    """The zero of a piecewise-linear increasing function given at ``points`` [m]."""
+    count = np.sum(residuals < 0, axis=0)
+    upper = np.clip(count, 1, points.shape[0] - 1)[None]
+    lo_d = np.take_along_axis(points, upper - 1, 0)[0]
+    hi_d = np.take_along_axis(points, upper, 0)[0]
+    lo_r = np.take_along_axis(residuals, upper - 1, 0)[0]
+    hi_r = np.take_along_axis(residuals, upper, 0)[0]
+    return lo_d - lo_r * (hi_d - lo_d) / (hi_r - lo_r)
+
+
+def _scale(axle, force, load_change, deflection, coupling=0.0):
+    """Size of the terms of an axle's equilibrium [N], for the relative tolerance."""
+    return (abs(axle.spring.force(deflection)) + abs(coupling)
+            + abs(force * axle.geometry.derivative(deflection)) + abs(load_change))
+
+
+def _check_residual(residual, scale, name):
+    index = first_true_index(~(abs(residual) <= TOLERANCE * scale))
+    if index is not None:
+        raise ModelInputError(f"the {name} equilibrium could not be solved to a relative "
+                              f"{TOLERANCE:g}", parameter=name, index=index)
+
+
+def solve(vehicle, load) -> tuple:
+    """Deflections ``(d1, d2)`` [m] of the axle equilibria, checked unique and solved
+    to a relative :data:`TOLERANCE`."""
+    body = vehicle.body
+    transfer = load.force * body.cg_height / body.wheelbase
+    axles = (("front", vehicle.front, load.front_force, -transfer),
+             ("rear", vehicle.rear, load.rear_force, transfer))
+    tables = [_segments(axle, force, change) for _, axle, force, change in axles]
+    rates = [_min_rate(points, residuals, name)
+             for (name, *_), (points, residuals) in zip(axles, tables)]
+    kc = vehicle.coupling_stiffness
+    if np.all(np.asarray(kc) == 0):
+        d1, d2 = (_root(points, residuals) for points, residuals in tables)
+        for (name, axle, force, change), d in zip(axles, (d1, d2)):
+            _check_residual(axle_residual(axle, force, change, d),
+                            _scale(axle, force, change, d), name)
+        return d1, d2
+    index = first_false_index(rates[0] * rates[1] > kc * kc)
+    if index is not None:
+        raise ModelInputError(
+            "the coupled equilibrium is not unique: the Jacobian [[r1', Kc], [Kc, r2']] is "
+            "not positive definite on every segment", parameter="coupling_stiffness",
+            index=index)
+    return _newton(axles, kc)
+
+
+def _newton(axles, kc):
+    """Safeguarded semismooth Newton iteration for the coupled pair."""
+    (_, front, fx1, w1), (_, rear, fx2, w2) = axles
+
+    def residual(d1, d2):
+        return (axle_residual(front, fx1, w1, d1) + kc * d2,
+                axle_residual(rear, fx2, w2, d2) + kc * d1)
+
+    # start: the linear solution at the rates about the static position
+    k1 = _net_rate(front, fx1, 0.0)
+    k2 = _net_rate(rear, fx2, 0.0)
+    r1, r2 = residual(0.0 * k1, 0.0 * k2)
+    det = k1 * k2 - kc * kc
+    d1 = -(k2 * r1 - kc * r2) / det
+    d2 = -(k1 * r2 - kc * r1) / det
+    for _ in range(MAX_ITERATIONS):
+        r1, r2 = residual(d1, d2)
+        done = ((abs(r1) <= TOLERANCE * _scale(front, fx1, w1, d1, kc * d2))
+                & (abs(r2) <= TOLERANCE * _scale(rear, fx2, w2, d2, kc * d1)))
+        if np.all(done):
+            return d1 + 0.0 * d2, d2 + 0.0 * d1
+        j1 = _net_rate(front, fx1, d1)
+        j2 = _net_rate(rear, fx2, d2)
+        det = j1 * j2 - kc * kc
+        s1 = -(j2 * r1 - kc * r2) / det
+        s2 = -(j1 * r2 - kc * r1) / det
+        merit = r1 * r1 + r2 * r2
+        step = 1.0 + 0.0 * merit
+        for _ in range(30):          # backtrack where the full step does not reduce |r|
+            t1, t2 = residual(d1 + step * s1, d2 + step * s2)
+            worse = (t1 * t1 + t2 * t2 > merit) & ~done
+            if not np.any(worse):
+                break
+            step = np.where(worse, step / 2.0, step)
+        d1 = np.where(done, d1, d1 + step * s1)
+        d2 = np.where(done, d2, d2 + step * s2)
+    raise ModelInputError("the coupled equilibrium did not converge",
+                          parameter="coupling_stiffness",
+                          index=first_false_index(done))
+
+
+def without_geometry(axle):
+    """The axle with its derivative switched off (0), for the symmetric split."""
+    return replace(axle, geometry=Constant(0.0))
