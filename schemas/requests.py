@@ -15,7 +15,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 __all__ = [
-    "StrictModel", "Vehicle", "InstantCentre", "Axle", "ModalAxle", "Suspension",
+    "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle", "ModalAxle", "Suspension",
     "ModalSuspension", "Longitudinal", "SteadyStateRequest", "BatchRequest", "ModesRequest",
     "Simulation", "ResponseRequest",
 ]
@@ -110,18 +110,84 @@ class ModalAxle(StrictModel):
         return self
 
 
-class Axle(ModalAxle):
-    """One axle's spring, damper and geometry (derivative or instant centre), and
-    optionally its tyres."""
+def _strictly_increasing(values: list[float]) -> bool:
+    return all(x < y for x, y in zip(values, values[1:]))
 
+
+class SpringCurve(StrictModel):
+    """A tabulated spring: linear between points, the end slopes beyond."""
+
+    deflection: list[float] = Field(
+        min_length=2, description="Deflections from the static position, compression "
+                                  "positive, strictly increasing, 0 among them [m]")
+    force: list[float] = Field(
+        min_length=2, description="Suspension force change at the wheel at each deflection, "
+                                  "strictly increasing, 0 at deflection 0 [N]")
+
+    @model_validator(mode="after")
+    def _rules(self):
+        if len(self.deflection) != len(self.force):
+            raise ValueError("deflection and force must have the same length")
+        if not (_strictly_increasing(self.deflection) and _strictly_increasing(self.force)):
+            raise ValueError("deflection and force must be strictly increasing")
+        if not any(d == 0 and f == 0 for d, f in zip(self.deflection, self.force)):
+            raise ValueError("the point (0, 0) must be one of the curve's points")
+        return self
+
+
+class Stop(StrictModel):
+    """A bump or rebound stop at the wheel."""
+
+    clearance: float = Field(ge=0, description="Travel from the static position before the "
+                                               "stop engages [m]")
+    stiffness: float = Field(gt=0, description="Rate of the stop at the wheel [N/m]")
+
+
+class DerivativeCurve(StrictModel):
+    """The suspension derivative against travel: linear between points, end values beyond."""
+
+    deflection: list[float] = Field(
+        min_length=2, description="Suspension deflections, compression positive, strictly "
+                                  "increasing [m]")
+    derivative: list[float] = Field(
+        min_length=2, description="Suspension derivative dX/dZ at each deflection [-]")
+
+    @model_validator(mode="after")
+    def _rules(self):
+        if len(self.deflection) != len(self.derivative):
+            raise ValueError("deflection and derivative must have the same length")
+        if not _strictly_increasing(self.deflection):
+            raise ValueError("deflection must be strictly increasing")
+        return self
+
+
+class Axle(ModalAxle):
+    """One axle's spring (stiffness or curve, optional stops), damper, geometry
+    (derivative, instant centre or derivative curve), and optionally its tyres."""
+
+    stiffness: float | None = Field(
+        None, gt=0, description="Effective spring stiffness at the wheel, K1 or K2 (1K1 or "
+                                "2K2 when coupled); or give spring_curve [N/m]")
+    spring_curve: SpringCurve | None = Field(
+        None, description="Tabulated spring force against deflection, instead of stiffness")
+    bump_stop: Stop | None = Field(None, description="Bump stop, acting in compression")
+    rebound_stop: Stop | None = Field(None, description="Rebound stop, acting in extension")
+    derivative_curve: DerivativeCurve | None = Field(
+        None, description="Suspension derivative varying with travel, instead of derivative "
+                          "or instant_centre")
     tyre_stiffness: float | None = Field(
         None, gt=0, description="Tyre vertical stiffness Kt of the axle, in series with the "
                                 "suspension; absent: rigid tyres [N/m]")
 
     @model_validator(mode="after")
     def _derivative_or_centre(self):
-        if self.derivative is None and self.instant_centre is None:
-            raise ValueError("give derivative or instant_centre")
+        _exactly_one(self, ("stiffness", "spring_curve"), "the spring")
+        if self.derivative_curve is not None:
+            if self.derivative is not None or self.instant_centre is not None:
+                raise ValueError("derivative_curve replaces derivative and instant_centre: "
+                                 "give one")
+        elif self.derivative is None and self.instant_centre is None:
+            raise ValueError("give derivative or instant_centre (or derivative_curve)")
         return self
 
 
@@ -130,8 +196,9 @@ class _SuspensionBase(StrictModel):
         description="'conventional' (independent axles) or 'coupled' (front-rear "
                     "interconnected)")
     coupling_stiffness: float | None = Field(
-        None, ge=0, description="Coupling stiffness 1K2 = 2K1 = Kc; required for 'coupled', "
-                                "not allowed for 'conventional' [N/m]")
+        None, description="Coupling stiffness 1K2 = 2K1 = Kc, negative when it stiffens "
+                          "pitch; [[K1, Kc], [Kc, K2]] must be positive definite; required for "
+                          "'coupled', not allowed for 'conventional' [N/m]")
 
     @model_validator(mode="after")
     def _coupling(self):

@@ -13,8 +13,9 @@ from __future__ import annotations
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
+from service.model.geometry import Curve as GeometryCurve
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
-from service.model.springs import Linear
+from service.model.springs import Curve, Linear, Stop, WithStops
 
 __all__ = ["vehicle_params", "load_params", "steady_state_params", "dynamics_params",
            "loc_of"]
@@ -50,7 +51,10 @@ def _given(value, default):
     return default if value is None else value
 
 
-def _geometry(axle: str, data: dict) -> Constant:
+def _geometry(axle: str, data: dict):
+    curve = data.get("derivative_curve")
+    if curve is not None:
+        return GeometryCurve(curve["deflection"], curve["derivative"])
     derivative = data.get("derivative")
     if derivative is None:
         centre = data["instant_centre"]
@@ -60,9 +64,24 @@ def _geometry(axle: str, data: dict) -> Constant:
     return Constant(derivative)
 
 
+def _stop(data):
+    return None if data is None else Stop(data["clearance"], data["stiffness"])
+
+
+def _spring(data: dict):
+    curve = data.get("spring_curve")
+    spring = Linear(data["stiffness"]) if curve is None else Curve(curve["deflection"],
+                                                                   curve["force"])
+    bump, rebound = _stop(data.get("bump_stop")), _stop(data.get("rebound_stop"))
+    if bump is None and rebound is None:
+        return spring
+    return WithStops(spring, bump, rebound)
+
+
 def _axle(axle: str, data: dict) -> Axle:
-    has_geometry = data.get("derivative") is not None or data.get("instant_centre") is not None
-    return Axle(spring=Linear(data["stiffness"]),
+    has_geometry = any(data.get(name) is not None
+                       for name in ("derivative", "instant_centre", "derivative_curve"))
+    return Axle(spring=_spring(data),
                 geometry=_geometry(axle, data) if has_geometry else Constant(0.0),
                 damping=_given(data.get("damping"), 0.0),
                 tyre_stiffness=data.get("tyre_stiffness"))
@@ -120,4 +139,9 @@ def dynamics_params(data: dict) -> Vehicle:
             raise ModelInputError(
                 "the dynamics model rigid tyres: tyre_stiffness is for the steady state "
                 "only", parameter=f"{axle}.tyre_stiffness")
+        if not getattr(vehicle, axle).linear:
+            raise ModelInputError(
+                "the time response models linear springs and constant derivatives: "
+                "spring_curve, stops and derivative_curve are for the steady state only",
+                parameter=axle)
     return vehicle

@@ -66,8 +66,9 @@ INVALID = [
      "needs coupling_stiffness"),
     ("paper-coupled", ("suspension", "coupling_stiffness"), 40000.0,
      ["suspension", "coupling_stiffness"], "positive definite"),
-    ("paper-coupled", ("suspension", "coupling_stiffness"), -1.0,
-     ["suspension", "coupling_stiffness"], "greater than or equal"),
+    # v1.1: a negative coupling is valid while [[K1, Kc], [Kc, K2]] stays positive definite
+    ("paper-coupled", ("suspension", "coupling_stiffness"), -40000.0,
+     ["suspension", "coupling_stiffness"], "positive definite"),
     ("paper-conventional", ("longitudinal", "force"), -9000.0, ["longitudinal"],
      "exactly one of 'force', 'acceleration_g'"),
     ("paper-conventional", ("longitudinal", "acceleration_g"), DELETE, ["longitudinal"],
