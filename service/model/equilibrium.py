@@ -58,11 +58,13 @@ def _segments(axle, force, load_change):
     return points, axle_residual(axle, force, load_change, points)
 
 
-def _min_rate(points, residuals, name):
-    """Smallest segment slope [N/m]; ModelInputError where one is not positive."""
+def _min_rate(axle, force, points, name):
+    """Smallest net rate of the segments [N/m] (each from the rates at its midpoint, so
+    that a short segment is not lost to rounding); ModelInputError where one is not
+    positive."""
     width = np.diff(points, axis=0)
-    slope = np.where(width > 0, np.diff(residuals, axis=0) / np.where(width > 0, width, 1.0),
-                     np.inf)
+    middle = points[:-1] + width / 2.0
+    slope = np.where(width > 0, _net_rate(axle, force, middle), np.inf)
     smallest = np.min(slope, axis=0)
     index = first_false_index(smallest > 0)
     if index is not None:
@@ -81,7 +83,9 @@ def _root(points, residuals):
     hi_d = np.take_along_axis(points, upper, 0)[0]
     lo_r = np.take_along_axis(residuals, upper - 1, 0)[0]
     hi_r = np.take_along_axis(residuals, upper, 0)[0]
-    return lo_d - lo_r * (hi_d - lo_d) / (hi_r - lo_r)
+    rise = (hi_d - lo_d) / (hi_r - lo_r)
+    # interpolate from the nearer end, so that a root at a breakpoint is exact
+    return np.where(-lo_r <= hi_r, lo_d - lo_r * rise, hi_d - hi_r * rise)
 
 
 def _scale(axle, force, load_change, deflection, coupling=0.0):
@@ -105,8 +109,8 @@ def solve(vehicle, load) -> tuple:
     axles = (("front", vehicle.front, load.front_force, -transfer),
              ("rear", vehicle.rear, load.rear_force, transfer))
     tables = [_segments(axle, force, change) for _, axle, force, change in axles]
-    rates = [_min_rate(points, residuals, name)
-             for (name, *_), (points, residuals) in zip(axles, tables)]
+    rates = [_min_rate(axle, force, points, name)
+             for (name, axle, force, _), (points, _) in zip(axles, tables)]
     kc = vehicle.coupling_stiffness
     if np.all(np.asarray(kc) == 0):
         d1, d2 = (_root(points, residuals) for points, residuals in tables)

@@ -137,3 +137,44 @@ def test_a_falling_net_rate_is_refused():
     with pytest.raises(ModelInputError) as error:
         steady_state(vehicle, LOAD)
     assert error.value.parameter == "front"
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+rates = st.floats(min_value=1e3, max_value=1e6)
+# clearances below a micrometre are left out: there the stop's own segment is lost to
+# rounding (a known limit of the segment search, see the solver's notes)
+clearances = st.one_of(st.just(0.0), st.floats(min_value=1e-6, max_value=0.2))
+
+
+@settings(max_examples=100, deadline=None)
+@given(k1=rates, k2=rates, kb=rates, kr=rates, cb=clearances, cr=clearances,
+       bend=st.floats(min_value=0.2, max_value=5.0), share=st.floats(0.0, 1.0))
+def test_pitch_is_monotone_in_the_deceleration(k1, k2, kb, kr, cb, cr, bend, share):
+    # monotone springs, no geometry: braking harder compresses the front (d1 rises) and
+    # extends the rear (d2 falls), so pitch = (d2 - d1)/L falls. (With geometry the two
+    # deflections may move the same way and the pitch need not be monotone.)
+    curve = springs.Curve([-0.1, 0.0, 0.05], [-0.1 * k1 * bend, 0.0, 0.05 * k1])
+    vehicle = car(WithStops(curve, Stop(cb, kb), Stop(cr, kr)),
+                  WithStops(Linear(k2), Stop(cb, kb), Stop(cr, kr)))
+    fx = np.linspace(-20000.0, 0.0, 41)
+    pitch = steady_state(vehicle, Load(share * fx, (1 - share) * fx))["pitch"]
+    assert np.all(np.diff(pitch) >= -1e-12 * np.abs(pitch).max())
+
+
+@settings(max_examples=100, deadline=None)
+@given(k1=rates, k2=rates, kc=st.floats(-1e6, 1e6), cb=clearances, kb=rates,
+       d0=st.floats(-3.0, 3.0), d1=st.floats(-3.0, 3.0), fx=st.floats(-5e4, 5e4))
+def test_finite_answers_or_a_clear_error(k1, k2, kc, cb, kb, d0, d1, fx):
+    vehicle = car(WithStops(Linear(k1), bump=Stop(cb, kb)), Linear(k2),
+                  geometry.Curve([-0.05, 0.05], [d0, d1]), Constant(0.1), kc)
+    try:
+        vehicle.check()
+        result = steady_state(vehicle, Load(0.6 * fx, 0.4 * fx))
+    except ModelInputError as error:
+        assert error.parameter in ("front", "rear", "coupling_stiffness")
+        return
+    for key, value in result.items():
+        assert np.isfinite(value) or key.endswith(("effectiveness", "anti_percent",
+                                                   "wheel_load", "gradient")), key
