@@ -31,7 +31,7 @@ import numpy as np  # noqa: E402
 import orjson  # noqa: E402
 
 from service.api.presets import preset_request  # noqa: E402
-from service.model.attitude import closed_form, linear_parameters  # noqa: E402
+from service.model.attitude import steady_state  # noqa: E402
 from service.model.geometry import Constant  # noqa: E402
 from service.model.params import Axle, Body, Load, Vehicle  # noqa: E402
 from service.model.quantities import STEADY_STATE  # noqa: E402
@@ -184,7 +184,7 @@ async def asgi_post_size(app, path: str, body: bytes, accept: str) -> int:
 
 def sweep_baseline(force_ratio, rear_derivative, base: dict) -> bytes:
     """The same columns from the model itself, with no HTTP, validation or request
-    handling: the closed form on numpy arrays, the registry's outputs, orjson."""
+    handling: the model's steady state on numpy arrays, the registry's outputs, orjson."""
     v, s = base["vehicle"], base["suspension"]
     vehicle = Vehicle(Body(v["a"], v["b"], v["cg_height"]),
                       Axle(Linear(s["front"]["stiffness"]), Constant(s["front"]["derivative"])),
@@ -192,7 +192,7 @@ def sweep_baseline(force_ratio, rear_derivative, base: dict) -> bytes:
                       s.get("coupling_stiffness") or 0.0)
     load = Load.split(base["longitudinal"]["acceleration_g"] * v["weight"],
                       force_ratio=force_ratio)
-    result = closed_form(**linear_parameters(vehicle, load))
+    result = steady_state(vehicle, load)
     size = force_ratio.size
     columns = {"longitudinal.force_ratio": force_ratio,
                "suspension.rear.derivative": rear_derivative}
