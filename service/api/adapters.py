@@ -15,8 +15,9 @@ import dataclasses
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
+from service.model.geometry import Curve as GeometryCurve
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
-from service.model.springs import Linear
+from service.model.springs import Curve, Linear, Stop, WithStops
 
 __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
            "loc_of"]
@@ -32,6 +33,8 @@ _LOCS = {
     "rear.spring": ("suspension", "rear", "stiffness"),
     "front.geometry": ("suspension", "front"),
     "rear.geometry": ("suspension", "rear"),
+    "front.tyre_stiffness": ("suspension", "front", "tyre_stiffness"),
+    "rear.tyre_stiffness": ("suspension", "rear", "tyre_stiffness"),
     "load": ("longitudinal",),
     "simulation": ("simulation",),
     "decelerations": ("decelerations",),
@@ -56,7 +59,10 @@ def _given(value, default):
     return default if value is None else value
 
 
-def _geometry(axle: str, data: dict) -> Constant:
+def _geometry(axle: str, data: dict):
+    curve = data.get("derivative_curve")
+    if curve is not None:
+        return GeometryCurve(curve["deflection"], curve["derivative"])
     derivative = data.get("derivative")
     if derivative is None:
         centre = data["instant_centre"]
@@ -66,15 +72,30 @@ def _geometry(axle: str, data: dict) -> Constant:
     return Constant(derivative)
 
 
+def _stop(data):
+    return None if data is None else Stop(data["clearance"], data["stiffness"])
+
+
+def _spring(data: dict):
+    curve = data.get("spring_curve")
+    spring = Linear(data["stiffness"]) if curve is None else Curve(curve["deflection"],
+                                                                   curve["force"])
+    bump, rebound = _stop(data.get("bump_stop")), _stop(data.get("rebound_stop"))
+    if bump is None and rebound is None:
+        return spring
+    return WithStops(spring, bump, rebound)
+
+
 #: The axle's parameters that a request gives by the same name, as plain numbers.
 _PLAIN_AXLE = tuple(f.name for f in dataclasses.fields(Axle)
                     if f.name not in ("spring", "geometry"))
 
 
 def _axle(axle: str, data: dict) -> Axle:
-    has_geometry = data.get("derivative") is not None or data.get("instant_centre") is not None
+    has_geometry = any(data.get(name) is not None
+                       for name in ("derivative", "instant_centre", "derivative_curve"))
     plain = {name: data[name] for name in _PLAIN_AXLE if data.get(name) is not None}
-    return Axle(spring=Linear(data["stiffness"]),
+    return Axle(spring=_spring(data),
                 geometry=_geometry(axle, data) if has_geometry else Constant(0.0), **plain)
 
 
@@ -133,4 +154,14 @@ def dynamics_params(data: dict) -> Vehicle:
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
         raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
                               "vehicle.weight", parameter="body.pitch_inertia")
+    for axle in ("front", "rear"):
+        if getattr(vehicle, axle).tyre_stiffness is not None:
+            raise ModelInputError(
+                "the dynamics model rigid tyres: tyre_stiffness is for the steady state "
+                "only", parameter=f"{axle}.tyre_stiffness")
+        if not getattr(vehicle, axle).linear:
+            raise ModelInputError(
+                "the time response models linear springs and constant derivatives: "
+                "spring_curve, stops and derivative_curve are for the steady state only",
+                parameter=axle)
     return vehicle

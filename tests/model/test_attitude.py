@@ -181,9 +181,13 @@ def test_properties_over_physical_ranges(a, b, h, k1, k2, share, fx1, fx2, x1, x
              front_derivative=x1, rear_derivative=x2)
     r = steady_state(**p)
     z, theta = solve_stiffness_system(**p)
-    scale_z = max(abs(z), 1e-12)
-    assert_allclose(r["bounce"], z, rtol=1e-7, atol=1e-9 * scale_z + 1e-15)
-    assert_allclose(r["pitch"], theta, rtol=1e-7, atol=1e-9 * max(abs(theta), 1e-12) + 1e-15)
+    # Both solutions carry rounding errors of the size of the terms they sum, not of the
+    # answer (which may cancel to 0): the deflection the forces would give on the
+    # softest spring is the scale for an absolute tolerance.
+    deflection = ((abs(fx1) + abs(fx2)) * (1 + abs(x1) + abs(x2) + h / (a + b))
+                  / (min(k1, k2) * (1 - share**2)))
+    assert_allclose(r["bounce"], z, rtol=1e-7, atol=1e-12 * deflection)
+    assert_allclose(r["pitch"], theta, rtol=1e-7, atol=1e-12 * deflection / min(a, b))
     # Linear in the forces
     scaled = steady_state(**{**p, "front_force": scale * fx1, "rear_force": scale * fx2})
     assert_allclose(scaled["pitch"], scale * r["pitch"], rtol=1e-9, atol=1e-15)
