@@ -13,6 +13,7 @@ from service.api import dynamics, operations, paper, presets, problems, steady_s
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.telemetry import Metrics, Telemetry
+from service.connections import OVER_CAPACITY
 from service.lazy import numpy as np
 from service.settings import Settings
 
@@ -45,7 +46,8 @@ TAGS = [
 
 
 class AttitudeApp(FastAPI):
-    """FastAPI behind the service's edge: telemetry, the optional API key, and an
+    """FastAPI behind the service's edge: telemetry, the optional API key, a 503 for a
+    request on a connection over the cap (see :mod:`service.connections`) and an
     immediate problem+json 413 for a body whose ``Content-Length`` is over the limit.
 
     FastAPI's body limit (``max_body_size``) stops a body that grows past the limit;
@@ -59,6 +61,12 @@ class AttitudeApp(FastAPI):
         await (self.edge or self.guarded)(scope, receive, send)
 
     async def guarded(self, scope, receive, send) -> None:
+        if scope.get(OVER_CAPACITY):
+            response = problems.problem_response(
+                503, "the service has too many open connections; retry shortly",
+                instance=scope.get("path"), headers={"Retry-After": "1", "Connection": "close"})
+            await response(scope, receive, send)
+            return
         if scope["type"] == "http" and self.max_body_size is not None:
             for name, value in scope["headers"]:
                 if name == b"content-length":

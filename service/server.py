@@ -1,31 +1,42 @@
-"""Serving with uvicorn: uvloop, httptools, the configured workers, a drain on SIGTERM.
+"""Serving: gunicorn's arbiter over uvicorn workers (uvloop, the guarded httptools
+protocol of :mod:`service.connections`), with a drain on SIGTERM.
 
-On SIGTERM the server first drains: ``/readyz`` answers 503 for
-``drain_seconds`` while requests are still served, so that a load balancer stops
-sending new ones; then uvicorn's graceful shutdown lets in-flight requests finish
-(at most ``graceful_shutdown_seconds``) and the process exits. A second signal, or
-SIGINT (Ctrl-C), skips the drain.
+gunicorn binds the socket, starts ``workers`` worker processes (uvicorn-worker's
+worker class, here with a draining server), replaces a worker that dies, and
+restarts a worker after ``max_requests`` (+ up to ``max_requests_jitter``) requests
+when that setting is on. One worker goes through gunicorn too: a worker killed
+(say by the kernel's out-of-memory killer, which picks the largest process) is
+replaced without the container restarting, and there is one code path to test.
 
-With more than one worker, this process binds the socket, starts the workers
-(each a draining server on the shared socket), passes SIGTERM and SIGINT on to them
-and exits when they all have, with a non-zero status if any of them failed.
+On SIGTERM gunicorn passes the signal to every worker. Each first drains:
+``/readyz`` answers 503 for ``drain_seconds`` while requests are still served, so
+that a load balancer stops sending new ones; then uvicorn's graceful shutdown lets
+in-flight requests finish (at most ``graceful_shutdown_seconds``) and the worker
+exits; gunicorn waits for them (``graceful_timeout`` covers both) and exits 0.
+SIGINT (Ctrl-C) skips the drain.
 """
 
 from __future__ import annotations
 
-import multiprocessing
-import os
+import logging
+import math
+import resource
 import signal
 import threading
 
 import uvicorn
+from gunicorn.app.base import BaseApplication
+from gunicorn.arbiter import Arbiter
+from uvicorn_worker import UvicornWorker
 
+from service import connections
 from service.logs import configure_logging
 from service.settings import Settings
 
-__all__ = ["DrainingServer", "serve"]
+__all__ = ["DrainingServer", "Worker", "gunicorn_options", "serve"]
 
-APP = "service.main:app"
+#: Spare file descriptors a worker keeps beyond its connection cap (files, pipes).
+SPARE_DESCRIPTORS = 64
 
 
 def _mark_draining() -> None:
@@ -54,46 +65,101 @@ class DrainingServer(uvicorn.Server):
         super().handle_exit(sig, frame)
 
 
-def config(settings: Settings) -> uvicorn.Config:
-    return uvicorn.Config(
-        APP, host=settings.host, port=settings.port, workers=settings.workers,
-        loop="uvloop", http="httptools", lifespan="on", log_config=None,
-        access_log=False, log_level=settings.log_level.lower(),
-        timeout_keep_alive=settings.keep_alive_seconds,
-        timeout_graceful_shutdown=settings.graceful_shutdown_seconds,
-    )
+def _raise_descriptor_limit(wanted: int) -> int:
+    """Raise the soft limit of open files towards ``wanted`` (within the hard limit);
+    the soft limit in force."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_NOFILE)
+    target = wanted if hard == resource.RLIM_INFINITY else min(wanted, hard)
+    if target > soft:
+        resource.setrlimit(resource.RLIMIT_NOFILE, (target, hard))
+        soft = target
+    return soft
 
 
-def _worker(sockets) -> None:
-    """One worker process: a draining server on the shared socket."""
-    settings = Settings()
-    configure_logging(settings.log_level)
-    DrainingServer(config(settings), settings.drain_seconds).run(sockets=sockets)
+def configure_limits(settings: Settings) -> None:
+    """Put the connection limits of ``settings`` in force in this process.
+
+    The connection cap is kept below the open-file limit, so that a new connection is
+    always accepted and answered (503) rather than reset by the kernel.
+    """
+    limits = connections.LIMITS
+    soft = _raise_descriptor_limit(settings.max_connections + SPARE_DESCRIPTORS)
+    limits.max_connections = min(settings.max_connections, soft - SPARE_DESCRIPTORS)
+    limits.max_head_bytes = settings.max_head_bytes
+    limits.head_timeout = settings.head_timeout_seconds
+    limits.body_timeout = settings.body_timeout_seconds
 
 
-def _serve_workers(settings: Settings) -> int:
-    sockets = [config(settings).bind_socket()]
-    context = multiprocessing.get_context("spawn")
-    workers = [context.Process(target=_worker, args=(sockets,)) for _ in range(settings.workers)]
-    for worker in workers:
-        worker.start()
+class Worker(UvicornWorker):
+    """uvicorn-worker's worker, serving with :class:`DrainingServer`, uvloop and the
+    guarded protocol, logging JSON lines."""
 
-    def pass_on(sig, frame) -> None:
-        for worker in workers:
-            if worker.is_alive():
-                os.kill(worker.pid, signal.SIGTERM)
+    CONFIG_KWARGS = {"loop": "uvloop", "http": connections.GuardedHttpToolsProtocol,
+                     "lifespan": "on", "access_log": False}
 
-    signal.signal(signal.SIGTERM, pass_on)
-    signal.signal(signal.SIGINT, pass_on)
-    for worker in workers:
-        worker.join()
-    return 0 if all(w.exitcode in (0, -signal.SIGTERM) for w in workers) else 1
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.settings = Settings()
+        self.config.timeout_graceful_shutdown = self.settings.graceful_shutdown_seconds
+
+    async def _serve(self) -> None:
+        configure_logging(self.settings.log_level)
+        configure_limits(self.settings)
+        self.config.app = self.wsgi
+        server = DrainingServer(self.config, self.settings.drain_seconds)
+        self._install_sigquit_handler()
+        await server.serve(sockets=self.sockets)
+        if not server.started:
+            raise SystemExit(Arbiter.WORKER_BOOT_ERROR)
+
+
+def _bind(host: str, port: int) -> str:
+    return f"[{host}]:{port}" if ":" in host else f"{host}:{port}"
+
+
+def gunicorn_options(settings: Settings) -> dict:
+    """gunicorn's settings for ``settings``."""
+    return {
+        "bind": [_bind(settings.host, settings.port)],
+        "workers": settings.workers,
+        "worker_class": f"{__name__}.Worker",
+        "keepalive": settings.keep_alive_seconds,
+        # a worker whose event loop is blocked this long is killed and replaced
+        "timeout": settings.worker_timeout_seconds,
+        "graceful_timeout": math.ceil(settings.drain_seconds) + settings.graceful_shutdown_seconds + 2,
+        "max_requests": settings.max_requests,
+        "max_requests_jitter": settings.max_requests_jitter,
+        "loglevel": settings.log_level.lower(),
+        "accesslog": None,                    # the service writes its own JSON access log
+        "errorlog": "-",
+        "proc_name": "suspension-attitude",
+    }
+
+
+class Application(BaseApplication):
+    """gunicorn, configured from :class:`Settings` rather than its command line."""
+
+    def __init__(self, settings: Settings) -> None:
+        self.settings = settings
+        super().__init__()
+
+    def load_config(self) -> None:
+        for key, value in gunicorn_options(self.settings).items():
+            self.cfg.set(key, value)
+        if "control_socket_disable" in self.cfg.settings:
+            # gunicorn >= 24's control socket lives in $HOME, which the container lacks
+            self.cfg.set("control_socket_disable", True)
+
+    def load(self):
+        from service.main import app
+
+        return app
 
 
 def serve(settings: Settings | None = None) -> None:
     """Serve the API until stopped (what ``python -m service`` does)."""
     settings = settings or Settings()
     configure_logging(settings.log_level)
-    if settings.workers > 1:
-        raise SystemExit(_serve_workers(settings))
-    DrainingServer(config(settings), settings.drain_seconds).run()
+    logging.getLogger(__name__).info(
+        "serving", extra={"fields": {"workers": settings.workers, "port": settings.port}})
+    Application(settings).run()

@@ -15,7 +15,7 @@ class Settings(BaseSettings):
 
     host: str = Field("127.0.0.1", description="Interface to listen on")
     port: int = Field(8000, ge=1, le=65535, description="TCP port")
-    workers: int = Field(1, ge=1, description="Number of uvicorn worker processes")
+    workers: int = Field(1, ge=1, description="Number of worker processes (under gunicorn)")
     log_level: str = Field("info", description="Log level: debug, info, warning, error")
     max_body_bytes: int = Field(8 * 1024 * 1024, ge=0, description="Largest request body [B]")
     batch_max_items: int = Field(10_000, ge=1, description="Most items in one batch request")
@@ -34,3 +34,22 @@ class Settings(BaseSettings):
                                "are still served, before shutdown starts [s]")
     graceful_shutdown_seconds: int = Field(
         20, ge=1, description="How long in-flight requests may run once shutdown starts [s]")
+    max_requests: int = Field(
+        0, ge=0, description="Restart a worker after this many requests; 0: never")
+    max_requests_jitter: int = Field(
+        0, ge=0, description="Up to this many requests more, drawn per worker, so that "
+                             "workers do not restart together")
+    worker_timeout_seconds: int = Field(
+        60, ge=2, description="A worker whose event loop is blocked this long is killed "
+                              "and replaced [s]")
+    max_connections: int = Field(
+        1000, ge=1, description="Open connections per worker; a request on a connection "
+                                "over the cap gets a 503")
+    max_head_bytes: int = Field(
+        64 * 1024, ge=1024, description="Largest request line and headers; more: 431 [B]")
+    head_timeout_seconds: float = Field(
+        10.0, gt=0, description="Time allowed for a request line and headers to arrive, "
+                                "from the connection's first byte [s]")
+    body_timeout_seconds: float = Field(
+        30.0, gt=0, description="Time allowed for a request body to arrive, from the end "
+                                "of its headers [s]")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import signal
 import threading
 import time
@@ -10,17 +11,63 @@ import time
 import httpx
 
 from service.model.paper import preset_request
-from service.server import config
+from service.server import gunicorn_options
 from service.settings import Settings
 
 from .conftest import free_port, start_service, wait_until_up
 
 
-def test_uvicorn_configuration():
-    cfg = config(Settings(workers=3, port=9123))
-    assert (cfg.loop, cfg.http, cfg.workers, cfg.port) == ("uvloop", "httptools", 3, 9123)
-    assert cfg.timeout_keep_alive == 75 and cfg.timeout_graceful_shutdown == 20
-    assert cfg.access_log is False          # the service writes its own JSON access log
+def test_gunicorn_configuration():
+    options = gunicorn_options(Settings(workers=3, port=9123, max_requests=1000,
+                                        max_requests_jitter=100, drain_seconds=2.5))
+    assert options["bind"] == ["127.0.0.1:9123"] and options["workers"] == 3
+    assert options["worker_class"] == "service.server.Worker"
+    assert (options["max_requests"], options["max_requests_jitter"]) == (1000, 100)
+    assert options["keepalive"] == 75
+    # gunicorn waits for the drain (2.5 s, rounded up) and the graceful shutdown (20 s)
+    assert options["graceful_timeout"] == 3 + 20 + 2
+    assert options["accesslog"] is None     # the service writes its own JSON access log
+    assert gunicorn_options(Settings(host="::1"))["bind"] == ["[::1]:8000"]
+
+
+def worker_pids(process) -> list[int]:
+    """The pids of gunicorn's workers: the children of ``process``, from /proc."""
+    path = f"/proc/{process.pid}/task/{process.pid}/children"
+    with open(path) as f:
+        return [int(pid) for pid in f.read().split()]
+
+
+def test_a_killed_worker_is_replaced_while_the_other_serves():
+    port = free_port()
+    process = start_service(port, workers=2)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        wait_until_up(url, process)
+        deadline = time.monotonic() + 20
+        while len(worker_pids(process)) < 2 and time.monotonic() < deadline:
+            time.sleep(0.1)
+        before = worker_pids(process)
+        assert len(before) == 2
+        os.kill(before[0], signal.SIGKILL)
+        killed = time.monotonic()
+        statuses = []
+        while time.monotonic() - killed < 5:
+            statuses.append(httpx.get(url + "/healthz", timeout=5).status_code)
+            pids = worker_pids(process)
+            if len(pids) == 2 and before[0] not in pids:
+                break
+            time.sleep(0.05)
+        replaced_after = time.monotonic() - killed
+        after = worker_pids(process)
+        assert len(after) == 2 and before[0] not in after and before[1] in after, (
+            before, after)
+        assert replaced_after < 5
+        assert statuses and set(statuses) == {200}
+        # the new worker serves too: both answer within a few dozen requests
+        assert process.poll() is None
+    finally:
+        process.terminate()
+        process.wait(timeout=30)
 
 
 def readiness_after_signal(url: str, within: float, consecutive: int = 4) -> int:
