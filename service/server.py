@@ -106,6 +106,7 @@ class Worker(UvicornWorker):
         configure_logging(self.settings.log_level)
         configure_limits(self.settings)
         self.config.app = self.wsgi
+        connections.LIMITS.on_reject = self.wsgi.state.metrics.connection_closed
         server = DrainingServer(self.config, self.settings.drain_seconds)
         self._install_sigquit_handler()
         await server.serve(sockets=self.sockets)

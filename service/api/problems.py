@@ -15,13 +15,14 @@ import orjson
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.requests import ClientDisconnect
 from starlette.responses import Response
 
 from service.model import ModelInputError
 
 from .openapi import PROBLEM_MEDIA_TYPE
 
-__all__ = ["ProblemError", "too_large", "problem_response", "install", "invalid", "model_error"]
+__all__ = ["CLIENT_CLOSED", "ProblemError", "too_large", "problem_response", "install", "invalid", "model_error"]
 
 log = logging.getLogger("service.errors")
 
@@ -111,6 +112,16 @@ async def _on_http(request: Request, exc: StarletteHTTPException) -> Response:
                             headers=getattr(exc, "headers", None))
 
 
+#: The status recorded (never sent) for a request whose client went away mid-request:
+#: nginx's "client closed request", so that it is counted apart from the 5xx.
+CLIENT_CLOSED = 499
+
+
+async def _on_disconnect(request: Request, exc: ClientDisconnect) -> Response:
+    log.info("client disconnected during %s %s", request.method, request.url.path)
+    return Response(status_code=CLIENT_CLOSED)
+
+
 async def _on_unexpected(request: Request, exc: Exception) -> Response:
     log.exception("unhandled error on %s %s", request.method, request.url.path)
     return problem_response(500, "internal error", instance=request.url.path)
@@ -122,4 +133,5 @@ def install(app: FastAPI) -> None:
     app.add_exception_handler(ProblemError, _on_problem)
     app.add_exception_handler(ModelInputError, _on_model_error)
     app.add_exception_handler(StarletteHTTPException, _on_http)
+    app.add_exception_handler(ClientDisconnect, _on_disconnect)
     app.add_exception_handler(Exception, _on_unexpected)

@@ -36,7 +36,16 @@ class Metrics:
                                   "Time from request to the end of the response [s]",
                                   ("method", "route"), buckets=_BUCKETS,
                                   registry=self.registry)
+        self.connections_closed = Counter(
+            "http_connections_closed_total",
+            "Connections closed by the service's limits (service/connections.py)",
+            ("reason",), registry=self.registry)
         self._children: dict[tuple, tuple] = {}
+
+    def connection_closed(self, reason: str) -> None:
+        """Count one connection closed by a limit: ``head_too_large``, ``head_timeout``,
+        ``body_timeout``."""
+        self.connections_closed.labels(reason).inc()
 
     def record(self, method: str, route: str, status: int, seconds: float) -> None:
         """Count one request and observe its duration (label children cached)."""

@@ -1,0 +1,212 @@
+"""Hostile traffic against a live `python -m service` on loopback: slow and oversized
+request heads, slow bodies, too many connections (see service/connections.py).
+
+Each test bounds its own count of sockets and its time: the deadlines are set short
+(head 2 s, body 3 s) so that the whole file sleeps for seconds, not minutes.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import threading
+import time
+
+import httpx
+import pytest
+
+from .conftest import running_service
+
+HEAD_TIMEOUT, BODY_TIMEOUT = 2.0, 3.0
+MAX_CONNECTIONS = 40
+
+
+@pytest.fixture(scope="module")
+def server():
+    with running_service(head_timeout_seconds=HEAD_TIMEOUT, body_timeout_seconds=BODY_TIMEOUT,
+                         max_connections=MAX_CONNECTIONS) as url:
+        yield url
+
+
+def _port(url: str) -> int:
+    return int(url.rsplit(":", 1)[1])
+
+
+def _connect(url: str) -> socket.socket:
+    sock = socket.create_connection(("127.0.0.1", _port(url)), timeout=30)
+    return sock
+
+
+def _read_all(sock: socket.socket) -> bytes:
+    chunks = []
+    while True:
+        try:
+            chunk = sock.recv(65536)
+        except (ConnectionResetError, TimeoutError):
+            break
+        if not chunk:
+            break
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+def _status_and_body(raw: bytes) -> tuple[int, dict, bytes]:
+    head, _, body = raw.partition(b"\r\n\r\n")
+    lines = head.decode().split("\r\n")
+    headers = dict(line.lower().split(": ", 1) for line in lines[1:])
+    return int(lines[0].split()[1]), headers, body
+
+
+def healthz_seconds(url: str) -> float:
+    start = time.perf_counter()
+    assert httpx.get(url + "/healthz", timeout=10).status_code == 200
+    return time.perf_counter() - start
+
+
+def test_an_oversized_head_gets_a_431_after_reading_little_of_it(server):
+    """Before: a 100 MB header was read to its end (11.8 s, +190 MB)."""
+    sock = _connect(server)
+    sent, block = 0, b"a" * 65536
+    sock.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: ")
+    try:
+        while sent < 100 * 2**20:
+            sock.sendall(block)
+            sent += len(block)
+    except (BrokenPipeError, ConnectionResetError):
+        pass
+    raw = _read_all(sock)
+    sock.close()
+    # the server stops after the cap (64 KiB) plus what the socket buffers hold
+    assert sent < 16 * 2**20, sent
+    status, headers, body = _status_and_body(raw)
+    assert status == 431 and headers["content-type"] == "application/problem+json"
+    assert json.loads(body)["status"] == 431
+    assert healthz_seconds(server) < 0.5
+
+
+def test_three_oversized_heads_at_once_do_not_stall_the_probe(server):
+    """Before: three 100 MB headers at once stalled /healthz for 7.9 s."""
+    def flood():
+        sock = _connect(server)
+        sock.sendall(b"GET / HTTP/1.1\r\nX: ")
+        try:
+            for _ in range(1600):         # 100 MB, if the server kept reading
+                sock.sendall(b"a" * 65536)
+        except (BrokenPipeError, ConnectionResetError):
+            pass
+        sock.close()
+
+    threads = [threading.Thread(target=flood) for _ in range(3)]
+    for thread in threads:
+        thread.start()
+    worst = max(healthz_seconds(server) for _ in range(10))
+    for thread in threads:
+        thread.join(timeout=30)
+    assert not any(thread.is_alive() for thread in threads)
+    assert worst < 0.5, worst
+
+
+def _trickle(url: str, first: bytes, byte: bytes, period: float, limit: float):
+    """Send ``first``, then ``byte`` every ``period`` s; (seconds until the server
+    closed the connection, what it answered)."""
+    sock = _connect(url)
+    sock.settimeout(period)
+    start = time.monotonic()
+    sock.sendall(first)
+    answer = b""
+    while time.monotonic() - start < limit:
+        try:
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            answer += chunk
+        except TimeoutError:
+            try:
+                sock.sendall(byte)
+            except (BrokenPipeError, ConnectionResetError):
+                break
+        except ConnectionResetError:
+            break
+    sock.close()
+    return time.monotonic() - start, answer
+
+
+def test_heads_sent_a_byte_at_a_time_are_closed_at_the_deadline(server):
+    """Before: 500 sockets sending headers a byte every few seconds stayed open past
+    130 s. Here 20 of them, a byte every 0.5 s, against a 2 s deadline."""
+    results = [None] * 20
+
+    def one(i):
+        results[i] = _trickle(server, b"GET /healthz HTTP/1.1\r\n", b"X", 0.5, limit=20)
+
+    threads = [threading.Thread(target=one, args=(i,)) for i in range(20)]
+    for thread in threads:
+        thread.start()
+    assert healthz_seconds(server) < 0.5           # the probe is answered meanwhile
+    for thread in threads:
+        thread.join(timeout=30)
+    for seconds, answer in results:
+        assert HEAD_TIMEOUT - 0.1 < seconds < HEAD_TIMEOUT + 2, seconds
+        assert answer.startswith(b"HTTP/1.1 408 "), answer[:100]
+
+
+def test_a_connection_that_never_sends_is_closed_at_the_head_deadline(server):
+    seconds, answer = _trickle(server, b"", b"", 30, limit=20)
+    assert HEAD_TIMEOUT - 0.1 < seconds < HEAD_TIMEOUT + 2
+    assert answer.startswith(b"HTTP/1.1 408 ")
+
+
+def test_bodies_sent_at_ten_bytes_a_second_are_closed_at_the_deadline(server):
+    """Before: bodies at 10 B/s stayed open past 130 s."""
+    results = [None] * 10
+    head = (b"POST /v1/steady-state HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            b"Content-Length: 5000\r\n\r\n{")
+
+    def one(i):
+        results[i] = _trickle(server, head, b" ", 0.1, limit=20)
+
+    threads = [threading.Thread(target=one, args=(i,)) for i in range(10)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=30)
+    for seconds, answer in results:
+        assert BODY_TIMEOUT - 0.1 < seconds < BODY_TIMEOUT + 2, seconds
+        assert answer.startswith(b"HTTP/1.1 408 "), answer[:100]
+    metrics = httpx.get(server + "/metrics").text
+    # the application saw a client disconnect, not an error of its own
+    assert 'status="500"' not in metrics
+    assert 'route="/v1/steady-state",status="499"} 10.0' in metrics
+    assert 'http_connections_closed_total{reason="body_timeout"} 10.0' in metrics
+    assert 'http_connections_closed_total{reason="head_timeout"}' in metrics
+
+
+def test_over_the_connection_cap_a_request_gets_a_clear_503(server):
+    idle = [_connect(server) for _ in range(MAX_CONNECTIONS)]
+    try:
+        time.sleep(0.2)
+        response = httpx.get(server + "/healthz", timeout=10)
+        assert response.status_code == 503
+        assert response.headers["content-type"] == "application/problem+json"
+        assert response.headers["retry-after"] == "1"
+        assert response.headers["connection"] == "close"
+        assert "connections" in response.json()["detail"]
+    finally:
+        for sock in idle:
+            sock.close()
+    time.sleep(0.2)
+    assert httpx.get(server + "/healthz", timeout=10).status_code == 200
+
+
+def test_aborted_uploads_are_counted_as_client_closed_not_500(server):
+    """Before: 1 000 aborted uploads gave 999 status="500" and two tracebacks each."""
+    head = (b"POST /v1/sweeps HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            b"Content-Length: 100000\r\n\r\n" + b"{" + b" " * 5000)
+    for _ in range(50):
+        sock = _connect(server)
+        sock.sendall(head)
+        sock.close()
+    time.sleep(0.5)
+    metrics = httpx.get(server + "/metrics").text
+    assert 'route="/v1/sweeps",status="499"} 50.0' in metrics
+    assert 'status="500"' not in metrics
