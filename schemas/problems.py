@@ -28,4 +28,7 @@ class Problem(BaseModel):
     detail: str = Field(description="Explanation of this occurrence")
     instance: str | None = Field(None, description="Request path")
     errors: list[ErrorItem] | None = Field(
-        None, description="Validation errors, for 422 responses")
+        None, description="Validation errors, for 422 responses: the first 100 at most")
+    error_count: int | None = Field(
+        None, description="How many validation errors were found (a lower bound when the "
+                          "detail says 'at least')")

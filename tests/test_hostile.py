@@ -15,17 +15,44 @@ import time
 import httpx
 import pytest
 
-from .conftest import running_service
+from .conftest import free_port, start_service, wait_until_up
 
 HEAD_TIMEOUT, BODY_TIMEOUT = 2.0, 3.0
 MAX_CONNECTIONS = 40
 
 
+#: Bodies up to 12 MiB here, so that 1 M distinct keys fit in one.
+MAX_BODY = 12 * 2**20
+
+
 @pytest.fixture(scope="module")
-def server():
-    with running_service(head_timeout_seconds=HEAD_TIMEOUT, body_timeout_seconds=BODY_TIMEOUT,
-                         max_connections=MAX_CONNECTIONS) as url:
-        yield url
+def service():
+    """(base URL, gunicorn's process) of a live service with short deadlines."""
+    port = free_port()
+    process = start_service(port, head_timeout_seconds=HEAD_TIMEOUT,
+                            body_timeout_seconds=BODY_TIMEOUT, max_connections=MAX_CONNECTIONS,
+                            max_body_bytes=MAX_BODY)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        wait_until_up(url, process)
+        yield url, process
+    finally:
+        process.terminate()
+        process.wait(timeout=30)
+
+
+@pytest.fixture(scope="module")
+def server(service):
+    return service[0]
+
+
+def worker_memory(process) -> dict[str, int]:
+    """VmRSS and VmHWM (peak) of the one worker of gunicorn's ``process`` [kB]."""
+    with open(f"/proc/{process.pid}/task/{process.pid}/children") as f:
+        (pid,) = f.read().split()
+    with open(f"/proc/{pid}/status") as f:
+        return {k: int(v.split()[0]) for k, v in (line.split(":", 1) for line in f)
+                if k in ("VmRSS", "VmHWM")}
 
 
 def _port(url: str) -> int:
@@ -210,3 +237,66 @@ def test_aborted_uploads_are_counted_as_client_closed_not_500(server):
     metrics = httpx.get(server + "/metrics").text
     assert 'route="/v1/sweeps",status="499"} 50.0' in metrics
     assert 'status="500"' not in metrics
+
+
+class Probe:
+    """/healthz polled every 20 ms in a thread while something else runs; the worst
+    latency seen [s]."""
+
+    def __init__(self, url: str) -> None:
+        self.url, self.worst, self.stop = url, 0.0, threading.Event()
+        self.thread = threading.Thread(target=self.run)
+
+    def run(self) -> None:
+        with httpx.Client(timeout=30) as client:
+            while not self.stop.is_set():
+                start = time.perf_counter()
+                client.get(self.url + "/healthz")
+                self.worst = max(self.worst, time.perf_counter() - start)
+                time.sleep(0.02)
+
+    def __enter__(self):
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop.set()
+        self.thread.join(timeout=30)
+
+
+def _numbers(count: int) -> bytes:
+    return b",".join([b"0"] * count)
+
+
+#: (route, body) of issue 16's three bodies. Before (main, one worker): 40 s and 5.1 GB;
+#: 9.6 s, 1.7 GB with /healthz stalled 9.3 s; 5 s, 1.4 GB.
+BAD_BODIES = {
+    "4 M zeros as items (8 MB)": ("/v1/steady-state/batch",
+                                  b'{"items":[' + _numbers(4 * 2**20 - 8) + b"]}"),
+    "1 M unknown keys": ("/v1/steady-state",
+                         b"{" + b",".join(b'"k%d":0' % i for i in range(10**6)) + b"}"),
+    "[0] * 1 M (2 MB)": ("/v1/steady-state/batch", b"[" + _numbers(10**6) + b"]"),
+}
+
+
+@pytest.mark.parametrize("name", BAD_BODIES)
+def test_a_body_with_millions_of_errors_is_a_quick_bounded_422(service, name):
+    url, process = service
+    route, body = BAD_BODIES[name]
+    assert len(body) <= MAX_BODY
+    before = worker_memory(process)
+    with Probe(url) as probe:
+        start = time.perf_counter()
+        response = httpx.post(url + route, content=body,
+                              headers={"Content-Type": "application/json"}, timeout=60)
+        seconds = time.perf_counter() - start
+    after = worker_memory(process)
+    problem = response.json()
+    assert response.status_code == 422, problem
+    assert 1 <= len(problem["errors"]) <= 100 and problem["error_count"] >= len(problem["errors"])
+    assert seconds < 3.0, seconds
+    assert probe.worst < 1.0, probe.worst
+    # the peak grows by at most a few copies of the body: its bytes, their parse into
+    # Python objects (8 B per list slot, ~100 B per key) and the problem; never GBs
+    growth_mb = (after["VmHWM"] - before["VmRSS"]) / 1024
+    assert growth_mb < 400, (growth_mb, before, after)

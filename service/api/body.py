@@ -1,20 +1,54 @@
-"""Reading a JSON request body straight from bytes into a Pydantic model."""
+"""Reading a JSON request body straight from bytes into a Pydantic model, with the
+work of a bad body bounded.
+
+Pydantic reports every error of a body: ``{"items": [0, 0, ...]}`` of 8 MB holds
+4 M of them, which take seconds and gigabytes to build. :func:`validate_json`
+decides how many errors to look for while it parses, before validating the whole:
+
+1. the body is parsed (orjson) and a structural pre-check runs on the values: an
+   object with more than :data:`MAX_KEYS` keys is refused at once (no object of the
+   API has more than a handful of fields; each key of such an object would be an
+   error of its own);
+2. a pruned copy, each array cut to its first :data:`KEEP` elements, is validated:
+   most bad bodies show their errors there, located as in the whole body;
+3. if the pruned copy is valid, the elements cut away are validated window by
+   window (windows doubling in length), each array in the frame of the pruned body,
+   until :data:`MAX_ERRORS` errors are found or the arrays are exhausted;
+4. only a body whose every array element is valid is validated whole.
+
+At most :data:`MAX_ERRORS` errors are reported, with the count found; when the
+search stopped early the count is a lower bound and the problem says so. The
+bound does not depend on :func:`read_json`: :func:`validate_json` takes raw bytes
+and a model, and :mod:`service.api.problems` caps the errors it renders.
+"""
 
 from __future__ import annotations
 
+import json
 from typing import TypeVar
 
+import orjson
+from anyio import to_thread
 from fastapi import Request
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
 from schemas.columns import UNION_TAGS
 
-from .problems import ProblemError
+from .problems import MAX_ERRORS, ProblemError, invalid
 
-__all__ = ["read_json"]
+__all__ = ["read_json", "validate_json", "MAX_KEYS", "KEEP", "SMALL_BODY"]
 
 M = TypeVar("M", bound=BaseModel)
+
+#: Most keys of one JSON object; no request model comes near (a test checks).
+MAX_KEYS = 64
+#: Elements of each array kept in the pruned copy (and the first window's length).
+KEEP = 100
+#: Bodies up to this size are validated directly: they hold few errors at most [B].
+SMALL_BODY = 16 * 1024
+#: Bodies over this size are validated off the event loop [B].
+THREAD_BODY = 256 * 1024
 
 
 def _is_json(headers: list[tuple[bytes, bytes]]) -> bool:
@@ -27,8 +61,131 @@ def _is_json(headers: list[tuple[bytes, bytes]]) -> bool:
     return False
 
 
+class _Found(Exception):
+    """Errors found: at most MAX_ERRORS of them, with their count."""
+
+    def __init__(self, errors: list[dict], count: int, complete: bool) -> None:
+        self.errors, self.count, self.complete = errors, count, complete
+
+
+def _errors(exc: ValidationError, remap=None) -> list[dict]:
+    """The first MAX_ERRORS errors of ``exc``, located from "body"."""
+    errors = exc.errors(include_url=False, include_input=False, include_context=False)
+    out = []
+    for error in errors[:MAX_ERRORS]:
+        loc = [p for p in error["loc"] if p not in UNION_TAGS]
+        error["loc"] = ("body", *(remap(loc) if remap else loc))
+        out.append(error)
+    return out
+
+
+def _prune(node, path: tuple, cut: list):
+    """``node`` with every array cut to its first KEEP elements; the arrays cut, as
+    (path, array), in ``cut``. Refuses an object with more than MAX_KEYS keys."""
+    if isinstance(node, dict):
+        if len(node) > MAX_KEYS:
+            raise invalid(path, f"an object with {len(node)} keys; no object of this API "
+                                f"has more than {MAX_KEYS}", type="too_many_keys")
+        return {key: _prune(value, (*path, key), cut) for key, value in node.items()}
+    if isinstance(node, list):
+        if len(node) > KEEP:
+            cut.append((path, node))
+            node = node[:KEEP]
+        return [_prune(item, (*path, i), cut) for i, item in enumerate(node)]
+    return node
+
+
+def _replace(tree, path: tuple, value):
+    """A copy of ``tree`` with the node at ``path`` replaced (containers on the way
+    copied shallowly)."""
+    if not path:
+        return value
+    head, rest = path[0], path[1:]
+    copy = dict(tree) if isinstance(tree, dict) else list(tree)
+    copy[head] = _replace(tree[head], rest, value)
+    return copy
+
+
+def _check(model: type[M], doc, dumps, remap=None) -> M:
+    try:
+        return model.model_validate_json(dumps(doc))
+    except ValidationError as exc:
+        raise _Found(_errors(exc, remap), exc.error_count(), True) from None
+
+
+def _windows(model: type[M], pruned, path: tuple, array: list, dumps) -> None:
+    """Validate ``array[KEEP:]`` in the frame of ``pruned``, window by window; raise
+    :class:`_Found` at the first window with errors (a lower bound on the count if
+    elements remain after it)."""
+    start, width, depth = KEEP, KEEP, len(path)
+    while start < len(array):
+        window = array[start:start + width]
+        offset = start
+
+        def remap(loc, offset=offset):
+            if tuple(loc[:depth]) == path and len(loc) > depth and isinstance(loc[depth], int):
+                return [*loc[:depth], loc[depth] + offset, *loc[depth + 1:]]
+            return loc
+
+        try:
+            _check(model, _replace(pruned, path, window), dumps, remap)
+        except _Found as found:
+            found.complete = start + width >= len(array)
+            raise
+        start += width
+        width *= 2
+
+
+def _parse(raw: bytes):
+    """The parsed body and a matching serialiser; None if orjson and the standard
+    library both refuse it (then pydantic reports the malformed JSON)."""
+    try:
+        return orjson.loads(raw), orjson.dumps
+    except orjson.JSONDecodeError:
+        pass
+    try:   # integers past 64 bits, which orjson refuses but the models may see
+        return json.loads(raw), lambda doc: json.dumps(doc).encode()
+    except (ValueError, RecursionError):
+        return None
+
+
+def validate_json(raw: bytes, model: type[M]) -> M:
+    """Validate ``raw`` JSON as ``model``, the work on a bad body bounded.
+
+    Raises a :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise)
+    holding at most MAX_ERRORS errors, with ``error_count`` and ``complete`` set on it.
+    """
+    try:
+        if len(raw) <= SMALL_BODY:
+            return _check(model, raw, lambda doc: doc)
+        parsed = _parse(raw)
+        if parsed is None:
+            return _check(model, raw, lambda doc: doc)
+        doc, dumps = parsed
+        cut: list = []
+        try:
+            pruned = _prune(doc, (), cut)
+        except RecursionError:     # nesting past Python's limit: no model goes so deep
+            return _check(model, raw, lambda doc: doc)
+        try:
+            result = _check(model, pruned, dumps)
+        except _Found as found:
+            found.complete = not cut
+            raise
+        if not cut:
+            return result
+        for path, array in cut:
+            _windows(model, pruned, path, array, dumps)
+        return _check(model, raw, lambda doc: doc)
+    except _Found as found:
+        error = RequestValidationError(found.errors)
+        error.error_count, error.complete = found.count, found.complete
+        raise error from None
+
+
 async def read_json(request: Request, model: type[M]) -> M:
-    """Validate the body of ``request`` as ``model``.
+    """Validate the body of ``request`` as ``model`` (see :func:`validate_json`; a large
+    body is validated off the event loop).
 
     Raises a 415 problem for a non-JSON content type and a
     :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise).
@@ -36,10 +193,6 @@ async def read_json(request: Request, model: type[M]) -> M:
     if not _is_json(request.scope["headers"]):
         raise ProblemError(415, "the body must be JSON, sent as 'Content-Type: application/json'")
     raw = await request.body()
-    try:
-        return model.model_validate_json(raw)
-    except ValidationError as exc:
-        errors = exc.errors(include_url=False, include_input=False, include_context=False)
-        for error in errors:
-            error["loc"] = ("body", *(p for p in error["loc"] if p not in UNION_TAGS))
-        raise RequestValidationError(errors) from None
+    if len(raw) > THREAD_BODY:
+        return await to_thread.run_sync(validate_json, raw, model)
+    return validate_json(raw, model)

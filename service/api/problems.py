@@ -22,9 +22,12 @@ from service.model import ModelInputError
 
 from .openapi import PROBLEM_MEDIA_TYPE
 
-__all__ = ["CLIENT_CLOSED", "ProblemError", "too_large", "problem_response", "install", "invalid", "model_error"]
+__all__ = ["CLIENT_CLOSED", "MAX_ERRORS", "ProblemError", "too_large", "problem_response", "install", "invalid", "model_error"]
 
 log = logging.getLogger("service.errors")
+
+#: Most validation errors one problem reports (``error_count`` tells how many there are).
+MAX_ERRORS = 100
 
 def too_large(limit: int | None) -> str:
     """Detail of a 413 for a body over ``limit`` bytes."""
@@ -44,7 +47,7 @@ class ProblemError(Exception):
 
 
 def problem_response(status: int, detail: str, *, instance: str | None = None,
-                     errors: list[dict] | None = None,
+                     errors: list[dict] | None = None, error_count: int | None = None,
                      headers: dict[str, str] | None = None) -> Response:
     body: dict[str, Any] = {"type": "about:blank", "title": HTTPStatus(status).phrase,
                             "status": status, "detail": detail}
@@ -52,6 +55,7 @@ def problem_response(status: int, detail: str, *, instance: str | None = None,
         body["instance"] = instance
     if errors is not None:
         body["errors"] = errors
+        body["error_count"] = len(errors) if error_count is None else error_count
     return Response(orjson.dumps(body), status_code=status, media_type=PROBLEM_MEDIA_TYPE,
                     headers=headers)
 
@@ -60,10 +64,12 @@ def _loc(loc: Iterable) -> list:
     return [part if isinstance(part, int) else str(part) for part in loc]
 
 
-def _summary(errors: list[dict]) -> str:
+def _summary(errors: list[dict], count: int | None = None, complete: bool = True) -> str:
     first = errors[0]
     where = ".".join(str(p) for p in first["loc"][1:]) or first["loc"][0]
-    more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+    count = len(errors) if count is None else count
+    more = "" if count <= 1 else (f" (and {count - 1} more)" if complete
+                                  else f" (and at least {count - 1} more)")
     return f"{where}: {first['msg']}{more}"
 
 
@@ -85,10 +91,13 @@ async def _on_validation(request: Request, exc: RequestValidationError) -> Respo
     if malformed:
         return problem_response(400, f"the body is not valid JSON: {malformed[0]['msg']}",
                                 instance=request.url.path)
+    # FastAPI's own body validation hands over every error; render MAX_ERRORS of them
+    count = getattr(exc, "error_count", len(raw))
+    complete = getattr(exc, "complete", True)
     errors = [{"loc": _loc(e.get("loc", ())), "msg": str(e.get("msg", "")),
-               "type": str(e.get("type", ""))} for e in raw]
-    return problem_response(422, _summary(errors) if errors else "invalid input",
-                            instance=request.url.path, errors=errors)
+               "type": str(e.get("type", ""))} for e in raw[:MAX_ERRORS]]
+    return problem_response(422, _summary(errors, count, complete) if errors else "invalid input",
+                            instance=request.url.path, errors=errors, error_count=count)
 
 
 async def _on_problem(request: Request, exc: ProblemError) -> Response:
