@@ -10,6 +10,7 @@ from fastapi.middleware.cors import CORSMiddleware
 
 from service import __version__
 from service.api import dynamics, operations, paper, presets, problems, steady_state, sweeps
+from service.api.admission import Admission, release_after_response
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.telemetry import Metrics, Telemetry
@@ -120,12 +121,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.ready = False
     app.state.draining = False
     app.state.metrics = Metrics()
+    app.state.admission = Admission(settings.points_in_flight, settings.admission_wait_seconds,
+                                    registry=app.state.metrics.registry)
     problems.install(app)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
                            allow_methods=["GET", "POST"], allow_headers=["*"],
                            expose_headers=["X-Request-ID"])
-    inner = app.guarded
+    inner = release_after_response(app.guarded)
     if settings.api_key is not None:
         inner = ApiKey(inner, settings.api_key.get_secret_value())
     app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log)

@@ -42,6 +42,15 @@ class Settings(BaseSettings):
     worker_timeout_seconds: int = Field(
         60, ge=2, description="A worker whose event loop is blocked this long is killed "
                               "and replaced [s]")
+    points_in_flight: int = Field(
+        2_000_000, ge=1, description="Points (grid points, rows, items, samples) computed "
+                                     "at once in one worker; see README, 'Sizing the budget'")
+    admission_wait_seconds: float = Field(
+        10.0, ge=0, description="How long a request waits for the points budget before a "
+                                "503 with Retry-After [s]")
+    write_timeout_seconds: float = Field(
+        30.0, gt=0, description="Time a client may take to accept each block of a streamed "
+                                "answer before the answer is cut short [s]")
     max_connections: int = Field(
         1000, ge=1, description="Open connections per worker; a request on a connection "
                                 "over the cap gets a 503")

@@ -20,6 +20,7 @@ from service.model.dynamics import (
 from service.model.inputs import dynamics_inputs
 from service.model.paper import PRESETS
 
+from .admission import admit
 from .body import read_json
 from .media import PNG, SVG, accepts, json_response
 from .openapi import json_body, operation_id, problems, returns
@@ -91,4 +92,6 @@ async def time_response_route(request: Request) -> Response:
     body = await read_json(request, ResponseRequest)
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
     limit = request.app.state.settings.response_max_samples
-    return await to_thread.run_sync(_response, body, limit, image)
+    samples = sample_count(body.simulation.duration, body.simulation.time_step, limit)
+    async with admit(request, samples):
+        return await to_thread.run_sync(_response, body, limit, image)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import asyncio
 import io
+import logging
 from collections.abc import Iterator
 
 import orjson
@@ -11,8 +13,10 @@ from starlette.responses import Response, StreamingResponse
 
 from service.lazy import numpy as np
 
-__all__ = ["accepts", "json_response", "csv_blocks", "csv_bytes", "npz_bytes", "columns_response",
+__all__ = ["accepts", "json_response", "json_blocks", "TimedStreamingResponse", "csv_blocks", "csv_bytes", "npz_bytes", "columns_response",
            "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PNG", "SVG", "JSON"]
+
+log = logging.getLogger("service.media")
 
 JSON = "application/json"
 CSV = "text/csv"
@@ -56,6 +60,58 @@ def _csv_rows(table: np.ndarray) -> bytes:
     return rows
 
 
+#: Numbers written per block of a streamed JSON array.
+JSON_BLOCK_VALUES = 65_536
+
+
+def json_blocks(size: int, columns: dict[str, np.ndarray]) -> Iterator[bytes]:
+    """``{"size", "columns"}`` as JSON, block by block: the same bytes as
+    :func:`json_response` writes at once, never more than JSON_BLOCK_VALUES numbers
+    of text at a time (NaN as null)."""
+    yield b'{"size":' + orjson.dumps(size) + b',"columns":{'
+    for index, (name, values) in enumerate(columns.items()):
+        array = np.ascontiguousarray(values)
+        yield (b"," if index else b"") + orjson.dumps(name) + b":["
+        for start in range(0, array.size, JSON_BLOCK_VALUES):
+            text = orjson.dumps(array[start:start + JSON_BLOCK_VALUES],
+                                option=orjson.OPT_SERIALIZE_NUMPY)
+            yield (b"," if start else b"") + text[1:-1]
+        yield b"]"
+    yield b"}}"
+
+
+#: Scope key set when a streamed answer was cut short by the write timeout.
+WRITE_TIMED_OUT = "attitude.write_timed_out"
+
+
+class _WriteTimeout(Exception):
+    pass
+
+
+class TimedStreamingResponse(StreamingResponse):
+    """A streamed answer whose every write must be taken by the client within the
+    app's ``write_timeout_seconds``; past it the answer is cut short and the
+    connection closed, so that a client that does not read cannot pin memory."""
+
+    async def __call__(self, scope, receive, send) -> None:
+        app = scope.get("app")
+        timeout = app.state.settings.write_timeout_seconds if app is not None else None
+
+        async def timed_send(message) -> None:
+            try:
+                await asyncio.wait_for(send(message), timeout)
+            except asyncio.TimeoutError:
+                scope[WRITE_TIMED_OUT] = True
+                log.warning("write timeout: the client took no data for %s s on %s",
+                            timeout, scope.get("path"))
+                raise _WriteTimeout from None
+
+        try:
+            await super().__call__(scope, receive, timed_send)
+        except* _WriteTimeout:
+            pass     # uvicorn closes a connection whose answer was left incomplete
+
+
 def csv_blocks(columns: dict[str, np.ndarray]) -> Iterator[bytes]:
     """Columns as CSV, block by block: the header row, then up to CSV_BLOCK_ROWS rows
     at a time. Shortest round-trip floats, empty where NaN."""
@@ -93,8 +149,11 @@ def column_media_type(request: Request) -> str:
 
 def columns_response(size: int, columns: dict[str, np.ndarray], media_type: str) -> Response:
     """``{"size", "columns"}`` as JSON, or the columns as CSV or NPZ."""
-    if media_type == CSV:     # streamed: a big grid's CSV is never whole in memory
-        return StreamingResponse(csv_blocks(columns), media_type=CSV)
+    # CSV and large JSON are streamed: a big grid's text is never whole in memory
+    if media_type == CSV:
+        return TimedStreamingResponse(csv_blocks(columns), media_type=CSV)
     if media_type == NPZ:
         return Response(npz_bytes(columns), media_type=NPZ)
+    if size > JSON_BLOCK_VALUES:
+        return TimedStreamingResponse(json_blocks(size, columns), media_type=JSON)
     return json_response({"size": size, "columns": columns})

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -12,6 +13,7 @@ from service.lazy import numpy as np
 from service.model import ModelInputError, steady_state, steady_state_inputs
 from service.model.paper import PRESETS
 
+from .admission import admit
 from .body import read_json
 from .columns import array_leaves, evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
@@ -64,13 +66,14 @@ async def steady_state_batch(request: Request) -> Response:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
     if not body.items:
         return json_response({"results": []})
-    inputs = _batch_inputs(body.model_dump(exclude_none=True)["items"])
-    try:
-        result = steady_state(**inputs)
-    except ModelInputError as exc:
-        raise model_error(exc, prefix=("items", exc.index or 0)) from None
-    return Response(steady_state_responses_json(inputs, result, len(body.items)),
-                    media_type="application/json")
+    async with admit(request, len(body.items)):
+        inputs = _batch_inputs(body.model_dump(exclude_none=True)["items"])
+        try:
+            result = steady_state(**inputs)
+        except ModelInputError as exc:
+            raise model_error(exc, prefix=("items", exc.index or 0)) from None
+        return Response(steady_state_responses_json(inputs, result, len(body.items)),
+                        media_type="application/json")
 
 
 def _rows(columns: dict[str, np.ndarray], limit: int) -> int:
@@ -84,6 +87,17 @@ def _rows(columns: dict[str, np.ndarray], limit: int) -> int:
     if size > limit:
         raise ProblemError(413, f"a column request holds at most {limit} rows; got {size}")
     return size
+
+
+def _columns_plan(body: ColumnsRequest, limit: int) -> tuple[dict, dict, int]:
+    data = body.model_dump()
+    columns = array_leaves(data)
+    return data, columns, _rows(columns, limit)
+
+
+def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
+    inputs, result = evaluate_located(data, columns, (), "row")
+    return columns_response(size, output_columns(inputs, result, size=size), media_type)
 
 
 @router.post(
@@ -102,9 +116,8 @@ async def steady_state_columns(request: Request) -> Response:
     (suspension type, derivative or instant centre, distribution form).
     """
     body = await read_json(request, ColumnsRequest)
-    data = body.model_dump()
-    columns = array_leaves(data)
-    size = _rows(columns, request.app.state.settings.sweep_max_points)
-    inputs, result = evaluate_located(data, columns, (), "row")
-    return columns_response(size, output_columns(inputs, result, size=size),
-                            column_media_type(request))
+    limit = request.app.state.settings.sweep_max_points
+    data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
+    async with admit(request, size):
+        return await to_thread.run_sync(_columns_answer, data, columns, size,
+                                        column_media_type(request))

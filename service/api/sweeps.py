@@ -17,6 +17,7 @@ from service.lazy import numpy as np
 from service.model.paper import PRESETS
 from service.model.sweep import axis_values, first_out_of_bounds, grid
 
+from .admission import admit
 from .body import read_json
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
@@ -31,6 +32,8 @@ router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"],
 THREAD_THRESHOLD = 20_000
 #: The most points one plot draws (more is unreadable, and slow to draw).
 PLOT_MAX_POINTS = 20_000
+#: The most curves one plot draws (drawing time grows with their square).
+PLOT_MAX_SERIES = 100
 
 _EXAMPLE = {
     "paper-grid": {
@@ -145,8 +148,9 @@ async def sweep(request: Request) -> Response:
     """
     body = await read_json(request, SweepRequest)
     limit = request.app.state.settings.sweep_max_points
-    return await _run(_sweep_response, body, limit, column_media_type(request),
-                      size=_grid_size(body))
+    async with admit(request, min(_grid_size(body), limit)):
+        return await _run(_sweep_response, body, limit, column_media_type(request),
+                          size=_grid_size(body))
 
 
 def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
@@ -161,6 +165,10 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
     if request.y not in OUTPUTS:
         raise invalid(["y"], f"'{request.y}' is not an output; outputs are "
                               f"{', '.join(OUTPUTS)}")
+    series = [_axis_length(a) for a in request.axes if a.parameter == request.series]
+    if series and series[0] > PLOT_MAX_SERIES:
+        raise invalid(["series"], f"a plot draws at most {PLOT_MAX_SERIES} curves; this one "
+                                   f"has {series[0]}")
     if _grid_size(request) > PLOT_MAX_POINTS:
         raise invalid(["axes"], f"a plot draws at most {PLOT_MAX_POINTS} points; this one has "
                                  f"{_grid_size(request)}")
@@ -188,4 +196,5 @@ async def sweep_plot(request: Request) -> Response:
     """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
     body = await read_json(request, SweepPlotRequest)
     limit = request.app.state.settings.sweep_max_points
-    return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))
+    async with admit(request, min(_grid_size(body), PLOT_MAX_POINTS)):
+        return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))

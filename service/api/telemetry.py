@@ -16,6 +16,8 @@ import time
 
 from prometheus_client import CollectorRegistry, Counter, Histogram
 
+from service.api.media import WRITE_TIMED_OUT
+from service.api.problems import CLIENT_CLOSED
 from service.logs import ACCESS_LOGGER
 
 __all__ = ["Telemetry", "Metrics"]
@@ -95,6 +97,8 @@ class Telemetry:
             await self.app(scope, receive, send_with_id)
         finally:
             duration = time.perf_counter() - start
+            if scope.get(WRITE_TIMED_OUT):
+                status = CLIENT_CLOSED        # the client stopped reading the answer
             route = scope.get("route")
             template = getattr(route, "path", None) or "unmatched"
             method = scope["method"]
