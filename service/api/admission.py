@@ -25,10 +25,13 @@ from prometheus_client import CollectorRegistry, Counter, Gauge
 
 from .problems import ProblemError
 
-__all__ = ["Admission", "admit", "release_after_response", "SMALL"]
+__all__ = ["Admission", "admit", "release_after_response", "SMALL", "ITEM_POINTS"]
 
 #: Requests of at most this many points never wait (a steady state, a small sweep).
 SMALL = 20_000
+#: Points one batch item counts for: measured, a batch item costs about 10 kB in
+#: flight (parsed model, dumped dict, its answer), a grid point about 200 B.
+ITEM_POINTS = 50
 #: Scope key: releases to run once the response has been sent (a streamed answer
 #: keeps its arrays until its last block is written).
 _DEFERRED = "attitude.admission_releases"

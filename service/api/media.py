@@ -109,7 +109,9 @@ class TimedStreamingResponse(StreamingResponse):
         try:
             await super().__call__(scope, receive, timed_send)
         except* _WriteTimeout:
-            pass     # uvicorn closes a connection whose answer was left incomplete
+            # uvicorn closes a connection whose answer was left incomplete; the blocks
+            # not written, and the arrays they come from, are let go at once
+            await self.body_iterator.aclose()
 
 
 def csv_blocks(columns: dict[str, np.ndarray]) -> Iterator[bytes]:

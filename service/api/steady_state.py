@@ -13,7 +13,7 @@ from service.lazy import numpy as np
 from service.model import ModelInputError, steady_state, steady_state_inputs
 from service.model.paper import PRESETS
 
-from .admission import admit
+from .admission import ITEM_POINTS, admit
 from .body import read_json
 from .columns import array_leaves, evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
@@ -66,7 +66,7 @@ async def steady_state_batch(request: Request) -> Response:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
     if not body.items:
         return json_response({"results": []})
-    async with admit(request, len(body.items)):
+    async with admit(request, len(body.items) * ITEM_POINTS):
         inputs = _batch_inputs(body.model_dump(exclude_none=True)["items"])
         try:
             result = steady_state(**inputs)
