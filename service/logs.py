@@ -1,8 +1,13 @@
-"""Structured logs: one JSON object per line on standard output."""
+"""Structured logs: one JSON object per line on standard output, written by a
+thread of their own: a request only queues its record (formatting and writing are
+off its critical path)."""
 
 from __future__ import annotations
 
+import atexit
 import logging
+import logging.handlers
+import queue
 import sys
 import time
 
@@ -29,13 +34,41 @@ class JsonFormatter(logging.Formatter):
         return orjson.dumps(entry, default=str).decode()
 
 
+class _Enqueue(logging.handlers.QueueHandler):
+    """Queues the record itself: the JSON formatter, in the writing thread, reads its
+    arguments, extra fields and exception."""
+
+    def prepare(self, record: logging.LogRecord) -> logging.LogRecord:
+        return record
+
+
+_listener: logging.handlers.QueueListener | None = None
+
+
+def _stop_listener() -> None:
+    global _listener
+    if _listener is not None:
+        _listener.stop()          # writes what is queued
+        _listener = None
+
+
 def configure_logging(level: str = "info") -> None:
-    """JSON lines on stdout for the service's and uvicorn's loggers, at ``level``."""
-    handler = logging.StreamHandler(sys.stdout)
-    handler.setFormatter(JsonFormatter())
+    """JSON lines on stdout for the service's and uvicorn's loggers, at ``level``,
+    written by a listener thread (stopped, queue flushed, at exit)."""
+    global _listener
+    _stop_listener()
+    output = logging.StreamHandler(sys.stdout)
+    output.setFormatter(JsonFormatter())
+    records: queue.SimpleQueue = queue.SimpleQueue()
+    _listener = logging.handlers.QueueListener(records, output)
+    _listener.start()
+    handler = _Enqueue(records)
     for name in ("", "uvicorn", "uvicorn.error"):
         logger = logging.getLogger(name)
         logger.handlers[:] = [handler]
         logger.propagate = name == ""
         logger.setLevel(level.upper())
     logging.getLogger("uvicorn.access").disabled = True  # the service logs each request
+
+
+atexit.register(_stop_listener)

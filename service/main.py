@@ -13,6 +13,7 @@ from service.api import dynamics, operations, paper, presets, problems, steady_s
 from service.api.admission import Admission, release_after_response
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
+from service.api.security import SecurityHeaders
 from service.api.telemetry import Metrics, Telemetry
 from service.connections import OVER_CAPACITY
 from service.lazy import numpy as np
@@ -131,7 +132,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     inner = release_after_response(app.guarded)
     if settings.api_key is not None:
         inner = ApiKey(inner, settings.api_key.get_secret_value())
-    app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log)
+    inner = SecurityHeaders(inner, private=settings.api_key is not None)
+    app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log,
+                         fixed=frozenset({app.openapi_url}),
+                         prefixes={operations.ASSETS_URL + "/": operations.ASSETS_URL + "/{path}"})
     app.openapi = lambda: app.openapi_schema or _cache(app)
     return app
 

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import base64
+import hashlib
+import re
 from pathlib import Path
 
 import fastapi_offline
@@ -22,12 +25,14 @@ ASSETS_URL = "/docs-assets"
 
 
 @router.get("/healthz", summary="Liveness probe")
+@router.head("/healthz", include_in_schema=False)
 async def healthz() -> JSONResponse:
     """200 while the process serves requests."""
     return JSONResponse({"status": "ok"})
 
 
 @router.get("/readyz", summary="Readiness probe")
+@router.head("/readyz", include_in_schema=False)
 async def readyz(request: Request) -> JSONResponse:
     """200 when ready; 503 while starting or draining after SIGTERM."""
     state = request.app.state
@@ -45,24 +50,45 @@ async def metrics(request: Request) -> Response:
                     media_type=CONTENT_TYPE_LATEST)
 
 
+_INLINE_SCRIPT = re.compile(rb"<script>(.*?)</script>", re.DOTALL)
+
+
+def with_csp(page: HTMLResponse) -> HTMLResponse:
+    """``page`` with a Content-Security-Policy: its scripts from this origin, or
+    inline with the exact hash of each inline script; nothing from elsewhere.
+
+    Swagger UI and ReDoc style elements inline and draw icons from data: URLs;
+    ReDoc runs its search in a worker made from a blob.
+    """
+    hashes = " ".join(
+        "'sha256-%s'" % base64.b64encode(hashlib.sha256(script).digest()).decode()
+        for script in _INLINE_SCRIPT.findall(page.body))
+    page.headers["Content-Security-Policy"] = (
+        f"default-src 'none'; script-src 'self' {hashes}; style-src 'self' 'unsafe-inline'; "
+        "img-src 'self' data:; font-src 'self'; connect-src 'self'; "
+        "worker-src 'self' blob:; frame-ancestors 'none'; base-uri 'none'; "
+        "form-action 'none'")
+    return page
+
+
 @router.get("/docs", include_in_schema=False)
 async def swagger_ui(request: Request) -> HTMLResponse:
     root = request.scope.get("root_path", "")
-    return get_swagger_ui_html(openapi_url=f"{root}/openapi.json",
+    return with_csp(get_swagger_ui_html(openapi_url=f"{root}/openapi.json",
                                title=f"{request.app.title} - Swagger UI",
                                swagger_js_url=f"{root}{ASSETS_URL}/swagger-ui-bundle.js",
                                swagger_css_url=f"{root}{ASSETS_URL}/swagger-ui.css",
-                               swagger_favicon_url=f"{root}{ASSETS_URL}/favicon.png")
+                               swagger_favicon_url=f"{root}{ASSETS_URL}/favicon.png"))
 
 
 @router.get("/redoc", include_in_schema=False)
 async def redoc(request: Request) -> HTMLResponse:
     root = request.scope.get("root_path", "")
-    return get_redoc_html(openapi_url=f"{root}/openapi.json",
+    return with_csp(get_redoc_html(openapi_url=f"{root}/openapi.json",
                           title=f"{request.app.title} - ReDoc",
                           redoc_js_url=f"{root}{ASSETS_URL}/redoc.standalone.js",
                           redoc_favicon_url=f"{root}{ASSETS_URL}/favicon.png",
-                          with_google_fonts=False)
+                          with_google_fonts=False))
 
 
 #: The docs' static files, mounted after every API route.

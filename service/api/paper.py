@@ -49,11 +49,11 @@ def _figure(number: int, fmt: str) -> bytes:
 async def paper_figure(request: Request) -> Response:
     """SVG, or PNG with ``Accept: image/png``."""
     text = request.path_params["number"]
-    try:
-        number = int(text)
-    except ValueError:
+    # ASCII digits only: int() would also take " 5", "1_0" and other scripts' digits
+    if not (text.isascii() and text.isdigit() and len(text) <= 6):
         raise invalid(["number"], f"'{text}' is not an integer", type="int_parsing",
-                      where="path") from None
+                      where="path")
+    number = int(text)
     if not FIRST <= number <= LAST:
         raise ProblemError(404, f"the paper has Figures {FIRST} to {LAST}; no Figure {number}")
     fmt = "png" if accepts(request, PNG) else "svg"

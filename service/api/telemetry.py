@@ -5,7 +5,8 @@
 - Prometheus metrics: ``http_requests_total{method, route, status}`` and
   ``http_request_duration_seconds{method, route}``, labelled by route template
   (``/v1/presets/{preset_id}``), never by raw path, so that label sets stay few.
-- One JSON access-log line per request: method, route, path, status, duration, id.
+- One JSON access-log line per request: method, route, path, status, duration, id,
+  client address and user agent. A client that went away is status 499.
 """
 
 from __future__ import annotations
@@ -70,13 +71,38 @@ def _request_id(headers) -> bytes:
     return os.urandom(8).hex().encode()
 
 
+def _user_agent(headers) -> str | None:
+    """The User-Agent, at most 256 characters of it (undecodable bytes replaced)."""
+    for name, value in headers:
+        if name == b"user-agent":
+            return value[:256].decode("latin-1")
+    return None
+
+
 class Telemetry:
     """ASGI middleware: request id, metrics and the access log of every HTTP request."""
 
-    def __init__(self, app, metrics: Metrics, access_log: bool = True) -> None:
+    def __init__(self, app, metrics: Metrics, access_log: bool = True,
+                 fixed: frozenset[str] = frozenset(), prefixes: dict[str, str] | None = None
+                 ) -> None:
         self.app = app
         self.metrics = metrics
         self.log = logging.getLogger(ACCESS_LOGGER) if access_log else None
+        self.fixed = fixed                  # paths served outside the API's routes
+        self.prefixes = prefixes or {}      # path prefix: its label
+
+    def _label(self, scope) -> str:
+        """The route template of ``scope``, or of a path served outside the routes."""
+        template = getattr(scope.get("route"), "path", None)
+        if template:
+            return template
+        path = scope["path"]
+        if path in self.fixed:
+            return path
+        for prefix, label in self.prefixes.items():
+            if path.startswith(prefix):
+                return label
+        return "unmatched"
 
     async def __call__(self, scope, receive, send) -> None:
         if scope["type"] != "http":
@@ -99,12 +125,14 @@ class Telemetry:
             duration = time.perf_counter() - start
             if scope.get(WRITE_TIMED_OUT):
                 status = CLIENT_CLOSED        # the client stopped reading the answer
-            route = scope.get("route")
-            template = getattr(route, "path", None) or "unmatched"
+            template = self._label(scope)
             method = scope["method"]
             self.metrics.record(method, template, status, duration)
             if self.log is not None and self.log.isEnabledFor(logging.INFO):
+                client = scope.get("client")
                 self.log.info("request", extra={"fields": {
                     "method": method, "route": template, "path": scope["path"],
                     "status": status, "duration_ms": round(duration * 1000, 3),
-                    "request_id": request_id.decode()}})
+                    "request_id": request_id.decode(),
+                    "client": f"{client[0]}:{client[1]}" if client else None,
+                    "user_agent": _user_agent(scope["headers"])}})
