@@ -43,7 +43,7 @@ class Settings(BaseSettings):
         60, ge=2, description="A worker whose event loop is blocked this long is killed "
                               "and replaced [s]")
     points_in_flight: int = Field(
-        2_000_000, ge=1, description="Points (grid points, rows, items, samples) computed "
+        4_000_000, ge=1, description="Points (grid points, rows, items, samples) computed "
                                      "at once in one worker; see README, 'Sizing the budget'")
     admission_wait_seconds: float = Field(
         10.0, ge=0, description="How long a request waits for the points budget before a "

@@ -48,3 +48,29 @@ def test_deployment_is_a_hardened_horizontal_deployment():
     assert kinds["HorizontalPodAutoscaler"]["spec"]["minReplicas"] >= 2
     assert kinds["PodDisruptionBudget"]["spec"]["minAvailable"] >= 1
     assert container["image"].startswith("suspension-attitude:")
+
+
+def mebibytes(quantity: str) -> float:
+    units = {"Ki": 2**-10, "Mi": 1, "Gi": 2**10}
+    return float(quantity[:-2]) * units[quantity[-2:]]
+
+
+def test_the_points_budget_fits_the_memory_limit():
+    """README's sizing rule, with the costs measured there: 230 B per point in flight
+    (a column request; a streamed sweep is 190 B), a worker idle at 60 MiB, gunicorn's
+    master at 40 MiB, a quarter of the limit kept for what admission does not hold."""
+    from service.settings import Settings
+
+    container = load()["Deployment"]["spec"]["template"]["spec"]["containers"][0]
+    env = {e["name"]: e["value"] for e in container["env"]}
+    limit = mebibytes(container["resources"]["limits"]["memory"])
+    workers = int(env["ATTITUDE_WORKERS"])
+    budget = int(env.get("ATTITUDE_POINTS_IN_FLIGHT", Settings().points_in_flight))
+    allowed = ((0.75 * limit - 40) / workers - 60) * 2**20 / 230
+    assert budget <= allowed, (budget, allowed)
+    assert Settings().points_in_flight <= allowed
+    # gunicorn waits for the drain and the graceful shutdown (+2 s) inside the grace period
+    pre_stop = int(container["lifecycle"]["preStop"]["exec"]["command"][-1])
+    pod = load()["Deployment"]["spec"]["template"]["spec"]
+    assert pod["terminationGracePeriodSeconds"] > pre_stop + float(
+        env["ATTITUDE_DRAIN_SECONDS"]) + float(env["ATTITUDE_GRACEFUL_SHUTDOWN_SECONDS"]) + 2
