@@ -109,3 +109,17 @@ def test_clients_that_never_read_are_cut_off_by_the_write_timeout(service):
     finally:
         for sock in sockets:
             sock.close()
+
+
+def test_a_million_row_column_request_does_not_block_the_probe(service):
+    """Before: /v1/steady-state/columns with 1 M rows ran on the event loop (/healthz
+    waited 1.5 s)."""
+    url, _ = service
+    body = preset_request("paper-conventional")
+    body["longitudinal"]["force_ratio"] = [1.5] * POINTS
+    with Probe(url) as probe:
+        response = httpx.post(url + "/v1/steady-state/columns", content=orjson.dumps(body),
+                              headers={"Content-Type": "application/json"}, timeout=120)
+    assert response.status_code == 200
+    assert response.json()["size"] == POINTS
+    assert probe.worst < 0.5, probe.worst

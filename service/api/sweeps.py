@@ -32,8 +32,9 @@ router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"],
 THREAD_THRESHOLD = 20_000
 #: The most points one plot draws (more is unreadable, and slow to draw).
 PLOT_MAX_POINTS = 20_000
-#: The most curves one plot draws (drawing time grows with their square).
-PLOT_MAX_SERIES = 100
+#: The most curves one plot draws (drawing time grows with their square; more is a
+#: legend taller than the plot).
+PLOT_MAX_SERIES = 20
 
 _EXAMPLE = {
     "paper-grid": {
@@ -154,8 +155,6 @@ async def sweep(request: Request) -> Response:
 
 
 def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
-    from service.plots.sweep import plot_sweep
-
     parameters = [axis.parameter for axis in request.axes]
     if request.x not in parameters:
         raise invalid(["x"], f"'{request.x}' is not one of the axes: {', '.join(parameters)}")
@@ -176,6 +175,8 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
         if axis.parameter not in (request.x, request.series) and _axis_length(axis) != 1:
             raise invalid(["axes", index], f"'{axis.parameter}' is neither x nor series, so "
                                             "it must hold a single value")
+    from service.plots.sweep import plot_sweep  # matplotlib: loaded once the plot is known
+
     sweep = _compute(request.model_copy(update={"outputs": [request.y]}), max_points)
     image = plot_sweep(sweep.parameters, sweep.outputs[request.y], x=request.x, y=request.y,
                        series=request.series, base=request.base.model_dump(),

@@ -1,0 +1,36 @@
+"""Work capped before it is done: a plot's curves."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from service.api.sweeps import PLOT_MAX_SERIES
+from service.model.paper import preset_request
+
+
+async def test_a_plot_of_thousands_of_curves_is_refused_before_any_drawing(client):
+    """Before: 2 000 series took 18 s, 5 000 took 109 s of CPU."""
+    body = {"base": preset_request("paper-conventional"), "x": "longitudinal.force_ratio",
+            "y": "pitch", "series": "suspension.rear.derivative", "axes": [
+                {"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0, "num": 2},
+                {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
+                 "num": 5000}]}
+    start = time.perf_counter()
+    response = await client.post("/v1/sweeps/plot", json=body)
+    assert time.perf_counter() - start < 1.0
+    assert response.status_code == 422
+    assert response.json()["errors"][0]["loc"] == ["body", "series"]
+    assert f"at most {PLOT_MAX_SERIES} curves" in response.json()["detail"]
+
+
+@pytest.mark.filterwarnings("error")          # the legend fits: no tight-layout warning
+async def test_a_plot_at_the_curve_cap_is_drawn(client):
+    body = {"base": preset_request("paper-conventional"), "x": "longitudinal.force_ratio",
+            "y": "pitch", "series": "suspension.rear.derivative", "axes": [
+                {"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0, "num": 2},
+                {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
+                 "num": PLOT_MAX_SERIES}]}
+    response = await client.post("/v1/sweeps/plot", json=body)
+    assert response.status_code == 200 and response.headers["content-type"] == "image/svg+xml"
