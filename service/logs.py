@@ -52,6 +52,14 @@ def _stop_listener() -> None:
         _listener = None
 
 
+def flush_logs() -> None:
+    """Write every queued record now (before a process ends by a signal, which runs
+    no exit handlers)."""
+    if _listener is not None:
+        _listener.stop()
+        _listener.start()
+
+
 def configure_logging(level: str = "info") -> None:
     """JSON lines on stdout for the service's and uvicorn's loggers, at ``level``,
     written by a listener thread (stopped, queue flushed, at exit)."""

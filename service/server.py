@@ -30,7 +30,7 @@ from gunicorn.arbiter import Arbiter
 from uvicorn_worker import UvicornWorker
 
 from service import connections
-from service.logs import configure_logging
+from service.logs import configure_logging, flush_logs
 from service.settings import Settings
 
 __all__ = ["DrainingServer", "Worker", "gunicorn_options", "serve"]
@@ -63,6 +63,13 @@ class DrainingServer(uvicorn.Server):
             timer.start()
             return
         super().handle_exit(sig, frame)
+
+    async def _serve(self, sockets=None) -> None:
+        try:
+            await super()._serve(sockets)
+        finally:
+            # uvicorn then re-raises the signal that stopped it: no exit handlers run
+            flush_logs()
 
 
 def _raise_descriptor_limit(wanted: int) -> int:

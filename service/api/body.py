@@ -174,8 +174,12 @@ def validate_json(raw: bytes, model: type[M]) -> M:
             raise
         if not cut:
             return result
-        for path, array in cut:
-            _windows(model, pruned, path, array, dumps)
+        for index, (path, array) in enumerate(cut):
+            try:
+                _windows(model, pruned, path, array, dumps)
+            except _Found as found:
+                found.complete = found.complete and index == len(cut) - 1
+                raise
         return _check(model, raw, lambda doc: doc)
     except _Found as found:
         error = RequestValidationError(found.errors)

@@ -50,7 +50,8 @@ async def paper_figure(request: Request) -> Response:
     """SVG, or PNG with ``Accept: image/png``."""
     text = request.path_params["number"]
     # ASCII digits only: int() would also take " 5", "1_0" and other scripts' digits
-    if not (text.isascii() and text.isdigit() and len(text) <= 6):
+    digits = text[1:] if text.startswith("-") else text
+    if not (digits.isascii() and digits.isdigit() and len(digits) <= 6):
         raise invalid(["number"], f"'{text}' is not an integer", type="int_parsing",
                       where="path")
     number = int(text)
