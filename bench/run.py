@@ -147,6 +147,7 @@ async def asgi_post(app, path: str, body: bytes, accept: str = "application/json
         if not sent:
             sent = True
             return {"type": "http.request", "body": body, "more_body": False}
+        await asyncio.Event().wait()     # the client stays: a streamed answer is read whole
         return {"type": "http.disconnect"}
 
     status = {}
@@ -385,6 +386,33 @@ def bench_sweep(report: Report, args) -> None:
     for name in media:
         report.ratio(f"sweep, {name}: million points per second", rates[name],
                      2.0 if name == "npz" else None, higher=True)
+    bench_live_sweep(report, body, side * side)
+
+
+def bench_live_sweep(report: Report, body: bytes, points: int) -> None:
+    """The streamed JSON sweep through `python -m service`: time and the worker's peak
+    memory (VmHWM). Before streaming (v1.0): 5.8 s and 620 MB for a million points."""
+    port = free_port()
+    process = serve(None, port)
+    try:
+        with httpx.Client(base_url=f"http://{LOCALHOST}:{port}", timeout=300) as client:
+            client.get("/healthz")
+            (worker,) = Path(f"/proc/{process.pid}/task/{process.pid}/children"
+                             ).read_text().split()
+            idle = rss_mib(int(worker))
+            start = time.perf_counter()
+            size = len(client.post("/v1/sweeps", content=body,
+                                   headers={"content-type": "application/json"}).content)
+            elapsed = time.perf_counter() - start
+        peak = next(int(line.split()[1]) / 1024 for line in
+                    Path(f"/proc/{worker}/status").read_text().splitlines()
+                    if line.startswith("VmHWM:"))
+    finally:
+        process.terminate()
+        process.wait(timeout=30)
+    report.value(f"sweep of {points} points, streamed JSON over HTTP",
+                 f"{size / 1e6:.0f} MB in {elapsed:.2f} s; worker peak {peak:.0f} MiB "
+                 f"({idle:.0f} MiB idle)")
 
 
 def import_time(code: str) -> float:
