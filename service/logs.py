@@ -9,11 +9,12 @@ import logging
 import logging.handlers
 import queue
 import sys
+import threading
 import time
 
 import orjson
 
-__all__ = ["JsonFormatter", "configure_logging", "ACCESS_LOGGER"]
+__all__ = ["JsonFormatter", "configure_logging", "flush_logs", "log_access", "ACCESS_LOGGER"]
 
 ACCESS_LOGGER = "service.access"
 
@@ -42,35 +43,95 @@ class _Enqueue(logging.handlers.QueueHandler):
         return record
 
 
-_listener: logging.handlers.QueueListener | None = None
+class _Writer(threading.Thread):
+    """Writes the queued records every :data:`WRITE_PERIOD` seconds, all that came in
+    one write: waking once per period rather than once per record keeps it from
+    contending with the event loop. An access-log entry, queued as (time, fields),
+    becomes a record here."""
+
+    def __init__(self, stream) -> None:
+        super().__init__(name="log-writer", daemon=True)
+        self.records: queue.SimpleQueue = queue.SimpleQueue()
+        self.stream = stream
+        self.formatter = JsonFormatter()
+        self.stopping = threading.Event()
+        self.lock = threading.Lock()
+
+    def run(self) -> None:
+        while not self.stopping.wait(WRITE_PERIOD):
+            self.drain()
+        self.drain()
+
+    def _record(self, entry) -> logging.LogRecord:
+        if isinstance(entry, tuple):
+            created, fields = entry
+            entry = logging.LogRecord(ACCESS_LOGGER, logging.INFO, __file__, 0, "request",
+                                      None, None)
+            entry.created, entry.msecs = created, (created % 1) * 1000
+            entry.fields = fields
+        return entry
+
+    def drain(self) -> None:
+        """Write what is queued (from any thread)."""
+        with self.lock:
+            lines = []
+            while True:
+                try:
+                    entry = self.records.get_nowait()
+                except queue.Empty:
+                    break
+                try:
+                    lines.append(self.formatter.format(self._record(entry)))
+                except Exception:           # a record that cannot be formatted is dropped
+                    continue
+            if lines:
+                self.stream.write("\n".join(lines) + "\n")
+                self.stream.flush()
+
+    def stop(self) -> None:
+        self.stopping.set()
+        if self.is_alive():
+            self.join()
+        self.drain()
 
 
-def _stop_listener() -> None:
-    global _listener
-    if _listener is not None:
-        _listener.stop()          # writes what is queued
-        _listener = None
+#: How often the writer thread writes what is queued [s].
+WRITE_PERIOD = 0.05
+
+_writer: _Writer | None = None
+
+
+def log_access(fields: dict) -> None:
+    """One access-log line, queued as it is for the writing thread, which makes the
+    record, formats and writes it: no logging machinery on the request's path."""
+    if _writer is not None:
+        _writer.records.put((time.time(), fields))
+    else:
+        logging.getLogger(ACCESS_LOGGER).info("request", extra={"fields": fields})
+
+
+def _stop_writer() -> None:
+    global _writer
+    if _writer is not None:
+        _writer.stop()          # writes what is queued
+        _writer = None
 
 
 def flush_logs() -> None:
     """Write every queued record now (before a process ends by a signal, which runs
     no exit handlers)."""
-    if _listener is not None:
-        _listener.stop()
-        _listener.start()
+    if _writer is not None:
+        _writer.drain()
 
 
 def configure_logging(level: str = "info") -> None:
     """JSON lines on stdout for the service's and uvicorn's loggers, at ``level``,
-    written by a listener thread (stopped, queue flushed, at exit)."""
-    global _listener
-    _stop_listener()
-    output = logging.StreamHandler(sys.stdout)
-    output.setFormatter(JsonFormatter())
-    records: queue.SimpleQueue = queue.SimpleQueue()
-    _listener = logging.handlers.QueueListener(records, output)
-    _listener.start()
-    handler = _Enqueue(records)
+    written by a thread of their own (stopped, queue written, at exit)."""
+    global _writer
+    _stop_writer()
+    _writer = _Writer(sys.stdout)
+    _writer.start()
+    handler = _Enqueue(_writer.records)
     for name in ("", "uvicorn", "uvicorn.error"):
         logger = logging.getLogger(name)
         logger.handlers[:] = [handler]
@@ -79,4 +140,4 @@ def configure_logging(level: str = "info") -> None:
     logging.getLogger("uvicorn.access").disabled = True  # the service logs each request
 
 
-atexit.register(_stop_listener)
+atexit.register(_stop_writer)

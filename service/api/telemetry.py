@@ -19,7 +19,7 @@ from prometheus_client import CollectorRegistry, Counter, Histogram
 
 from service.api.media import WRITE_TIMED_OUT
 from service.api.problems import CLIENT_CLOSED
-from service.logs import ACCESS_LOGGER
+from service.logs import ACCESS_LOGGER, log_access
 
 __all__ = ["Telemetry", "Metrics"]
 
@@ -130,9 +130,9 @@ class Telemetry:
             self.metrics.record(method, template, status, duration)
             if self.log is not None and self.log.isEnabledFor(logging.INFO):
                 client = scope.get("client")
-                self.log.info("request", extra={"fields": {
+                log_access({
                     "method": method, "route": template, "path": scope["path"],
                     "status": status, "duration_ms": round(duration * 1000, 3),
                     "request_id": request_id.decode(),
                     "client": f"{client[0]}:{client[1]}" if client else None,
-                    "user_agent": _user_agent(scope["headers"])}})
+                    "user_agent": _user_agent(scope["headers"])})
