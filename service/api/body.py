@@ -5,10 +5,10 @@ Pydantic reports every error of a body: ``{"items": [0, 0, ...]}`` of 8 MB holds
 4 M of them, which take seconds and gigabytes to build. :func:`validate_json`
 decides how many errors to look for while it parses, before validating the whole:
 
-1. the body is parsed (orjson) and a structural pre-check runs on the values: an
-   object with more than :data:`MAX_KEYS` keys is refused at once (no object of the
-   API has more than a handful of fields; each key of such an object would be an
-   error of its own);
+1. a body with more colons than MAX_KEYS per opening brace is refused before it is
+   parsed; then it is parsed (orjson) and an object with more than :data:`MAX_KEYS`
+   keys is refused, located (no object of the API has more than a handful of fields;
+   each key of such an object would be an error of its own);
 2. a pruned copy, each array cut to its first :data:`KEEP` elements, is validated:
    most bad bodies show their errors there, located as in the whole body;
 3. if the pruned copy is valid, the elements cut away are validated window by
@@ -136,6 +136,17 @@ def _windows(model: type[M], pruned, path: tuple, array: list, dumps) -> None:
         width *= 2
 
 
+def _count_keys(raw: bytes) -> None:
+    """Refuse, before parsing, a body with more keys than its objects can hold: each
+    key is followed by a colon and each object opens with a brace, so more than
+    MAX_KEYS colons per brace means an object over the cap (colons and braces inside
+    strings count too; no string of the API holds either)."""
+    keys, objects = raw.count(b":"), raw.count(b"{")
+    if keys > MAX_KEYS * max(objects, 1):
+        raise invalid((), f"the body holds {keys} keys in {objects} objects; no object of "
+                          f"this API has more than {MAX_KEYS}", type="too_many_keys")
+
+
 def _parse(raw: bytes):
     """The parsed body and a matching serialiser; None if orjson and the standard
     library both refuse it (then pydantic reports the malformed JSON)."""
@@ -158,6 +169,7 @@ def validate_json(raw: bytes, model: type[M]) -> M:
     try:
         if len(raw) <= SMALL_BODY:
             return _check(model, raw, lambda doc: doc)
+        _count_keys(raw)
         parsed = _parse(raw)
         if parsed is None:
             return _check(model, raw, lambda doc: doc)

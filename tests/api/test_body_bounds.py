@@ -82,12 +82,14 @@ def test_a_valid_large_body_validates_to_the_same_model():
 
 
 def test_an_object_with_too_many_keys_is_refused_before_validation():
-    body = preset_request("paper-conventional")
-    body["vehicle"].update({f"extra{i}": 0 for i in range(5_000)})
+    items = [preset_request("paper-conventional") for _ in range(60)]
+    items[7]["vehicle"].update({f"extra{i}": 0 for i in range(MAX_KEYS)})
+    raw = orjson.dumps({"items": items})
+    assert len(raw) > SMALL_BODY
     with pytest.raises(ProblemError) as info:
-        validate_json(orjson.dumps(body), SteadyStateRequest)
+        validate_json(raw, BatchRequest)
     assert info.value.status == 422
-    assert info.value.errors[0]["loc"] == ["body", "vehicle"]
+    assert info.value.errors[0]["loc"] == ["body", "items", 7, "vehicle"]
     assert info.value.errors[0]["type"] == "too_many_keys"
 
 
@@ -125,3 +127,12 @@ async def test_a_single_error_problem_counts_one(client):
     body["vehicle"]["a"] = -1.0
     response = await client.post("/v1/steady-state", json=body)
     assert response.status_code == 422 and response.json()["error_count"] == 1
+
+
+def test_a_flat_object_of_a_million_keys_is_refused_before_parsing():
+    raw = b"{" + b",".join(b'"k%d":0' % i for i in range(10**6)) + b"}"
+    with pytest.raises(ProblemError) as info:
+        validate_json(raw, SteadyStateRequest)
+    assert info.value.errors == [{"loc": ["body"], "type": "too_many_keys", "msg": (
+        f"the body holds 1000000 keys in 1 objects; no object of this API has more "
+        f"than {MAX_KEYS}")}]
