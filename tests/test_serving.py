@@ -144,3 +144,24 @@ def test_several_workers_drain_and_exit_together():
         if process.poll() is None:
             process.kill()
             process.wait(timeout=10)
+
+
+def test_a_worker_is_restarted_after_max_requests_and_nothing_is_lost():
+    port = free_port()
+    process = start_service(port, max_requests=20, max_requests_jitter=0)
+    url = f"http://127.0.0.1:{port}"
+    try:
+        wait_until_up(url, process)
+        (first,) = worker_pids(process)
+        statuses = []
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline:        # a new connection each: as probes do
+            statuses.append(httpx.get(url + "/healthz", timeout=30).status_code)
+            pids = worker_pids(process)
+            if pids and first not in pids and len(statuses) > 25:
+                break
+        assert first not in worker_pids(process) and len(worker_pids(process)) == 1
+        assert set(statuses) == {200}, statuses
+    finally:
+        process.terminate()
+        process.wait(timeout=30)
