@@ -21,9 +21,12 @@ from service.api import (
     steady_state,
     sweeps,
 )
+from service.api.admission import Admission, release_after_response
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
+from service.api.security import SecurityHeaders
 from service.api.telemetry import Metrics, Telemetry
+from service.connections import OVER_CAPACITY
 from service.lazy import numpy as np
 from service.settings import Settings
 
@@ -63,7 +66,8 @@ LICENSE = {"name": "MIT", "identifier": "MIT"}
 
 
 class AttitudeApp(FastAPI):
-    """FastAPI behind the service's edge: telemetry, the optional API key, and an
+    """FastAPI behind the service's edge: telemetry, the optional API key, a 503 for a
+    request on a connection over the cap (see :mod:`service.connections`) and an
     immediate problem+json 413 for a body whose ``Content-Length`` is over the limit.
 
     FastAPI's body limit (``max_body_size``) stops a body that grows past the limit;
@@ -77,6 +81,12 @@ class AttitudeApp(FastAPI):
         await (self.edge or self.guarded)(scope, receive, send)
 
     async def guarded(self, scope, receive, send) -> None:
+        if scope.get(OVER_CAPACITY):
+            response = problems.problem_response(
+                503, "the service has too many open connections; retry shortly",
+                instance=scope.get("path"), headers={"Retry-After": "1", "Connection": "close"})
+            await response(scope, receive, send)
+            return
         if scope["type"] == "http" and self.max_body_size is not None:
             for name, value in scope["headers"]:
                 if name == b"content-length":
@@ -133,18 +143,23 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.ready = False
     app.state.draining = False
     app.state.metrics = Metrics()
+    app.state.admission = Admission(settings.points_in_flight, settings.admission_wait_seconds,
+                                    registry=app.state.metrics.registry)
     problems.install(app)
-    # From the outside in: telemetry, CORS, the API key, then the app. CORS sits
-    # outside the key check, so that a browser's preflight (which carries no
-    # credentials) and a 401 alike get their CORS headers.
-    inner = app.guarded
+    # From the outside in: telemetry, security headers, CORS, the API key, then the
+    # app. CORS sits outside the key check, so that a browser's preflight (which
+    # carries no credentials) and a 401 alike get their CORS headers.
+    inner = release_after_response(app.guarded)
     if settings.api_key is not None:
         inner = ApiKey(inner, settings.api_key.get_secret_value())
     if settings.cors_origins:
         inner = CORSMiddleware(inner, allow_origins=settings.cors_origins,
                                allow_methods=["GET", "POST"], allow_headers=["*"],
                                expose_headers=["X-Request-ID"])
-    app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log)
+    inner = SecurityHeaders(inner, private=settings.api_key is not None)
+    app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log,
+                         fixed=frozenset({app.openapi_url or "/openapi.json"}),
+                         prefixes={operations.ASSETS_URL + "/": operations.ASSETS_URL + "/{path}"})
     app.openapi = lambda: app.openapi_schema or _cache(app)  # type: ignore[method-assign]
     return app
 

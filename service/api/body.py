@@ -1,12 +1,34 @@
-"""Reading JSON request bodies: typed routes (:class:`JsonRoute`) and raw bytes.
+"""Reading JSON request bodies, with the work of a bad body bounded: typed routes
+(:class:`JsonRoute`) and raw bytes (:func:`read_json`).
 
 Typed routes declare their body as a FastAPI parameter, so FastAPI validates and
 documents it; :class:`JsonRoute` gives them the service's rules for what comes
-before validation: a JSON content type (415 otherwise), a non-empty body, and the
-JSON parsed by pydantic's parser (which, unlike the standard library's, reads
-``NaN``, ``Infinity`` and ``1e400`` as numbers, so that the schema's finiteness
-rule reports them with their location). :func:`read_json` validates raw bytes
-straight into a model, for the fast paths.
+before validation: a JSON content type (415 otherwise), a non-empty body, the JSON
+parsed by pydantic's parser (which, unlike the standard library's, reads ``NaN``,
+``Infinity`` and ``1e400`` as numbers, so that the schema's finiteness rule reports
+them with their location), and, for a body over :data:`SMALL_BODY`, the bounded
+validation below first. :func:`read_json` validates raw bytes straight into a
+model, for the fast paths.
+
+Pydantic reports every error of a body: ``{"items": [0, 0, ...]}`` of 8 MB holds
+4 M of them, which take seconds and gigabytes to build. :func:`validate_json`
+decides how many errors to look for while it parses, before validating the whole:
+
+1. a body with more colons than MAX_KEYS per opening brace is refused before it is
+   parsed; then it is parsed (orjson) and an object with more than :data:`MAX_KEYS`
+   keys is refused, located (no object of the API has more than a handful of fields;
+   each key of such an object would be an error of its own);
+2. a pruned copy, each array cut to its first :data:`KEEP` elements, is validated:
+   most bad bodies show their errors there, located as in the whole body;
+3. if the pruned copy is valid, the elements cut away are validated window by
+   window (windows doubling in length), each array in the frame of the pruned body,
+   until :data:`MAX_ERRORS` errors are found or the arrays are exhausted;
+4. only a body whose every array element is valid is validated whole.
+
+At most :data:`MAX_ERRORS` errors are reported, with the count found; when the
+search stopped early the count is a lower bound and the problem says so. The
+bound does not depend on :func:`read_json`: :func:`validate_json` takes raw bytes
+and a model, and :mod:`service.api.problems` caps the errors it renders.
 """
 
 from __future__ import annotations
@@ -16,18 +38,31 @@ import warnings
 from collections.abc import Callable, Coroutine
 from typing import Any, TypeVar
 
+import orjson
 import pydantic_core
+from anyio import to_thread
 from fastapi import Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.routing import APIRoute
 from pydantic import BaseModel, ValidationError
 from starlette.responses import Response
 
-from .problems import ProblemError
+from schemas.columns import UNION_TAGS
 
-__all__ = ["read_json", "JsonRoute"]
+from .problems import MAX_ERRORS, ProblemError, invalid
+
+__all__ = ["read_json", "validate_json", "JsonRoute", "MAX_KEYS", "KEEP", "SMALL_BODY"]
 
 M = TypeVar("M", bound=BaseModel)
+
+#: Most keys of one JSON object; no request model comes near (a test checks).
+MAX_KEYS = 64
+#: Elements of each array kept in the pruned copy (and the first window's length).
+KEEP = 100
+#: Bodies up to this size are validated directly: they hold few errors at most [B].
+SMALL_BODY = 16 * 1024
+#: Bodies over this size are validated off the event loop [B].
+THREAD_BODY = 256 * 1024
 
 
 def _is_json(headers: list[tuple[bytes, bytes]]) -> bool:
@@ -38,6 +73,144 @@ def _is_json(headers: list[tuple[bytes, bytes]]) -> bool:
             return media == b"application/json" or (media.startswith(b"application/")
                                                     and media.endswith(b"+json"))
     return False
+
+
+class _Found(Exception):
+    """Errors found: at most MAX_ERRORS of them, with their count."""
+
+    def __init__(self, errors: list[dict], count: int, complete: bool) -> None:
+        self.errors, self.count, self.complete = errors, count, complete
+
+
+def _errors(exc: ValidationError, remap=None) -> list[dict]:
+    """The first MAX_ERRORS errors of ``exc``, located from "body"."""
+    errors = exc.errors(include_url=False, include_input=False, include_context=False)
+    out: list[dict] = []
+    for error in errors[:MAX_ERRORS]:
+        loc = [p for p in error["loc"] if p not in UNION_TAGS]
+        error["loc"] = ("body", *(remap(loc) if remap else loc))
+        out.append(dict(error))
+    return out
+
+
+def _prune(node, path: tuple, cut: list):
+    """``node`` with every array cut to its first KEEP elements; the arrays cut, as
+    (path, array), in ``cut``. Refuses an object with more than MAX_KEYS keys."""
+    if isinstance(node, dict):
+        if len(node) > MAX_KEYS:
+            raise invalid(path, f"an object with {len(node)} keys; no object of this API "
+                                f"has more than {MAX_KEYS}", type="too_many_keys")
+        return {key: _prune(value, (*path, key), cut) for key, value in node.items()}
+    if isinstance(node, list):
+        if len(node) > KEEP:
+            cut.append((path, node))
+            node = node[:KEEP]
+        return [_prune(item, (*path, i), cut) for i, item in enumerate(node)]
+    return node
+
+
+def _replace(tree, path: tuple, value):
+    """A copy of ``tree`` with the node at ``path`` replaced (containers on the way
+    copied shallowly)."""
+    if not path:
+        return value
+    head, rest = path[0], path[1:]
+    copy = dict(tree) if isinstance(tree, dict) else list(tree)
+    copy[head] = _replace(tree[head], rest, value)
+    return copy
+
+
+def _check(model: type[M], doc, dumps, remap=None) -> M:
+    try:
+        return model.model_validate_json(dumps(doc))
+    except ValidationError as exc:
+        raise _Found(_errors(exc, remap), exc.error_count(), True) from None
+
+
+def _windows(model: type[M], pruned, path: tuple, array: list, dumps) -> None:
+    """Validate ``array[KEEP:]`` in the frame of ``pruned``, window by window; raise
+    :class:`_Found` at the first window with errors (a lower bound on the count if
+    elements remain after it)."""
+    start, width, depth = KEEP, KEEP, len(path)
+    while start < len(array):
+        window = array[start:start + width]
+        offset = start
+
+        def remap(loc, offset=offset):
+            if tuple(loc[:depth]) == path and len(loc) > depth and isinstance(loc[depth], int):
+                return [*loc[:depth], loc[depth] + offset, *loc[depth + 1:]]
+            return loc
+
+        try:
+            _check(model, _replace(pruned, path, window), dumps, remap)
+        except _Found as found:
+            found.complete = start + width >= len(array)
+            raise
+        start += width
+        width *= 2
+
+
+def _count_keys(raw: bytes) -> None:
+    """Refuse, before parsing, a body with more keys than its objects can hold: each
+    key is followed by a colon and each object opens with a brace, so more than
+    MAX_KEYS colons per brace means an object over the cap (colons and braces inside
+    strings count too; no string of the API holds either)."""
+    keys, objects = raw.count(b":"), raw.count(b"{")
+    if keys > MAX_KEYS * max(objects, 1):
+        raise invalid((), f"the body holds {keys} keys in {objects} objects; no object of "
+                          f"this API has more than {MAX_KEYS}", type="too_many_keys")
+
+
+def _parse(raw: bytes):
+    """The parsed body and a matching serialiser; None if orjson and the standard
+    library both refuse it (then pydantic reports the malformed JSON)."""
+    try:
+        return orjson.loads(raw), orjson.dumps
+    except orjson.JSONDecodeError:
+        pass
+    try:   # integers past 64 bits, which orjson refuses but the models may see
+        return json.loads(raw), lambda doc: json.dumps(doc).encode()
+    except (ValueError, RecursionError):
+        return None
+
+
+def validate_json(raw: bytes, model: type[M]) -> M:
+    """Validate ``raw`` JSON as ``model``, the work on a bad body bounded.
+
+    Raises a :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise)
+    holding at most MAX_ERRORS errors, with ``error_count`` and ``complete`` set on it.
+    """
+    try:
+        if len(raw) <= SMALL_BODY:
+            return _check(model, raw, lambda doc: doc)
+        _count_keys(raw)
+        parsed = _parse(raw)
+        if parsed is None:
+            return _check(model, raw, lambda doc: doc)
+        doc, dumps = parsed
+        cut: list = []
+        try:
+            pruned = _prune(doc, (), cut)
+        except RecursionError:     # nesting past Python's limit: no model goes so deep
+            return _check(model, raw, lambda doc: doc)
+        try:
+            result = _check(model, pruned, dumps)
+        except _Found as found:
+            found.complete = not cut
+            raise
+        if not cut:
+            return result
+        for index, (path, array) in enumerate(cut):
+            try:
+                _windows(model, pruned, path, array, dumps)
+            except _Found as found:
+                found.complete = found.complete and index == len(cut) - 1
+                raise
+        return _check(model, raw, lambda doc: doc)
+    except _Found as found:
+        error = RequestValidationError(found.errors)
+        error.error_count, error.complete = found.count, found.complete  # type: ignore[attr-defined]
+        raise error from None
 
 
 # A typed body parameter trips a pydantic notice about FastAPI's own alias on it; it
@@ -61,27 +234,34 @@ class _JsonRequest(Request):
 
 
 class JsonRoute(APIRoute):
-    """A FastAPI route that checks the content type and an empty body itself, and
-    parses JSON with pydantic's parser (see the module's description)."""
+    """A FastAPI route that checks the content type and an empty body itself, parses
+    JSON with pydantic's parser and validates a large body with :func:`validate_json`
+    first, so that a bad one costs bounded work (see the module's description)."""
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         handler = super().get_route_handler()
         if self.body_field is None:
             return handler
+        model = self.body_field.field_info.annotation
 
         async def route_handler(request: Request) -> Response:
             if not _is_json(request.scope["headers"]):
                 raise ProblemError(415, _NOT_JSON)
             request = _JsonRequest(request.scope, request.receive)
-            if not await request.body():
+            raw = await request.body()
+            if not raw:
                 raise ProblemError(400, "the body is not valid JSON: it is empty")
+            if len(raw) > SMALL_BODY and isinstance(model, type) and issubclass(model,
+                                                                                BaseModel):
+                await to_thread.run_sync(validate_json, raw, model)
             return await handler(request)
 
         return route_handler
 
 
 async def read_json(request: Request, model: type[M]) -> M:
-    """Validate the body of ``request`` as ``model``.
+    """Validate the body of ``request`` as ``model`` (see :func:`validate_json`; a large
+    body is validated off the event loop).
 
     Raises a 415 problem for a non-JSON content type and a
     :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise).
@@ -89,10 +269,6 @@ async def read_json(request: Request, model: type[M]) -> M:
     if not _is_json(request.scope["headers"]):
         raise ProblemError(415, _NOT_JSON)
     raw = await request.body()
-    try:
-        return model.model_validate_json(raw)
-    except ValidationError as exc:
-        errors = exc.errors(include_url=False, include_input=False, include_context=False)
-        for error in errors:
-            error["loc"] = ("body", *error["loc"])
-        raise RequestValidationError(errors) from None
+    if len(raw) > THREAD_BODY:
+        return await to_thread.run_sync(validate_json, raw, model)
+    return validate_json(raw, model)

@@ -19,6 +19,7 @@ from service.model.dynamics import (
 from service.model.dynamics import time_response as simulate
 
 from .adapters import dynamics_params, load_params
+from .admission import admit
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
 from .openapi import IMAGES, examples, operation_id, problems, returns
@@ -83,4 +84,6 @@ async def time_response(request: Request, body: TimeResponseRequest) -> Response
     """Bounce and pitch against time; ``Accept: image/svg+xml`` or ``image/png`` plots it."""
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
     limit = request.app.state.settings.response_max_samples
-    return await to_thread.run_sync(_response, body, limit, image)
+    samples = sample_count(body.simulation.duration, body.simulation.time_step, limit)
+    async with admit(request, samples):
+        return await to_thread.run_sync(_response, body, limit, image)

@@ -16,6 +16,7 @@ import orjson
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.requests import ClientDisconnect
 from starlette.responses import Response
 
 from schemas.columns import UNION_TAGS
@@ -24,9 +25,13 @@ from service.model.errors import ModelInputError
 from .adapters import loc_of
 from .openapi import PROBLEM_MEDIA_TYPE
 
-__all__ = ["ProblemError", "too_large", "problem_response", "install", "invalid", "model_error"]
+__all__ = ["CLIENT_CLOSED", "MAX_ERRORS", "ProblemError", "too_large", "problem_response",
+           "install", "invalid", "model_error"]
 
 log = logging.getLogger("service.errors")
+
+#: Most validation errors one problem reports (``error_count`` tells how many there are).
+MAX_ERRORS = 100
 
 def too_large(limit: int | None) -> str:
     """Detail of a 413 for a body over ``limit`` bytes."""
@@ -46,7 +51,7 @@ class ProblemError(Exception):
 
 
 def problem_response(status: int, detail: str, *, instance: str | None = None,
-                     errors: list[dict] | None = None,
+                     errors: list[dict] | None = None, error_count: int | None = None,
                      headers: dict[str, str] | None = None) -> Response:
     body: dict[str, Any] = {"type": "about:blank", "title": HTTPStatus(status).phrase,
                             "status": status, "detail": detail}
@@ -54,6 +59,7 @@ def problem_response(status: int, detail: str, *, instance: str | None = None,
         body["instance"] = instance
     if errors is not None:
         body["errors"] = errors
+        body["error_count"] = len(errors) if error_count is None else error_count
     return Response(orjson.dumps(body), status_code=status, media_type=PROBLEM_MEDIA_TYPE,
                     headers=headers)
 
@@ -62,10 +68,12 @@ def _loc(loc: Iterable) -> list:
     return [part if isinstance(part, int) else str(part) for part in loc]
 
 
-def _summary(errors: list[dict]) -> str:
+def _summary(errors: list[dict], count: int | None = None, complete: bool = True) -> str:
     first = errors[0]
     where = ".".join(str(p) for p in first["loc"][1:]) or first["loc"][0]
-    more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+    count = len(errors) if count is None else count
+    more = "" if count <= 1 else (f" (and {count - 1} more)" if complete
+                                  else f" (and at least {count - 1} more)")
     return f"{where}: {first['msg']}{more}"
 
 
@@ -98,11 +106,14 @@ async def _on_validation(request: Request, exc: RequestValidationError) -> Respo
         reason = (malformed[0].get("ctx") or {}).get("error") or malformed[0]["msg"]
         return problem_response(400, f"the body is not valid JSON: {reason}",
                                 instance=request.url.path)
+    # FastAPI's own body validation hands over every error; render MAX_ERRORS of them
+    count = getattr(exc, "error_count", len(raw))
+    complete = getattr(exc, "complete", True)
     errors = [{"loc": _loc(p for p in e.get("loc", ()) if p not in UNION_TAGS),
                "msg": _message(e),
-               "type": str(e.get("type", ""))} for e in raw]
-    return problem_response(422, _summary(errors) if errors else "invalid input",
-                            instance=request.url.path, errors=errors)
+               "type": str(e.get("type", ""))} for e in raw[:MAX_ERRORS]]
+    return problem_response(422, _summary(errors, count, complete) if errors else "invalid input",
+                            instance=request.url.path, errors=errors, error_count=count)
 
 
 async def _on_problem(request: Request, exc: ProblemError) -> Response:
@@ -126,6 +137,16 @@ async def _on_http(request: Request, exc: StarletteHTTPException) -> Response:
                             headers=getattr(exc, "headers", None))
 
 
+#: The status recorded (never sent) for a request whose client went away mid-request:
+#: nginx's "client closed request", so that it is counted apart from the 5xx.
+CLIENT_CLOSED = 499
+
+
+async def _on_disconnect(request: Request, exc: ClientDisconnect) -> Response:
+    log.info("client disconnected during %s %s", request.method, request.url.path)
+    return Response(status_code=CLIENT_CLOSED)
+
+
 async def _on_unexpected(request: Request, exc: Exception) -> Response:
     log.exception("unhandled error on %s %s", request.method, request.url.path)
     return problem_response(500, "internal error", instance=request.url.path)
@@ -137,6 +158,7 @@ _HANDLERS: dict[type[Exception], Any] = {
     ProblemError: _on_problem,
     ModelInputError: _on_model_error,
     StarletteHTTPException: _on_http,
+    ClientDisconnect: _on_disconnect,
     Exception: _on_unexpected,
 }
 

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import dataclasses
 
+from anyio import to_thread
 from fastapi import APIRouter, Request
+from pydantic import BaseModel
 from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
@@ -16,6 +18,7 @@ from service.model.errors import ModelInputError
 from service.model.params import Load, Vehicle
 
 from .adapters import steady_state_params
+from .admission import ITEM_POINTS, admit
 from .body import JsonRoute, read_json
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
@@ -86,13 +89,14 @@ async def steady_state_batch(request: Request) -> Response:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
     if not body.items:
         return json_response({"results": []})
-    vehicle, load = _batch_params(body.model_dump(exclude_none=True)["items"])
-    try:
-        result = steady_state(vehicle, load)
-    except ModelInputError as exc:
-        raise model_error(exc, prefix=("items", exc.index or 0)) from None
-    return Response(steady_state_responses_json(vehicle, load, result, len(body.items)),
-                    media_type="application/json")
+    async with admit(request, len(body.items) * ITEM_POINTS):
+        vehicle, load = _batch_params(body.model_dump(exclude_none=True)["items"])
+        try:
+            result = steady_state(vehicle, load)
+        except ModelInputError as exc:
+            raise model_error(exc, prefix=("items", exc.index or 0)) from None
+        return Response(steady_state_responses_json(vehicle, load, result, len(body.items)),
+                        media_type="application/json")
 
 
 def _rows(columns: dict[str, list], limit: int) -> int:
@@ -106,6 +110,19 @@ def _rows(columns: dict[str, list], limit: int) -> int:
     if size > limit:
         raise ProblemError(413, f"a column request holds at most {limit} rows; got {size}")
     return size
+
+
+def _columns_plan(body: BaseModel, limit: int) -> tuple[dict, dict, int]:
+    data = body.model_dump()
+    columns = array_leaves(data)
+    return data, columns, _rows(columns, limit)
+
+
+def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
+    arrays = {path: np.asarray(values, dtype=float) for path, values in columns.items()}
+    vehicle, load, result = evaluate_located(data, arrays, (), "row")
+    return columns_response(size, output_columns(vehicle, load, result, size=size),
+                            media_type)
 
 
 @router.post(
@@ -126,10 +143,8 @@ async def steady_state_columns(request: Request) -> Response:
     # A fast path, as for the batch: a typed body of a million numbers would be
     # decoded to Python objects before validation.
     body = await read_json(request, ColumnsRequest)
-    data = body.model_dump()
-    columns = array_leaves(data)
-    size = _rows(columns, request.app.state.settings.sweep_max_points)
-    arrays = {path: np.asarray(values, dtype=float) for path, values in columns.items()}
-    vehicle, load, result = evaluate_located(data, arrays, (), "row")
-    return columns_response(size, output_columns(vehicle, load, result, size=size),
-                            column_media_type(request))
+    limit = request.app.state.settings.sweep_max_points
+    data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
+    async with admit(request, size):
+        return await to_thread.run_sync(_columns_answer, data, columns, size,
+                                        column_media_type(request))

@@ -17,6 +17,7 @@ from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse
 from service.lazy import numpy as np
 from service.model.sweep import axis_values, grid
 
+from .admission import admit
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
@@ -32,6 +33,9 @@ router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"], route_class=JsonRoute,
 THREAD_THRESHOLD = 20_000
 #: The most points one plot draws (more is unreadable, and slow to draw).
 PLOT_MAX_POINTS = 20_000
+#: The most curves one plot draws (drawing time grows with their square; more is a
+#: legend taller than the plot).
+PLOT_MAX_SERIES = 20
 
 _EXAMPLE = {
     "paper-grid": {
@@ -143,19 +147,22 @@ async def sweep(request: Request, body: SweepRequest) -> Response:
     uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
     """
     limit = request.app.state.settings.sweep_max_points
-    return await _run(_sweep_response, body, limit, column_media_type(request),
-                      size=_grid_size(body))
+    async with admit(request, min(_grid_size(body), limit)):
+        return await _run(_sweep_response, body, limit, column_media_type(request),
+                          size=_grid_size(body))
 
 
 def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
-    from service.plots.sweep import plot_sweep
-
     parameters = [axis.parameter for axis in request.axes]
     if request.x not in parameters:
         raise invalid(["x"], f"'{request.x}' is not one of the axes: {', '.join(parameters)}")
     if request.series is not None and (request.series not in parameters
                                        or request.series == request.x):
         raise invalid(["series"], f"'{request.series}' must be another of the axes")
+    series = [_axis_length(a) for a in request.axes if a.parameter == request.series]
+    if series and series[0] > PLOT_MAX_SERIES:
+        raise invalid(["series"], f"a plot draws at most {PLOT_MAX_SERIES} curves; this one "
+                                   f"has {series[0]}")
     if _grid_size(request) > PLOT_MAX_POINTS:
         raise invalid(["axes"], f"a plot draws at most {PLOT_MAX_POINTS} points; this one has "
                                  f"{_grid_size(request)}")
@@ -163,6 +170,8 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
         if axis.parameter not in (request.x, request.series) and _axis_length(axis) != 1:
             raise invalid(["axes", index], f"'{axis.parameter}' is neither x nor series, so "
                                             "it must hold a single value")
+    from service.plots.sweep import plot_sweep  # matplotlib: loaded once the plot is known
+
     sweep = _compute(request.model_copy(update={"outputs": [request.y]}), max_points)
     image = plot_sweep(sweep.parameters, sweep.outputs[request.y], x=request.x, y=request.y,
                        series=request.series, base=request.base.model_dump(),
@@ -179,4 +188,5 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
 async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
     """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
     limit = request.app.state.settings.sweep_max_points
-    return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))
+    async with admit(request, min(_grid_size(body), PLOT_MAX_POINTS)):
+        return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))
