@@ -92,11 +92,16 @@ _PLAIN_AXLE = tuple(f.name for f in dataclasses.fields(Axle)
 
 
 def _axle(axle: str, data: dict) -> Axle:
-    has_geometry = any(data.get(name) is not None
-                       for name in ("derivative", "instant_centre", "derivative_curve"))
-    plain = {name: data[name] for name in _PLAIN_AXLE if data.get(name) is not None}
-    return Axle(spring=_spring(data),
-                geometry=_geometry(axle, data) if has_geometry else Constant(0.0), **plain)
+    get = data.get
+    has_geometry = (get("derivative") is not None or get("instant_centre") is not None
+                    or get("derivative_curve") is not None)
+    plain = {}
+    for name in _PLAIN_AXLE:
+        value = get(name)
+        if value is not None:
+            plain[name] = value
+    return Axle(_spring(data), _geometry(axle, data) if has_geometry else Constant(0.0),
+                **plain)
 
 
 def _mass(vehicle: dict):

@@ -15,7 +15,8 @@ from service.lazy import numpy as np
 from service.model.params import Load, Vehicle
 from service.model.quantities import OUTPUTS, STEADY_STATE, by_path
 
-__all__ = ["OUTPUTS", "output_columns", "steady_state_response", "steady_state_responses_json"]
+__all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
+           "steady_state_responses_json"]
 
 
 def _nest(flat: dict) -> dict:
@@ -54,13 +55,38 @@ def output_columns(vehicle: Vehicle, load: Load, result: dict, names=None,
     return {q.path: _column(q.get(vehicle, load, result), size) for q in quantities}
 
 
+#: Each output as (its group or None, its key, getter, nullable), in response order.
+_LAYOUT = tuple((*(q.path.split(".", 1) if "." in q.path else (None, q.path)), q.get, q.nullable)
+                for q in STEADY_STATE)
+
+
+def steady_state_json(vehicle: Vehicle, load: Load, result: dict) -> bytes:
+    """The ``/v1/steady-state`` response of one point (floats) as JSON bytes, undefined
+    outputs null: the numbers written at once by orjson and spliced into the
+    one-response template, as for a batch."""
+    values = [get(vehicle, load, result) for _, _, get, _ in _LAYOUT]
+    try:
+        numbers = orjson.dumps(values)
+    except TypeError:          # numpy scalars or one-element arrays of a nonlinear solve
+        numbers = orjson.dumps([float(value) for value in values])
+    return _TEMPLATE % tuple(numbers[1:-1].split(b","))
+
+
 def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
     """The ``/v1/steady-state`` response of one point (floats), undefined ratios null."""
-    flat = {}
-    for q in STEADY_STATE:
-        value = float(q.get(vehicle, load, result))
-        flat[q.path] = None if q.nullable and math.isnan(value) else value
-    return _nest(flat)
+    body: dict = {}
+    for group, key, get, nullable in _LAYOUT:
+        value = float(get(vehicle, load, result))
+        if nullable and math.isnan(value):
+            value = None
+        if group is None:
+            body[key] = value
+        else:
+            node = body.get(group)
+            if node is None:
+                node = body[group] = {}
+            node[key] = value
+    return body
 
 
 def steady_state_responses_json(vehicle: Vehicle, load: Load, result: dict, size: int) -> bytes:

@@ -22,16 +22,17 @@ from .admission import ITEM_POINTS, admit
 from .body import JsonRoute, read_json
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
-from .openapi import examples, json_body, operation_id, problems, returns
+from .openapi import json_body, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
-from .results import output_columns, steady_state_response, steady_state_responses_json
+from .results import output_columns, steady_state_json, steady_state_responses_json
 
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 #: Models the raw-body routes refer to (see openapi.py).
-DOCUMENTED = (BatchRequest, BatchResponse, ColumnsRequest, ColumnsResponse)
+DOCUMENTED = (SteadyStateRequest, SteadyStateResponse, BatchRequest, BatchResponse, ColumnsRequest,
+              ColumnsResponse)
 
 _EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
 _ERRORS = problems(400, 413, 415, 422)
@@ -40,14 +41,19 @@ _ERRORS = problems(400, 413, 415, 422)
 @router.post(
     "/steady-state",
     summary="Steady-state bounce and pitch under a longitudinal force",
-    response_model=SteadyStateResponse,
-    openapi_extra=examples(_EXAMPLES),
-    responses=_ERRORS,
+    openapi_extra=json_body(SteadyStateRequest, _EXAMPLES),
+    responses={**returns(SteadyStateResponse), **_ERRORS},
 )
-async def steady_state_single(body: SteadyStateRequest) -> Response:
+async def steady_state_single(request: Request) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results."""
+    # A fast path: the body is validated from bytes by model_validate_json. As a typed
+    # FastAPI body (decoded to Python objects, then validated, with FastAPI's dependency
+    # machinery around it) it cost about 90 us of the 350 us this route took in process
+    # (one request of the paper's car; bench/run.py's single-request floors).
+    body = await read_json(request, SteadyStateRequest)
     vehicle, load = steady_state_params(body.model_dump(exclude_none=True))
-    return json_response(steady_state_response(vehicle, load, steady_state(vehicle, load)))
+    return Response(steady_state_json(vehicle, load, steady_state(vehicle, load)),
+                    media_type="application/json")
 
 
 def _stack(values: list):

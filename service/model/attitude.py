@@ -272,7 +272,7 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
 def _check_wheel_loads(result: dict) -> None:
     """Raise :class:`ModelInputError` naming the axle where a wheel lifts off."""
     for axle in ("front", "rear"):
-        index = first_true_index(np.less(result[f"{axle}_wheel_load"], 0.0))
+        index = first_true_index(result[f"{axle}_wheel_load"] < 0.0)   # NaN (unknown): no
         if index is not None:
             raise ModelInputError(
                 f"the {axle} wheels would lift off (negative wheel load): the load "
@@ -376,6 +376,11 @@ def _check_finite(result: dict) -> None:
     Every result must be finite, except the ratios of :data:`UNDEFINED_WHEN_ZERO`,
     which are NaN (not infinite) where their denominator vanishes.
     """
+    try:                                   # one point, all finite: the usual case
+        if all(map(math.isfinite, result.values())):
+            return
+    except TypeError:                      # arrays among the results: checked below
+        pass
     for name, value in result.items():
         if type(value) is float:            # one point: plain floats, no numpy
             index = 0 if (math.isinf(value) if name in UNDEFINED_WHEN_ZERO

@@ -55,9 +55,17 @@ class Group:
     description: str
 
 
-def _axle(name: str, unit: str, description: str, get, nullable: bool = False):
-    """The quantity ``name`` of each axle; ``get(vehicle, load, result, axle)``."""
+def _key(key: str) -> Callable[[Any, Any, dict], Any]:
+    """A getter of the model's result ``key``."""
+    return lambda v, l, r: r[key]
+
+
+def _axle(name: str, unit: str, description: str, get=None, nullable: bool = False):
+    """The quantity ``name`` of each axle: ``get(vehicle, load, result, axle)``, or by
+    default the model's result ``<axle>_<name>``."""
     def getter(axle: str) -> Callable[[Any, Any, dict], Any]:
+        if get is None:
+            return _key(f"{axle}_{name}")
         return lambda v, l, r: get(v, l, r, axle)
 
     return tuple(Quantity(f"{axle}.{name}", unit, description, getter(axle), nullable)
@@ -81,32 +89,32 @@ def _derivative(v, l, r, axle):
 #: The steady-state outputs, in response order.
 STEADY_STATE: tuple[Quantity, ...] = (
     Quantity("bounce", "m", "Steady-state bounce Z_ss, down positive",
-             lambda v, l, r: r["bounce"]),
+             _key("bounce")),
     Quantity("pitch", "rad", "Steady-state pitch theta_ss, nose-up positive",
-             lambda v, l, r: r["pitch"]),
+             _key("pitch")),
     Quantity("pitch_deg", "deg", "Steady-state pitch theta_ss",
              lambda v, l, r: r["pitch"] * _DEG),
     Quantity("longitudinal_force", "N", "Total longitudinal ground force Fx, negative braking",
              lambda v, l, r: l.front_force + l.rear_force),
     Quantity("pitch_components.load_transfer", "rad",
              "theta0, pitch of the load transfer alone, nose-up positive",
-             lambda v, l, r: r["theta0"]),
+             _key("theta0")),
     Quantity("pitch_components.front_geometry", "rad",
              "theta1, pitch due to the front suspension derivative",
-             lambda v, l, r: r["theta1"]),
+             _key("theta1")),
     Quantity("pitch_components.rear_geometry", "rad",
              "theta2, pitch due to the rear suspension derivative",
-             lambda v, l, r: r["theta2"]),
+             _key("theta2")),
     Quantity("gradients.pitch_deg_per_g", "deg/g",
              "Pitch gradient, the secant pitch_deg/(Fx/W); null when W is unknown or Fx = 0",
              lambda v, l, r: r["pitch_gradient"] * _DEG, nullable=True),
     Quantity("gradients.bounce_per_g", "m/g",
              "Bounce gradient, the secant bounce/(Fx/W); null when W is unknown or Fx = 0",
-             lambda v, l, r: r["bounce_gradient"], nullable=True),
+             _key("bounce_gradient"), nullable=True),
     Quantity("effectiveness.front_percent", "%", "theta1/theta0*100; null when theta0 = 0",
-             lambda v, l, r: r["front_effectiveness"], nullable=True),
+             _key("front_effectiveness"), nullable=True),
     Quantity("effectiveness.rear_percent", "%", "theta2/theta0*100; null when theta0 = 0",
-             lambda v, l, r: r["rear_effectiveness"], nullable=True),
+             _key("rear_effectiveness"), nullable=True),
     *_per_axle(
         _axle("longitudinal_force", "N",
               "Longitudinal ground force of the axle, Fx1 or Fx2, negative braking",
@@ -115,29 +123,22 @@ STEADY_STATE: tuple[Quantity, ...] = (
               _derivative),
         _axle("vertical_force", "N",
               "Vertical force on the axle's suspension from geometry and load transfer, "
-              "compression positive",
-              lambda v, l, r, axle: r[f"{axle}_vertical_force"]),
+              "compression positive"),
         _axle("deflection", "m",
-              "Steady-state suspension deflection, compression positive",
-              lambda v, l, r, axle: r[f"{axle}_deflection"]),
+              "Steady-state suspension deflection, compression positive"),
         _axle("anti_percent", "%",
               "Share of the axle's load-transfer deflection its geometry cancels "
-              "(anti-dive, anti-lift or anti-squat); null when Fx = 0",
-              lambda v, l, r, axle: r[f"{axle}_anti_percent"], nullable=True),
+              "(anti-dive, anti-lift or anti-squat); null when Fx = 0", nullable=True),
         _axle("tyre_deflection", "m",
-              "Steady-state tyre deflection, compression positive; 0 for a rigid tyre",
-              lambda v, l, r, axle: r[f"{axle}_tyre_deflection"]),
+              "Steady-state tyre deflection, compression positive; 0 for a rigid tyre"),
         _axle("load_change", "N",
               "Tyre load change from the load transfer, more load positive: -Fx h/L front, "
-              "+Fx h/L rear",
-              lambda v, l, r, axle: r[f"{axle}_load_change"]),
+              "+Fx h/L rear"),
         _axle("stop_force", "N",
-              "Force in the bump stop (> 0) or the rebound stop (< 0); 0 when clear",
-              lambda v, l, r, axle: r[f"{axle}_stop_force"]),
+              "Force in the bump stop (> 0) or the rebound stop (< 0); 0 when clear"),
         _axle("wheel_load", "N",
               "Vertical load on the axle's tyres, static W b/L or W a/L plus the load "
-              "change; null when neither weight nor mass is given",
-              lambda v, l, r, axle: r[f"{axle}_wheel_load"], nullable=True),
+              "change; null when neither weight nor mass is given", nullable=True),
     ),
 )
 

@@ -120,3 +120,19 @@ async def test_batch_names_the_bad_item(client):
     problem = response.json()
     assert problem["errors"][0]["loc"] == ["body", "items", 1, "suspension",
                                            "coupling_stiffness"]
+
+
+async def test_single_answer_is_the_json_of_the_response_tree(client):
+    """The single answer is spliced from a template: it must be exactly the JSON of the
+    nested response, null where an output is undefined (zero force: no ratios)."""
+    from service.api.adapters import steady_state_params
+    from service.api.results import steady_state_response
+    from service.model.attitude import steady_state
+
+    for longitudinal in ({"force": -9000.0, "force_ratio": 1.5},
+                         {"force": 0.0, "front_fraction": 0.5}):
+        body = {**preset_request("paper-coupled"), "longitudinal": longitudinal}
+        vehicle, load = steady_state_params(body)
+        tree = steady_state_response(vehicle, load, steady_state(vehicle, load))
+        response = await client.post("/v1/steady-state", json=body)
+        assert response.json() == tree
