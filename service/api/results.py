@@ -76,9 +76,8 @@ def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
     """The ``/v1/steady-state`` response of one point (floats), undefined ratios null."""
     body: dict = {}
     for group, key, get, nullable in _LAYOUT:
-        value = float(get(vehicle, load, result))
-        if nullable and math.isnan(value):
-            value = None
+        number = float(get(vehicle, load, result))
+        value = None if nullable and math.isnan(number) else number
         if group is None:
             body[key] = value
         else:
