@@ -12,6 +12,7 @@ from fastapi.middleware.cors import CORSMiddleware
 from service import __version__
 from service.api import (
     braking,
+    design,
     dynamics,
     explorer,
     operations,
@@ -33,7 +34,7 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, dynamics, braking, presets, paper, operations, explorer)
+RESOURCES = (steady_state, sweeps, design, dynamics, braking, presets, paper, operations, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -48,6 +49,8 @@ DESCRIPTION = (
 TAGS = [
     {"name": "steady state", "description": "Steady-state bounce, pitch and its breakdown"},
     {"name": "sweeps", "description": "Parameter grids, as columns or curves"},
+    {"name": "design", "description": "Solve for the free fields that meet targets on "
+                                      "the outputs"},
     {"name": "dynamics", "description": "Vibration modes and time responses"},
     {"name": "braking", "description": "Brake balance: adhesion utilisation, locking order "
                                        "and the UN ECE R13 checks"},

@@ -22,6 +22,10 @@ class Settings(BaseSettings):
     sweep_max_points: int = Field(1_000_000, ge=1, description="Largest sweep grid")
     response_max_samples: int = Field(
         100_000, ge=2, description="Most time samples in one time response")
+    design_max_evaluations: int = Field(
+        20_000, ge=10, description="Most steady states one design request evaluates")
+    design_max_seconds: float = Field(
+        10.0, gt=0, description="Wall time after which a design stops searching [s]")
     cors_origins: list[str] = Field(
         default_factory=list, description="Origins allowed by CORS; empty: CORS off")
     api_key: SecretStr | None = Field(

@@ -4,15 +4,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Annotated
 
 from anyio import to_thread
 from fastapi import APIRouter, Request
-from pydantic import TypeAdapter, ValidationError
 from starlette.responses import Response
 
-from schemas import SteadyStateRequest
-from schemas.fields import field_at, get_in, is_number_field
 from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse
 from service.lazy import numpy as np
 from service.model.sweep import axis_values, grid
@@ -21,6 +17,7 @@ from .body import JsonRoute
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
 from .openapi import examples, operation_id, problems, returns
+from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
 from .results import output_columns
@@ -44,39 +41,21 @@ _EXAMPLE = {
 }
 
 
-def _values_adapter(field) -> TypeAdapter:
-    """Pydantic's own validator of a list of values of a request field."""
-    return TypeAdapter(list[Annotated[(float, *field.metadata)]] if field.metadata
-                       else list[float])
-
-
 def _axis(base: dict, index: int, axis) -> np.ndarray:
     path = axis.parameter
-    loc = ["axes", index, "parameter"]
-    try:
-        field = field_at(SteadyStateRequest, path)
-    except KeyError:
-        raise invalid(loc, f"'{path}' is not a field of the steady-state request") from None
-    if not is_number_field(field):
-        raise invalid(loc, f"'{path}' is not a numeric field")
-    if get_in(base, path) is None:
-        raise invalid(loc, f"'{path}' is not set in the base request; set it there to "
-                            "sweep it")
+    field = numeric_field(base, path, ["axes", index, "parameter"], "sweep it")
     explicit = axis.values is not None
     values = axis_values(axis.values, axis.start, axis.stop, axis.num)
     # the field's bounds are an interval: a linspace is inside when its ends are
     checked = axis.values if explicit else [axis.start, axis.stop]
-    try:
-        _values_adapter(field).validate_python(checked)
-    except ValidationError as exc:
-        error = exc.errors(include_url=False)[0]
-        position = int(error["loc"][0])
+    bad = out_of_range(field, checked)
+    if bad is not None:
+        position, reason = bad
         shown = checked[position]
         where = f"at position {position}" if explicit else ("start" if position == 0
                                                             else "stop")
         raise invalid(["axes", index, "values" if explicit else "start"],
-                      f"value {shown:g} {where} is out of range for '{path}': "
-                      f"{error['msg'][0].lower()}{error['msg'][1:]}") from None
+                      f"value {shown:g} {where} is out of range for '{path}': {reason}")
     return values
 
 

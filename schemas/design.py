@@ -1,0 +1,134 @@
+"""Design (``POST /v1/design``): free fields, targets and objective; the answer."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from .requests import SteadyStateRequest, StrictModel
+from .results import SteadyStateResponse
+from .sweeps import Output
+
+__all__ = ["FreeField", "DesignTarget", "DesignObjective", "DesignRequest",
+           "TargetResult", "DesignResponse", "MAX_FREE"]
+
+#: The most free fields of one design [-].
+MAX_FREE = 8
+
+
+class FreeField(StrictModel):
+    """A numeric field of the base request that the design may change, within bounds."""
+
+    parameter: str = Field(
+        description="Dotted path of a numeric field set in the base request, as for sweep "
+                    "axes, e.g. 'suspension.front.derivative'")
+    min: float = Field(description="Lowest value, inside the field's own bounds [as the field]")
+    max: float = Field(description="Highest value, above min and inside the field's own "
+                                   "bounds [as the field]")
+
+
+class DesignTarget(StrictModel):
+    """A target on one output: ``equals`` (within ``tolerance``), or ``min`` and/or ``max``."""
+
+    output: Output = Field(description="The output, by dotted response path")
+    equals: float | None = Field(None, description="The value to reach [output unit]")
+    tolerance: float = Field(
+        1e-6, ge=0, description="Allowed distance from equals [output unit]")
+    min: float | None = Field(None, description="Lowest allowed value [output unit]")
+    max: float | None = Field(None, description="Highest allowed value [output unit]")
+
+    @model_validator(mode="after")
+    def _one_kind(self):
+        limits = self.min is not None or self.max is not None
+        if self.equals is None and not limits:
+            raise ValueError("give equals, or min and/or max")
+        if self.equals is not None and limits:
+            raise ValueError("give equals, or min and/or max, not both")
+        if self.min is not None and self.max is not None and self.min > self.max:
+            raise ValueError("min must not be above max")
+        if "tolerance" in self.model_fields_set and self.equals is None:
+            raise ValueError("tolerance goes with equals")
+        return self
+
+
+class DesignObjective(StrictModel):
+    """What to optimise once the targets are met: exactly one of the three."""
+
+    minimize: Output | None = Field(None, description="An output to make as small as possible")
+    maximize: Output | None = Field(None, description="An output to make as large as possible")
+    minimize_abs: Output | None = Field(
+        None, description="An output to bring as close to zero as possible")
+
+    @model_validator(mode="after")
+    def _one(self):
+        given = [n for n in ("minimize", "maximize", "minimize_abs") if getattr(self, n)]
+        if len(given) != 1:
+            raise ValueError("give exactly one of 'minimize', 'maximize', 'minimize_abs'")
+        return self
+
+    @property
+    def sense(self) -> str:
+        """The name of the one given: ``"minimize"``, ``"maximize"``, ``"minimize_abs"``."""
+        return next(n for n in ("minimize", "maximize", "minimize_abs") if getattr(self, n))
+
+    @property
+    def output(self) -> str:
+        """The output of the one given."""
+        return getattr(self, self.sense)
+
+
+class DesignRequest(StrictModel):
+    """The base request, the fields free to change, the targets and the objective."""
+
+    base: SteadyStateRequest = Field(description="The design to start from")
+    free: list[FreeField] = Field(
+        min_length=1, max_length=MAX_FREE,
+        description=f"The fields to solve for, 1 to {MAX_FREE}, each once")
+    targets: list[DesignTarget] = Field(
+        min_length=1, max_length=32, description="Targets on outputs, all to be met")
+    objective: DesignObjective | None = Field(
+        None, description="Optional; by default the smallest change from the base, "
+                          "sum(((x - x_base)/(max - min))^2)")
+
+    @model_validator(mode="after")
+    def _distinct(self):
+        names = [f.parameter for f in self.free]
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        if repeated:
+            raise ValueError(f"each field may be free once; repeated: {', '.join(repeated)}")
+        return self
+
+
+class _Result(BaseModel):
+    model_config = ConfigDict(defer_build=True)
+
+
+class TargetResult(_Result):
+    """One target at the answer."""
+
+    output: Output = Field(description="The target's output")
+    value: float | None = Field(description="The output at the answer; null where undefined "
+                                            "[output unit]")
+    met: bool = Field(description="Whether the target is met")
+    violation: float | None = Field(
+        description="How far from met: |value - equals| - tolerance, min - value or "
+                    "value - max, where positive, else 0; null where undefined [output unit]")
+
+
+class DesignResponse(_Result):
+    """The answer: the free fields' values, the steady state there, and the verdicts."""
+
+    met: bool = Field(description="Whether every target is met (false also when a cap "
+                                  "stopped the search)")
+    values: dict[str, float] = Field(description="Each free field's value, by its path "
+                                                 "[as the field]")
+    result: SteadyStateResponse = Field(  # type: ignore[valid-type]  # built from the registry
+        description="The steady state at the answer")
+    targets: list[TargetResult] = Field(description="Each target, in request order")
+    evaluations: int = Field(description="Steady states evaluated in all [-]")
+    method: Literal["linear", "optimizer"] = Field(
+        description="'linear': every output used was found affine in the free fields and "
+                    "the problem solved as linear algebra; 'optimizer': scipy.optimize")
+    stopped_by: Literal["evaluations", "seconds"] | None = Field(
+        description="The cap that stopped the search (service settings), else null")

@@ -1,0 +1,133 @@
+"""``POST /v1/design``: the free fields' values that meet targets on the outputs."""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated
+
+from anyio import to_thread
+from fastapi import APIRouter, Body, Request
+
+from schemas.design import DesignRequest, DesignResponse
+from schemas.fields import get_in, with_values
+from service.lazy import numpy as np
+from service.model.attitude import steady_state
+from service.model.design import Objective, Target, met_each, solve
+
+from .adapters import steady_state_params
+from .body import JsonRoute
+from .columns import evaluate_located
+from .openapi import operation_id, problems
+from .parameters import numeric_field, out_of_range
+from .presets import PRESETS
+from .problems import invalid
+from .results import output_columns, steady_state_response
+
+router = APIRouter(prefix="/v1", tags=["design"], route_class=JsonRoute,
+                   generate_unique_id_function=operation_id)
+
+_BASE = PRESETS["paper-conventional"]["request"]
+_EXAMPLES = {
+    "zero-pitch": {
+        "summary": "Zero pitch at 0.8 g with the least change of both derivatives",
+        "value": {"base": {**_BASE, "longitudinal": {"acceleration_g": -0.8,
+                                                     "force_ratio": 1.5}},
+                  "free": [{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},
+                           {"parameter": "suspension.rear.derivative", "min": -0.5, "max": 0.5}],
+                  "targets": [{"output": "pitch_deg", "equals": 0.0}]}},
+    "anti-dive-limited": {
+        "summary": "Zero pitch with the front anti-dive at most 60 %, least bounce",
+        "value": {"base": _BASE,
+                  "free": [{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},
+                           {"parameter": "suspension.rear.derivative", "min": -0.5, "max": 0.5}],
+                  "targets": [{"output": "pitch_deg", "equals": 0.0},
+                              {"output": "front.anti_percent", "max": 60}],
+                  "objective": {"minimize_abs": "bounce"}}},
+}
+
+
+def _free(base: dict, request: DesignRequest) -> tuple[list[str], np.ndarray, np.ndarray,
+                                                          np.ndarray]:
+    """The free paths, their base values and bounds, each checked (422s naming it)."""
+    paths = []
+    for index, free in enumerate(request.free):
+        field = numeric_field(base, free.parameter, ["free", index, "parameter"], "free it")
+        bad = out_of_range(field, [free.min, free.max])
+        if bad is not None:
+            position, reason = bad
+            name = ("min", "max")[position]
+            raise invalid(["free", index, name],
+                          f"{name} {(free.min, free.max)[position]:g} is out of range for "
+                          f"'{free.parameter}': {reason}")
+        if free.min >= free.max:
+            raise invalid(["free", index, "max"], "max must be above min")
+        paths.append(free.parameter)
+    x_base = np.array([float(get_in(base, p)) for p in paths])
+    lower = np.array([f.min for f in request.free])
+    upper = np.array([f.max for f in request.free])
+    return paths, x_base, lower, upper
+
+
+def _outputs(base: dict, paths: list[str], names: list[str]):
+    """``f(X)``: the outputs ``names`` at the points ``X`` (one row per point), from one
+    vectorized steady state; a model error names the first bad design point."""
+    def f(points: np.ndarray) -> np.ndarray:
+        columns = {path: points[:, i] for i, path in enumerate(paths)}
+        vehicle, load, result = evaluate_located(base, columns, ("base",), "design point")
+        values = output_columns(vehicle, load, result, names, size=len(points))
+        return np.column_stack([values[name] for name in names])
+
+    return f
+
+
+def _finite(value: float) -> float | None:
+    return value if math.isfinite(value) else None
+
+
+def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float) -> dict:
+    """The response of a validated design request."""
+    base = request.base.model_dump(exclude_none=True)
+    paths, x_base, lower, upper = _free(base, request)
+    names = list(dict.fromkeys([t.output for t in request.targets]
+                               + ([request.objective.output] if request.objective else [])))
+    column = {name: i for i, name in enumerate(names)}
+    targets = [Target(column[t.output], equals=t.equals, tolerance=t.tolerance,
+                      low=t.min, high=t.max) for t in request.targets]
+    objective = (Objective(column[request.objective.output], request.objective.sense)
+                 if request.objective else None)
+    solution = solve(_outputs(base, paths, names), x_base, lower, upper, targets, objective,
+                     max_evaluations=max_evaluations, max_seconds=max_seconds)
+    values = {path: float(x) for path, x in zip(paths, solution.x)}
+    vehicle, load = steady_state_params(with_values(base, values))
+    met = met_each(targets, solution.violations)
+    return {
+        "met": solution.met,
+        "values": values,
+        "result": steady_state_response(vehicle, load, steady_state(vehicle, load)),
+        "targets": [{"output": t.output,
+                     "value": _finite(float(solution.outputs[column[t.output]])),
+                     "met": bool(met[j]),
+                     "violation": _finite(float(solution.violations[j]))}
+                    for j, t in enumerate(request.targets)],
+        "evaluations": solution.evaluations + 1,
+        "method": "linear" if solution.linear else "optimizer",
+        "stopped_by": solution.stopped_by,
+    }
+
+
+@router.post(
+    "/design",
+    summary="Solve for the free fields that meet targets on the outputs",
+    response_model=DesignResponse,
+    responses=problems(400, 413, 415, 422),
+)
+async def design(body: Annotated[DesignRequest, Body(openapi_examples=_EXAMPLES)],
+                 request: Request):
+    """The values of the ``free`` fields, within their bounds, that meet every target,
+    with the smallest normalised change from the base (or the best ``objective``);
+    the steady state there. Problems linear in the free fields are solved as linear
+    algebra; others by scipy.optimize from a fixed set of starts. Targets that cannot
+    all be met answer ``met: false`` and the point of least squared violation."""
+    settings = request.app.state.settings
+    return await to_thread.run_sync(design_answer, body, settings.design_max_evaluations,
+                                    settings.design_max_seconds)

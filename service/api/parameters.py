@@ -1,0 +1,56 @@
+"""Free parameters of a base request, by dotted path: sweep axes and design fields.
+
+One home for the checks that a path names a numeric field of the steady-state
+request that the base sets, and that values lie within that field's own Pydantic
+bounds; each failure is a 422 whose ``loc`` the caller gives.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Annotated
+
+from pydantic import TypeAdapter, ValidationError
+from pydantic.fields import FieldInfo
+
+from schemas import SteadyStateRequest
+from schemas.fields import field_at, get_in, is_number_field
+
+from .problems import invalid
+
+__all__ = ["numeric_field", "out_of_range"]
+
+
+def _values_adapter(field: FieldInfo) -> TypeAdapter:
+    """Pydantic's own validator of a list of values of a request field."""
+    return TypeAdapter(list[Annotated[(float, *field.metadata)]] if field.metadata
+                       else list[float])
+
+
+def numeric_field(base: dict, path: str, loc: Sequence, verb: str) -> FieldInfo:
+    """The field at ``path`` of the steady-state request, a number that ``base`` sets.
+
+    Raises a 422 at ``loc`` otherwise; ``verb`` ("sweep it", "free it") ends the
+    message for a field the base leaves out.
+    """
+    try:
+        field = field_at(SteadyStateRequest, path)
+    except KeyError:
+        raise invalid(loc, f"'{path}' is not a field of the steady-state request") from None
+    if not is_number_field(field):
+        raise invalid(loc, f"'{path}' is not a numeric field")
+    if get_in(base, path) is None:
+        raise invalid(loc, f"'{path}' is not set in the base request; set it there to {verb}")
+    return field
+
+
+def out_of_range(field: FieldInfo, values: Sequence[float]) -> tuple[int, str] | None:
+    """The first of ``values`` outside the field's bounds, as ``(position, reason)``;
+    None when all are inside."""
+    try:
+        _values_adapter(field).validate_python(list(values))
+    except ValidationError as exc:
+        error = exc.errors(include_url=False)[0]
+        msg = error["msg"]
+        return int(error["loc"][0]), f"{msg[0].lower()}{msg[1:]}"
+    return None
