@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from .requests import SteadyStateRequest, StrictModel
 from .results import SteadyStateResponse
@@ -91,13 +91,14 @@ class DesignRequest(StrictModel):
         None, description="Optional; by default the smallest change from the base, "
                           "sum(((x - x_base)/(max - min))^2)")
 
-    @model_validator(mode="after")
-    def _distinct(self):
-        names = [f.parameter for f in self.free]
+    @field_validator("free")
+    @classmethod
+    def _distinct(cls, free: list[FreeField]) -> list[FreeField]:
+        names = [f.parameter for f in free]
         repeated = sorted({n for n in names if names.count(n) > 1})
         if repeated:
             raise ValueError(f"each field may be free once; repeated: {', '.join(repeated)}")
-        return self
+        return free
 
 
 class _Result(BaseModel):
