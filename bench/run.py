@@ -374,6 +374,48 @@ def bench_sweep(report: Report, args) -> None:
                      2.0 if name == "npz" else None, higher=True)
 
 
+def design_bodies() -> tuple[dict, dict]:
+    """A linear design (zero pitch at 0.8 g, both derivatives free) and a nonlinear one
+    (the front instant centre's distance and the rear one's height free)."""
+    base = preset_request("paper-conventional")
+    base["longitudinal"]["acceleration_g"] = -0.8
+    linear = {"base": base, "targets": [{"output": "pitch_deg", "equals": 0.0}],
+              "free": [{"parameter": "suspension.front.derivative", "min": -1.0, "max": 1.0},
+                       {"parameter": "suspension.rear.derivative", "min": -1.0, "max": 1.0}]}
+    centres = orjson.loads(orjson.dumps(base))
+    for axle, distance, height in (("front", 2.0, 0.8), ("rear", 2.5, 0.1)):
+        del centres["suspension"][axle]["derivative"]
+        centres["suspension"][axle]["instant_centre"] = {"distance": distance, "height": height}
+    nonlinear = {"base": centres, "targets": [{"output": "pitch_deg", "equals": 0.0}],
+                 "free": [{"parameter": "suspension.front.instant_centre.distance",
+                           "min": 1.0, "max": 4.0},
+                          {"parameter": "suspension.rear.instant_centre.height",
+                           "min": 0.0, "max": 2.0}]}
+    return linear, nonlinear
+
+
+def bench_design(report: Report, args, ports: dict, tmp: Path) -> None:
+    root = f"http://{LOCALHOST}:{ports['service']}/v1"
+    single, linear_file = tmp / "single.json", tmp / "design.json"
+    single.write_bytes(orjson.dumps(preset_request("paper-conventional")))
+    linear, nonlinear = design_bodies()
+    linear_file.write_bytes(orjson.dumps(linear))
+    ratios = []
+    for _ in range(args.runs):
+        steady = wrk(f"{root}/steady-state", single, args.seconds, 16)["rps"]
+        design = wrk(f"{root}/design", linear_file, args.seconds, 16)["rps"]
+        ratios.append(design / steady)
+    report.ratio("design, linear two-field: design/steady-state req/s", ratios, 0.3,
+                 higher=True)
+    body = orjson.dumps(nonlinear)
+    answer = httpx.post(f"{root}/design", content=body,
+                        headers={"content-type": "application/json"}, timeout=120).json()
+    times = timed_posts(f"{root}/design", body, max(3, args.runs * 4))
+    report.value("design, nonlinear two-field", f"met {answer['met']}, "
+                 f"{answer['evaluations']} evaluations, median "
+                 f"{statistics.median(times) * 1e3:.1f} ms per request")
+
+
 def import_time(code: str) -> float:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
@@ -392,10 +434,10 @@ def bench_startup(report: Report, args) -> None:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tiny", action="store_true", help="a few seconds; check nothing")
-    parser.add_argument("--only", choices=["requests", "batch", "startup", "sweep"],
+    parser.add_argument("--only", choices=["requests", "batch", "design", "startup", "sweep"],
                         action="append", help="run only these parts (repeatable)")
     args = parser.parse_args(argv)
-    parts = set(args.only or ["requests", "batch", "startup", "sweep"])
+    parts = set(args.only or ["requests", "batch", "design", "startup", "sweep"])
     args.runs, args.seconds = (1, 1) if args.tiny else (5, 3)
     args.batch, args.sweep = (100, 10_000) if args.tiny else (10_000, 1_000_000)
     report = Report(check=not args.tiny)
@@ -426,6 +468,9 @@ def main(argv: list[str]) -> int:
                 bench_requests(report, args, ports, Path(tmp))
         if "batch" in parts:
             bench_batch(report, args, ports)
+        if "design" in parts:
+            with tempfile.TemporaryDirectory() as tmp:
+                bench_design(report, args, ports, Path(tmp))
         if "startup" in parts:
             bench_startup(report, args)
             report.value("memory of the service (RSS)", f"idle after start {idle_rss:.1f} MiB, "

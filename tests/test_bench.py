@@ -24,6 +24,8 @@ def test_bench_runs_in_tiny_mode():
     assert run.returncode == 0, run.stdout + run.stderr
     for line in ("single request: service/FastAPI floor req/s", "under load, 64 connections",
                  "objects: service/FastAPI floor time", "columns: service/FastAPI floor time",
-                 "sweep, JSON: service/numpy+orjson time", "sweep, npz: million points",
+                 "sweep, JSON: service/numpy+orjson time",
+                 "design, linear two-field: design/steady-state req/s",
+                 "design, nonlinear two-field", "sweep, npz: million points",
                  "start-up: import service.main / bare FastAPI", "memory of the service"):
         assert line in run.stdout, run.stdout

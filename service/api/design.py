@@ -7,20 +7,24 @@ from typing import Annotated
 
 from anyio import to_thread
 from fastapi import APIRouter, Body, Request
+from starlette.responses import Response
 
 from schemas.design import DesignRequest, DesignResponse
 from schemas.fields import get_in, with_values
 from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.design import Objective, Target, met_each, solve
+from service.model.errors import ModelInputError
+from service.model.quantities import by_path
 
 from .adapters import steady_state_params
 from .body import JsonRoute
 from .columns import evaluate_located
+from .media import json_response
 from .openapi import operation_id, problems
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
-from .problems import invalid
+from .problems import invalid, model_error
 from .results import output_columns, steady_state_response
 
 router = APIRouter(prefix="/v1", tags=["design"], route_class=JsonRoute,
@@ -68,16 +72,44 @@ def _free(base: dict, request: DesignRequest) -> tuple[list[str], np.ndarray, np
     return paths, x_base, lower, upper
 
 
-def _outputs(base: dict, paths: list[str], names: list[str]):
+class _Outputs:
     """``f(X)``: the outputs ``names`` at the points ``X`` (one row per point), from one
-    vectorized steady state; a model error names the first bad design point."""
-    def f(points: np.ndarray) -> np.ndarray:
-        columns = {path: points[:, i] for i, path in enumerate(paths)}
-        vehicle, load, result = evaluate_located(base, columns, ("base",), "design point")
-        values = output_columns(vehicle, load, result, names, size=len(points))
-        return np.column_stack([values[name] for name in names])
+    vectorized steady state; a model error names the first bad design point.
 
-    return f
+    A single point is evaluated on floats and kept, so that the answer's full
+    steady state (the solver's last single point, as a rule) is not computed again.
+    """
+
+    def __init__(self, base: dict, paths: list[str], names: list[str]) -> None:
+        self.base, self.paths, self.names = base, paths, names
+        self.last: tuple[bytes, tuple] | None = None
+
+    def __call__(self, points: np.ndarray) -> np.ndarray:
+        if len(points) == 1:
+            vehicle, load, result = self.state(points[0])
+            return np.array([[float(by_path(name).get(vehicle, load, result))
+                              for name in self.names]])
+        columns = {path: points[:, i] for i, path in enumerate(self.paths)}
+        vehicle, load, result = evaluate_located(self.base, columns, ("base",),
+                                                 "design point")
+        values = output_columns(vehicle, load, result, self.names, size=len(points))
+        return np.column_stack([values[name] for name in self.names])
+
+    def state(self, x: np.ndarray) -> tuple:
+        """``(vehicle, load, result)`` at one point, on floats."""
+        key = np.asarray(x, dtype=float).tobytes()
+        if self.last is None or self.last[0] != key:
+            values = {path: float(v) for path, v in zip(self.paths, x)}
+            try:
+                vehicle, load = steady_state_params(with_values(self.base, values))
+                state = (vehicle, load, steady_state(vehicle, load))
+            except ModelInputError as exc:
+                problem = model_error(exc, prefix=("base",))
+                point = ", ".join(f"{p}={v:g}" for p, v in values.items())
+                problem.detail = f"design point ({point}): {exc}"
+                raise problem from None
+            self.last = (key, state)
+        return self.last[1]
 
 
 def _finite(value: float) -> float | None:
@@ -95,21 +127,22 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
                       low=t.min, high=t.max) for t in request.targets]
     objective = (Objective(column[request.objective.output], request.objective.sense)
                  if request.objective else None)
-    solution = solve(_outputs(base, paths, names), x_base, lower, upper, targets, objective,
+    outputs = _Outputs(base, paths, names)
+    solution = solve(outputs, x_base, lower, upper, targets, objective,
                      max_evaluations=max_evaluations, max_seconds=max_seconds)
     values = {path: float(x) for path, x in zip(paths, solution.x)}
-    vehicle, load = steady_state_params(with_values(base, values))
+    vehicle, load, result = outputs.state(solution.x)
     met = met_each(targets, solution.violations)
     return {
         "met": solution.met,
         "values": values,
-        "result": steady_state_response(vehicle, load, steady_state(vehicle, load)),
+        "result": steady_state_response(vehicle, load, result),
         "targets": [{"output": t.output,
                      "value": _finite(float(solution.outputs[column[t.output]])),
                      "met": bool(met[j]),
                      "violation": _finite(float(solution.violations[j]))}
                     for j, t in enumerate(request.targets)],
-        "evaluations": solution.evaluations + 1,
+        "evaluations": solution.evaluations,
         "method": "linear" if solution.linear else "optimizer",
         "stopped_by": solution.stopped_by,
     }
@@ -122,12 +155,13 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     responses=problems(400, 413, 415, 422),
 )
 async def design(body: Annotated[DesignRequest, Body(openapi_examples=_EXAMPLES)],
-                 request: Request):
+                 request: Request) -> Response:
     """The values of the ``free`` fields, within their bounds, that meet every target,
     with the smallest normalised change from the base (or the best ``objective``);
     the steady state there. Problems linear in the free fields are solved as linear
     algebra; others by scipy.optimize from a fixed set of starts. Targets that cannot
     all be met answer ``met: false`` and the point of least squared violation."""
     settings = request.app.state.settings
-    return await to_thread.run_sync(design_answer, body, settings.design_max_evaluations,
-                                    settings.design_max_seconds)
+    answer = await to_thread.run_sync(design_answer, body, settings.design_max_evaluations,
+                                      settings.design_max_seconds)
+    return json_response(answer)

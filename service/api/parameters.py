@@ -21,10 +21,18 @@ from .problems import invalid
 __all__ = ["numeric_field", "out_of_range"]
 
 
+_ADAPTERS: dict[int, tuple[FieldInfo, TypeAdapter]] = {}
+
+
 def _values_adapter(field: FieldInfo) -> TypeAdapter:
-    """Pydantic's own validator of a list of values of a request field."""
-    return TypeAdapter(list[Annotated[(float, *field.metadata)]] if field.metadata
-                       else list[float])
+    """Pydantic's own validator of a list of values of a request field (built once per
+    field: building one costs far more than a small request's physics)."""
+    known = _ADAPTERS.get(id(field))
+    if known is None or known[0] is not field:
+        adapter = TypeAdapter(list[Annotated[(float, *field.metadata)]] if field.metadata
+                              else list[float])
+        known = _ADAPTERS[id(field)] = (field, adapter)
+    return known[1]
 
 
 def numeric_field(base: dict, path: str, loc: Sequence, verb: str) -> FieldInfo:

@@ -16,7 +16,7 @@ Two paths:
 - **Linear.** Where every output the problem uses is affine in ``x`` (the closed
   forms are linear in the suspension derivatives, in ``front_fraction`` and in the
   axle forces), ``f`` is probed once at the base, at a step along each free
-  parameter and at random combinations of the steps (a fixed seed), and the
+  parameter and at irregular combinations of the steps (fixed weights), and the
   affine prediction is checked at the combinations. Equalities with the default
   objective are then a minimum-norm solve ``A u = c`` in the normalised variables
   (``numpy.linalg.lstsq``); where that leaves the bounds, a small quadratic program
@@ -215,26 +215,37 @@ class _Problem:
         self.columns = sorted(used)
 
 
+def _weights(rows: int, n: int) -> np.ndarray:
+    """Fixed, irregular weights in [0.2, 0.8] of the steps in each combination (an
+    additive recurrence of irrational steps: no two parameters alike, no random state)."""
+    steps = np.sqrt(np.array([2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0])[:n])
+    return 0.2 + 0.6 * np.mod(np.outer(np.arange(1, rows + 1), steps), 1.0)
+
+
+_WEIGHTS = _weights(_COMBINATIONS, 9)
+
+
 def _affine(counted: _Counted, problem: _Problem, start: np.ndarray):
     """``(y0, A)`` with ``y(u) = y0 + A (u - start)`` when the used outputs are affine
-    in ``u`` at the probes, else None; also the probes' outputs."""
+    in ``u`` at the probes, else None.
+
+    The normalised bounds are 1 wide, so a step of 0.5 up or down stays inside them
+    from any start inside; the combinations take 0.2 to 0.8 of each step.
+    """
     n = len(start)
-    room_up = problem.upper - start
-    step = np.where(room_up >= start - problem.lower, 0.5, -0.5)
-    step = np.where(step > 0, np.minimum(step, room_up), np.maximum(step, problem.lower - start))
-    step = np.where(step == 0, 0.5, step)  # bounds of zero width do not occur (min < max)
-    weights = np.random.default_rng(0).uniform(0.2, 0.8, size=(_COMBINATIONS, n))
-    probes = np.vstack([start, start + np.diag(step), start + weights * step])
+    step = np.where(problem.upper - start >= 0.5, 0.5, -0.5)
+    combinations = _WEIGHTS[:, :n] * step
+    probes = np.empty((n + 1 + _COMBINATIONS, n))
+    probes[:] = start
+    probes[1:n + 1] += np.diag(step)
+    probes[n + 1:] += combinations
     y = counted.points(probes)
     y0 = y[0]
-    slope = ((y[1:n + 1] - y0) / step[:, None]).T
-    predicted = y0 + (weights * step) @ slope.T
-    actual = y[n + 1:]
-    cols = problem.columns
-    size = (np.abs(y[:, cols]).max(axis=0)
-            + np.abs(slope[cols] * step).sum(axis=1))
-    finite = np.all(np.isfinite(y[:, cols]))
-    if finite and np.all(np.abs(predicted[:, cols] - actual[:, cols]) <= AFFINE_RTOL * size):
+    slope = (y[1:n + 1] - y0).T / step
+    used = y[:, problem.columns]
+    error = (y0 + combinations @ slope.T - y[n + 1:])[:, problem.columns]
+    size = np.abs(used).max(axis=0) + np.abs(slope[problem.columns]).sum(axis=1) * 0.5
+    if np.isfinite(used).all() and (np.abs(error) <= AFFINE_RTOL * size).all():
         return y0, slope
     return None
 
@@ -247,12 +258,9 @@ def _linear_equalities(problem: _Problem, y0, slope, start):
     rows = [t.column for t in problem.targets]
     a = slope[rows]
     c = np.array([t.equals for t in problem.targets]) - y0[rows] + a @ start
-    u, *_ = np.linalg.lstsq(a, c, rcond=None)
-    residual = np.abs(a @ u - c)
-    scale = 1.0 + np.abs(c) + np.abs(a).sum(axis=1)
-    consistent = bool(np.all(residual <= 1e-12 * scale))
-    inside = bool(np.all((u >= problem.lower) & (u <= problem.upper)))
-    if consistent and inside:
+    u = np.linalg.lstsq(a, c, rcond=None)[0]
+    consistent = (np.abs(a @ u - c) <= 1e-12 * (1.0 + np.abs(c) + np.abs(a).sum(axis=1))).all()
+    if consistent and (u >= problem.lower).all() and (u <= problem.upper).all():
         return u
     if consistent:
         u_qp = _quadratic_program(a, c, problem.lower, problem.upper)
