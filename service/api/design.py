@@ -116,8 +116,10 @@ def _finite(value: float) -> float | None:
     return value if math.isfinite(value) else None
 
 
-def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float) -> dict:
-    """The response of a validated design request."""
+def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
+                  exact_only: bool = False) -> dict | None:
+    """The response of a validated design request; with ``exact_only``, None unless it
+    is linear equalities (see :func:`service.model.design.solve`)."""
     base = request.base.model_dump(exclude_none=True)
     paths, x_base, lower, upper = _free(base, request)
     names = list(dict.fromkeys([t.output for t in request.targets]
@@ -129,7 +131,10 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
                  if request.objective else None)
     outputs = _Outputs(base, paths, names)
     solution = solve(outputs, x_base, lower, upper, targets, objective,
-                     max_evaluations=max_evaluations, max_seconds=max_seconds)
+                     max_evaluations=max_evaluations, max_seconds=max_seconds,
+                     exact_only=exact_only)
+    if solution is None:
+        return None
     values = {path: float(x) for path, x in zip(paths, solution.x)}
     vehicle, load, result = outputs.state(solution.x)
     met = met_each(targets, solution.violations)
@@ -162,6 +167,10 @@ async def design(body: Annotated[DesignRequest, Body(openapi_examples=_EXAMPLES)
     algebra; others by scipy.optimize from a fixed set of starts. Targets that cannot
     all be met answer ``met: false`` and the point of least squared violation."""
     settings = request.app.state.settings
-    answer = await to_thread.run_sync(design_answer, body, settings.design_max_evaluations,
-                                      settings.design_max_seconds)
+    limits = (settings.design_max_evaluations, settings.design_max_seconds)
+    # linear equalities take about a millisecond: answered at once; others, whose
+    # search may run to the time cap, off the event loop
+    answer = design_answer(body, *limits, exact_only=True)
+    if answer is None:
+        answer = await to_thread.run_sync(design_answer, body, *limits)
     return json_response(answer)

@@ -408,7 +408,8 @@ def _starts(problem: _Problem, base: np.ndarray):
 
 def solve(f: Callable[[np.ndarray], np.ndarray], base, lower, upper,
           targets: list[Target], objective: Objective | None = None, *,
-          max_evaluations: int = 10_000, max_seconds: float = 10.0) -> Solution:
+          max_evaluations: int = 10_000, max_seconds: float = 10.0,
+          exact_only: bool = False) -> Solution | None:
     """The free parameters that meet ``targets`` with the best ``objective``.
 
     Parameters
@@ -428,13 +429,18 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base, lower, upper,
         Most points evaluated in all [-].
     max_seconds : float
         Wall time after which no further call of ``f`` starts [s].
+    exact_only : bool
+        Answer None unless the problem is linear equalities with the default
+        objective: the case whose work is bounded (one probe, a linear solve and one
+        check), so that a caller may run it at once and hand others to a thread.
 
     Returns
     -------
     Solution
         ``met`` false when the targets cannot all be met within the bounds (then the
         point of least squared violation found) or when a cap stopped the search
-        (then the best point found, ``stopped_by`` naming the cap).
+        (then the best point found, ``stopped_by`` naming the cap). None for
+        ``exact_only`` when the problem is not of that kind.
     """
     base = np.asarray(base, dtype=float)
     lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
@@ -457,13 +463,18 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base, lower, upper,
             best.update(u=u, y=y, rank=rank)
         return rank
 
+    equalities = objective is None and all(t.equals is not None for t in targets)
+    if exact_only and not equalities:
+        return None
     try:
         probed = _affine(counted, problem, start)
+        if probed is None and exact_only:
+            return None
         if probed is not None:
             best["linear"] = True
             y0, slope = probed
             model = _Model(counted, problem, (y0, slope, start))
-            if objective is None and all(t.equals is not None for t in targets):
+            if equalities:
                 consider(_linear_equalities(problem, y0, slope, start))
             else:
                 _search(model, problem, start, consider, scale=_scale(problem, y0))
