@@ -173,6 +173,7 @@ class _Counted:
         self.max_evaluations, self.deadline = max_evaluations, time.monotonic() + max_seconds
         self.evaluations = 0
         self._cache: dict[bytes, np.ndarray] = {}
+        self._jacobian: tuple[bytes, np.ndarray, np.ndarray] | None = None
 
     def points(self, u: np.ndarray) -> np.ndarray:
         """Outputs at the normalised points ``u`` of shape ``(m, n)``: ``(m, k)``."""
@@ -192,12 +193,16 @@ class _Counted:
         return self._cache[key]
 
     def jacobian(self, u: np.ndarray, lower: np.ndarray, upper: np.ndarray):
-        """Outputs at ``u`` and their forward-difference Jacobian ``(k, n)``, one call."""
-        n = len(u)
-        step = np.where(u + _STEP <= upper, _STEP, -_STEP)
-        y = self.points(np.vstack([u, u + np.diag(step)]))
-        self._cache = {np.asarray(u, dtype=float).tobytes(): y[0]}
-        return y[0], ((y[1:n + 1] - y[0]) / step[:, None]).T
+        """Outputs at ``u`` and their forward-difference Jacobian ``(k, n)``, one call
+        (cached: SLSQP asks once per constraint)."""
+        key = np.asarray(u, dtype=float).tobytes()
+        if self._jacobian is None or self._jacobian[0] != key:
+            n = len(u)
+            step = np.where(u + _STEP <= upper, _STEP, -_STEP)
+            y = self.points(np.vstack([u, u + np.diag(step)]))
+            self._cache = {key: y[0]}
+            self._jacobian = (key, y[0], ((y[1:n + 1] - y[0]) / step[:, None]).T)
+        return self._jacobian[1], self._jacobian[2]
 
 
 @dataclass
@@ -226,8 +231,8 @@ _WEIGHTS = _weights(_COMBINATIONS, 9)
 
 
 def _affine(counted: _Counted, problem: _Problem, start: np.ndarray):
-    """``(y0, A)`` with ``y(u) = y0 + A (u - start)`` when the used outputs are affine
-    in ``u`` at the probes, else None.
+    """``(y0, A)`` with ``y(u) = y0 + A (u - start)`` when the outputs the problem uses
+    are affine in ``u`` at the probes (to :data:`AFFINE_RTOL` of their size), else None.
 
     The normalised bounds are 1 wide, so a step of 0.5 up or down stays inside them
     from any start inside; the combinations take 0.2 to 0.8 of each step.

@@ -307,3 +307,12 @@ async def test_a_design_point_the_model_refuses_is_a_located_422(client):
     error = problem(await client.post("/v1/design", json=request))
     assert error["loc"] == ["body", "base", "vehicle", "wheelbase"]
     assert "design point" in (await client.post("/v1/design", json=request)).json()["detail"]
+
+
+async def test_the_time_cap_answers_met_false(client_with):
+    async with client_with(design_max_seconds=1e-9) as capped:
+        answer = await post(capped, GOOD)
+    assert answer["met"] is False and answer["stopped_by"] == "seconds"
+    # the clipped base is answered: D1 = -0.5 as in the base
+    assert answer["values"] == {FRONT: -0.5}
+    assert answer["result"]["pitch"] == pytest.approx(pitch(0.6, -0.5, 0.5), rel=1e-12)
