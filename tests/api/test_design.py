@@ -316,3 +316,24 @@ async def test_the_time_cap_answers_met_false(client_with):
     # the clipped base is answered: D1 = -0.5 as in the base
     assert answer["values"] == {FRONT: -0.5}
     assert answer["result"]["pitch"] == pytest.approx(pitch(0.6, -0.5, 0.5), rel=1e-12)
+
+
+async def test_a_coupled_suspension_against_its_closed_form(client):
+    # paper-coupled: 1K1 = 30 kN/m, 2K2 = 40 kN/m, Kc = 16 kN/m, D = K1 K2 - Kc^2; eq. (22):
+    # theta = Fx h (K1 + K2 + 2 Kc)/(L^2 D) - Fx1 (K2 + Kc) D1/(L D) + Fx2 (K1 + Kc) D2/(L D)
+    base = preset_request("paper-coupled")
+    k1, k2, kc = (base["suspension"]["front"]["stiffness"],
+                  base["suspension"]["rear"]["stiffness"], base["suspension"]["coupling_stiffness"])
+    assert (k1, k2, kc) == (30000.0, 40000.0, 16000.0)
+    vehicle = base["vehicle"]
+    assert (vehicle["weight"], vehicle["a"], vehicle["b"], vehicle["cg_height"]) == (W, A, B, H)
+    det = k1 * k2 - kc * kc
+    fx, fx1, fx2 = forces(0.6)
+    c = np.array([-fx1 * (k2 + kc) / (L * det), fx2 * (k1 + kc) / (L * det)])
+    theta_base = fx * H * (k1 + k2 + 2 * kc) / (L * L * det) + c @ [-0.5, 0.5]
+    expected = np.array([-0.5, 0.5]) - theta_base * c / (c @ c)    # equal ranges
+    answer = await post(client, body(base, [(FRONT, -2.0, 2.0), (REAR, -2.0, 2.0)],
+                                     [{"output": "pitch", "equals": 0.0}]))
+    assert answer["method"] == "linear" and answer["met"] is True
+    np.testing.assert_allclose([answer["values"][FRONT], answer["values"][REAR]], expected,
+                               rtol=1e-9)
