@@ -2,13 +2,14 @@
 # Suspension Attitude Service. Build: docker build -t suspension-attitude .
 # Run:   docker run -p 8000:8000 suspension-attitude
 
-# Stage 1: the project and all its dependencies as wheels.
+# Stage 1: the project and all its dependencies as wheels, at the versions of
+# requirements.lock (written by scripts/lock.py).
 FROM python:3.11-slim AS build
 WORKDIR /src
-COPY pyproject.toml README.md ./
+COPY pyproject.toml README.md requirements.lock ./
 COPY service ./service
 COPY schemas ./schemas
-RUN pip wheel --no-cache-dir --wheel-dir /wheels .
+RUN pip wheel --no-cache-dir --wheel-dir /wheels --constraint requirements.lock .
 
 # Stage 2: only the wheels, installed offline, run by an unprivileged user.
 FROM python:3.11-slim

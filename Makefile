@@ -9,7 +9,7 @@ PORT   ?= 8000
 NODE_STAMP := node_modules/.package-lock.json
 LINT_ENV   := REDOCLY_TELEMETRY=off REDOCLY_SUPPRESS_UPDATE_NOTICE=true NO_UPDATE_NOTIFIER=1
 
-.PHONY: run test test-fast openapi bench lint clean
+.PHONY: run test test-fast openapi lock bench lint clean
 
 # The OpenAPI linters and the TypeScript client test's tools, pinned in package-lock.json.
 $(NODE_STAMP): package.json package-lock.json
@@ -35,6 +35,10 @@ test-fast: $(STAMP)
 
 openapi: $(STAMP)
 	$(BIN)/python scripts/update_openapi.py
+
+# requirements.lock, the container's pinned runtime dependencies, after a change to them
+lock: $(STAMP)
+	$(BIN)/python scripts/lock.py
 
 bench: $(STAMP)
 	$(BIN)/python bench/run.py

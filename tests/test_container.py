@@ -38,6 +38,30 @@ def test_hadolint_passes_with_no_rule_ignored():
     assert "hadolint ignore" not in DOCKERFILE
 
 
+def test_lock_pins_every_runtime_dependency():
+    """requirements.lock pins each of pyproject's runtime dependencies at a version its
+    range admits, and only pins (the image is built against it)."""
+    import tomllib
+
+    from packaging.requirements import Requirement
+    from packaging.utils import canonicalize_name
+
+    lines = [line for line in (ROOT / "requirements.lock").read_text().splitlines()
+             if line and not line.startswith("#")]
+    pins = {}
+    for line in lines:
+        name, _, version = line.partition("==")
+        assert version and " " not in version, line
+        pins[canonicalize_name(name)] = version
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    for text in project["dependencies"]:
+        requirement = Requirement(text)
+        name = canonicalize_name(requirement.name)
+        assert name in pins, f"{requirement.name} is not pinned; run scripts/lock.py"
+        assert requirement.specifier.contains(pins[name]), (text, pins[name])
+    assert "--constraint requirements.lock" in DOCKERFILE
+
+
 def test_recipe_hardening():
     stages = re.findall(r"^FROM (\S+)", DOCKERFILE, re.M)
     assert len(stages) == 2 and all("slim" in s for s in stages)
@@ -62,7 +86,8 @@ def test_wheel_in_a_fresh_venv_serves_with_the_container_command(tmp_path):
     python = venv / "bin" / "python"
     wheel = next(wheels.glob("suspension_attitude-*.whl"))
     subprocess.run([str(python), "-m", "pip", "install", "--quiet",
-                    "--disable-pip-version-check", str(wheel)], check=True, timeout=900)
+                    "--disable-pip-version-check", "--constraint", str(ROOT / "requirements.lock"),
+                    str(wheel)], check=True, timeout=900)
 
     port = free_port()
     env = {**os.environ, **dockerfile_env(), "ATTITUDE_PORT": str(port),
