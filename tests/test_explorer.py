@@ -490,11 +490,11 @@ def test_the_form_follows_a_changed_schema_with_no_edit(visit, live_server):
     page.locator("#f-suspension-front-bump_stop-on").uncheck()
     assert v.field("suspension.front.bump_stop.clearance").count() == 0
 
-    # this service does not know the new field yet: its 422 lands beside that field
+    # a value the service refuses in the new field: its 422 lands beside that field
     body = preset(live_server, "paper-conventional")
-    body["suspension"]["rear"]["tyre_stiffness"] = 220000
+    body["suspension"]["rear"]["tyre_stiffness"] = -5
     message = steady(live_server, body).json()["errors"][0]["msg"]
-    page.locator("#f-suspension-rear-tyre_stiffness").fill("220000")
+    page.locator("#f-suspension-rear-tyre_stiffness").fill("-5")
     v.field("suspension.rear.tyre_stiffness").locator(":scope > .error").get_by_text(
         message).first.wait_for()
     page.locator("#f-suspension-rear-tyre_stiffness").fill("")

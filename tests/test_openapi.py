@@ -146,7 +146,7 @@ def test_names_read_as_the_api():
     ids = {op["operationId"] for _, _, op in _operations(doc)}
     assert "time_response" in ids and "time_response_route" not in ids
     schemas = doc["components"]["schemas"]
-    assert "TimeResponseRequest" in schemas and "TimeResponseRequest" not in schemas
+    assert "TimeResponseRequest" in schemas and "ResponseRequest" not in schemas
     body = doc["paths"]["/v1/response"]["post"]["requestBody"]["content"]["application/json"]
     assert body["schema"] == {"$ref": "#/components/schemas/TimeResponseRequest"}
     columns = doc["paths"]["/v1/steady-state/columns"]["post"]["responses"]["200"]["content"]
