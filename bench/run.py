@@ -444,6 +444,56 @@ def bench_design(report: Report, args, ports: dict, tmp: Path) -> None:
                  f"{statistics.median(times) * 1e3:.1f} ms per request")
 
 
+def nonlinear_request() -> dict:
+    """The paper's conventional car with tyres and bump and rebound stops that engage
+    under its 0.6 g stop (front bump, rear rebound): the nonlinear solve's case."""
+    body = preset_request("paper-conventional")
+    for axle in ("front", "rear"):
+        body["suspension"][axle].update(
+            tyre_stiffness=220000.0, bump_stop={"clearance": 0.06, "stiffness": 250000.0},
+            rebound_stop={"clearance": 0.04, "stiffness": 250000.0})
+    return body
+
+
+def bench_nonlinear(report: Report, args, ports: dict, tmp: Path) -> None:
+    """A nonlinear single request against the linear one (req/s), and a nonlinear
+    sweep against the linear sweep of the same size, in process (time)."""
+    root = f"http://{LOCALHOST}:{ports['service']}/v1"
+    linear_file, nonlinear_file = tmp / "linear.json", tmp / "nonlinear.json"
+    linear_file.write_bytes(orjson.dumps(preset_request("paper-conventional")))
+    nonlinear_file.write_bytes(orjson.dumps(nonlinear_request()))
+    ratios = []
+    for _ in range(args.runs):
+        linear = wrk(f"{root}/steady-state", linear_file, args.seconds, 16)["rps"]
+        nonlinear = wrk(f"{root}/steady-state", nonlinear_file, args.seconds, 16)["rps"]
+        ratios.append(nonlinear / linear)
+    report.ratio("nonlinear (tyres, stops) / linear single request req/s", ratios, 0.8,
+                 higher=True)
+
+    from service.main import create_app
+    from service.settings import Settings
+
+    app = create_app(Settings())
+    points = args.sweep // 10
+    side = int(round(points ** 0.5))
+    axes = [{"parameter": "longitudinal.acceleration_g", "start": -1.0, "stop": 0.5,
+             "num": side},
+            {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
+             "num": side}]
+    bodies = [orjson.dumps({"base": base, "axes": axes, "outputs": ["pitch", "bounce"]})
+              for base in (preset_request("paper-conventional"), nonlinear_request())]
+    ratios = []
+    for _ in range(args.runs):
+        elapsed = []
+        for body in bodies:
+            start = time.perf_counter()
+            asyncio.run(asgi_post_size(app, "/v1/sweeps", body, "application/x-npz"))
+            elapsed.append(time.perf_counter() - start)
+        ratios.append(elapsed[1] / elapsed[0])
+    report.ratio(f"sweep of {side * side} points, nonlinear/linear time", ratios, 3.0,
+                 higher=False)
+
+
 def import_time(code: str) -> float:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
@@ -462,10 +512,11 @@ def bench_startup(report: Report, args) -> None:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tiny", action="store_true", help="a few seconds; check nothing")
-    parser.add_argument("--only", choices=["requests", "batch", "design", "startup", "sweep"],
+    parser.add_argument("--only", choices=["requests", "batch", "design", "nonlinear", "startup",
+                                           "sweep"],
                         action="append", help="run only these parts (repeatable)")
     args = parser.parse_args(argv)
-    parts = set(args.only or ["requests", "batch", "design", "startup", "sweep"])
+    parts = set(args.only or ["requests", "batch", "design", "nonlinear", "startup", "sweep"])
     args.runs, args.seconds = (1, 1) if args.tiny else (5, 3)
     args.batch, args.sweep = (100, 10_000) if args.tiny else (10_000, 1_000_000)
     report = Report(check=not args.tiny)
@@ -499,6 +550,9 @@ def main(argv: list[str]) -> int:
         if "design" in parts:
             with tempfile.TemporaryDirectory() as tmp:
                 bench_design(report, args, ports, Path(tmp))
+        if "nonlinear" in parts:
+            with tempfile.TemporaryDirectory() as tmp:
+                bench_nonlinear(report, args, ports, Path(tmp))
         if "startup" in parts:
             bench_startup(report, args)
             report.value("memory of the service (RSS)", f"idle after start {idle_rss:.1f} MiB, "
