@@ -98,6 +98,18 @@ class ModalAxle(StrictModel):
                                 "upright) or 'inboard' (by the body; needs wheel_radius)")
     wheel_radius: float | None = Field(
         None, gt=0, description="Loaded wheel radius, for an inboard torque reaction [m]")
+    tyre_stiffness: float | None = Field(
+        None, gt=0, description="Tyre vertical stiffness Kt of the axle (both tyres), in "
+                                "series with the suspension; absent: rigid tyres. The "
+                                "dynamics need it with unsprung_mass, and refuse it without "
+                                "[N/m]")
+    tyre_damping: float | None = Field(
+        None, ge=0, description="Tyre damping Ct of the axle (both tyres); dynamics with "
+                                "unsprung_mass only; absent: 0 [N s/m]")
+    unsprung_mass: float | None = Field(
+        None, gt=0, description="Unsprung mass of the axle, both wheels; on both axles or "
+                                "neither: then the dynamics are the 4-DOF half car; not used "
+                                "by the steady state [kg]")
 
     @model_validator(mode="after")
     def _geometry(self):
@@ -177,10 +189,6 @@ class Axle(ModalAxle):
     derivative_curve: DerivativeCurve | None = Field(
         None, description="Suspension derivative varying with travel, instead of derivative "
                           "or instant_centre")
-    tyre_stiffness: float | None = Field(
-        None, gt=0, description="Tyre vertical stiffness Kt of the axle, in series with the "
-                                "suspension; absent: rigid tyres [N/m]")
-
     @model_validator(mode="after")
     def _derivative_or_centre(self):
         _exactly_one(self, ("stiffness", "spring_curve"), "the spring")

@@ -17,7 +17,8 @@ from .requests import SteadyStateRequest
 
 __all__ = [
     "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse",
-    "BatchResponse", "Preset", "ModeShape", "ModeResult", "Ride", "ModesResponse",
+    "BatchResponse", "Preset", "ModeShape", "ModeName", "ModeResult", "Ride", "ModesResponse",
+    "DynamicsModel",
     "AttitudePair", "OptionalAttitudePair", "TimeResponse", "StudyCase", "Study",
 ]
 
@@ -75,17 +76,28 @@ class Preset(ResultModel):
 
 
 class ModeShape(ResultModel):
-    """A mode shape, scaled to bounce 1 (or pitch 1 for a pure pitch)."""
+    """A mode shape: body modes scaled to bounce 1 (or pitch 1 for a pure pitch), a
+    wheel-hop mode to its own wheel 1."""
 
     bounce: float = Field(description="Bounce component of the shape [m]")
     pitch: float = Field(description="Pitch component of the shape [rad]")
+    front_wheel: float | None = Field(
+        None, description="Front wheel (unsprung) displacement, down positive; 4-DOF only [m]")
+    rear_wheel: float | None = Field(
+        None, description="Rear wheel (unsprung) displacement, down positive; 4-DOF only [m]")
+
+
+#: The names of the modes: the body's two, and with unsprung masses the wheels' hop.
+ModeName = Literal["bounce", "pitch", "front_wheel_hop", "rear_wheel_hop"]
 
 
 class ModeResult(ResultModel):
-    """One vibration mode of the body."""
+    """One vibration mode of the body (or, for the 4-DOF half car, of the wheels)."""
 
-    name: Literal["bounce", "pitch"] = Field(
-        description="'bounce' (node farther from the c.g.) or 'pitch'")
+    name: ModeName = Field(
+        description="'bounce' (the body mode whose node lies farther from the c.g.), "
+                    "'pitch', and for the 4-DOF half car 'front_wheel_hop' and "
+                    "'rear_wheel_hop'")
     natural_frequency: float = Field(description="Undamped natural frequency [Hz]")
     damping_ratio: float = Field(description="zeta = -Re(s)/|s| of the mode's poles [-]")
     damped_frequency: float = Field(
@@ -100,17 +112,37 @@ class Ride(ResultModel):
     """The numbers behind Olley's ride criteria."""
 
     front_frequency: float = Field(
-        description="Front uncoupled ride frequency sqrt(K/m_axle)/(2 pi) [Hz]")
+        description="Front uncoupled ride frequency sqrt(K/m_axle)/(2 pi), m_axle the "
+                    "static front share of the mass (of the sprung mass, and K the ride "
+                    "rate, for the 4-DOF half car) [Hz]")
     rear_frequency: float = Field(
-        description="Rear uncoupled ride frequency sqrt(K/m_axle)/(2 pi) [Hz]")
+        description="Rear uncoupled ride frequency sqrt(K/m_axle)/(2 pi), as for the "
+                    "front [Hz]")
     pitch_to_bounce_ratio: float = Field(
         description="Pitch mode frequency over bounce mode frequency [-]")
-    dynamic_index: float = Field(description="I_y/(M a b) [-]")
+    dynamic_index: float = Field(
+        description="I_y/(M a b), with the sprung mass Ms for the 4-DOF half car [-]")
+    front_ride_rate: float | None = Field(
+        None, description="Front ride rate, suspension and tyre in series, K Kt/(K + Kt); "
+                          "4-DOF only [N/m]")
+    rear_ride_rate: float | None = Field(
+        None, description="Rear ride rate K Kt/(K + Kt); 4-DOF only [N/m]")
+    front_hop_frequency: float | None = Field(
+        None, description="Front wheel-hop frequency sqrt((K + Kt)/m)/(2 pi); 4-DOF only [Hz]")
+    rear_hop_frequency: float | None = Field(
+        None, description="Rear wheel-hop frequency sqrt((K + Kt)/m)/(2 pi); 4-DOF only [Hz]")
+
+
+#: The dynamics model of an answer.
+DynamicsModel = Literal["2-dof", "4-dof"]
 
 
 class ModesResponse(ResultModel):
     """Vibration modes by rising frequency, and ride indices."""
 
+    model: DynamicsModel = Field(
+        description="'2-dof' (the body on its springs) or '4-dof' (the half car with "
+                    "unsprung masses and tyres)")
     modes: list[ModeResult]
     ride: Ride
 

@@ -38,6 +38,23 @@ _LOCS = {
     "load": ("longitudinal",),
     "simulation": ("simulation",),
     "decelerations": ("decelerations",),
+    "vehicle.mass": ("vehicle",),
+    "vehicle.pitch_inertia": ("vehicle", "pitch_inertia"),
+    **{f"{axle}.{name}": ("suspension", axle, name) for axle in ("front", "rear")
+       for name in ("damping", "tyre_damping", "unsprung_mass")},
+    "road": ("road",),
+    "road.speed": ("road", "speed"),
+    "road.class": ("road", "class"),
+    "road.roughness": ("road", "roughness"),
+    "road.waviness": ("road", "waviness"),
+    "road.profile.distance": ("road", "profile", "distance"),
+    "road.profile.height": ("road", "profile", "height"),
+    "band.low": ("band", "low"),
+    "band.high": ("band", "high"),
+    "seats": ("seats",),
+    "simulation.time_step": ("simulation", "time_step"),
+    "simulation.duration": ("simulation", "duration"),
+    "simulation.force_profile": ("simulation", "force_profile"),
 }
 #: Parameters that a request gives as a list: their errors name the element.
 _LISTS = {"adhesion": ("adhesion",)}
@@ -149,16 +166,15 @@ def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
 
 
 def dynamics_params(data: dict) -> Vehicle:
-    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required."""
+    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required,
+    springs linear and derivatives constant. Tyres and unsprung masses are checked by
+    the half car (:func:`service.model.halfcar.ride_system`): unsprung masses on both
+    axles or neither, tyre stiffness with them only."""
     vehicle = vehicle_params(data)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
         raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
                               "vehicle.weight", parameter="body.pitch_inertia")
     for axle in ("front", "rear"):
-        if getattr(vehicle, axle).tyre_stiffness is not None:
-            raise ModelInputError(
-                "the dynamics model rigid tyres: tyre_stiffness is for the steady state "
-                "only", parameter=f"{axle}.tyre_stiffness")
         if not getattr(vehicle, axle).linear:
             raise ModelInputError(
                 "the time response models linear springs and constant derivatives: "

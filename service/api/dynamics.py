@@ -9,14 +9,17 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import ModesRequest, ModesResponse, TimeResponse, TimeResponseRequest
+from service.model import halfcar
 from service.model.attitude import steady_state
 from service.model.dynamics import (
+    Mode,
     modes,
     response_summary,
     ride_indices,
     sample_count,
 )
 from service.model.dynamics import time_response as simulate
+from service.model.halfcar import ride_parameters, ride_system_of
 
 from .adapters import dynamics_params, load_params
 from .body import JsonRoute
@@ -36,18 +39,30 @@ _RESPONSE_EXAMPLES = {pid: {**p["request"], "simulation": {"duration": 4.0, "tim
                       for pid, p in PRESETS.items()}
 
 
+_MODE_FIELDS = tuple(f.name for f in dataclasses.fields(Mode))
+
+
 def _modes(body: dict) -> dict:
     vehicle = dynamics_params(body)
-    modal = modes(vehicle)
-    return {"modes": [dataclasses.asdict(mode) for mode in modal],
-            "ride": ride_indices(vehicle, modal)}
+    if ride_system_of(vehicle).model == "2-dof":
+        modal = modes(vehicle)
+        return {"model": "2-dof", "modes": [dataclasses.asdict(mode) for mode in modal],
+                "ride": ride_indices(vehicle, modal)}
+    parameters = ride_parameters(vehicle)
+    return {"model": "4-dof",
+            "modes": [{name: getattr(mode, name) for name in _MODE_FIELDS}
+                      for mode in halfcar.modes(**parameters)],
+            "ride": halfcar.ride_rates(**parameters)}
 
 
 @router.post("/modes", summary="Vibration modes and ride indices",
              response_model=ModesResponse, openapi_extra=examples(_MODES_EXAMPLES),
              responses=_ERRORS)
 async def vibration_modes(body: ModesRequest) -> Response:
-    """Natural and damped frequencies, damping ratios, shapes and nodes of both modes."""
+    """Natural and damped frequencies, damping ratios, shapes and nodes of the modes:
+    the body's two (2-DOF), or with unsprung masses on both axles the 4-DOF half car's
+    four (body bounce and pitch, front and rear wheel hop), with ride rates and hop
+    frequencies."""
     return json_response(_modes(body.model_dump()))
 
 

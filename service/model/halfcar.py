@@ -32,6 +32,7 @@ from service.lazy import numpy as np
 from .comfort import ISO_2631_BAND, PITCH_FACTOR, comfort_reactions, weighting_response
 from .dynamics import (
     Mode,
+    _check_finite_modes,
     _damped_poles,
     _owners,
     _pair_modal,
@@ -45,7 +46,8 @@ from .road import check_speed, temporal_psd
 from .springs import Linear
 from .systems import body_system
 
-__all__ = ["RideSystem", "ride_system", "HalfCarMode", "modes", "ride_rates",
+__all__ = ["RideSystem", "ride_system", "ride_parameters", "ride_system_of", "HalfCarMode",
+           "modes", "ride_rates",
            "frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY",
            "road_displacements", "time_response"]
 
@@ -178,6 +180,45 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                       (float(front_tyre_damping), float(rear_tyre_damping)))
 
 
+def ride_parameters(vehicle: Vehicle) -> dict:
+    """The keyword parameters of :func:`ride_system` for a typed ``vehicle`` (one point).
+
+    Springs enter with their static rate (``spring.static_rate``: a spring curve's mean
+    slope of the segments that meet at 0), stops and geometry are left out: these are
+    the equations linearised about static.
+
+    Parameters
+    ----------
+    vehicle : :class:`service.model.params.Vehicle`
+        The body (mass M of the whole vehicle [kg], pitch inertia I_y of the sprung
+        body [kg m^2]) and its axles.
+
+    Returns
+    -------
+    dict
+        ``mass``, ``pitch_inertia``, ``a``, ``b``, ``front_stiffness``,
+        ``rear_stiffness``, ``coupling_stiffness``, and each axle's ``damping``,
+        ``tyre_stiffness``, ``tyre_damping`` and ``unsprung_mass`` prefixed by
+        ``front_`` or ``rear_``.
+    """
+    body = vehicle.body
+    parameters = {"mass": body.mass, "pitch_inertia": body.pitch_inertia, "a": body.a,
+                  "b": body.b, "coupling_stiffness": vehicle.coupling_stiffness}
+    for side in ("front", "rear"):
+        axle = getattr(vehicle, side)
+        parameters.update({f"{side}_stiffness": axle.spring.static_rate,
+                           f"{side}_damping": axle.damping,
+                           f"{side}_tyre_stiffness": axle.tyre_stiffness,
+                           f"{side}_tyre_damping": axle.tyre_damping,
+                           f"{side}_unsprung_mass": axle.unsprung_mass})
+    return parameters
+
+
+def ride_system_of(vehicle: Vehicle) -> RideSystem:
+    """:func:`ride_system` of a typed ``vehicle`` (:func:`ride_parameters`)."""
+    return ride_system(**ride_parameters(vehicle))
+
+
 @dataclass
 class HalfCarMode(Mode):
     """One vibration mode of the half car: a body :class:`Mode` plus the wheels.
@@ -212,6 +253,13 @@ def modes(**parameters) -> list[HalfCarMode]:
     if system.model != "4-dof":
         raise ModelInputError("the 4-DOF modes need unsprung_mass and tyre_stiffness on "
                               "both axles", parameter="front.unsprung_mass")
+    with np.errstate(all="ignore"):
+        result = _modes(system)
+    _check_finite_modes([*result])
+    return result
+
+
+def _modes(system: RideSystem) -> list[HalfCarMode]:
     m, c, k = system.m, system.c, system.k
     omega, shapes = _undamped(m, k)
     undamped = not np.any(c)
@@ -285,6 +333,9 @@ def ride_rates(**parameters) -> dict:
     sprung = Vehicle(Body(p["a"], p["b"], 0.0, float(system.m[0, 0]), p["pitch_inertia"]),
                      Axle(Linear(rate1)), Axle(Linear(rate2)))
     indices = ride_indices(sprung, list(modes(**parameters)))
+    if not all(math.isfinite(x) for x in (rate1, rate2, hop1, hop2)):
+        raise ModelInputError("the inputs are of a magnitude that makes the ride rates "
+                              "overflow to non-finite numbers; use physical values")
     return {"front_ride_rate": rate1, "rear_ride_rate": rate2,
             "front_hop_frequency": hop1, "rear_hop_frequency": hop2, **indices}
 
