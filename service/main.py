@@ -18,6 +18,7 @@ from service.api import (
     paper,
     presets,
     problems,
+    ride,
     steady_state,
     sweeps,
 )
@@ -33,7 +34,7 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, dynamics, braking, presets, paper, operations, explorer)
+RESOURCES = (steady_state, sweeps, dynamics, ride, braking, presets, paper, operations, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -49,6 +50,8 @@ TAGS = [
     {"name": "steady state", "description": "Steady-state bounce, pitch and its breakdown"},
     {"name": "sweeps", "description": "Parameter grids, as columns or curves"},
     {"name": "dynamics", "description": "Vibration modes and time responses"},
+    {"name": "ride", "description": "Ride on a rough road: ISO 8608 roads, transmissibilities "
+                                    "and ISO 2631-1 comfort"},
     {"name": "braking", "description": "Brake balance: adhesion utilisation, locking order "
                                        "and the UN ECE R13 checks"},
     {"name": "presets", "description": "The paper's Table 1 vehicles, ready to post"},

@@ -151,7 +151,8 @@ def test_names_read_as_the_api():
     assert body["schema"] == {"$ref": "#/components/schemas/TimeResponseRequest"}
     columns = doc["paths"]["/v1/steady-state/columns"]["post"]["responses"]["200"]["content"]
     assert columns["application/json"]["schema"]["$ref"].endswith("/ColumnsResponse")
-    assert schemas["ModeResult"]["properties"]["name"]["enum"] == ["bounce", "pitch"]
+    assert schemas["ModeResult"]["properties"]["name"]["enum"] == [
+        "bounce", "pitch", "front_wheel_hop", "rear_wheel_hop"]
     assert schemas["StudyCase"]["properties"]["system"]["enum"] == ["conventional", "coupled"]
 
 

@@ -12,15 +12,17 @@ from __future__ import annotations
 
 import dataclasses
 
+from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from service.model.road import DEFAULT_WAVINESS, class_roughness
 from service.model.springs import Curve, Linear, Stop, WithStops
 
 __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
-           "loc_of"]
+           "ride_params", "loc_of"]
 
 #: Request field of each model parameter that a model error may name.
 _LOCS = {
@@ -181,3 +183,25 @@ def dynamics_params(data: dict) -> Vehicle:
                 "spring_curve, stops and derivative_curve are for the steady state only",
                 parameter=axle)
     return vehicle
+
+
+def rough_road(road: dict) -> dict:
+    """``speed`` [m/s], ``road_class`` (or None), ``roughness`` Gd(n0) [m^3] and
+    ``waviness`` [-] of a request's ISO 8608 ``road``."""
+    name = road.get("road_class")
+    roughness = class_roughness(name) if name is not None else road["roughness"]
+    return {"speed": road["speed"], "road_class": name, "roughness": roughness,
+            "waviness": _given(road.get("waviness"), DEFAULT_WAVINESS)}
+
+
+def ride_params(data: dict) -> tuple[Vehicle, dict]:
+    """The vehicle of a ride request and the keyword inputs of
+    :func:`service.model.halfcar.ride` other than the vehicle's: ``speed``,
+    ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
+    road, grid, band = rough_road(data["road"]), data["frequencies"], data["band"]
+    return dynamics_params(data), {
+        "speed": road["speed"], "roughness": road["roughness"], "waviness": road["waviness"],
+        "band": (band["low"], band["high"]),
+        "seats": {seat["name"]: seat["x"] for seat in data["seats"]},
+        "frequency": np.geomspace(grid["start"], grid["stop"], grid["num"]),
+    }

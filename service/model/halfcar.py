@@ -537,6 +537,11 @@ def ride(*, speed, roughness, waviness=2.0, band=ISO_2631_BAND, seats=None,
         seat_total = math.hypot(seat_vertical, PITCH_FACTOR * pitch)
         seat_comfort[name] = {"vertical": seat_vertical, "total": seat_total,
                               "reaction": comfort_reactions(seat_total)}
+    numbers = [vertical, pitch, *(v for v in values.values() if v is not None),
+               *(c["vertical"] for c in seat_comfort.values())]
+    if not all(math.isfinite(x) for x in numbers):
+        raise ModelInputError("the inputs are of a magnitude that makes the ride overflow to "
+                              "non-finite numbers; use physical values")
     result = {"model": system.model, "rms": values,
               "comfort": {"vertical": vertical, "pitch": pitch, "total": total,
                           "reaction": comfort_reactions(total), "seats": seat_comfort}}

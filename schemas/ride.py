@@ -1,0 +1,153 @@
+"""Ride on a rough road (``POST /v1/ride``): request and response bodies."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from .requests import ModalSuspension, StrictModel, Vehicle
+from .results import DynamicsModel, ResultModel
+from .roads import RoadClass, RoughRoad
+
+__all__ = ["Seat", "FrequencyGrid", "Band", "RideRequest", "RoadEcho", "Transmissibility",
+           "RideRms", "Reaction", "SeatComfort", "Comfort", "RideResponse"]
+
+#: Highest frequency of a curve or an rms band [Hz].
+MAX_FREQUENCY = 200.0
+
+
+class Seat(StrictModel):
+    """A seat on the body's centre line."""
+
+    name: str = Field(min_length=1, max_length=64, description="Name of the seat in the answer")
+    x: float = Field(ge=-20, le=20, description="Position forward of the c.g. [m]")
+
+
+class FrequencyGrid(StrictModel):
+    """Log-spaced frequencies at which the transmissibilities are returned."""
+
+    start: float = Field(0.5, gt=0, le=MAX_FREQUENCY, description="First frequency [Hz]")
+    stop: float = Field(50.0, gt=0, le=MAX_FREQUENCY, description="Last frequency [Hz]")
+    num: int = Field(200, ge=2, le=2000, description="Number of frequencies [-]")
+
+    @model_validator(mode="after")
+    def _rising(self):
+        if not self.start < self.stop:
+            raise ValueError("start must be below stop")
+        return self
+
+
+class Band(StrictModel):
+    """The frequency band of the rms integrals."""
+
+    low: float = Field(0.5, gt=0, le=MAX_FREQUENCY,
+                       description="Lower limit, in (0, 200] (ISO 2631-1: 0.5) [Hz]")
+    high: float = Field(80.0, gt=0, le=MAX_FREQUENCY,
+                        description="Upper limit, in (low, 200] (ISO 2631-1: 80) [Hz]")
+
+    @model_validator(mode="after")
+    def _rising(self):
+        if not self.low < self.high:
+            raise ValueError("low must be below high")
+        return self
+
+
+class RideRequest(StrictModel):
+    """A vehicle (mass or weight, pitch inertia), its damped suspension, a road."""
+
+    vehicle: Vehicle
+    suspension: ModalSuspension
+    road: RoughRoad
+    seats: list[Seat] = Field(default_factory=list, max_length=16,
+                              description="Seats at which to report acceleration and comfort")
+    frequencies: FrequencyGrid = Field(default_factory=FrequencyGrid,
+                                       description="The returned curves' frequencies")
+    band: Band = Field(default_factory=Band, description="The rms band")
+
+    @model_validator(mode="after")
+    def _unique_seats(self):
+        names = [seat.name for seat in self.seats]
+        if len(set(names)) != len(names):
+            raise ValueError("seat names must be unique")
+        return self
+
+
+class RoadEcho(ResultModel):
+    """The road the ride was computed on."""
+
+    speed: float = Field(description="Forward speed V [m/s]")
+    road_class: RoadClass | None = Field(
+        alias="class", description="ISO 8608 class; null when a roughness was given")
+    roughness: float = Field(description="Gd(n0) at n0 = 0.1 cycles/m [m^3]")
+    waviness: float = Field(description="Waviness w [-]")
+
+
+class Transmissibility(ResultModel):
+    """|output| per metre of road height at each frequency, wheelbase delay included."""
+
+    bounce_acceleration: list[float] = Field(description="Body bounce acceleration [m/s^2 per m]")
+    pitch_acceleration: list[float] = Field(description="Body pitch acceleration [rad/s^2 per m]")
+    front_suspension_travel: list[float] = Field(description="Front suspension travel [m per m]")
+    rear_suspension_travel: list[float] = Field(description="Rear suspension travel [m per m]")
+    front_tyre_load: list[float] | None = Field(
+        description="Front dynamic tyre load; null for 2-DOF [N per m]")
+    rear_tyre_load: list[float] | None = Field(
+        description="Rear dynamic tyre load; null for 2-DOF [N per m]")
+    seats: dict[str, list[float]] = Field(
+        description="Vertical acceleration Z - x*theta at each seat [m/s^2 per m]")
+
+
+class RideRms(ResultModel):
+    """Root mean square values over the band on the road."""
+
+    bounce_acceleration: float = Field(description="Body bounce acceleration [m/s^2]")
+    pitch_acceleration: float = Field(description="Body pitch acceleration [rad/s^2]")
+    front_suspension_travel: float = Field(description="Front suspension travel [m]")
+    rear_suspension_travel: float = Field(description="Rear suspension travel [m]")
+    front_tyre_load: float | None = Field(description="Front dynamic tyre load; null for 2-DOF [N]")
+    rear_tyre_load: float | None = Field(description="Rear dynamic tyre load; null for 2-DOF [N]")
+    front_load_ratio: float | None = Field(
+        description="Front rms tyre load over the static axle load M g b/L; null for 2-DOF [-]")
+    rear_load_ratio: float | None = Field(
+        description="Rear rms tyre load over the static axle load M g a/L; null for 2-DOF [-]")
+
+
+#: ISO 2631-1 Annex C's comfort reactions, mildest first.
+Reaction = Literal["not uncomfortable", "a little uncomfortable", "fairly uncomfortable",
+                   "uncomfortable", "very uncomfortable", "extremely uncomfortable"]
+_REACTIONS = ("ISO 2631-1 Annex C comfort reactions whose (overlapping) bands hold the total "
+              "value, mildest first")
+
+
+class SeatComfort(ResultModel):
+    """ISO 2631-1 comfort at one seat."""
+
+    vertical: float = Field(description="Wk-weighted rms vertical acceleration [m/s^2]")
+    total: float = Field(description="Vibration total value sqrt(vertical^2 + (0.4*pitch)^2) "
+                                     "[m/s^2]")
+    reaction: list[Reaction] = Field(description=_REACTIONS)
+
+
+class Comfort(ResultModel):
+    """ISO 2631-1 comfort at the c.g. and at each seat."""
+
+    vertical: float = Field(description="Wk-weighted rms vertical acceleration at the c.g. "
+                                        "[m/s^2]")
+    pitch: float = Field(description="We-weighted rms pitch acceleration [rad/s^2]")
+    total: float = Field(description="Vibration total value sqrt(vertical^2 + (0.4*pitch)^2) "
+                                     "[m/s^2]")
+    reaction: list[Reaction] = Field(description=_REACTIONS)
+    seats: dict[str, SeatComfort] = Field(description="The same at each seat")
+
+
+class RideResponse(ResultModel):
+    """Frequency responses, rms values and ISO 2631-1 comfort on a rough road."""
+
+    model: DynamicsModel = Field(description="'2-dof' or '4-dof' (with unsprung masses)")
+    road: RoadEcho
+    band: Band
+    frequency: list[float] = Field(description="Frequencies of the curves [Hz]")
+    transmissibility: Transmissibility
+    rms: RideRms
+    comfort: Comfort

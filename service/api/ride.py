@@ -1,0 +1,76 @@
+"""``POST /v1/ride``: the half car on a rough road, in the frequency domain."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from anyio import to_thread
+from fastapi import APIRouter, Body, Request
+from starlette.responses import Response
+
+from schemas.ride import RideRequest, RideResponse
+from service.model.halfcar import ride, ride_parameters
+
+from .adapters import ride_params, rough_road
+from .body import JsonRoute
+from .media import PNG, SVG, accepts, json_response
+from .openapi import IMAGES, operation_id, problems, returns
+from .presets import PRESETS
+
+router = APIRouter(prefix="/v1", tags=["ride"], route_class=JsonRoute,
+                   generate_unique_id_function=operation_id)
+
+_PAPER = PRESETS["paper-conventional"]["request"]
+_WHEELS = {"front": {"unsprung_mass": 80.0, "tyre_stiffness": 220000.0, "tyre_damping": 150.0},
+           "rear": {"unsprung_mass": 70.0, "tyre_stiffness": 220000.0, "tyre_damping": 150.0}}
+_EXAMPLES = {
+    "four-dof": {
+        "summary": "The paper's conventional car with wheels and tyres on a class C road",
+        "value": {"vehicle": _PAPER["vehicle"],
+                  "suspension": {**_PAPER["suspension"],
+                                 **{side: {**_PAPER["suspension"][side], **_WHEELS[side]}
+                                    for side in ("front", "rear")}},
+                  "road": {"speed": 25.0, "class": "C"},
+                  "seats": [{"name": "driver", "x": 0.3}, {"name": "rear", "x": -0.6}]}},
+    "two-dof": {
+        "summary": "The body on its springs and dampers, on a given roughness",
+        "value": {"vehicle": _PAPER["vehicle"], "suspension": _PAPER["suspension"],
+                  "road": {"speed": 20.0, "roughness": 6.4e-5, "waviness": 2.0}}},
+}
+
+
+def _ride(body: dict) -> dict:
+    """The ride of a validated request (plain data), as the response has it."""
+    vehicle, inputs = ride_params(body)
+    result = ride(**inputs, **ride_parameters(vehicle))
+    road = rough_road(body["road"])
+    result["road"] = {"speed": road["speed"], "class": road["road_class"],
+                      "roughness": road["roughness"], "waviness": road["waviness"]}
+    result["band"] = {"low": inputs["band"][0], "high": inputs["band"][1]}
+    return result
+
+
+def _answer(body: dict, image: str | None) -> Response:
+    result = _ride(body)
+    if image is not None:
+        from service.plots.ride import plot_ride
+
+        return Response(plot_ride(result, image), media_type=PNG if image == "png" else SVG)
+    return json_response(result)
+
+
+@router.post(
+    "/ride",
+    summary="Ride on a rough road: transmissibilities, rms values and ISO 2631-1 comfort",
+    response_model=RideResponse,
+    responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
+)
+async def ride_on_road(body: Annotated[RideRequest, Body(openapi_examples=_EXAMPLES)],
+                       request: Request) -> Response:
+    """Frequency responses of the half car (4-DOF with unsprung masses on both axles,
+    else the 2-DOF body) to an ISO 8608 road at a speed, the rear wheel meeting the
+    front wheel's road L/V later; rms values over the band; Wk- and We-weighted comfort,
+    the vibration total value and the ISO 2631-1 Annex C reactions, at the c.g. and
+    each seat. ``Accept: image/svg+xml`` or ``image/png`` plots the transmissibilities."""
+    image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    return await to_thread.run_sync(_answer, body.model_dump(), image)
