@@ -9,10 +9,8 @@ from .requests import (
     ModalAxle,
     ModalSuspension,
     ModesRequest,
-    Simulation,
     SteadyStateRequest,
     Suspension,
-    TimeResponseRequest,
     Vehicle,
 )
 from .results import (
@@ -32,6 +30,7 @@ from .results import (
     StudyCase,
     TimeResponse,
 )
+from .simulation import ForceProfile, Simulation, TimeResponseRequest
 
 __all__ = [
     "Axle", "AxleResult", "BatchRequest", "BatchResponse", "Effectiveness", "ErrorItem",
@@ -39,5 +38,5 @@ __all__ = [
     "Preset", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
     "ModesRequest", "TimeResponseRequest", "Simulation", "AttitudePair", "ModeResult",
     "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse", "Study",
-    "StudyCase",
+    "StudyCase", "ForceProfile",
 ]

@@ -18,7 +18,6 @@ __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
     "ModalAxle", "Suspension", "ModalSuspension", "Longitudinal", "SteadyStateRequest",
     "BatchRequest", "ModesRequest",
-    "Simulation", "TimeResponseRequest",
 ]
 
 
@@ -301,25 +300,3 @@ class ModesRequest(StrictModel):
 
     vehicle: Vehicle
     suspension: ModalSuspension
-
-
-class Simulation(StrictModel):
-    """Time grid and force history of a time response."""
-
-    duration: float = Field(gt=0, description="Length of the simulated run [s]")
-    time_step: float = Field(gt=0, description="Interval between output samples [s]")
-    rise_time: float = Field(
-        0.0, ge=0, description="Time over which the force rises linearly from 0; 0 is a "
-                               "step [s]")
-
-    @model_validator(mode="after")
-    def _step_within_run(self):
-        if self.time_step > self.duration:
-            raise ValueError("time_step must not exceed duration")
-        return self
-
-
-class TimeResponseRequest(SteadyStateRequest):
-    """A steady-state request plus the time grid of the response from rest."""
-
-    simulation: Simulation

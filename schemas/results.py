@@ -19,7 +19,7 @@ __all__ = [
     "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse",
     "BatchResponse", "Preset", "ModeShape", "ModeName", "ModeResult", "Ride", "ModesResponse",
     "DynamicsModel",
-    "AttitudePair", "OptionalAttitudePair", "TimeResponse", "StudyCase", "Study",
+    "AttitudePair", "OptionalAttitudePair", "AxleSeries", "TimeResponse", "StudyCase", "Study",
 ]
 
 
@@ -161,13 +161,36 @@ class OptionalAttitudePair(ResultModel):
     pitch: float | None = Field(description="For pitch; null where undefined [as named]")
 
 
-class TimeResponse(ResultModel):
-    """Bounce and pitch from rest under a ramped, then held, longitudinal force."""
+class AxleSeries(ResultModel):
+    """One axle's time series."""
 
+    suspension_deflection: list[float] = Field(
+        description="Suspension deflection from static, compression positive [m]")
+    stop_force: list[float] = Field(
+        description="Force in the bump stop (> 0) or rebound stop (< 0); 0 when clear [N]")
+    tyre_load_change: list[float] | None = Field(
+        description="Dynamic tyre load Kt*t + Ct*t', more load positive; null for 2-DOF [N]")
+    wheel: list[float] | None = Field(
+        description="Wheel (unsprung) displacement from static, down positive; null for "
+                    "2-DOF [m]")
+
+
+class TimeResponse(ResultModel):
+    """Bounce and pitch from rest under a longitudinal force and a road."""
+
+    model: DynamicsModel = Field(description="'2-dof' or '4-dof' (with unsprung masses)")
     time: list[float] = Field(description="Sample times [s]")
     bounce: list[float] = Field(description="Bounce Z at each sample, down positive [m]")
     pitch: list[float] = Field(description="Pitch theta at each sample, nose-up positive [rad]")
-    steady_state: AttitudePair
+    bounce_acceleration: list[float] = Field(
+        description="Bounce acceleration Z'' at each sample, down positive [m/s^2]")
+    pitch_acceleration: list[float] = Field(
+        description="Pitch acceleration theta'' at each sample, nose-up positive [rad/s^2]")
+    front: AxleSeries = Field(description="Front axle series")
+    rear: AxleSeries = Field(description="Rear axle series")
+    steady_state: AttitudePair = Field(
+        description="The steady state under the final force on a level road, as "
+                    "/v1/steady-state gives it")
     peak: AttitudePair
     overshoot_percent: OptionalAttitudePair = Field(
         description="How far each goes past its steady state; null if that is 0 [%]")

@@ -17,12 +17,21 @@ from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
+from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
-from service.model.road import DEFAULT_WAVINESS, class_roughness
+from service.model.road import (
+    DEFAULT_WAVINESS,
+    check_table,
+    class_roughness,
+    cosine_bump,
+    random_profile,
+    tabulated_profile,
+)
 from service.model.springs import Curve, Linear, Stop, WithStops
 
 __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
-           "ride_params", "loc_of"]
+           "ride_params", "rough_road", "response_load", "force_scale", "road_displacement",
+           "loc_of"]
 
 #: Request field of each model parameter that a model error may name.
 _LOCS = {
@@ -205,3 +214,61 @@ def ride_params(data: dict) -> tuple[Vehicle, dict]:
         "seats": {seat["name"]: seat["x"] for seat in data["seats"]},
         "frequency": np.geomspace(grid["start"], grid["stop"], grid["num"]),
     }
+
+
+def response_load(data: dict) -> Load:
+    """The full :class:`Load` of a time-response request; none without ``longitudinal``."""
+    return Load(0.0, 0.0) if data.get("longitudinal") is None else load_params(data)
+
+
+def force_scale(simulation: dict, time) -> tuple:
+    """The longitudinal force's scale at each sample ``time`` [s], and the final scale.
+
+    ``force_profile`` linear between its points, held at its first value before them
+    and at its last after; else a linear rise over ``rise_time`` (a step when 0).
+    """
+    profile = simulation.get("force_profile")
+    if profile is not None:
+        return np.interp(time, profile["time"], profile["scale"]), float(profile["scale"][-1])
+    rise = simulation["rise_time"]
+    scale = np.clip(time / rise, 0.0, 1.0) if rise > 0 else np.ones_like(time)
+    return scale, 1.0
+
+
+#: Distance between the points of a random road [m] (shortest ISO 8608 wavelength 0.35 m).
+RANDOM_ROAD_SPACING = 0.05
+#: Most points of a random road.
+RANDOM_ROAD_POINTS = 2_000_000
+
+
+def road_displacement(road: dict | None, time, wheelbase: float):
+    """``(samples, 2)`` road displacements under the front and rear wheels [m], down
+    positive, of a time-response request's ``road``; None for a level road.
+
+    A table (0 outside it), a cosine bump, or a random ISO 8608 road of the class from
+    the seed (from distance 0 to where the front wheel is at the end of the run).
+    """
+    if road is None:
+        return None
+    speed = road["speed"]
+    if road.get("profile") is not None:
+        table = road["profile"]
+        check_table(table["distance"], table["height"])
+        distance, height = np.asarray(table["distance"]), np.asarray(table["height"])
+    elif road.get("bump") is not None:
+        bump = road["bump"]
+        return road_displacements(time, speed, wheelbase,
+                                  lambda x: cosine_bump(x, bump["start"], bump["length"],
+                                                        bump["height"]))
+    else:
+        length = max(speed * float(time[-1]), RANDOM_ROAD_SPACING)
+        if length / RANDOM_ROAD_SPACING > RANDOM_ROAD_POINTS:
+            raise ModelInputError(
+                f"the random road would need over {RANDOM_ROAD_POINTS} points of "
+                f"{RANDOM_ROAD_SPACING} m: use a lower speed or a shorter duration",
+                parameter="road.speed")
+        distance, height = random_profile(length, RANDOM_ROAD_SPACING,
+                                          class_roughness(road["road_class"]),
+                                          seed=_given(road.get("seed"), 0))
+    return road_displacements(time, speed, wheelbase,
+                              lambda x: tabulated_profile(x, distance, height))

@@ -9,6 +9,7 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import ModesRequest, ModesResponse, TimeResponse, TimeResponseRequest
+from service.lazy import numpy as np
 from service.model import halfcar
 from service.model.attitude import steady_state
 from service.model.dynamics import (
@@ -18,10 +19,10 @@ from service.model.dynamics import (
     ride_indices,
     sample_count,
 )
-from service.model.dynamics import time_response as simulate
 from service.model.halfcar import ride_parameters, ride_system_of
+from service.model.params import Load
 
-from .adapters import dynamics_params, load_params
+from .adapters import dynamics_params, force_scale, response_load, road_displacement
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
 from .openapi import IMAGES, examples, operation_id, problems, returns
@@ -37,6 +38,15 @@ _MODES_EXAMPLES = {pid: {"vehicle": p["request"]["vehicle"],
 _RESPONSE_EXAMPLES = {pid: {**p["request"], "simulation": {"duration": 4.0, "time_step": 0.005,
                                                            "rise_time": 0.2}}
                       for pid, p in PRESETS.items()}
+_PAPER = PRESETS["paper-conventional"]["request"]
+_RESPONSE_EXAMPLES["four-dof-bump"] = {
+    "vehicle": _PAPER["vehicle"],
+    "suspension": {**_PAPER["suspension"],
+                   **{side: {**_PAPER["suspension"][side], "unsprung_mass": mass,
+                             "tyre_stiffness": 220000.0, "tyre_damping": 150.0}
+                      for side, mass in (("front", 80.0), ("rear", 70.0))}},
+    "road": {"speed": 10.0, "bump": {"start": 2.0, "length": 0.6, "height": 0.05}},
+    "simulation": {"duration": 2.0, "time_step": 0.002}}
 
 
 _MODE_FIELDS = tuple(f.name for f in dataclasses.fields(Mode))
@@ -66,14 +76,25 @@ async def vibration_modes(body: ModesRequest) -> Response:
     return json_response(_modes(body.model_dump()))
 
 
+def _contiguous(values):
+    """A series as orjson writes it (a C-contiguous array), or None."""
+    return None if values is None else np.ascontiguousarray(values)
+
+
 def _response(request: TimeResponseRequest, max_samples: int, image: str | None) -> Response:
     simulation = request.simulation
-    sample_count(simulation.duration, simulation.time_step, max_samples)
+    count = sample_count(simulation.duration, simulation.time_step, max_samples)
     body = request.model_dump()
-    vehicle, load = dynamics_params(body), load_params(body)
-    steady = steady_state(vehicle, load)
-    run = simulate(vehicle, load, duration=simulation.duration,
-                        time_step=simulation.time_step, rise_time=simulation.rise_time)
+    vehicle, load = dynamics_params(body), response_load(body)
+    time = np.arange(count) * simulation.time_step
+    scale, final = force_scale(body["simulation"], time)
+    road = road_displacement(body["road"], time, float(vehicle.body.wheelbase))
+    run = halfcar.time_response(
+        duration=simulation.duration, time_step=simulation.time_step, road=road,
+        force_scale=scale, cg_height=vehicle.body.cg_height, front_force=load.front_force,
+        rear_force=load.rear_force, front_derivative=vehicle.front.geometry.value,
+        rear_derivative=vehicle.rear.geometry.value, **ride_parameters(vehicle))
+    steady = steady_state(vehicle, Load(load.front_force * final, load.rear_force * final))
     settles = bool(vehicle.front.damping > 0 or vehicle.rear.damping > 0)
     if image is not None:
         from service.plots.response import plot_response
@@ -82,8 +103,12 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
         return Response(picture, media_type=PNG if image == "png" else SVG)
     summary = {key: response_summary(run["time"], run[key], steady[key], settles)
                for key in ("bounce", "pitch")}
+    no_stop = np.zeros(count)
+    series = ("time", "bounce", "pitch", "bounce_acceleration", "pitch_acceleration")
     return json_response({
-        "time": run["time"], "bounce": run["bounce"], "pitch": run["pitch"],
+        "model": run["model"], **{name: _contiguous(run[name]) for name in series},
+        **{side: {**{name: _contiguous(values) for name, values in run[side].items()},
+                  "stop_force": no_stop} for side in ("front", "rear")},
         "steady_state": {key: steady[key] for key in ("bounce", "pitch")},
         **{name: {key: summary[key][name] for key in ("bounce", "pitch")}
            for name in ("peak", "overshoot_percent", "settling_time")},
@@ -91,11 +116,16 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
     })
 
 
-@router.post("/response", summary="Time response from rest to a ramped longitudinal force",
+@router.post("/response", summary="Time response from rest to a longitudinal force and a road",
              response_model=TimeResponse, openapi_extra=examples(_RESPONSE_EXAMPLES),
              responses={**returns(None, media_types=IMAGES), **_ERRORS})
 async def time_response(request: Request, body: TimeResponseRequest) -> Response:
-    """Bounce and pitch against time; ``Accept: image/svg+xml`` or ``image/png`` plots it."""
+    """Bounce, pitch, their accelerations and each axle's suspension deflection (with
+    unsprung masses also the wheels and tyre loads) against time, from rest under a
+    ramped or tabulated longitudinal force and a road (a table, a cosine bump or
+    pothole, a random ISO 8608 road); ``Accept: image/svg+xml`` or ``image/png`` plots
+    bounce and pitch. Linear cars only: spring curves, stops and derivative curves are
+    refused (422)."""
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
     limit = request.app.state.settings.response_max_samples
     return await to_thread.run_sync(_response, body, limit, image)
