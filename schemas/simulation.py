@@ -15,10 +15,10 @@ class ForceProfile(StrictModel):
     points, held after the last (and at the first value before it)."""
 
     time: list[float] = Field(
-        min_length=2, description="Times, >= 0 and strictly increasing [s]")
+        min_length=2, max_length=1000, description="Times, >= 0 and strictly increasing [s]")
     scale: list[float] = Field(
-        min_length=2, description="Scale of the longitudinal force at each time; 1 is the "
-                                  "full force [-]")
+        min_length=2, max_length=1000,
+        description="Scale of the longitudinal force at each time; 1 is the full force [-]")
 
     @field_validator("time")
     @classmethod

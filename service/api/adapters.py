@@ -30,7 +30,7 @@ from service.model.road import (
 from service.model.springs import Curve, Linear, Stop, WithStops
 
 __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
-           "ride_params", "rough_road", "response_load", "force_scale", "road_displacement",
+           "ride_params", "rough_road", "response_load", "force_profile", "road_displacement",
            "loc_of"]
 
 #: Request field of each model parameter that a model error may name.
@@ -221,18 +221,18 @@ def response_load(data: dict) -> Load:
     return Load(0.0, 0.0) if data.get("longitudinal") is None else load_params(data)
 
 
-def force_scale(simulation: dict, time) -> tuple:
-    """The longitudinal force's scale at each sample ``time`` [s], and the final scale.
+def force_profile(simulation: dict) -> tuple:
+    """The longitudinal force's scale of a time-response request as ``(times [s],
+    scales [-])`` (linear between, held beyond), and its final scale.
 
-    ``force_profile`` linear between its points, held at its first value before them
-    and at its last after; else a linear rise over ``rise_time`` (a step when 0).
+    ``force_profile`` as given; else a linear rise from 0 over ``rise_time`` (a step
+    at t = 0 when 0).
     """
     profile = simulation.get("force_profile")
     if profile is not None:
-        return np.interp(time, profile["time"], profile["scale"]), float(profile["scale"][-1])
+        return (profile["time"], profile["scale"]), float(profile["scale"][-1])
     rise = simulation["rise_time"]
-    scale = np.clip(time / rise, 0.0, 1.0) if rise > 0 else np.ones_like(time)
-    return scale, 1.0
+    return (([0.0, rise], [0.0, 1.0]) if rise > 0 else ([0.0], [1.0])), 1.0
 
 
 #: Distance between the points of a random road [m] (shortest ISO 8608 wavelength 0.35 m).

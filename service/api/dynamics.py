@@ -22,7 +22,7 @@ from service.model.dynamics import (
 from service.model.halfcar import ride_parameters, ride_system_of
 from service.model.params import Load
 
-from .adapters import dynamics_params, force_scale, response_load, road_displacement
+from .adapters import dynamics_params, force_profile, response_load, road_displacement
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
 from .openapi import IMAGES, examples, operation_id, problems, returns
@@ -87,11 +87,11 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
     body = request.model_dump()
     vehicle, load = dynamics_params(body), response_load(body)
     time = np.arange(count) * simulation.time_step
-    scale, final = force_scale(body["simulation"], time)
+    profile, final = force_profile(body["simulation"])
     road = road_displacement(body["road"], time, float(vehicle.body.wheelbase))
     run = halfcar.time_response(
         duration=simulation.duration, time_step=simulation.time_step, road=road,
-        force_scale=scale, cg_height=vehicle.body.cg_height, front_force=load.front_force,
+        force_profile=profile, cg_height=vehicle.body.cg_height, front_force=load.front_force,
         rear_force=load.rear_force, front_derivative=vehicle.front.geometry.value,
         rear_derivative=vehicle.rear.geometry.value, **ride_parameters(vehicle))
     steady = steady_state(vehicle, Load(load.front_force * final, load.rear_force * final))

@@ -583,8 +583,24 @@ def road_displacements(time, speed, wheelbase, height):
     return -np.stack([height(x), height(x - wheelbase)], axis=-1)
 
 
-def time_response(*, duration, time_step, road=None, force_scale=None, cg_height=0.0,
-                  front_force=0.0, rear_force=0.0, front_derivative=0.0,
+def _split_step(aug, x, start, end, points, inputs, rates, profile_time, profile_scale):
+    """The state at ``end`` from ``x`` at ``start`` [s], the force scale following its
+    profile exactly through the ``points`` inside the interval, the road its samples'
+    straight line (``inputs``, ``rates`` at ``start``)."""
+    from scipy.linalg import expm
+
+    size = x.size
+    edges = [start, *sorted(points), end]
+    for t0, t1 in zip(edges, edges[1:]):
+        s0, s1 = np.interp([t0, t1], profile_time, profile_scale)
+        road = inputs[:2] + rates[:2] * (t0 - start)
+        z = np.concatenate([x, road, [s0], rates[:2], [(s1 - s0) / (t1 - t0)]])
+        x = (expm(aug * (t1 - t0)) @ z)[:size]
+    return x
+
+
+def time_response(*, duration, time_step, road=None, force_scale=None, force_profile=None,
+                  cg_height=0.0, front_force=0.0, rear_force=0.0, front_derivative=0.0,
                   rear_derivative=0.0, **parameters) -> dict:
     """Response of the linear half car from rest to a road and a longitudinal force.
 
@@ -608,6 +624,11 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
     force_scale : array, optional
         Scale s of the longitudinal force at the sample times [-] (a ramp, a tabulated
         profile); 1 throughout by default.
+    force_profile : tuple of arrays, optional
+        Instead of ``force_scale``: ``(times [s], scales [-])``, the scale linear between
+        points and held beyond them (``numpy.interp``). Sample intervals that hold a
+        point of the profile are split there, so the response is exact for it whatever
+        the time step (a ramp's end between two samples, say).
     cg_height : float
         Height h of the c.g. [m].
     front_force, rear_force : float
@@ -639,6 +660,17 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
     r = np.zeros((count, 2)) if road is None else np.asarray(road, dtype=float)
     if r.shape != (count, 2):
         raise ModelInputError(f"the road needs ({count}, 2) samples", parameter="road")
+    splits: dict[int, list] = {}
+    if force_profile is not None:
+        if force_scale is not None:
+            raise ModelInputError("give force_scale or force_profile, not both",
+                                  parameter="simulation.force_profile")
+        profile_time, profile_scale = (np.asarray(v, dtype=float) for v in force_profile)
+        force_scale = np.interp(time, profile_time, profile_scale)
+        for t in profile_time[(profile_time > 0) & (profile_time < time[-1])]:
+            i = int(t // time_step)
+            if min(t - time[i], time[min(i + 1, count - 1)] - t) > 1e-9 * time_step:
+                splits.setdefault(i, []).append(float(t))
     if force_scale is None:
         force_scale = np.ones(count)
     scale = np.asarray(force_scale, dtype=float)
@@ -671,7 +703,11 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
     x = np.zeros(2 * n)
     states[0] = x
     for i in range(1, count):
-        x = phi @ x + forced[i - 1]
+        if i - 1 in splits:
+            x = _split_step(aug, x, time[i - 1], time[i], splits[i - 1], inputs[i - 1],
+                            rates[i - 1], profile_time, profile_scale)
+        else:
+            x = phi @ x + forced[i - 1]
         states[i] = x
     if not np.all(np.isfinite(states)):
         raise ModelInputError("the time response overflowed; use physical values",

@@ -234,3 +234,19 @@ async def test_response_422s_name_the_field(client, change, loc):
     assert response.status_code == 422, response.text
     assert response.headers["content-type"] == "application/problem+json"
     assert response.json()["errors"][0]["loc"] == ["body", *loc]
+
+
+@pytest.mark.parametrize("four_dof", [False, True])
+async def test_ramp_ending_between_samples_is_exact(client, four_dof):
+    """rise_time 0.1234 s is no multiple of the 0.01 s step: the samples still follow
+    the ramp exactly (against solve_ivp with the kink as a break point)."""
+    front, rear = (FRONT, REAR) if four_dof else (rigid(FRONT), rigid(REAR))
+    body = request(front, rear, simulation={"duration": 1.0, "time_step": 0.01,
+                                            "rise_time": 0.1234})
+    result = await post(client, body)
+    time = np.asarray(result["time"])
+    y = reference(time, front, rear, lambda t: np.zeros(2), lambda t: np.zeros(2),
+                  lambda t: min(t / 0.1234, 1.0))
+    for name, row in (("bounce", 0), ("pitch", 1)):
+        np.testing.assert_allclose(result[name], y[row], rtol=0,
+                                   atol=1e-7 * np.max(np.abs(y[row])))
