@@ -374,6 +374,45 @@ def bench_sweep(report: Report, args) -> None:
                      2.0 if name == "npz" else None, higher=True)
 
 
+def bench_ride(report: Report, args) -> None:
+    """``/v1/ride`` (default grids, 4-DOF example) against one steady-state request,
+    both in process through the whole app, alternating: the ratio of requests per
+    second; and the model's own compute time for the ride."""
+    from schemas.ride import RideRequest
+    from service.api.adapters import ride_params
+    from service.api.ride import _EXAMPLES
+    from service.main import create_app
+    from service.model.halfcar import ride, ride_parameters
+    from service.settings import Settings
+
+    app = create_app(Settings())
+    ride_request = _EXAMPLES["four-dof"]["value"]
+    ride_body = orjson.dumps(ride_request)
+    steady_body = orjson.dumps(preset_request("paper-conventional"))
+    count = 3 if args.tiny else 20
+
+    async def rate(path, body):
+        start = time.perf_counter()
+        for _ in range(count):
+            await asgi_post(app, path, body)
+        return count / (time.perf_counter() - start)
+
+    asyncio.run(asgi_post(app, "/v1/ride", ride_body))         # validators built on first use
+    asyncio.run(asgi_post(app, "/v1/steady-state", steady_body))
+    ratios, computes = [], []
+    vehicle, inputs = ride_params(RideRequest.model_validate(ride_request).model_dump())
+    parameters = ride_parameters(vehicle)
+    for _ in range(args.runs):
+        steady = asyncio.run(rate("/v1/steady-state", steady_body))
+        riding = asyncio.run(rate("/v1/ride", ride_body))
+        ratios.append(riding / steady)
+        start = time.perf_counter()
+        ride(**inputs, **parameters)
+        computes.append((time.perf_counter() - start) * 1000)
+    report.ratio("ride, default grids: /v1/ride / steady-state req/s", ratios, 0.05, higher=True)
+    report.value("ride, in-process compute of the model", f"{spread(computes)} ms")
+
+
 def import_time(code: str) -> float:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
@@ -392,10 +431,10 @@ def bench_startup(report: Report, args) -> None:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tiny", action="store_true", help="a few seconds; check nothing")
-    parser.add_argument("--only", choices=["requests", "batch", "startup", "sweep"],
+    parser.add_argument("--only", choices=["requests", "batch", "startup", "sweep", "ride"],
                         action="append", help="run only these parts (repeatable)")
     args = parser.parse_args(argv)
-    parts = set(args.only or ["requests", "batch", "startup", "sweep"])
+    parts = set(args.only or ["requests", "batch", "startup", "sweep", "ride"])
     args.runs, args.seconds = (1, 1) if args.tiny else (5, 3)
     args.batch, args.sweep = (100, 10_000) if args.tiny else (10_000, 1_000_000)
     report = Report(check=not args.tiny)
@@ -437,6 +476,8 @@ def main(argv: list[str]) -> int:
         answers_file.unlink()
     if "sweep" in parts:
         bench_sweep(report, args)
+    if "ride" in parts:
+        bench_ride(report, args)
     if report.missed:
         print("missed: " + ", ".join(report.missed))
         return 1

@@ -25,5 +25,6 @@ def test_bench_runs_in_tiny_mode():
     for line in ("single request: service/FastAPI floor req/s", "under load, 64 connections",
                  "objects: service/FastAPI floor time", "columns: service/FastAPI floor time",
                  "sweep, JSON: service/numpy+orjson time", "sweep, npz: million points",
-                 "start-up: import service.main / bare FastAPI", "memory of the service"):
+                 "start-up: import service.main / bare FastAPI", "memory of the service",
+                 "ride, default grids: /v1/ride / steady-state req/s"):
         assert line in run.stdout, run.stdout
