@@ -177,20 +177,14 @@ def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
 
 
 def dynamics_params(data: dict) -> Vehicle:
-    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required,
-    springs linear and derivatives constant. Tyres and unsprung masses are checked by
+    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required.
+    Tyres and unsprung masses are checked by
     the half car (:func:`service.model.halfcar.ride_system`): unsprung masses on both
     axles or neither, tyre stiffness with them only."""
     vehicle = vehicle_params(data)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
         raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
                               "vehicle.weight", parameter="body.pitch_inertia")
-    for axle in ("front", "rear"):
-        if not getattr(vehicle, axle).linear:
-            raise ModelInputError(
-                "the time response models linear springs and constant derivatives: "
-                "spring_curve, stops and derivative_curve are for the steady state only",
-                parameter=axle)
     return vehicle
 
 

@@ -89,11 +89,17 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
     time = np.arange(count) * simulation.time_step
     profile, final = force_profile(body["simulation"])
     road = road_displacement(body["road"], time, float(vehicle.body.wheelbase))
-    run = halfcar.time_response(
-        duration=simulation.duration, time_step=simulation.time_step, road=road,
-        force_profile=profile, cg_height=vehicle.body.cg_height, front_force=load.front_force,
-        rear_force=load.rear_force, front_derivative=vehicle.front.geometry.value,
-        rear_derivative=vehicle.rear.geometry.value, **ride_parameters(vehicle))
+    if vehicle.front.linear and vehicle.rear.linear:
+        run = halfcar.time_response(
+            duration=simulation.duration, time_step=simulation.time_step, road=road,
+            force_profile=profile, cg_height=vehicle.body.cg_height,
+            front_force=load.front_force, rear_force=load.rear_force,
+            front_derivative=vehicle.front.geometry.value,
+            rear_derivative=vehicle.rear.geometry.value, **ride_parameters(vehicle))
+    else:
+        run = halfcar.nonlinear_time_response(
+            vehicle, duration=simulation.duration, time_step=simulation.time_step, road=road,
+            force_profile=profile, front_force=load.front_force, rear_force=load.rear_force)
     steady = steady_state(vehicle, Load(load.front_force * final, load.rear_force * final))
     settles = bool(vehicle.front.damping > 0 or vehicle.rear.damping > 0)
     if image is not None:
@@ -107,8 +113,9 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
     series = ("time", "bounce", "pitch", "bounce_acceleration", "pitch_acceleration")
     return json_response({
         "model": run["model"], **{name: _contiguous(run[name]) for name in series},
-        **{side: {**{name: _contiguous(values) for name, values in run[side].items()},
-                  "stop_force": no_stop} for side in ("front", "rear")},
+        **{side: {"stop_force": no_stop,
+                  **{name: _contiguous(values) for name, values in run[side].items()}}
+           for side in ("front", "rear")},
         "steady_state": {key: steady[key] for key in ("bounce", "pitch")},
         **{name: {key: summary[key][name] for key in ("bounce", "pitch")}
            for name in ("peak", "overshoot_percent", "settling_time")},
@@ -124,8 +131,8 @@ async def time_response(request: Request, body: TimeResponseRequest) -> Response
     unsprung masses also the wheels and tyre loads) against time, from rest under a
     ramped or tabulated longitudinal force and a road (a table, a cosine bump or
     pothole, a random ISO 8608 road); ``Accept: image/svg+xml`` or ``image/png`` plots
-    bounce and pitch. Linear cars only: spring curves, stops and derivative curves are
-    refused (422)."""
+    bounce and pitch. Linear cars are integrated exactly; with spring curves, stops or
+    derivative curves numerically, each kink (a stop contact) located as an event."""
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
     limit = request.app.state.settings.response_max_samples
     return await to_thread.run_sync(_response, body, limit, image)

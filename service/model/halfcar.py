@@ -49,7 +49,7 @@ from .systems import body_system
 __all__ = ["RideSystem", "ride_system", "ride_parameters", "ride_system_of", "HalfCarMode",
            "modes", "ride_rates",
            "frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY",
-           "road_displacements", "time_response"]
+           "road_displacements", "time_response", "nonlinear_time_response"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -723,5 +723,188 @@ def time_response(*, duration, time_step, road=None, force_scale=None, force_pro
             series["wheel"] = q[:, 2 + i]
             series["tyre_load_change"] = (system.tyre_stiffness[i] * (q[:, 2 + i] - r[:, i])
                                           + system.tyre_damping[i] * (dq[:, 2 + i] - rates[:, i]))
+        result[side] = series
+    return result
+
+
+#: Relative and absolute tolerances of the nonlinear integration [-, m or rad].
+NONLINEAR_RTOL, NONLINEAR_ATOL = 1e-10, 1e-13
+#: Most integration segments (stop contacts and kinks) of one nonlinear run.
+MAX_SEGMENTS = 10_000
+
+
+def nonlinear_time_response(vehicle: Vehicle, *, duration, time_step, road=None,
+                            force_profile=None, front_force=0.0, rear_force=0.0) -> dict:
+    """Response of the half car with spring curves, stops or derivative curves.
+
+    The equations of MODEL_NOTES section 2 with the springs' forces
+    ``S_1 = spring_1(s_1) + Kc s_2``, ``S_2 = spring_2(s_2) + Kc s_1`` (stops included)
+    and the geometry forces ``g_i = Fx_i s(t) D_i(s_i)``, integrated by
+    :func:`scipy.integrate.solve_ivp` (DOP853, relative tolerance
+    :data:`NONLINEAR_RTOL`). Every kink of a spring, stop or derivative curve is an
+    event: the integration stops at the contact and restarts from it, so no step
+    straddles a kink; so do the inputs' kinks (the road's samples where its slope
+    changes, the force profile's points).
+
+    Parameters
+    ----------
+    vehicle : :class:`service.model.params.Vehicle`
+        One vehicle, mass and pitch inertia known.
+    duration, time_step : float
+        Length of the run and sample interval [s].
+    road : array, optional
+        ``(samples, 2)`` road displacements [m], down positive, at the sample times,
+        linear between them; level by default.
+    force_profile : tuple of arrays, optional
+        ``(times [s], scales [-])`` of the longitudinal force, linear between points and
+        held beyond; the full force throughout by default.
+    front_force, rear_force : float
+        Longitudinal axle forces Fx1, Fx2 at scale 1 [N].
+
+    Returns
+    -------
+    dict
+        As :func:`time_response`, each axle's series with ``stop_force`` [N] (bump > 0,
+        rebound < 0).
+    """
+    from scipy.integrate import solve_ivp
+
+    system = ride_system_of(vehicle)
+    count = sample_count(duration, time_step)
+    time = np.arange(count) * time_step
+    r = np.zeros((count, 2)) if road is None else np.asarray(road, dtype=float)
+    rates = np.zeros_like(r)
+    if count > 1:
+        rates[:-1] = np.diff(r, axis=0) / time_step
+        rates[-1] = rates[-2]
+    profile_time, profile_scale = (np.asarray(v, dtype=float)
+                                   for v in (force_profile or ([0.0], [1.0])))
+    body = vehicle.body
+    a, b, height = float(body.a), float(body.b), float(body.cg_height)
+    axles = (vehicle.front, vehicle.rear)
+    springs = [axle.spring for axle in axles]
+    geometry = [axle.geometry for axle in axles]
+    damping = [float(axle.damping) for axle in axles]
+    kc = float(vehicle.coupling_stiffness)
+    wheels = system.model == "4-dof"
+    masses = np.diag(system.m)
+    kt = system.tyre_stiffness or (0.0, 0.0)
+    ct = system.tyre_damping or (0.0, 0.0)
+    fx1, fx2 = float(front_force), float(rear_force)
+    n = masses.size
+    end_time = float(time[-1])
+    kinks = [float(t) for t in profile_time if 0 < t < end_time]
+    turns = np.flatnonzero(np.any(np.diff(rates[:-1], axis=0) != 0, axis=1)) + 1
+    bounds = np.unique(np.concatenate([[0.0, end_time], time[turns], kinks]))
+
+    def span_inputs(start, stop):
+        """Road (value at ``start``, rate) and force scale (value, rate) over a span."""
+        i = min(int(0.5 * (start + stop) // time_step), count - 1)
+        road0 = r[i] + rates[i] * (start - time[i])
+        s0, s1 = np.interp([start, stop], profile_time, profile_scale)
+        return road0, rates[i], s0, (s1 - s0) / (stop - start)
+
+    def deflections(t, y, start, road0, road_rate):
+        q, dq = y[:n], y[n:]
+        if wheels:
+            base, base_rate = q[2:4], dq[2:4]
+        else:
+            base, base_rate = road0 + road_rate * (t - start), road_rate
+        s = np.array([q[0] - a * q[1], q[0] + b * q[1]]) - base
+        ds = np.array([dq[0] - a * dq[1], dq[0] + b * dq[1]]) - base_rate
+        return s, ds
+
+    def accelerations(t, y, start, road0, road_rate, s0, scale_rate):
+        s, ds = deflections(t, y, start, road0, road_rate)
+        scale = s0 + scale_rate * (t - start)
+        spring = [float(springs[0].force(s[0])) + kc * s[1],
+                  float(springs[1].force(s[1])) + kc * s[0]]
+        p = [spring[i] + damping[i] * ds[i] for i in (0, 1)]
+        g = [fx1 * scale * float(geometry[0].derivative(s[0])),
+             fx2 * scale * float(geometry[1].derivative(s[1]))]
+        ddq = np.empty(n)
+        ddq[0] = (-(p[0] + p[1]) + g[0] + g[1]) / masses[0]
+        ddq[1] = (a * p[0] - b * p[1] - a * g[0] + b * g[1]
+                  + (fx1 + fx2) * scale * height) / masses[1]
+        if wheels:
+            road_now = road0 + road_rate * (t - start)
+            for i in (0, 1):
+                tyre = kt[i] * (y[2 + i] - road_now[i]) + ct[i] * (y[n + 2 + i] - road_rate[i])
+                ddq[2 + i] = (p[i] - tyre - g[i]) / masses[2 + i]
+        return ddq
+
+    points = [(i, float(x)) for i in (0, 1)
+              for x in sorted(set(springs[i].breakpoints) | set(geometry[i].breakpoints))]
+    states = np.zeros((count, 2 * n))
+    y = np.zeros(2 * n)
+    t, filled, fired, segments = 0.0, 1, None, 0
+    while t < end_time:
+        segments += 1
+        if segments > MAX_SEGMENTS:
+            raise ModelInputError("the nonlinear run has too many stop contacts and kinks to "
+                                  "integrate; use a shorter duration", parameter="simulation")
+        k = min(int(np.searchsorted(bounds, t, side="right")) - 1, bounds.size - 2)
+        start, stop = t, float(bounds[k + 1])
+        inputs = span_inputs(start, stop)
+        s_now, _ = deflections(t, y, start, inputs[0], inputs[1])
+        events, owners = [], []
+        for index, (axle, x) in enumerate(points):
+            def event(tt, yy, axle=axle, x=x, start=start, inputs=inputs):
+                return deflections(tt, yy, start, inputs[0], inputs[1])[0][axle] - x
+            event.terminal = True  # type: ignore[attr-defined]
+            if fired is not None and fired[0] == index:
+                event.direction = -fired[1]  # type: ignore[attr-defined]
+            elif abs(s_now[axle] - x) <= 1e-15 + 1e-12 * abs(x):
+                stop = min(stop, start + time_step)        # at the kink: step off it first
+                continue
+            events.append(event)
+            owners.append(index)
+
+        def rhs(tt, yy, start=start, inputs=inputs):
+            return np.concatenate([yy[n:], accelerations(tt, yy, start, *inputs)])
+
+        solution = solve_ivp(rhs, (start, stop), y, method="DOP853", rtol=NONLINEAR_RTOL,
+                             atol=NONLINEAR_ATOL, events=events or None, dense_output=True)
+        if solution.status < 0:
+            raise ModelInputError(f"the nonlinear integration failed: {solution.message}",
+                                  parameter="simulation")
+        fired = None
+        t_next, y_next = stop, solution.y[:, -1]
+        if solution.status == 1:
+            for j, hits in enumerate(solution.t_events):
+                if len(hits):
+                    t_next, y_next = float(hits[0]), solution.y_events[j][0]
+                    _, ds = deflections(t_next, y_next, start, inputs[0], inputs[1])
+                    axle = points[owners[j]][0]
+                    fired = (owners[j], 1.0 if ds[axle] >= 0 else -1.0)
+                    break
+        last = int(np.searchsorted(time, t_next, side="right"))
+        if t_next >= end_time:
+            last = count
+        if last > filled:
+            states[filled:last] = solution.sol(np.minimum(time[filled:last], t_next)).T
+            filled = last
+        t, y = t_next, y_next
+    if not np.all(np.isfinite(states)):
+        raise ModelInputError("the time response overflowed; use physical values",
+                              parameter="simulation")
+    q, dq = states[:, :n], states[:, n:]
+    travel = np.empty((count, 2))
+    ddq = np.empty((count, n))
+    for i in range(count):
+        k = min(int(np.searchsorted(bounds, time[i], side="right")) - 1, bounds.size - 2)
+        inputs = span_inputs(float(bounds[k]), float(bounds[k + 1]))
+        travel[i] = deflections(time[i], states[i], float(bounds[k]), inputs[0], inputs[1])[0]
+        ddq[i] = accelerations(time[i], states[i], float(bounds[k]), *inputs)
+    result = {"model": system.model, "time": time, "bounce": q[:, 0], "pitch": q[:, 1],
+              "bounce_acceleration": ddq[:, 0], "pitch_acceleration": ddq[:, 1]}
+    for i, side in enumerate(("front", "rear")):
+        series = {"suspension_deflection": travel[:, i], "wheel": None, "tyre_load_change": None,
+                  "stop_force": np.asarray(springs[i].stop_force(travel[:, i]), dtype=float)
+                  + np.zeros(count)}
+        if wheels:
+            series["wheel"] = q[:, 2 + i]
+            series["tyre_load_change"] = kt[i] * (q[:, 2 + i] - r[:, i]) + ct[i] * (
+                dq[:, 2 + i] - rates[:, i])
         result[side] = series
     return result

@@ -35,17 +35,21 @@ def rigid(axle):
     return {k: v for k, v in axle.items() if k not in WHEELS}
 
 
-def reference(time, front, rear, height, slope, force_scale, longitudinal=BRAKING):
+def reference(time, front, rear, height, slope, force_scale, longitudinal=BRAKING,
+              springs=None, derivatives=None, max_step=0.005):
     """solve_ivp (tight tolerance) of MODEL_NOTES.md section 2, term by term.
 
     ``height(x)``, ``slope(x)``: the road [m] and dh/dx; the front wheel at x = V t, the
     rear at V t - L (V folded into the callables). r = -height (down positive).
+    ``springs``, ``derivatives``: the axles' spring force S(s) [N] and D(s) [-] when not
+    linear and constant.
     """
     a, b, h = CAR["a"], CAR["b"], CAR["cg_height"]
     fx = longitudinal["force"] if longitudinal else 0.0
     fx1 = fx * (longitudinal["front_fraction"] if longitudinal else 0.0)
     fx2 = fx - fx1
-    k1, k2, c1, c2 = front["stiffness"], rear["stiffness"], front["damping"], rear["damping"]
+    k1, k2 = front.get("stiffness"), rear.get("stiffness")
+    c1, c2 = front["damping"], rear["damping"]
     d1, d2 = front.get("derivative", 0.0), rear.get("derivative", 0.0)
     wheels = "unsprung_mass" in front
 
@@ -54,15 +58,20 @@ def reference(time, front, rear, height, slope, force_scale, longitudinal=BRAKIN
 
     def rhs(t, y):
         s = force_scale(t)
-        g1, g2 = fx1 * s * d1, fx2 * s * d2
+        g1, g2 = fx1 * s * d1, fx2 * s * d2       # replaced below for derivative curves
         r, dr = road(t)
         if wheels:
             z, th, z1, z2, dz, dth, dz1, dz2 = y
         else:
             z, th, dz, dth = y
             z1, z2, dz1, dz2 = r[0], r[1], dr[0], dr[1]
-        p1 = k1 * (z - a * th - z1) + c1 * (dz - a * dth - dz1)
-        p2 = k2 * (z + b * th - z2) + c2 * (dz + b * dth - dz2)
+        s1, s2 = z - a * th - z1, z + b * th - z2
+        spring1, spring2 = (k1 * s1, k2 * s2) if springs is None else (springs[0](s1),
+                                                                        springs[1](s2))
+        p1 = spring1 + c1 * (dz - a * dth - dz1)
+        p2 = spring2 + c2 * (dz + b * dth - dz2)
+        if derivatives is not None:
+            g1, g2 = fx1 * s * derivatives[0](s1), fx2 * s * derivatives[1](s2)
         ms = CAR["mass"] - (front["unsprung_mass"] + rear["unsprung_mass"] if wheels else 0)
         ddz = (-(p1 + p2) + g1 + g2) / ms
         ddth = (a * p1 - b * p2 - a * g1 + b * g2 + fx * s * h) / CAR["pitch_inertia"]
@@ -76,7 +85,7 @@ def reference(time, front, rear, height, slope, force_scale, longitudinal=BRAKIN
 
     n = 8 if wheels else 4
     solution = solve_ivp(rhs, (0.0, time[-1]), np.zeros(n), t_eval=time, method="DOP853",
-                         rtol=1e-10, atol=1e-13, max_step=0.005)
+                         rtol=1e-11, atol=1e-14, max_step=max_step)
     assert solution.success
     return solution.y
 
@@ -223,9 +232,6 @@ async def test_random_road_is_the_same_for_the_same_seed(client):
      ["suspension", "front", "tyre_stiffness"]),
     (lambda b: b["suspension"]["front"].pop("unsprung_mass"),
      ["suspension", "front", "unsprung_mass"]),
-    (lambda b: b["suspension"]["rear"].update(bump_stop={"clearance": 0.02,
-                                                          "stiffness": 1e5}),
-     ["suspension", "rear"]),
 ])
 async def test_response_422s_name_the_field(client, change, loc):
     body = request()
@@ -250,3 +256,80 @@ async def test_ramp_ending_between_samples_is_exact(client, four_dof):
     for name, row in (("bounce", 0), ("pitch", 1)):
         np.testing.assert_allclose(result[name], y[row], rtol=0,
                                    atol=1e-7 * np.max(np.abs(y[row])))
+
+
+async def test_four_dof_with_a_bump_stop_over_a_bump_against_solve_ivp(client):
+    """Braking into a bump with a bump stop of 10 mm clearance at the front: the service
+    locates each contact as an event; the reference integrates the same equations with
+    max(s - c, 0) in the spring, no events, at a relative 1e-11 with 1 ms steps."""
+    front = {**FRONT, "bump_stop": {"clearance": 0.01, "stiffness": 300000.0}}
+    road = {"speed": 10.0, "bump": {"start": 3.0, "length": 0.6, "height": 0.04}}
+    body = request(front, REAR, simulation={"duration": 2.0, "time_step": 0.001,
+                                            "rise_time": 0.1}, road=road)
+    result = await post(client, body)
+    time = np.asarray(result["time"])
+    # the service takes the road linear between its samples: so does the reference here,
+    # so that the comparison measures the integration of the stop contacts alone
+    exact, _ = bump_road(10.0, 3.0, 0.6, 0.04)
+    samples = np.array([exact(t) for t in time])
+    segment = np.diff(samples, axis=0) / 0.001
+
+    def height(t):
+        return np.array([np.interp(t, time, samples[:, i]) for i in (0, 1)])
+
+    def slope(t):
+        return segment[min(int(t / 0.001), len(segment) - 1)]
+
+    def stop(s):
+        return 300000.0 * max(s - 0.01, 0.0)
+
+    y = reference(time, front, REAR, height, slope, lambda t: min(t / 0.1, 1.0),
+                  springs=(lambda s: 30000.0 * s + stop(s), lambda s: 35000.0 * s),
+                  max_step=1e-3)
+    for name, row in (("bounce", 0), ("pitch", 1)):
+        peak = np.max(np.abs(y[row]))
+        assert np.max(np.abs(np.asarray(result[name]) - y[row])) <= 1e-6 * peak
+    s1 = y[0] - CAR["a"] * y[1] - y[2]
+    deflection = np.asarray(result["front"]["suspension_deflection"])
+    assert np.max(np.abs(deflection - s1)) <= 1e-6 * np.max(np.abs(s1))
+    force = np.asarray(result["front"]["stop_force"])
+    assert force.max() > 1000                                  # the stop is hit
+    np.testing.assert_allclose(force, 300000.0 * np.maximum(deflection - 0.01, 0.0),
+                               rtol=1e-12, atol=1e-9)
+    assert result["rear"]["stop_force"] == [0.0] * len(time)
+    steady_body = {k: v for k, v in body.items() if k not in ("simulation", "road")}
+    steady = (await client.post("/v1/steady-state", json=steady_body)).json()
+    assert result["steady_state"] == {"bounce": steady["bounce"], "pitch": steady["pitch"]}
+
+
+async def test_two_dof_spring_and_derivative_curves_against_solve_ivp(client):
+    """A tabulated front spring (stiffer in bump) and a rear derivative curve, braking:
+    against the reference with the same tables by numpy.interp."""
+    curve = {"deflection": [-0.1, 0.0, 0.02, 0.1], "force": [-2500.0, 0.0, 600.0, 6000.0]}
+    front = {**rigid(FRONT), "spring_curve": curve}
+    del front["stiffness"]
+    rear = {**rigid(REAR), "derivative_curve": {"deflection": [-0.05, 0.05],
+                                                "derivative": [0.1, 0.3]}}
+    del rear["derivative"]
+    body = request(front, rear, simulation={"duration": 3.0, "time_step": 0.002,
+                                            "rise_time": 0.15})
+    result = await post(client, body)
+    assert result["model"] == "2-dof"
+    time = np.asarray(result["time"])
+    slopes = np.diff(curve["force"]) / np.diff(curve["deflection"])
+
+    def spring(s):
+        inside = np.interp(s, curve["deflection"], curve["force"])
+        return float(inside + slopes[0] * min(s + 0.1, 0) + slopes[-1] * max(s - 0.1, 0))
+
+    y = reference(time, front, rear, lambda t: np.zeros(2), lambda t: np.zeros(2),
+                  lambda t: min(t / 0.15, 1.0), springs=(spring, lambda s: 35000.0 * s),
+                  derivatives=(lambda s: -0.3, lambda s: float(np.interp(s, [-0.05, 0.05],
+                                                                         [0.1, 0.3]))),
+                  max_step=1e-3)
+    for name, row in (("bounce", 0), ("pitch", 1)):
+        peak = np.max(np.abs(y[row]))
+        assert np.max(np.abs(np.asarray(result[name]) - y[row])) <= 1e-6 * peak
+    steady_body = {k: v for k, v in body.items() if k != "simulation"}
+    steady = (await client.post("/v1/steady-state", json=steady_body)).json()
+    assert result["steady_state"] == {"bounce": steady["bounce"], "pitch": steady["pitch"]}
