@@ -413,6 +413,35 @@ def bench_ride(report: Report, args) -> None:
     report.value("ride, in-process compute of the model", f"{spread(computes)} ms")
 
 
+def bench_stops(report: Report, args) -> None:
+    """A 10 s 4-DOF braking response at 1 ms samples with a bump stop (integrated
+    numerically, contacts as events) against the same run without it (exact), both
+    through the app in process, alternating: the time ratio."""
+    from service.api.dynamics import _RESPONSE_EXAMPLES
+    from service.main import create_app
+    from service.settings import Settings
+
+    app = create_app(Settings())
+    linear = dict(_RESPONSE_EXAMPLES["four-dof-bump"])
+    linear.pop("road")
+    linear["longitudinal"] = {"acceleration_g": -0.6, "force_ratio": 1.5}
+    linear["simulation"] = {"duration": 1.0 if args.tiny else 10.0, "time_step": 0.001,
+                            "rise_time": 0.2}
+    stops = {**linear, "suspension": {**linear["suspension"], "front": {
+        **linear["suspension"]["front"], "bump_stop": {"clearance": 0.01, "stiffness": 3e5}}}}
+    bodies = [orjson.dumps(linear), orjson.dumps(stops)]
+    ratios = []
+    for _ in range(args.runs):
+        elapsed = []
+        for body in bodies:
+            start = time.perf_counter()
+            asyncio.run(asgi_post_size(app, "/v1/response", body, "application/json"))
+            elapsed.append(time.perf_counter() - start)
+        ratios.append(elapsed[1] / elapsed[0])
+    report.ratio("response, 10 s 4-DOF at 1 ms: bump stop / none time", ratios, 20.0,
+                 higher=False)
+
+
 def import_time(code: str) -> float:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
@@ -431,10 +460,11 @@ def bench_startup(report: Report, args) -> None:
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tiny", action="store_true", help="a few seconds; check nothing")
-    parser.add_argument("--only", choices=["requests", "batch", "startup", "sweep", "ride"],
+    parser.add_argument("--only", choices=["requests", "batch", "startup", "sweep", "ride",
+                                                 "stops"],
                         action="append", help="run only these parts (repeatable)")
     args = parser.parse_args(argv)
-    parts = set(args.only or ["requests", "batch", "startup", "sweep", "ride"])
+    parts = set(args.only or ["requests", "batch", "startup", "sweep", "ride", "stops"])
     args.runs, args.seconds = (1, 1) if args.tiny else (5, 3)
     args.batch, args.sweep = (100, 10_000) if args.tiny else (10_000, 1_000_000)
     report = Report(check=not args.tiny)
@@ -478,6 +508,8 @@ def main(argv: list[str]) -> int:
         bench_sweep(report, args)
     if "ride" in parts:
         bench_ride(report, args)
+    if "stops" in parts:
+        bench_stops(report, args)
     if report.missed:
         print("missed: " + ", ".join(report.missed))
         return 1

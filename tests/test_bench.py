@@ -26,5 +26,6 @@ def test_bench_runs_in_tiny_mode():
                  "objects: service/FastAPI floor time", "columns: service/FastAPI floor time",
                  "sweep, JSON: service/numpy+orjson time", "sweep, npz: million points",
                  "start-up: import service.main / bare FastAPI", "memory of the service",
-                 "ride, default grids: /v1/ride / steady-state req/s"):
+                 "ride, default grids: /v1/ride / steady-state req/s",
+                 "response, 10 s 4-DOF at 1 ms: bump stop / none time"):
         assert line in run.stdout, run.stdout

@@ -889,13 +889,23 @@ def nonlinear_time_response(vehicle: Vehicle, *, duration, time_step, road=None,
         raise ModelInputError("the time response overflowed; use physical values",
                               parameter="simulation")
     q, dq = states[:, :n], states[:, n:]
-    travel = np.empty((count, 2))
+    # the same equations at every sample at once (the springs broadcast)
+    base, base_rate = (q[:, 2:4], dq[:, 2:4]) if wheels else (r, rates)
+    travel = np.column_stack([q[:, 0] - a * q[:, 1], q[:, 0] + b * q[:, 1]]) - base
+    rate = np.column_stack([dq[:, 0] - a * dq[:, 1], dq[:, 0] + b * dq[:, 1]]) - base_rate
+    scale = np.interp(time, profile_time, profile_scale)
+    p = [springs[i].force(travel[:, i]) + kc * travel[:, 1 - i] + damping[i] * rate[:, i]
+         for i in (0, 1)]
+    g = [force * scale * geometry[i].derivative(travel[:, i])
+         for i, force in enumerate((fx1, fx2))]
     ddq = np.empty((count, n))
-    for i in range(count):
-        k = min(int(np.searchsorted(bounds, time[i], side="right")) - 1, bounds.size - 2)
-        inputs = span_inputs(float(bounds[k]), float(bounds[k + 1]))
-        travel[i] = deflections(time[i], states[i], float(bounds[k]), inputs[0], inputs[1])[0]
-        ddq[i] = accelerations(time[i], states[i], float(bounds[k]), *inputs)
+    ddq[:, 0] = (-(p[0] + p[1]) + g[0] + g[1]) / masses[0]
+    ddq[:, 1] = (a * p[0] - b * p[1] - a * g[0] + b * g[1]
+                 + (fx1 + fx2) * scale * height) / masses[1]
+    if wheels:
+        for i in (0, 1):
+            tyre = kt[i] * (q[:, 2 + i] - r[:, i]) + ct[i] * (dq[:, 2 + i] - rates[:, i])
+            ddq[:, 2 + i] = (p[i] - tyre - g[i]) / masses[2 + i]
     result = {"model": system.model, "time": time, "bounce": q[:, 0], "pitch": q[:, 1],
               "bounce_acceleration": ddq[:, 0], "pitch_acceleration": ddq[:, 1]}
     for i, side in enumerate(("front", "rear")):

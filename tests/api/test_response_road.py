@@ -289,6 +289,10 @@ async def test_four_dof_with_a_bump_stop_over_a_bump_against_solve_ivp(client):
     for name, row in (("bounce", 0), ("pitch", 1)):
         peak = np.max(np.abs(y[row]))
         assert np.max(np.abs(np.asarray(result[name]) - y[row])) <= 1e-6 * peak
+    # the body's acceleration, by differencing the reference velocity (O(h^2))
+    acceleration = np.gradient(y[4], time)[1:-1]
+    assert np.max(np.abs(np.asarray(result["bounce_acceleration"])[1:-1] - acceleration)) <= (
+        1e-3 * np.max(np.abs(acceleration)))
     s1 = y[0] - CAR["a"] * y[1] - y[2]
     deflection = np.asarray(result["front"]["suspension_deflection"])
     assert np.max(np.abs(deflection - s1)) <= 1e-6 * np.max(np.abs(s1))
