@@ -36,7 +36,7 @@ def rigid(axle):
 
 
 def reference(time, front, rear, height, slope, force_scale, longitudinal=BRAKING,
-              springs=None, derivatives=None, max_step=0.005):
+              springs=None, derivatives=None, max_step=0.005, with_accelerations=False):
     """solve_ivp (tight tolerance) of MODEL_NOTES.md section 2, term by term.
 
     ``height(x)``, ``slope(x)``: the road [m] and dh/dx; the front wheel at x = V t, the
@@ -87,6 +87,8 @@ def reference(time, front, rear, height, slope, force_scale, longitudinal=BRAKIN
     solution = solve_ivp(rhs, (0.0, time[-1]), np.zeros(n), t_eval=time, method="DOP853",
                          rtol=1e-11, atol=1e-14, max_step=max_step)
     assert solution.success
+    if with_accelerations:
+        return solution.y, np.array([rhs(t, y)[n // 2:] for t, y in zip(time, solution.y.T)]).T
     return solution.y
 
 
@@ -283,16 +285,15 @@ async def test_four_dof_with_a_bump_stop_over_a_bump_against_solve_ivp(client):
     def stop(s):
         return 300000.0 * max(s - 0.01, 0.0)
 
-    y = reference(time, front, REAR, height, slope, lambda t: min(t / 0.1, 1.0),
-                  springs=(lambda s: 30000.0 * s + stop(s), lambda s: 35000.0 * s),
-                  max_step=1e-3)
+    y, ddq = reference(time, front, REAR, height, slope, lambda t: min(t / 0.1, 1.0),
+                       springs=(lambda s: 30000.0 * s + stop(s), lambda s: 35000.0 * s),
+                       max_step=1e-3, with_accelerations=True)
     for name, row in (("bounce", 0), ("pitch", 1)):
         peak = np.max(np.abs(y[row]))
         assert np.max(np.abs(np.asarray(result[name]) - y[row])) <= 1e-6 * peak
-    # the body's acceleration, by differencing the reference velocity (O(h^2))
-    acceleration = np.gradient(y[4], time)[1:-1]
-    assert np.max(np.abs(np.asarray(result["bounce_acceleration"])[1:-1] - acceleration)) <= (
-        1e-3 * np.max(np.abs(acceleration)))
+    for name, row in (("bounce_acceleration", 0), ("pitch_acceleration", 1)):
+        peak = np.max(np.abs(ddq[row]))
+        assert np.max(np.abs(np.asarray(result[name]) - ddq[row])) <= 1e-6 * peak
     s1 = y[0] - CAR["a"] * y[1] - y[2]
     deflection = np.asarray(result["front"]["suspension_deflection"])
     assert np.max(np.abs(deflection - s1)) <= 1e-6 * np.max(np.abs(s1))
