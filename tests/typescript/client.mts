@@ -74,9 +74,18 @@ check(sweep.size === 15, "15 grid points");
 check(sweep.columns["pitch"]?.length === 15, "a pitch per grid point");
 
 // Modes and time response of the same vehicle
+// (the modal axle is a spring and a damper: its own schema, not the steady state's axle)
+function modalAxle(axle: Schemas["Axle"]): Schemas["ModalAxle"] {
+  check(typeof axle.stiffness === "number", "a linear spring");
+  return { stiffness: axle.stiffness,
+           ...(typeof axle.damping === "number" ? { damping: axle.damping } : {}) };
+}
 const modal = data(await client.POST("/v1/modes", { body: {
-  vehicle: request.vehicle, suspension: request.suspension } }), "vibration_modes");
-const names: Array<"bounce" | "pitch"> = modal.modes.map((m) => m.name);
+  vehicle: request.vehicle,
+  suspension: { type: request.suspension.type, front: modalAxle(request.suspension.front),
+                rear: modalAxle(request.suspension.rear) } } }), "vibration_modes");
+check(modal.model === "2-dof", "the body on its springs");
+const names: Array<Schemas["ModeResult"]["name"]> = modal.modes.map((m) => m.name);
 check(names.slice().sort().join() === "bounce,pitch", "a bounce and a pitch mode");
 const run = data(await client.POST("/v1/response", { body: {
   ...request, simulation: { duration: 1.0, time_step: 0.01, rise_time: 0.2 } } }),
