@@ -548,10 +548,16 @@ def ride(*, speed, roughness, waviness=2.0, band=ISO_2631_BAND, seats=None,
     if frequency is not None:
         curves = _response(system, frequency, speed, seats)
         result["frequency"] = np.asarray(frequency, dtype=float)
-        result["transmissibility"] = {
+        magnitudes: dict[str, Any] = {
             name: (value if value is None else np.abs(value)) if name != "seats"
             else {seat: np.abs(v) for seat, v in value.items()}
             for name, value in curves.items()}
+        result["transmissibility"] = magnitudes
+        arrays = [v for k, v in magnitudes.items() if k != "seats"]
+        arrays += list(magnitudes["seats"].values())
+        if not all(np.all(np.isfinite(v)) for v in arrays if v is not None):
+            raise ModelInputError("the inputs are of a magnitude that makes the "
+                                  "transmissibilities overflow; use physical values")
     return result
 
 
