@@ -18,7 +18,6 @@ __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
     "ModalAxle", "Suspension", "ModalSuspension", "Longitudinal", "SteadyStateRequest",
     "BatchRequest", "ModesRequest",
-    "Simulation", "TimeResponseRequest",
 ]
 
 
@@ -98,6 +97,18 @@ class ModalAxle(StrictModel):
                                 "upright) or 'inboard' (by the body; needs wheel_radius)")
     wheel_radius: float | None = Field(
         None, gt=0, description="Loaded wheel radius, for an inboard torque reaction [m]")
+    tyre_stiffness: float | None = Field(
+        None, gt=0, description="Tyre vertical stiffness Kt of the axle (both tyres), in "
+                                "series with the suspension; absent: rigid tyres. The "
+                                "dynamics need it with unsprung_mass, and refuse it without "
+                                "[N/m]")
+    tyre_damping: float | None = Field(
+        None, ge=0, description="Tyre damping Ct of the axle (both tyres); dynamics with "
+                                "unsprung_mass only; absent: 0 [N s/m]")
+    unsprung_mass: float | None = Field(
+        None, gt=0, description="Unsprung mass of the axle, both wheels; on both axles or "
+                                "neither: then the dynamics are the 4-DOF half car; not used "
+                                "by the steady state [kg]")
 
     @model_validator(mode="after")
     def _geometry(self):
@@ -177,10 +188,6 @@ class Axle(ModalAxle):
     derivative_curve: DerivativeCurve | None = Field(
         None, description="Suspension derivative varying with travel, instead of derivative "
                           "or instant_centre")
-    tyre_stiffness: float | None = Field(
-        None, gt=0, description="Tyre vertical stiffness Kt of the axle, in series with the "
-                                "suspension; absent: rigid tyres [N/m]")
-
     @model_validator(mode="after")
     def _derivative_or_centre(self):
         _exactly_one(self, ("stiffness", "spring_curve"), "the spring")
@@ -293,25 +300,3 @@ class ModesRequest(StrictModel):
 
     vehicle: Vehicle
     suspension: ModalSuspension
-
-
-class Simulation(StrictModel):
-    """Time grid and force history of a time response."""
-
-    duration: float = Field(gt=0, description="Length of the simulated run [s]")
-    time_step: float = Field(gt=0, description="Interval between output samples [s]")
-    rise_time: float = Field(
-        0.0, ge=0, description="Time over which the force rises linearly from 0; 0 is a "
-                               "step [s]")
-
-    @model_validator(mode="after")
-    def _step_within_run(self):
-        if self.time_step > self.duration:
-            raise ValueError("time_step must not exceed duration")
-        return self
-
-
-class TimeResponseRequest(SteadyStateRequest):
-    """A steady-state request plus the time grid of the response from rest."""
-
-    simulation: Simulation

@@ -19,6 +19,7 @@ from service.api import (
     paper,
     presets,
     problems,
+    ride,
     steady_state,
     sweeps,
 )
@@ -37,7 +38,8 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, design, dynamics, braking, presets, paper, operations, explorer)
+RESOURCES = (steady_state, sweeps, design, dynamics, ride, braking, presets, paper, operations,
+             explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -55,6 +57,8 @@ TAGS = [
     {"name": "design", "description": "Solve for the free fields that meet targets on "
                                       "the outputs"},
     {"name": "dynamics", "description": "Vibration modes and time responses"},
+    {"name": "ride", "description": "Ride on a rough road: ISO 8608 roads, transmissibilities "
+                                    "and ISO 2631-1 comfort"},
     {"name": "braking", "description": "Brake balance: adhesion utilisation, locking order "
                                        "and the UN ECE R13 checks"},
     {"name": "presets", "description": "The paper's Table 1 vehicles, ready to post"},

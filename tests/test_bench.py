@@ -27,5 +27,9 @@ def test_bench_runs_in_tiny_mode():
                  "sweep, JSON: service/numpy+orjson time",
                  "design, linear two-field: design/steady-state req/s",
                  "design, nonlinear two-field", "sweep, npz: million points",
-                 "start-up: import service.main / bare FastAPI", "memory of the service"):
+                 "start-up: import service.main / bare FastAPI", "memory of the service",
+                 "ride, default grids: /v1/ride / steady-state req/s",
+                 "response, 10 s 4-DOF at 1 ms: bump stop / none time",
+                 "nonlinear (tyres, stops) / linear single request req/s",
+                 "nonlinear/linear time"):
         assert line in run.stdout, run.stdout

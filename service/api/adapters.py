@@ -12,14 +12,25 @@ from __future__ import annotations
 
 import dataclasses
 
+from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
+from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from service.model.road import (
+    DEFAULT_WAVINESS,
+    check_table,
+    class_roughness,
+    cosine_bump,
+    random_profile,
+    tabulated_profile,
+)
 from service.model.springs import Curve, Linear, Stop, WithStops
 
 __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
+           "ride_params", "rough_road", "response_load", "force_profile", "road_displacement",
            "loc_of"]
 
 #: Request field of each model parameter that a model error may name.
@@ -38,6 +49,23 @@ _LOCS = {
     "load": ("longitudinal",),
     "simulation": ("simulation",),
     "decelerations": ("decelerations",),
+    "vehicle.mass": ("vehicle",),
+    "vehicle.pitch_inertia": ("vehicle", "pitch_inertia"),
+    **{f"{axle}.{name}": ("suspension", axle, name) for axle in ("front", "rear")
+       for name in ("damping", "tyre_damping", "unsprung_mass")},
+    "road": ("road",),
+    "road.speed": ("road", "speed"),
+    "road.class": ("road", "class"),
+    "road.roughness": ("road", "roughness"),
+    "road.waviness": ("road", "waviness"),
+    "road.profile.distance": ("road", "profile", "distance"),
+    "road.profile.height": ("road", "profile", "height"),
+    "band.low": ("band", "low"),
+    "band.high": ("band", "high"),
+    "seats": ("seats",),
+    "simulation.time_step": ("simulation", "time_step"),
+    "simulation.duration": ("simulation", "duration"),
+    "simulation.force_profile": ("simulation", "force_profile"),
 }
 #: Parameters that a request gives as a list: their errors name the element.
 _LISTS = {"adhesion": ("adhesion",)}
@@ -154,19 +182,92 @@ def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
 
 
 def dynamics_params(data: dict) -> Vehicle:
-    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required."""
+    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required.
+    Tyres and unsprung masses are checked by
+    the half car (:func:`service.model.halfcar.ride_system`): unsprung masses on both
+    axles or neither, tyre stiffness with them only."""
     vehicle = vehicle_params(data)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
         raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
                               "vehicle.weight", parameter="body.pitch_inertia")
-    for axle in ("front", "rear"):
-        if getattr(vehicle, axle).tyre_stiffness is not None:
-            raise ModelInputError(
-                "the dynamics model rigid tyres: tyre_stiffness is for the steady state "
-                "only", parameter=f"{axle}.tyre_stiffness")
-        if not getattr(vehicle, axle).linear:
-            raise ModelInputError(
-                "the time response models linear springs and constant derivatives: "
-                "spring_curve, stops and derivative_curve are for the steady state only",
-                parameter=axle)
     return vehicle
+
+
+def rough_road(road: dict) -> dict:
+    """``speed`` [m/s], ``road_class`` (or None), ``roughness`` Gd(n0) [m^3] and
+    ``waviness`` [-] of a request's ISO 8608 ``road``."""
+    name = road.get("road_class")
+    roughness = class_roughness(name) if name is not None else road["roughness"]
+    return {"speed": road["speed"], "road_class": name, "roughness": roughness,
+            "waviness": _given(road.get("waviness"), DEFAULT_WAVINESS)}
+
+
+def ride_params(data: dict) -> tuple[Vehicle, dict]:
+    """The vehicle of a ride request and the keyword inputs of
+    :func:`service.model.halfcar.ride` other than the vehicle's: ``speed``,
+    ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
+    road, grid, band = rough_road(data["road"]), data["frequencies"], data["band"]
+    return dynamics_params(data), {
+        "speed": road["speed"], "roughness": road["roughness"], "waviness": road["waviness"],
+        "band": (band["low"], band["high"]),
+        "seats": {seat["name"]: seat["x"] for seat in data["seats"]},
+        "frequency": np.geomspace(grid["start"], grid["stop"], grid["num"]),
+    }
+
+
+def response_load(data: dict) -> Load:
+    """The full :class:`Load` of a time-response request; none without ``longitudinal``."""
+    return Load(0.0, 0.0) if data.get("longitudinal") is None else load_params(data)
+
+
+def force_profile(simulation: dict) -> tuple:
+    """The longitudinal force's scale of a time-response request as ``(times [s],
+    scales [-])`` (linear between, held beyond), and its final scale.
+
+    ``force_profile`` as given; else a linear rise from 0 over ``rise_time`` (a step
+    at t = 0 when 0).
+    """
+    profile = simulation.get("force_profile")
+    if profile is not None:
+        return (profile["time"], profile["scale"]), float(profile["scale"][-1])
+    rise = simulation["rise_time"]
+    return (([0.0, rise], [0.0, 1.0]) if rise > 0 else ([0.0], [1.0])), 1.0
+
+
+#: Distance between the points of a random road [m] (shortest ISO 8608 wavelength 0.35 m).
+RANDOM_ROAD_SPACING = 0.05
+#: Most points of a random road.
+RANDOM_ROAD_POINTS = 2_000_000
+
+
+def road_displacement(road: dict | None, time, wheelbase: float):
+    """``(samples, 2)`` road displacements under the front and rear wheels [m], down
+    positive, of a time-response request's ``road``; None for a level road.
+
+    A table (0 outside it), a cosine bump, or a random ISO 8608 road of the class from
+    the seed (from distance 0 to where the front wheel is at the end of the run).
+    """
+    if road is None:
+        return None
+    speed = road["speed"]
+    if road.get("profile") is not None:
+        table = road["profile"]
+        check_table(table["distance"], table["height"])
+        distance, height = np.asarray(table["distance"]), np.asarray(table["height"])
+    elif road.get("bump") is not None:
+        bump = road["bump"]
+        return road_displacements(time, speed, wheelbase,
+                                  lambda x: cosine_bump(x, bump["start"], bump["length"],
+                                                        bump["height"]))
+    else:
+        length = max(speed * float(time[-1]), RANDOM_ROAD_SPACING)
+        if length / RANDOM_ROAD_SPACING > RANDOM_ROAD_POINTS:
+            raise ModelInputError(
+                f"the random road would need over {RANDOM_ROAD_POINTS} points of "
+                f"{RANDOM_ROAD_SPACING} m: use a lower speed or a shorter duration",
+                parameter="road.speed")
+        distance, height = random_profile(length, RANDOM_ROAD_SPACING,
+                                          class_roughness(road["road_class"]),
+                                          seed=_given(road.get("seed"), 0))
+    return road_displacements(time, speed, wheelbase,
+                              lambda x: tabulated_profile(x, distance, height))

@@ -32,6 +32,7 @@ from service.lazy import numpy as np
 from .comfort import ISO_2631_BAND, PITCH_FACTOR, comfort_reactions, weighting_response
 from .dynamics import (
     Mode,
+    _check_finite_modes,
     _damped_poles,
     _owners,
     _pair_modal,
@@ -45,9 +46,10 @@ from .road import check_speed, temporal_psd
 from .springs import Linear
 from .systems import body_system
 
-__all__ = ["RideSystem", "ride_system", "HalfCarMode", "modes", "ride_rates",
+__all__ = ["RideSystem", "ride_system", "ride_parameters", "ride_system_of", "HalfCarMode",
+           "modes", "ride_rates",
            "frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY",
-           "road_displacements", "time_response"]
+           "road_displacements", "time_response", "nonlinear_time_response"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -178,6 +180,45 @@ def ride_system(*, mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
                       (float(front_tyre_damping), float(rear_tyre_damping)))
 
 
+def ride_parameters(vehicle: Vehicle) -> dict:
+    """The keyword parameters of :func:`ride_system` for a typed ``vehicle`` (one point).
+
+    Springs enter with their static rate (``spring.static_rate``: a spring curve's mean
+    slope of the segments that meet at 0), stops and geometry are left out: these are
+    the equations linearised about static.
+
+    Parameters
+    ----------
+    vehicle : :class:`service.model.params.Vehicle`
+        The body (mass M of the whole vehicle [kg], pitch inertia I_y of the sprung
+        body [kg m^2]) and its axles.
+
+    Returns
+    -------
+    dict
+        ``mass``, ``pitch_inertia``, ``a``, ``b``, ``front_stiffness``,
+        ``rear_stiffness``, ``coupling_stiffness``, and each axle's ``damping``,
+        ``tyre_stiffness``, ``tyre_damping`` and ``unsprung_mass`` prefixed by
+        ``front_`` or ``rear_``.
+    """
+    body = vehicle.body
+    parameters = {"mass": body.mass, "pitch_inertia": body.pitch_inertia, "a": body.a,
+                  "b": body.b, "coupling_stiffness": vehicle.coupling_stiffness}
+    for side in ("front", "rear"):
+        axle = getattr(vehicle, side)
+        parameters.update({f"{side}_stiffness": axle.spring.static_rate,
+                           f"{side}_damping": axle.damping,
+                           f"{side}_tyre_stiffness": axle.tyre_stiffness,
+                           f"{side}_tyre_damping": axle.tyre_damping,
+                           f"{side}_unsprung_mass": axle.unsprung_mass})
+    return parameters
+
+
+def ride_system_of(vehicle: Vehicle) -> RideSystem:
+    """:func:`ride_system` of a typed ``vehicle`` (:func:`ride_parameters`)."""
+    return ride_system(**ride_parameters(vehicle))
+
+
 @dataclass
 class HalfCarMode(Mode):
     """One vibration mode of the half car: a body :class:`Mode` plus the wheels.
@@ -212,6 +253,13 @@ def modes(**parameters) -> list[HalfCarMode]:
     if system.model != "4-dof":
         raise ModelInputError("the 4-DOF modes need unsprung_mass and tyre_stiffness on "
                               "both axles", parameter="front.unsprung_mass")
+    with np.errstate(all="ignore"):
+        result = _modes(system)
+    _check_finite_modes([*result])
+    return result
+
+
+def _modes(system: RideSystem) -> list[HalfCarMode]:
     m, c, k = system.m, system.c, system.k
     omega, shapes = _undamped(m, k)
     undamped = not np.any(c)
@@ -285,6 +333,9 @@ def ride_rates(**parameters) -> dict:
     sprung = Vehicle(Body(p["a"], p["b"], 0.0, float(system.m[0, 0]), p["pitch_inertia"]),
                      Axle(Linear(rate1)), Axle(Linear(rate2)))
     indices = ride_indices(sprung, list(modes(**parameters)))
+    if not all(math.isfinite(x) for x in (rate1, rate2, hop1, hop2)):
+        raise ModelInputError("the inputs are of a magnitude that makes the ride rates "
+                              "overflow to non-finite numbers; use physical values")
     return {"front_ride_rate": rate1, "rear_ride_rate": rate2,
             "front_hop_frequency": hop1, "rear_hop_frequency": hop2, **indices}
 
@@ -486,16 +537,27 @@ def ride(*, speed, roughness, waviness=2.0, band=ISO_2631_BAND, seats=None,
         seat_total = math.hypot(seat_vertical, PITCH_FACTOR * pitch)
         seat_comfort[name] = {"vertical": seat_vertical, "total": seat_total,
                               "reaction": comfort_reactions(seat_total)}
+    numbers = [vertical, pitch, *(v for v in values.values() if v is not None),
+               *(c["vertical"] for c in seat_comfort.values())]
+    if not all(math.isfinite(x) for x in numbers):
+        raise ModelInputError("the inputs are of a magnitude that makes the ride overflow to "
+                              "non-finite numbers; use physical values")
     result = {"model": system.model, "rms": values,
               "comfort": {"vertical": vertical, "pitch": pitch, "total": total,
                           "reaction": comfort_reactions(total), "seats": seat_comfort}}
     if frequency is not None:
         curves = _response(system, frequency, speed, seats)
         result["frequency"] = np.asarray(frequency, dtype=float)
-        result["transmissibility"] = {
+        magnitudes: dict[str, Any] = {
             name: (value if value is None else np.abs(value)) if name != "seats"
             else {seat: np.abs(v) for seat, v in value.items()}
             for name, value in curves.items()}
+        result["transmissibility"] = magnitudes
+        arrays = [v for k, v in magnitudes.items() if k != "seats"]
+        arrays += list(magnitudes["seats"].values())
+        if not all(np.all(np.isfinite(v)) for v in arrays if v is not None):
+            raise ModelInputError("the inputs are of a magnitude that makes the "
+                                  "transmissibilities overflow; use physical values")
     return result
 
 
@@ -527,8 +589,24 @@ def road_displacements(time, speed, wheelbase, height):
     return -np.stack([height(x), height(x - wheelbase)], axis=-1)
 
 
-def time_response(*, duration, time_step, road=None, force_scale=None, cg_height=0.0,
-                  front_force=0.0, rear_force=0.0, front_derivative=0.0,
+def _split_step(aug, x, start, end, points, inputs, rates, profile_time, profile_scale):
+    """The state at ``end`` from ``x`` at ``start`` [s], the force scale following its
+    profile exactly through the ``points`` inside the interval, the road its samples'
+    straight line (``inputs``, ``rates`` at ``start``)."""
+    from scipy.linalg import expm
+
+    size = x.size
+    edges = [start, *sorted(points), end]
+    for t0, t1 in zip(edges, edges[1:]):
+        s0, s1 = np.interp([t0, t1], profile_time, profile_scale)
+        road = inputs[:2] + rates[:2] * (t0 - start)
+        z = np.concatenate([x, road, [s0], rates[:2], [(s1 - s0) / (t1 - t0)]])
+        x = (expm(aug * (t1 - t0)) @ z)[:size]
+    return x
+
+
+def time_response(*, duration, time_step, road=None, force_scale=None, force_profile=None,
+                  cg_height=0.0, front_force=0.0, rear_force=0.0, front_derivative=0.0,
                   rear_derivative=0.0, **parameters) -> dict:
     """Response of the linear half car from rest to a road and a longitudinal force.
 
@@ -552,6 +630,11 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
     force_scale : array, optional
         Scale s of the longitudinal force at the sample times [-] (a ramp, a tabulated
         profile); 1 throughout by default.
+    force_profile : tuple of arrays, optional
+        Instead of ``force_scale``: ``(times [s], scales [-])``, the scale linear between
+        points and held beyond them (``numpy.interp``). Sample intervals that hold a
+        point of the profile are split there, so the response is exact for it whatever
+        the time step (a ramp's end between two samples, say).
     cg_height : float
         Height h of the c.g. [m].
     front_force, rear_force : float
@@ -583,6 +666,17 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
     r = np.zeros((count, 2)) if road is None else np.asarray(road, dtype=float)
     if r.shape != (count, 2):
         raise ModelInputError(f"the road needs ({count}, 2) samples", parameter="road")
+    splits: dict[int, list] = {}
+    if force_profile is not None:
+        if force_scale is not None:
+            raise ModelInputError("give force_scale or force_profile, not both",
+                                  parameter="simulation.force_profile")
+        profile_time, profile_scale = (np.asarray(v, dtype=float) for v in force_profile)
+        force_scale = np.interp(time, profile_time, profile_scale)
+        for t in profile_time[(profile_time > 0) & (profile_time < time[-1])]:
+            i = int(t // time_step)
+            if min(t - time[i], time[min(i + 1, count - 1)] - t) > 1e-9 * time_step:
+                splits.setdefault(i, []).append(float(t))
     if force_scale is None:
         force_scale = np.ones(count)
     scale = np.asarray(force_scale, dtype=float)
@@ -615,7 +709,11 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
     x = np.zeros(2 * n)
     states[0] = x
     for i in range(1, count):
-        x = phi @ x + forced[i - 1]
+        if i - 1 in splits:
+            x = _split_step(aug, x, time[i - 1], time[i], splits[i - 1], inputs[i - 1],
+                            rates[i - 1], profile_time, profile_scale)
+        else:
+            x = phi @ x + forced[i - 1]
         states[i] = x
     if not np.all(np.isfinite(states)):
         raise ModelInputError("the time response overflowed; use physical values",
@@ -631,5 +729,198 @@ def time_response(*, duration, time_step, road=None, force_scale=None, cg_height
             series["wheel"] = q[:, 2 + i]
             series["tyre_load_change"] = (system.tyre_stiffness[i] * (q[:, 2 + i] - r[:, i])
                                           + system.tyre_damping[i] * (dq[:, 2 + i] - rates[:, i]))
+        result[side] = series
+    return result
+
+
+#: Relative and absolute tolerances of the nonlinear integration [-, m or rad].
+NONLINEAR_RTOL, NONLINEAR_ATOL = 1e-10, 1e-13
+#: Most integration segments (stop contacts and kinks) of one nonlinear run.
+MAX_SEGMENTS = 10_000
+
+
+def nonlinear_time_response(vehicle: Vehicle, *, duration, time_step, road=None,
+                            force_profile=None, front_force=0.0, rear_force=0.0) -> dict:
+    """Response of the half car with spring curves, stops or derivative curves.
+
+    The equations of MODEL_NOTES section 2 with the springs' forces
+    ``S_1 = spring_1(s_1) + Kc s_2``, ``S_2 = spring_2(s_2) + Kc s_1`` (stops included)
+    and the geometry forces ``g_i = Fx_i s(t) D_i(s_i)``, integrated by
+    :func:`scipy.integrate.solve_ivp` (DOP853, relative tolerance
+    :data:`NONLINEAR_RTOL`). Every kink of a spring, stop or derivative curve is an
+    event: the integration stops at the contact and restarts from it, so no step
+    straddles a kink; so do the inputs' kinks (the road's samples where its slope
+    changes, the force profile's points).
+
+    Parameters
+    ----------
+    vehicle : :class:`service.model.params.Vehicle`
+        One vehicle, mass and pitch inertia known.
+    duration, time_step : float
+        Length of the run and sample interval [s].
+    road : array, optional
+        ``(samples, 2)`` road displacements [m], down positive, at the sample times,
+        linear between them; level by default.
+    force_profile : tuple of arrays, optional
+        ``(times [s], scales [-])`` of the longitudinal force, linear between points and
+        held beyond; the full force throughout by default.
+    front_force, rear_force : float
+        Longitudinal axle forces Fx1, Fx2 at scale 1 [N].
+
+    Returns
+    -------
+    dict
+        As :func:`time_response`, each axle's series with ``stop_force`` [N] (bump > 0,
+        rebound < 0).
+    """
+    from scipy.integrate import solve_ivp
+
+    system = ride_system_of(vehicle)
+    count = sample_count(duration, time_step)
+    time = np.arange(count) * time_step
+    r = np.zeros((count, 2)) if road is None else np.asarray(road, dtype=float)
+    rates = np.zeros_like(r)
+    if count > 1:
+        rates[:-1] = np.diff(r, axis=0) / time_step
+        rates[-1] = rates[-2]
+    profile_time, profile_scale = (np.asarray(v, dtype=float)
+                                   for v in (force_profile or ([0.0], [1.0])))
+    body = vehicle.body
+    a, b, height = float(body.a), float(body.b), float(body.cg_height)
+    axles = (vehicle.front, vehicle.rear)
+    springs = [axle.spring for axle in axles]
+    geometry = [axle.geometry for axle in axles]
+    damping = [float(axle.damping) for axle in axles]
+    kc = float(vehicle.coupling_stiffness)
+    wheels = system.model == "4-dof"
+    masses = np.diag(system.m)
+    kt = system.tyre_stiffness or (0.0, 0.0)
+    ct = system.tyre_damping or (0.0, 0.0)
+    fx1, fx2 = float(front_force), float(rear_force)
+    n = masses.size
+    end_time = float(time[-1])
+    kinks = [float(t) for t in profile_time if 0 < t < end_time]
+    turns = np.flatnonzero(np.any(np.diff(rates[:-1], axis=0) != 0, axis=1)) + 1
+    bounds = np.unique(np.concatenate([[0.0, end_time], time[turns], kinks]))
+
+    def span_inputs(start, stop):
+        """Road (value at ``start``, rate) and force scale (value, rate) over a span."""
+        i = min(int(0.5 * (start + stop) // time_step), count - 1)
+        road0 = r[i] + rates[i] * (start - time[i])
+        s0, s1 = np.interp([start, stop], profile_time, profile_scale)
+        return road0, rates[i], s0, (s1 - s0) / (stop - start)
+
+    def deflections(t, y, start, road0, road_rate):
+        q, dq = y[:n], y[n:]
+        if wheels:
+            base, base_rate = q[2:4], dq[2:4]
+        else:
+            base, base_rate = road0 + road_rate * (t - start), road_rate
+        s = np.array([q[0] - a * q[1], q[0] + b * q[1]]) - base
+        ds = np.array([dq[0] - a * dq[1], dq[0] + b * dq[1]]) - base_rate
+        return s, ds
+
+    def accelerations(t, y, start, road0, road_rate, s0, scale_rate):
+        s, ds = deflections(t, y, start, road0, road_rate)
+        scale = s0 + scale_rate * (t - start)
+        spring = [float(springs[0].force(s[0])) + kc * s[1],
+                  float(springs[1].force(s[1])) + kc * s[0]]
+        p = [spring[i] + damping[i] * ds[i] for i in (0, 1)]
+        g = [fx1 * scale * float(geometry[0].derivative(s[0])),
+             fx2 * scale * float(geometry[1].derivative(s[1]))]
+        ddq = np.empty(n)
+        ddq[0] = (-(p[0] + p[1]) + g[0] + g[1]) / masses[0]
+        ddq[1] = (a * p[0] - b * p[1] - a * g[0] + b * g[1]
+                  + (fx1 + fx2) * scale * height) / masses[1]
+        if wheels:
+            road_now = road0 + road_rate * (t - start)
+            for i in (0, 1):
+                tyre = kt[i] * (y[2 + i] - road_now[i]) + ct[i] * (y[n + 2 + i] - road_rate[i])
+                ddq[2 + i] = (p[i] - tyre - g[i]) / masses[2 + i]
+        return ddq
+
+    points = [(i, float(x)) for i in (0, 1)
+              for x in sorted(set(springs[i].breakpoints) | set(geometry[i].breakpoints))]
+    states = np.zeros((count, 2 * n))
+    y = np.zeros(2 * n)
+    t, filled, fired, segments = 0.0, 1, None, 0
+    while t < end_time:
+        segments += 1
+        if segments > MAX_SEGMENTS:
+            raise ModelInputError("the nonlinear run has too many stop contacts and kinks to "
+                                  "integrate; use a shorter duration", parameter="simulation")
+        k = min(int(np.searchsorted(bounds, t, side="right")) - 1, bounds.size - 2)
+        start, stop = t, float(bounds[k + 1])
+        inputs = span_inputs(start, stop)
+        s_now, _ = deflections(t, y, start, inputs[0], inputs[1])
+        events, owners = [], []
+        for index, (axle, x) in enumerate(points):
+            def event(tt, yy, axle=axle, x=x, start=start, inputs=inputs):
+                return deflections(tt, yy, start, inputs[0], inputs[1])[0][axle] - x
+            event.terminal = True  # type: ignore[attr-defined]
+            if fired is not None and fired[0] == index:
+                event.direction = -fired[1]  # type: ignore[attr-defined]
+            elif abs(s_now[axle] - x) <= 1e-15 + 1e-12 * abs(x):
+                stop = min(stop, start + time_step)        # at the kink: step off it first
+                continue
+            events.append(event)
+            owners.append(index)
+
+        def rhs(tt, yy, start=start, inputs=inputs):
+            return np.concatenate([yy[n:], accelerations(tt, yy, start, *inputs)])
+
+        solution = solve_ivp(rhs, (start, stop), y, method="DOP853", rtol=NONLINEAR_RTOL,
+                             atol=NONLINEAR_ATOL, events=events or None, dense_output=True)
+        if solution.status < 0:
+            raise ModelInputError(f"the nonlinear integration failed: {solution.message}",
+                                  parameter="simulation")
+        fired = None
+        t_next, y_next = stop, solution.y[:, -1]
+        if solution.status == 1:
+            for j, hits in enumerate(solution.t_events):
+                if len(hits):
+                    t_next, y_next = float(hits[0]), solution.y_events[j][0]
+                    _, ds = deflections(t_next, y_next, start, inputs[0], inputs[1])
+                    axle = points[owners[j]][0]
+                    fired = (owners[j], 1.0 if ds[axle] >= 0 else -1.0)
+                    break
+        last = int(np.searchsorted(time, t_next, side="right"))
+        if t_next >= end_time:
+            last = count
+        if last > filled:
+            states[filled:last] = solution.sol(np.minimum(time[filled:last], t_next)).T
+            filled = last
+        t, y = t_next, y_next
+    if not np.all(np.isfinite(states)):
+        raise ModelInputError("the time response overflowed; use physical values",
+                              parameter="simulation")
+    q, dq = states[:, :n], states[:, n:]
+    # the same equations at every sample at once (the springs broadcast)
+    base, base_rate = (q[:, 2:4], dq[:, 2:4]) if wheels else (r, rates)
+    travel = np.column_stack([q[:, 0] - a * q[:, 1], q[:, 0] + b * q[:, 1]]) - base
+    rate = np.column_stack([dq[:, 0] - a * dq[:, 1], dq[:, 0] + b * dq[:, 1]]) - base_rate
+    scale = np.interp(time, profile_time, profile_scale)
+    p = [springs[i].force(travel[:, i]) + kc * travel[:, 1 - i] + damping[i] * rate[:, i]
+         for i in (0, 1)]
+    g = [force * scale * geometry[i].derivative(travel[:, i])
+         for i, force in enumerate((fx1, fx2))]
+    ddq = np.empty((count, n))
+    ddq[:, 0] = (-(p[0] + p[1]) + g[0] + g[1]) / masses[0]
+    ddq[:, 1] = (a * p[0] - b * p[1] - a * g[0] + b * g[1]
+                 + (fx1 + fx2) * scale * height) / masses[1]
+    if wheels:
+        for i in (0, 1):
+            tyre = kt[i] * (q[:, 2 + i] - r[:, i]) + ct[i] * (dq[:, 2 + i] - rates[:, i])
+            ddq[:, 2 + i] = (p[i] - tyre - g[i]) / masses[2 + i]
+    result = {"model": system.model, "time": time, "bounce": q[:, 0], "pitch": q[:, 1],
+              "bounce_acceleration": ddq[:, 0], "pitch_acceleration": ddq[:, 1]}
+    for i, side in enumerate(("front", "rear")):
+        series = {"suspension_deflection": travel[:, i], "wheel": None, "tyre_load_change": None,
+                  "stop_force": np.asarray(springs[i].stop_force(travel[:, i]), dtype=float)
+                  + np.zeros(count)}
+        if wheels:
+            series["wheel"] = q[:, 2 + i]
+            series["tyre_load_change"] = kt[i] * (q[:, 2 + i] - r[:, i]) + ct[i] * (
+                dq[:, 2 + i] - rates[:, i])
         result[side] = series
     return result
