@@ -78,50 +78,6 @@ class InstantCentre(StrictModel):
     height: float = Field(description="Height of the SVIC above the ground [m]")
 
 
-class ModalAxle(StrictModel):
-    """One axle's spring and damper; geometry optional (ignored by the dynamics)."""
-
-    stiffness: float = Field(
-        gt=0, description="Effective spring stiffness at the wheel, K1 or K2 (1K1 or 2K2 "
-                          "when coupled) [N/m]")
-    damping: float | None = Field(
-        None, ge=0, description="Damping coefficient C1 or C2; optional for steady state "
-                                "[N s/m]")
-    derivative: float | None = Field(
-        None, description="Suspension derivative dX/dZ of the axle; or give instant_centre "
-                          "[-]")
-    instant_centre: InstantCentre | None = Field(
-        None, description="Side-view instant centre, instead of derivative")
-    torque_reaction: Literal["outboard", "inboard"] = Field(
-        "outboard", description="With instant_centre: 'outboard' (torque reacted by the "
-                                "upright) or 'inboard' (by the body; needs wheel_radius)")
-    wheel_radius: float | None = Field(
-        None, gt=0, description="Loaded wheel radius, for an inboard torque reaction [m]")
-    tyre_stiffness: float | None = Field(
-        None, gt=0, description="Tyre vertical stiffness Kt of the axle (both tyres), in "
-                                "series with the suspension; absent: rigid tyres. The "
-                                "dynamics need it with unsprung_mass, and refuse it without "
-                                "[N/m]")
-    tyre_damping: float | None = Field(
-        None, ge=0, description="Tyre damping Ct of the axle (both tyres); dynamics with "
-                                "unsprung_mass only; absent: 0 [N s/m]")
-    unsprung_mass: float | None = Field(
-        None, gt=0, description="Unsprung mass of the axle, both wheels; on both axles or "
-                                "neither: then the dynamics are the 4-DOF half car; not used "
-                                "by the steady state [kg]")
-
-    @model_validator(mode="after")
-    def _geometry(self):
-        if self.derivative is not None and self.instant_centre is not None:
-            raise ValueError("give derivative or instant_centre, not both")
-        if self.instant_centre is None and (
-                "torque_reaction" in self.model_fields_set or self.wheel_radius is not None):
-            raise ValueError("torque_reaction and wheel_radius go with instant_centre")
-        if self.torque_reaction == "inboard" and self.wheel_radius is None:
-            raise ValueError("an 'inboard' torque_reaction needs wheel_radius")
-        return self
-
-
 def _strictly_increasing(values: list[float]) -> bool:
     return all(x < y for x, y in zip(values, values[1:]))
 
@@ -173,12 +129,12 @@ class DerivativeCurve(StrictModel):
         return self
 
 
-class Axle(ModalAxle):
-    """One axle's spring (stiffness or curve, optional stops), damper, geometry
-    (derivative, instant centre or derivative curve), and optionally its tyres."""
+class ModalAxle(StrictModel):
+    """One axle: spring (stiffness or curve, optional stops), damper, geometry (optional
+    here: the dynamics do not use it), tyres and unsprung mass. Linear analyses (modes,
+    ride) use a spring curve's static rate and do not see the stops."""
 
-    # optional here (a spring_curve may stand instead), required for the dynamics
-    stiffness: float | None = Field(  # type: ignore[assignment]
+    stiffness: float | None = Field(
         None, gt=0, description="Effective spring stiffness at the wheel, K1 or K2 (1K1 or "
                                 "2K2 when coupled); or give spring_curve [N/m]")
     spring_curve: SpringCurve | None = Field(
@@ -188,14 +144,58 @@ class Axle(ModalAxle):
     derivative_curve: DerivativeCurve | None = Field(
         None, description="Suspension derivative varying with travel, instead of derivative "
                           "or instant_centre")
+    damping: float | None = Field(
+        None, ge=0, description="Damping coefficient C1 or C2; optional for steady state "
+                                "[N s/m]")
+    derivative: float | None = Field(
+        None, description="Suspension derivative dX/dZ of the axle; or give instant_centre "
+                          "[-]")
+    instant_centre: InstantCentre | None = Field(
+        None, description="Side-view instant centre, instead of derivative")
+    torque_reaction: Literal["outboard", "inboard"] = Field(
+        "outboard", description="With instant_centre: 'outboard' (torque reacted by the "
+                                "upright) or 'inboard' (by the body; needs wheel_radius)")
+    wheel_radius: float | None = Field(
+        None, gt=0, description="Loaded wheel radius, for an inboard torque reaction [m]")
+    tyre_stiffness: float | None = Field(
+        None, gt=0, description="Tyre vertical stiffness Kt of the axle (both tyres), in "
+                                "series with the suspension; absent: rigid tyres. The "
+                                "dynamics need it with unsprung_mass, and refuse it without "
+                                "[N/m]")
+    tyre_damping: float | None = Field(
+        None, ge=0, description="Tyre damping Ct of the axle (both tyres); dynamics with "
+                                "unsprung_mass only; absent: 0 [N s/m]")
+    unsprung_mass: float | None = Field(
+        None, gt=0, description="Unsprung mass of the axle, both wheels; on both axles or "
+                                "neither: then the dynamics are the 4-DOF half car; not used "
+                                "by the steady state [kg]")
+
+    @model_validator(mode="after")
+    def _geometry(self):
+        _exactly_one(self, ("stiffness", "spring_curve"), "the spring")
+        if self.derivative_curve is not None and (self.derivative is not None
+                                                  or self.instant_centre is not None):
+            raise ValueError("derivative_curve replaces derivative and instant_centre: "
+                             "give one")
+        if self.derivative is not None and self.instant_centre is not None:
+            raise ValueError("give derivative or instant_centre, not both")
+        if self.instant_centre is None and (
+                "torque_reaction" in self.model_fields_set or self.wheel_radius is not None):
+            raise ValueError("torque_reaction and wheel_radius go with instant_centre")
+        if self.torque_reaction == "inboard" and self.wheel_radius is None:
+            raise ValueError("an 'inboard' torque_reaction needs wheel_radius")
+        return self
+
+
+class Axle(ModalAxle):
+    """One axle's spring (stiffness or curve, optional stops), damper, geometry
+    (derivative, instant centre or derivative curve, required here), and optionally its
+    tyres and unsprung mass."""
+
     @model_validator(mode="after")
     def _derivative_or_centre(self):
-        _exactly_one(self, ("stiffness", "spring_curve"), "the spring")
-        if self.derivative_curve is not None:
-            if self.derivative is not None or self.instant_centre is not None:
-                raise ValueError("derivative_curve replaces derivative and instant_centre: "
-                                 "give one")
-        elif self.derivative is None and self.instant_centre is None:
+        if (self.derivative_curve is None and self.derivative is None
+                and self.instant_centre is None):
             raise ValueError("give derivative or instant_centre (or derivative_curve)")
         return self
 
