@@ -20,8 +20,9 @@ from .requests import SteadyStateRequest
 
 __all__ = ["columnar", "ColumnsRequest", "ColumnsResponse", "UNION_TAGS"]
 
-#: Tags of the number-or-array union; they are not fields, so error locations omit them.
-UNION_TAGS = frozenset({"<number>", "<array>"})
+#: Tags of the unions (number or array; the suspension's type): they are not fields, so
+#: error locations omit them.
+UNION_TAGS = frozenset({"<number>", "<array>", "conventional", "coupled"})
 
 
 def _kind(value) -> str:

@@ -10,13 +10,14 @@ physics, so that they hold for every point of a sweep as well.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
-    "ModalAxle", "Suspension", "ModalSuspension", "Longitudinal", "SteadyStateRequest",
+    "ModalAxle", "Suspension", "ModalSuspension", "ConventionalSuspension", "CoupledSuspension",
+    "ConventionalModalSuspension", "CoupledModalSuspension", "Longitudinal", "SteadyStateRequest",
     "BatchRequest", "ModesRequest",
 ]
 
@@ -200,36 +201,55 @@ class Axle(ModalAxle):
         return self
 
 
-class _SuspensionBase(StrictModel):
-    type: Literal["conventional", "coupled"] = Field(
-        description="'conventional' (independent axles) or 'coupled' (front-rear "
-                    "interconnected)")
-    coupling_stiffness: float | None = Field(
-        None, description="Coupling stiffness 1K2 = 2K1 = Kc, negative when it stiffens "
-                          "pitch; [[K1, Kc], [Kc, K2]] must be positive definite; required for "
-                          "'coupled', not allowed for 'conventional' [N/m]")
-
-    @model_validator(mode="after")
-    def _coupling(self):
-        if self.type == "coupled" and self.coupling_stiffness is None:
-            raise ValueError("a 'coupled' suspension needs coupling_stiffness")
-        if self.type == "conventional" and self.coupling_stiffness is not None:
-            raise ValueError("coupling_stiffness is only for a 'coupled' suspension")
-        return self
+_TYPE = ("'conventional' (independent axles) or 'coupled' (front-rear interconnected, "
+         "with coupling_stiffness)")
 
 
-class Suspension(_SuspensionBase):
-    """Front and rear axles, and the coupling of a coupled suspension."""
+class _Conventional(StrictModel):
+    type: Literal["conventional"] = Field(description=_TYPE)
+
+
+class _Coupled(StrictModel):
+    type: Literal["coupled"] = Field(description=_TYPE)
+    coupling_stiffness: float = Field(
+        description="Coupling stiffness 1K2 = 2K1 = Kc, negative when it stiffens pitch; "
+                    "[[K1, Kc], [Kc, K2]] must be positive definite [N/m]")
+
+
+class ConventionalSuspension(_Conventional):
+    """Independent front and rear axles."""
 
     front: Axle = Field(description="Front axle (index 1)")
     rear: Axle = Field(description="Rear axle (index 2)")
 
 
-class ModalSuspension(_SuspensionBase):
-    """Front and rear axles for the dynamics: geometry optional."""
+class CoupledSuspension(_Coupled):
+    """Front and rear axles interconnected: 1K1, 2K2 and the coupling 1K2 = 2K1."""
+
+    front: Axle = Field(description="Front axle (index 1): stiffness 1K1")
+    rear: Axle = Field(description="Rear axle (index 2): stiffness 2K2")
+
+
+class ConventionalModalSuspension(_Conventional):
+    """Independent front and rear axles, for the dynamics: geometry optional."""
 
     front: ModalAxle = Field(description="Front axle (index 1)")
     rear: ModalAxle = Field(description="Rear axle (index 2)")
+
+
+class CoupledModalSuspension(_Coupled):
+    """Interconnected front and rear axles, for the dynamics: geometry optional."""
+
+    front: ModalAxle = Field(description="Front axle (index 1): stiffness 1K1")
+    rear: ModalAxle = Field(description="Rear axle (index 2): stiffness 2K2")
+
+
+#: The suspension, a union discriminated by ``type``.
+Suspension = Annotated[ConventionalSuspension | CoupledSuspension,
+                       Field(discriminator="type")]
+#: The suspension of a dynamics request, a union discriminated by ``type``.
+ModalSuspension = Annotated[ConventionalModalSuspension | CoupledModalSuspension,
+                            Field(discriminator="type")]
 
 
 class Longitudinal(StrictModel):

@@ -87,7 +87,7 @@ def _errors(exc: ValidationError, remap=None) -> list[dict]:
     errors = exc.errors(include_url=False, include_input=False, include_context=False)
     out: list[dict] = []
     for error in errors[:MAX_ERRORS]:
-        loc = [p for p in error["loc"] if p not in UNION_TAGS]
+        loc = [p for p in error["loc"] if p not in UNION_TAGS]   # as the handler does
         error["loc"] = ("body", *(remap(loc) if remap else loc))
         out.append(dict(error))
     return out

@@ -89,6 +89,20 @@ def model_error(exc: ModelInputError, prefix: tuple = ()) -> ProblemError:
     return invalid((*prefix, *loc_of(exc.parameter, exc.index)), str(exc))
 
 
+#: Errors of a discriminated union's tag: pydantic locates them at the union; they are
+#: about its tag field.
+_TAG_ERRORS = frozenset({"union_tag_invalid", "union_tag_not_found"})
+
+
+def error_loc(error: dict) -> tuple:
+    """Where an error is: its ``loc`` without union tags, and for a bad or missing tag
+    of a discriminated union the tag field itself (``suspension.type``)."""
+    loc = tuple(p for p in error.get("loc", ()) if p not in UNION_TAGS)
+    if error.get("type") in _TAG_ERRORS:
+        loc = (*loc, str((error.get("ctx") or {}).get("discriminator", "type")).strip("'"))
+    return loc
+
+
 def _message(error: dict) -> str:
     """An error's message; a choice not among the allowed names what was given (a short
     string only: inputs are otherwise never echoed)."""
@@ -109,7 +123,7 @@ async def _on_validation(request: Request, exc: RequestValidationError) -> Respo
     # FastAPI's own body validation hands over every error; render MAX_ERRORS of them
     count = getattr(exc, "error_count", len(raw))
     complete = getattr(exc, "complete", True)
-    errors = [{"loc": _loc(p for p in e.get("loc", ()) if p not in UNION_TAGS),
+    errors = [{"loc": _loc(error_loc(e)),
                "msg": _message(e),
                "type": str(e.get("type", ""))} for e in raw[:MAX_ERRORS]]
     return problem_response(422, _summary(errors, count, complete) if errors else "invalid input",
