@@ -13,6 +13,10 @@ others), the segment where it changes sign is picked and the root interpolated. 
 coupled pair is solved by a semismooth Newton iteration, with a backtracking
 safeguard, started from the linear solution at the static rates.
 
+One point given in Python floats (a single request) takes a scalar path: the same
+residuals, rates, segments and Newton steps, computed point by point in plain floats
+instead of on arrays, since numpy's overhead dominates on a handful of numbers.
+
 The equilibrium is unique when every segment of each ``r_i`` has a positive slope
 (the axle's net rate ``dS/dd - Fx_i dD/dd``) and, coupled, when the smallest net
 rates ``m1``, ``m2`` satisfy ``m1 m2 > Kc^2`` (the Jacobian is then positive definite
@@ -108,6 +112,10 @@ def solve(vehicle, load) -> tuple:
     transfer = load.force * body.cg_height / body.wheelbase
     axles = (("front", vehicle.front, load.front_force, -transfer),
              ("rear", vehicle.rear, load.rear_force, transfer))
+    if _is_point(vehicle.coupling_stiffness):
+        tables = [_point_segments(axle, force, change) for _, axle, force, change in axles]
+        if None not in tables:
+            return _solve_point(axles, tables, vehicle.coupling_stiffness)
     tables = [_segments(axle, force, change) for _, axle, force, change in axles]
     rates = [_min_rate(axle, force, points, name)
              for (name, axle, force, _), (points, _) in zip(axles, tables)]
@@ -166,6 +174,108 @@ def _newton(axles, kc):
     raise ModelInputError("the coupled equilibrium did not converge",
                           parameter="coupling_stiffness",
                           index=first_false_index(done))
+
+
+# --- one point in plain floats: the steps of the array path above, point by point ---
+
+def _is_point(value) -> bool:
+    """Whether ``value`` is one number (a float or a 0-d array), not a sweep's array."""
+    return type(value) is float or np.ndim(value) == 0
+
+
+def _point_segments(axle, force, load_change):
+    """Sorted breakpoints [m], extended by 1 m at each end, and the residual [N] there,
+    as :func:`_segments` for one point; None when a parameter is an array (a sweep)."""
+    points = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
+    if not all(map(_is_point, points)):
+        return None
+    points = sorted(map(float, points))
+    points = [points[0] - 1.0, *points, points[-1] + 1.0]
+    residuals = [axle_residual(axle, force, load_change, d) for d in points]
+    if not all(map(_is_point, residuals)):      # a swept force, stiffness or derivative
+        return None
+    return points, [float(r) for r in residuals]
+
+
+def _point_min_rate(axle, force, points, name):
+    """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point."""
+    smallest = min(float(_net_rate(axle, force, lo + (hi - lo) / 2.0))
+                   if hi - lo > 0 else float("inf")
+                   for lo, hi in zip(points[:-1], points[1:]))
+    if not smallest > 0:
+        raise ModelInputError(
+            f"the {name} equilibrium is not unique: its net rate dS/dd - Fx*dD/dd is not "
+            "positive everywhere (a falling spring curve or a derivative that rises too "
+            "fast with travel)", parameter=name, index=0)
+    return smallest
+
+
+def _point_root(points, residuals):
+    """The zero of a piecewise-linear increasing function given at ``points`` [m], as
+    :func:`_root` for one point."""
+    upper = min(max(sum(r < 0 for r in residuals), 1), len(points) - 1)
+    lo_d, hi_d = points[upper - 1], points[upper]
+    lo_r, hi_r = residuals[upper - 1], residuals[upper]
+    rise = (hi_d - lo_d) / (hi_r - lo_r)
+    return lo_d - lo_r * rise if -lo_r <= hi_r else hi_d - hi_r * rise
+
+
+def _solve_point(axles, tables, kc) -> tuple:
+    """:func:`solve` for one point, given the tables of :func:`_point_segments`: the
+    same steps on plain floats."""
+    kc = float(kc)
+    rates = [_point_min_rate(axle, force, points, name)
+             for (name, axle, force, _), (points, _) in zip(axles, tables)]
+    if kc == 0:
+        d1, d2 = (_point_root(points, residuals) for points, residuals in tables)
+        for (name, axle, force, change), d in zip(axles, (d1, d2)):
+            if not (abs(axle_residual(axle, force, change, d))
+                    <= TOLERANCE * _scale(axle, force, change, d)):
+                raise ModelInputError(f"the {name} equilibrium could not be solved to a "
+                                      f"relative {TOLERANCE:g}", parameter=name, index=0)
+        return d1, d2
+    if not rates[0] * rates[1] > kc * kc:
+        raise ModelInputError(
+            "the coupled equilibrium is not unique: the Jacobian [[r1', Kc], [Kc, r2']] is "
+            "not positive definite on every segment", parameter="coupling_stiffness",
+            index=0)
+    return _point_newton(axles, kc)
+
+
+def _point_newton(axles, kc):
+    """:func:`_newton` for one point: the same iteration on plain floats."""
+    (_, front, fx1, w1), (_, rear, fx2, w2) = axles
+
+    def residual(d1, d2):
+        return (float(axle_residual(front, fx1, w1, d1)) + kc * d2,
+                float(axle_residual(rear, fx2, w2, d2)) + kc * d1)
+
+    k1 = float(_net_rate(front, fx1, 0.0))
+    k2 = float(_net_rate(rear, fx2, 0.0))
+    r1, r2 = residual(0.0, 0.0)
+    det = k1 * k2 - kc * kc
+    d1 = -(k2 * r1 - kc * r2) / det
+    d2 = -(k1 * r2 - kc * r1) / det
+    for _ in range(MAX_ITERATIONS):
+        r1, r2 = residual(d1, d2)
+        if (abs(r1) <= TOLERANCE * _scale(front, fx1, w1, d1, kc * d2)
+                and abs(r2) <= TOLERANCE * _scale(rear, fx2, w2, d2, kc * d1)):
+            return d1, d2
+        j1 = float(_net_rate(front, fx1, d1))
+        j2 = float(_net_rate(rear, fx2, d2))
+        det = j1 * j2 - kc * kc
+        s1 = -(j2 * r1 - kc * r2) / det
+        s2 = -(j1 * r2 - kc * r1) / det
+        merit = r1 * r1 + r2 * r2
+        step = 1.0
+        for _ in range(30):          # backtrack where the full step does not reduce |r|
+            t1, t2 = residual(d1 + step * s1, d2 + step * s2)
+            if not t1 * t1 + t2 * t2 > merit:
+                break
+            step = step / 2.0
+        d1, d2 = d1 + step * s1, d2 + step * s2
+    raise ModelInputError("the coupled equilibrium did not converge",
+                          parameter="coupling_stiffness", index=0)
 
 
 def without_geometry(axle):

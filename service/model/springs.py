@@ -55,6 +55,28 @@ class Linear:
         return 0.0 * deflection
 
 
+def _above(x):
+    """``max(x, 0)`` [unit of x], elementwise; plain Python for one float point."""
+    if type(x) is float:
+        return max(x, 0.0)
+    return np.maximum(x, 0.0)
+
+
+def _below(x):
+    """``min(x, 0)`` [unit of x], elementwise; plain Python for one float point."""
+    if type(x) is float:
+        return min(x, 0.0)
+    return np.minimum(x, 0.0)
+
+
+def _where(condition, value):
+    """``value`` where ``condition``, else 0 [unit of value]; plain Python for one
+    float point."""
+    if type(condition) is bool and type(value) is float:
+        return value if condition else 0.0
+    return np.where(condition, value, 0.0)
+
+
 def _table_slopes(x, y):
     """Slopes of the segments of a table [unit of y per unit of x]."""
     return np.diff(y) / np.diff(x)
@@ -173,11 +195,10 @@ class WithStops:
         """Force of the stops [N]: > 0 in the bump stop, < 0 in the rebound stop."""
         force = 0.0 * deflection
         if self.bump is not None:
-            force = force + self.bump.stiffness * np.maximum(deflection - self.bump.clearance,
-                                                             0.0)
+            force = force + self.bump.stiffness * _above(deflection - self.bump.clearance)
         if self.rebound is not None:
-            force = force + self.rebound.stiffness * np.minimum(
-                deflection + self.rebound.clearance, 0.0)
+            force = force + self.rebound.stiffness * _below(deflection
+                                                            + self.rebound.clearance)
         return force
 
     def force(self, deflection):
@@ -188,8 +209,8 @@ class WithStops:
         """Rate [N/m] at a deflection [m] (right-hand at a kink)."""
         rate = self.spring.rate(deflection)
         if self.bump is not None:
-            rate = rate + np.where(deflection >= self.bump.clearance, self.bump.stiffness, 0.0)
+            rate = rate + _where(deflection >= self.bump.clearance, self.bump.stiffness)
         if self.rebound is not None:
-            rate = rate + np.where(deflection < -self.rebound.clearance,
-                                   self.rebound.stiffness, 0.0)
+            rate = rate + _where(deflection < -self.rebound.clearance,
+                                 self.rebound.stiffness)
         return rate
