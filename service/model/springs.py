@@ -194,11 +194,11 @@ class WithStops:
     def stop_force(self, deflection):
         """Force of the stops [N]: > 0 in the bump stop, < 0 in the rebound stop."""
         force = 0.0 * deflection
-        if self.bump is not None:
-            force = force + self.bump.stiffness * _above(deflection - self.bump.clearance)
-        if self.rebound is not None:
-            force = force + self.rebound.stiffness * _below(deflection
-                                                            + self.rebound.clearance)
+        bump, rebound = self.bump, self.rebound
+        if bump is not None:
+            force = force + bump.stiffness * _above(deflection - bump.clearance)
+        if rebound is not None:
+            force = force + rebound.stiffness * _below(deflection + rebound.clearance)
         return force
 
     def force(self, deflection):
@@ -208,9 +208,9 @@ class WithStops:
     def rate(self, deflection):
         """Rate [N/m] at a deflection [m] (right-hand at a kink)."""
         rate = self.spring.rate(deflection)
-        if self.bump is not None:
-            rate = rate + _where(deflection >= self.bump.clearance, self.bump.stiffness)
-        if self.rebound is not None:
-            rate = rate + _where(deflection < -self.rebound.clearance,
-                                 self.rebound.stiffness)
+        bump, rebound = self.bump, self.rebound
+        if bump is not None:
+            rate = rate + _where(deflection >= bump.clearance, bump.stiffness)
+        if rebound is not None:
+            rate = rate + _where(deflection < -rebound.clearance, rebound.stiffness)
         return rate
