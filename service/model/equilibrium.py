@@ -25,6 +25,7 @@ everywhere); otherwise :class:`ModelInputError`, never one root of several.
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 from service.lazy import numpy as np
@@ -194,15 +195,15 @@ def _point_segments(axle, force, load_change):
     residuals = [axle_residual(axle, force, load_change, d) for d in points]
     if not all(map(_is_point, residuals)):      # a swept force, stiffness or derivative
         return None
-    return points, [float(r) for r in residuals]
+    return points, [r if type(r) is float else float(r) for r in residuals]
 
 
 def _point_min_rate(axle, force, points, name):
     """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point."""
-    smallest = min(float(_net_rate(axle, force, lo + (hi - lo) / 2.0))
-                   if hi - lo > 0 else float("inf")
-                   for lo, hi in zip(points[:-1], points[1:]))
-    if not smallest > 0:
+    slopes = [_net_rate(axle, force, lo + (hi - lo) / 2.0)
+              for lo, hi in zip(points[:-1], points[1:]) if hi - lo > 0]
+    smallest = min(slopes, default=math.inf)
+    if not all(slope > 0 for slope in slopes):      # as np.min: a NaN is not positive
         raise ModelInputError(
             f"the {name} equilibrium is not unique: its net rate dS/dd - Fx*dD/dd is not "
             "positive everywhere (a falling spring curve or a derivative that rises too "
