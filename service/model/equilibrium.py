@@ -188,12 +188,12 @@ def _point_segments(axle, force, load_change):
     """Sorted breakpoints [m], extended by 1 m at each end, and the residual [N] there,
     as :func:`_segments` for one point; None when a parameter is an array (a sweep)."""
     points = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
-    if not all(map(_is_point, points)):
+    if not _is_point(sum(points)):              # a swept clearance: an array among them
         return None
     points = sorted(map(float, points))
     points = [points[0] - 1.0, *points, points[-1] + 1.0]
     residuals = [axle_residual(axle, force, load_change, d) for d in points]
-    if not all(map(_is_point, residuals)):      # a swept force, stiffness or derivative
+    if not _is_point(sum(residuals)):           # a swept force, stiffness or derivative
         return None
     return points, [r if type(r) is float else float(r) for r in residuals]
 
@@ -279,6 +279,10 @@ def _point_newton(axles, kc):
                           parameter="coupling_stiffness", index=0)
 
 
+#: No geometry: a derivative of 0.
+_NO_GEOMETRY = Constant(0.0)
+
+
 def without_geometry(axle):
     """The axle with its derivative switched off (0), for the symmetric split."""
-    return replace(axle, geometry=Constant(0.0))
+    return replace(axle, geometry=_NO_GEOMETRY)
