@@ -167,9 +167,14 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict:
         return (d2 - d1) / wheelbase, d1, d2
 
     th11, d1, d2 = pitch(True, True)
-    th00 = pitch(False, False)[0]
-    th10 = pitch(True, False)[0]
-    th01 = pitch(False, True)[0]
+    th00, d1_off, d2_off = pitch(False, False)
+    if not np.any(vehicle.coupling_stiffness):
+        # uncoupled axles: each deflection depends on its own geometry alone, so the two
+        # mixed cases are made of the two solves above
+        th10, th01 = (d2_off - d1) / wheelbase, (d2 - d1_off) / wheelbase
+    else:
+        th10 = pitch(True, False)[0]
+        th01 = pitch(False, True)[0]
     theta0 = th00
     theta1 = (th10 - th00 + th11 - th01) / 2.0
     theta2 = (th01 - th00 + th11 - th10) / 2.0

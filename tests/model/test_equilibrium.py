@@ -178,3 +178,33 @@ def test_finite_answers_or_a_clear_error(k1, k2, kc, cb, kb, d0, d1, fx):
     for key, value in result.items():
         assert np.isfinite(value) or key.endswith(("effectiveness", "anti_percent",
                                                    "wheel_load", "gradient")), key
+
+
+def test_symmetric_split_of_an_uncoupled_car_by_hand():
+    """Front bump stop engaged and a front derivative, rear linear with a derivative.
+    Each axle's balance is its own: S_i(d) = Fx_i x_i - (+/-)T, so the four cases of the
+    split are made of each axle solved with its geometry on and off, written out here."""
+    k1, k2, kb, c, x1, x2 = 40000.0, 40000.0, 100000.0, 0.02, 0.1, -0.2
+    fx1, fx2, L = -5250.0, -2250.0, 2.6
+
+    def front(x):          # 40000 d + 100000 max(d - c, 0) = Fx1 x - T
+        force = fx1 * x - T
+        d = force / k1
+        return d if d <= c else (force + kb * c) / (k1 + kb)
+
+    def rear(x):           # 40000 d = Fx2 x + T
+        return (fx2 * x + T) / k2
+
+    def th(f, r):
+        return (rear(x2 if r else 0.0) - front(x1 if f else 0.0)) / L
+
+    vehicle = car(WithStops(Linear(k1), bump=Stop(c, kb)), Linear(k2),
+                  Constant(x1), Constant(x2))
+    result = steady_state(vehicle, LOAD)
+    assert result["pitch"] == pytest.approx(th(1, 1), rel=1e-12)
+    assert result["theta0"] == pytest.approx(th(0, 0), rel=1e-12)
+    assert result["theta1"] == pytest.approx(
+        (th(1, 0) - th(0, 0) + th(1, 1) - th(0, 1)) / 2, rel=1e-9)
+    assert result["theta2"] == pytest.approx(
+        (th(0, 1) - th(0, 0) + th(1, 1) - th(1, 0)) / 2, rel=1e-9)
+    assert front(x1) > c and front(0.0) > c      # the stop is engaged in both cases
