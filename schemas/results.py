@@ -1,4 +1,4 @@
-"""Response bodies of the public contract (API.md in the project's docs).
+"""Response bodies of the public contract (openapi/openapi.json).
 
 The steady-state response is generated from the quantity registry, so that an
 output declared there reaches this schema, the OpenAPI document, sweeps and CSV

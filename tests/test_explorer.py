@@ -3,7 +3,7 @@
 The browser tests drive Debian's Chromium with Playwright (no browser download) against
 a live ``python -m service``; every number the page shows is checked against the API's
 own answer, fetched here with httpx, and the preset's against the contract's published
-values (shared API.md, "POST /v1/steady-state").
+values (the README's example).
 """
 
 from __future__ import annotations
@@ -217,7 +217,7 @@ def test_the_preset_bounce_and_pitch_are_the_apis(visit, live_server):
     page = v.open()
     assert page.locator("#preset").input_value() == "paper-conventional"
     answer = steady(live_server, preset(live_server, "paper-conventional")).json()
-    # the contract's published values for this preset (API.md)
+    # the contract's published values for this preset (the README's example)
     assert answer["bounce"] == pytest.approx(0.031420, abs=5e-7)
     assert answer["pitch_deg"] == pytest.approx(-3.9303, abs=5e-5)
     assert_shows(v.shown(), answer)

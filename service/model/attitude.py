@@ -149,7 +149,7 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict:
     The deflections solve the axle equilibria (:func:`equilibrium.solve`); the
     results are those of :func:`closed_form`, with the forces, derivatives and
     anti percentages at the solution, and ``stop_force`` per axle [N]. The pitch
-    components are the symmetric (Shapley) split of MODEL_NOTES section 1: with
+    components are the symmetric (Shapley) split of docs/NONLINEAR.md: with
     ``th(F, R)`` the pitch with the front / rear geometry on (1) or off (0),
     ``theta0 = th(0, 0)``, ``theta1 = [th(1,0) - th(0,0) + th(1,1) - th(0,1)]/2``,
     ``theta2 = [th(0,1) - th(0,0) + th(1,1) - th(1,0)]/2``; they sum to the pitch and
@@ -213,7 +213,7 @@ def add_tyres(result: dict, vehicle: Vehicle, load: Load) -> None:
     The tyre load changes ``dW1 = -T``, ``dW2 = +T`` (``T = Fx h/L``) follow from the
     equilibrium of the whole car, so the suspension deflections ``d_i`` do not change;
     each tyre deflects by ``t_i = dW_i/Kt_i`` and the body moves at the wheel by
-    ``z_i = d_i + t_i`` (MODEL_NOTES section 1): ``theta = (z2 - z1)/L``,
+    ``z_i = d_i + t_i`` (docs/NONLINEAR.md): ``theta = (z2 - z1)/L``,
     ``Z = (b z1 + a z2)/L``. The geometry cannot cancel the tyres' part, which is
     independent of it, so the symmetric split puts it in ``theta0``.
     """

@@ -4,7 +4,7 @@ A rigid vehicle braking at the rate ``z`` (deceleration in units of g) on level
 ground, with the front axle carrying the share ``phi = Fx1/Fx`` of the brake force
 (the paper's force ratio ``lambda = Fx1/Fx2 = phi/(1 - phi)``). Aerodynamic and
 rolling resistance are neglected, so that the ground brake force is ``z W``. The
-formulas are those of MODEL_NOTES.md section 5; the regulation checks are those of
+formulas, each given with its function, are the textbook ones of [2]; the checks are those of
 UN ECE R13 (and R13-H) Annex 10, section 3.1 (EU Directive 71/320/EEC, Annex II).
 
 Every function takes Python floats or numpy arrays of rates alike, except

@@ -1,7 +1,7 @@
 """The steady state of a nonlinear car: piecewise-linear springs, stops and geometry.
 
 Unknowns are the suspension deflections ``d1``, ``d2`` (compression positive). Each
-axle balances ``S_i(d) - Fx_i D_i(d_i) = dW_i`` (MODEL_NOTES section 1), with
+axle balances ``S_i(d) - Fx_i D_i(d_i) = dW_i`` (docs/NONLINEAR.md), with
 ``S1 = spring1(d1) + Kc d2``, ``S2 = spring2(d2) + Kc d1``, ``D_i`` the derivative
 dX/dZ at the deflection, ``dW1 = -T``, ``dW2 = +T`` and ``T = Fx h/L``.
 

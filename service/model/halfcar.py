@@ -1,6 +1,6 @@
 """The pitch-plane half car on a rough road: 4-DOF (and 2-DOF) modes and ride.
 
-Coordinates (``docs/MODEL_NOTES`` section 2; z down, pitch nose-up, as everywhere):
+Coordinates (docs/DYNAMICS.md; z down, pitch nose-up, as everywhere):
 ``q = (Z, theta, z1, z2)``, body bounce and pitch at the c.g. and the front and rear
 wheel (unsprung) displacements, from static. Suspension deflections
 ``s = T q``, ``T = [[1, -a, -1, 0], [1, b, 0, -1]]`` (compression positive), tyre
@@ -743,7 +743,7 @@ def nonlinear_time_response(vehicle: Vehicle, *, duration, time_step, road=None,
                             force_profile=None, front_force=0.0, rear_force=0.0) -> dict:
     """Response of the half car with spring curves, stops or derivative curves.
 
-    The equations of MODEL_NOTES section 2 with the springs' forces
+    The equations of docs/DYNAMICS.md with the springs' forces
     ``S_1 = spring_1(s_1) + Kc s_2``, ``S_2 = spring_2(s_2) + Kc s_1`` (stops included)
     and the geometry forces ``g_i = Fx_i s(t) D_i(s_i)``, integrated by
     :func:`scipy.integrate.solve_ivp` (DOP853, relative tolerance

@@ -1,7 +1,7 @@
 """The 4-DOF half car over HTTP: /v1/modes with unsprung masses and its 422s.
 
 References are written here, independently of service/model/halfcar.py: the
-equations of motion of MODEL_NOTES.md section 2 assembled entry by entry from the
+equations of motion of docs/DYNAMICS.md assembled entry by entry from the
 kinetic and potential energy, solved with scipy.linalg.
 """
 

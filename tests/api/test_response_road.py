@@ -1,5 +1,5 @@
 """POST /v1/response v1.1: roads, force profiles and the 4-DOF half car, against
-scipy.integrate.solve_ivp on the equations of MODEL_NOTES.md section 2, written here."""
+scipy.integrate.solve_ivp on the equations of docs/DYNAMICS.md, written here."""
 
 from __future__ import annotations
 
@@ -37,7 +37,7 @@ def rigid(axle):
 
 def reference(time, front, rear, height, slope, force_scale, longitudinal=BRAKING,
               springs=None, derivatives=None, max_step=0.005, with_accelerations=False):
-    """solve_ivp (tight tolerance) of MODEL_NOTES.md section 2, term by term.
+    """solve_ivp (tight tolerance) of docs/DYNAMICS.md, term by term.
 
     ``height(x)``, ``slope(x)``: the road [m] and dh/dx; the front wheel at x = V t, the
     rear at V t - L (V folded into the callables). r = -height (down positive).

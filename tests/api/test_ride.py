@@ -1,9 +1,9 @@
 """POST /v1/ride against references written here.
 
 The half car's complex responses are solved in the test from the equations of
-MODEL_NOTES.md section 2 (matrices assembled by hand from the energies), the road PSD
+docs/DYNAMICS.md (matrices assembled by hand from the energies), the road PSD
 is ISO 8608's ``Gd(n0) (n/n0)^-2`` met at speed V, the Wk and We weightings are the
-Annex A filters of MODEL_NOTES.md section 4 written out, and the rms integrals are
+Annex A filters of docs/DYNAMICS.md written out, and the rms integrals are
 done with scipy.integrate.quad (adaptive), not on the service's grid.
 """
 
@@ -104,7 +104,7 @@ def road_psd(f, speed, roughness, waviness=2.0):
 
 
 def weighting(name, f):
-    """|H| of ISO 2631-1 Annex A's Wk or We (MODEL_NOTES.md section 4), written out."""
+    """|H| of ISO 2631-1 Annex A's Wk or We (docs/DYNAMICS.md), written out."""
     s = 2j * math.pi * f
     w = lambda x: 2 * math.pi * x  # noqa: E731
     w1, w2 = w(0.4), w(100.0)
@@ -168,7 +168,7 @@ async def test_four_dof_rms_against_adaptive_quadrature(client):
     assert comfort["seats"]["driver"]["vertical"] == pytest.approx(seat, rel=5e-3)
     assert comfort["seats"]["driver"]["total"] == pytest.approx(math.hypot(seat, 0.4 * pitch),
                                                                 rel=5e-3)
-    # Annex C's overlapping bands (MODEL_NOTES.md section 4) that hold the total
+    # Annex C's overlapping bands (docs/DYNAMICS.md) that hold the total
     bands = [(0, 0.315, "not uncomfortable"), (0.315, 0.63, "a little uncomfortable"),
              (0.5, 1.0, "fairly uncomfortable"), (0.8, 1.6, "uncomfortable"),
              (1.25, 2.5, "very uncomfortable"), (2.0, math.inf, "extremely uncomfortable")]

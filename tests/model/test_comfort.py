@@ -11,7 +11,7 @@ from service.model.comfort import comfort_reactions, vibration_total_value, weig
 
 
 @pytest.mark.parametrize("frequency,factor", [
-    # |Wk| check values (MODEL_NOTES.md section 4, from ISO 2631-1 Table 3)
+    # |Wk| check values (docs/DYNAMICS.md, from ISO 2631-1 Table 3)
     (0.5, 0.418), (1.0, 0.482), (4.0, 0.967), (6.3, 1.054), (20.0, 0.636), (80.0, 0.132),
 ])
 def test_wk_matches_the_published_factors(frequency, factor):

@@ -1,6 +1,6 @@
 """Nonlinear steady state (stops, spring and derivative curves) against hand-worked
 numbers, the linear closed form and scipy's root finder on independently written
-equations (MODEL_NOTES section 1)."""
+equations (docs/NONLINEAR.md)."""
 
 from __future__ import annotations
 

@@ -493,7 +493,7 @@ def test_cosine_bump_against_solve_ivp():
 
 
 def test_long_braking_run_settles_on_the_steady_state_with_tyres():
-    """MODEL_NOTES section 1: suspension deflections d = Ks^-1 f as for rigid tyres
+    """docs/NONLINEAR.md: suspension deflections d = Ks^-1 f as for rigid tyres
     (the paper's closed form), tyre deflections t_i = dW_i/Kt_i with dW1 = -Fx h/L,
     dW2 = +Fx h/L, the body at the wheel z_i = d_i + t_i."""
     h, fx1, fx2, d1, d2 = 0.55, -6000.0, -2500.0, 0.2, -0.3

@@ -1,4 +1,4 @@
-"""Tyres in series with the suspension (MODEL_NOTES section 1), against an independent
+"""Tyres in series with the suspension (docs/NONLINEAR.md), against an independent
 symbolic derivation and hand-worked numbers.
 
 The derivation here takes the body bounce Z, pitch theta and the two tyre
@@ -115,7 +115,7 @@ def test_hand_worked_example():
 
 
 def test_full_anti_still_pitches_by_the_tyres():
-    # MODEL_NOTES: at 100 % anti on both axles the body pitches by (T/Kt2 + T/Kt1)/L.
+    # docs/NONLINEAR.md: at 100 % anti on both axles the body pitches by (T/Kt2 + T/Kt1)/L.
     # 100 % anti: Fx1 X1 = T and Fx2 X2 = -T, with T = -1730.769 N from the example above.
     transfer = -7500.0 * 0.6 / 2.6
     vehicle = Vehicle(Body(1.2, 1.4, 0.6),
