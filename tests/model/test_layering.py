@@ -1,18 +1,22 @@
 """The layers stay apart: importing one loads none of the layers it must not know."""
 
+import pathlib
 import subprocess
 import sys
 
 import pytest
+
+#: Every module of the physics, found on disk (a new one is checked with no edit here).
+MODEL = ", ".join(f"service.model.{path.stem}" for path in sorted(
+    (pathlib.Path(__file__).resolve().parents[2] / "service" / "model").glob("*.py"))
+    if path.stem != "__init__")
 
 pytestmark = pytest.mark.slow  # fresh interpreters
 
 
 @pytest.mark.parametrize("modules,forbidden", [
     # the physics knows nothing of HTTP or of the schemas
-    ("service.model.params, service.model.geometry, service.model.paper, "
-     "service.model.dynamics, service.model.systems, service.model.quantities",
-     ("fastapi", "pydantic", "starlette")),
+    (MODEL, ("fastapi", "pydantic", "starlette")),
     # the schemas are Pydantic models only; of the service they read the quantity
     # registry alone (service.model.quantities, which imports nothing)
     ("schemas", ("fastapi", "starlette", "numpy", "service.lazy", "service.model.attitude",
