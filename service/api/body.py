@@ -59,6 +59,9 @@ M = TypeVar("M", bound=BaseModel)
 MAX_KEYS = 64
 #: Elements of each array kept in the pruned copy (and the first window's length).
 KEEP = 100
+#: Elements cut from a valid pruned body up to which the whole is validated at once:
+#: their errors are bounded by them (a batch's item limit), the windows are not needed.
+DIRECT_ELEMENTS = 10_000
 #: Bodies up to this size are validated directly: they hold few errors at most [B].
 SMALL_BODY = 16 * 1024
 #: Bodies over this size are validated off the event loop [B].
@@ -200,6 +203,9 @@ def validate_json(raw: bytes, model: type[M]) -> M:
             raise
         if not cut:
             return result
+        if sum(len(array) - KEEP for _, array in cut) <= DIRECT_ELEMENTS:
+            # few elements were cut: their errors, if any, are few; one pass, not two
+            return _check(model, raw, lambda doc: doc)
         for index, (path, array) in enumerate(cut):
             try:
                 _windows(model, pruned, path, array, dumps)

@@ -16,7 +16,7 @@ from service.model.params import Load, Vehicle
 from service.model.quantities import OUTPUTS, STEADY_STATE, by_path
 
 __all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
-           "steady_state_responses_json"]
+           "steady_state_responses_json", "responses_json"]
 
 
 def _nest(flat: dict) -> dict:
@@ -89,12 +89,18 @@ def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
 
 
 def steady_state_responses_json(vehicle: Vehicle, load: Load, result: dict, size: int) -> bytes:
-    """``{"results": [...]}`` for column arrays of ``size`` (> 0) points, as JSON bytes.
+    """``{"results": [...]}`` for column arrays of ``size`` (> 0) points, as JSON bytes."""
+    return responses_json(output_columns(vehicle, load, result, size=size))
+
+
+def responses_json(columns: dict) -> bytes:
+    """``{"results": [...]}`` of the output ``columns`` (every output, in OUTPUTS order,
+    of one length > 0), as JSON bytes.
 
     The numbers of all points are written at once by orjson (as a 2-D array, NaN as
     null) and spliced into the one-response template: no dicts per point.
     """
-    columns = output_columns(vehicle, load, result, size=size)
+    columns = {path: columns[path] for path in OUTPUTS}
     table = np.ascontiguousarray(np.column_stack(list(columns.values())))
     tokens = orjson.dumps(table, option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].replace(
         b"],[", b",").split(b",")

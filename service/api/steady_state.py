@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 from anyio import to_thread
 from fastapi import APIRouter, Request
 from pydantic import BaseModel
@@ -11,11 +9,10 @@ from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
 from schemas.columns import ColumnsRequest, ColumnsResponse
-from schemas.fields import array_leaves
+from schemas.fields import array_leaves, with_values
 from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.errors import ModelInputError
-from service.model.params import Load, Vehicle
 
 from .adapters import steady_state_params
 from .admission import ITEM_POINTS, admit
@@ -25,7 +22,7 @@ from .media import COLUMN_MEDIA, column_media_type, columns_response, json_respo
 from .openapi import json_body, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
-from .results import output_columns, steady_state_json, steady_state_responses_json
+from .results import output_columns, responses_json, steady_state_json
 
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -56,26 +53,57 @@ async def steady_state_single(request: Request) -> Response:
                     media_type="application/json")
 
 
-def _stack(values: list):
-    """The items' parameter objects as one object of columns (None where all None)."""
-    first = values[0]
-    if dataclasses.is_dataclass(first) and not isinstance(first, type):
-        return type(first)(**{f.name: _stack([getattr(v, f.name) for v in values])
-                              for f in dataclasses.fields(first)})
-    if all(v is None for v in values):
-        return None
-    return np.array([np.nan if v is None else v for v in values], dtype=float)
+def _leaves(node: dict, prefix: str, numbers: dict, form: list) -> None:
+    """The numbers of a request's data by dotted path, and everything else (strings,
+    tables) as its form."""
+    for key, value in node.items():
+        path = prefix + key
+        if isinstance(value, dict):
+            _leaves(value, path + ".", numbers, form)
+        elif type(value) is float or type(value) is int:
+            numbers[path] = value
+        else:
+            form.append((path, tuple(value) if isinstance(value, list) else value))
 
 
-def _batch_params(items: list[dict]) -> tuple[Vehicle, Load]:
-    """The model's parameters of every item, as columns (errors name the item)."""
-    rows = []
+def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
+    """Every output of every item, in order, as columns.
+
+    Items of the same form (the same fields given, the same strings and tables: a
+    suspension type, a spring curve) are evaluated together as one column request;
+    each form once. A model error names the first item it concerns.
+    """
+    groups: dict[tuple, tuple[dict, list[int], dict[str, list]]] = {}
     for index, item in enumerate(items):
+        numbers: dict = {}
+        form: list = []
+        _leaves(item, "", numbers, form)
+        key = (tuple(numbers), tuple(form))
+        group = groups.get(key)
+        if group is None:
+            group = groups[key] = (item, [], {path: [] for path in numbers})
+        group[1].append(index)
+        for path, value in numbers.items():
+            group[2][path].append(value)
+    size = len(items)
+    columns: dict[str, np.ndarray] = {}
+    failures = []
+    for template, indices, values in groups.values():
+        arrays = {path: np.asarray(column, dtype=float) for path, column in values.items()}
         try:
-            rows.append(steady_state_params(item))
+            vehicle, load = steady_state_params(with_values(template, arrays))
+            outputs = output_columns(vehicle, load, steady_state(vehicle, load),
+                                     size=len(indices))
         except ModelInputError as exc:
-            raise model_error(exc, prefix=("items", index)) from None
-    return _stack([vehicle for vehicle, _ in rows]), _stack([load for _, load in rows])
+            failures.append((indices[exc.index or 0], exc))
+            continue
+        where = np.asarray(indices)
+        for path, column in outputs.items():
+            columns.setdefault(path, np.empty(size))[where] = column
+    if failures:
+        first, error = min(failures, key=lambda failure: failure[0])
+        raise model_error(error, prefix=("items", first))
+    return columns
 
 
 @router.post(
@@ -96,13 +124,8 @@ async def steady_state_batch(request: Request) -> Response:
     if not body.items:
         return json_response({"results": []})
     async with admit(request, len(body.items) * ITEM_POINTS):
-        vehicle, load = _batch_params(body.model_dump(exclude_none=True)["items"])
-        try:
-            result = steady_state(vehicle, load)
-        except ModelInputError as exc:
-            raise model_error(exc, prefix=("items", exc.index or 0)) from None
-        return Response(steady_state_responses_json(vehicle, load, result, len(body.items)),
-                        media_type="application/json")
+        columns = _batch_columns(body.model_dump(exclude_none=True)["items"])
+        return Response(responses_json(columns), media_type="application/json")
 
 
 def _rows(columns: dict[str, list], limit: int) -> int:

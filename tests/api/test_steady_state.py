@@ -136,3 +136,38 @@ async def test_single_answer_is_the_json_of_the_response_tree(client):
         tree = steady_state_response(vehicle, load, steady_state(vehicle, load))
         response = await client.post("/v1/steady-state", json=body)
         assert response.json() == tree
+
+
+async def test_a_batch_of_mixed_forms_equals_the_single_requests(client):
+    """Items of different forms (spring with or without stops, curve or stiffness,
+    derivative or instant centre, coupled or not, distribution forms) in one batch."""
+    plain = preset_request("paper-conventional")
+    stopped = copy.deepcopy(plain)
+    stopped["suspension"]["front"]["bump_stop"] = {"clearance": 0.02, "stiffness": 2.5e5}
+    curved = copy.deepcopy(plain)
+    curved["suspension"]["rear"].pop("stiffness")
+    curved["suspension"]["rear"]["spring_curve"] = {"deflection": [-0.1, 0.0, 0.1],
+                                                   "force": [-5000.0, 0.0, 7000.0]}
+    centred = copy.deepcopy(plain)
+    centred["suspension"]["front"].pop("derivative")
+    centred["suspension"]["front"]["instant_centre"] = {"distance": 2.0, "height": 0.3}
+    split = {**copy.deepcopy(plain), "longitudinal": {"force": -8000.0, "front_fraction": 0.7}}
+    items = [plain, stopped, preset_request("paper-coupled"), curved, centred, split,
+             stopped, plain]
+    batch = await client.post("/v1/steady-state/batch", json={"items": items})
+    assert batch.status_code == 200, batch.text
+    for item, result in zip(items, batch.json()["results"], strict=True):
+        assert result == (await client.post("/v1/steady-state", json=item)).json()
+
+
+async def test_a_batch_names_its_first_bad_item_whatever_its_form(client):
+    bad = preset_request("paper-coupled")
+    bad["suspension"]["coupling_stiffness"] = 4e5              # not positive definite
+    stopped = preset_request("paper-conventional")
+    stopped["suspension"]["front"]["bump_stop"] = {"clearance": 0.0, "stiffness": 1e5}
+    worse = copy.deepcopy(stopped)
+    worse["vehicle"]["wheelbase"] = 3.0
+    items = [preset_request("paper-conventional"), worse, bad, stopped]
+    response = await client.post("/v1/steady-state/batch", json={"items": items})
+    assert response.status_code == 422
+    assert response.json()["errors"][0]["loc"] == ["body", "items", 1, "vehicle", "wheelbase"]
