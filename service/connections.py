@@ -27,12 +27,12 @@ from http import HTTPStatus
 import orjson
 from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol
 
+from service.scope import OVER_CAPACITY
+
 __all__ = ["GuardedHttpToolsProtocol", "OVER_CAPACITY", "LIMITS"]
 
 log = logging.getLogger("service.connections")
 
-#: Scope key set on a request that arrived on a connection over the cap.
-OVER_CAPACITY = "attitude.over_capacity"
 
 
 class Limits:

@@ -28,8 +28,8 @@ from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.security import SecurityHeaders
 from service.api.telemetry import Metrics, Telemetry
-from service.connections import OVER_CAPACITY
 from service.lazy import numpy as np
+from service.scope import OVER_CAPACITY
 from service.settings import Settings
 
 __all__ = ["create_app", "app"]

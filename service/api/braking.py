@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated
 
 from anyio import to_thread
-from fastapi import APIRouter, Body, Request
+from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.braking import BrakingRequest, BrakingResponse
@@ -18,7 +17,7 @@ from .adapters import body_params
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import PNG, SVG, accepts
-from .openapi import IMAGES, operation_id, problems, returns
+from .openapi import IMAGES, described_examples, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import invalid
 
@@ -83,8 +82,9 @@ def _lists(tree):
     summary="Brake balance: adhesion utilisation, locking, efficiency and UN ECE R13",
     response_model=BrakingResponse,
     responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
+    openapi_extra=described_examples(_EXAMPLES),
 )
-async def braking(body: Annotated[BrakingRequest, Body(openapi_examples=_EXAMPLES)],
+async def braking(body: BrakingRequest,
                   request: Request):
     """Axle loads, each axle's adhesion utilisation, the ideal distribution, the
     critical rate z*, which axle locks first, the efficiency, the largest rate on

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated
 
 from anyio import to_thread
-from fastapi import APIRouter, Body, Request
+from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.design import DesignRequest, DesignResponse
@@ -21,7 +20,7 @@ from .adapters import steady_state_params
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import json_response
-from .openapi import operation_id, problems
+from .openapi import described_examples, operation_id, problems
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid, model_error
@@ -158,8 +157,9 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     summary="Solve for the free fields that meet targets on the outputs",
     response_model=DesignResponse,
     responses=problems(400, 413, 415, 422),
+    openapi_extra=described_examples(_EXAMPLES),
 )
-async def design(body: Annotated[DesignRequest, Body(openapi_examples=_EXAMPLES)],
+async def design(body: DesignRequest,
                  request: Request) -> Response:
     """The values of the ``free`` fields, within their bounds, that meet every target,
     with the smallest normalised change from the base (or the best ``objective``);

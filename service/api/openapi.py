@@ -25,9 +25,9 @@ from schemas import Problem
 
 from .media import PNG, SVG
 
-__all__ = ["ref", "json_body", "examples", "returns", "problems", "build_openapi",
-           "operation_id", "path_parameter", "status_returns", "IMAGES", "PROBLEM_MEDIA_TYPE",
-           "SECURITY_SCHEME"]
+__all__ = ["ref", "json_body", "examples", "described_examples", "returns", "problems",
+           "build_openapi", "operation_id", "path_parameter", "status_returns", "IMAGES",
+           "PROBLEM_MEDIA_TYPE", "SECURITY_SCHEME"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
@@ -76,7 +76,14 @@ def _examples(values: dict[str, Any]) -> dict:
 
 def examples(values: dict[str, Any]) -> dict:
     """``openapi_extra`` adding named examples to a typed JSON body."""
-    return {"requestBody": {"content": {"application/json": {"examples": _examples(values)}}}}
+    return described_examples(_examples(values))
+
+
+def described_examples(values: dict[str, dict]) -> dict:
+    """``openapi_extra`` adding examples ``{name: {"summary", "value"}}`` to a typed JSON
+    body (the way FastAPI's ``Body(openapi_examples=...)`` would, without the start-up
+    cost of FastAPI's analysis of a ``Body`` parameter)."""
+    return {"requestBody": {"content": {"application/json": {"examples": values}}}}
 
 
 def json_body(model: type[BaseModel], values: dict[str, Any] | None = None) -> dict:

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Annotated
-
 from anyio import to_thread
-from fastapi import APIRouter, Body, Request
+from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.ride import RideRequest, RideResponse
@@ -14,7 +12,7 @@ from service.model.halfcar import ride, ride_parameters
 from .adapters import ride_params, rough_road
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
-from .openapi import IMAGES, operation_id, problems, returns
+from .openapi import IMAGES, described_examples, operation_id, problems, returns
 from .presets import PRESETS
 
 router = APIRouter(prefix="/v1", tags=["ride"], route_class=JsonRoute,
@@ -64,8 +62,9 @@ def _answer(body: dict, image: str | None) -> Response:
     summary="Ride on a rough road: transmissibilities, rms values and ISO 2631-1 comfort",
     response_model=RideResponse,
     responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
+    openapi_extra=described_examples(_EXAMPLES),
 )
-async def ride_on_road(body: Annotated[RideRequest, Body(openapi_examples=_EXAMPLES)],
+async def ride_on_road(body: RideRequest,
                        request: Request) -> Response:
     """Frequency responses of the half car (4-DOF with unsprung masses on both axles,
     else the 2-DOF body) to an ISO 8608 road at a speed, the rear wheel meeting the

@@ -36,6 +36,7 @@ wall-time cap stops the search (the evaluation cap is deterministic).
 
 from __future__ import annotations
 
+import functools
 import itertools
 import time
 from collections.abc import Callable
@@ -220,14 +221,13 @@ class _Problem:
         self.columns = sorted(used)
 
 
+@functools.cache
 def _weights(rows: int, n: int) -> np.ndarray:
     """Fixed, irregular weights in [0.2, 0.8] of the steps in each combination (an
     additive recurrence of irrational steps: no two parameters alike, no random state)."""
     steps = np.sqrt(np.array([2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0])[:n])
     return 0.2 + 0.6 * np.mod(np.outer(np.arange(1, rows + 1), steps), 1.0)
 
-
-_WEIGHTS = _weights(_COMBINATIONS, 9)
 
 
 def _affine(counted: _Counted, problem: _Problem, start: np.ndarray):
@@ -239,7 +239,8 @@ def _affine(counted: _Counted, problem: _Problem, start: np.ndarray):
     """
     n = len(start)
     step = np.where(problem.upper - start >= 0.5, 0.5, -0.5)
-    combinations = _WEIGHTS[:, :n] * step
+    # the weights are made on first use: no numpy at import
+    combinations = _weights(_COMBINATIONS, 9)[:, :n] * step
     probes = np.empty((n + 1 + _COMBINATIONS, n))
     probes[:] = start
     probes[1:n + 1] += np.diag(step)
