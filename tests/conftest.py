@@ -14,6 +14,7 @@ import time
 import httpx
 import pytest
 
+from schemas import Problem
 from service.main import create_app
 from service.settings import Settings
 
@@ -45,6 +46,16 @@ def client_with(make_app):
 async def client(make_app):
     async with _client_for(make_app()) as c:
         yield c
+
+
+def problem(response, status: int) -> dict:
+    """The problem+json body of ``response``, checked: its status, media type and schema."""
+    assert response.status_code == status, response.text
+    assert response.headers["content-type"] == "application/problem+json"
+    body = response.json()
+    Problem.model_validate(body)
+    assert body["status"] == status and body["title"] and body["detail"]
+    return body
 
 
 def free_port() -> int:

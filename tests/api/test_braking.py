@@ -8,9 +8,10 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from schemas import Problem
 from schemas.braking import BrakingResponse
 from service.api.presets import preset_request
+
+from ..conftest import problem
 
 JSON = {"content-type": "application/json"}
 # W = 15000 N, a = 1.2 m, b = 1.4 m, h = 0.6 m, phi = 0.7 (lambda = 0.7/0.3)
@@ -18,15 +19,6 @@ VEHICLE = {"weight": 15000.0, "a": 1.2, "b": 1.4, "cg_height": 0.6}
 BODY = {"vehicle": VEHICLE, "distribution": {"front_fraction": 0.7},
         "decelerations": {"start": 0.5, "stop": 0.9, "num": 3},
         "adhesion": [0.5, 0.8], "category": "M1"}
-
-
-def problem(response, status):
-    assert response.status_code == status, response.text
-    assert response.headers["content-type"] == "application/problem+json"
-    body = response.json()
-    Problem.model_validate(body)
-    assert body["status"] == status and body["title"] and body["detail"]
-    return body
 
 
 async def test_worked_example(client):

@@ -6,19 +6,11 @@ import json
 
 import pytest
 
-from schemas import Problem
 from service.api.presets import preset_request
 
+from ..conftest import problem
+
 JSON = {"content-type": "application/json"}
-
-
-def problem(response, status):
-    assert response.status_code == status, response.text
-    assert response.headers["content-type"] == "application/problem+json"
-    body = response.json()
-    Problem.model_validate(body)
-    assert body["status"] == status and body["title"] and body["detail"]
-    return body
 
 
 def mutate(preset, path, value, delete=False):
