@@ -446,24 +446,25 @@ def future_schema(doc: dict) -> dict:
                                                     "description": "Clearance [m]"},
                                       "stiffness": {"type": "number", "exclusiveMinimum": 0,
                                                     "description": "Stop rate [N/m]"}}}
-    old = schemas.pop("Suspension")
-    common = {k: v for k, v in old["properties"].items()
-              if k not in ("type", "coupling_stiffness")}
-    schemas["ConventionalSuspension"] = {
-        "type": "object", "required": ["type", "front", "rear"],
-        "properties": {"type": {"const": "conventional", "type": "string"}, **common}}
-    schemas["CoupledSuspension"] = {
-        "type": "object", "required": ["type", "front", "rear", "coupling_stiffness"],
-        "properties": {"type": {"const": "coupled", "type": "string"}, **common,
-                       "coupling_stiffness": old["properties"]["coupling_stiffness"]}}
-    union = {"oneOf": [{"$ref": "#/components/schemas/ConventionalSuspension"},
-                       {"$ref": "#/components/schemas/CoupledSuspension"}],
-             "discriminator": {"propertyName": "type", "mapping": {
-                 "conventional": "#/components/schemas/ConventionalSuspension",
-                 "coupled": "#/components/schemas/CoupledSuspension"}}}
-    text = json.dumps(doc).replace('{"$ref": "#/components/schemas/Suspension"}',
-                                   json.dumps(union))
-    doc = json.loads(text)
+    if "Suspension" in schemas:    # a document from before the discriminated union
+        old = schemas.pop("Suspension")
+        common = {k: v for k, v in old["properties"].items()
+                  if k not in ("type", "coupling_stiffness")}
+        schemas["ConventionalSuspension"] = {
+            "type": "object", "required": ["type", "front", "rear"],
+            "properties": {"type": {"const": "conventional", "type": "string"}, **common}}
+        schemas["CoupledSuspension"] = {
+            "type": "object", "required": ["type", "front", "rear", "coupling_stiffness"],
+            "properties": {"type": {"const": "coupled", "type": "string"}, **common,
+                           "coupling_stiffness": old["properties"]["coupling_stiffness"]}}
+        union = {"oneOf": [{"$ref": "#/components/schemas/ConventionalSuspension"},
+                           {"$ref": "#/components/schemas/CoupledSuspension"}],
+                 "discriminator": {"propertyName": "type", "mapping": {
+                     "conventional": "#/components/schemas/ConventionalSuspension",
+                     "coupled": "#/components/schemas/CoupledSuspension"}}}
+        text = json.dumps(doc).replace('{"$ref": "#/components/schemas/Suspension"}',
+                                       json.dumps(union))
+        doc = json.loads(text)
     request = doc["components"]["schemas"]["SteadyStateRequest"]["properties"]
     request["vehicle"] = {"allOf": [request["vehicle"]], "description": "The vehicle"}
     return doc

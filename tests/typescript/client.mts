@@ -73,17 +73,10 @@ const sweep: Schemas["SweepResponse"] = data(await client.POST("/v1/sweeps", { b
 check(sweep.size === 15, "15 grid points");
 check(sweep.columns["pitch"]?.length === 15, "a pitch per grid point");
 
-// Modes and time response of the same vehicle
-// (the modal axle is a spring and a damper: its own schema, not the steady state's axle)
-function modalAxle(axle: Schemas["Axle"]): Schemas["ModalAxle"] {
-  check(typeof axle.stiffness === "number", "a linear spring");
-  return { stiffness: axle.stiffness,
-           ...(typeof axle.damping === "number" ? { damping: axle.damping } : {}) };
-}
+// Modes and time response of the same vehicle: a steady-state suspension is a modal
+// suspension as it is (the modal axle takes every field of the steady state's)
 const modal = data(await client.POST("/v1/modes", { body: {
-  vehicle: request.vehicle,
-  suspension: { type: request.suspension.type, front: modalAxle(request.suspension.front),
-                rear: modalAxle(request.suspension.rear) } } }), "vibration_modes");
+  vehicle: request.vehicle, suspension: request.suspension } }), "vibration_modes");
 check(modal.model === "2-dof", "the body on its springs");
 const names: Array<Schemas["ModeResult"]["name"]> = modal.modes.map((m) => m.name);
 check(names.slice().sort().join() === "bounce,pitch", "a bounce and a pitch mode");
