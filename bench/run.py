@@ -444,6 +444,19 @@ def bench_design(report: Report, args, ports: dict, tmp: Path) -> None:
                  f"{statistics.median(times) * 1e3:.1f} ms per request")
 
 
+def in_process_ratios(app, path: str, bodies: list[bytes], accept: str, runs: int) -> list:
+    """Per run, the in-process time of posting ``bodies[1]`` over that of ``bodies[0]``."""
+    ratios = []
+    for _ in range(runs):
+        elapsed = []
+        for body in bodies:
+            start = time.perf_counter()
+            asyncio.run(asgi_post_size(app, path, body, accept))
+            elapsed.append(time.perf_counter() - start)
+        ratios.append(elapsed[1] / elapsed[0])
+    return ratios
+
+
 def nonlinear_request() -> dict:
     """The paper's conventional car with tyres and bump and rebound stops that engage
     under its 0.6 g stop (front bump, rear rebound): the nonlinear solve's case."""
@@ -482,14 +495,7 @@ def bench_nonlinear(report: Report, args, ports: dict, tmp: Path) -> None:
              "num": side}]
     bodies = [orjson.dumps({"base": base, "axes": axes, "outputs": ["pitch", "bounce"]})
               for base in (preset_request("paper-conventional"), nonlinear_request())]
-    ratios = []
-    for _ in range(args.runs):
-        elapsed = []
-        for body in bodies:
-            start = time.perf_counter()
-            asyncio.run(asgi_post_size(app, "/v1/sweeps", body, "application/x-npz"))
-            elapsed.append(time.perf_counter() - start)
-        ratios.append(elapsed[1] / elapsed[0])
+    ratios = in_process_ratios(app, "/v1/sweeps", bodies, "application/x-npz", args.runs)
     report.ratio(f"sweep of {side * side} points, nonlinear/linear time", ratios, 3.0,
                  higher=False)
 
@@ -550,14 +556,7 @@ def bench_stops(report: Report, args) -> None:
     stops = {**linear, "suspension": {**linear["suspension"], "front": {
         **linear["suspension"]["front"], "bump_stop": {"clearance": 0.01, "stiffness": 3e5}}}}
     bodies = [orjson.dumps(linear), orjson.dumps(stops)]
-    ratios = []
-    for _ in range(args.runs):
-        elapsed = []
-        for body in bodies:
-            start = time.perf_counter()
-            asyncio.run(asgi_post_size(app, "/v1/response", body, "application/json"))
-            elapsed.append(time.perf_counter() - start)
-        ratios.append(elapsed[1] / elapsed[0])
+    ratios = in_process_ratios(app, "/v1/response", bodies, "application/json", args.runs)
     report.ratio("response, 10 s 4-DOF at 1 ms: bump stop / none time", ratios, 20.0,
                  higher=False)
 

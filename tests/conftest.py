@@ -92,17 +92,24 @@ def start_service(port: int, capture: bool = False, **settings) -> subprocess.Po
 
 
 @contextlib.contextmanager
-def running_service(**settings):
-    """Base URL of a live `python -m service`, stopped on exit."""
+def serving(**settings):
+    """``(base URL, process)`` of a live `python -m service`, stopped on exit."""
     port = free_port()
     process = start_service(port, **settings)
     url = f"http://127.0.0.1:{port}"
     try:
         wait_until_up(url, process)
-        yield url
+        yield url, process
     finally:
         process.terminate()
         process.wait(timeout=30)
+
+
+@contextlib.contextmanager
+def running_service(**settings):
+    """Base URL of a live `python -m service`, stopped on exit."""
+    with serving(**settings) as (url, _):
+        yield url
 
 
 @pytest.fixture(scope="session")

@@ -14,7 +14,7 @@ import pytest
 from service.api.presets import preset_request
 from service.api.results import OUTPUTS
 
-from .conftest import free_port, start_service, wait_until_up
+from .conftest import serving
 from .test_hostile import Probe, worker_memory
 
 BUDGET = 2_000_000
@@ -29,16 +29,9 @@ POINTS = 1_000_000
 
 @pytest.fixture(scope="module")
 def service():
-    port = free_port()
-    process = start_service(port, points_in_flight=BUDGET, admission_wait_seconds=5,
-                            write_timeout_seconds=WRITE_TIMEOUT)
-    url = f"http://127.0.0.1:{port}"
-    try:
-        wait_until_up(url, process)
-        yield url, process
-    finally:
-        process.terminate()
-        process.wait(timeout=30)
+    with serving(points_in_flight=BUDGET, admission_wait_seconds=5,
+                 write_timeout_seconds=WRITE_TIMEOUT) as live:
+        yield live
 
 
 def in_flight_bound_mb(points: int) -> float:

@@ -15,7 +15,7 @@ import time
 import httpx
 import pytest
 
-from .conftest import free_port, start_service, wait_until_up
+from .conftest import serving
 
 HEAD_TIMEOUT, BODY_TIMEOUT = 2.0, 3.0
 MAX_CONNECTIONS = 40
@@ -28,17 +28,9 @@ MAX_BODY = 12 * 2**20
 @pytest.fixture(scope="module")
 def service():
     """(base URL, gunicorn's process) of a live service with short deadlines."""
-    port = free_port()
-    process = start_service(port, head_timeout_seconds=HEAD_TIMEOUT,
-                            body_timeout_seconds=BODY_TIMEOUT, max_connections=MAX_CONNECTIONS,
-                            max_body_bytes=MAX_BODY)
-    url = f"http://127.0.0.1:{port}"
-    try:
-        wait_until_up(url, process)
-        yield url, process
-    finally:
-        process.terminate()
-        process.wait(timeout=30)
+    with serving(head_timeout_seconds=HEAD_TIMEOUT, body_timeout_seconds=BODY_TIMEOUT,
+                 max_connections=MAX_CONNECTIONS, max_body_bytes=MAX_BODY) as live:
+        yield live
 
 
 @pytest.fixture(scope="module")
