@@ -5,8 +5,9 @@ uvicorn bounds neither the size of a request's head nor the time it may take to
 arrive, nor the time a body may take: a client sending a byte every few seconds
 holds its connection (and a 100 MB header is read to its end). This protocol adds:
 
-- a cap on the bytes of a request head (request line and headers): past it, a
-  431 problem+json and the connection is closed, after at most one more read;
+- a cap on the bytes of a request head (request line and headers): a head that
+  has not ended within the cap's bytes gets a 431 problem+json and the connection
+  is closed (the parser is never fed past the cap);
 - a deadline for the head, from the connection's first byte (or its opening) to the
   end of the headers: past it, a 408 and the connection is closed;
 - a deadline for the body, from the end of the headers to the end of the body:
@@ -66,6 +67,7 @@ class GuardedHttpToolsProtocol(HttpToolsProtocol):
         super().__init__(*args, **kwargs)
         self._in_head = True       # between requests, or within a request's head
         self._head_bytes = 0
+        self._heads = 0            # request heads parsed on this connection
         self._timer: asyncio.TimerHandle | None = None
 
     # the timers --------------------------------------------------------------------
@@ -121,14 +123,27 @@ class GuardedHttpToolsProtocol(HttpToolsProtocol):
         if self._in_head:
             if self._head_bytes == 0 and self._timer is None:   # a new request begins
                 self._arm(LIMITS.head_timeout, self._head_timeout)
+            room = LIMITS.max_head_bytes - self._head_bytes
+            if len(data) > room:
+                # the head must end within the cap: feed the parser up to the cap, and
+                # only if the head ended there the rest (a body, a next request)
+                heads = self._heads
+                self._head_bytes += room
+                super().data_received(data[:room])
+                if self._heads == heads:
+                    self._reject("head_too_large", 431, "the request line and headers are "
+                                 "larger than the service accepts "
+                                 f"({LIMITS.max_head_bytes} bytes)")
+                    return
+                if not self.transport.is_closing():
+                    self.data_received(data[room:])
+                return
             self._head_bytes += len(data)
         super().data_received(data)
-        if self._in_head and self._head_bytes > LIMITS.max_head_bytes:
-            self._reject("head_too_large", 431, "the request line and headers are larger "
-                         f"than the service accepts ({LIMITS.max_head_bytes} bytes)")
 
     def on_headers_complete(self) -> None:
         self._in_head = False
+        self._heads += 1
         self._arm(LIMITS.body_timeout, self._body_timeout)
         if len(self.connections) > LIMITS.max_connections:
             self.scope[OVER_CAPACITY] = True  # type: ignore[literal-required]

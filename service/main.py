@@ -23,7 +23,7 @@ from service.api import (
     steady_state,
     sweeps,
 )
-from service.api.admission import Admission, release_after_response
+from service.api.admission import Admission, MiB, release_after_response
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.security import SecurityHeaders
@@ -150,7 +150,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.ready = False
     app.state.draining = False
     app.state.metrics = Metrics()
-    app.state.admission = Admission(settings.points_in_flight, settings.admission_wait_seconds,
+    app.state.admission = Admission(settings.memory_in_flight_mib * MiB,
+                                    settings.admission_wait_seconds,
                                     registry=app.state.metrics.registry)
     problems.install(app)
     # From the outside in: telemetry, security headers, CORS, the API key, then the
@@ -166,7 +167,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     inner = SecurityHeaders(inner, private=settings.api_key is not None)
     app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log,
                          fixed=frozenset({app.openapi_url or "/openapi.json"}),
-                         prefixes={operations.ASSETS_URL + "/": operations.ASSETS_URL + "/{path}"})
+                         prefixes={operations.ASSETS_URL + "/": operations.ASSETS_URL + "/{path}"},
+                         routes=routes)
     app.openapi = lambda: app.openapi_schema or _cache(app)  # type: ignore[method-assign]
     return app
 

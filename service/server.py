@@ -13,7 +13,8 @@ On SIGTERM gunicorn passes the signal to every worker. Each first drains:
 that a load balancer stops sending new ones; then uvicorn's graceful shutdown lets
 in-flight requests finish (at most ``graceful_shutdown_seconds``) and the worker
 exits; gunicorn waits for them (``graceful_timeout`` covers both) and exits 0.
-SIGINT (Ctrl-C) skips the drain.
+SIGINT (Ctrl-C) does the same: gunicorn's own SIGINT is a quick shutdown by SIGQUIT,
+which uvicorn's worker does not act on (it was killed at the graceful timeout).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import logging
 import math
 import resource
 import signal
+import sys
 import threading
 
 import uvicorn
@@ -55,7 +57,7 @@ class DrainingServer(uvicorn.Server):
         self.draining = False
 
     def handle_exit(self, sig, frame) -> None:
-        if sig == signal.SIGTERM and self.drain_seconds > 0 and not self.draining:
+        if sig in (signal.SIGTERM, signal.SIGINT) and self.drain_seconds > 0 and not self.draining:
             self.draining = True
             _mark_draining()
             timer = threading.Timer(self.drain_seconds, super().handle_exit, (sig, frame))
@@ -145,6 +147,13 @@ def gunicorn_options(settings: Settings) -> dict:
     }
 
 
+class DrainingArbiter(Arbiter):
+    """gunicorn's arbiter with SIGINT handled as SIGTERM: the workers drain."""
+
+    def handle_int(self) -> None:
+        self.handle_term()
+
+
 class Application(BaseApplication):
     """gunicorn, configured from :class:`Settings` rather than its command line."""
 
@@ -163,6 +172,14 @@ class Application(BaseApplication):
         from service.main import app
 
         return app
+
+    def run(self) -> None:
+        try:
+            DrainingArbiter(self).run()
+        except RuntimeError as exc:
+            print(f"\nError: {exc}\n", file=sys.stderr)
+            sys.stderr.flush()
+            sys.exit(1)
 
 
 def serve(settings: Settings | None = None) -> None:

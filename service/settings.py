@@ -46,12 +46,19 @@ class Settings(BaseSettings):
     worker_timeout_seconds: int = Field(
         60, ge=2, description="A worker whose event loop is blocked this long is killed "
                               "and replaced [s]")
-    points_in_flight: int = Field(
-        4_000_000, ge=1, description="Points (grid points, rows, items, samples) computed "
-                                     "at once in one worker; see README, 'Sizing the budget'")
+    memory_in_flight_mib: int = Field(
+        800, ge=1, description="Estimated memory of the heavy requests computed or sent at "
+                               "once in one worker; see README, 'Sizing the budget' [MiB]")
     admission_wait_seconds: float = Field(
-        10.0, ge=0, description="How long a request waits for the points budget before a "
+        10.0, ge=0, description="How long a request waits for the memory budget before a "
                                 "503 with Retry-After [s]")
+    request_deadline_seconds: float = Field(
+        20.0, gt=0, description="Wall time a heavy request may compute; past it a 503 that "
+                                "says so [s]")
+    work_max_evaluations: int = Field(
+        5_000_000, ge=1, description="Most evaluations one request's computation counts "
+                                     "(integrator right-hand sides and events, points of "
+                                     "sweeps, rows, items); past it a 422 that says so")
     write_timeout_seconds: float = Field(
         30.0, gt=0, description="Time a client may take to accept each block of a streamed "
                                 "answer before the answer is cut short [s]")

@@ -1,44 +1,150 @@
-"""Admission control: a per-process budget of points in flight.
+"""Admission control and bounded work: what a request costs, and where it runs.
 
-Heavy routes hold their points (sweep grid points, batch items, column rows, time
-samples) while they compute: ``async with admit(request, points): ...``. A request
-that does not fit in what is left of the budget waits, first come first served, for
-at most ``admission_wait_seconds``, then gets a 503 problem+json with
-``Retry-After``. A request at or below :data:`SMALL` points is admitted at once,
+Heavy routes estimate the memory their work holds (:func:`column_cost` and the other
+estimators below, in bytes, from the sizes that drive it: grid points or rows,
+answer columns and format, curve breakpoints, samples, the ride's own grid), then
+run it with :func:`compute`::
+
+    return await compute(request, cost, function, *args)
+
+which holds ``cost`` bytes of the process's budget until the answer is sent, and
+runs ``function`` under the request's deadline, evaluation cap and cancellation
+(:mod:`service.model.work`): on the event loop when the estimate is at most
+:data:`INLINE_BYTES` (work of a millisecond or so), else in the threadpool, with
+the client's disconnect watched meanwhile so that work whose client left stops at
+its next :func:`service.model.work.check`.
+
+A request that does not fit in what is left of the budget waits, first come first
+served, for at most ``admission_wait_seconds``, then gets a 503 problem+json with
+``Retry-After``. A request of at most :data:`SMALL` bytes is admitted at once,
 whatever is in flight: small work never waits behind big work. A request larger
 than the whole budget waits until it can run alone.
 
-The budget's default is sized for the Deployment's memory limit (README, "Sizing
-the budget"). ``/metrics`` shows ``admission_points_in_flight``,
-``admission_points_budget`` and ``admission_refusals_total``.
+The budget's default and the costs are measured (README, "Sizing the budget"):
+``/metrics`` shows ``admission_bytes_in_flight``, ``admission_bytes_budget`` and
+``admission_refusals_total``.
 """
 
 from __future__ import annotations
 
 import asyncio
 import math
+import threading
 from collections import deque
 from contextlib import asynccontextmanager
 
+from anyio import to_thread
 from fastapi import Request
 from prometheus_client import CollectorRegistry, Counter, Gauge
 
+from service.model import work
+
+from .columns import chunk_points
+from .media import CSV, NPZ
 from .problems import ProblemError
 
-__all__ = ["Admission", "admit", "release_after_response", "SMALL", "ITEM_POINTS"]
+__all__ = ["Admission", "admit", "compute", "run_bounded", "release_after_response", "column_cost",
+           "batch_cost", "response_cost", "ride_cost", "design_cost", "plot_cost",
+           "table_elements", "SMALL", "INLINE_BYTES", "MiB"]
 
-#: Requests of at most this many points never wait (a steady state, a small sweep).
-SMALL = 20_000
-#: Points one batch item counts for: measured, a batch item costs about 10 kB in
-#: flight (parsed model, dumped dict, its answer), a grid point about 200 B.
-ITEM_POINTS = 50
+MiB = 2**20
+#: Requests estimated at most this never wait for the budget (a steady state, a
+#: small sweep).
+SMALL = 4 * MiB
+#: Work estimated at most this runs on the event loop: a 2 000-point linear sweep
+#: or a single steady state with short curves, about a millisecond.
+INLINE_BYTES = 512 * 1024
+
+# The measured costs (README, "Sizing the budget"; scripts/measure_costs.py): the
+# peak of the process tree over its idle size, per unit, rounded up.
+#: Bytes per answer column and point, by format: the float64 column (8 B), its
+#: temporaries and what the format holds at once (npz writes the whole archive in
+#: memory, then copies it; CSV and long JSON are streamed block by block).
+PER_COLUMN = {"application/json": 20, CSV: 24, NPZ: 28}
+#: Bytes per point of a chunk for the model's working arrays (the parameters as
+#: columns, the result before the outputs are picked).
+PER_CHUNK_POINT = 600
+#: Bytes per point of a chunk and per curve breakpoint (the vectorized
+#: equilibrium's point-by-breakpoint arrays).
+PER_BREAKPOINT = 120
+#: Bytes per batch item: its parsed model and dumped dict (the answer's columns are
+#: charged as a column request's).
+PER_ITEM = 6_000
+#: Bytes per time sample and series of a time response (the answer's arrays, the
+#: integrator's dense output and the JSON text).
+PER_SAMPLE_SERIES = 64
+#: Series of a time response: time, bounce, pitch, their accelerations and each
+#: axle's deflections, wheels and tyre loads.
+RESPONSE_SERIES = 21
+#: Bytes per point of the ride's internal grid and per output series (complex
+#: responses, PSD weights, the weighted power).
+PER_RIDE_POINT_SERIES = 160
+#: Bytes a plot holds while drawing, besides its data (matplotlib's figure and
+#: renderer, the PNG buffer).
+PLOT_BYTES = 48 * MiB
+#: The bytes every heavy request is charged at least (its body, parsed).
+FLOOR = 256 * 1024
+
+
+def table_elements(tree) -> int:
+    """Numbers in the lists of a request's data (curve breakpoints, profile points,
+    tabulated forces), however deeply nested."""
+    if isinstance(tree, dict):
+        return sum(table_elements(value) for value in tree.values())
+    if isinstance(tree, list | tuple):
+        return sum(table_elements(value) if isinstance(value, dict | list | tuple) else 1
+                   for value in tree)
+    return 0
+
+
+def column_cost(points: int, columns: int, breakpoints: int, media_type: str) -> int:
+    """Bytes held by a column evaluation of ``points`` (grid points, rows) answering
+    ``columns`` columns in ``media_type``, with ``breakpoints`` curve breakpoints in
+    the request: the answer per point and column, the model's arrays per point of one
+    chunk."""
+    chunk = min(points, chunk_points(breakpoints))
+    per_column = PER_COLUMN.get(media_type, max(PER_COLUMN.values()))
+    return (FLOOR + points * columns * per_column
+            + chunk * (PER_CHUNK_POINT + breakpoints * PER_BREAKPOINT))
+
+
+def batch_cost(items: int, columns: int, breakpoints: int) -> int:
+    """Bytes held by a batch of ``items`` with ``breakpoints`` in its largest item."""
+    return items * PER_ITEM + column_cost(items, columns, breakpoints, "application/json")
+
+
+def response_cost(samples: int, road_samples: int, breakpoints: int) -> int:
+    """Bytes held by a time response of ``samples`` samples on a road of
+    ``road_samples`` points, with ``breakpoints`` curve breakpoints."""
+    return (FLOOR + samples * RESPONSE_SERIES * PER_SAMPLE_SERIES
+            + road_samples * 4 * 8 + breakpoints * PER_BREAKPOINT)
+
+
+def ride_cost(grid: int, frequencies: int, seats: int) -> int:
+    """Bytes held by a ride: its internal rms grid and its answered frequency grid,
+    each with the body, suspension and tyre series and one per seat."""
+    series = 6 + seats
+    return FLOOR + (grid + frequencies) * series * PER_RIDE_POINT_SERIES
+
+
+def design_cost(batch_points: int, breakpoints: int) -> int:
+    """Bytes held by a design search evaluating at most ``batch_points`` points at
+    once."""
+    return column_cost(batch_points, 8, breakpoints, "application/json")
+
+
+def plot_cost(points: int, breakpoints: int) -> int:
+    """Bytes held by a sweep plot of ``points`` points."""
+    return PLOT_BYTES + column_cost(points, 4, breakpoints, "application/json")
+
+
 #: Scope key: releases to run once the response has been sent (a streamed answer
 #: keeps its arrays until its last block is written).
 _DEFERRED = "attitude.admission_releases"
 
 
 def release_after_response(app):
-    """ASGI wrapper: the points a request held are released once ``app`` has sent the
+    """ASGI wrapper: the bytes a request held are released once ``app`` has sent the
     whole response (or failed), not when the route returns."""
 
     async def wrapped(scope, receive, send) -> None:
@@ -57,7 +163,7 @@ def release_after_response(app):
 
 
 class Admission:
-    """The points budget of one process (one event loop)."""
+    """The memory budget of one process (one event loop) [B]."""
 
     def __init__(self, budget: int, wait_seconds: float,
                  registry: CollectorRegistry | None = None) -> None:
@@ -65,12 +171,12 @@ class Admission:
         self.wait_seconds = wait_seconds
         self.in_use = 0
         self._waiters: deque[tuple[int, asyncio.Future]] = deque()
-        self._gauge = Gauge("admission_points_in_flight", "Points of the requests being "
-                            "computed", registry=registry)
-        Gauge("admission_points_budget", "Points allowed in flight in this process",
+        self._gauge = Gauge("admission_bytes_in_flight", "Estimated bytes of the requests "
+                            "being computed or sent", registry=registry)
+        Gauge("admission_bytes_budget", "Estimated bytes allowed in flight in this process",
               registry=registry).set(budget)
         self._refusals = Counter("admission_refusals", "Requests refused (503) after "
-                                 "waiting for the points budget", registry=registry)
+                                 "waiting for the budget", registry=registry)
 
     def _fits(self, cost: int) -> bool:
         return self.in_use + cost <= self.budget
@@ -89,27 +195,27 @@ class Admission:
                 future.set_result(None)
 
     @asynccontextmanager
-    async def hold(self, points: int, scope: dict | None = None):
-        """Hold ``points`` of the budget for the body of the ``async with`` (and, with
-        the ``scope`` of a request under :func:`release_after_response`, until its
+    async def hold(self, cost: int, scope: dict | None = None):
+        """Hold ``cost`` bytes of the budget for the body of the ``async with`` (and,
+        with the ``scope`` of a request under :func:`release_after_response`, until its
         response is sent)."""
-        cost = min(max(int(points), 0), self.budget)
-        if cost > SMALL and (self._waiters or not self._fits(cost)):
-            await self._wait(cost, points)
+        held = min(max(int(cost), 0), self.budget)
+        if held > SMALL and (self._waiters or not self._fits(held)):
+            await self._wait(held, cost)
         else:
-            self._take(cost)
+            self._take(held)
         try:
             yield
         finally:
             deferred = scope.get(_DEFERRED) if scope is not None else None
             if deferred is not None:
-                deferred.append(lambda: self._release(cost))
+                deferred.append(lambda: self._release(held))
             else:
-                self._release(cost)
+                self._release(held)
 
-    async def _wait(self, cost: int, points: int) -> None:
+    async def _wait(self, held: int, cost: int) -> None:
         future = asyncio.get_running_loop().create_future()
-        entry = (cost, future)
+        entry = (held, future)
         self._waiters.append(entry)
         try:
             await asyncio.wait_for(asyncio.shield(future), self.wait_seconds)
@@ -121,13 +227,13 @@ class Admission:
             self._release(0)            # those behind it may fit now
             self._refusals.inc()
             retry = max(1, math.ceil(self.wait_seconds))
-            raise ProblemError(503, f"the service is busy: {points} points wait for "
-                                    f"{self.in_use} of {self.budget} in flight; retry "
-                                    f"in {retry} s", headers={"Retry-After": str(retry)}
-                               ) from None
+            raise ProblemError(
+                503, f"the service is busy: this request needs about {_mib(cost)} of "
+                     f"memory, {_mib(self.in_use)} of {_mib(self.budget)} are in use; "
+                     f"retry in {retry} s", headers={"Retry-After": str(retry)}) from None
         except BaseException:           # the client went away while waiting
             if future.done() and not future.cancelled():
-                self._release(cost)
+                self._release(held)
             else:
                 future.cancel()
                 if entry in self._waiters:
@@ -135,7 +241,50 @@ class Admission:
             raise
 
 
-def admit(request: Request, points: int):
-    """``async with admit(request, points):`` hold ``points`` of the process's budget
-    (the one of ``request.app``) while computing."""
-    return request.app.state.admission.hold(points, request.scope)
+def _mib(size: int) -> str:
+    return f"{math.ceil(size / MiB)} MiB"
+
+
+def admit(request: Request, cost: int):
+    """``async with admit(request, cost):`` hold ``cost`` bytes of the process's
+    budget (the one of ``request.app``) while computing and sending."""
+    return request.app.state.admission.hold(cost, request.scope)
+
+
+async def _watch_disconnect(request: Request, cancelled: threading.Event) -> None:
+    """Set ``cancelled`` when the client of ``request`` goes away (its body has been
+    read: what ``receive`` gives now is the disconnect)."""
+    while True:
+        message = await request.receive()
+        if message["type"] == "http.disconnect":
+            cancelled.set()
+            return
+
+
+async def run_bounded(request: Request, function, *args, inline: bool = False):
+    """``function(*args)`` under the request's deadline and evaluation cap, stopped
+    (:class:`service.model.work.WorkCancelled`) once its client has gone; on the event
+    loop if ``inline``, else in the threadpool."""
+    settings = request.app.state.settings
+    cancelled = threading.Event()
+
+    def bounded():
+        with work.bounded(seconds=settings.request_deadline_seconds,
+                          max_evaluations=settings.work_max_evaluations,
+                          cancelled=cancelled):
+            return function(*args)
+
+    if inline:
+        return bounded()
+    watcher = asyncio.ensure_future(_watch_disconnect(request, cancelled))
+    try:
+        return await to_thread.run_sync(bounded)
+    finally:
+        watcher.cancel()
+
+
+async def compute(request: Request, cost: int, function, *args):
+    """``function(*args)`` holding ``cost`` bytes of the budget until the answer is
+    sent, bounded, where its cost says (see the module's description)."""
+    async with admit(request, cost):
+        return await run_bounded(request, function, *args, inline=cost <= INLINE_BYTES)

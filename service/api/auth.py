@@ -17,13 +17,16 @@ class ApiKey:
 
     def __init__(self, app, key: str, prefix: str = "/v1/") -> None:
         self.app = app
-        self.expected = f"Bearer {key}".encode()
+        self.expected = key.encode()
         self.prefix = prefix
 
     async def __call__(self, scope, receive, send) -> None:
         if scope["type"] == "http" and scope["path"].startswith(self.prefix):
             given = next((v for n, v in scope["headers"] if n == b"authorization"), b"")
-            if not hmac.compare_digest(given, self.expected):
+            # RFC 7235: the scheme is case-insensitive, one or more spaces before the token
+            scheme, _, token = given.partition(b" ")
+            if not (scheme.lower() == b"bearer"
+                    and hmac.compare_digest(token.lstrip(b" "), self.expected)):
                 detail = ("a valid API key is required: send 'Authorization: Bearer <key>'"
                           if given else "this API requires 'Authorization: Bearer <key>'")
                 response = problem_response(401, detail, instance=scope["path"],

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 
-from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -14,9 +13,10 @@ from service.model.params import Load
 from service.model.sweep import axis_values
 
 from .adapters import body_params
+from .admission import column_cost, compute, plot_cost, table_elements
 from .body import JsonRoute
 from .columns import evaluate_located
-from .media import PNG, SVG, accepts
+from .media import JSON, PNG, SVG, accepts
 from .openapi import IMAGES, described_examples, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import invalid
@@ -91,11 +91,19 @@ async def braking(body: BrakingRequest,
     each road, and the regulation's failing ranges; with a suspension, bounce and
     pitch at each rate. ``Accept: image/svg+xml`` or ``image/png`` plots the
     utilisation curves against the regulation's bounds."""
-    result = _braking(body.model_dump(exclude_none=True))
+    data = body.model_dump(exclude_none=True)
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    rates = data["decelerations"]["num"]
+    cost = column_cost(rates, 2, table_elements(data.get("suspension")), JSON)
+    if image is not None:
+        cost += plot_cost(rates, 0)
+    return await compute(request, cost, _answer, data, image)
+
+
+def _answer(data: dict, image: str | None):
+    result = _braking(data)
     if image is not None:
         from service.plots.braking import plot_braking
 
-        picture = await to_thread.run_sync(plot_braking, result, image)
-        return Response(picture, media_type=PNG if image == "png" else SVG)
+        return Response(plot_braking(result, image), media_type=PNG if image == "png" else SVG)
     return _lists(result)

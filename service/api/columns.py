@@ -4,22 +4,38 @@ from __future__ import annotations
 
 from schemas.fields import with_values
 from service.lazy import numpy as np
+from service.model import work
 from service.model.attitude import steady_state
 from service.model.errors import ModelInputError
 
 from .adapters import steady_state_params
 from .problems import model_error
+from .results import output_columns
 
-__all__ = ["evaluate_located"]
+__all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "CHUNK_POINTS"]
+
+#: Points evaluated in one vectorized call: the model's working arrays are those of
+#: one chunk, and the bounds of the work (deadline, cancellation) are checked between
+#: chunks.
+CHUNK_POINTS = 50_000
+#: Points times table elements (curve breakpoints) in one chunk: the vectorized
+#: equilibrium of a spring curve holds arrays of a point by a breakpoint.
+CHUNK_ELEMENTS = 1_000_000
 
 
-def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str):
+def chunk_points(breakpoints: int) -> int:
+    """Points of one chunk for a request with ``breakpoints`` table elements."""
+    return max(1, min(CHUNK_POINTS, CHUNK_ELEMENTS // max(breakpoints, 1)))
+
+
+def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
+                     offset: int = 0):
     """The steady state of request ``data`` with each dotted path of ``columns`` set to
     its array: ``(vehicle, load, result)``, in one vectorized call.
 
     A model error becomes a 422 naming the first bad ``what`` ("grid point", "row")
     with its column values; ``prefix`` locates ``data`` in the request (``("base",)``
-    for a sweep).
+    for a sweep); ``offset`` is the index of the columns' first point.
     """
     try:
         vehicle, load = steady_state_params(with_values(data, columns))
@@ -28,5 +44,31 @@ def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
         index = exc.index or 0
         point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())
         problem = model_error(exc, prefix=prefix)
-        problem.detail = f"{what} {index} ({point}): {exc}"
+        problem.detail = f"{what} {offset + index} ({point}): {exc}"
         raise problem from None
+
+
+def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
+                     size: int, names=None, breakpoints: int = 0) -> dict[str, np.ndarray]:
+    """The output columns ``names`` (default all) of ``size`` points, as
+    :func:`evaluate_located` and :func:`service.api.results.output_columns` give them,
+    evaluated :func:`chunk_points` at a time (for ``breakpoints`` table elements in
+    ``data``) with :func:`service.model.work.check` (counting the points) after each:
+    the same numbers as one call (the model is evaluated point by point, vectorized)."""
+    chunk = chunk_points(breakpoints)
+    if size <= chunk:
+        vehicle, load, result = evaluate_located(data, columns, prefix, what)
+        outputs = output_columns(vehicle, load, result, names, size=size)
+        work.check(size)
+        return outputs
+    answer: dict[str, np.ndarray] = {}
+    for start in range(0, size, chunk):
+        stop = min(start + chunk, size)
+        part = {path: values[start:stop] for path, values in columns.items()}
+        vehicle, load, result = evaluate_located(data, part, prefix, what, offset=start)
+        outputs = output_columns(vehicle, load, result, names, size=stop - start)
+        del vehicle, load, result
+        for name, values in outputs.items():
+            answer.setdefault(name, np.empty(size, dtype=values.dtype))[start:stop] = values
+        work.check(stop - start)
+    return answer

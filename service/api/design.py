@@ -4,19 +4,20 @@ from __future__ import annotations
 
 import math
 
-from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.design import DesignRequest, DesignResponse
 from schemas.fields import get_in, with_values
 from service.lazy import numpy as np
+from service.model import work
 from service.model.attitude import steady_state
 from service.model.design import Objective, Target, met_each, solve
 from service.model.errors import ModelInputError
 from service.model.quantities import by_path
 
 from .adapters import steady_state_params
+from .admission import INLINE_BYTES, admit, design_cost, run_bounded, table_elements
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import json_response
@@ -84,6 +85,7 @@ class _Outputs:
         self.last: tuple[bytes, tuple] | None = None
 
     def __call__(self, points: np.ndarray) -> np.ndarray:
+        work.check(len(points))
         if len(points) == 1:
             vehicle, load, result = self.state(points[0])
             return np.array([[float(by_path(name).get(vehicle, load, result))
@@ -168,9 +170,17 @@ async def design(body: DesignRequest,
     all be met answer ``met: false`` and the point of least squared violation."""
     settings = request.app.state.settings
     limits = (settings.design_max_evaluations, settings.design_max_seconds)
-    # linear equalities take about a millisecond: answered at once; others, whose
-    # search may run to the time cap, off the event loop
-    answer = design_answer(body, *limits, exact_only=True)
-    if answer is None:
-        answer = await to_thread.run_sync(design_answer, body, *limits)
+    cost = design_cost(BATCH_POINTS, table_elements(body.base.model_dump()))
+    async with admit(request, cost):
+        # linear equalities of short curves take about a millisecond: answered at
+        # once; others, whose search may run to the time cap, off the event loop
+        answer = await run_bounded(request, design_answer, body, *limits, True,
+                                   inline=cost <= INLINE_BYTES)
+        if answer is None:
+            answer = await run_bounded(request, design_answer, body, *limits)
     return json_response(answer)
+
+
+#: The most design points one evaluation of the search asks for at once (a point and
+#: its finite-difference neighbours, the corners of the free box), rounded up.
+BATCH_POINTS = 128

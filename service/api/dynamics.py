@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import dataclasses
 
-from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -21,9 +20,17 @@ from service.model.dynamics import (
 )
 from service.model.halfcar import ride_parameters, ride_system_of
 from service.model.params import Load
+from service.model.road import ISO_8608_BAND
 
-from .adapters import dynamics_params, force_profile, response_load, road_displacement
-from .admission import admit
+from .adapters import (
+    RANDOM_ROAD_POINTS,
+    RANDOM_ROAD_SPACING,
+    dynamics_params,
+    force_profile,
+    response_load,
+    road_displacement,
+)
+from .admission import compute, plot_cost, response_cost, table_elements
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
 from .openapi import IMAGES, examples, operation_id, problems, returns
@@ -137,5 +144,20 @@ async def time_response(request: Request, body: TimeResponseRequest) -> Response
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
     limit = request.app.state.settings.response_max_samples
     samples = sample_count(body.simulation.duration, body.simulation.time_step, limit)
-    async with admit(request, samples):
-        return await to_thread.run_sync(_response, body, limit, image)
+    return await compute(request, _cost(body, samples, image), _response, body, limit,
+                         image)
+
+
+def _road_samples(body: TimeResponseRequest) -> int:
+    """Points of the random road a response draws (0 for a table, a bump, none)."""
+    road = body.road
+    if road is None or road.profile is not None or road.bump is not None:
+        return 0
+    length = road.speed * body.simulation.duration
+    return min(RANDOM_ROAD_POINTS, int(max(length, 1.0 / ISO_8608_BAND[0])
+                                       / RANDOM_ROAD_SPACING) + 2)
+
+
+def _cost(body: TimeResponseRequest, samples: int, image: str | None) -> int:
+    cost = response_cost(samples, _road_samples(body), table_elements(body.model_dump()))
+    return cost + (plot_cost(samples, 0) if image is not None else 0)

@@ -52,12 +52,14 @@ async def paper_figure(request: Request) -> Response:
     text = request.path_params["number"]
     # ASCII digits only: int() would also take " 5", "1_0" and other scripts' digits
     digits = text[1:] if text.startswith("-") else text
-    if not (digits.isascii() and digits.isdigit() and len(digits) <= 6):
-        raise invalid(["number"], f"'{text}' is not an integer", type="int_parsing",
+    if not (digits.isascii() and digits.isdigit()):
+        raise invalid(["number"], f"'{text[:20]}' is not an integer", type="int_parsing",
                       where="path")
-    number = int(text)
-    if not FIRST <= number <= LAST:
-        raise ProblemError(404, f"the paper has Figures {FIRST} to {LAST}; no Figure {number}")
+    # an integer of any length is a figure number, if not one the paper has
+    number = int(text) if len(digits) <= 6 else None
+    if number is None or not FIRST <= number <= LAST:
+        shown = text if len(text) <= 20 else text[:20] + "..."
+        raise ProblemError(404, f"the paper has Figures {FIRST} to {LAST}; no Figure {shown}")
     fmt = "png" if accepts(request, PNG) else "svg"
     image = await to_thread.run_sync(_figure, number, fmt)
     return Response(image, media_type=PNG if fmt == "png" else SVG)

@@ -18,9 +18,11 @@ from fastapi.exceptions import RequestValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.requests import ClientDisconnect
 from starlette.responses import Response
+from starlette.routing import Match
 
 from schemas.columns import UNION_TAGS
 from service.model.errors import ModelInputError
+from service.model.work import WorkCancelled, WorkLimitExceeded
 
 from .adapters import loc_of
 from .openapi import PROBLEM_MEDIA_TYPE
@@ -143,12 +145,25 @@ async def _on_http(request: Request, exc: StarletteHTTPException) -> Response:
     detail = exc.detail if isinstance(exc.detail, str) else HTTPStatus(exc.status_code).phrase
     if exc.status_code == 404 and detail == "Not Found":
         detail = f"no resource at {request.url.path}"
-    elif exc.status_code == 405:
+    headers = getattr(exc, "headers", None)
+    if exc.status_code == 405:
         detail = f"{request.method} is not allowed on {request.url.path}"
+        headers = {**(headers or {}), "Allow": ", ".join(allowed_methods(request))}
     elif exc.status_code == 413:
         detail = too_large(request.app.max_body_size)
     return problem_response(exc.status_code, detail, instance=request.url.path,
-                            headers=getattr(exc, "headers", None))
+                            headers=headers)
+
+
+def allowed_methods(request: Request) -> list[str]:
+    """Every method some route serves at the request's path (Starlette's 405 names
+    only the first route's: ``HEAD`` alone where GET and HEAD are two routes)."""
+    methods: set[str] = set()
+    for route in request.app.router.routes:
+        if route.matches(request.scope)[0] != Match.NONE:
+            methods |= getattr(route, "methods", None) or set()
+    order = ("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE", "OPTIONS")
+    return sorted(methods, key=lambda m: (order.index(m) if m in order else len(order), m))
 
 
 #: The status recorded (never sent) for a request whose client went away mid-request:
@@ -159,6 +174,23 @@ CLIENT_CLOSED = 499
 async def _on_disconnect(request: Request, exc: ClientDisconnect) -> Response:
     log.info("client disconnected during %s %s", request.method, request.url.path)
     return Response(status_code=CLIENT_CLOSED)
+
+
+async def _on_work_cancelled(request: Request, exc: WorkCancelled) -> Response:
+    log.info("client left; work stopped on %s %s", request.method, request.url.path)
+    return Response(status_code=CLIENT_CLOSED)
+
+
+async def _on_work_limit(request: Request, exc: WorkLimitExceeded) -> Response:
+    # a deadline depends on the load as well as on the request: 503, as for a busy
+    # service (no Retry-After: the same request is likely to take as long again); an
+    # evaluation cap is the request's own: 422
+    if exc.limit == "deadline":
+        return problem_response(
+            503, f"{exc}: the service stopped it; ask for less work (a smaller grid, "
+                 "fewer samples, shorter curves)", instance=request.url.path)
+    return problem_response(422, f"{exc}: the service stopped it; ask for less work",
+                            instance=request.url.path)
 
 
 async def _on_unexpected(request: Request, exc: Exception) -> Response:
@@ -173,6 +205,8 @@ _HANDLERS: dict[type[Exception], Any] = {
     ModelInputError: _on_model_error,
     StarletteHTTPException: _on_http,
     ClientDisconnect: _on_disconnect,
+    WorkCancelled: _on_work_cancelled,
+    WorkLimitExceeded: _on_work_limit,
     Exception: _on_unexpected,
 }
 

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.ride import RideRequest, RideResponse
-from service.model.halfcar import ride, ride_parameters
+from service.lazy import numpy as np
+from service.model.halfcar import check_band, ride, ride_parameters, rms_grid
 
-from .adapters import ride_params, rough_road
+from .adapters import body_params, ride_params, rough_road
+from .admission import compute, plot_cost, ride_cost
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
 from .openapi import IMAGES, described_examples, operation_id, problems, returns
@@ -72,4 +76,24 @@ async def ride_on_road(body: RideRequest,
     the vibration total value and the ISO 2631-1 Annex C reactions, at the c.g. and
     each seat. ``Accept: image/svg+xml`` or ``image/png`` plots the transmissibilities."""
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
-    return await to_thread.run_sync(_answer, body.model_dump(), image)
+    data = body.model_dump()
+    # the rms grid is built to be measured (up to 400 000 points): off the event loop
+    cost = await to_thread.run_sync(_cost, data, image)
+    return await compute(request, cost, _answer, data, image)
+
+
+#: Points of the rms grid about each lightly damped pole (see rms_grid), four poles
+#: at most (the 4-DOF half car).
+_POLE_POINTS = 4 * 121
+
+
+def _cost(data: dict, image: str | None) -> int:
+    """The memory a ride holds: its rms grid (that of :func:`rms_grid` without the
+    points about the poles, counted at most), its answered frequencies and seats."""
+    wheelbase = float(body_params(data["vehicle"]).wheelbase)
+    band = (data["band"]["low"], data["band"]["high"])
+    check_band(*band)
+    grid = rms_grid(SimpleNamespace(wheelbase=wheelbase), rough_road(data["road"])["speed"],
+                    band, poles=np.empty(0)).size + _POLE_POINTS
+    cost = ride_cost(grid, data["frequencies"]["num"], len(data["seats"]))
+    return cost + (plot_cost(data["frequencies"]["num"], 0) if image is not None else 0)

@@ -11,18 +11,19 @@ from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyState
 from schemas.columns import ColumnsRequest, ColumnsResponse
 from schemas.fields import array_leaves, with_values
 from service.lazy import numpy as np
+from service.model import work
 from service.model.attitude import steady_state
 from service.model.errors import ModelInputError
 
 from .adapters import steady_state_params
-from .admission import ITEM_POINTS, admit
+from .admission import batch_cost, column_cost, compute, table_elements
 from .body import JsonRoute, read_json
-from .columns import evaluate_located
+from .columns import evaluate_columns
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
 from .openapi import json_body, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
-from .results import output_columns, responses_json, steady_state_json
+from .results import OUTPUTS, output_columns, responses_json, steady_state_json
 
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -100,6 +101,7 @@ def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
         where = np.asarray(indices)
         for path, column in outputs.items():
             columns.setdefault(path, np.empty(size))[where] = column
+        work.check(len(indices))
     if failures:
         first, error = min(failures, key=lambda failure: failure[0])
         raise model_error(error, prefix=("items", first))
@@ -123,9 +125,20 @@ async def steady_state_batch(request: Request) -> Response:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
     if not body.items:
         return json_response({"results": []})
-    async with admit(request, len(body.items) * ITEM_POINTS):
-        columns = _batch_columns(body.model_dump(exclude_none=True)["items"])
-        return Response(responses_json(columns), media_type="application/json")
+    # thousands of items take tens of milliseconds to dump: off the event loop
+    items, breakpoints = await to_thread.run_sync(_batch_plan, body)
+    return await compute(request, batch_cost(len(items), len(OUTPUTS), breakpoints),
+                         _batch_answer, items)
+
+
+def _batch_plan(body: BatchRequest) -> tuple[list[dict], int]:
+    """The items as plain data, and the most table elements one of them has."""
+    items = body.model_dump(exclude_none=True)["items"]
+    return items, max(table_elements(item) for item in items)
+
+
+def _batch_answer(items: list[dict]) -> Response:
+    return Response(responses_json(_batch_columns(items)), media_type="application/json")
 
 
 def _rows(columns: dict[str, list], limit: int) -> int:
@@ -147,11 +160,16 @@ def _columns_plan(body: BaseModel, limit: int) -> tuple[dict, dict, int]:
     return data, columns, _rows(columns, limit)
 
 
+def _breakpoints(data: dict, columns: dict) -> int:
+    """Table elements of a column request other than its row columns."""
+    return max(0, table_elements(data) - sum(len(values) for values in columns.values()))
+
+
 def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
     arrays = {path: np.asarray(values, dtype=float) for path, values in columns.items()}
-    vehicle, load, result = evaluate_located(data, arrays, (), "row")
-    return columns_response(size, output_columns(vehicle, load, result, size=size),
-                            media_type)
+    outputs = evaluate_columns(data, arrays, (), "row", size,
+                               breakpoints=_breakpoints(data, columns))
+    return columns_response(size, outputs, media_type)
 
 
 @router.post(
@@ -174,6 +192,6 @@ async def steady_state_columns(request: Request) -> Response:
     body = await read_json(request, ColumnsRequest)
     limit = request.app.state.settings.sweep_max_points
     data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
-    async with admit(request, size):
-        return await to_thread.run_sync(_columns_answer, data, columns, size,
-                                        column_media_type(request))
+    media_type = column_media_type(request)
+    cost = column_cost(size, len(OUTPUTS), _breakpoints(data, columns), media_type)
+    return await compute(request, cost, _columns_answer, data, columns, size, media_type)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -13,21 +12,19 @@ from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse
 from service.lazy import numpy as np
 from service.model.sweep import axis_values, grid
 
-from .admission import admit
+from .admission import column_cost, compute, plot_cost, table_elements
 from .body import JsonRoute
-from .columns import evaluate_located
+from .columns import evaluate_columns
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
 from .openapi import IMAGES, examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
-from .results import output_columns
+from .results import OUTPUTS
 
 router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
-#: Grids larger than this are computed off the event loop.
-THREAD_THRESHOLD = 20_000
 #: The most points one plot draws (more is unreadable, and slow to draw).
 PLOT_MAX_POINTS = 20_000
 #: The most curves one plot draws (drawing time grows with their square; more is a
@@ -96,15 +93,18 @@ def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.nd
 
 def _compute(request: SweepRequest, max_points: int) -> Sweep:
     base, columns, size = _plan(request, max_points)
-    vehicle, load, result = evaluate_located(base, columns, ("base",), "grid point")
-    outputs = output_columns(vehicle, load, result, request.outputs, size=size)
+    outputs = evaluate_columns(base, columns, ("base",), "grid point", size,
+                               names=request.outputs, breakpoints=table_elements(base))
     return Sweep(size, columns, outputs)
 
 
-async def _run(function, *args, size: int):
-    if size > THREAD_THRESHOLD:
-        return await to_thread.run_sync(function, *args)
-    return function(*args)
+def _cost(request: SweepRequest, max_points: int, media_type: str) -> int:
+    """The memory a sweep holds (see :func:`service.api.admission.column_cost`): its
+    parameter and output columns, its curves' breakpoints."""
+    size = min(_grid_size(request), max_points)
+    columns = len(request.axes) + (len(request.outputs) if request.outputs is not None
+                                   else len(OUTPUTS))
+    return column_cost(size, columns, table_elements(request.base.model_dump()), media_type)
 
 
 def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> Response:
@@ -126,9 +126,9 @@ async def sweep(request: Request, body: SweepRequest) -> Response:
     uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
     """
     limit = request.app.state.settings.sweep_max_points
-    async with admit(request, min(_grid_size(body), limit)):
-        return await _run(_sweep_response, body, limit, column_media_type(request),
-                          size=_grid_size(body))
+    media_type = column_media_type(request)
+    return await compute(request, _cost(body, limit, media_type), _sweep_response, body,
+                         limit, media_type)
 
 
 def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
@@ -167,5 +167,6 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
 async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
     """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
     limit = request.app.state.settings.sweep_max_points
-    async with admit(request, min(_grid_size(body), PLOT_MAX_POINTS)):
-        return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))
+    cost = plot_cost(min(_grid_size(body), PLOT_MAX_POINTS),
+                     table_elements(body.base.model_dump()))
+    return await compute(request, cost, _plot, body, limit, accepts(request, PNG))

@@ -16,6 +16,7 @@ import os
 import time
 
 from prometheus_client import CollectorRegistry, Counter, Histogram
+from starlette.routing import Match
 
 from service.api.media import WRITE_TIMED_OUT
 from service.api.problems import CLIENT_CLOSED
@@ -83,9 +84,10 @@ class Telemetry:
     """ASGI middleware: request id, metrics and the access log of every HTTP request."""
 
     def __init__(self, app, metrics: Metrics, access_log: bool = True,
-                 fixed: frozenset[str] = frozenset(), prefixes: dict[str, str] | None = None
-                 ) -> None:
+                 fixed: frozenset[str] = frozenset(), prefixes: dict[str, str] | None = None,
+                 routes: list | None = None) -> None:
         self.app = app
+        self.routes = routes or []          # to label what was answered before routing
         self.metrics = metrics
         self.log = logging.getLogger(ACCESS_LOGGER) if access_log else None
         self.fixed = fixed                  # paths served outside the API's routes
@@ -99,6 +101,10 @@ class Telemetry:
         path = scope["path"]
         if path in self.fixed:
             return path
+        # answered before routing (a 401 of the API key): the route the path is for
+        for route in self.routes:
+            if getattr(route, "methods", None) and route.matches(scope)[0] != Match.NONE:
+                return route.path
         for prefix, label in self.prefixes.items():
             if path.startswith(prefix):
                 return label

@@ -200,7 +200,9 @@ def sample_count(duration: float, time_step: float, limit: int | None = None) ->
     """
     ratio = duration / time_step
     if not math.isfinite(ratio) or (limit is not None and ratio + 1 > limit):
-        shown = f"{ratio + 1:.4g}" if math.isfinite(ratio) else "too many"
+        # a count is an integer: "100001 samples", not "1e+05"
+        shown = (str(math.floor(ratio + 1e-9) + 1) if math.isfinite(ratio) and ratio < 1e15
+                 else f"{ratio + 1:.4g}" if math.isfinite(ratio) else "too many")
         cap = f" over the cap of {limit} samples" if limit is not None else ""
         raise ModelInputError(f"{shown} samples are{cap}; use a longer time_step or a "
                               "shorter duration", parameter="simulation")

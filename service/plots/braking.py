@@ -7,9 +7,10 @@ import numpy as np
 
 from service.model.braking import FRONT_ABOVE_REAR, K_LINE
 
-from .draw import new_figure, save
+from .draw import drawing, new_figure, save
 
 
+@drawing
 def plot_braking(result: dict, fmt: str) -> bytes:
     """Draw f1 and f2 against z, k = z, the k-line bound and the category's band.
 

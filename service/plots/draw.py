@@ -1,8 +1,18 @@
-"""One way to draw a set of curves to SVG or PNG bytes."""
+"""One way to draw a set of curves to SVG or PNG bytes.
+
+Every public drawing function holds :data:`DRAWING` (see :func:`drawing`): figures
+are separate objects, but matplotlib shares state between them (the mathtext
+parser, font caches), and that state is not thread-safe: two ride plots drawn at once
+in the threadpool failed with a ``ParseException`` on ``10^{-4}``.
+"""
 
 from __future__ import annotations
 
+import functools
 import io
+import threading
+from collections.abc import Callable
+from typing import ParamSpec, TypeVar
 
 import matplotlib
 
@@ -13,9 +23,28 @@ matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text: searchable and 
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-__all__ = ["Curve", "draw", "new_figure", "save", "WIDTH_IN", "HEIGHT_IN", "DPI"]
+__all__ = ["Curve", "DRAWING", "draw", "drawing", "new_figure", "save", "WIDTH_IN",
+           "HEIGHT_IN", "DPI"]
 
 WIDTH_IN, HEIGHT_IN, DPI = 7.0, 4.5, 100
+
+#: Held while matplotlib draws: one figure at a time in the process (re-entrant, so
+#: that a drawing function may call another).
+DRAWING = threading.RLock()
+
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
+
+def drawing(function: Callable[_P, _R]) -> Callable[_P, _R]:
+    """``function`` run holding :data:`DRAWING`."""
+
+    @functools.wraps(function)
+    def locked(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+        with DRAWING:
+            return function(*args, **kwargs)
+
+    return locked
 
 
 class Curve(tuple):
@@ -25,6 +54,7 @@ class Curve(tuple):
         return super().__new__(cls, (x, y, label))
 
 
+@drawing
 def draw(curves: list[Curve], *, xlabel: str, ylabel: str, title: str, fmt: str = "svg",
          subtitle: str | None = None) -> bytes:
     """Draw ``curves`` with labelled axes, a legend (if labelled) and a title."""

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .draw import Curve, draw
+from .draw import Curve, draw, drawing
 
 __all__ = ["FIGURES", "paper_figure"]
 
@@ -24,6 +24,7 @@ def _spec():
 FIGURES = _spec()
 
 
+@drawing
 def paper_figure(number: int, cases: list[dict], fmt: str = "svg") -> bytes:
     """Draw Figure ``number`` (3-16) from the study's ``cases``."""
     system, quantity, front = FIGURES[number]

@@ -6,9 +6,10 @@ import math
 
 import numpy as np
 
-from .draw import new_figure, save
+from .draw import drawing, new_figure, save
 
 
+@drawing
 def plot_response(time, bounce, pitch, steady: dict, fmt: str) -> bytes:
     """Two panels: bounce [mm] and pitch [deg] against time [s]; steady states dashed."""
     figure, (top, bottom) = new_figure(rows=2)

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from .draw import new_figure, save
+from .draw import drawing, new_figure, save
 
 
+@drawing
 def plot_ride(result: dict, fmt: str) -> bytes:
     """Panels of |output| per metre of road height against frequency [Hz]: body and seat
     accelerations, suspension travel, and (4-DOF) dynamic tyre loads."""

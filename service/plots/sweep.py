@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .draw import Curve, draw
+from .draw import Curve, draw, drawing
 from .labels import label, unit
 
 
@@ -28,6 +28,7 @@ def _fixed(base: dict, parameters: dict, x: str, series: str | None) -> str:
                      for k, v in parts.items())
 
 
+@drawing
 def plot_sweep(parameters: dict[str, np.ndarray], values: np.ndarray, *, x: str, y: str,
                series: str | None, base: dict, fmt: str) -> bytes:
     """Draw the sweep; ``parameters`` are the grid columns, ``values`` the output ``y``."""

@@ -35,7 +35,7 @@ async def test_work_over_the_budget_waits_for_room_first_come_first_served():
     # a holds 2 of 3; b waits; c would fit, but comes after b: it waits too
     assert log == [("start", "a")]
     assert admission.in_use == 2 * BIG
-    assert registry.get_sample_value("admission_points_in_flight") == 2 * BIG
+    assert registry.get_sample_value("admission_bytes_in_flight") == 2 * BIG
     await asyncio.gather(*tasks)
     assert log[:4] == [("start", "a"), ("end", "a"), ("start", "b"), ("start", "c")]
     assert admission.in_use == 0
@@ -97,12 +97,12 @@ async def test_a_waiter_that_goes_away_leaves_the_budget_whole():
 async def test_the_metrics_show_the_budget(make_app):
     import httpx
 
-    app = make_app(points_in_flight=1_234_567)
+    app = make_app(memory_in_flight_mib=123)
     async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app),
                                  base_url="http://testserver") as client:
         text = (await client.get("/metrics")).text
     values = dict(line.rsplit(" ", 1) for line in text.splitlines()
                   if line.startswith("admission_"))
-    assert float(values["admission_points_budget"]) == 1_234_567
-    assert float(values["admission_points_in_flight"]) == 0
+    assert float(values["admission_bytes_budget"]) == 123 * 2**20
+    assert float(values["admission_bytes_in_flight"]) == 0
     assert float(values["admission_refusals_total"]) == 0
