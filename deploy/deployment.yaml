@@ -44,9 +44,9 @@ spec:
               value: "5"
             - name: ATTITUDE_GRACEFUL_SHUTDOWN_SECONDS
               value: "20"
-            # README "Sizing the budget": ((0.75 x 1536 MiB - 40 MiB) / 1 - 60 MiB) / 230 B
-            - name: ATTITUDE_POINTS_IN_FLIGHT
-              value: "4000000"
+            # README "Sizing the budget": (0.8 x 1536 MiB - 40 MiB) / 1 - 65 MiB - 100 MiB
+            - name: ATTITUDE_MEMORY_IN_FLIGHT_MIB
+              value: "800"
             - name: MPLCONFIGDIR          # matplotlib's cache, on the writable /tmp
               value: /tmp/matplotlib
           resources:

@@ -55,20 +55,24 @@ def mebibytes(quantity: str) -> float:
     return float(quantity[:-2]) * units[quantity[-2:]]
 
 
-def test_the_points_budget_fits_the_memory_limit():
-    """README's sizing rule, with the costs measured there: 230 B per point in flight
-    (a column request; a streamed sweep is 190 B), a worker idle at 60 MiB, gunicorn's
-    master at 40 MiB, a quarter of the limit kept for what admission does not hold."""
+def test_the_memory_budget_fits_the_memory_limit():
+    """README's sizing rule, with the costs measured there (scripts/measure_costs.py):
+    the process tree under 0.8 of the limit with every worker's budget full, a worker
+    idle at 65 MiB, gunicorn's master at 40 MiB, 100 MiB per worker for what admission
+    does not hold."""
     from service.settings import Settings
 
     container = load()["Deployment"]["spec"]["template"]["spec"]["containers"][0]
     env = {e["name"]: e["value"] for e in container["env"]}
     limit = mebibytes(container["resources"]["limits"]["memory"])
     workers = int(env["ATTITUDE_WORKERS"])
-    budget = int(env.get("ATTITUDE_POINTS_IN_FLIGHT", Settings().points_in_flight))
-    allowed = ((0.75 * limit - 40) / workers - 60) * 2**20 / 230
+    budget = int(env.get("ATTITUDE_MEMORY_IN_FLIGHT_MIB", Settings().memory_in_flight_mib))
+    allowed = (0.8 * limit - 40) / workers - 65 - 100
     assert budget <= allowed, (budget, allowed)
-    assert Settings().points_in_flight <= allowed
+    assert Settings().memory_in_flight_mib <= allowed
+    # the tree with the budget full stays under issue 19's bound of 1.2 GiB
+    assert 40 + workers * (65 + 100 + budget) <= 1.2 * 1024
+    assert "ATTITUDE_POINTS_IN_FLIGHT" not in env     # the old unit: points
     # gunicorn waits for the drain and the graceful shutdown (+2 s) inside the grace period
     pre_stop = int(container["lifecycle"]["preStop"]["exec"]["command"][-1])
     pod = load()["Deployment"]["spec"]["template"]["spec"]

@@ -60,7 +60,7 @@ INLINE_BYTES = 512 * 1024
 #: Bytes per answer column and point, by format: the float64 column (8 B), its
 #: temporaries and what the format holds at once (npz writes the whole archive in
 #: memory, then copies it; CSV and long JSON are streamed block by block).
-PER_COLUMN = {"application/json": 20, CSV: 24, NPZ: 28}
+PER_COLUMN = {"application/json": 10, CSV: 17, NPZ: 18}
 #: Bytes per point of a chunk for the model's working arrays (the parameters as
 #: columns, the result before the outputs are picked).
 PER_CHUNK_POINT = 600

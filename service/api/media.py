@@ -39,8 +39,10 @@ def json_response(body, status_code: int = 200) -> Response:
                     status_code=status_code, media_type="application/json")
 
 
-#: Rows written per block: large blocks cost more in fresh memory than they save.
-CSV_BLOCK_ROWS = 65_536
+#: Numbers written per CSV block (as many rows as hold them): large blocks cost more
+#: in fresh memory than they save, and each is written holding the GIL, which the
+#: event loop then waits for.
+CSV_BLOCK_VALUES = 65_536
 
 
 def _csv_rows(table: np.ndarray) -> bytes:
@@ -116,13 +118,14 @@ class TimedStreamingResponse(StreamingResponse):
 
 
 def csv_blocks(columns: dict[str, np.ndarray]) -> Iterator[bytes]:
-    """Columns as CSV, block by block: the header row, then up to CSV_BLOCK_ROWS rows
-    at a time. Shortest round-trip floats, empty where NaN."""
+    """Columns as CSV, block by block: the header row, then the rows that hold up to
+    CSV_BLOCK_VALUES numbers at a time. Shortest round-trip floats, empty where NaN."""
     yield ",".join(columns).encode() + b"\n"
     size = len(next(iter(columns.values()))) if columns else 0
     arrays = [np.asarray(v, dtype=float) for v in columns.values()]
-    for start in range(0, size, CSV_BLOCK_ROWS):
-        yield _csv_rows(np.column_stack([a[start:start + CSV_BLOCK_ROWS] for a in arrays]))
+    rows = max(1, CSV_BLOCK_VALUES // max(len(arrays), 1))
+    for start in range(0, size, rows):
+        yield _csv_rows(np.column_stack([a[start:start + rows] for a in arrays]))
 
 
 def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:

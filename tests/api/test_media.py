@@ -7,12 +7,12 @@ import io
 
 import numpy as np
 
-from service.api.media import CSV_BLOCK_ROWS, csv_bytes, npz_bytes
+from service.api.media import CSV_BLOCK_VALUES, csv_bytes, npz_bytes
 
 
 def test_csv_round_trips_across_blocks_with_nan_as_empty():
     rng = np.random.default_rng(7)
-    size = 2 * CSV_BLOCK_ROWS + 11
+    size = 2 * (CSV_BLOCK_VALUES // 2) + 11     # two columns: three blocks
     a = rng.normal(size=size) * 10.0 ** rng.integers(-12, 12, size)
     b = np.where(rng.random(size) < 0.01, np.nan, rng.random(size))
     rows = list(csv.reader(io.StringIO(csv_bytes({"a": a, "b": b}).decode())))
