@@ -116,7 +116,7 @@ CASES = {
     "sweep plot, 5050-point curve": ("/v1/sweeps/plot", lambda: {
         **grid(car(5050), 1000, 20), "x": "longitudinal.force_ratio",
         "series": "suspension.rear.derivative", "y": "pitch"}, {"Accept": "image/svg+xml"}),
-    "batch 10000, distinct curves": ("/v1/steady-state/batch", lambda: batch(10_000), JSON),
+    "batch 2000, distinct curves": ("/v1/steady-state/batch", lambda: batch(2000), JSON),
     "columns 500k rows": ("/v1/steady-state/columns", lambda: columns(500_000), JSON),
     "response 4-DOF, class H road 2M points": ("/v1/response", response_on_rough_road, JSON),
     "ride 16 seats, 2000 f, band from 1e-4 Hz": ("/v1/ride", wide_ride, JSON),

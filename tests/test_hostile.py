@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
 import socket
 import threading
@@ -120,10 +121,15 @@ def _status_and_body(raw: bytes) -> tuple[int, dict, bytes]:
     return int(lines[0].split()[1]), headers, body
 
 
-def healthz_seconds(url: str) -> float:
-    start = time.perf_counter()
-    assert httpx.get(url + "/healthz", timeout=10).status_code == 200
-    return time.perf_counter() - start
+def healthz_seconds(url: str, tries: int = 3) -> float:
+    """The best of ``tries`` /healthz round trips [s]: a stalled loop makes every one
+    slow, a busy machine only some."""
+    best = math.inf
+    for _ in range(tries):
+        start = time.perf_counter()
+        assert httpx.get(url + "/healthz", timeout=10).status_code == 200
+        best = min(best, time.perf_counter() - start)
+    return best
 
 
 @pytest.mark.parametrize("size,status", [(60 * 1024, 200), (100 * 1000, 431),

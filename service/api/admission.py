@@ -69,16 +69,22 @@ PER_CHUNK_POINT = 600
 PER_BREAKPOINT = 120
 #: Bytes per batch item: its parsed model and dumped dict (the answer's columns are
 #: charged as a column request's).
-PER_ITEM = 6_000
+PER_ITEM = 14_000
 #: Bytes per time sample and series of a time response (the answer's arrays, the
 #: integrator's dense output and the JSON text).
 PER_SAMPLE_SERIES = 64
+#: Bytes per point of a random road (its table, spectrum and phases, the heights
+#: met by each wheel).
+PER_ROAD_POINT = 128
+#: Bytes per number of a request given as a JSON array (a column request's rows):
+#: a Python float and its list slot, parsed and dumped.
+PER_LIST_NUMBER = 40
 #: Series of a time response: time, bounce, pitch, their accelerations and each
 #: axle's deflections, wheels and tyre loads.
 RESPONSE_SERIES = 21
 #: Bytes per point of the ride's internal grid and per output series (complex
-#: responses, PSD weights, the weighted power).
-PER_RIDE_POINT_SERIES = 160
+#: responses, PSD weights, the weighted power, the comfort weightings).
+PER_RIDE_POINT_SERIES = 1_024
 #: Bytes a plot holds while drawing, besides its data (matplotlib's figure and
 #: renderer, the PNG buffer).
 PLOT_BYTES = 48 * MiB
@@ -117,7 +123,7 @@ def response_cost(samples: int, road_samples: int, breakpoints: int) -> int:
     """Bytes held by a time response of ``samples`` samples on a road of
     ``road_samples`` points, with ``breakpoints`` curve breakpoints."""
     return (FLOOR + samples * RESPONSE_SERIES * PER_SAMPLE_SERIES
-            + road_samples * 4 * 8 + breakpoints * PER_BREAKPOINT)
+            + road_samples * PER_ROAD_POINT + breakpoints * PER_BREAKPOINT)
 
 
 def ride_cost(grid: int, frequencies: int, seats: int) -> int:

@@ -16,7 +16,7 @@ from service.model.attitude import steady_state
 from service.model.errors import ModelInputError
 
 from .adapters import steady_state_params
-from .admission import batch_cost, column_cost, compute, table_elements
+from .admission import PER_LIST_NUMBER, batch_cost, column_cost, compute, table_elements
 from .body import JsonRoute, read_json
 from .columns import evaluate_columns
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
@@ -193,5 +193,6 @@ async def steady_state_columns(request: Request) -> Response:
     limit = request.app.state.settings.sweep_max_points
     data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
     media_type = column_media_type(request)
-    cost = column_cost(size, len(OUTPUTS), _breakpoints(data, columns), media_type)
+    cost = (column_cost(size, len(OUTPUTS), _breakpoints(data, columns), media_type)
+            + size * len(columns) * PER_LIST_NUMBER)
     return await compute(request, cost, _columns_answer, data, columns, size, media_type)
