@@ -6,8 +6,6 @@ from .requests import (
     BatchRequest,
     InstantCentre,
     Longitudinal,
-    ModalAxle,
-    ModalSuspension,
     ModesRequest,
     SteadyStateRequest,
     Suspension,
@@ -34,7 +32,7 @@ from .simulation import ForceProfile, Simulation, TimeResponseRequest
 
 __all__ = [
     "Axle", "AxleResult", "BatchRequest", "BatchResponse", "Effectiveness", "ErrorItem",
-    "InstantCentre", "Longitudinal", "ModalAxle", "ModalSuspension", "PitchComponents",
+    "InstantCentre", "Longitudinal", "PitchComponents",
     "Preset", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
     "ModesRequest", "TimeResponseRequest", "Simulation", "AttitudePair", "ModeResult",
     "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse", "Study",

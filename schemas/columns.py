@@ -46,7 +46,8 @@ def _column_field(field: FieldInfo):
 
 @cache
 def columnar(model: type[BaseModel]) -> type[BaseModel]:
-    """The column form of ``model`` (cached: one class per model)."""
+    """The column form of ``model`` (cached: one class per model); ``model`` itself when
+    it has no number to make a column of (a table such as a spring curve)."""
     fields = {}
     for name, field in model.model_fields.items():
         nested = nested_models(field)
@@ -58,6 +59,8 @@ def columnar(model: type[BaseModel]) -> type[BaseModel]:
                                               discriminator=field.discriminator))
         elif is_number_field(field):
             fields[name] = _column_field(field)
+    if not fields:   # nothing to make a column of (a table): the model itself
+        return model
     return create_model(f"Columns{model.__name__}", __base__=model, __doc__=(
         f"{model.__doc__ or model.__name__} Column form: numbers may be arrays."),
         **fields)  # type: ignore[call-overload]
@@ -67,11 +70,12 @@ ColumnsRequest = columnar(SteadyStateRequest)
 
 
 class ColumnsResponse(BaseModel):
-    """The column answer: one array per output, one value per row."""
+    """The column answer of a column request or a sweep: one array per column, one value
+    per row (a grid point of a sweep, the first axis varying slowest)."""
 
     model_config = ConfigDict(defer_build=True)
 
-    size: int = Field(description="Number of rows [-]")
+    size: int = Field(description="Number of rows (grid points of a sweep) [-]")
     columns: dict[str, list[float | None]] = Field(
-        description="One array per output, by its dotted response path; null where an "
-                    "output is undefined")
+        description="One array per output, by its dotted response path, and for a sweep "
+                    "per swept parameter, by its path; null where an output is undefined")

@@ -55,7 +55,7 @@ def field_at(model: type[BaseModel], path: str) -> FieldInfo:
     """The field of ``model`` at dotted ``path`` (KeyError if there is none).
 
     Where a field holds a union of models, the path may continue into any of them;
-    the first that has it answers.
+    the first that has it answers (one that takes more than null, if any does).
     """
     name, _, rest = path.partition(".")
     field = model.model_fields.get(name)
@@ -63,12 +63,18 @@ def field_at(model: type[BaseModel], path: str) -> FieldInfo:
         raise KeyError(path)
     if not rest:
         return field
+    found = None
     for inner in nested_models(field):
         try:
-            return field_at(inner, rest)
+            candidate = field_at(inner, rest)
         except KeyError:
             continue
-    raise KeyError(path)
+        if candidate.annotation is not type(None):
+            return candidate
+        found = found or candidate   # a field that only takes null (a member's "absent")
+    if found is None:
+        raise KeyError(path)
+    return found
 
 
 def get_in(data: dict, path: str) -> Any:
@@ -99,15 +105,36 @@ def with_values(data: dict, values: dict[str, Any]) -> dict:
     return result
 
 
-def array_leaves(data: dict, prefix: str = "") -> dict[str, list]:
-    """Every list of numbers in nested ``data``, by dotted path."""
+def array_leaves(data: dict, model: type[BaseModel], prefix: str = "") -> dict[str, list]:
+    """Every column (a list of numbers given for a number field of ``model``) in
+    nested ``data``, by dotted path. Tables (a spring curve's points, fields that are
+    lists in ``model`` itself) are never columns."""
     leaves: dict[str, list] = {}
     for key, value in data.items():
+        field = model.model_fields.get(key)
+        if field is None:
+            continue
         if isinstance(value, dict):
-            leaves.update(array_leaves(value, f"{prefix}{key}."))
-        elif isinstance(value, list):
+            inner = _member_for(field, value)
+            if inner is not None:
+                leaves.update(array_leaves(value, inner, f"{prefix}{key}."))
+        elif isinstance(value, list) and is_number_field(field):
             leaves[prefix + key] = value
     return leaves
+
+
+def _member_for(field: FieldInfo, value: dict) -> type[BaseModel] | None:
+    """The model of a union field that ``value`` (validated data) is an instance of: the
+    one its discriminator names, else the only one."""
+    members = nested_models(field)
+    discriminator = field.discriminator
+    if isinstance(discriminator, str) and len(members) > 1:
+        for member in members:
+            tag = member.model_fields[discriminator].annotation
+            if value.get(discriminator) in typing.get_args(tag):
+                return member
+        return None
+    return members[0] if members else None
 
 
 _UNIT = re.compile(r"\s*\[([^\]]+)\]\s*$")

@@ -12,13 +12,12 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
-    "ModalAxle", "Suspension", "ModalSuspension", "ConventionalSuspension", "CoupledSuspension",
-    "ConventionalModalSuspension", "CoupledModalSuspension", "Longitudinal", "SteadyStateRequest",
-    "BatchRequest", "ModesRequest",
+    "Suspension", "ConventionalSuspension", "CoupledSuspension", "Longitudinal",
+    "SteadyStateRequest", "BatchRequest", "ModesRequest", "MAX_CURVE_POINTS",
 ]
 
 
@@ -47,12 +46,14 @@ def _exactly_one(model: BaseModel, names: tuple[str, ...], what: str) -> None:
 
 
 class Vehicle(StrictModel):
-    """The rigid body: weight or mass, pitch inertia, c.g. position."""
+    """The rigid body: weight or mass (not both), pitch inertia, c.g. position."""
+
+    model_config = ConfigDict(json_schema_extra={"not": {"required": ["weight", "mass"]}})
 
     weight: float | None = Field(
-        None, gt=0, description="Vehicle weight W; or give mass instead [N]")
+        None, gt=0, description="Vehicle weight W; or give mass instead, not both [N]")
     mass: float | None = Field(
-        None, gt=0, description="Vehicle mass M = W/g; or give weight instead [kg]")
+        None, gt=0, description="Vehicle mass M = W/g; or give weight instead, not both [kg]")
     pitch_inertia: float | None = Field(
         None, gt=0,
         description="Pitch mass moment of inertia I_y about the c.g.; needed for dynamics "
@@ -79,6 +80,10 @@ class InstantCentre(StrictModel):
     height: float = Field(description="Height of the SVIC above the ground [m]")
 
 
+#: Most points of one tabulated curve (a spring curve, a derivative curve) [-].
+MAX_CURVE_POINTS = 10_000
+
+
 def _strictly_increasing(values: list[float]) -> bool:
     return all(x < y for x, y in zip(values, values[1:]))
 
@@ -87,11 +92,13 @@ class SpringCurve(StrictModel):
     """A tabulated spring: linear between points, the end slopes beyond."""
 
     deflection: list[float] = Field(
-        min_length=2, description="Deflections from the static position, compression "
-                                  "positive, strictly increasing, 0 among them [m]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description=f"Deflections from the static position, compression positive, strictly "
+                    f"increasing, 0 among them; 2 to {MAX_CURVE_POINTS} points [m]")
     force: list[float] = Field(
-        min_length=2, description="Suspension force change at the wheel at each deflection, "
-                                  "strictly increasing, 0 at deflection 0 [N]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description="Suspension force change at the wheel at each deflection (one per "
+                    "deflection), strictly increasing, 0 at deflection 0 [N]")
 
     @model_validator(mode="after")
     def _rules(self):
@@ -116,10 +123,13 @@ class DerivativeCurve(StrictModel):
     """The suspension derivative against travel: linear between points, end values beyond."""
 
     deflection: list[float] = Field(
-        min_length=2, description="Suspension deflections, compression positive, strictly "
-                                  "increasing [m]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description=f"Suspension deflections, compression positive, strictly increasing; 2 "
+                    f"to {MAX_CURVE_POINTS} points [m]")
     derivative: list[float] = Field(
-        min_length=2, description="Suspension derivative dX/dZ at each deflection [-]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description="Suspension derivative dX/dZ at each deflection (one per deflection) "
+                    "[-]")
 
     @model_validator(mode="after")
     def _rules(self):
@@ -130,14 +140,20 @@ class DerivativeCurve(StrictModel):
         return self
 
 
-class ModalAxle(StrictModel):
-    """One axle: spring (stiffness or curve, optional stops), damper, geometry (optional
-    here: the dynamics do not use it), tyres and unsprung mass. Linear analyses (modes,
-    ride) use a spring curve's static rate and do not see the stops."""
+class Axle(StrictModel):
+    """One axle: spring (stiffness or curve, optional stops), damper, geometry, tyres
+    and unsprung mass. The geometry (derivative, instant centre or derivative curve) is
+    needed by every analysis with a longitudinal force (steady state, sweeps, columns,
+    design, braking, time response) and not used by the modes and the ride, which
+    take a spring curve's static rate and do not see the stops."""
+
+    model_config = ConfigDict(json_schema_extra={"oneOf": [
+        {"required": ["stiffness"]}, {"required": ["spring_curve"]}]})
 
     stiffness: float | None = Field(
         None, gt=0, description="Effective spring stiffness at the wheel, K1 or K2 (1K1 or "
-                                "2K2 when coupled); or give spring_curve [N/m]")
+                                "2K2 when coupled); exactly one of stiffness and spring_curve "
+                                "[N/m]")
     spring_curve: SpringCurve | None = Field(
         None, description="Tabulated spring force against deflection, instead of stiffness")
     bump_stop: Stop | None = Field(None, description="Bump stop, acting in compression")
@@ -150,7 +166,8 @@ class ModalAxle(StrictModel):
                                 "[N s/m]")
     derivative: float | None = Field(
         None, description="Suspension derivative dX/dZ of the axle; or give instant_centre "
-                          "[-]")
+                          "or derivative_curve (one of the three, except for the modes and "
+                          "the ride) [-]")
     instant_centre: InstantCentre | None = Field(
         None, description="Side-view instant centre, instead of derivative")
     torque_reaction: Literal["outboard", "inboard"] = Field(
@@ -188,68 +205,44 @@ class ModalAxle(StrictModel):
         return self
 
 
-class Axle(ModalAxle):
-    """One axle's spring (stiffness or curve, optional stops), damper, geometry
-    (derivative, instant centre or derivative curve, required here), and optionally its
-    tyres and unsprung mass."""
-
-    @model_validator(mode="after")
-    def _derivative_or_centre(self):
-        if (self.derivative_curve is None and self.derivative is None
-                and self.instant_centre is None):
-            raise ValueError("give derivative or instant_centre (or derivative_curve)")
-        return self
-
-
 _TYPE = ("'conventional' (independent axles) or 'coupled' (front-rear interconnected, "
          "with coupling_stiffness)")
 
 
-class _Conventional(StrictModel):
+class _Axles(StrictModel):
+    front: Axle = Field(description="Front axle (index 1; stiffness 1K1 when coupled)")
+    rear: Axle = Field(description="Rear axle (index 2; stiffness 2K2 when coupled)")
+
+
+class ConventionalSuspension(_Axles):
+    """Independent front and rear axles."""
+
     type: Literal["conventional"] = Field(description=_TYPE)
+    coupling_stiffness: None = Field(
+        None, description="Not part of a conventional suspension: absent, or null (as "
+                          "v1.0 accepted)")
+
+    @field_validator("coupling_stiffness", mode="before")
+    @classmethod
+    def _absent(cls, value):
+        if value is not None:
+            raise ValueError("coupling_stiffness is not permitted on a conventional "
+                             "suspension (null means absent); give type 'coupled'")
+        return value
 
 
-class _Coupled(StrictModel):
+class CoupledSuspension(_Axles):
+    """Front and rear axles interconnected: 1K1, 2K2 and the coupling 1K2 = 2K1."""
+
     type: Literal["coupled"] = Field(description=_TYPE)
     coupling_stiffness: float = Field(
         description="Coupling stiffness 1K2 = 2K1 = Kc, negative when it stiffens pitch; "
                     "[[K1, Kc], [Kc, K2]] must be positive definite [N/m]")
 
 
-class ConventionalSuspension(_Conventional):
-    """Independent front and rear axles."""
-
-    front: Axle = Field(description="Front axle (index 1)")
-    rear: Axle = Field(description="Rear axle (index 2)")
-
-
-class CoupledSuspension(_Coupled):
-    """Front and rear axles interconnected: 1K1, 2K2 and the coupling 1K2 = 2K1."""
-
-    front: Axle = Field(description="Front axle (index 1): stiffness 1K1")
-    rear: Axle = Field(description="Rear axle (index 2): stiffness 2K2")
-
-
-class ConventionalModalSuspension(_Conventional):
-    """Independent front and rear axles, for the dynamics: geometry optional."""
-
-    front: ModalAxle = Field(description="Front axle (index 1)")
-    rear: ModalAxle = Field(description="Rear axle (index 2)")
-
-
-class CoupledModalSuspension(_Coupled):
-    """Interconnected front and rear axles, for the dynamics: geometry optional."""
-
-    front: ModalAxle = Field(description="Front axle (index 1): stiffness 1K1")
-    rear: ModalAxle = Field(description="Rear axle (index 2): stiffness 2K2")
-
-
 #: The suspension, a union discriminated by ``type``.
 Suspension = Annotated[ConventionalSuspension | CoupledSuspension,
                        Field(discriminator="type")]
-#: The suspension of a dynamics request, a union discriminated by ``type``.
-ModalSuspension = Annotated[ConventionalModalSuspension | CoupledModalSuspension,
-                            Field(discriminator="type")]
 
 
 class Longitudinal(StrictModel):
@@ -319,4 +312,4 @@ class ModesRequest(StrictModel):
     """
 
     vehicle: Vehicle
-    suspension: ModalSuspension
+    suspension: Suspension

@@ -6,7 +6,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
-from .requests import ModalSuspension, StrictModel, Vehicle
+from .requests import StrictModel, Suspension, Vehicle
 from .results import DynamicsModel, ResultModel
 from .roads import RoadClass, RoughRoad
 
@@ -57,7 +57,7 @@ class RideRequest(StrictModel):
     """A vehicle (mass or weight, pitch inertia), its damped suspension, a road."""
 
     vehicle: Vehicle
-    suspension: ModalSuspension
+    suspension: Suspension
     road: RoughRoad
     seats: list[Seat] = Field(default_factory=list, max_length=16,
                               description="Seats at which to report acceleration and comfort")

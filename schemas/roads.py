@@ -11,7 +11,11 @@ from pydantic import Field, field_validator, model_validator
 
 from .requests import StrictModel
 
-__all__ = ["RoadClass", "RoughRoad", "ProfileTable", "Bump", "ResponseRoad"]
+__all__ = ["RoadClass", "RoughRoad", "ProfileTable", "Bump", "ResponseRoad",
+           "MAX_PROFILE_POINTS"]
+
+#: Most points of one tabulated road profile [-].
+MAX_PROFILE_POINTS = 100_000
 
 #: The ISO 8608 road classes, A (best) to H.
 RoadClass = Literal["A", "B", "C", "D", "E", "F", "G", "H"]
@@ -46,9 +50,12 @@ class ProfileTable(StrictModel):
     """A road profile as a table along the track: linear between points, 0 outside."""
 
     distance: list[float] = Field(
-        min_length=2, description="Distances along the track, strictly increasing; the "
-                                  "front wheel is at 0 at t = 0 [m]")
-    height: list[float] = Field(min_length=2, description="Road height, up positive [m]")
+        min_length=2, max_length=MAX_PROFILE_POINTS,
+        description=f"Distances along the track, strictly increasing; the front wheel is at "
+                    f"0 at t = 0; 2 to {MAX_PROFILE_POINTS} points [m]")
+    height: list[float] = Field(
+        min_length=2, max_length=MAX_PROFILE_POINTS,
+        description="Road height at each distance (one per distance), up positive [m]")
 
     @field_validator("distance")
     @classmethod

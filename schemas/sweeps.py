@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
 from service.model.quantities import OUTPUTS
 
@@ -13,7 +13,7 @@ from .requests import SteadyStateRequest, StrictModel
 #: An output column, by its dotted response path (the quantity registry's).
 Output = Literal[OUTPUTS]  # type: ignore[valid-type]  # built from the registry
 
-__all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse"]
+__all__ = ["Axis", "SweepRequest", "SweepPlotRequest"]
 
 
 class Axis(StrictModel):
@@ -64,14 +64,3 @@ class SweepPlotRequest(SweepRequest):
     x: str = Field(description="The axis parameter on the horizontal axis")
     y: Output = Field(description="The output column on the vertical axis")
     series: str | None = Field(None, description="Another axis parameter: one curve per value")
-
-
-class SweepResponse(BaseModel):
-    """Columns of equal length: the swept parameters and the outputs."""
-
-    model_config = ConfigDict(defer_build=True)
-
-    size: int = Field(description="Number of grid points [-]")
-    columns: dict[str, list[float | None]] = Field(
-        description="One array per swept parameter (by its path) and per output (by its "
-                    "dotted response path); null where an output is undefined")

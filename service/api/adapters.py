@@ -119,10 +119,13 @@ _PLAIN_AXLE = tuple(f.name for f in dataclasses.fields(Axle)
                     if f.name not in ("spring", "geometry"))
 
 
-def _axle(axle: str, data: dict) -> Axle:
+def _axle(axle: str, data: dict, geometry: bool) -> Axle:
     get = data.get
     has_geometry = (get("derivative") is not None or get("instant_centre") is not None
                     or get("derivative_curve") is not None)
+    if geometry and not has_geometry:
+        raise ModelInputError("give derivative or instant_centre (or derivative_curve)",
+                              parameter=f"{axle}.geometry")
     plain = {}
     for name in _PLAIN_AXLE:
         value = get(name)
@@ -148,15 +151,17 @@ def body_params(vehicle: dict) -> Body:
     return body
 
 
-def vehicle_params(data: dict) -> Vehicle:
+def vehicle_params(data: dict, geometry: bool = True) -> Vehicle:
     """The :class:`Vehicle` of a request's ``vehicle`` and ``suspension``, checked
-    (wheelbase, positive definite suspension matrix)."""
+    (wheelbase, positive definite suspension matrix); each axle's geometry required
+    unless ``geometry`` is False (the modes and the ride do not use it: then an axle
+    without one has derivative 0)."""
     vehicle, suspension = data["vehicle"], data["suspension"]
     result = Vehicle(
         body=Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle),
                   vehicle.get("pitch_inertia")),
-        front=_axle("front", suspension["front"]),
-        rear=_axle("rear", suspension["rear"]),
+        front=_axle("front", suspension["front"], geometry),
+        rear=_axle("rear", suspension["rear"], geometry),
         coupling_stiffness=_given(suspension.get("coupling_stiffness"), 0.0),
     )
     result.check(vehicle.get("wheelbase"))
@@ -181,12 +186,12 @@ def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
     return vehicle_params(data), load_params(data)
 
 
-def dynamics_params(data: dict) -> Vehicle:
-    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required.
-    Tyres and unsprung masses are checked by
-    the half car (:func:`service.model.halfcar.ride_system`): unsprung masses on both
-    axles or neither, tyre stiffness with them only."""
-    vehicle = vehicle_params(data)
+def dynamics_params(data: dict, geometry: bool = True) -> Vehicle:
+    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required,
+    the geometry unless ``geometry`` is False (the modes, the ride). Tyres and unsprung
+    masses are checked by the half car (:func:`service.model.halfcar.ride_system`):
+    unsprung masses on both axles or neither, tyre stiffness with them only."""
+    vehicle = vehicle_params(data, geometry)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
         raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
                               "vehicle.weight", parameter="body.pitch_inertia")
@@ -207,7 +212,7 @@ def ride_params(data: dict) -> tuple[Vehicle, dict]:
     :func:`service.model.halfcar.ride` other than the vehicle's: ``speed``,
     ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
     road, grid, band = rough_road(data["road"]), data["frequencies"], data["band"]
-    return dynamics_params(data), {
+    return dynamics_params(data, geometry=False), {
         "speed": road["speed"], "roughness": road["roughness"], "waviness": road["waviness"],
         "band": (band["low"], band["high"]),
         "seats": {seat["name"]: seat["x"] for seat in data["seats"]},

@@ -54,7 +54,7 @@ _MODE_FIELDS = tuple(f.name for f in dataclasses.fields(Mode))
 
 
 def _modes(body: dict) -> dict:
-    vehicle = dynamics_params(body)
+    vehicle = dynamics_params(body, geometry=False)
     if ride_system_of(vehicle).model == "2-dof":
         modal = modes(vehicle)
         return {"model": "2-dof", "modes": [dataclasses.asdict(mode) for mode in modal],

@@ -143,7 +143,7 @@ def _rows(columns: dict[str, list], limit: int) -> int:
 
 def _columns_plan(body: BaseModel, limit: int) -> tuple[dict, dict, int]:
     data = body.model_dump()
-    columns = array_leaves(data)
+    columns = array_leaves(data, type(body))
     return data, columns, _rows(columns, limit)
 
 

@@ -9,7 +9,8 @@ from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
-from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse
+from schemas.columns import ColumnsResponse
+from schemas.sweeps import SweepPlotRequest, SweepRequest
 from service.lazy import numpy as np
 from service.model.sweep import axis_values, grid
 
@@ -115,7 +116,7 @@ def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> 
 @router.post(
     "",
     summary="Steady states over a Cartesian grid of parameters",
-    response_model=SweepResponse,
+    response_model=ColumnsResponse,
     openapi_extra=examples(_EXAMPLE),
     responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
 )

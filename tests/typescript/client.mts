@@ -64,7 +64,7 @@ check(columns.size === 2, "two column rows");
 close(columns.columns["pitch"]?.[0], single.pitch, 1e-12, "columns row 0 is the single answer");
 
 // Sweeps: 5 force ratios x 3 rear derivatives = 15 grid points
-const sweep: Schemas["SweepResponse"] = data(await client.POST("/v1/sweeps", { body: {
+const sweep: Schemas["ColumnsResponse"] = data(await client.POST("/v1/sweeps", { body: {
   base: request,
   axes: [{ parameter: "longitudinal.force_ratio", values: [1.0, 1.2, 1.4, 1.5, 1.7] },
          { parameter: "suspension.rear.derivative", start: -0.5, stop: 0.5, num: 3 }],
