@@ -1,14 +1,11 @@
-"""Reading JSON request bodies, with the work of a bad body bounded: typed routes
-(:class:`JsonRoute`) and raw bytes (:func:`read_json`).
+"""Reading JSON request bodies, once, with the work of a bad body bounded.
 
-Typed routes declare their body as a FastAPI parameter, so FastAPI validates and
-documents it; :class:`JsonRoute` gives them the service's rules for what comes
-before validation: a JSON content type (415 otherwise), a non-empty body, the JSON
-parsed by pydantic's parser (which, unlike the standard library's, reads ``NaN``,
-``Infinity`` and ``1e400`` as numbers, so that the schema's finiteness rule reports
-them with their location), and, for a body over :data:`SMALL_BODY`, the bounded
-validation below first. :func:`read_json` validates raw bytes straight into a
-model, for the fast paths.
+Routes declare their body as a typed FastAPI parameter (a pydantic model), so that
+FastAPI documents it; :class:`JsonRoute` reads and validates it: a JSON content type
+(415 otherwise), a non-empty body, then :func:`validate_json` on the raw bytes
+(pydantic's JSON parser reads ``NaN``, ``Infinity`` and ``1e400`` as numbers, so that
+the schema's finiteness rule reports them with their location). FastAPI receives the
+validated model instance and takes it as it is: every body is validated once.
 
 Pydantic reports every error of a body: ``{"items": [0, 0, ...]}`` of 8 MB holds
 4 M of them, which take seconds and gigabytes to build. :func:`validate_json`
@@ -27,8 +24,8 @@ decides how many errors to look for while it parses, before validating the whole
 
 At most :data:`MAX_ERRORS` errors are reported, with the count found; when the
 search stopped early the count is a lower bound and the problem says so. The
-bound does not depend on :func:`read_json`: :func:`validate_json` takes raw bytes
-and a model, and :mod:`service.api.problems` caps the errors it renders.
+bound does not depend on the route: :func:`validate_json` takes raw bytes and a
+model, and :mod:`service.api.problems` caps the errors it renders.
 """
 
 from __future__ import annotations
@@ -39,7 +36,6 @@ from collections.abc import Callable, Coroutine
 from typing import Any, TypeVar
 
 import orjson
-import pydantic_core
 from anyio import to_thread
 from fastapi import Request
 from fastapi.exceptions import RequestValidationError
@@ -51,7 +47,7 @@ from schemas.columns import UNION_TAGS
 
 from .problems import MAX_ERRORS, ProblemError, invalid
 
-__all__ = ["read_json", "validate_json", "JsonRoute", "MAX_KEYS", "KEEP", "SMALL_BODY"]
+__all__ = ["validate_json", "JsonRoute", "MAX_KEYS", "KEEP", "SMALL_BODY"]
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -86,12 +82,16 @@ class _Found(Exception):
 
 
 def _errors(exc: ValidationError, remap=None) -> list[dict]:
-    """The first MAX_ERRORS errors of ``exc``, located from "body"."""
-    errors = exc.errors(include_url=False, include_input=False, include_context=False)
+    """The first MAX_ERRORS errors of ``exc``, located from "body"; an input kept only
+    where the problem names it (a short string not among a choice's values)."""
+    errors = exc.errors(include_url=False)
     out: list[dict] = []
     for error in errors[:MAX_ERRORS]:
         loc = [p for p in error["loc"] if p not in UNION_TAGS]   # as the handler does
         error["loc"] = ("body", *(remap(loc) if remap else loc))
+        given = error.pop("input", None)
+        if error["type"] == "literal_error" and isinstance(given, str) and len(given) <= 64:
+            error["input"] = given
         out.append(dict(error))
     return out
 
@@ -226,55 +226,42 @@ warnings.filterwarnings("ignore", message="The 'alias' attribute with value 'bod
 _NOT_JSON = "the body must be JSON, sent as 'Content-Type: application/json'"
 
 
-class _JsonRequest(Request):
-    """A request whose ``json()`` is pydantic's parser, errors as JSON decode errors."""
+class _ValidatedRequest(Request):
+    """A request whose ``json()`` is its body already validated as the route's model:
+    FastAPI takes a model instance as it is, so that the body is validated once."""
+
+    validated: BaseModel
 
     async def json(self) -> Any:
-        if not hasattr(self, "_json"):
-            body = await self.body()
-            try:
-                self._json = pydantic_core.from_json(body, allow_inf_nan=True)
-            except ValueError as exc:
-                raise json.JSONDecodeError(str(exc), "", 0) from None
-        return self._json
+        return self.validated
 
 
 class JsonRoute(APIRoute):
-    """A FastAPI route that checks the content type and an empty body itself, parses
-    JSON with pydantic's parser and validates a large body with :func:`validate_json`
-    first, so that a bad one costs bounded work (see the module's description)."""
+    """A FastAPI route whose typed body (a pydantic model) is read and validated once,
+    from its bytes, by :func:`validate_json`: a JSON content type (415 otherwise), a
+    non-empty body (400), malformed JSON a 400, the work on a bad body bounded (see the
+    module's description), a large body validated off the event loop. FastAPI then
+    receives the model instance, which it takes as it is."""
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         handler = super().get_route_handler()
         if self.body_field is None:
             return handler
         model = self.body_field.field_info.annotation
+        if not (isinstance(model, type) and issubclass(model, BaseModel)):
+            raise TypeError(f"{self.path}: a JsonRoute's body is a pydantic model")
 
         async def route_handler(request: Request) -> Response:
             if not _is_json(request.scope["headers"]):
                 raise ProblemError(415, _NOT_JSON)
-            request = _JsonRequest(request.scope, request.receive)
+            request = _ValidatedRequest(request.scope, request.receive)
             raw = await request.body()
             if not raw:
                 raise ProblemError(400, "the body is not valid JSON: it is empty")
-            if len(raw) > SMALL_BODY and isinstance(model, type) and issubclass(model,
-                                                                                BaseModel):
-                await to_thread.run_sync(validate_json, raw, model)
+            if len(raw) > THREAD_BODY:
+                request.validated = await to_thread.run_sync(validate_json, raw, model)
+            else:
+                request.validated = validate_json(raw, model)
             return await handler(request)
 
         return route_handler
-
-
-async def read_json(request: Request, model: type[M]) -> M:
-    """Validate the body of ``request`` as ``model`` (see :func:`validate_json`; a large
-    body is validated off the event loop).
-
-    Raises a 415 problem for a non-JSON content type and a
-    :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise).
-    """
-    if not _is_json(request.scope["headers"]):
-        raise ProblemError(415, _NOT_JSON)
-    raw = await request.body()
-    if len(raw) > THREAD_BODY:
-        return await to_thread.run_sync(validate_json, raw, model)
-    return validate_json(raw, model)

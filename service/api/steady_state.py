@@ -16,10 +16,10 @@ from service.model.errors import ModelInputError
 
 from .adapters import steady_state_params
 from .admission import ITEM_POINTS, admit
-from .body import JsonRoute, read_json
+from .body import JsonRoute
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
-from .openapi import json_body, operation_id, problems, returns
+from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
 from .results import output_columns, responses_json, steady_state_json
@@ -27,9 +27,8 @@ from .results import output_columns, responses_json, steady_state_json
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
-#: Models the raw-body routes refer to (see openapi.py).
-DOCUMENTED = (SteadyStateRequest, SteadyStateResponse, BatchRequest, BatchResponse, ColumnsRequest,
-              ColumnsResponse)
+#: Models the answers refer to (see openapi.py).
+DOCUMENTED = (SteadyStateResponse, BatchResponse, ColumnsResponse)
 
 _EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
 _ERRORS = problems(400, 413, 415, 422)
@@ -38,16 +37,11 @@ _ERRORS = problems(400, 413, 415, 422)
 @router.post(
     "/steady-state",
     summary="Steady-state bounce and pitch under a longitudinal force",
-    openapi_extra=json_body(SteadyStateRequest, _EXAMPLES),
+    openapi_extra=examples(_EXAMPLES),
     responses={**returns(SteadyStateResponse), **_ERRORS},
 )
-async def steady_state_single(request: Request) -> Response:
+async def steady_state_single(body: SteadyStateRequest) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results."""
-    # A fast path: the body is validated from bytes by model_validate_json. As a typed
-    # FastAPI body (decoded to Python objects, then validated, with FastAPI's dependency
-    # machinery around it) it cost about 90 us of the 350 us this route took in process
-    # (one request of the paper's car; bench/run.py's single-request floors).
-    body = await read_json(request, SteadyStateRequest)
     vehicle, load = steady_state_params(body.model_dump(exclude_none=True))
     return Response(steady_state_json(vehicle, load, steady_state(vehicle, load)),
                     media_type="application/json")
@@ -109,15 +103,10 @@ def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
 @router.post(
     "/steady-state/batch",
     summary="Many steady states in one call",
-    openapi_extra=json_body(BatchRequest),
     responses={**returns(BatchResponse), **_ERRORS},
 )
-async def steady_state_batch(request: Request) -> Response:
+async def steady_state_batch(body: BatchRequest, request: Request) -> Response:
     """The steady state of each item, in order. The item limit is a setting."""
-    # A fast path: the body is validated from bytes by model_validate_json, not as a
-    # typed FastAPI body (decoded to Python objects first, then validated), which the
-    # batch floors of `make bench` put at about 1.4x the time of this whole route.
-    body = await read_json(request, BatchRequest)
     limit = request.app.state.settings.batch_max_items
     if len(body.items) > limit:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
@@ -157,10 +146,10 @@ def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Re
 @router.post(
     "/steady-state/columns",
     summary="Many steady states in column form",
-    openapi_extra=json_body(ColumnsRequest),
     responses={**returns(ColumnsResponse, media_types=COLUMN_MEDIA), **_ERRORS},
 )
-async def steady_state_columns(request: Request) -> Response:
+async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
+                               request: Request) -> Response:
     """A steady-state request whose numbers may be arrays, one value per row.
 
     Scalars apply to every row. The answer holds one array per output, named by its
@@ -169,9 +158,6 @@ async def steady_state_columns(request: Request) -> Response:
     and write than a batch of objects; use a batch when rows differ in structure
     (suspension type, derivative or instant centre, distribution form).
     """
-    # A fast path, as for the batch: a typed body of a million numbers would be
-    # decoded to Python objects before validation.
-    body = await read_json(request, ColumnsRequest)
     limit = request.app.state.settings.sweep_max_points
     data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
     async with admit(request, size):
