@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
@@ -48,7 +48,6 @@ def _exactly_one(model: BaseModel, names: tuple[str, ...], what: str) -> None:
 class Vehicle(StrictModel):
     """The rigid body: weight or mass (not both), pitch inertia, c.g. position."""
 
-    model_config = ConfigDict(json_schema_extra={"not": {"required": ["weight", "mass"]}})
 
     weight: float | None = Field(
         None, gt=0, description="Vehicle weight W; or give mass instead, not both [N]")
@@ -147,9 +146,6 @@ class Axle(StrictModel):
     design, braking, time response) and not used by the modes and the ride, which
     take a spring curve's static rate and do not see the stops."""
 
-    model_config = ConfigDict(json_schema_extra={"oneOf": [
-        {"required": ["stiffness"]}, {"required": ["spring_curve"]}]})
-
     stiffness: float | None = Field(
         None, gt=0, description="Effective spring stiffness at the wheel, K1 or K2 (1K1 or "
                                 "2K2 when coupled); exactly one of stiffness and spring_curve "
@@ -215,20 +211,18 @@ class _Axles(StrictModel):
 
 
 class ConventionalSuspension(_Axles):
-    """Independent front and rear axles."""
+    """Independent front and rear axles (no coupling_stiffness; a null one, which v1.0
+    accepted, is taken as absent)."""
 
     type: Literal["conventional"] = Field(description=_TYPE)
-    coupling_stiffness: None = Field(
-        None, description="Not part of a conventional suspension: absent, or null (as "
-                          "v1.0 accepted)")
 
-    @field_validator("coupling_stiffness", mode="before")
+    @model_validator(mode="before")
     @classmethod
-    def _absent(cls, value):
-        if value is not None:
-            raise ValueError("coupling_stiffness is not permitted on a conventional "
-                             "suspension (null means absent); give type 'coupled'")
-        return value
+    def _null_coupling_is_absent(cls, data):
+        if isinstance(data, dict) and "coupling_stiffness" in data \
+                and data["coupling_stiffness"] is None:
+            return {key: value for key, value in data.items() if key != "coupling_stiffness"}
+        return data
 
 
 class CoupledSuspension(_Axles):

@@ -81,19 +81,26 @@ class _Found(Exception):
         self.errors, self.count, self.complete = errors, count, complete
 
 
-def _errors(exc: ValidationError, remap=None) -> list[dict]:
-    """The first MAX_ERRORS errors of ``exc``, located from "body"; an input kept only
-    where the problem names it (a short string not among a choice's values)."""
-    errors = exc.errors(include_url=False)
+def _errors(exc: ValidationError, remap=None, keep=None) -> tuple[list[dict], int]:
+    """The first MAX_ERRORS errors of ``exc`` (those whose location ``keep`` accepts,
+    if given), located from "body", and how many there are; an input kept only where
+    the problem names it (a short string not among a choice's values)."""
     out: list[dict] = []
-    for error in errors[:MAX_ERRORS]:
+    count = 0
+    for error in exc.errors(include_url=False):
         loc = [p for p in error["loc"] if p not in UNION_TAGS]   # as the handler does
-        error["loc"] = ("body", *(remap(loc) if remap else loc))
-        given = error.pop("input", None)
-        if error["type"] == "literal_error" and isinstance(given, str) and len(given) <= 64:
-            error["input"] = given
-        out.append(dict(error))
-    return out
+        loc = remap(loc) if remap else loc
+        if keep is not None and not keep(loc):
+            continue
+        count += 1
+        if len(out) == MAX_ERRORS:
+            continue
+        item: dict = {**error, "loc": ("body", *loc)}
+        given = item.pop("input", None)
+        if item["type"] == "literal_error" and isinstance(given, str) and len(given) <= 64:
+            item["input"] = given
+        out.append(item)
+    return out, count
 
 
 def _prune(node, path: tuple, cut: list):
@@ -123,29 +130,62 @@ def _replace(tree, path: tuple, value):
     return copy
 
 
-def _check(model: type[M], doc, dumps, remap=None) -> M:
+def _check(model: type[M], doc, dumps) -> M:
+    """``doc`` validated as ``model``; raises :class:`_Found` with its errors."""
     try:
         return model.model_validate_json(dumps(doc))
     except ValidationError as exc:
-        raise _Found(_errors(exc, remap), exc.error_count(), True) from None
+        errors, count = _errors(exc)
+        raise _Found(errors, count, True) from None
+
+
+def _look(model: type[M], doc, dumps, remap, keep) -> M | None:
+    """``doc`` validated as ``model``; raises :class:`_Found` with the errors whose
+    location ``keep`` accepts; None if it accepts none of them."""
+    try:
+        return model.model_validate_json(dumps(doc))
+    except ValidationError as exc:
+        errors, count = _errors(exc, remap, keep)
+        if errors:
+            raise _Found(errors, count, True) from None
+        return None
+
+
+def _not_above(cut: list):
+    """Whether an error's location is off every cut array and its containers: the
+    errors of a pruned body that the cut cannot have caused (a rule between paired
+    arrays, a curve's point (0, 0), sees only what was kept)."""
+    paths = [path for path, _ in cut]
+
+    def keep(loc) -> bool:
+        here = tuple(loc)
+        return not any(path[:len(here)] == here for path in paths)
+
+    return keep
 
 
 def _windows(model: type[M], pruned, path: tuple, array: list, dumps) -> None:
     """Validate ``array[KEEP:]`` in the frame of ``pruned``, window by window; raise
-    :class:`_Found` at the first window with errors (a lower bound on the count if
-    elements remain after it)."""
+    :class:`_Found` at the first window with errors of its own elements (a lower bound
+    on the count if elements remain after it). Errors elsewhere (a rule pairing the
+    window with a sibling array's first elements) are not the window's: the whole body
+    is validated once every element is known to be valid."""
     start, width, depth = KEEP, KEEP, len(path)
     while start < len(array):
         window = array[start:start + width]
         offset = start
 
+        def inside(loc) -> bool:
+            return (tuple(loc[:depth]) == path and len(loc) > depth
+                    and isinstance(loc[depth], int))
+
         def remap(loc, offset=offset):
-            if tuple(loc[:depth]) == path and len(loc) > depth and isinstance(loc[depth], int):
+            if inside(loc):
                 return [*loc[:depth], loc[depth] + offset, *loc[depth + 1:]]
             return loc
 
         try:
-            _check(model, _replace(pruned, path, window), dumps, remap)
+            _look(model, _replace(pruned, path, window), dumps, remap, inside)
         except _Found as found:
             found.complete = start + width >= len(array)
             raise
@@ -196,13 +236,13 @@ def validate_json(raw: bytes, model: type[M]) -> M:
             pruned = _prune(doc, (), cut)
         except RecursionError:     # nesting past Python's limit: no model goes so deep
             return _check(model, raw, lambda doc: doc)
-        try:
-            result = _check(model, pruned, dumps)
-        except _Found as found:
-            found.complete = not cut
-            raise
         if not cut:
-            return result
+            return _check(model, pruned, dumps)
+        try:
+            _look(model, pruned, dumps, None, _not_above(cut))
+        except _Found as found:
+            found.complete = False
+            raise
         if sum(len(array) - KEEP for _, array in cut) <= DIRECT_ELEMENTS:
             # few elements were cut: their errors, if any, are few; one pass, not two
             return _check(model, raw, lambda doc: doc)
