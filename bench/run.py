@@ -561,6 +561,72 @@ def bench_stops(report: Report, args) -> None:
                  higher=False)
 
 
+def _raw_body_route(app, path: str, model, answer) -> None:
+    """Add to ``app`` at ``path`` a route that reads its body itself: the bytes
+    validated by ``model.model_validate_json`` (no bounded validation, no FastAPI body
+    parameter), then ``answer(body)``: the least a typed route could do."""
+    from fastapi.routing import APIRoute
+    from starlette.requests import Request
+    from starlette.responses import Response
+
+    async def endpoint(request):
+        body = model.model_validate_json(await request.body())
+        return Response(answer(body), media_type="application/json")
+
+    endpoint.__annotations__ = {"request": Request, "return": Response}
+
+    app.router.routes.insert(0, APIRoute(path, endpoint, methods=["POST"]))
+
+
+def in_process_pair_ratios(app, paths: list[str], body: bytes, count: int,
+                           runs: int) -> list:
+    """Per run, the in-process CPU time (of this thread: other load on the machine
+    does not blur it) of ``count`` posts of ``body`` to ``paths[1]`` over that of
+    ``paths[0]``, the two alternating within one event loop."""
+    async def timed(path: str) -> float:
+        start = time.thread_time()
+        for _ in range(count):
+            await asgi_post(app, path, body)
+        return time.thread_time() - start
+
+    async def run() -> list:
+        ratios = []
+        for _ in range(runs):
+            base = await timed(paths[0])
+            ratios.append(await timed(paths[1]) / base)
+        return ratios
+
+    return asyncio.run(run())
+
+
+def bench_body(report: Report, args) -> None:
+    """The single request with its typed body, read and validated once by JsonRoute
+    (the model instance handed to FastAPI as it is), against a route that validates
+    the raw bytes itself and computes the same, in process, alternating: the time
+    ratio. (The single request once kept a raw-body path of its own for this reason: a
+    body validated by FastAPI from decoded Python objects cost about 90 us more.) That
+    a large body is validated once is counted by tests/api/test_body_bounds.py."""
+    from schemas import SteadyStateRequest
+    from service.api.adapters import steady_state_params
+    from service.api.results import steady_state_json
+    from service.main import create_app
+    from service.settings import Settings
+
+    app = create_app(Settings())
+
+    def single(body) -> bytes:
+        vehicle, load = steady_state_params(body.model_dump(exclude_none=True))
+        return steady_state_json(vehicle, load, steady_state(vehicle, load))
+
+    _raw_body_route(app, "/bench/raw/steady-state", SteadyStateRequest, single)
+    count = 200 if args.tiny else 2_000
+    body = orjson.dumps(preset_request("paper-conventional"))
+    ratios = in_process_pair_ratios(app, ["/bench/raw/steady-state", "/v1/steady-state"],
+                                    body, count, args.runs)
+    report.ratio("single request, typed body / raw-body route time", ratios, 1.1,
+                 higher=False)
+
+
 def import_time(code: str) -> float:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True)
@@ -580,11 +646,11 @@ def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tiny", action="store_true", help="a few seconds; check nothing")
     parser.add_argument("--only", choices=["requests", "batch", "design", "nonlinear", "startup",
-                                           "sweep", "ride", "stops"],
+                                           "sweep", "ride", "stops", "body"],
                         action="append", help="run only these parts (repeatable)")
     args = parser.parse_args(argv)
     parts = set(args.only or ["requests", "batch", "design", "nonlinear", "startup", "sweep",
-                              "ride", "stops"])
+                              "ride", "stops", "body"])
     args.runs, args.seconds = (1, 1) if args.tiny else (5, 3)
     args.batch, args.sweep = (100, 10_000) if args.tiny else (10_000, 1_000_000)
     report = Report(check=not args.tiny)
@@ -636,6 +702,8 @@ def main(argv: list[str]) -> int:
         bench_ride(report, args)
     if "stops" in parts:
         bench_stops(report, args)
+    if "body" in parts:
+        bench_body(report, args)
     if report.missed:
         print("missed: " + ", ".join(report.missed))
         return 1

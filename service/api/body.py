@@ -30,7 +30,9 @@ model, and :mod:`service.api.problems` caps the errors it renders.
 
 from __future__ import annotations
 
+import inspect
 import json
+import typing
 import warnings
 from collections.abc import Callable, Coroutine
 from typing import Any, TypeVar
@@ -290,6 +292,7 @@ class JsonRoute(APIRoute):
         model = self.body_field.field_info.annotation
         if not (isinstance(model, type) and issubclass(model, BaseModel)):
             raise TypeError(f"{self.path}: a JsonRoute's body is a pydantic model")
+        direct = self._direct_call()
 
         async def route_handler(request: Request) -> Response:
             if not _is_json(request.scope["headers"]):
@@ -302,6 +305,35 @@ class JsonRoute(APIRoute):
                 request.validated = await to_thread.run_sync(validate_json, raw, model)
             else:
                 request.validated = validate_json(raw, model)
+            if direct is not None:
+                return await direct(request)
             return await handler(request)
 
         return route_handler
+
+    def _direct_call(self):
+        """For an async endpoint that takes only its body (and perhaps the request) and
+        returns a Response: a call of it with the validated body, without FastAPI's
+        request handler around it (which would read the content type again and pass
+        the model through its own validation). None for any other endpoint."""
+        dependant = self.dependant
+        if (dependant.path_params or dependant.query_params or dependant.header_params
+                or dependant.cookie_params or dependant.dependencies
+                or len(dependant.body_params) != 1 or dependant.websocket_param_name
+                or dependant.http_connection_param_name or dependant.response_param_name
+                or dependant.background_tasks_param_name
+                or dependant.security_scopes_param_name
+                or not inspect.iscoroutinefunction(self.endpoint)):
+            return None
+        returns = typing.get_type_hints(self.endpoint).get("return")
+        if not (isinstance(returns, type) and issubclass(returns, Response)):
+            return None
+        endpoint, name = self.endpoint, dependant.body_params[0].name
+        request_name = dependant.request_param_name
+
+        async def call(request: _ValidatedRequest) -> Response:
+            if request_name is None:
+                return await endpoint(**{name: request.validated})
+            return await endpoint(**{name: request.validated, request_name: request})
+
+        return call

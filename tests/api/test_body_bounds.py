@@ -136,3 +136,43 @@ def test_a_flat_object_of_a_million_keys_is_refused_before_parsing():
     assert info.value.errors == [{"loc": ["body"], "type": "too_many_keys", "msg": (
         f"the body holds 1000000 keys in 1 objects; no object of this API has more "
         f"than {MAX_KEYS}")}]
+
+
+def _curve_body(points: int) -> dict:
+    body = preset_request("paper-conventional")
+    front = body["suspension"]["front"]
+    deflection = [(i - points // 2) * 1e-4 for i in range(points)]
+    stiffness = front.pop("stiffness")
+    front["spring_curve"] = {"deflection": deflection,
+                             "force": [stiffness * x for x in deflection]}
+    return body
+
+
+@pytest.mark.parametrize("path", ["/v1/steady-state", "/v1/modes", "/v1/sweeps"])
+async def test_a_large_body_is_validated_whole_once(client, monkeypatch, path):
+    # Counted by the curve's rule, which reads each of its two arrays once per
+    # validation of the curve: a validation of the whole body reads them at full length
+    # (the bounded validation's pruned copy reads them cut to KEEP).
+    import schemas.requests
+
+    points, seen = 1_000, []
+    rule = schemas.requests._strictly_increasing
+
+    def counted(values):
+        seen.append(len(values))
+        return rule(values)
+
+    monkeypatch.setattr(schemas.requests, "_strictly_increasing", counted)
+    body = _curve_body(points)
+    if path == "/v1/modes":
+        body = {"vehicle": {**body["vehicle"], "pitch_inertia": 2000.0},
+                "suspension": body["suspension"]}
+    elif path == "/v1/sweeps":
+        body = {"base": body, "axes": [{"parameter": "vehicle.a", "values": [1.2]}],
+                "outputs": ["pitch"]}
+    raw = orjson.dumps(body)
+    assert len(raw) > SMALL_BODY
+    response = await client.post(path, content=raw,
+                                 headers={"content-type": "application/json"})
+    assert response.status_code == 200, response.text
+    assert seen.count(points) == 2      # deflection and force, in one whole validation
