@@ -6,11 +6,12 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from .requests import StrictModel, Suspension, Vehicle, _exactly_one
+from .requests import Grade, StrictModel, Suspension, Vehicle, _exactly_one
 
 __all__ = ["Distribution", "Decelerations", "BrakingRequest", "AxlePair",
            "MaxDeceleration", "RegulationFailure", "Regulation", "BrakingAttitude",
-           "BrakingResponse"]
+           "BrakingResponse", "LoadState", "StateFailure", "StatesRegulation", "StateResult",
+           "StatesBrakingResponse"]
 
 #: The adhesion coefficients reported when the request names none [-].
 DEFAULT_ADHESION = (0.3, 0.5, 0.8, 1.0)
@@ -47,12 +48,28 @@ class Decelerations(StrictModel):
         return self
 
 
-class BrakingRequest(StrictModel):
-    """A vehicle, its fixed brake balance, and what to evaluate it on."""
+class LoadState(StrictModel):
+    """One load state of the vehicle (laden, unladen, ...)."""
 
-    vehicle: Vehicle = Field(
-        description="The vehicle (one load state); weight or mass gives the axle loads "
-                    "and is needed with a suspension")
+    name: str = Field(min_length=1, max_length=40, pattern=r"^[A-Za-z0-9_. -]+$",
+                      description="The state's name, e.g. 'laden' or 'unladen'")
+    vehicle: Vehicle = Field(description="The vehicle in that state")
+
+
+class BrakingRequest(StrictModel):
+    """A vehicle (or 2 to 4 load states of it), its fixed brake balance, and what to
+    evaluate it on."""
+
+    vehicle: Vehicle | None = Field(
+        None, description="The vehicle (one load state); weight or mass gives the axle "
+                          "loads and is needed with a suspension; or give states")
+    states: list[LoadState] | None = Field(
+        None, min_length=2, max_length=4,
+        description="2 to 4 named load states (UN ECE R13 asks for laden and unladen), "
+                    "instead of vehicle; each answered as one vehicle")
+    road: Grade | None = Field(
+        None, description="The road's grade; absent: level. The regulation is checked on "
+                          "level ground, where R13 defines it")
     distribution: Distribution = Field(description="The installed brake balance")
     decelerations: Decelerations = Field(
         default_factory=Decelerations,
@@ -67,6 +84,17 @@ class BrakingRequest(StrictModel):
                           "(light goods vehicles)")
     suspension: Suspension | None = Field(
         None, description="With a suspension, the steady-state attitude at each rate")
+
+    @model_validator(mode="after")
+    def _vehicle_or_states(self):
+        _exactly_one(self, ("vehicle", "states"), "the vehicle")
+        if self.states is not None:
+            names = [state.name for state in self.states]
+            repeated = sorted({n for n in names if names.count(n) > 1})
+            if repeated:
+                raise ValueError(f"each state needs its own name; repeated: "
+                                 f"{', '.join(repeated)}")
+        return self
 
 
 
@@ -143,3 +171,30 @@ class BrakingResponse(ResultModel):
     regulation: Regulation
     attitude: BrakingAttitude | None = Field(
         description="With a suspension in the request; else null")
+
+
+class StateFailure(RegulationFailure):
+    """A failing range of one load state."""
+
+    state: str = Field(description="The load state's name")
+
+
+class StatesRegulation(ResultModel):
+    """The regulation over every load state: it passes only when each state passes."""
+
+    category: Literal["M1", "N1"] = Field(description="The category checked")
+    passes: bool = Field(description="True when every state passes")
+    failures: list[StateFailure] = Field(description="Each state's failing ranges, by state")
+
+
+class StateResult(BrakingResponse):
+    """One load state's answer: every field of the one-vehicle answer, and its name."""
+
+    name: str = Field(description="The load state's name")
+
+
+class StatesBrakingResponse(ResultModel):
+    """The brake balance of each load state and the regulation over all of them."""
+
+    states: list[StateResult] = Field(description="Each state's answer, in request order")
+    regulation: StatesRegulation

@@ -8,7 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from .requests import SteadyStateRequest, StrictModel
 from .results import SteadyStateResponse
-from .sweeps import Output
+from .sweeps import Output, check_traction_outputs
 
 __all__ = ["FreeField", "DesignTarget", "DesignObjective", "DesignRequest",
            "TargetResult", "DesignResponse", "MAX_FREE"]
@@ -99,6 +99,14 @@ class DesignRequest(StrictModel):
         if repeated:
             raise ValueError(f"each field may be free once; repeated: {', '.join(repeated)}")
         return free
+
+    @model_validator(mode="after")
+    def _traction_outputs(self):
+        names = [target.output for target in self.targets]
+        if self.objective is not None:
+            names.append(self.objective.output)
+        check_traction_outputs(self.base, names)
+        return self
 
 
 class _Result(BaseModel):

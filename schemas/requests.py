@@ -12,13 +12,14 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
     "ModalAxle", "Suspension", "ModalSuspension", "ConventionalSuspension", "CoupledSuspension",
     "ConventionalModalSuspension", "CoupledModalSuspension", "Longitudinal", "SteadyStateRequest",
-    "BatchRequest", "ModesRequest",
+    "BatchRequest", "ModesRequest", "Grade", "LiftArea", "Aero", "Traction",
+    "SteadyLongitudinal",
 ]
 
 
@@ -289,18 +290,119 @@ class Longitudinal(StrictModel):
         return self
 
 
+class Grade(StrictModel):
+    """The road under a steady state: its grade (level when absent)."""
+
+    grade_percent: float = Field(
+        ge=-100, le=100, description="Road grade 100 tan(alpha), uphill positive, downhill "
+                                     "negative, within +-100 (45 deg) [%]")
+
+
+class LiftArea(StrictModel):
+    """Aerodynamic lift areas ClA at each axle, up positive (negative: downforce)."""
+
+    front: float = Field(0.0, description="Lift area ClA_1 at the front axle; absent: 0 [m^2]")
+    rear: float = Field(0.0, description="Lift area ClA_2 at the rear axle; absent: 0 [m^2]")
+
+
+class Aero(StrictModel):
+    """Aerodynamic drag and lift at a speed in still air."""
+
+    speed: float = Field(ge=0, description="Air speed v, the car's speed in still air [m/s]")
+    air_density: float = Field(
+        1.204, gt=0, description="Air density rho; absent: 1.204, dry air at 20 degC and "
+                                 "101.325 kPa [kg/m^3]")
+    drag_area: float = Field(ge=0, description="Drag area CdA; the drag D = rho CdA v^2/2 "
+                                               "acts rearward [m^2]")
+    drag_height: float = Field(
+        ge=0, description="Height hd of the drag's line of action above the ground [m]")
+    lift_area: LiftArea | None = Field(
+        None, description="Lift areas per axle, L_i = rho ClA_i v^2/2 on the body at that "
+                          "axle; absent: no lift")
+
+
+class Traction(StrictModel):
+    """The driven axles and the road's adhesion: the answer adds the traction limit."""
+
+    drive: Literal["front", "rear", "all"] = Field(
+        description="'front' or 'rear' drive puts the whole force on that axle (then "
+                    "longitudinal gives no distribution); 'all' takes longitudinal's own")
+    adhesion: float = Field(gt=0, le=2, description="Tyre-road adhesion coefficient mu, > 0 "
+                                                    "and at most 2 [-]")
+
+
+class SteadyLongitudinal(Longitudinal):
+    """The longitudinal ground force and its front-rear distribution; with a front- or
+    rear-drive ``traction`` the distribution is the drive's, and none is given."""
+
+    @model_validator(mode="after")
+    def _one_form(self):        # Longitudinal's rule, the distribution optional here
+        axle_forces = _given(self, "front_force", "rear_force")
+        if axle_forces:
+            if len(axle_forces) == 1:
+                raise ValueError("give front_force and rear_force together")
+            extra = _given(self, "force", "acceleration_g", "force_ratio", "front_fraction")
+            if extra:
+                raise ValueError(
+                    f"front_force and rear_force replace {', '.join(extra)}: give one form")
+            return self
+        _exactly_one(self, ("force", "acceleration_g"), "the longitudinal force")
+        if self.force_ratio is not None or self.front_fraction is not None:
+            _exactly_one(self, ("force_ratio", "front_fraction"), "the force distribution "
+                         "(or give front_force and rear_force)")
+        return self
+
+
+def _distribution(longitudinal: Longitudinal) -> list[str]:
+    return _given(longitudinal, "force_ratio", "front_fraction", "front_force")
+
+
 class SteadyStateRequest(StrictModel):
-    """A vehicle, its suspension and a constant longitudinal force."""
+    """A vehicle, its suspension and a constant longitudinal force; optionally on a
+    grade, with aerodynamic drag and lift, and a traction question."""
 
     vehicle: Vehicle
     suspension: Suspension
-    longitudinal: Longitudinal
+    road: Grade | None = Field(None, description="The road's grade; absent: level")
+    aero: Aero | None = Field(None, description="Aerodynamic drag and lift; absent: still "
+                                                "air, no aerodynamic load")
+    traction: Traction | None = Field(
+        None, description="Driven axles and adhesion: the answer adds the traction limit "
+                          "(driving only; braking: /v1/braking)")
+    longitudinal: SteadyLongitudinal
+
+    @field_validator("longitudinal")
+    @classmethod
+    def _distribution_of_the_drive(cls, value: Longitudinal, info: ValidationInfo):
+        if "traction" not in info.data:        # traction itself invalid: reported there
+            return value
+        traction = info.data["traction"]
+        given = _distribution(value)
+        if traction is not None and traction.drive != "all":
+            if given:
+                raise ValueError(
+                    f"a {traction.drive}-drive traction puts the whole force on the "
+                    f"{traction.drive} axle: give no distribution ({', '.join(given)}), "
+                    "or use drive 'all'")
+        elif not given:
+            raise ValueError("give exactly one of 'force_ratio', 'front_fraction' for the "
+                             "force distribution (or give front_force and rear_force)")
+        if traction is not None and any(
+                isinstance(number, float | int) and number < 0 for number in (
+                    value.force, value.acceleration_g, value.front_force, value.rear_force)):
+            raise ValueError("traction is for driving (a force or acceleration >= 0); for "
+                             "braking ask /v1/braking")
+        return value
 
     @model_validator(mode="after")
     def _acceleration_needs_weight(self):
         if (self.longitudinal.acceleration_g is not None
                 and self.vehicle.weight is None and self.vehicle.mass is None):
             raise ValueError("longitudinal.acceleration_g needs vehicle.weight or vehicle.mass")
+        for name in ("road", "traction"):
+            if (getattr(self, name) is not None and self.vehicle.weight is None
+                    and self.vehicle.mass is None):
+                raise ValueError(f"{name} needs vehicle.weight or vehicle.mass")
         return self
 
 

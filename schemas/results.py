@@ -16,7 +16,8 @@ from service.model import quantities
 from .requests import SteadyStateRequest
 
 __all__ = [
-    "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse",
+    "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse", "TractionResult",
+    "Utilisation",
     "BatchResponse", "Preset", "ModeShape", "ModeName", "ModeResult", "Ride", "ModesResponse",
     "DynamicsModel",
     "AttitudePair", "OptionalAttitudePair", "AxleSeries", "TimeResponse", "StudyCase", "Study",
@@ -47,13 +48,41 @@ def _registry_models() -> dict[str, type[ResultModel]]:
             models[info.model] = create_model(info.model, __base__=ResultModel,
                                               __doc__=info.description, **fields)
         top[group] = (models[info.model], Field(description=info.description.rstrip(".")))
+    top["traction"] = (TractionResult | None, Field(
+        None, description="With traction in the request only: the traction limit and the "
+                          "tyres' adhesion utilisation"))
     models["SteadyStateResponse"] = create_model(
         "SteadyStateResponse", __base__=ResultModel,
         __doc__="Steady-state attitude and its breakdown.", **top)
     return models
 
 
+class Utilisation(ResultModel):
+    """Adhesion utilisation of each axle, its tyre force over its normal load."""
+
+    front: float | None = Field(description="Fx1/N1; null where N1 = 0 [-]")
+    rear: float | None = Field(description="Fx2/N2; null where N2 = 0 [-]")
+
+
+class TractionResult(ResultModel):
+    """The traction limit on the request's adhesion (docs/PITCH_PLANE.md)."""
+
+    max_acceleration_g: float = Field(
+        description="Largest acceleration along the road the tyres can transmit, "
+                    "(X_max - W sin(alpha))/W [g]")
+    limited_by: Literal["front", "rear", "both"] = Field(
+        description="The axle whose adhesion (or, for rear drive, whose lift-off) limits "
+                    "it; 'both' when the two limits are equal")
+    utilisation: Utilisation = Field(description="Each axle's Fx_i/N_i at the requested "
+                                                 "force")
+    wheelspin: bool = Field(description="True when a driven axle needs more than the "
+                                        "adhesion: the requested acceleration is past the "
+                                        "limit")
+
+
 _MODELS = _registry_models()
+
+
 PitchComponents = _MODELS["PitchComponents"]
 Effectiveness = _MODELS["Effectiveness"]
 AxleResult = _MODELS["AxleResult"]

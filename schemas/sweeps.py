@@ -6,14 +6,22 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from service.model.quantities import OUTPUTS
+from service.model.quantities import OUTPUTS, TRACTION_OUTPUTS
 
 from .requests import SteadyStateRequest, StrictModel
 
 #: An output column, by its dotted response path (the quantity registry's).
-Output = Literal[OUTPUTS]  # type: ignore[valid-type]  # built from the registry
+Output = Literal[OUTPUTS + TRACTION_OUTPUTS]  # type: ignore[valid-type]  # built from the registry
 
-__all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse"]
+__all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse",
+           "check_traction_outputs"]
+
+
+def check_traction_outputs(base: SteadyStateRequest, names) -> None:
+    """Raise ValueError where a traction output is asked of a base without traction."""
+    asked = [name for name in names if name in TRACTION_OUTPUTS]
+    if asked and base.traction is None:
+        raise ValueError(f"{', '.join(asked)} need base.traction (drive and adhesion)")
 
 
 class Axis(StrictModel):
@@ -55,6 +63,7 @@ class SweepRequest(StrictModel):
         repeated = sorted({n for n in names if names.count(n) > 1})
         if repeated:
             raise ValueError(f"each parameter may be swept once; repeated: {', '.join(repeated)}")
+        check_traction_outputs(self.base, [*(self.outputs or ()), getattr(self, "y", None)])
         return self
 
 

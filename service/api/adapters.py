@@ -11,14 +11,16 @@ that a problem's ``loc`` names.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
-from service.model.errors import ModelInputError
+from service.model.errors import ModelInputError, first_true_index
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
 from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from service.model.pitchplane import AIR_DENSITY, DRIVES, RoadLoad, aero_forces, grade_angle, load_changes
 from service.model.road import (
     DEFAULT_WAVINESS,
     check_table,
@@ -54,6 +56,7 @@ _LOCS = {
     **{f"{axle}.{name}": ("suspension", axle, name) for axle in ("front", "rear")
        for name in ("damping", "tyre_damping", "unsprung_mass")},
     "road": ("road",),
+    "traction": ("traction",),
     "road.speed": ("road", "speed"),
     "road.class": ("road", "class"),
     "road.roughness": ("road", "roughness"),
@@ -164,7 +167,11 @@ def vehicle_params(data: dict) -> Vehicle:
 
 
 def load_params(data: dict) -> Load:
-    """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``)."""
+    """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``); on a
+    grade, with aero or with traction the :class:`RoadLoad` of :func:`road_load_params`."""
+    if (data.get("road") is not None or data.get("aero") is not None
+            or data.get("traction") is not None):
+        return road_load_params(data)
     longitudinal, vehicle = data["longitudinal"], data["vehicle"]
     if longitudinal.get("front_force") is not None:
         return Load(longitudinal["front_force"], longitudinal["rear_force"])
@@ -174,6 +181,74 @@ def load_params(data: dict) -> Load:
                                    mass=vehicle.get("mass"))
     return Load.split(force, force_ratio=longitudinal.get("force_ratio"),
                       front_fraction=longitudinal.get("front_fraction"))
+
+
+def road_load_params(data: dict) -> RoadLoad:
+    """The :class:`RoadLoad` of a request with ``road``, ``aero`` or ``traction``.
+
+    ``longitudinal.acceleration_g`` is the acceleration along the road:
+    ``X = W (acceleration_g + sin(alpha))`` and the tyre force ``Fx = X + D``;
+    ``force`` or ``front_force``/``rear_force`` are the tyre forces (``X = Fx - D``).
+    Front or rear drive put the whole tyre force on that axle; otherwise the
+    distribution splits it.
+    """
+    longitudinal, vehicle = data["longitudinal"], data["vehicle"]
+    body = Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle))
+    weight = _given(vehicle.get("weight"), body.weight)     # as given, not via the mass
+    road, aero, traction = data.get("road"), data.get("aero"), data.get("traction")
+    grade = 0.0 if road is None else grade_angle(road["grade_percent"])
+    drag = front_lift = rear_lift = drag_height = 0.0
+    if aero is not None:
+        lift = _given(aero.get("lift_area"), {})
+        drag, front_lift, rear_lift = aero_forces(
+            aero["speed"], _given(aero.get("air_density"), AIR_DENSITY), aero["drag_area"],
+            _given(lift.get("front"), 0.0), _given(lift.get("rear"), 0.0))
+        drag_height = aero["drag_height"]
+    sine = np.sin(grade) if isinstance(grade, np.ndarray) else math.sin(grade)
+    if longitudinal.get("front_force") is not None:
+        front, rear = longitudinal["front_force"], longitudinal["rear_force"]
+        force = front + rear
+    else:
+        force = longitudinal.get("force")
+        if force is None:
+            force = weight * (longitudinal["acceleration_g"] + sine) + drag
+        share = None if traction is None else DRIVES[traction["drive"]]
+        if share is None:
+            if (longitudinal.get("force_ratio") is None
+                    and longitudinal.get("front_fraction") is None):
+                raise ModelInputError("give exactly one of 'force_ratio', 'front_fraction' "
+                                      "for the force distribution (or give front_force and "
+                                      "rear_force)", parameter="load")
+            split = Load.split(force, force_ratio=longitudinal.get("force_ratio"),
+                               front_fraction=longitudinal.get("front_fraction"))
+            front, rear = split.front_force, split.rear_force
+        else:
+            front, rear = force * share, force * (1.0 - share)
+    along = force - drag
+    changes = load_changes(a=body.a, b=body.b, cg_height=body.cg_height, along_force=along,
+                           weight=0.0 if weight is None else weight, grade=grade,
+                           drag_force=drag, drag_height=drag_height, front_lift=front_lift,
+                           rear_lift=rear_lift)
+    adhesion = drive_share = None
+    if traction is not None:
+        adhesion = traction["adhesion"]
+        drive_share = DRIVES[traction["drive"]]
+        if drive_share is None:
+            drive_share = _drive_share(front, force)
+    return RoadLoad(front, rear, front_load_change=changes[0], rear_load_change=changes[1],
+                    grade=grade, along_force=along, drag_force=drag, drag_height=drag_height,
+                    front_aero_load=front_lift, rear_aero_load=rear_lift, adhesion=adhesion,
+                    drive_share=drive_share)
+
+
+def _drive_share(front, force):
+    """phi = Fx1/Fx of an all-wheel drive; ModelInputError where Fx = 0."""
+    index = first_true_index(np.asarray(force) == 0)
+    if index is not None:
+        raise ModelInputError("an all-wheel drive's front share Fx1/Fx is undefined with no "
+                              "force: give a force, or a front_fraction", parameter="load",
+                              index=index)
+    return front / force
 
 
 def steady_state_params(data: dict) -> tuple[Vehicle, Load]:

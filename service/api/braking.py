@@ -8,9 +8,11 @@ from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
-from schemas.braking import BrakingRequest, BrakingResponse
+from schemas.braking import BrakingRequest, BrakingResponse, StatesBrakingResponse
 from service.model.braking import brake_balance
+from service.model.errors import ModelInputError
 from service.model.params import Load
+from service.model.pitchplane import grade_angle
 from service.model.sweep import axis_values
 
 from .adapters import body_params
@@ -19,7 +21,7 @@ from .columns import evaluate_located
 from .media import PNG, SVG, accepts
 from .openapi import IMAGES, described_examples, operation_id, problems, returns
 from .presets import PRESETS
-from .problems import invalid
+from .problems import ProblemError, invalid, model_error
 
 router = APIRouter(prefix="/v1", tags=["braking"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -35,6 +37,13 @@ _EXAMPLES = {
         "summary": "The same, with the paper's conventional suspension: attitude too",
         "value": {"vehicle": _VEHICLE, "distribution": {"force_ratio": 2.33},
                   "suspension": PRESETS["paper-conventional"]["request"]["suspension"]}},
+    "laden-unladen-downhill": {
+        "summary": "Laden and unladen states of a car, braking down an 8 % grade",
+        "value": {"states": [{"name": "laden", "vehicle": _VEHICLE},
+                             {"name": "unladen", "vehicle": {"weight": 11000.0, "a": 1.0,
+                                                             "b": 1.6, "cg_height": 0.55}}],
+                  "road": {"grade_percent": -8.0}, "distribution": {"front_fraction": 0.7},
+                  "category": "M1"}},
 }
 
 
@@ -50,24 +59,57 @@ def attitude(request: dict, front_fraction: float, z) -> dict:
                                     "or vehicle.mass")
     steady = {"vehicle": request["vehicle"], "suspension": request["suspension"],
               "longitudinal": {"acceleration_g": 0.0, "front_fraction": front_fraction}}
+    if request.get("road") is not None:
+        steady["road"] = request["road"]
     _, _, result = evaluate_located(steady, {"longitudinal.acceleration_g": -z}, (),
                                  "deceleration")
     return {"bounce": result["bounce"].tolist(), "pitch_deg": (result["pitch"] * _DEG).tolist()}
 
 
 def _braking(request: dict) -> dict:
-    """The brake balance of a validated request (plain data), as the model returns it."""
+    """The brake balance of a validated request (plain data), as the model returns it;
+    with ``states``, each state's and the regulation over all."""
+    if request.get("states") is not None:
+        return _states(request)
     body = body_params(request["vehicle"])
     front_fraction = Load.split(1.0, **request["distribution"]).front_force
     rates = request["decelerations"]
     z = axis_values(start=rates["start"], stop=rates["stop"], num=rates["num"])
+    road = request.get("road")
     result = brake_balance(a=body.a, b=body.b, cg_height=body.cg_height,
                            front_fraction=front_fraction, decelerations=z,
                            adhesion=request["adhesion"], category=request["category"],
-                           weight=body.weight)
+                           weight=body.weight,
+                           grade=0.0 if road is None else grade_angle(road["grade_percent"]))
     result["attitude"] = (attitude(request, front_fraction, z)
                           if request.get("suspension") is not None else None)
     return result
+
+
+def _states(request: dict) -> dict:
+    """Each load state answered as the one-vehicle request of its vehicle, and the
+    regulation over all: it passes only when every state passes."""
+    states, failures = [], []
+    for index, state in enumerate(request["states"]):
+        one = {key: value for key, value in request.items() if key != "states"}
+        try:
+            try:
+                result = _braking({**one, "vehicle": state["vehicle"]})
+            except ModelInputError as exc:
+                raise model_error(exc) from None
+        except ProblemError as problem:           # located in the state
+            for error in problem.errors or ():
+                loc = list(error["loc"])
+                if loc[1:2] == ["vehicle"]:
+                    error["loc"] = [loc[0], "states", index, *loc[1:]]
+            problem.detail = f"state '{state['name']}': {problem.detail}"
+            raise
+        states.append({"name": state["name"], **result})
+        failures += [{"state": state["name"], **failure}
+                     for failure in result["regulation"]["failures"]]
+    return {"states": states,
+            "regulation": {"category": request["category"], "passes": not failures,
+                           "failures": failures}}
 
 
 def _lists(tree):
@@ -80,7 +122,7 @@ def _lists(tree):
 @router.post(
     "/braking",
     summary="Brake balance: adhesion utilisation, locking, efficiency and UN ECE R13",
-    response_model=BrakingResponse,
+    response_model=BrakingResponse | StatesBrakingResponse,
     responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
     openapi_extra=described_examples(_EXAMPLES),
 )
@@ -93,6 +135,8 @@ async def braking(body: BrakingRequest,
     utilisation curves against the regulation's bounds."""
     result = _braking(body.model_dump(exclude_none=True))
     image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    if image is not None and body.states is not None:
+        raise invalid(("states",), "a plot draws one vehicle: give vehicle, not states")
     if image is not None:
         from service.plots.braking import plot_braking
 

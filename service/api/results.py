@@ -13,10 +13,11 @@ import orjson
 
 from service.lazy import numpy as np
 from service.model.params import Load, Vehicle
-from service.model.quantities import OUTPUTS, STEADY_STATE, by_path
+from service.model.pitchplane import LIMITED_BY
+from service.model.quantities import OUTPUTS, STEADY_STATE, TRACTION, TRACTION_OUTPUTS, by_path
 
 __all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
-           "steady_state_responses_json", "responses_json"]
+           "steady_state_responses_json", "responses_json", "traction_columns"]
 
 
 def _nest(flat: dict) -> dict:
@@ -50,9 +51,42 @@ def _column(value, size: int) -> np.ndarray:
 
 def output_columns(vehicle: Vehicle, load: Load, result: dict, names=None,
                    size: int = 1) -> dict:
-    """The outputs ``names`` (default all) as float arrays of ``size`` (NaN: undefined)."""
-    quantities = STEADY_STATE if names is None else [by_path(name) for name in names]
+    """The outputs ``names`` (default all, with the traction outputs where the request
+    asks for traction) as float arrays of ``size`` (NaN: undefined)."""
+    if names is None:
+        quantities = (*STEADY_STATE, *(TRACTION if _has_traction(result) else ()))
+    else:
+        quantities = tuple(by_path(name) for name in names)
     return {q.path: _column(q.get(vehicle, load, result), size) for q in quantities}
+
+
+def _has_traction(result: dict) -> bool:
+    return "traction_max_acceleration_g" in result
+
+
+def traction_columns(result: dict, size: int) -> dict:
+    """The traction outputs of a result as float arrays of ``size``; empty without."""
+    if not _has_traction(result):
+        return {}
+    return {q.path: _column(q.get(None, None, result), size) for q in TRACTION}
+
+
+def _traction_object(values: dict) -> dict:
+    """The response's ``traction`` object from its numbers by path (one point)."""
+    def number(path):
+        value = float(values[path])
+        return None if math.isnan(value) else value
+
+    return {"max_acceleration_g": number("traction.max_acceleration_g"),
+            "limited_by": LIMITED_BY[int(values["traction.limited_by"])],
+            "utilisation": {"front": number("traction.utilisation.front"),
+                            "rear": number("traction.utilisation.rear")},
+            "wheelspin": bool(values["traction.wheelspin"])}
+
+
+def _with_traction(response: bytes, values: dict) -> bytes:
+    """A response's JSON with its ``traction`` object last."""
+    return response[:-1] + b',"traction":' + orjson.dumps(_traction_object(values)) + b"}"
 
 
 #: Each output as (its group or None, its key, getter, nullable), in response order.
@@ -69,7 +103,11 @@ def steady_state_json(vehicle: Vehicle, load: Load, result: dict) -> bytes:
         numbers = orjson.dumps(values)
     except TypeError:          # numpy scalars or one-element arrays of a nonlinear solve
         numbers = orjson.dumps([float(value) for value in values])
-    return _TEMPLATE % tuple(numbers[1:-1].split(b","))
+    response = _TEMPLATE % tuple(numbers[1:-1].split(b","))
+    if _has_traction(result):
+        response = _with_traction(response, {q.path: np.ravel(q.get(vehicle, load, result))[0]
+                                             for q in TRACTION})
+    return response
 
 
 def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
@@ -85,6 +123,9 @@ def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
             if node is None:
                 node = body[group] = {}
             node[key] = value
+    if _has_traction(result):
+        body["traction"] = _traction_object({q.path: np.ravel(q.get(vehicle, load, result))[0]
+                                             for q in TRACTION})
     return body
 
 
@@ -100,6 +141,7 @@ def responses_json(columns: dict) -> bytes:
     The numbers of all points are written at once by orjson (as a 2-D array, NaN as
     null) and spliced into the one-response template: no dicts per point.
     """
+    traction = {path: columns[path] for path in TRACTION_OUTPUTS if path in columns}
     columns = {path: columns[path] for path in OUTPUTS}
     table = np.ascontiguousarray(np.column_stack(list(columns.values())))
     tokens = orjson.dumps(table, option=orjson.OPT_SERIALIZE_NUMPY)[2:-2].replace(
@@ -107,4 +149,9 @@ def responses_json(columns: dict) -> bytes:
     width = len(columns)
     template = _TEMPLATE
     items = [template % tuple(tokens[i:i + width]) for i in range(0, len(tokens), width)]
+    if traction:               # NaN limit: an item without traction (a batch of several)
+        for index, limit in enumerate(traction["traction.max_acceleration_g"]):
+            if not math.isnan(limit):
+                items[index] = _with_traction(items[index], {path: values[index] for path,
+                                                             values in traction.items()})
     return b'{"results":[' + b",".join(items) + b"]}"

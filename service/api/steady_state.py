@@ -22,7 +22,7 @@ from .media import COLUMN_MEDIA, column_media_type, columns_response, json_respo
 from .openapi import json_body, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
-from .results import output_columns, responses_json, steady_state_json
+from .results import TRACTION_OUTPUTS, output_columns, responses_json, steady_state_json
 
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -94,6 +94,9 @@ def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
             vehicle, load = steady_state_params(with_values(template, arrays))
             outputs = output_columns(vehicle, load, steady_state(vehicle, load),
                                      size=len(indices))
+            if TRACTION_OUTPUTS[0] in outputs:    # the items without traction: NaN
+                for path in TRACTION_OUTPUTS:
+                    columns.setdefault(path, np.full(size, np.nan))
         except ModelInputError as exc:
             failures.append((indices[exc.index or 0], exc))
             continue

@@ -33,6 +33,8 @@ from .equilibrium import solve as solve_equilibrium
 from .equilibrium import without_geometry
 from .errors import ModelInputError, first_false_index, first_true_index
 from .params import STANDARD_GRAVITY, Load, Vehicle
+from .pitchplane import RoadLoad, load_changes_of
+from .pitchplane import traction as traction_answer
 
 __all__ = [
     "ModelInputError",
@@ -116,11 +118,17 @@ def _divide(numerator, denominator):
 def linear_parameters(vehicle: Vehicle, load: Load) -> dict:
     """Keyword arguments of :func:`closed_form` for a linear vehicle and its load."""
     body, front, rear = vehicle.body, vehicle.front, vehicle.rear
-    return {"a": body.a, "b": body.b, "cg_height": body.cg_height,
-            "front_stiffness": front.spring.stiffness, "rear_stiffness": rear.spring.stiffness,
-            "coupling_stiffness": vehicle.coupling_stiffness,
-            "front_force": load.front_force, "rear_force": load.rear_force,
-            "front_derivative": front.geometry.value, "rear_derivative": rear.geometry.value}
+    parameters = {"a": body.a, "b": body.b, "cg_height": body.cg_height,
+                  "front_stiffness": front.spring.stiffness,
+                  "rear_stiffness": rear.spring.stiffness,
+                  "coupling_stiffness": vehicle.coupling_stiffness,
+                  "front_force": load.front_force, "rear_force": load.rear_force,
+                  "front_derivative": front.geometry.value,
+                  "rear_derivative": rear.geometry.value}
+    if isinstance(load, RoadLoad):
+        parameters.update(front_load_change=load.front_load_change,
+                          rear_load_change=load.rear_load_change)
+    return parameters
 
 
 def steady_state(vehicle: Vehicle, load: Load) -> dict:
@@ -138,6 +146,9 @@ def steady_state(vehicle: Vehicle, load: Load) -> dict:
     if vehicle.front.tyre_stiffness is not None or vehicle.rear.tyre_stiffness is not None:
         add_tyres(result, vehicle, load)
     result.update(wheel_loads(vehicle, load, result))
+    if isinstance(load, RoadLoad) and load.adhesion is not None:
+        result.update(traction_answer(vehicle, load, result["front_wheel_load"],
+                                      result["rear_wheel_load"]))
     _check_finite(result)
     _check_wheel_loads(result)
     return result
@@ -158,7 +169,7 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict:
     body, front, rear = vehicle.body, vehicle.front, vehicle.rear
     wheelbase = body.wheelbase
     fx = load.force
-    transfer = fx * body.cg_height / wheelbase
+    front_change, rear_change = load_changes_of(body, load)
 
     def pitch(front_on, rear_on):
         switched = replace(vehicle, front=front if front_on else without_geometry(front),
@@ -189,8 +200,8 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict:
         "theta2": theta2,
         "front_effectiveness": _percent(theta1, theta0),
         "rear_effectiveness": _percent(theta2, theta0),
-        "front_vertical_force": g1 - transfer,
-        "rear_vertical_force": g2 + transfer,
+        "front_vertical_force": g1 + front_change,
+        "rear_vertical_force": g2 + rear_change,
         "front_deflection": d1,
         "rear_deflection": d2,
         "front_anti_percent": _percent(g1 * anti_scale, fx),
@@ -210,7 +221,8 @@ def _tyre_deflection(load_change, tyre_stiffness):
 def add_tyres(result: dict, vehicle: Vehicle, load: Load) -> None:
     """Add the deflections of tyres in series to a suspension solution, in place.
 
-    The tyre load changes ``dW1 = -T``, ``dW2 = +T`` (``T = Fx h/L``) follow from the
+    The tyre load changes ``dW1 = -T``, ``dW2 = +T`` (``T = Fx h/L``; on a grade or
+    with aero those of :func:`service.model.pitchplane.load_changes`) follow from the
     equilibrium of the whole car, so the suspension deflections ``d_i`` do not change;
     each tyre deflects by ``t_i = dW_i/Kt_i`` and the body moves at the wheel by
     ``z_i = d_i + t_i`` (docs/NONLINEAR.md): ``theta = (z2 - z1)/L``,
@@ -219,9 +231,9 @@ def add_tyres(result: dict, vehicle: Vehicle, load: Load) -> None:
     """
     body = vehicle.body
     wheelbase = body.wheelbase
-    transfer = load.force * body.cg_height / wheelbase
-    t1 = _tyre_deflection(-transfer, vehicle.front.tyre_stiffness)
-    t2 = _tyre_deflection(transfer, vehicle.rear.tyre_stiffness)
+    front_change, rear_change = load_changes_of(body, load)
+    t1 = _tyre_deflection(front_change, vehicle.front.tyre_stiffness)
+    t2 = _tyre_deflection(rear_change, vehicle.rear.tyre_stiffness)
     z1 = result["front_deflection"] + t1
     z2 = result["rear_deflection"] + t2
     theta0 = result["theta0"] + (t2 - t1) / wheelbase
@@ -243,7 +255,8 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
     -------
     dict
         ``front_load_change``, ``rear_load_change``: ``-Fx h/L`` and ``+Fx h/L`` [N],
-        more load positive; ``front_wheel_load``, ``rear_wheel_load``: ``W b/L`` and
+        more load positive (on a grade or with aero, dW1 and dW2 of
+        :func:`service.model.pitchplane.load_changes`); ``front_wheel_load``, ``rear_wheel_load``: ``W b/L`` and
         ``W a/L`` plus the load change [N] (NaN when the weight is unknown);
         ``pitch_gradient`` ``pitch/(Fx/W)`` [rad/g] and ``bounce_gradient``
         ``bounce/(Fx/W)`` [m/g] (NaN when the weight is unknown or Fx = 0);
@@ -253,12 +266,12 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
     body = vehicle.body
     wheelbase = body.wheelbase
     fx = load.force
-    transfer = fx * body.cg_height / wheelbase
+    front_change, rear_change = load_changes_of(body, load)
     weight = body.weight
     zero = 0.0 * result["pitch"]            # of the results' shape, as every result is
     out = {"front_tyre_deflection": result.get("front_tyre_deflection", 0.0) + zero,
            "rear_tyre_deflection": result.get("rear_tyre_deflection", 0.0) + zero,
-           "front_load_change": zero - transfer, "rear_load_change": zero + transfer,
+           "front_load_change": zero + front_change, "rear_load_change": zero + rear_change,
            "front_stop_force": result.get("front_stop_force", 0.0) + zero,
            "rear_stop_force": result.get("rear_stop_force", 0.0) + zero}
     if weight is None:
@@ -267,8 +280,8 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
                    pitch_gradient=unknown, bounce_gradient=unknown)
         return out
     acceleration_g = fx / weight
-    out.update(front_wheel_load=weight * body.b / wheelbase - transfer,
-               rear_wheel_load=weight * body.a / wheelbase + transfer,
+    out.update(front_wheel_load=weight * body.b / wheelbase + front_change,
+               rear_wheel_load=weight * body.a / wheelbase + rear_change,
                pitch_gradient=_divide(result["pitch"], acceleration_g),
                bounce_gradient=_divide(result["bounce"], acceleration_g))
     return out
@@ -286,7 +299,8 @@ def _check_wheel_loads(result: dict) -> None:
 
 def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
                 coupling_stiffness=0.0, front_force, rear_force,
-                front_derivative=0.0, rear_derivative=0.0) -> dict:
+                front_derivative=0.0, rear_derivative=0.0, front_load_change=None,
+                rear_load_change=None) -> dict:
     """Steady-state attitude under constant longitudinal axle forces.
 
     Each axle carries the vertical force of its geometry and its share of the load
@@ -314,6 +328,11 @@ def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
         Longitudinal ground forces Fx1 and Fx2 [N], negative when braking.
     front_derivative, rear_derivative : float or array
         Suspension derivatives dX/dZ|1 and dX/dZ|2 [-].
+    front_load_change, rear_load_change : float or array, optional
+        Tyre load changes dW1, dW2 [N] on a grade or with aero
+        (:func:`service.model.pitchplane.load_changes`), in place of ``-Fx h/L`` and
+        ``+Fx h/L``: then ``f_i = Fx_i dX/dZ|i + dW_i`` and theta0, the pitch with
+        no geometry, is ``((K1 + Kc) dW2 - (K2 + Kc) dW1)/(L D)``. Both or neither.
 
     Returns
     -------
@@ -342,11 +361,17 @@ def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
     transfer = fx * h / wheelbase              # load transfer, onto the front when braking
     det = k1 * k2 - kc * kc
 
-    f1 = g1 - transfer
-    f2 = g2 + transfer
+    if front_load_change is None:
+        f1 = g1 - transfer
+        f2 = g2 + transfer
+        theta0 = transfer * (k1 + k2 + 2.0 * kc) / (wheelbase * det)
+    else:
+        f1 = g1 + front_load_change
+        f2 = g2 + rear_load_change
+        theta0 = (((k1 + kc) * rear_load_change - (k2 + kc) * front_load_change)
+                  / (wheelbase * det))
     d1 = (k2 * f1 - kc * f2) / det
     d2 = (k1 * f2 - kc * f1) / det
-    theta0 = transfer * (k1 + k2 + 2.0 * kc) / (wheelbase * det)
     theta1 = -g1 * (k2 + kc) / (wheelbase * det)
     theta2 = g2 * (k1 + kc) / (wheelbase * det)
     anti_scale = wheelbase / h
@@ -371,7 +396,8 @@ def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
 #: where the weight is unknown (wheel loads, gradients).
 UNDEFINED_WHEN_ZERO = frozenset(
     {"front_effectiveness", "rear_effectiveness", "front_anti_percent", "rear_anti_percent",
-     "front_wheel_load", "rear_wheel_load", "pitch_gradient", "bounce_gradient"}
+     "front_wheel_load", "rear_wheel_load", "pitch_gradient", "bounce_gradient",
+     "front_utilisation", "rear_utilisation"}
 )
 
 

@@ -338,7 +338,7 @@ def _check_finite(values: dict) -> None:
 
 
 def brake_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion,
-                  category: str = "M1", weight=None) -> dict:
+                  category: str = "M1", weight=None, grade=0.0) -> dict:
     """Everything about one fixed brake distribution: loads, utilisation, locking,
     efficiency, limits on given roads and the regulation's verdict.
 
@@ -358,6 +358,10 @@ def brake_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion,
         The vehicle category of the regulation.
     weight : float, optional
         Vehicle weight W [N]; without it the axle loads are None.
+    grade : float
+        Road angle alpha, uphill positive [rad]: the loads, utilisations, limits and
+        z* of :func:`service.model.pitchplane.graded_braking`; the regulation is
+        checked on level ground, where R13 defines it.
 
     Returns
     -------
@@ -376,6 +380,10 @@ def brake_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion,
         an adhesion at which it would lift off before locking, or a result that
         overflows.
     """
+    if grade:
+        return _graded_balance(a=a, b=b, cg_height=cg_height, front_fraction=front_fraction,
+                               decelerations=decelerations, adhesion=adhesion,
+                               category=category, weight=weight, grade=grade)
     z = np.asarray(decelerations, dtype=float)
     mu = np.asarray(adhesion, dtype=float)
     check_rates(a, cg_height, z)
@@ -403,5 +411,36 @@ def brake_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion,
         "efficiency": eff,
         "max_deceleration": [{"adhesion": float(m), "deceleration": float(r), "locks": str(k)}
                              for m, r, k in zip(mu, limit, locks)],
+        "regulation": {"category": category, "passes": not failures, "failures": failures},
+    }
+
+
+def _graded_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion, category,
+                    weight, grade) -> dict:
+    """:func:`brake_balance` on a grade (:func:`service.model.pitchplane.graded_braking`)."""
+    from .pitchplane import graded_braking
+
+    with np.errstate(over="ignore", invalid="ignore"):
+        result = graded_braking(a=a, b=b, cg_height=cg_height, front_fraction=front_fraction,
+                                decelerations=decelerations, adhesion=adhesion, grade=grade,
+                                weight=weight)
+    limit, rear, front = result.pop("max_deceleration")
+    f1, f2 = result["adhesion_utilisation"]["front"], result["adhesion_utilisation"]["rear"]
+    loads = result["axle_load"]
+    _check_finite({"adhesion_utilisation": (f1, f2),
+                   "ideal_front_fraction": result["ideal_front_fraction"],
+                   "efficiency": result["efficiency"], "max_deceleration": limit,
+                   **({"axle_load": (loads["front"], loads["rear"])} if loads else {})})
+    critical = result["critical_deceleration"]
+    if critical is not None and not math.isfinite(critical):
+        raise ModelInputError("the inputs are of a magnitude that makes "
+                              "critical_deceleration overflow; use physical values")
+    failures = regulation_failures(a, b, cg_height, front_fraction, category)
+    mu = np.asarray(adhesion, dtype=float)
+    return {
+        **result,
+        "locks_first": locks_first(f1, f2).tolist(),
+        "max_deceleration": [{"adhesion": float(m), "deceleration": float(r), "locks": str(k)}
+                             for m, r, k in zip(mu, limit, _which(rear, front))],
         "regulation": {"category": category, "passes": not failures, "failures": failures},
     }

@@ -3,7 +3,8 @@
 Unknowns are the suspension deflections ``d1``, ``d2`` (compression positive). Each
 axle balances ``S_i(d) - Fx_i D_i(d_i) = dW_i`` (docs/NONLINEAR.md), with
 ``S1 = spring1(d1) + Kc d2``, ``S2 = spring2(d2) + Kc d1``, ``D_i`` the derivative
-dX/dZ at the deflection, ``dW1 = -T``, ``dW2 = +T`` and ``T = Fx h/L``.
+dX/dZ at the deflection, ``dW1 = -T``, ``dW2 = +T`` and ``T = Fx h/L`` (on a grade or
+with aero, the load changes of :func:`service.model.pitchplane.load_changes`).
 
 Springs, stops and derivative tables are piecewise linear, so each axle's own
 residual ``r_i(d) = spring_i(d) - Fx_i D_i(d) - dW_i`` is piecewise linear with kinks
@@ -32,6 +33,7 @@ from service.lazy import numpy as np
 
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
+from .pitchplane import load_changes_of
 
 __all__ = ["TOLERANCE", "axle_residual", "solve"]
 
@@ -109,10 +111,9 @@ def _check_residual(residual, scale, name):
 def solve(vehicle, load) -> tuple:
     """Deflections ``(d1, d2)`` [m] of the axle equilibria, checked unique and solved
     to a relative :data:`TOLERANCE`."""
-    body = vehicle.body
-    transfer = load.force * body.cg_height / body.wheelbase
-    axles = (("front", vehicle.front, load.front_force, -transfer),
-             ("rear", vehicle.rear, load.rear_force, transfer))
+    front_change, rear_change = load_changes_of(vehicle.body, load)
+    axles = (("front", vehicle.front, load.front_force, front_change),
+             ("rear", vehicle.rear, load.rear_force, rear_change))
     if _is_point(vehicle.coupling_stiffness):
         tables = [_point_segments(axle, force, change) for _, axle, force, change in axles]
         if None not in tables:

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from typing import Any
 
 __all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
-           "by_path", "label"]
+           "TRACTION", "TRACTION_OUTPUTS", "by_path", "label"]
 
 #: The axles, in response order.
 AXLES = ("front", "rear")
@@ -81,6 +81,10 @@ def _axle_force(v, l, r, axle):
     return l.front_force if axle == "front" else l.rear_force
 
 
+def _aero_load(v, l, r, axle):
+    return getattr(l, f"{axle}_aero_load", 0.0)
+
+
 def _derivative(v, l, r, axle):
     key = f"{axle}_derivative"           # at the solution, when it varies with travel
     return r[key] if key in r else getattr(v, axle).geometry.value
@@ -96,6 +100,9 @@ STEADY_STATE: tuple[Quantity, ...] = (
              lambda v, l, r: r["pitch"] * _DEG),
     Quantity("longitudinal_force", "N", "Total longitudinal ground force Fx, negative braking",
              lambda v, l, r: l.front_force + l.rear_force),
+    Quantity("drag_force", "N",
+             "Aerodynamic drag D = rho CdA v^2/2, acting rearward at drag_height; 0 without "
+             "aero", lambda v, l, r: getattr(l, "drag_force", 0.0)),
     Quantity("pitch_components.load_transfer", "rad",
              "theta0, pitch of the load transfer alone, nose-up positive",
              _key("theta0")),
@@ -132,15 +139,41 @@ STEADY_STATE: tuple[Quantity, ...] = (
         _axle("tyre_deflection", "m",
               "Steady-state tyre deflection, compression positive; 0 for a rigid tyre"),
         _axle("load_change", "N",
-              "Tyre load change from the load transfer, more load positive: -Fx h/L front, "
-              "+Fx h/L rear"),
+              "Tyre load change from the level static load, more load positive: -Fx h/L "
+              "front, +Fx h/L rear on a level road in still air; with grade and aero dW1, "
+              "dW2 of the pitch plane (docs/PITCH_PLANE.md)"),
         _axle("stop_force", "N",
               "Force in the bump stop (> 0) or the rebound stop (< 0); 0 when clear"),
         _axle("wheel_load", "N",
               "Vertical load on the axle's tyres, static W b/L or W a/L plus the load "
               "change; null when neither weight nor mass is given", nullable=True),
+        _axle("aero_load", "N",
+              "Aerodynamic lift on the body at the axle, L_i = rho ClA_i v^2/2, up "
+              "positive (negative: downforce); 0 without aero", _aero_load),
     ),
 )
+
+#: The traction answer's numbers (with ``traction`` in the request only), by path;
+#: ``traction.limited_by`` is a code here (0 front, 1 rear, 2 both), a word in a response.
+TRACTION: tuple[Quantity, ...] = (
+    Quantity("traction.max_acceleration_g", "g",
+             "Largest acceleration along the road the tyres can transmit on the adhesion",
+             _key("traction_max_acceleration_g")),
+    Quantity("traction.limited_by", "-",
+             "The axle whose adhesion limits the acceleration: 'front', 'rear' or 'both' "
+             "(0, 1, 2 in columns)", _key("traction_limited_by")),
+    Quantity("traction.utilisation.front", "-",
+             "Front adhesion utilisation Fx1/N1 at the requested force",
+             _key("front_utilisation"), nullable=True),
+    Quantity("traction.utilisation.rear", "-",
+             "Rear adhesion utilisation Fx2/N2 at the requested force",
+             _key("rear_utilisation"), nullable=True),
+    Quantity("traction.wheelspin", "-",
+             "Whether a driven axle needs more than the adhesion: the requested acceleration "
+             "is past the limit (1 or 0 in columns)", _key("traction_wheelspin")),
+)
+#: The traction outputs by path, as sweeps and columns name them.
+TRACTION_OUTPUTS: tuple[str, ...] = tuple(q.path for q in TRACTION)
 
 #: The nested objects of the response, by path.
 GROUPS: dict[str, Group] = {
@@ -163,7 +196,7 @@ OUTPUTS: tuple[str, ...] = tuple(q.path for q in STEADY_STATE)
 #: The outputs that are null where undefined.
 NULLABLE: frozenset[str] = frozenset(q.path for q in STEADY_STATE if q.nullable)
 
-_BY_PATH = {q.path: q for q in STEADY_STATE}
+_BY_PATH = {q.path: q for q in (*STEADY_STATE, *TRACTION)}
 
 
 def by_path(path: str) -> Quantity:
