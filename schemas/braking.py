@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic_core import PydanticCustomError
 
 from .requests import Grade, StrictModel, Suspension, Vehicle, _exactly_one
 
@@ -60,13 +61,14 @@ class BrakingRequest(StrictModel):
     """A vehicle (or 2 to 4 load states of it), its fixed brake balance, and what to
     evaluate it on."""
 
-    vehicle: Vehicle | None = Field(
-        None, description="The vehicle (one load state); weight or mass gives the axle "
-                          "loads and is needed with a suspension; or give states")
     states: list[LoadState] | None = Field(
         None, min_length=2, max_length=4,
         description="2 to 4 named load states (UN ECE R13 asks for laden and unladen), "
                     "instead of vehicle; each answered as one vehicle")
+    vehicle: Vehicle | None = Field(
+        None, validate_default=True,
+        description="The vehicle (one load state); weight or mass gives the axle loads "
+                    "and is needed with a suspension; or give states")
     road: Grade | None = Field(
         None, description="The road's grade; absent: level. The regulation is checked on "
                           "level ground, where R13 defines it")
@@ -85,16 +87,28 @@ class BrakingRequest(StrictModel):
     suspension: Suspension | None = Field(
         None, description="With a suspension, the steady-state attitude at each rate")
 
-    @model_validator(mode="after")
-    def _vehicle_or_states(self):
-        _exactly_one(self, ("vehicle", "states"), "the vehicle")
-        if self.states is not None:
-            names = [state.name for state in self.states]
+    @field_validator("vehicle")
+    @classmethod
+    def _vehicle_or_states(cls, vehicle: Vehicle | None, info: ValidationInfo):
+        if "states" not in info.data:           # the states are invalid: reported there
+            return vehicle
+        states = info.data["states"]
+        if vehicle is None and states is None:
+            raise PydanticCustomError("missing", "Field required (or give states)")
+        if vehicle is not None and states is not None:
+            raise ValueError("give exactly one of 'vehicle', 'states' for the vehicle")
+        return vehicle
+
+    @field_validator("states")
+    @classmethod
+    def _distinct_names(cls, states: list[LoadState] | None):
+        if states is not None:
+            names = [state.name for state in states]
             repeated = sorted({n for n in names if names.count(n) > 1})
             if repeated:
                 raise ValueError(f"each state needs its own name; repeated: "
                                  f"{', '.join(repeated)}")
-        return self
+        return states
 
 
 

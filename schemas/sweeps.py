@@ -11,7 +11,8 @@ from service.model.quantities import OUTPUTS, TRACTION_OUTPUTS
 from .requests import SteadyStateRequest, StrictModel
 
 #: An output column, by its dotted response path (the quantity registry's).
-Output = Literal[OUTPUTS + TRACTION_OUTPUTS]  # type: ignore[valid-type]  # built from the registry
+_NAMES = OUTPUTS + TRACTION_OUTPUTS
+Output = Literal[_NAMES]  # type: ignore[valid-type]  # built from the registry
 
 __all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse",
            "check_traction_outputs"]

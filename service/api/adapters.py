@@ -20,7 +20,14 @@ from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
 from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
-from service.model.pitchplane import AIR_DENSITY, DRIVES, RoadLoad, aero_forces, grade_angle, load_changes
+from service.model.pitchplane import (
+    AIR_DENSITY,
+    DRIVES,
+    RoadLoad,
+    aero_forces,
+    grade_angle,
+    load_changes,
+)
 from service.model.road import (
     DEFAULT_WAVINESS,
     check_table,

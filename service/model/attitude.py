@@ -256,8 +256,9 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
     dict
         ``front_load_change``, ``rear_load_change``: ``-Fx h/L`` and ``+Fx h/L`` [N],
         more load positive (on a grade or with aero, dW1 and dW2 of
-        :func:`service.model.pitchplane.load_changes`); ``front_wheel_load``, ``rear_wheel_load``: ``W b/L`` and
-        ``W a/L`` plus the load change [N] (NaN when the weight is unknown);
+        :func:`service.model.pitchplane.load_changes`); ``front_wheel_load``,
+        ``rear_wheel_load``: ``W b/L`` and ``W a/L`` plus the load change [N] (NaN when
+        the weight is unknown);
         ``pitch_gradient`` ``pitch/(Fx/W)`` [rad/g] and ``bounce_gradient``
         ``bounce/(Fx/W)`` [m/g] (NaN when the weight is unknown or Fx = 0);
         ``front_tyre_deflection``, ``rear_tyre_deflection`` [m] kept when present,

@@ -250,10 +250,12 @@ def traction(vehicle, load: RoadLoad, front_wheel_load, rear_wheel_load) -> dict
                       / np.where(rear_wheel_load > 0, rear_wheel_load, 1.0), np.nan)
     threshold = load.adhesion * (1.0 + EQUAL_TOLERANCE)
     spin = np.where((f1 > threshold) | (f2 > threshold), 1.0, 0.0)
-    if np.ndim(f1) == 0 and np.ndim(limit) == 0:
-        f1, f2, spin = float(f1), float(f2), float(spin)
-    return {"traction_max_acceleration_g": limit, "traction_limited_by": code,
-            "front_utilisation": f1, "rear_utilisation": f2, "traction_wheelspin": spin}
+    answer: dict[str, Any] = {"traction_max_acceleration_g": limit,
+                              "traction_limited_by": code, "front_utilisation": f1,
+                              "rear_utilisation": f2, "traction_wheelspin": spin}
+    if np.ndim(f1) == 0 and np.ndim(limit) == 0:           # one point: plain floats
+        answer = {key: float(value) for key, value in answer.items()}
+    return answer
 
 
 def graded_braking(*, a, b, cg_height, front_fraction, decelerations, adhesion, grade,
