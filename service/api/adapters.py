@@ -176,7 +176,7 @@ def vehicle_params(data: dict) -> Vehicle:
 def load_params(data: dict) -> Load:
     """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``); on a
     grade, with aero or with traction the :class:`RoadLoad` of :func:`road_load_params`."""
-    if (data.get("road") is not None or data.get("aero") is not None
+    if (_grade_percent(data) is not None or data.get("aero") is not None
             or data.get("traction") is not None):
         return road_load_params(data)
     longitudinal, vehicle = data["longitudinal"], data["vehicle"]
@@ -188,6 +188,12 @@ def load_params(data: dict) -> Load:
                                    mass=vehicle.get("mass"))
     return Load.split(force, force_ratio=longitudinal.get("force_ratio"),
                       front_fraction=longitudinal.get("front_fraction"))
+
+
+def _grade_percent(data: dict):
+    """The steady-state road's grade [%], or None (no road, or a time response's road)."""
+    road = data.get("road")
+    return None if not isinstance(road, dict) else road.get("grade_percent")
 
 
 def road_load_params(data: dict) -> RoadLoad:
@@ -202,8 +208,8 @@ def road_load_params(data: dict) -> RoadLoad:
     longitudinal, vehicle = data["longitudinal"], data["vehicle"]
     body = Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle))
     weight = _given(vehicle.get("weight"), body.weight)     # as given, not via the mass
-    road, aero, traction = data.get("road"), data.get("aero"), data.get("traction")
-    grade = 0.0 if road is None else grade_angle(road["grade_percent"])
+    grade_percent, aero, traction = _grade_percent(data), data.get("aero"), data.get("traction")
+    grade = 0.0 if grade_percent is None else grade_angle(grade_percent)
     drag = front_lift = rear_lift = drag_height = 0.0
     if aero is not None:
         lift = _given(aero.get("lift_area"), {})
