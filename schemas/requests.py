@@ -275,19 +275,27 @@ class Longitudinal(StrictModel):
 
     @model_validator(mode="after")
     def _one_form(self):
-        axle_forces = _given(self, "front_force", "rear_force")
-        if axle_forces:
-            if len(axle_forces) == 1:
-                raise ValueError("give front_force and rear_force together")
-            extra = _given(self, "force", "acceleration_g", "force_ratio", "front_fraction")
-            if extra:
-                raise ValueError(
-                    f"front_force and rear_force replace {', '.join(extra)}: give one form")
-            return self
-        _exactly_one(self, ("force", "acceleration_g"), "the longitudinal force")
-        _exactly_one(self, ("force_ratio", "front_fraction"), "the force distribution "
-                     "(or give front_force and rear_force)")
+        _longitudinal_forms(self, distribution=True)
         return self
+
+
+def _longitudinal_forms(model: BaseModel, *, distribution: bool) -> None:
+    """One form of the force: ``front_force`` and ``rear_force``, or ``force`` or
+    ``acceleration_g`` with one distribution (``distribution``: required; else at most
+    one)."""
+    axle_forces = _given(model, "front_force", "rear_force")
+    if axle_forces:
+        if len(axle_forces) == 1:
+            raise ValueError("give front_force and rear_force together")
+        extra = _given(model, "force", "acceleration_g", "force_ratio", "front_fraction")
+        if extra:
+            raise ValueError(
+                f"front_force and rear_force replace {', '.join(extra)}: give one form")
+        return
+    _exactly_one(model, ("force", "acceleration_g"), "the longitudinal force")
+    if distribution or _given(model, "force_ratio", "front_fraction"):
+        _exactly_one(model, ("force_ratio", "front_fraction"), "the force distribution "
+                     "(or give front_force and rear_force)")
 
 
 class Grade(StrictModel):
@@ -336,20 +344,8 @@ class SteadyLongitudinal(Longitudinal):
     rear-drive ``traction`` the distribution is the drive's, and none is given."""
 
     @model_validator(mode="after")
-    def _one_form(self):        # Longitudinal's rule, the distribution optional here
-        axle_forces = _given(self, "front_force", "rear_force")
-        if axle_forces:
-            if len(axle_forces) == 1:
-                raise ValueError("give front_force and rear_force together")
-            extra = _given(self, "force", "acceleration_g", "force_ratio", "front_fraction")
-            if extra:
-                raise ValueError(
-                    f"front_force and rear_force replace {', '.join(extra)}: give one form")
-            return self
-        _exactly_one(self, ("force", "acceleration_g"), "the longitudinal force")
-        if self.force_ratio is not None or self.front_fraction is not None:
-            _exactly_one(self, ("force_ratio", "front_fraction"), "the force distribution "
-                         "(or give front_force and rear_force)")
+    def _one_form(self):        # replaces Longitudinal's: the distribution optional here
+        _longitudinal_forms(self, distribution=False)
         return self
 
 

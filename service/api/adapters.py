@@ -11,11 +11,10 @@ that a problem's ``loc`` names.
 from __future__ import annotations
 
 import dataclasses
-import math
 
 from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
-from service.model.errors import ModelInputError, first_true_index
+from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
 from service.model.halfcar import road_displacements
@@ -26,7 +25,7 @@ from service.model.pitchplane import (
     RoadLoad,
     aero_forces,
     grade_angle,
-    load_changes,
+    road_load,
 )
 from service.model.road import (
     DEFAULT_WAVINESS,
@@ -217,51 +216,22 @@ def road_load_params(data: dict) -> RoadLoad:
             aero["speed"], _given(aero.get("air_density"), AIR_DENSITY), aero["drag_area"],
             _given(lift.get("front"), 0.0), _given(lift.get("rear"), 0.0))
         drag_height = aero["drag_height"]
-    sine = np.sin(grade) if isinstance(grade, np.ndarray) else math.sin(grade)
+    drive = None if traction is None else traction["drive"]
+    share = DRIVES[drive] if drive is not None else None
     if longitudinal.get("front_force") is not None:
-        front, rear = longitudinal["front_force"], longitudinal["rear_force"]
-        force = front + rear
+        forces = {"front_force": longitudinal["front_force"],
+                  "rear_force": longitudinal["rear_force"]}
     else:
-        force = longitudinal.get("force")
-        if force is None:
-            force = weight * (longitudinal["acceleration_g"] + sine) + drag
-        share = None if traction is None else DRIVES[traction["drive"]]
         if share is None:
-            if (longitudinal.get("force_ratio") is None
-                    and longitudinal.get("front_fraction") is None):
-                raise ModelInputError("give exactly one of 'force_ratio', 'front_fraction' "
-                                      "for the force distribution (or give front_force and "
-                                      "rear_force)", parameter="load")
-            split = Load.split(force, force_ratio=longitudinal.get("force_ratio"),
-                               front_fraction=longitudinal.get("front_fraction"))
-            front, rear = split.front_force, split.rear_force
-        else:
-            front, rear = force * share, force * (1.0 - share)
-    along = force - drag
-    changes = load_changes(a=body.a, b=body.b, cg_height=body.cg_height, along_force=along,
-                           weight=0.0 if weight is None else weight, grade=grade,
-                           drag_force=drag, drag_height=drag_height, front_lift=front_lift,
-                           rear_lift=rear_lift)
-    adhesion = drive_share = None
-    if traction is not None:
-        adhesion = traction["adhesion"]
-        drive_share = DRIVES[traction["drive"]]
-        if drive_share is None:
-            drive_share = _drive_share(front, force)
-    return RoadLoad(front, rear, front_load_change=changes[0], rear_load_change=changes[1],
-                    grade=grade, along_force=along, drag_force=drag, drag_height=drag_height,
-                    front_aero_load=front_lift, rear_aero_load=rear_lift, adhesion=adhesion,
-                    drive_share=drive_share)
-
-
-def _drive_share(front, force):
-    """phi = Fx1/Fx of an all-wheel drive; ModelInputError where Fx = 0."""
-    index = first_true_index(np.asarray(force) == 0)
-    if index is not None:
-        raise ModelInputError("an all-wheel drive's front share Fx1/Fx is undefined with no "
-                              "force: give a force, or a front_fraction", parameter="load",
-                              index=index)
-    return front / force
+            share = Load.split(1.0, force_ratio=longitudinal.get("force_ratio"),
+                               front_fraction=longitudinal.get("front_fraction")).front_force
+        forces = {"force": longitudinal.get("force"),
+                  "acceleration_g": longitudinal.get("acceleration_g"), "front_share": share}
+    return road_load(a=body.a, b=body.b, cg_height=body.cg_height, weight=weight, grade=grade,
+                     drag_force=drag, drag_height=drag_height, front_lift=front_lift,
+                     rear_lift=rear_lift,
+                     adhesion=None if traction is None else traction["adhesion"],
+                     drive_share=None if drive is None else DRIVES[drive], **forces)
 
 
 def steady_state_params(data: dict) -> tuple[Vehicle, Load]:

@@ -30,7 +30,7 @@ from .errors import ModelInputError, first_true_index
 from .params import Load
 
 __all__ = ["AIR_DENSITY", "DRIVES", "LIMITED_BY", "RoadLoad", "grade_angle", "aero_forces",
-           "load_changes", "load_changes_of", "traction_limit", "traction",
+           "load_changes", "road_load", "load_changes_of", "traction_limit", "traction",
            "graded_braking"]
 
 #: Density of dry air at 20 degC and 101.325 kPa [kg/m^3] (ISO 2533 gives 1.225 at 15 degC).
@@ -143,6 +143,51 @@ class RoadLoad(Load):
     rear_aero_load: Any = 0.0
     adhesion: Any = None
     drive_share: Any = None
+
+
+def road_load(*, a, b, cg_height, weight=None, grade=0.0, drag_force=0.0, drag_height=0.0,
+              front_lift=0.0, rear_lift=0.0, acceleration_g=None, force=None, front_share=None,
+              front_force=None, rear_force=None, adhesion=None, drive_share=None) -> RoadLoad:
+    """The tyre forces and load changes of a car on a grade, with aero loads.
+
+    Give the acceleration along the road ``acceleration_g`` [g] (then
+    ``X = W (acceleration_g + sin(alpha))`` and the tyre force ``Fx = X + D``) or the
+    tyre force ``force`` [N], each with the ``front_share`` Fx1/Fx [-]; or the axles'
+    tyre forces ``front_force``, ``rear_force`` [N]. Then ``X = Fx - D``, and the load
+    changes are those of :func:`load_changes`. ``weight`` W [N] is needed with an
+    acceleration or a grade. ``adhesion`` mu [-] and ``drive_share`` (the front share of
+    the drive, None: Fx1/Fx) ask the traction question of :func:`traction`.
+
+    Raises
+    ------
+    ModelInputError
+        An all-wheel drive with no force (its share Fx1/Fx undefined),
+        ``parameter="load"``.
+    """
+    if front_force is None:
+        if force is None:
+            sine = np.sin(grade) if isinstance(grade, np.ndarray) else math.sin(grade)
+            force = weight * (acceleration_g + sine) + drag_force
+        front_force = force * front_share
+        rear_force = force - front_force
+    else:
+        force = front_force + rear_force
+    along = force - drag_force
+    front_change, rear_change = load_changes(
+        a=a, b=b, cg_height=cg_height, along_force=along,
+        weight=0.0 if weight is None else weight, grade=grade, drag_force=drag_force,
+        drag_height=drag_height, front_lift=front_lift, rear_lift=rear_lift)
+    if adhesion is not None and drive_share is None:
+        index = first_true_index(np.asarray(force) == 0)
+        if index is not None:
+            raise ModelInputError("an all-wheel drive's front share Fx1/Fx is undefined with "
+                                  "no force: give a force, or a front_fraction",
+                                  parameter="load", index=index)
+        drive_share = front_force / force
+    return RoadLoad(front_force, rear_force, front_load_change=front_change,
+                    rear_load_change=rear_change, grade=grade, along_force=along,
+                    drag_force=drag_force, drag_height=drag_height, front_aero_load=front_lift,
+                    rear_aero_load=rear_lift, adhesion=adhesion, drive_share=drive_share)
 
 
 def load_changes_of(body, load):

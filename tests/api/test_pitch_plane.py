@@ -430,3 +430,11 @@ async def test_braking_bad_states(client):
                                                            "vehicle": bad}]}), 422)
     assert result["errors"][0]["loc"] == ["body", "states", 1, "vehicle", "wheelbase"]
     assert re.search("unladen", result["detail"])
+
+
+async def test_all_wheel_drive_with_no_force_is_a_422(client):
+    body = paper(traction={"drive": "all", "adhesion": 0.8},
+                 longitudinal={"front_force": 0.0, "rear_force": 0.0})
+    result = problem(await client.post("/v1/steady-state", json=body), 422)
+    assert result["errors"][0]["loc"] == ["body", "longitudinal"]
+    assert "undefined with no force" in result["detail"]
