@@ -14,6 +14,7 @@ from service.api import admission, columns
 from service.api.admission import column_cost, table_elements
 from service.api.columns import CHUNK_ELEMENTS, chunk_points, evaluate_columns
 from service.api.presets import preset_request
+from service.api.results import OUTPUTS
 from service.model import work
 
 from ..conftest import problem
@@ -138,8 +139,9 @@ async def test_the_budget_is_charged_in_bytes_while_computing(make_app, client_f
         admission.Admission.hold = original
     assert small.status_code == npz.status_code == curve.status_code == 200
     assert seen[0] < seen[1] < seen[2]
-    # 9 000 points of 31 npz columns, and 8 breakpoint numbers per point of the chunk
-    assert seen[1] == column_cost(9000, 31, 0, "application/x-npz")
+    # 9 000 points of npz columns (two axes, every output), and 8 breakpoint numbers
+    # per point of the chunk
+    assert seen[1] == column_cost(9000, 2 + len(OUTPUTS), 0, "application/x-npz")
     assert seen[2] - seen[1] == 9000 * 8 * admission.PER_BREAKPOINT
     assert app.state.admission.in_use == 0
 
