@@ -55,14 +55,21 @@ class DrainingServer(uvicorn.Server):
         super().__init__(config)
         self.drain_seconds = drain_seconds
         self.draining = False
+        self._drain: threading.Timer | None = None
 
     def handle_exit(self, sig, frame) -> None:
+        if sig == signal.SIGTERM and self.draining and self._drain is not None \
+                and self._drain.is_alive():
+            # Ctrl-C reaches the whole process group: this worker drains on its SIGINT,
+            # and the SIGTERM gunicorn's master then forwards is the same request
+            return
         if sig in (signal.SIGTERM, signal.SIGINT) and self.drain_seconds > 0 and not self.draining:
             self.draining = True
             _mark_draining()
             timer = threading.Timer(self.drain_seconds, super().handle_exit, (sig, frame))
             timer.daemon = True
             timer.start()
+            self._drain = timer
             return
         super().handle_exit(sig, frame)
 
