@@ -33,39 +33,47 @@ __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params"
            "ride_params", "rough_road", "response_load", "force_profile", "road_displacement",
            "loc_of"]
 
-#: Request field of each model parameter that a model error may name.
+def _request_fields() -> dict[str, tuple]:
+    """The location (``loc`` without ``"body"``) of every field of every request model
+    that the adapters read, by its dotted name: derived from the schemas, so that a new
+    field is found without a declaration here."""
+    from schemas import ModesRequest, SteadyStateRequest, TimeResponseRequest
+    from schemas.braking import BrakingRequest
+    from schemas.fields import nested_models
+    from schemas.ride import RideRequest
+
+    fields: dict[str, tuple] = {}
+
+    def walk(model, prefix: tuple) -> None:
+        for name, field in model.model_fields.items():
+            loc = (*prefix, field.alias or name)
+            fields.setdefault(".".join(loc), loc)
+            for inner in nested_models(field):
+                walk(inner, loc)
+
+    for model in (SteadyStateRequest, ModesRequest, RideRequest, TimeResponseRequest,
+                  BrakingRequest):
+        walk(model, ())
+    return fields
+
+
+#: Every request field by its dotted name (see :func:`_request_fields`).
+_FIELDS = _request_fields()
+#: Model parameters named otherwise than their request field (the request's name of a
+#: parameter's leading part); an axle's parameters are under "suspension".
+_RENAMED = {"body": "vehicle", "load": "longitudinal",
+            "coupling_stiffness": "suspension.coupling_stiffness"}
+#: Model parameters whose error is about a group of request fields, or a field of
+#: another name: located here, not by the schemas.
 _LOCS = {
     "": (),
-    "body.wheelbase": ("vehicle", "wheelbase"),
-    "body.mass": ("vehicle",),
-    "body.pitch_inertia": ("vehicle",),
-    "coupling_stiffness": ("suspension", "coupling_stiffness"),
+    "body.mass": ("vehicle",),            # weight or mass
+    "body.pitch_inertia": ("vehicle",),   # with the mass
+    "vehicle.mass": ("vehicle",),
     "front.spring": ("suspension", "front", "stiffness"),
     "rear.spring": ("suspension", "rear", "stiffness"),
-    "front.geometry": ("suspension", "front"),
+    "front.geometry": ("suspension", "front"),   # derivative, instant centre or curve
     "rear.geometry": ("suspension", "rear"),
-    "front.tyre_stiffness": ("suspension", "front", "tyre_stiffness"),
-    "rear.tyre_stiffness": ("suspension", "rear", "tyre_stiffness"),
-    "load": ("longitudinal",),
-    "simulation": ("simulation",),
-    "decelerations": ("decelerations",),
-    "vehicle.mass": ("vehicle",),
-    "vehicle.pitch_inertia": ("vehicle", "pitch_inertia"),
-    **{f"{axle}.{name}": ("suspension", axle, name) for axle in ("front", "rear")
-       for name in ("damping", "tyre_damping", "unsprung_mass")},
-    "road": ("road",),
-    "road.speed": ("road", "speed"),
-    "road.class": ("road", "class"),
-    "road.roughness": ("road", "roughness"),
-    "road.waviness": ("road", "waviness"),
-    "road.profile.distance": ("road", "profile", "distance"),
-    "road.profile.height": ("road", "profile", "height"),
-    "band.low": ("band", "low"),
-    "band.high": ("band", "high"),
-    "seats": ("seats",),
-    "simulation.time_step": ("simulation", "time_step"),
-    "simulation.duration": ("simulation", "duration"),
-    "simulation.force_profile": ("simulation", "force_profile"),
 }
 #: Parameters that a request gives as a list: their errors name the element.
 _LISTS = {"adhesion": ("adhesion",)}
@@ -73,13 +81,23 @@ _LISTS = {"adhesion": ("adhesion",)}
 
 def loc_of(parameter: str, index: int | None = None) -> tuple:
     """The request path (``loc`` without ``"body"``) of a model parameter; for a list,
-    of its element ``index``."""
+    of its element ``index``: the request field of the same dotted name (after
+    :data:`_RENAMED`), else its nearest enclosing field, else the body."""
     if parameter in _LISTS:
         return (*_LISTS[parameter], *(() if index is None else (index,)))
     if parameter in _LOCS:
         return _LOCS[parameter]
-    axle, _, _ = parameter.partition(".")
-    return ("suspension", axle) if axle in ("front", "rear") else ()
+    head, dot, rest = parameter.partition(".")
+    if head in ("front", "rear"):
+        head = f"suspension.{head}"
+    head = _RENAMED.get(head, head)
+    parts = f"{head}{dot}{rest}".split(".")
+    while parts:
+        loc = _FIELDS.get(".".join(parts))
+        if loc is not None:
+            return loc
+        parts.pop()
+    return ()
 
 
 def _given(value, default):

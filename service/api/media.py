@@ -14,7 +14,7 @@ from starlette.responses import Response, StreamingResponse
 from service.lazy import numpy as np
 
 __all__ = ["accepts", "json_response", "json_blocks", "TimedStreamingResponse", "csv_blocks",
-           "csv_bytes", "npz_bytes", "columns_response",
+           "npz_bytes", "columns_response",
            "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PNG", "SVG", "JSON"]
 
 log = logging.getLogger("service.media")
@@ -123,11 +123,6 @@ def csv_blocks(columns: dict[str, np.ndarray]) -> Iterator[bytes]:
     arrays = [np.asarray(v, dtype=float) for v in columns.values()]
     for start in range(0, size, CSV_BLOCK_ROWS):
         yield _csv_rows(np.column_stack([a[start:start + CSV_BLOCK_ROWS] for a in arrays]))
-
-
-def csv_bytes(columns: dict[str, np.ndarray]) -> bytes:
-    """The whole of :func:`csv_blocks` as one bytes object."""
-    return b"".join(csv_blocks(columns))
 
 
 def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:

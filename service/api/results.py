@@ -16,7 +16,7 @@ from service.model.params import Load, Vehicle
 from service.model.quantities import OUTPUTS, STEADY_STATE, by_path
 
 __all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
-           "steady_state_responses_json", "responses_json"]
+           "responses_json"]
 
 
 def _nest(flat: dict) -> dict:
@@ -86,11 +86,6 @@ def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
                 node = body[group] = {}
             node[key] = value
     return body
-
-
-def steady_state_responses_json(vehicle: Vehicle, load: Load, result: dict, size: int) -> bytes:
-    """``{"results": [...]}`` for column arrays of ``size`` (> 0) points, as JSON bytes."""
-    return responses_json(output_columns(vehicle, load, result, size=size))
 
 
 def responses_json(columns: dict) -> bytes:

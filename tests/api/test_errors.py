@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import pathlib
 
 import pytest
 
@@ -11,6 +12,8 @@ from service.api.presets import preset_request
 from ..conftest import problem
 
 JSON = {"content-type": "application/json"}
+#: The committed document (tests/test_openapi.py checks that it is the app's).
+OPENAPI = pathlib.Path(__file__).resolve().parents[2] / "openapi" / "openapi.json"
 
 
 def mutate(preset, path, value, delete=False):
@@ -167,3 +170,50 @@ async def test_batch_item_errors_are_located(client):
                                  json={"items": [preset_request("paper-coupled"), bad]})
     result = problem(response, 422)
     assert result["errors"][0]["loc"] == ["body", "items", 1, "vehicle", "a"]
+
+
+def _document_has(doc: dict, schema_name: str, loc: tuple) -> bool:
+    """Whether the OpenAPI document's request schema ``schema_name`` has a property at
+    ``loc`` (through $refs, unions and nullable alternatives)."""
+    schemas = doc["components"]["schemas"]
+
+    def options(node: dict):
+        if "$ref" in node:
+            yield from options(schemas[node["$ref"].rsplit("/", 1)[1]])
+        for key in ("anyOf", "oneOf", "allOf"):
+            for member in node.get(key, []):
+                yield from options(member)
+        if "properties" in node:
+            yield node
+
+    def has(node: dict, rest: tuple) -> bool:
+        if not rest:
+            return True
+        return any(rest[0] in option["properties"] and has(option["properties"][rest[0]],
+                                                           rest[1:])
+                   for option in options(node))
+
+    return has(schemas[schema_name], loc)
+
+
+@pytest.mark.parametrize("parameter,loc", [
+    ("front.damping", ("suspension", "front", "damping")),
+    ("rear.tyre_damping", ("suspension", "rear", "tyre_damping")),
+    ("front.unsprung_mass", ("suspension", "front", "unsprung_mass")),
+    ("body.wheelbase", ("vehicle", "wheelbase")),
+    ("coupling_stiffness", ("suspension", "coupling_stiffness")),
+    ("road.class", ("road", "class")),              # a field known by its alias
+    ("road.profile.height", ("road", "profile", "height")),
+    ("simulation.time_step", ("simulation", "time_step")),
+    ("band.high", ("band", "high")),
+    ("load", ("longitudinal",)),
+    ("front.no_such_thing", ("suspension", "front")),   # the nearest enclosing field
+    ("weighting", ()),
+])
+def test_model_parameters_map_to_request_fields_of_the_document(parameter, loc):
+    from service.api.adapters import loc_of
+
+    assert loc_of(parameter) == loc
+    doc = json.loads(OPENAPI.read_text())
+    assert loc == () or any(_document_has(doc, name, loc) for name in (
+        "SteadyStateRequest", "TimeResponseRequest", "RideRequest", "ModesRequest"))

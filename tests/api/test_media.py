@@ -7,7 +7,7 @@ import io
 
 import numpy as np
 
-from service.api.media import CSV_BLOCK_ROWS, csv_bytes, npz_bytes
+from service.api.media import CSV_BLOCK_ROWS, csv_blocks, npz_bytes
 
 
 def test_csv_round_trips_across_blocks_with_nan_as_empty():
@@ -15,7 +15,7 @@ def test_csv_round_trips_across_blocks_with_nan_as_empty():
     size = 2 * CSV_BLOCK_ROWS + 11
     a = rng.normal(size=size) * 10.0 ** rng.integers(-12, 12, size)
     b = np.where(rng.random(size) < 0.01, np.nan, rng.random(size))
-    rows = list(csv.reader(io.StringIO(csv_bytes({"a": a, "b": b}).decode())))
+    rows = list(csv.reader(io.StringIO(b"".join(csv_blocks({"a": a, "b": b})).decode())))
     assert rows[0] == ["a", "b"] and len(rows) == size + 1
     parsed_a = np.array([float(r[0]) for r in rows[1:]])
     parsed_b = np.array([float(r[1]) if r[1] else np.nan for r in rows[1:]])
