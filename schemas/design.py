@@ -32,11 +32,17 @@ class DesignTarget(StrictModel):
     """A target on one output: ``equals`` (within ``tolerance``), or ``min`` and/or ``max``."""
 
     output: Output = Field(description="The output, by dotted response path")
-    equals: float | None = Field(None, description="The value to reach [output unit]")
+    equals: float | None = Field(
+        None, description="The value to reach; give equals, or min and/or max (one kind, "
+                          "at least one bound) [output unit]")
     tolerance: float = Field(
-        1e-6, ge=0, description="Allowed distance from equals [output unit]")
-    min: float | None = Field(None, description="Lowest allowed value [output unit]")
-    max: float | None = Field(None, description="Highest allowed value [output unit]")
+        1e-6, ge=0, description="Allowed distance from equals; with equals only "
+                                "[output unit]")
+    min: float | None = Field(
+        None, description="Lowest allowed value, not above max; instead of equals "
+                          "[output unit]")
+    max: float | None = Field(
+        None, description="Highest allowed value; instead of equals [output unit]")
 
     @model_validator(mode="after")
     def _one_kind(self):

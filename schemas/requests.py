@@ -151,7 +151,8 @@ class Axle(StrictModel):
                                 "2K2 when coupled); exactly one of stiffness and spring_curve "
                                 "[N/m]")
     spring_curve: SpringCurve | None = Field(
-        None, description="Tabulated spring force against deflection, instead of stiffness")
+        None, description="Tabulated spring force against deflection, instead of stiffness "
+                          "(an axle gives one of the two)")
     bump_stop: Stop | None = Field(None, description="Bump stop, acting in compression")
     rebound_stop: Stop | None = Field(None, description="Rebound stop, acting in extension")
     derivative_curve: DerivativeCurve | None = Field(

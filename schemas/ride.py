@@ -27,8 +27,10 @@ class Seat(StrictModel):
 class FrequencyGrid(StrictModel):
     """Log-spaced frequencies at which the transmissibilities are returned."""
 
-    start: float = Field(0.5, gt=0, le=MAX_FREQUENCY, description="First frequency [Hz]")
-    stop: float = Field(50.0, gt=0, le=MAX_FREQUENCY, description="Last frequency [Hz]")
+    start: float = Field(0.5, gt=0, le=MAX_FREQUENCY,
+                         description="First frequency, below stop [Hz]")
+    stop: float = Field(50.0, gt=0, le=MAX_FREQUENCY,
+                        description="Last frequency, above start (not equal to it) [Hz]")
     num: int = Field(200, ge=2, le=2000, description="Number of frequencies [-]")
 
     @model_validator(mode="after")

@@ -23,8 +23,11 @@ class Axis(StrictModel):
         description="Dotted path of a numeric field of the base request, e.g. "
                     "'longitudinal.force_ratio' or 'suspension.front.instant_centre.height'")
     values: list[float] | None = Field(
-        None, min_length=1, description="The values, in the field's unit [as the field]")
-    start: float | None = Field(None, description="First value, inclusive [as the field]")
+        None, min_length=1, description="The values, in the field's unit; or give start, "
+                                        "stop and num instead [as the field]")
+    start: float | None = Field(
+        None, description="First value, inclusive; with stop and num, instead of values "
+                          "[as the field]")
     stop: float | None = Field(None, description="Last value, inclusive [as the field]")
     num: int | None = Field(None, ge=1, description="Number of evenly spaced values [-]")
 

@@ -128,9 +128,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         app.state.ready = False
 
     # The resources' routes are served flat, not through include_router: an included
-    # router adds a layer of matching to every request (about 14 us of the ~100 us a
-    # small request costs here, see bench/). Each APIRouter still gives its routes
-    # their prefix, tags and operation ids.
+    # router adds a layer of matching to every request (bench/ measures what a small
+    # request costs). Each APIRouter still gives its routes their prefix, tags and
+    # operation ids.
     routes = [route for module in RESOURCES for route in module.router.routes]
     app = AttitudeApp(
         routes=[*routes, operations.assets],
