@@ -81,7 +81,8 @@ check(modal.model === "2-dof", "the body on its springs");
 const names: Array<Schemas["ModeResult"]["name"]> = modal.modes.map((m) => m.name);
 check(names.slice().sort().join() === "bounce,pitch", "a bounce and a pitch mode");
 const run = data(await client.POST("/v1/response", { body: {
-  ...request, simulation: { duration: 1.0, time_step: 0.01, rise_time: 0.2 } } }),
+  vehicle: request.vehicle, suspension: request.suspension, longitudinal: request.longitudinal,
+  simulation: { duration: 1.0, time_step: 0.01, rise_time: 0.2 } } }),
   "time_response");
 check(run.time[0] === 0 && run.time.length === run.pitch.length, "time and pitch align");
 close(run.time[run.time.length - 1], 1.0, 1e-9, "the run ends at its duration");
