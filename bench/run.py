@@ -508,7 +508,8 @@ def bench_ride(report: Report, args) -> None:
     from service.api.adapters import ride_params
     from service.api.ride import _EXAMPLES
     from service.main import create_app
-    from service.model.halfcar import ride, ride_parameters
+    from service.model.ride import ride
+    from service.model.systems import ride_system_of
     from service.settings import Settings
 
     app = create_app(Settings())
@@ -527,13 +528,13 @@ def bench_ride(report: Report, args) -> None:
     asyncio.run(asgi_post(app, "/v1/steady-state", steady_body))
     ratios, computes = [], []
     vehicle, inputs = ride_params(RideRequest.model_validate(ride_request).model_dump())
-    parameters = ride_parameters(vehicle)
+    system = ride_system_of(vehicle)
     for _ in range(args.runs):
         steady = asyncio.run(rate("/v1/steady-state", steady_body))
         riding = asyncio.run(rate("/v1/ride", ride_body))
         ratios.append(riding / steady)
         start = time.perf_counter()
-        ride(**inputs, **parameters)
+        ride(system, **inputs)
         computes.append((time.perf_counter() - start) * 1000)
     report.ratio("ride, default grids: /v1/ride / steady-state req/s", ratios, 0.05, higher=True)
     report.value("ride, in-process compute of the model", f"{spread(computes)} ms")

@@ -17,8 +17,8 @@ from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
-from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from service.model.response import road_displacements
 from service.model.road import (
     DEFAULT_WAVINESS,
     check_table,
@@ -184,7 +184,7 @@ def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
 def dynamics_params(data: dict) -> Vehicle:
     """The vehicle of a dynamics request: mass (or weight) and pitch inertia required.
     Tyres and unsprung masses are checked by
-    the half car (:func:`service.model.halfcar.ride_system`): unsprung masses on both
+    the half car (:func:`service.model.systems.ride_system`): unsprung masses on both
     axles or neither, tyre stiffness with them only."""
     vehicle = vehicle_params(data)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
@@ -204,7 +204,7 @@ def rough_road(road: dict) -> dict:
 
 def ride_params(data: dict) -> tuple[Vehicle, dict]:
     """The vehicle of a ride request and the keyword inputs of
-    :func:`service.model.halfcar.ride` other than the vehicle's: ``speed``,
+    :func:`service.model.ride.ride` other than the vehicle's: ``speed``,
     ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
     road, grid, band = rough_road(data["road"]), data["frequencies"], data["band"]
     return dynamics_params(data), {

@@ -2,25 +2,18 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import ModesRequest, ModesResponse, TimeResponse, TimeResponseRequest
 from service.lazy import numpy as np
-from service.model import halfcar
 from service.model.attitude import steady_state
-from service.model.dynamics import (
-    Mode,
-    modes,
-    response_summary,
-    ride_indices,
-    sample_count,
-)
-from service.model.halfcar import ride_parameters, ride_system_of
+from service.model.modes import MODE_FIELDS, modes, ride_indices, ride_rates
+from service.model.nonlinear import nonlinear_time_response
 from service.model.params import Load
+from service.model.response import response_summary, sample_count, system_response
+from service.model.systems import ride_system_of
 
 from .adapters import dynamics_params, force_profile, response_load, road_displacement
 from .admission import admit
@@ -50,20 +43,12 @@ _RESPONSE_EXAMPLES["four-dof-bump"] = {
     "simulation": {"duration": 2.0, "time_step": 0.002}}
 
 
-_MODE_FIELDS = tuple(f.name for f in dataclasses.fields(Mode))
-
-
 def _modes(body: dict) -> dict:
-    vehicle = dynamics_params(body)
-    if ride_system_of(vehicle).model == "2-dof":
-        modal = modes(vehicle)
-        return {"model": "2-dof", "modes": [dataclasses.asdict(mode) for mode in modal],
-                "ride": ride_indices(vehicle, modal)}
-    parameters = ride_parameters(vehicle)
-    return {"model": "4-dof",
-            "modes": [{name: getattr(mode, name) for name in _MODE_FIELDS}
-                      for mode in halfcar.modes(**parameters)],
-            "ride": halfcar.ride_rates(**parameters)}
+    system = ride_system_of(dynamics_params(body))
+    modal = modes(system)
+    return {"model": system.model,
+            "modes": [{name: getattr(mode, name) for name in MODE_FIELDS} for mode in modal],
+            "ride": (ride_indices if system.model == "2-dof" else ride_rates)(system, modal)}
 
 
 @router.post("/modes", summary="Vibration modes and ride indices",
@@ -91,14 +76,11 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
     profile, final = force_profile(body["simulation"])
     road = road_displacement(body["road"], time, float(vehicle.body.wheelbase))
     if vehicle.front.linear and vehicle.rear.linear:
-        run = halfcar.time_response(
-            duration=simulation.duration, time_step=simulation.time_step, road=road,
-            force_profile=profile, cg_height=vehicle.body.cg_height,
-            front_force=load.front_force, rear_force=load.rear_force,
-            front_derivative=vehicle.front.geometry.value,
-            rear_derivative=vehicle.rear.geometry.value, **ride_parameters(vehicle))
+        run = system_response(ride_system_of(vehicle, load), duration=simulation.duration,
+                              time_step=simulation.time_step, road=road,
+                              force_profile=profile)
     else:
-        run = halfcar.nonlinear_time_response(
+        run = nonlinear_time_response(
             vehicle, duration=simulation.duration, time_step=simulation.time_step, road=road,
             force_profile=profile, front_force=load.front_force, rear_force=load.rear_force)
     steady = steady_state(vehicle, Load(load.front_force * final, load.rear_force * final))

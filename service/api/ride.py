@@ -7,7 +7,8 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.ride import RideRequest, RideResponse
-from service.model.halfcar import ride, ride_parameters
+from service.model.ride import ride
+from service.model.systems import ride_system_of
 
 from .adapters import ride_params, rough_road
 from .body import JsonRoute
@@ -40,7 +41,7 @@ _EXAMPLES = {
 def _ride(body: dict) -> dict:
     """The ride of a validated request (plain data), as the response has it."""
     vehicle, inputs = ride_params(body)
-    result = ride(**inputs, **ride_parameters(vehicle))
+    result = ride(ride_system_of(vehicle), **inputs)
     road = rough_road(body["road"])
     result["road"] = {"speed": road["speed"], "class": road["road_class"],
                       "roughness": road["roughness"], "waviness": road["waviness"]}

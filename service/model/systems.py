@@ -1,82 +1,343 @@
-"""Linear(ised) mechanical systems ``M q'' + C q' + K q = Q``: what modes, statics and
-time responses share.
+"""Linear(ised) mechanical systems ``M q'' + C q' + K q = Kr u + Cr u' + Q s(t)``.
 
-A :class:`System` holds its coordinates' names, the mass, damping and stiffness
-matrices and the generalized force ``Q`` of the longitudinal load. The 2-DOF body
-of the paper (eq. (9), coupled eqs. (17)-(19), as corrected in ``docs/ERRATA.md``):
-``q = (Z, theta)``, ``M = diag(M, I_y)``, ``C = T^T diag(C1, C2) T``,
-``K = T^T Ks T``, ``T = [[1, -a], [1, b]]``, ``Ks = [[K1, Kc], [Kc, K2]]``. Springs
-enter with their static rate: these are the equations linearised about static.
+One :class:`LinearSystem` type serves every analysis (modes in :mod:`.modes`, the ride
+in the frequency domain in :mod:`.ride`, exact forced responses in :mod:`.response`,
+the nonlinear integration in :mod:`.nonlinear`). A system is its named coordinates
+``q``, its mass matrix ``M`` and its force elements: each :class:`Element` is a set of
+springs and dampers whose deflections are ``e = G q + H u`` (``u`` the road inputs) and
+whose forces are ``K_e e + C_e e'``. The equations of motion are written once, by
+virtual work over the elements:
+
+``K = sum G^T K_e G``, ``C = sum G^T C_e G``, ``Kr = -sum G^T K_e H``,
+``Cr = -sum G^T C_e H``,
+
+and ``Q`` the generalized force of the longitudinal load at full scale.
+
+The pitch-plane half car (docs/DYNAMICS.md; z down, pitch nose-up): ``q = (Z, theta, z1,
+z2)``; the suspension deflections ``s = T q``, ``T = [[1, -a, -1, 0], [1, b, 0, -1]]``
+(compression positive), forces ``Ks s + Cs s'`` with ``Ks = [[K1, Kc], [Kc, K2]]``,
+``Cs = diag(C1, C2)``; the tyres' deflections ``t = E^T q - r`` with ``E`` the wheel
+rows, forces ``Kt t + Ct t'``. ``M = diag(Ms, I_y, m1, m2)``, ``Ms`` the sprung mass.
+Without unsprung masses (the 2-DOF body of the paper, eq. (9), coupled eqs. (17)-(19)
+as corrected in ``docs/ERRATA.md``) the road moves the spring and damper bases:
+``q = (Z, theta)``, ``s = T2 q - r``, ``T2 = [[1, -a], [1, b]]``. The load's generalized
+force (virtual work, eqs. (4)-(8)) is ``Q = T^T (Fx1 D1, Fx2 D2) + (0, Fx h, 0, 0)``: the
+geometry forces act along the suspension deflections, the load transfer on pitch.
+Springs enter with their static rate: these are the equations linearised about static.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from functools import cached_property
+from typing import TYPE_CHECKING
 
 from service.lazy import numpy as np
 
-from .attitude import generalized_forces, stiffness_matrix
 from .errors import ModelInputError
-from .params import Load, Vehicle
+from .params import Load, Vehicle, check_suspension
 
-__all__ = ["System", "body_system"]
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
+    FloatArray = npt.NDArray[np.float64]
+
+__all__ = ["Element", "LinearSystem", "ride_system", "ride_parameters", "ride_system_of",
+           "body_system", "with_load", "axle_positions", "finite", "SUSPENSION", "TYRES", "ROAD"]
+
+#: Names of the half car's elements and of its road inputs (down positive) [m].
+SUSPENSION, TYRES = "suspension", "tyres"
+ROAD = ("front_road", "rear_road")
+
+
+def finite(matrix: FloatArray) -> FloatArray:
+    """``matrix``, or :class:`ModelInputError` if inputs of extreme magnitude (a mass of
+    1e-300 kg, say) made it overflow."""
+    if not np.all(np.isfinite(matrix)):
+        raise ModelInputError("the inputs are of a magnitude that makes the equations of "
+                              "motion overflow to non-finite numbers; use physical values")
+    return matrix
 
 
 @dataclass(frozen=True)
-class System:
-    """``M q'' + C q' + K q = Q r(t)`` with named coordinates.
+class Element:
+    """Springs and dampers on the deflections ``e = G q + H u``: forces ``K e + C e'``.
 
     Parameters
     ----------
-    coordinates : tuple of str
-        Names of the coordinates of ``q``, in order (``("bounce", "pitch")``).
-    mass, damping, stiffness : numpy.ndarray
-        M, C and K, each n x n [kg, kg m^2; N s/m ...; N/m ...].
-    forces : numpy.ndarray, optional
-        Q, the generalized force of the full longitudinal load [N, N m]; None when
-        the system is built without a load.
+    name : str
+        What the element is (``"suspension"``, ``"tyres"``).
+    travel, travel_input : numpy.ndarray
+        G (k x n) [-, m/rad] and H (k x m) [-].
+    stiffness, damping : numpy.ndarray
+        K (k x k) [N/m] and C (k x k) [N s/m].
     """
 
+    name: str
+    travel: FloatArray
+    travel_input: FloatArray
+    stiffness: FloatArray
+    damping: FloatArray
+
+    def deflection(self, q: FloatArray, u: FloatArray) -> FloatArray:
+        """``e = G q + H u`` for states along the last axis of ``q`` and ``u``."""
+        return q @ self.travel.T + u @ self.travel_input.T
+
+    def force(self, e: FloatArray, de: FloatArray) -> FloatArray:
+        """The linear forces ``K e + C e'`` [N], along the last axis."""
+        return e @ self.stiffness.T + de @ self.damping.T
+
+
+@dataclass(frozen=True)
+class LinearSystem:
+    """``M q'' + C q' + K q = Kr u + Cr u' + Q s(t)`` with named coordinates and inputs.
+
+    Parameters
+    ----------
+    model : str
+        What the system is (``"2-dof"``, ``"4-dof"``).
+    coordinates : tuple of str
+        Names of the coordinates of ``q``, in order (``("bounce", "pitch", ...)``).
+    inputs : tuple of str
+        Names of the road inputs ``u`` [m].
+    mass : numpy.ndarray
+        M, n x n [kg, kg m^2].
+    elements : tuple of Element
+        The springs and dampers; K, C, Kr and Cr are derived from them.
+    forces : numpy.ndarray, optional
+        Q, the generalized force of the full longitudinal load [N, N m]; None without.
+    """
+
+    model: str
     coordinates: tuple[str, ...]
-    mass: Any
-    damping: Any
-    stiffness: Any
-    forces: Any = None
+    inputs: tuple[str, ...]
+    mass: FloatArray
+    elements: tuple[Element, ...]
+    forces: FloatArray | None = None
+
+    @cached_property
+    def stiffness(self) -> FloatArray:
+        """K = sum G^T K_e G [N/m ...]."""
+        return self._sum(lambda e: e.travel.T @ e.stiffness @ e.travel)
+
+    @cached_property
+    def damping(self) -> FloatArray:
+        """C = sum G^T C_e G [N s/m ...]."""
+        return self._sum(lambda e: e.travel.T @ e.damping @ e.travel)
+
+    @cached_property
+    def input_stiffness(self) -> FloatArray:
+        """Kr = -sum G^T K_e H: generalized force per metre of each input [N/m ...]."""
+        return self._sum(lambda e: -(e.travel.T @ e.stiffness @ e.travel_input))
+
+    @cached_property
+    def input_damping(self) -> FloatArray:
+        """Cr = -sum G^T C_e H: generalized force per input rate [N s/m ...]."""
+        return self._sum(lambda e: -(e.travel.T @ e.damping @ e.travel_input))
+
+    def _sum(self, term: Callable[[Element], FloatArray]) -> FloatArray:
+        terms = [term(e) for e in self.elements]
+        total = terms[0]
+        for other in terms[1:]:
+            total = total + other
+        return total
+
+    @property
+    def size(self) -> int:
+        """Number of coordinates n."""
+        return len(self.coordinates)
 
     @property
     def undamped(self) -> bool:
-        return not np.any(self.damping)
+        """Whether C is zero."""
+        return not bool(np.any(self.damping))
 
-    def static(self):
+    def element(self, name: str) -> Element | None:
+        """The element called ``name``, or None."""
+        return next((e for e in self.elements if e.name == name), None)
+
+    def static(self) -> FloatArray:
         """The static deflection ``q = K^-1 Q`` under the full load."""
-        return np.linalg.solve(self.stiffness, self.forces)
+        if self.forces is None:
+            raise ModelInputError("the system has no load", parameter="load")
+        result: FloatArray = np.linalg.solve(self.stiffness, self.forces)
+        return result
+
+    def state_matrix(self) -> FloatArray:
+        """``A`` of ``x' = A x`` for ``x = (q, q')`` without inputs."""
+        n = self.size
+        m_inv = np.linalg.inv(self.mass)
+        return finite(np.block([[np.zeros((n, n)), np.eye(n)],
+                                [-m_inv @ self.stiffness, -m_inv @ self.damping]]))
 
 
-def _float(value, parameter: str, what: str) -> float:
+def axle_positions(system: LinearSystem) -> tuple[float, float]:
+    """``(a, b)`` [m]: the suspension's travel per pitch is ``(-a, b)``."""
+    suspension = system.element(SUSPENSION)
+    if suspension is None:
+        raise ModelInputError("the system has no suspension")
+    return -float(suspension.travel[0, 1]), float(suspension.travel[1, 1])
+
+
+def with_load(system: LinearSystem, *, cg_height: float, front_force: float,
+              rear_force: float, front_derivative: float, rear_derivative: float
+              ) -> LinearSystem:
+    """``system`` with ``Q = T^T (Fx1 D1, Fx2 D2) + Fx h e_pitch`` of a longitudinal load.
+
+    ``T`` is the suspension's travel, ``e_pitch`` the unit vector of the ``pitch``
+    coordinate (eqs. (4)-(8) of the paper, erratum 2).
+    """
+    suspension = system.element(SUSPENSION)
+    assert suspension is not None
+    g = np.array([front_force * front_derivative, rear_force * rear_derivative], dtype=float)
+    q = suspension.travel.T @ g
+    q[system.coordinates.index("pitch")] += (front_force + rear_force) * cg_height
+    return replace(system, forces=q)
+
+
+def _positive(value: float | None, parameter: str, what: str) -> None:
+    if not (value is not None and math.isfinite(value) and value > 0):
+        raise ModelInputError(f"{what} must be a finite number > 0", parameter=parameter)
+
+
+def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
+                front_stiffness: float, rear_stiffness: float,
+                coupling_stiffness: float = 0.0, front_damping: float = 0.0,
+                rear_damping: float = 0.0, front_tyre_stiffness: float | None = None,
+                rear_tyre_stiffness: float | None = None, front_tyre_damping: float = 0.0,
+                rear_tyre_damping: float = 0.0, front_unsprung_mass: float | None = None,
+                rear_unsprung_mass: float | None = None) -> LinearSystem:
+    """The 4-DOF half car, or the 2-DOF body without unsprung masses (module notes).
+
+    Parameters
+    ----------
+    mass : float
+        Whole vehicle mass M [kg] (sprung plus unsprung).
+    pitch_inertia : float
+        Pitch moment of inertia of the sprung body about its c.g. I_y [kg m^2].
+    a, b : float
+        Distances from the c.g. to the front and rear axles [m] (the sprung c.g. is
+        taken at the same place).
+    front_stiffness, rear_stiffness, coupling_stiffness : float
+        Suspension rates K1, K2 and Kc at the wheels [N/m] (Kc = 0 conventional).
+    front_damping, rear_damping : float
+        Suspension damping C1, C2 [N s/m].
+    front_tyre_stiffness, rear_tyre_stiffness : float, optional
+        Tyre rates Kt1, Kt2 [N/m]; required with unsprung masses, refused without.
+    front_tyre_damping, rear_tyre_damping : float
+        Tyre damping Ct1, Ct2 [N s/m].
+    front_unsprung_mass, rear_unsprung_mass : float, optional
+        Unsprung mass of each axle's wheels m1, m2 [kg]; both or neither.
+
+    Errors name the parameters as :mod:`service.model.params` does (``"front.damping"``,
+    ``"vehicle.mass"``).
+    """
+    _positive(mass, "vehicle.mass", "the vehicle mass")
+    _positive(pitch_inertia, "vehicle.pitch_inertia", "pitch_inertia")
+    check_suspension(front_stiffness, rear_stiffness, coupling_stiffness)
+    for parameter, value in (("front.damping", front_damping), ("rear.damping", rear_damping),
+                             ("front.tyre_damping", front_tyre_damping),
+                             ("rear.tyre_damping", rear_tyre_damping)):
+        if not (math.isfinite(value) and value >= 0):
+            raise ModelInputError("damping must be a finite number >= 0", parameter=parameter)
+    ks = np.array([[front_stiffness, coupling_stiffness],
+                   [coupling_stiffness, rear_stiffness]], dtype=float)
+    cs = np.diag([float(front_damping), float(rear_damping)])
+    if (front_unsprung_mass is None) != (rear_unsprung_mass is None):
+        missing = "front" if front_unsprung_mass is None else "rear"
+        raise ModelInputError("unsprung_mass must be given on both axles or on neither",
+                              parameter=f"{missing}.unsprung_mass")
+    if front_unsprung_mass is None or rear_unsprung_mass is None:
+        for side, kt in (("front", front_tyre_stiffness), ("rear", rear_tyre_stiffness)):
+            if kt is not None:
+                raise ModelInputError("tyre_stiffness in dynamics needs unsprung_mass on "
+                                      "both axles (the 4-DOF half car)",
+                                      parameter=f"{side}.tyre_stiffness")
+        t2 = np.array([[1.0, -a], [1.0, b]], dtype=float)
+        suspension = Element(SUSPENSION, t2, -np.eye(2), ks, cs)
+        return LinearSystem("2-dof", ("bounce", "pitch"), ROAD,
+                            np.diag([float(mass), float(pitch_inertia)]), (suspension,))
+    for parameter, value, what in (
+            ("front.unsprung_mass", front_unsprung_mass, "unsprung_mass"),
+            ("rear.unsprung_mass", rear_unsprung_mass, "unsprung_mass"),
+            ("front.tyre_stiffness", front_tyre_stiffness, "tyre_stiffness"),
+            ("rear.tyre_stiffness", rear_tyre_stiffness, "tyre_stiffness")):
+        _positive(value, parameter, what)
+    assert front_tyre_stiffness is not None and rear_tyre_stiffness is not None
+    sprung = mass - front_unsprung_mass - rear_unsprung_mass
+    if not sprung > 0:
+        raise ModelInputError("the unsprung masses must be less than the vehicle mass",
+                              parameter="front.unsprung_mass")
+    t = np.array([[1.0, -a, -1.0, 0.0], [1.0, b, 0.0, -1.0]], dtype=float)
+    wheels = np.array([[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+    kt = np.diag([float(front_tyre_stiffness), float(rear_tyre_stiffness)])
+    ct = np.diag([float(front_tyre_damping), float(rear_tyre_damping)])
+    m = np.diag([float(sprung), float(pitch_inertia), float(front_unsprung_mass),
+                 float(rear_unsprung_mass)])
+    return LinearSystem("4-dof", ("bounce", "pitch", "front_wheel", "rear_wheel"), ROAD, m,
+                        (Element(SUSPENSION, t, np.zeros((2, 2)), ks, cs),
+                         Element(TYRES, wheels, -np.eye(2), kt, ct)))
+
+
+def ride_parameters(vehicle: Vehicle) -> dict[str, float | None]:
+    """The keyword parameters of :func:`ride_system` for a typed ``vehicle`` (one point).
+
+    Springs enter with their static rate (``spring.static_rate``: a spring curve's mean
+    slope of the segments that meet at 0), stops and geometry are left out: these are
+    the equations linearised about static.
+    """
+    body = vehicle.body
+    parameters: dict[str, float | None] = {
+        "mass": body.mass, "pitch_inertia": body.pitch_inertia, "a": body.a, "b": body.b,
+        "coupling_stiffness": vehicle.coupling_stiffness}
+    for side, axle in (("front", vehicle.front), ("rear", vehicle.rear)):
+        parameters.update({f"{side}_stiffness": axle.spring.static_rate,
+                           f"{side}_damping": axle.damping,
+                           f"{side}_tyre_stiffness": axle.tyre_stiffness,
+                           f"{side}_tyre_damping": axle.tyre_damping,
+                           f"{side}_unsprung_mass": axle.unsprung_mass})
+    return parameters
+
+
+def ride_system_of(vehicle: Vehicle, load: Load | None = None) -> LinearSystem:
+    """:func:`ride_system` of a typed ``vehicle`` (:func:`ride_parameters`), with the
+    generalized force of ``load`` (at the vehicle's constant derivatives) when given."""
+    system = ride_system(**ride_parameters(vehicle))  # type: ignore[arg-type]
+    if load is None:
+        return system
+    return with_load(system, cg_height=float(vehicle.body.cg_height),
+                     front_force=float(load.front_force), rear_force=float(load.rear_force),
+                     front_derivative=float(vehicle.front.geometry.value),
+                     rear_derivative=float(vehicle.rear.geometry.value))
+
+
+def _float(value: float | None, parameter: str, what: str) -> float:
     """One point's parameter as a float (dynamics take single vehicles)."""
     if value is None:
         raise ModelInputError(f"the dynamics need {what}", parameter=parameter)
     return float(value)
 
 
-def body_system(vehicle: Vehicle, load: Load | None = None) -> System:
-    """The 2-DOF pitch-and-bounce body of ``vehicle`` (one point, not arrays).
+def body_system(vehicle: Vehicle, load: Load | None = None) -> LinearSystem:
+    """The 2-DOF pitch-and-bounce body of ``vehicle`` (one point, not arrays), its
+    unsprung masses and tyres left out.
 
     Raises :class:`ModelInputError` when the mass or the pitch inertia is unknown.
     """
-    body, front, rear = vehicle.body, vehicle.front, vehicle.rear
+    body = vehicle.body
     mass = _float(body.mass, "body.mass", "the mass (or weight)")
     inertia = _float(body.pitch_inertia, "body.pitch_inertia", "the pitch inertia")
-    a, b = float(body.a), float(body.b)
-    t = np.array([[1.0, -a], [1.0, b]])
-    m = np.diag([mass, inertia])
-    c = t.T @ np.diag([float(front.damping), float(rear.damping)]) @ t
-    k = stiffness_matrix(a, b, float(front.spring.static_rate), float(rear.spring.static_rate),
-                         float(vehicle.coupling_stiffness))
-    q = None
-    if load is not None:
-        q = generalized_forces(a, b, float(body.cg_height), float(load.front_force),
-                               float(load.rear_force), float(front.geometry.value),
-                               float(rear.geometry.value))
-    return System(("bounce", "pitch"), m, c, k, q)
+    system = ride_system(mass=mass, pitch_inertia=inertia, a=float(body.a), b=float(body.b),
+                         front_stiffness=float(vehicle.front.spring.static_rate),
+                         rear_stiffness=float(vehicle.rear.spring.static_rate),
+                         coupling_stiffness=float(vehicle.coupling_stiffness),
+                         front_damping=float(vehicle.front.damping),
+                         rear_damping=float(vehicle.rear.damping))
+    if load is None:
+        return system
+    return with_load(system, cg_height=float(body.cg_height),
+                     front_force=float(load.front_force), rear_force=float(load.rear_force),
+                     front_derivative=float(vehicle.front.geometry.value),
+                     rear_derivative=float(vehicle.rear.geometry.value))

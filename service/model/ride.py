@@ -1,0 +1,286 @@
+"""The ride of a :class:`service.model.systems.LinearSystem` on a rough road, in the
+frequency domain: transmissibilities, rms values, ISO 2631-1 comfort.
+
+On a single track the rear wheel meets the front wheel's road ``L/V`` later:
+``r2(t) = r1(t - L/V)``, ``r2 = exp(-i w L/V) r1`` in frequency. Frequency responses
+here are per metre of road *height* (up positive), i.e. ``r1 = -1``; with the road
+``u = r`` the response is ``q = (K - w^2 M + i w C)^-1 (Kr + i w Cr) r`` and each
+element's deflection ``e = G q + H r`` (the suspension travel) and force
+``(K_e + i w C_e) e`` (the tyres' dynamic load).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+from service.lazy import numpy as np
+
+from .comfort import (
+    ISO_2631_BAND,
+    PITCH_FACTOR,
+    comfort_reactions,
+    vibration_total_value,
+    weighting_response,
+)
+from .errors import ModelInputError
+from .modes import damped_poles
+from .params import STANDARD_GRAVITY
+from .road import check_speed, temporal_psd
+from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
+    FloatArray = npt.NDArray[np.float64]
+    ComplexArray = npt.NDArray[np.complex128]
+
+__all__ = ["frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY"]
+
+TWO_PI = 2.0 * math.pi
+
+#: Highest frequency a ride band may reach [Hz].
+MAX_BAND_FREQUENCY = 200.0
+
+
+def check_band(low: float, high: float) -> None:
+    """Raise :class:`ModelInputError` unless ``0 < low < high <= 200`` [Hz]."""
+    if not (math.isfinite(low) and 0 < low <= MAX_BAND_FREQUENCY):
+        raise ModelInputError(f"the band's low frequency must be in (0, "
+                              f"{MAX_BAND_FREQUENCY:g}] Hz", parameter="band.low")
+    if not (math.isfinite(high) and low < high <= MAX_BAND_FREQUENCY):
+        raise ModelInputError(f"the band's high frequency must be above low and at most "
+                              f"{MAX_BAND_FREQUENCY:g} Hz", parameter="band.high")
+
+
+def _check_damped(system: LinearSystem) -> Any:
+    """The damped poles [rad/s], after checking that the ride is damped.
+
+    Both suspensions need damping (the body modes take theirs from it), and every pole
+    must lie left of the imaginary axis: an undamped mode's response to the road is
+    unbounded. :class:`ModelInputError` naming the damping otherwise.
+    """
+    suspension = system.element(SUSPENSION)
+    assert suspension is not None
+    for i, side in enumerate(("front", "rear")):
+        if not suspension.damping[i, i] > 0:
+            raise ModelInputError("the ride on a rough road needs suspension damping > 0 "
+                                  "on both axles", parameter=f"{side}.damping")
+    poles, _ = damped_poles(system)
+    if not np.all(poles.real < -1e-9 * np.abs(poles)):
+        raise ModelInputError("the ride on a rough road needs damping: a mode of the car is "
+                              "undamped, so its response to the road is unbounded",
+                              parameter="")
+    return poles
+
+
+def _response(system: LinearSystem, frequency: Any, speed: float,
+              seats: dict[str, float] | None = None) -> dict[str, Any]:
+    """Complex responses per metre of road height at ``frequency`` [Hz] (see
+    :func:`frequency_response`)."""
+    f = np.asarray(frequency, dtype=float)
+    w = TWO_PI * f
+    iw = 1j * w
+    a, b = axle_positions(system)
+    delay = (a + b) / speed
+    road = -np.stack([np.ones_like(iw), np.exp(-iw * delay)], axis=-1)     # r per height
+    dynamic = (system.stiffness[None] - (w**2)[:, None, None] * system.mass[None]
+               + iw[:, None, None] * system.damping[None])
+    forcing = ((system.input_stiffness[None] + iw[:, None, None] * system.input_damping[None])
+               @ road[..., None])
+    q = np.linalg.solve(dynamic, forcing)[..., 0]
+    acceleration = -(w**2)[:, None] * q[:, :2]
+    suspension = system.element(SUSPENSION)
+    assert suspension is not None
+    travel = suspension.deflection(q, road)
+    out: dict[str, Any] = {
+        "bounce_acceleration": acceleration[:, 0], "pitch_acceleration": acceleration[:, 1],
+        "front_suspension_travel": travel[:, 0], "rear_suspension_travel": travel[:, 1],
+        "front_tyre_load": None, "rear_tyre_load": None}
+    tyres = system.element(TYRES)
+    if tyres is not None:
+        tyre = tyres.deflection(q, road)
+        for i, side in enumerate(("front", "rear")):
+            out[f"{side}_tyre_load"] = ((tyres.stiffness[i, i] + iw * tyres.damping[i, i])
+                                        * tyre[:, i])
+    out["seats"] = {name: acceleration[:, 0] - x * acceleration[:, 1]
+                    for name, x in (seats or {}).items()}
+    return out
+
+
+def frequency_response(system: LinearSystem, *, frequency: Any, speed: float,
+                       seats: dict[str, float] | None = None) -> dict[str, Any]:
+    """Complex frequency responses of ``system`` to the road, wheelbase delay included.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The half car or the body (:func:`service.model.systems.ride_system`).
+    frequency : array
+        Frequencies f [Hz], > 0.
+    speed : float
+        Forward speed V [m/s], > 0: the rear wheel's road lags by ``L/V``.
+    seats : dict, optional
+        Seat name -> position x forward of the c.g. [m].
+
+    Returns
+    -------
+    dict
+        Per metre of road height under the front wheel (up positive), in the model's
+        signs (down positive, nose-up positive): ``bounce_acceleration`` Z'' [m/s^2 per m],
+        ``pitch_acceleration`` theta'' [rad/s^2 per m], ``front_suspension_travel``,
+        ``rear_suspension_travel`` (compression) [m per m], ``front_tyre_load``,
+        ``rear_tyre_load`` (the tyre's dynamic load, more load positive) [N per m], None
+        for the 2-DOF body; ``seats``: name -> vertical acceleration ``Z'' - x theta''``
+        [m/s^2 per m]. Complex arrays the shape of ``frequency``.
+    """
+    check_speed(speed)
+    return _response(system, frequency, speed, seats)
+
+
+def rms_grid(system: LinearSystem, speed: float, band: tuple[float, float],
+             poles: Any = None) -> FloatArray:
+    """The internal frequency grid [Hz] on which :func:`ride` integrates its rms values.
+
+    The union of a log-spaced grid (1 % steps), about each lightly damped pole
+    ``s = -sigma +/- i w_d`` a grid ``f_d + (sigma/2 pi) sinh(u)`` out to 200 half-power
+    half-widths with steps of 0.1 of one at the peak, and, where the wheelbase filter
+    ``exp(-i w L/V)`` turns faster than the log grid follows, a uniform grid of 24
+    points per period ``V/L``. The trapezoidal rule on it is within 0.5 % of the
+    exact integral (tests compare it with adaptive quadrature).
+    """
+    low, high = band
+    parts = [np.geomspace(low, high, int(math.ceil(math.log(high / low) / math.log(1.01))) + 1)]
+    if poles is None:
+        poles = damped_poles(system)[0]
+    u = np.sinh(np.linspace(-math.asinh(200.0), math.asinh(200.0), 121))
+    for s in poles[poles.imag > 0]:
+        parts.append(s.imag / TWO_PI + (-s.real / TWO_PI) * u)
+    a, b = axle_positions(system)
+    step = speed / (24.0 * (a + b))
+    start = max(low, 100.0 * step)                   # where 1 % of f exceeds the step
+    if start < high:
+        count = int(math.ceil((high - start) / step)) + 1
+        if count > 400_000:
+            raise ModelInputError("the speed is too low for the band: the wheelbase delay "
+                                  "makes the response too fine to integrate",
+                                  parameter="road.speed")
+        parts.append(np.linspace(start, high, count))
+    grid = np.unique(np.concatenate(parts))
+    result: FloatArray = grid[(grid >= low) & (grid <= high)]
+    return result
+
+
+def _static_loads(system: LinearSystem) -> tuple[float, float]:
+    """Static axle loads ``M g b/L``, ``M g a/L`` [N], ``M`` the whole mass (body and
+    wheels)."""
+    a, b = axle_positions(system)
+    m = np.diag(system.mass)
+    weight = float(m[0] + np.sum(m[2:])) * STANDARD_GRAVITY
+    return weight * b / (a + b), weight * a / (a + b)
+
+
+def ride(system: LinearSystem, *, speed: float, roughness: float, waviness: float = 2.0,
+         band: tuple[float, float] = ISO_2631_BAND, seats: dict[str, float] | None = None,
+         frequency: Any = None) -> dict[str, Any]:
+    """Ride of ``system`` on an ISO 8608 road: transmissibilities, rms, comfort.
+
+    Every rms is ``sqrt(integral |H(f)|^2 G(f) df)`` over ``band``, with
+    ``G(f) = Gd(f/V)/V`` the road's PSD (:func:`service.model.road.temporal_psd`), on
+    the grid of :func:`rms_grid`. The comfort values weight the acceleration with
+    ISO 2631-1's Wk (vertical) and We (pitch): ``sqrt(integral |W|^2 |H|^2 G df)``.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        The half car or the body; the ride needs damping.
+    speed : float
+        Forward speed V [m/s], > 0.
+    roughness : float
+        Gd(n0) at n0 = 0.1 cycles/m [m^3] (:data:`service.model.road.ISO_8608_CLASSES`).
+    waviness : float
+        w [-].
+    band : tuple of float
+        ``(low, high)`` of the rms integrals [Hz], ``0 < low < high <= 200``.
+    seats : dict, optional
+        Seat name -> x forward of the c.g. [m].
+    frequency : array, optional
+        Frequencies [Hz] at which to return the transmissibilities.
+
+    Returns
+    -------
+    dict
+        ``model``; ``frequency`` [Hz] and ``transmissibility`` (the magnitudes of
+        :func:`frequency_response` there, with ``seats``), when ``frequency`` is given;
+        ``rms``: ``bounce_acceleration`` [m/s^2], ``pitch_acceleration`` [rad/s^2],
+        ``front_suspension_travel``, ``rear_suspension_travel`` [m],
+        ``front_tyre_load``, ``rear_tyre_load`` [N] and ``front_load_ratio``,
+        ``rear_load_ratio`` (over the static axle loads ``M g b/L``, ``M g a/L``) [-],
+        the tyre entries None for the 2-DOF body; ``comfort``: ``vertical`` (Wk at the
+        c.g.) [m/s^2], ``pitch`` (We) [rad/s^2], ``total`` (the vibration total value
+        ``sqrt(vertical^2 + (0.4 pitch)^2)``) [m/s^2], ``reaction`` (ISO 2631-1 Annex C)
+        and ``seats``: name -> ``{vertical, total, reaction}``.
+    """
+    check_speed(speed)
+    check_band(*band)
+    if not (math.isfinite(roughness) and roughness > 0):
+        raise ModelInputError("the road roughness Gd(n0) must be > 0 [m^3]",
+                              parameter="road.roughness")
+    if not math.isfinite(waviness):
+        raise ModelInputError("the road waviness must be finite", parameter="road.waviness")
+    for name, x in (seats or {}).items():
+        if not math.isfinite(x):
+            raise ModelInputError(f"seat {name!r}: x must be finite [m]", parameter="seats")
+    poles = _check_damped(system)
+    grid = rms_grid(system, speed, band, poles)
+    road = temporal_psd(grid, speed, roughness, waviness)
+    h = _response(system, grid, speed, seats)
+
+    def rms(values: Any, weight: Any = None) -> float:
+        power = np.abs(values) ** 2 * road
+        if weight is not None:
+            power = power * np.abs(weight) ** 2
+        return float(math.sqrt(np.trapezoid(power, grid)))
+
+    names = ("bounce_acceleration", "pitch_acceleration", "front_suspension_travel",
+             "rear_suspension_travel", "front_tyre_load", "rear_tyre_load")
+    values: dict[str, float | None] = {name: None if h[name] is None else rms(h[name])
+                                       for name in names}
+    static = dict(zip(("front", "rear"), _static_loads(system)))
+    for side in ("front", "rear"):
+        load = values[f"{side}_tyre_load"]
+        values[f"{side}_load_ratio"] = None if load is None else load / static[side]
+    wk, we = weighting_response("Wk", grid), weighting_response("We", grid)
+    vertical = rms(h["bounce_acceleration"], wk)
+    pitch = rms(h["pitch_acceleration"], we)
+    factors = (1.0, PITCH_FACTOR)
+    total = vibration_total_value((vertical, pitch), factors)
+    seat_comfort = {}
+    for name, response in h["seats"].items():
+        seat_vertical = rms(response, wk)
+        seat_total = vibration_total_value((seat_vertical, pitch), factors)
+        seat_comfort[name] = {"vertical": seat_vertical, "total": seat_total,
+                              "reaction": comfort_reactions(seat_total)}
+    numbers = [vertical, pitch, *(v for v in values.values() if v is not None),
+               *(c["vertical"] for c in seat_comfort.values())]
+    if not all(math.isfinite(x) for x in numbers):
+        raise ModelInputError("the inputs are of a magnitude that makes the ride overflow to "
+                              "non-finite numbers; use physical values")
+    result: dict[str, Any] = {
+        "model": system.model, "rms": values,
+        "comfort": {"vertical": vertical, "pitch": pitch, "total": total,
+                    "reaction": comfort_reactions(total), "seats": seat_comfort}}
+    if frequency is not None:
+        curves = _response(system, frequency, speed, seats)
+        result["frequency"] = np.asarray(frequency, dtype=float)
+        magnitudes: dict[str, Any] = {
+            name: (value if value is None else np.abs(value)) if name != "seats"
+            else {seat: np.abs(v) for seat, v in value.items()}
+            for name, value in curves.items()}
+        result["transmissibility"] = magnitudes
+        arrays = [v for k, v in magnitudes.items() if k != "seats"]
+        arrays += list(magnitudes["seats"].values())
+        if not all(np.all(np.isfinite(v)) for v in arrays if v is not None):
+            raise ModelInputError("the inputs are of a magnitude that makes the "
+                                  "transmissibilities overflow; use physical values")
+    return result
