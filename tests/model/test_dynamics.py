@@ -11,12 +11,14 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from service.model.attitude import steady_state
-from service.model.dynamics import modes, response_summary, ride_indices, time_response
 from service.model.errors import ModelInputError
 from service.model.geometry import Constant
+from service.model.modes import modes, ride_indices
 from service.model.paper import PITCH_INERTIA, TABLE1, WEIGHT
 from service.model.params import Axle, Body, Load, Vehicle
+from service.model.response import ramp_response, response_summary
 from service.model.springs import Linear
+from service.model.systems import body_system
 
 G = 9.80665
 
@@ -57,7 +59,7 @@ def test_worked_two_axle_example():
     (f1, node1), (f2, node2) = characteristic_roots(m, i, a, b, k1, k2)
     assert f1 == pytest.approx(1.0655, abs=5e-5) and node1 == pytest.approx(-17.31, abs=5e-3)
     assert f2 == pytest.approx(1.6303, abs=5e-5) and node2 == pytest.approx(0.052, abs=5e-4)
-    bounce, pitch = modes(car(m, i, a, b, k1, k2))
+    bounce, pitch = modes(body_system(car(m, i, a, b, k1, k2)))
     assert (bounce.name, pitch.name) == ("bounce", "pitch")
     assert bounce.natural_frequency == pytest.approx(f1, rel=1e-12)
     assert pitch.natural_frequency == pytest.approx(f2, rel=1e-12)
@@ -74,8 +76,8 @@ def test_dynamic_index_one_decouples_the_axles(c1, c2):
     m, a, b, k1, k2 = 1400.0, 1.1, 1.5, 30000.0, 36000.0
     L = a + b
     vehicle = car(m, m * a * b, a, b, k1, k2, 0.0, c1, c2)
-    result = modes(vehicle)
-    ride = ride_indices(vehicle, result)
+    result = modes(body_system(vehicle))
+    ride = ride_indices(body_system(vehicle), result)
     assert ride["dynamic_index"] == pytest.approx(1.0)
     m1, m2 = m * b / L, m * a / L
     expected = sorted([(math.sqrt(k1 / m1) / (2 * math.pi), -b, c1 / (2 * math.sqrt(k1 * m1))),
@@ -94,7 +96,7 @@ def test_coupled_modes_against_an_eigen_solve_written_here():
     p = paper_parameters("coupled")
     m, _, k = body_matrices(p)
     w2 = np.sort(np.linalg.eigvals(np.linalg.solve(m, k)).real)
-    result = modes(vehicle_of(p))
+    result = modes(body_system(vehicle_of(p)))
     assert_allclose([mode.natural_frequency for mode in result], np.sqrt(w2) / (2 * math.pi),
                     rtol=1e-10)
 
@@ -150,7 +152,7 @@ def reference_integration(p, t_eval, rise_time):
 @pytest.mark.parametrize("rise_time", [0.0, 0.2, 0.2137])
 def test_response_agrees_with_an_independent_integration(system, rise_time):
     p = paper_parameters(system, **FORCES)
-    run = time_response(vehicle_of(p), load_of(p), duration=6.0, time_step=0.01,
+    run = ramp_response(body_system(vehicle_of(p), load_of(p)), duration=6.0, time_step=0.01,
                         rise_time=rise_time)
     z, theta = reference_integration(p, run["time"], rise_time)
     assert_allclose(run["bounce"], z, atol=1e-8 * abs(z).max())
@@ -160,7 +162,8 @@ def test_response_agrees_with_an_independent_integration(system, rise_time):
 @pytest.mark.parametrize("system", ["conventional", "coupled"])
 def test_response_settles_to_the_steady_state(system):
     p = paper_parameters(system, **FORCES)
-    run = time_response(vehicle_of(p), load_of(p), duration=8.0, time_step=0.005, rise_time=0.2)
+    run = ramp_response(body_system(vehicle_of(p), load_of(p)), duration=8.0, time_step=0.005,
+                        rise_time=0.2)
     target = steady(system)
     after = run["time"] >= 6.0
     for key in ("bounce", "pitch"):
@@ -170,7 +173,7 @@ def test_response_settles_to_the_steady_state(system):
 def test_undamped_response_never_settles():
     p = paper_parameters("conventional", **FORCES)
     p.update(front_damping=0.0, rear_damping=0.0)
-    run = time_response(vehicle_of(p), load_of(p), duration=3.0, time_step=0.01)
+    run = ramp_response(body_system(vehicle_of(p), load_of(p)), duration=3.0, time_step=0.01)
     target = steady("conventional")
     summary = response_summary(run["time"], run["bounce"], target["bounce"], settles=False)
     assert summary["settling_time"] is None
@@ -196,8 +199,8 @@ def test_modes_are_finite_or_an_input_error_for_any_positive_inputs(m, i, a, b, 
     """What the schema lets through (positive finite numbers) never crashes the modes."""
     vehicle = car(m, i, a, b, k1, k2, 0.0, c1, c2)
     try:
-        result = modes(vehicle)
-        ride = ride_indices(vehicle, result)
+        result = modes(body_system(vehicle))
+        ride = ride_indices(body_system(vehicle), result)
     except ModelInputError:
         return
     for mode in result:

@@ -15,22 +15,15 @@ from scipy.integrate import quad_vec, solve_ivp
 from scipy.linalg import eig, eigh
 
 from service.model.attitude import closed_form
-from service.model.dynamics import time_response as body_time_response
-from service.model.errors import ModelInputError, parameter_name
+from service.model.errors import ModelInputError
 from service.model.geometry import Constant
-from service.model.halfcar import (
-    frequency_response,
-    modes,
-    ride,
-    ride_rates,
-    ride_system,
-    rms_grid,
-    road_displacements,
-    time_response,
-)
+from service.model.modes import modes, ride_rates
 from service.model.params import Axle, Body, Load, Vehicle
+from service.model.response import ramp_response, road_displacements, time_response
+from service.model.ride import frequency_response, ride, rms_grid
 from service.model.road import cosine_bump, tabulated_profile
 from service.model.springs import Linear
+from service.model.systems import body_system, ride_system
 
 TWO_PI = 2 * math.pi
 
@@ -75,9 +68,9 @@ def test_matrices_equal_the_equations_of_motion():
     for coupling in (0.0, 4000.0, -3000.0):
         system = ride_system(**CAR, coupling_stiffness=coupling)
         m, c, k = by_hand(CAR, coupling)
-        np.testing.assert_allclose(system.m, m)
-        np.testing.assert_allclose(system.k, k, rtol=1e-12)
-        np.testing.assert_allclose(system.c, c, rtol=1e-12)
+        np.testing.assert_allclose(system.mass, m)
+        np.testing.assert_allclose(system.stiffness, k, rtol=1e-12)
+        np.testing.assert_allclose(system.damping, c, rtol=1e-12)
 
 
 def test_modes_against_an_eigen_solve():
@@ -88,7 +81,7 @@ def test_modes_against_an_eigen_solve():
                       [-np.linalg.solve(m, k), -np.linalg.solve(m, c)]])
     poles = eig(state, right=False)
     upper = sorted(poles[poles.imag > 0], key=abs)   # all four modes underdamped here
-    result = modes(**CAR)
+    result = modes(ride_system(**CAR))
     assert [mode.name for mode in result] == ["bounce", "pitch", "front_wheel_hop",
                                               "rear_wheel_hop"]
     for mode, f, s, phi in zip(result, frequencies, upper, shapes.T):
@@ -103,7 +96,7 @@ def test_modes_against_an_eigen_solve():
     assert abs(bounce.node) > abs(pitch.node)
     assert bounce.natural_frequency < 2 and pitch.natural_frequency < 2
     assert 7 < front.natural_frequency < 15 and 7 < rear.natural_frequency < 15
-    assert abs(front.wheels[1]) < 0.01 and abs(rear.wheels[0]) < 0.01
+    assert abs(front.shape["rear_wheel"]) < 0.01 and abs(rear.shape["front_wheel"]) < 0.01
     assert bounce.body_energy > 0.99 and front.body_energy < 0.01
 
 
@@ -124,7 +117,7 @@ def test_dynamic_index_one_gives_two_quarter_cars():
                         p["front_tyre_stiffness"])
     rear = quarter_car(ms * p["a"] / L, p["rear_unsprung_mass"], p["rear_stiffness"],
                        p["rear_tyre_stiffness"])
-    result = modes(**p)
+    result = modes(ride_system(**p))
     expected = sorted(front[:1] + rear[:1]) + [front[1], rear[1]]
     assert [m.natural_frequency for m in result] == pytest.approx(expected, rel=1e-10)
     # worked: Ms = 1500 - 80 - 75 = 1345 kg, front share 1345*1.5/2.7 = 747.22 kg
@@ -132,7 +125,7 @@ def test_dynamic_index_one_gives_two_quarter_cars():
 
 
 def test_ride_rates_and_hop_frequencies_by_hand():
-    rates = ride_rates(**CAR)
+    rates = ride_rates(ride_system(**CAR))
     # 30000*200000/230000 = 26086.96 N/m; 32000*210000/242000 = 27768.60 N/m
     assert rates["front_ride_rate"] == pytest.approx(26086.96, abs=0.01)
     assert rates["rear_ride_rate"] == pytest.approx(27768.60, abs=0.01)
@@ -185,7 +178,8 @@ def test_transmissibilities_against_a_direct_complex_solve(two_dof):
                     "rear_unsprung_mass"):
             p.pop(key)
     frequency = np.array([0.7, 1.1, 3.0, 8.6, 12.0, 40.0])
-    got = frequency_response(frequency=frequency, speed=17.0, seats={"driver": 0.35}, **p)
+    got = frequency_response(ride_system(**p), frequency=frequency, speed=17.0,
+                             seats={"driver": 0.35})
     for i, f in enumerate(frequency):
         want = direct(CAR, f, 17.0, 0.35, two_dof)
         for name, value in want.items():
@@ -198,7 +192,7 @@ def test_transmissibilities_against_a_direct_complex_solve(two_dof):
 
 def test_the_body_follows_a_slow_road():
     """Far below the modes the car rides the road: Z -> -height, no travel."""
-    got = frequency_response(frequency=np.array([1e-4]), speed=20.0, **CAR)
+    got = frequency_response(ride_system(**CAR), frequency=np.array([1e-4]), speed=20.0)
     w = TWO_PI * 1e-4
     assert got["bounce_acceleration"][0] / (-w * w) == pytest.approx(-1.0, abs=1e-4)
     assert abs(got["front_suspension_travel"][0]) < 1e-4
@@ -210,20 +204,21 @@ def test_wheelbase_filter_cancels_bounce_in_antiphase():
     pitch); at V = L f_b they are in phase."""
     p = dict(CAR, a=1.35, b=1.35, rear_stiffness=30000.0, rear_damping=2500.0,
              rear_tyre_stiffness=200000.0, rear_tyre_damping=100.0, rear_unsprung_mass=80.0)
-    bounce = modes(**p)[0]
+    bounce = modes(ride_system(**p))[0]
     assert bounce.name == "bounce" and bounce.node is None
     fb, L = bounce.natural_frequency, 2.7
-    antiphase = frequency_response(frequency=np.array([fb]), speed=2 * L * fb, **p)
-    in_phase = frequency_response(frequency=np.array([fb]), speed=L * fb, **p)
+    antiphase = frequency_response(ride_system(**p), frequency=np.array([fb]), speed=2 * L * fb)
+    in_phase = frequency_response(ride_system(**p), frequency=np.array([fb]), speed=L * fb)
     assert abs(antiphase["bounce_acceleration"][0]) < 1e-9 * abs(in_phase["bounce_acceleration"][0])
     assert abs(in_phase["pitch_acceleration"][0]) < 1e-9 * abs(antiphase["pitch_acceleration"][0])
     # the unsymmetric car at the same kind of speed: against the car without delay (V
     # huge), the bounce at the c.g. dips deeply near its bounce frequency (where exactly
     # depends on the coupling with pitch)
-    fb = modes(**CAR)[0].natural_frequency
+    fb = modes(ride_system(**CAR))[0].natural_frequency
     f = np.geomspace(0.5 * fb, 2 * fb, 201)
-    dip = frequency_response(frequency=f, speed=2 * 2.7 * fb, **CAR)["bounce_acceleration"]
-    flat = frequency_response(frequency=f, speed=1e9, **CAR)["bounce_acceleration"]
+    dip = frequency_response(ride_system(**CAR), frequency=f,
+                             speed=2 * 2.7 * fb)["bounce_acceleration"]
+    flat = frequency_response(ride_system(**CAR), frequency=f, speed=1e9)["bounce_acceleration"]
     ratio = np.abs(dip / flat)
     assert ratio[100] < 0.35 and ratio.min() < 0.05
     assert 0.8 * fb < f[np.argmin(ratio)] < 1.25 * fb
@@ -299,7 +294,7 @@ LIGHT = dict(CAR, front_damping=600.0, rear_damping=700.0, front_tyre_damping=0.
 ])
 def test_rms_against_adaptive_quadrature(car, speed, band):
     gd0 = 256e-6
-    result = ride(speed=speed, roughness=gd0, band=band, seats={"s": -0.8}, **car)
+    result = ride(ride_system(**car), speed=speed, roughness=gd0, band=band, seats={"s": -0.8})
     rms, comfort = result["rms"], result["comfort"]
     got = [rms["bounce_acceleration"], rms["pitch_acceleration"],
            rms["front_suspension_travel"], rms["rear_tyre_load"], comfort["vertical"],
@@ -314,7 +309,7 @@ def test_rms_grid_resolves_the_peaks():
     system = ride_system(**LIGHT)
     grid = rms_grid(system, 30.0, (0.5, 80.0))
     assert np.all(np.diff(grid) > 0) and grid[0] == 0.5 and grid[-1] == 80.0
-    for mode in modes(**LIGHT):
+    for mode in modes(ride_system(**LIGHT)):
         width = mode.damping_ratio * mode.natural_frequency        # half-power half-width
         near = np.abs(grid - mode.damped_frequency) < width
         assert np.count_nonzero(near) >= 10
@@ -322,7 +317,8 @@ def test_rms_grid_resolves_the_peaks():
 
 def test_two_dof_ride_has_no_tyre_outputs():
     p = {k: v for k, v in CAR.items() if "tyre" not in k and "unsprung" not in k}
-    result = ride(speed=20.0, roughness=64e-6, frequency=np.geomspace(0.5, 50, 20), **p)
+    result = ride(ride_system(**p), speed=20.0, roughness=64e-6,
+                  frequency=np.geomspace(0.5, 50, 20))
     assert result["model"] == "2-dof"
     assert result["rms"]["front_tyre_load"] is None and result["rms"]["rear_load_ratio"] is None
     assert result["transmissibility"]["front_tyre_load"] is None
@@ -330,42 +326,43 @@ def test_two_dof_ride_has_no_tyre_outputs():
 
 
 @pytest.mark.parametrize("change,kwargs,loc", [
-    ({}, {"speed": 0.0}, ("road", "speed")),
-    ({}, {"speed": -3.0}, ("road", "speed")),
-    ({}, {"speed": math.inf}, ("road", "speed")),
-    ({}, {"band": (0.0, 80.0)}, ("band", "low")),
-    ({}, {"band": (1.0, 250.0)}, ("band", "high")),
-    ({}, {"band": (10.0, 5.0)}, ("band", "high")),
-    ({}, {"roughness": -1e-6}, ("road", "roughness")),
+    ({}, {"speed": 0.0}, "road.speed"),
+    ({}, {"speed": -3.0}, "road.speed"),
+    ({}, {"speed": math.inf}, "road.speed"),
+    ({}, {"band": (0.0, 80.0)}, "band.low"),
+    ({}, {"band": (1.0, 250.0)}, "band.high"),
+    ({}, {"band": (10.0, 5.0)}, "band.high"),
+    ({}, {"roughness": -1e-6}, "road.roughness"),
     ({"front_damping": 0.0, "rear_damping": 0.0, "front_tyre_damping": 0.0,
-      "rear_tyre_damping": 0.0}, {}, ("suspension", "front", "damping")),
-    ({"rear_damping": 0.0}, {}, ("suspension", "rear", "damping")),
-    ({"rear_tyre_damping": -5.0}, {}, ("suspension", "rear", "tyre_damping")),
-    ({"mass": 0.0}, {}, ("vehicle", "mass")),
-    ({"pitch_inertia": math.nan}, {}, ("vehicle", "pitch_inertia")),
-    ({"coupling_stiffness": 40000.0}, {}, ("suspension", "coupling_stiffness")),
-    ({"rear_unsprung_mass": None}, {}, ("suspension", "rear", "unsprung_mass")),
+      "rear_tyre_damping": 0.0}, {}, "front.damping"),
+    ({"rear_damping": 0.0}, {}, "rear.damping"),
+    ({"rear_tyre_damping": -5.0}, {}, "rear.tyre_damping"),
+    ({"mass": 0.0}, {}, "vehicle.mass"),
+    ({"pitch_inertia": math.nan}, {}, "vehicle.pitch_inertia"),
+    ({"coupling_stiffness": 40000.0}, {}, "coupling_stiffness"),
+    ({"rear_unsprung_mass": None}, {}, "rear.unsprung_mass"),
     ({"front_unsprung_mass": 1000.0, "rear_unsprung_mass": 600.0}, {},
-     ("suspension", "front", "unsprung_mass")),
-    ({"front_tyre_stiffness": 0.0}, {}, ("suspension", "front", "tyre_stiffness")),
+     "front.unsprung_mass"),
+    ({"front_tyre_stiffness": 0.0}, {}, "front.tyre_stiffness"),
 ])
 def test_bad_input_names_the_field(change, kwargs, loc):
     p = {**CAR, **change}
     arguments = {"speed": 20.0, "roughness": 256e-6, **kwargs}
     with pytest.raises(ModelInputError) as error:
-        ride(**arguments, **p)
-    assert error.value.parameter == parameter_name(loc)
+        ride(ride_system(**p), **arguments)
+    assert error.value.parameter == loc
 
 
 def test_tyre_stiffness_without_unsprung_masses_is_refused():
     p = {k: v for k, v in CAR.items() if "unsprung" not in k}
     with pytest.raises(ModelInputError) as error:
         ride_system(**p)
-    assert error.value.parameter == parameter_name(("suspension", "front", "tyre_stiffness"))
+    assert error.value.parameter == "front.tyre_stiffness"
 
 
 def test_ride_physics_imports_no_web_layer():
-    code = ("import sys, service.model.road, service.model.comfort, service.model.halfcar; "
+    code = ("import sys, service.model.road, service.model.comfort, service.model.ride, "
+            "service.model.response, service.model.nonlinear; "
             "bad = sorted(m for m in ('fastapi', 'pydantic', 'starlette') if m in sys.modules); "
             "print(bad); raise SystemExit(1 if bad else 0)")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
@@ -517,8 +514,8 @@ def test_long_braking_run_settles_on_the_steady_state_with_tyres():
 
 
 def test_two_dof_force_ramp_equals_the_body_response():
-    """Without unsprung masses the half car is the 2-DOF body of dynamics.time_response,
-    whose ramp is integrated exactly by its own augmented exponential."""
+    """Without unsprung masses the half car is the 2-DOF body of the vehicle's
+    body_system, its ramp given as a profile instead of as samples."""
     p = {k: v for k, v in CAR.items() if "tyre" not in k and "unsprung" not in k}
     forces = dict(cg_height=0.5, front_force=-5000.0, rear_force=-2000.0,
                   front_derivative=0.15, rear_derivative=-0.1)
@@ -532,8 +529,8 @@ def test_two_dof_force_ramp_equals_the_body_response():
              p["front_damping"]),
         Axle(Linear(p["rear_stiffness"]), Constant(forces["rear_derivative"]), p["rear_damping"]),
         p.get("coupling_stiffness", 0.0))
-    want = body_time_response(vehicle, Load(forces["front_force"], forces["rear_force"]),
-                              duration=3.0, time_step=h, rise_time=rise)
+    want = ramp_response(body_system(vehicle, Load(forces["front_force"], forces["rear_force"])),
+                         duration=3.0, time_step=h, rise_time=rise)
     assert got["model"] == "2-dof" and got["front"]["wheel"] is None
     np.testing.assert_allclose(got["bounce"], want["bounce"], rtol=0,
                                atol=1e-10 * np.abs(want["bounce"]).max())
@@ -542,14 +539,14 @@ def test_two_dof_force_ramp_equals_the_body_response():
 
 
 @pytest.mark.parametrize("kwargs,loc", [
-    ({"time_step": 0.0}, ("simulation", "time_step")),
-    ({"time_step": -1e-3}, ("simulation", "time_step")),
-    ({"duration": math.nan}, ("simulation", "duration")),
-    ({"road": np.zeros((5, 2))}, ("road",)),
-    ({"force_scale": np.ones(3)}, ("simulation", "force_profile")),
+    ({"time_step": 0.0}, "simulation.time_step"),
+    ({"time_step": -1e-3}, "simulation.time_step"),
+    ({"duration": math.nan}, "simulation.duration"),
+    ({"road": np.zeros((5, 2))}, "road"),
+    ({"force_scale": np.ones(3)}, "simulation.force_profile"),
 ])
 def test_bad_time_response_input(kwargs, loc):
     arguments = {"duration": 1.0, "time_step": 0.01, **kwargs}
     with pytest.raises(ModelInputError) as error:
         time_response(**arguments, **CAR)
-    assert error.value.parameter == parameter_name(loc)
+    assert error.value.parameter == loc
