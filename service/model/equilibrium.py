@@ -186,29 +186,34 @@ def _is_point(value) -> bool:
 
 def _point_segments(axle, force, load_change):
     """Sorted breakpoints [m], extended by 1 m at each end, and the residual [N] there,
-    as :func:`_segments` for one point; None when a parameter is an array (a sweep)."""
+    as :func:`_segments` for one point; None when a parameter is an array (a sweep).
+
+    The residuals are evaluated in one call on all the points (linear in the curve's
+    length, where one call per point would be quadratic), then kept as floats."""
     points = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
-    if not _is_point(sum(points)):              # a swept clearance: an array among them
+    if not all(_is_point(p) for p in points):      # a swept clearance: an array among them
         return None
-    points = sorted(map(float, points))
-    points = [points[0] - 1.0, *points, points[-1] + 1.0]
-    residuals = [axle_residual(axle, force, load_change, d) for d in points]
-    if not _is_point(sum(residuals)):           # a swept force, stiffness or derivative
-        return None
-    return points, [r if type(r) is float else float(r) for r in residuals]
+    if not _is_point(axle_residual(axle, force, load_change, 0.0)):
+        return None                                # a swept force, stiffness or derivative
+    at = np.sort(np.asarray(points, dtype=float))
+    at = np.concatenate([at[:1] - 1.0, at, at[-1:] + 1.0])
+    residuals = np.asarray(axle_residual(axle, force, load_change, at), dtype=float)
+    return at.tolist(), residuals.tolist()
 
 
 def _point_min_rate(axle, force, points, name):
-    """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point."""
-    slopes = [_net_rate(axle, force, lo + (hi - lo) / 2.0)
-              for lo, hi in zip(points[:-1], points[1:]) if hi - lo > 0]
-    smallest = min(slopes, default=math.inf)
-    if not all(slope > 0 for slope in slopes):      # as np.min: a NaN is not positive
+    """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point (the
+    rates at all the midpoints in one call)."""
+    at = np.asarray(points, dtype=float)
+    width = np.diff(at)
+    middle = (at[:-1] + width / 2.0)[width > 0]
+    slopes = np.asarray(_net_rate(axle, force, middle), dtype=float) + np.zeros(middle.size)
+    if not bool(np.all(slopes > 0)):                # as np.min: a NaN is not positive
         raise ModelInputError(
             f"the {name} equilibrium is not unique: its net rate dS/dd - Fx*dD/dd is not "
             "positive everywhere (a falling spring curve or a derivative that rises too "
             "fast with travel)", parameter=name, index=0)
-    return smallest
+    return float(np.min(slopes)) if slopes.size else math.inf
 
 
 def _point_root(points, residuals):
