@@ -55,10 +55,14 @@ def _net_rate(axle, force, deflection):
 def _segments(axle, force, load_change):
     """Breakpoints (axis 0, sorted, extended by 1 m at each end) and the residual there."""
     breakpoints = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
-    shape = np.shape(axle_residual(axle, force, load_change, 0.0)
-                     + sum(0.0 * np.asarray(p, dtype=float) for p in breakpoints))
-    points = np.sort(np.stack([np.broadcast_to(np.asarray(p, dtype=float), shape)
-                               for p in breakpoints]), axis=0)
+    shape = np.shape(axle_residual(axle, force, load_change, 0.0))
+    if all(np.ndim(p) == 0 for p in breakpoints):      # one table for every point: one array
+        table = np.sort(np.asarray(breakpoints, dtype=float))
+        points = np.broadcast_to(table.reshape(-1, *(1,) * len(shape)), (table.size, *shape))
+    else:                                               # a swept stop clearance among them
+        shape = np.broadcast_shapes(shape, *(np.shape(p) for p in breakpoints))
+        points = np.sort(np.stack([np.broadcast_to(np.asarray(p, dtype=float), shape)
+                                   for p in breakpoints]), axis=0)
     points = np.concatenate([points[:1] - 1.0, points, points[-1:] + 1.0])
     return points, axle_residual(axle, force, load_change, points)
 
