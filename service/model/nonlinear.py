@@ -58,7 +58,9 @@ STIFF_STEPS = 100_000
 
 @dataclass(frozen=True)
 class _Car:
-    """What the right-hand side needs: the system and each axle's nonlinear parts."""
+    """What the right-hand side needs: the suspension's travel and nonlinear parts, and
+    the other elements' linear forces summed by virtual work (``-sum G^T K_e G`` on
+    ``q`` and so on)."""
 
     system: LinearSystem
     springs: tuple[Any, Any]
@@ -68,50 +70,55 @@ class _Car:
     forces: FloatArray                #: (Fx1, Fx2) at scale 1 [N]
     moment: FloatArray                #: Fx h e_pitch at scale 1 [N, N m]
     inverse_mass: FloatArray
+    travel: FloatArray                #: the suspension's G (2 x n)
+    travel_input: FloatArray          #: the suspension's H (2 x m)
+    others: FloatArray                #: the other elements' force per (q, q', r, r')
 
     def suspension_forces(self, s: FloatArray, ds: FloatArray, scale: FloatArray
                           ) -> FloatArray:
         """``f_i = S_i(s) + C_i s_i' - Fx_i s(t) D_i(s_i)`` [N] (states along axis 0)."""
         columns = []
         for i in (0, 1):
-            spring = np.asarray(self.springs[i].force(s[:, i]), dtype=float)
-            geometry = np.asarray(self.geometry[i].derivative(s[:, i]), dtype=float)
+            spring = self.springs[i].force(s[:, i])
+            geometry = self.geometry[i].derivative(s[:, i])
             columns.append(spring + self.coupling * s[:, 1 - i] + self.damping[i] * ds[:, i]
                            - self.forces[i] * scale * geometry)
-        return np.stack(columns, axis=-1)
+        return np.column_stack(columns)
 
 
 def _accelerations(car: _Car, q: FloatArray, dq: FloatArray, road: FloatArray,
                    road_rate: FloatArray, scale: FloatArray) -> tuple[FloatArray, FloatArray]:
     """``q''`` (states x n) and the suspension deflections (states x 2) of the module's
     equations, for states along axis 0."""
-    system = car.system
-    total = np.multiply.outer(scale, car.moment)
-    travel = np.zeros((q.shape[0], 2))
-    for element in system.elements:
-        e = element.deflection(q, road)
-        de = element.deflection(dq, road_rate)
-        if element.name == SUSPENSION:
-            f = car.suspension_forces(e, de, scale)
-            travel = e
-        else:
-            f = element.force(e, de)
-        total = total - f @ element.travel
-    return total @ car.inverse_mass.T, travel
+    s = q @ car.travel.T + road @ car.travel_input.T
+    ds = dq @ car.travel.T + road_rate @ car.travel_input.T
+    total = (np.column_stack([q, dq, road, road_rate]) @ car.others.T
+             + np.multiply.outer(scale, car.moment)
+             - car.suspension_forces(s, ds, scale) @ car.travel)
+    return total @ car.inverse_mass.T, s
 
 
 def _car(vehicle: Vehicle, front_force: float, rear_force: float) -> _Car:
     system = ride_system_of(vehicle)
-    moment = np.zeros(system.size)
+    n, m = system.size, len(system.inputs)
+    moment = np.zeros(n)
     moment[system.coordinates.index("pitch")] = (front_force + rear_force) * float(
         vehicle.body.cg_height)
+    others = np.zeros((n, 2 * n + 2 * m))
+    suspension = system.element(SUSPENSION)
+    assert suspension is not None
+    for element in system.elements:
+        if element is not suspension:
+            g, h = element.travel, element.travel_input
+            others -= np.hstack([g.T @ element.stiffness @ g, g.T @ element.damping @ g,
+                                 g.T @ element.stiffness @ h, g.T @ element.damping @ h])
     axles = (vehicle.front, vehicle.rear)
     return _Car(system, (axles[0].spring, axles[1].spring),
                 (axles[0].geometry, axles[1].geometry),
                 np.array([float(axle.damping) for axle in axles]),
                 float(vehicle.coupling_stiffness),
                 np.array([float(front_force), float(rear_force)]), moment,
-                np.linalg.inv(system.mass))
+                np.linalg.inv(system.mass), suspension.travel, suspension.travel_input, others)
 
 
 def _kinks(car: _Car) -> list[FloatArray]:
