@@ -90,9 +90,12 @@ def _accelerations(car: _Car, q: FloatArray, dq: FloatArray, road: FloatArray,
                    road_rate: FloatArray, scale: FloatArray) -> tuple[FloatArray, FloatArray]:
     """``q''`` (states x n) and the suspension deflections (states x 2) of the module's
     equations, for states along axis 0."""
+    if road.shape[0] != q.shape[0]:
+        road = np.broadcast_to(road, (q.shape[0], road.shape[-1]))
+        road_rate = np.broadcast_to(road_rate, road.shape)
     s = q @ car.travel.T + road @ car.travel_input.T
     ds = dq @ car.travel.T + road_rate @ car.travel_input.T
-    total = (np.column_stack([q, dq, road, road_rate]) @ car.others.T
+    total = (np.concatenate([q, dq, road, road_rate], axis=1) @ car.others.T
              + np.multiply.outer(scale, car.moment)
              - car.suspension_forces(s, ds, scale) @ car.travel)
     return total @ car.inverse_mass.T, s

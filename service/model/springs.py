@@ -12,6 +12,7 @@ the steady state can be solved exactly segment by segment, and its ``stop_force(
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 from service.lazy import numpy as np
@@ -104,9 +105,9 @@ class Curve:
         object.__setattr__(self, "deflections", np.asarray(self.deflections, dtype=float))
         object.__setattr__(self, "forces", np.asarray(self.forces, dtype=float))
 
-    @property
+    @cached_property
     def slopes(self):
-        """Slopes of the segments [N/m]."""
+        """Slopes of the segments [N/m] (computed once: the table does not change)."""
         return _table_slopes(self.deflections, self.forces)
 
     @property
