@@ -27,13 +27,15 @@ from typing import Any
 
 from service.lazy import numpy as np
 
-__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "Constant", "Curve"]
+__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "Constant", "Curve",
+           "Geometry"]
 
 OUTBOARD = "outboard"
 INBOARD = "inboard"
 
 
-def svic_slope(distance, height, torque_reaction=OUTBOARD, wheel_radius=None):
+def svic_slope(distance: Any, height: Any, torque_reaction: str = OUTBOARD,
+               wheel_radius: Any = None) -> Any:
     """Slope ``tan(phi)`` of the line to the side-view instant centre [-].
 
     Parameters
@@ -57,8 +59,8 @@ def svic_slope(distance, height, torque_reaction=OUTBOARD, wheel_radius=None):
     raise ValueError(f"unknown torque reaction {torque_reaction!r}")
 
 
-def derivative_from_svic(axle, distance, height, torque_reaction=OUTBOARD,
-                         wheel_radius=None):
+def derivative_from_svic(axle: str, distance: Any, height: Any,
+                         torque_reaction: str = OUTBOARD, wheel_radius: Any = None) -> Any:
     """Suspension derivative ``dX/dZ`` of an axle from its SVIC [-].
 
     Parameters
@@ -97,11 +99,11 @@ class Constant:
 
     linear = True
 
-    def derivative(self, deflection):
+    def derivative(self, deflection: Any) -> Any:
         """dX/dZ [-] at a deflection [m]."""
         return self.value + 0.0 * deflection
 
-    def slope(self, deflection):
+    def slope(self, deflection: Any) -> Any:
         """d(dX/dZ)/dd [1/m] at a deflection [m]."""
         return 0.0 * deflection
 
@@ -127,20 +129,20 @@ class Curve:
 
     linear = False
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, "deflections", np.asarray(self.deflections, dtype=float))
         object.__setattr__(self, "derivatives", np.asarray(self.derivatives, dtype=float))
 
     @property
-    def breakpoints(self):
+    def breakpoints(self) -> Any:
         """The table's deflections [m]."""
         return tuple(self.deflections)
 
-    def derivative(self, deflection):
+    def derivative(self, deflection: Any) -> Any:
         """dX/dZ [-] at a deflection [m]."""
         return np.interp(deflection, self.deflections, self.derivatives)
 
-    def slope(self, deflection):
+    def slope(self, deflection: Any) -> Any:
         """d(dX/dZ)/dd [1/m] at a deflection [m] (right-hand at a point; 0 beyond)."""
         x = self.deflections
         slopes = np.diff(self.derivatives) / np.diff(x)
@@ -148,3 +150,7 @@ class Curve:
         index = np.clip(np.searchsorted(x, d, side="right") - 1, 0, len(x) - 2)
         inside = (d >= x[0]) & (d < x[-1])
         return np.where(inside, slopes[index], 0.0)
+
+
+#: Any geometry of the model.
+Geometry = Constant | Curve

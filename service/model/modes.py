@@ -27,7 +27,7 @@ from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions, finite
 if TYPE_CHECKING:
     import numpy.typing as npt
 
-    FloatArray = npt.NDArray[np.float64]
+    from .params import FloatArray
     ComplexArray = npt.NDArray[np.complex128]
 
 __all__ = ["Mode", "MODE_FIELDS", "modes", "damped_poles", "ride_indices", "ride_rates"]
@@ -86,7 +86,7 @@ def _owners(m: FloatArray, shapes: FloatArray, vectors: ComplexArray,
     n = m.shape[0]
     weights = np.abs(shapes.T @ m @ vectors)
     weights /= np.sqrt(np.real(np.einsum("ij,ik,kj->j", vectors.conj(), m, vectors)))
-    owner = np.argmax(weights, axis=0)
+    owner: npt.NDArray[np.intp] = np.argmax(weights, axis=0)
     if any(np.count_nonzero(owner == i) != 2 for i in range(n)):
         order = np.argsort(np.abs(poles))
         owner = np.empty(2 * n, int)

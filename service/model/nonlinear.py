@@ -40,9 +40,8 @@ from .response import Profile, half_car_series, sample_count, step_rates
 from .systems import SUSPENSION, LinearSystem, ride_system_of
 
 if TYPE_CHECKING:
-    import numpy.typing as npt
 
-    FloatArray = npt.NDArray[np.float64]
+    from .params import FloatArray
 
 __all__ = ["nonlinear_time_response", "NONLINEAR_RTOL", "NONLINEAR_ATOL", "MAX_SEGMENTS",
            "STIFF_STEPS"]

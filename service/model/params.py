@@ -11,10 +11,22 @@ The service builds them from a validated request in one place
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
+
+if TYPE_CHECKING:
+    import numpy as np
+    import numpy.typing as npt
+
+    from .geometry import Geometry
+    from .springs import Spring
+
+    #: A numpy array of floats (a sweep's values, a time series, a matrix).
+    FloatArray: TypeAlias = npt.NDArray[np.floating[Any]]
+    #: A model parameter: one number, or one per point of a sweep, a batch or a column.
+    Value: TypeAlias = float | FloatArray
 
 __all__ = ["STANDARD_GRAVITY", "WHEELBASE_TOLERANCE", "Body", "Axle", "Vehicle", "Load",
            "check_suspension"]
@@ -41,11 +53,11 @@ class Body:
         Pitch moment of inertia I_y about the c.g. [kg m^2]; None when unknown.
     """
 
-    a: Any
-    b: Any
-    cg_height: Any
-    mass: Any = None
-    pitch_inertia: Any = None
+    a: Value
+    b: Value
+    cg_height: Value
+    mass: Value | None = None
+    pitch_inertia: Value | None = None
 
     @property
     def wheelbase(self):
@@ -88,12 +100,12 @@ class Axle:
         Unsprung mass of the axle's wheels [kg]; None: no wheel degrees of freedom.
     """
 
-    spring: Any
-    geometry: Any = field(default_factory=lambda: Constant(0.0))
-    damping: Any = 0.0
-    tyre_stiffness: Any = None
-    tyre_damping: Any = 0.0
-    unsprung_mass: Any = None
+    spring: Spring
+    geometry: Geometry = field(default_factory=lambda: Constant(0.0))
+    damping: Value = 0.0
+    tyre_stiffness: Value | None = None
+    tyre_damping: Value = 0.0
+    unsprung_mass: Value | None = None
 
     @property
     def linear(self) -> bool:
@@ -117,7 +129,7 @@ class Vehicle:
     body: Body
     front: Axle
     rear: Axle
-    coupling_stiffness: Any = 0.0
+    coupling_stiffness: Value = 0.0
 
     @property
     def linear(self) -> bool:
@@ -147,8 +159,8 @@ class Load:
         Fx1 and Fx2 [N].
     """
 
-    front_force: Any
-    rear_force: Any
+    front_force: Value
+    rear_force: Value
 
     @property
     def force(self):

@@ -24,9 +24,8 @@ from .errors import ModelInputError
 from .systems import SUSPENSION, TYRES, LinearSystem, finite, ride_system, with_load
 
 if TYPE_CHECKING:
-    import numpy.typing as npt
 
-    FloatArray = npt.NDArray[np.float64]
+    from .params import FloatArray
 
 __all__ = ["sample_count", "forced_response", "ramp_response", "system_response",
            "time_response", "half_car_series", "step_rates", "response_summary",
@@ -143,7 +142,7 @@ def forced_response(system: LinearSystem, time: FloatArray, road: FloatArray | N
             i = int(t // time_step)
             if min(t - time[i], time[min(i + 1, count - 1)] - t) > 1e-9 * time_step:
                 splits.setdefault(i, []).append(float(t))
-    s = np.ones(count) if scale is None else np.asarray(scale, dtype=float)
+    s: FloatArray = np.ones(count) if scale is None else np.asarray(scale, dtype=float)
     if s.shape != (count,):
         raise ModelInputError(f"the force scale needs {count} samples",
                               parameter="simulation.force_profile")
@@ -154,7 +153,7 @@ def forced_response(system: LinearSystem, time: FloatArray, road: FloatArray | N
     phi, gamma = step[:2 * n, :2 * n], step[:2 * n, 2 * n:]
     forced = np.column_stack([inputs, rates]) @ gamma.T           # input part of each step
     states = np.empty((count, 2 * n))
-    x = np.zeros(2 * n)
+    x: FloatArray = np.zeros(2 * n)
     states[0] = x
     for i in range(1, count):
         if i - 1 in splits:

@@ -30,10 +30,8 @@ from .road import check_speed, temporal_psd
 from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions
 
 if TYPE_CHECKING:
-    import numpy.typing as npt
 
-    FloatArray = npt.NDArray[np.float64]
-    ComplexArray = npt.NDArray[np.complex128]
+    from .params import FloatArray
 
 __all__ = ["frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY"]
 
@@ -255,14 +253,14 @@ def ride(system: LinearSystem, *, speed: float, roughness: float, waviness: floa
     pitch = rms(h["pitch_acceleration"], we)
     factors = (1.0, PITCH_FACTOR)
     total = vibration_total_value((vertical, pitch), factors)
-    seat_comfort = {}
+    seat_comfort: dict[str, dict[str, Any]] = {}
     for name, response in h["seats"].items():
         seat_vertical = rms(response, wk)
         seat_total = vibration_total_value((seat_vertical, pitch), factors)
         seat_comfort[name] = {"vertical": seat_vertical, "total": seat_total,
                               "reaction": comfort_reactions(seat_total)}
-    numbers = [vertical, pitch, *(v for v in values.values() if v is not None),
-               *(c["vertical"] for c in seat_comfort.values())]
+    numbers: list[float] = [vertical, pitch, *(v for v in values.values() if v is not None),
+                            *(float(c["vertical"]) for c in seat_comfort.values())]
     if not all(math.isfinite(x) for x in numbers):
         raise ModelInputError("the inputs are of a magnitude that makes the ride overflow to "
                               "non-finite numbers; use physical values")

@@ -20,6 +20,7 @@ References
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from service.lazy import numpy as np
 
@@ -56,7 +57,7 @@ def class_roughness(name: str) -> float:
                               parameter="road.class") from None
 
 
-def check_speed(speed) -> None:
+def check_speed(speed: float) -> None:
     """Raise :class:`ModelInputError` unless the speed is finite and > 0 [m/s]."""
     if not (math.isfinite(speed) and speed > 0):
         raise ModelInputError("the road speed must be a finite number > 0 [m/s]",
@@ -78,7 +79,8 @@ def displacement_psd(n, roughness, waviness=DEFAULT_WAVINESS):
     return roughness * (np.asarray(n, dtype=float) / REFERENCE_SPATIAL_FREQUENCY) ** -waviness
 
 
-def temporal_psd(frequency, speed, roughness, waviness=DEFAULT_WAVINESS):
+def temporal_psd(frequency: Any, speed: float, roughness: float,
+                 waviness: float = DEFAULT_WAVINESS) -> Any:
     """One-sided PSD of the road height met at speed V, ``G(f) = Gd(f/V)/V`` [m^2/Hz].
 
     Parameters

@@ -17,7 +17,7 @@ from typing import Any
 
 from service.lazy import numpy as np
 
-__all__ = ["Linear", "Curve", "Stop", "WithStops"]
+__all__ = ["Linear", "Curve", "Stop", "WithStops", "Spring"]
 
 
 @dataclass(frozen=True)
@@ -36,41 +36,41 @@ class Linear:
     linear = True
 
     @property
-    def static_rate(self):
+    def static_rate(self) -> Any:
         """Rate about the static position [N/m]."""
         return self.stiffness
 
-    def force(self, deflection):
+    def force(self, deflection: Any) -> Any:
         """Force change at the wheel [N] for a deflection [m], compression positive."""
         return self.stiffness * deflection
 
-    def rate(self, deflection):
+    def rate(self, deflection: Any) -> Any:
         """Rate dF/dd [N/m] at a deflection [m]."""
         return self.stiffness + 0.0 * deflection
 
     #: Deflections where the rate changes [m]: none.
     breakpoints = ()
 
-    def stop_force(self, deflection):
+    def stop_force(self, deflection: Any) -> Any:
         """Force of the stops [N]: none."""
         return 0.0 * deflection
 
 
-def _above(x):
+def _above(x: Any) -> Any:
     """``max(x, 0)`` [unit of x], elementwise; plain Python for one float point."""
     if type(x) is float:
         return max(x, 0.0)
     return np.maximum(x, 0.0)
 
 
-def _below(x):
+def _below(x: Any) -> Any:
     """``min(x, 0)`` [unit of x], elementwise; plain Python for one float point."""
     if type(x) is float:
         return min(x, 0.0)
     return np.minimum(x, 0.0)
 
 
-def _where(condition, value):
+def _where(condition: Any, value: Any) -> Any:
     """``value`` where ``condition``, else 0 [unit of value]; plain Python for one
     float point."""
     if type(condition) is bool and type(value) is float:
@@ -78,7 +78,7 @@ def _where(condition, value):
     return np.where(condition, value, 0.0)
 
 
-def _table_slopes(x, y):
+def _table_slopes(x: Any, y: Any) -> Any:
     """Slopes of the segments of a table [unit of y per unit of x]."""
     return np.diff(y) / np.diff(x)
 
@@ -101,17 +101,17 @@ class Curve:
 
     linear = False
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, "deflections", np.asarray(self.deflections, dtype=float))
         object.__setattr__(self, "forces", np.asarray(self.forces, dtype=float))
 
     @cached_property
-    def slopes(self):
+    def slopes(self) -> Any:
         """Slopes of the segments [N/m] (computed once: the table does not change)."""
         return _table_slopes(self.deflections, self.forces)
 
     @property
-    def static_rate(self):
+    def static_rate(self) -> Any:
         """Mean slope of the segments that meet at deflection 0 [N/m]."""
         at = int(np.flatnonzero(self.deflections == 0.0)[0])
         slopes = self.slopes
@@ -119,25 +119,25 @@ class Curve:
         return float(np.mean(meeting))
 
     @property
-    def breakpoints(self):
+    def breakpoints(self) -> Any:
         """The table's deflections [m]."""
         return tuple(self.deflections)
 
-    def force(self, deflection):
+    def force(self, deflection: Any) -> Any:
         """Force change [N] at a deflection [m]."""
         x, f, slopes = self.deflections, self.forces, self.slopes
         d = np.asarray(deflection, dtype=float)
         return (np.interp(d, x, f) + slopes[0] * np.minimum(d - x[0], 0.0)
                 + slopes[-1] * np.maximum(d - x[-1], 0.0))
 
-    def rate(self, deflection):
+    def rate(self, deflection: Any) -> Any:
         """Rate dF/dd [N/m] at a deflection [m] (the right-hand slope at a point)."""
         d = np.asarray(deflection, dtype=float)
         index = np.clip(np.searchsorted(self.deflections, d, side="right") - 1, 0,
                         len(self.deflections) - 2)
         return self.slopes[index]
 
-    def stop_force(self, deflection):
+    def stop_force(self, deflection: Any) -> Any:
         """Force of the stops [N]: none."""
         return 0.0 * np.asarray(deflection, dtype=float)
 
@@ -178,12 +178,12 @@ class WithStops:
     linear = False
 
     @property
-    def static_rate(self):
+    def static_rate(self) -> Any:
         """The spring's static rate [N/m]: linear analyses do not see the stops."""
         return self.spring.static_rate
 
     @property
-    def breakpoints(self):
+    def breakpoints(self) -> Any:
         """The spring's breakpoints and the stops' engagement deflections [m]."""
         points = tuple(self.spring.breakpoints)
         if self.bump is not None:
@@ -192,7 +192,7 @@ class WithStops:
             points += (-self.rebound.clearance,)
         return points
 
-    def stop_force(self, deflection):
+    def stop_force(self, deflection: Any) -> Any:
         """Force of the stops [N]: > 0 in the bump stop, < 0 in the rebound stop."""
         force = 0.0 * deflection
         bump, rebound = self.bump, self.rebound
@@ -202,11 +202,11 @@ class WithStops:
             force = force + rebound.stiffness * _below(deflection + rebound.clearance)
         return force
 
-    def force(self, deflection):
+    def force(self, deflection: Any) -> Any:
         """Force change of spring and stops [N] at a deflection [m]."""
         return self.spring.force(deflection) + self.stop_force(deflection)
 
-    def rate(self, deflection):
+    def rate(self, deflection: Any) -> Any:
         """Rate [N/m] at a deflection [m] (right-hand at a kink)."""
         rate = self.spring.rate(deflection)
         bump, rebound = self.bump, self.rebound
@@ -215,3 +215,7 @@ class WithStops:
         if rebound is not None:
             rate = rate + _where(deflection < -rebound.clearance, rebound.stiffness)
         return rate
+
+
+#: Any spring of the model.
+Spring = Linear | Curve | WithStops

@@ -40,12 +40,13 @@ from .errors import ModelInputError
 from .params import Load, Vehicle, check_suspension
 
 if TYPE_CHECKING:
-    import numpy.typing as npt
 
-    FloatArray = npt.NDArray[np.float64]
+    from .geometry import Geometry
+    from .params import FloatArray, Value
 
 __all__ = ["Element", "LinearSystem", "ride_system", "ride_parameters", "ride_system_of",
-           "body_system", "with_load", "axle_positions", "finite", "SUSPENSION", "TYRES", "ROAD"]
+           "body_system", "with_load", "axle_positions",
+           "static_derivative", "finite", "SUSPENSION", "TYRES", "ROAD"]
 
 #: Names of the half car's elements and of its road inputs (down positive) [m].
 SUSPENSION, TYRES = "suspension", "tyres"
@@ -250,8 +251,8 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
         raise ModelInputError("unsprung_mass must be given on both axles or on neither",
                               parameter=f"{missing}.unsprung_mass")
     if front_unsprung_mass is None or rear_unsprung_mass is None:
-        for side, kt in (("front", front_tyre_stiffness), ("rear", rear_tyre_stiffness)):
-            if kt is not None:
+        for side, tyre in (("front", front_tyre_stiffness), ("rear", rear_tyre_stiffness)):
+            if tyre is not None:
                 raise ModelInputError("tyre_stiffness in dynamics needs unsprung_mass on "
                                       "both axles (the 4-DOF half car)",
                                       parameter=f"{side}.tyre_stiffness")
@@ -259,12 +260,12 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
         suspension = Element(SUSPENSION, t2, -np.eye(2), ks, cs)
         return LinearSystem("2-dof", ("bounce", "pitch"), ROAD,
                             np.diag([float(mass), float(pitch_inertia)]), (suspension,))
-    for parameter, value, what in (
+    for parameter, given, what in (
             ("front.unsprung_mass", front_unsprung_mass, "unsprung_mass"),
             ("rear.unsprung_mass", rear_unsprung_mass, "unsprung_mass"),
             ("front.tyre_stiffness", front_tyre_stiffness, "tyre_stiffness"),
             ("rear.tyre_stiffness", rear_tyre_stiffness, "tyre_stiffness")):
-        _positive(value, parameter, what)
+        _positive(given, parameter, what)
     assert front_tyre_stiffness is not None and rear_tyre_stiffness is not None
     sprung = mass - front_unsprung_mass - rear_unsprung_mass
     if not sprung > 0:
@@ -281,7 +282,7 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
                          Element(TYRES, wheels, -np.eye(2), kt, ct)))
 
 
-def ride_parameters(vehicle: Vehicle) -> dict[str, float | None]:
+def ride_parameters(vehicle: Vehicle) -> dict[str, Value | None]:
     """The keyword parameters of :func:`ride_system` for a typed ``vehicle`` (one point).
 
     Springs enter with their static rate (``spring.static_rate``: a spring curve's mean
@@ -289,7 +290,7 @@ def ride_parameters(vehicle: Vehicle) -> dict[str, float | None]:
     the equations linearised about static.
     """
     body = vehicle.body
-    parameters: dict[str, float | None] = {
+    parameters: dict[str, Value | None] = {
         "mass": body.mass, "pitch_inertia": body.pitch_inertia, "a": body.a, "b": body.b,
         "coupling_stiffness": vehicle.coupling_stiffness}
     for side, axle in (("front", vehicle.front), ("rear", vehicle.rear)):
@@ -309,11 +310,16 @@ def ride_system_of(vehicle: Vehicle, load: Load | None = None) -> LinearSystem:
         return system
     return with_load(system, cg_height=float(vehicle.body.cg_height),
                      front_force=float(load.front_force), rear_force=float(load.rear_force),
-                     front_derivative=float(vehicle.front.geometry.value),
-                     rear_derivative=float(vehicle.rear.geometry.value))
+                     front_derivative=static_derivative(vehicle.front.geometry),
+                     rear_derivative=static_derivative(vehicle.rear.geometry))
 
 
-def _float(value: float | None, parameter: str, what: str) -> float:
+def static_derivative(geometry: Geometry) -> float:
+    """The suspension derivative at the static position [-] (a constant's value)."""
+    return float(geometry.derivative(0.0))
+
+
+def _float(value: Value | None, parameter: str, what: str) -> float:
     """One point's parameter as a float (dynamics take single vehicles)."""
     if value is None:
         raise ModelInputError(f"the dynamics need {what}", parameter=parameter)
@@ -339,5 +345,5 @@ def body_system(vehicle: Vehicle, load: Load | None = None) -> LinearSystem:
         return system
     return with_load(system, cg_height=float(body.cg_height),
                      front_force=float(load.front_force), rear_force=float(load.rear_force),
-                     front_derivative=float(vehicle.front.geometry.value),
-                     rear_derivative=float(vehicle.rear.geometry.value))
+                     front_derivative=static_derivative(vehicle.front.geometry),
+                     rear_derivative=static_derivative(vehicle.rear.geometry))
