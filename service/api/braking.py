@@ -58,7 +58,7 @@ def attitude(request: dict, front_fraction: float, z) -> dict:
 def _braking(request: dict) -> dict:
     """The brake balance of a validated request (plain data), as the model returns it."""
     body = body_params(request["vehicle"])
-    front_fraction = Load.split(1.0, **request["distribution"]).front_force
+    front_fraction = float(Load.split(1.0, **request["distribution"]).front_force)
     rates = request["decelerations"]
     z = axis_values(start=rates["start"], stop=rates["stop"], num=rates["num"])
     result = brake_balance(a=body.a, b=body.b, cg_height=body.cg_height,

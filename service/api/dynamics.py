@@ -82,7 +82,8 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
     else:
         run = nonlinear_time_response(
             vehicle, duration=simulation.duration, time_step=simulation.time_step, road=road,
-            force_profile=profile, front_force=load.front_force, rear_force=load.rear_force)
+            force_profile=profile, front_force=float(load.front_force),
+            rear_force=float(load.rear_force))
     steady = steady_state(vehicle, Load(load.front_force * final, load.rear_force * final))
     settles = bool(vehicle.front.damping > 0 or vehicle.rear.damping > 0)
     if image is not None:

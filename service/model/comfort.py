@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from service.lazy import numpy as np
 
@@ -64,7 +65,7 @@ class Weighting:
     f6: float | None = None
     q6: float | None = None
 
-    def coefficients(self):
+    def coefficients(self) -> tuple[Any, Any]:
         """Numerator and denominator of ``H(s)``, highest power first (numpy.poly1d)."""
         w1, w2, w3, w4 = (TWO_PI * f for f in (self.f1, self.f2, self.f3, self.f4))
         root2 = math.sqrt(2.0)
@@ -76,6 +77,7 @@ class Weighting:
         den = den * np.poly1d([1.0, w4 / self.q4, w4 * w4])
         if self.f5 is not None:
             # Hs = (s^2 + w5 s/Q5 + w5^2)/(s^2 + w6 s/Q6 + w6^2)
+            assert self.f6 is not None and self.q5 is not None and self.q6 is not None
             w5, w6 = TWO_PI * self.f5, TWO_PI * self.f6
             num = num * np.poly1d([1.0, w5 / self.q5, w5 * w5])
             den = den * np.poly1d([1.0, w6 / self.q6, w6 * w6])
@@ -100,7 +102,7 @@ def weighting(name: str) -> Weighting:
                               f"{', '.join(WEIGHTINGS)}", parameter="weighting") from None
 
 
-def weighting_response(name: str, frequency):
+def weighting_response(name: str, frequency: Any) -> Any:
     """Complex frequency response ``H(i 2 pi f)`` of a weighting [-].
 
     Parameters
@@ -124,7 +126,7 @@ def weighting_response(name: str, frequency):
     return response.reshape(f.shape)
 
 
-def vibration_total_value(values, factors=None) -> float:
+def vibration_total_value(values: Any, factors: Any = None) -> float:
     """Vibration total value ``a_v = sqrt(sum k_j^2 a_wj^2)`` (eq. (9) of [1]).
 
     Parameters

@@ -6,7 +6,7 @@ from typing import Any
 
 from service.lazy import numpy as np
 
-__all__ = ["ModelInputError", "parameter_name", "first_true_index", "first_false_index"]
+__all__ = ["ModelInputError", "first_true_index", "first_false_index"]
 
 
 class ModelInputError(ValueError):
@@ -39,13 +39,3 @@ def first_false_index(ok: Any) -> int | None:
     if isinstance(ok, (bool, np.bool_)):
         return None if ok else 0
     return first_true_index(np.logical_not(ok))
-
-
-def parameter_name(parts) -> str:
-    """A parameter's dotted name from its parts (``("front", "damping")`` ->
-    ``"front.damping"``); a leading ``"suspension"`` is dropped, as the axles' parameters
-    are named by axle."""
-    parts = [str(p) for p in parts]
-    if parts[:1] == ["suspension"]:
-        parts = parts[1:]
-    return ".".join(parts)

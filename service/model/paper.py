@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
@@ -24,6 +25,9 @@ from .geometry import Constant
 from .params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
 from .springs import Linear
 from .sweep import grid
+
+if TYPE_CHECKING:
+    from .params import Value
 
 __all__ = [
     "WEIGHT", "PITCH_INERTIA", "TABLE1", "TABLE2_FORCE_RATIOS", "STUDY_DERIVATIVES",
@@ -56,7 +60,7 @@ TABLE1 = {
 }
 
 
-def study_grid():
+def study_grid() -> Any:
     """The 90 cases of the paper's study as ``(system, lambda, dXdZ1, dXdZ2)`` tuples."""
     return list(itertools.product(
         TABLE1, TABLE2_FORCE_RATIOS, STUDY_DERIVATIVES, STUDY_DERIVATIVES
@@ -77,7 +81,8 @@ STUDY_ASSUMPTIONS = {
 }
 
 
-def table1_vehicle(system: str, front_derivative=0.0, rear_derivative=0.0) -> Vehicle:
+def table1_vehicle(system: str, front_derivative: Value = 0.0,
+                   rear_derivative: Value = 0.0) -> Vehicle:
     """Table 1's vehicle of ``system`` with the given derivatives [-] (floats or arrays)."""
     t = TABLE1[system]
     return Vehicle(
@@ -87,7 +92,7 @@ def table1_vehicle(system: str, front_derivative=0.0, rear_derivative=0.0) -> Ve
         t["coupling_stiffness"])
 
 
-def study() -> list[dict]:
+def study() -> list[dict[str, Any]]:
     """The paper's 90 cases, recomputed with the corrected equations.
 
     Each case: ``system``, ``force_ratio``, ``front_derivative``, ``rear_derivative``,

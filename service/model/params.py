@@ -60,20 +60,21 @@ class Body:
     pitch_inertia: Value | None = None
 
     @property
-    def wheelbase(self):
+    def wheelbase(self) -> Value:
         """L = a + b [m]."""
         return self.a + self.b
 
     @property
-    def weight(self):
+    def weight(self) -> Value | None:
         """W = M g [N], or None when the mass is unknown."""
         return None if self.mass is None else self.mass * STANDARD_GRAVITY
 
-    def check(self, wheelbase=None) -> None:
+    def check(self, wheelbase: Value | None = None) -> None:
         """Raise :class:`ModelInputError` unless ``wheelbase`` [m], when given, equals
         ``a + b`` within :data:`WHEELBASE_TOLERANCE`."""
         if wheelbase is not None:
-            index = first_true_index(abs(wheelbase - self.wheelbase) > WHEELBASE_TOLERANCE)
+            difference: Any = abs(wheelbase - self.wheelbase)
+            index = first_true_index(difference > WHEELBASE_TOLERANCE)
             if index is not None:
                 raise ModelInputError(
                     f"wheelbase must equal a + b within {WHEELBASE_TOLERANCE * 1000:g} mm",
@@ -137,7 +138,7 @@ class Vehicle:
         return (self.front.linear and self.rear.linear and self.front.tyre_stiffness is None
                 and self.rear.tyre_stiffness is None)
 
-    def check(self, wheelbase=None) -> None:
+    def check(self, wheelbase: Value | None = None) -> None:
         """Raise :class:`ModelInputError` unless the vehicle has one static attitude.
 
         ``wheelbase`` [m], when given, must equal ``a + b`` within
@@ -163,12 +164,13 @@ class Load:
     rear_force: Value
 
     @property
-    def force(self):
+    def force(self) -> Value:
         """Fx = Fx1 + Fx2 [N]."""
         return self.front_force + self.rear_force
 
     @classmethod
-    def split(cls, force, *, force_ratio=None, front_fraction=None) -> Load:
+    def split(cls, force: Value, *, force_ratio: Value | None = None,
+              front_fraction: Value | None = None) -> Load:
         """Split a total force Fx [N] by ``force_ratio`` lambda = Fx1/Fx2 [-] (the
         paper's Table 2 definition; its eq. (11) substitutes the reciprocal: erratum 1)
         or by ``front_fraction`` Fx1/Fx [-]: exactly one of the two."""
@@ -176,12 +178,14 @@ class Load:
             raise ModelInputError("give exactly one of force_ratio and front_fraction",
                                   parameter="load")
         if front_fraction is None:
+            assert force_ratio is not None
             front_fraction = force_ratio / (1.0 + force_ratio)
         front = force * front_fraction
         return cls(front, force - front)
 
 
-def check_suspension(front_stiffness, rear_stiffness, coupling_stiffness=0.0) -> None:
+def check_suspension(front_stiffness: Value, rear_stiffness: Value,
+                     coupling_stiffness: Value = 0.0) -> None:
     """Raise :class:`ModelInputError` unless the suspension matrix is positive definite.
 
     The suspension matrix ``Ks = [[K1, Kc], [Kc, K2]]`` (eq. (16) with Maxwell

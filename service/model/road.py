@@ -64,7 +64,7 @@ def check_speed(speed: float) -> None:
                               parameter="road.speed")
 
 
-def displacement_psd(n, roughness, waviness=DEFAULT_WAVINESS):
+def displacement_psd(n: Any, roughness: float, waviness: float = DEFAULT_WAVINESS) -> Any:
     """ISO 8608 displacement PSD ``Gd(n) = Gd(n0) (n/n0)^-w`` [m^3].
 
     Parameters
@@ -96,8 +96,9 @@ def temporal_psd(frequency: Any, speed: float, roughness: float,
                             waviness) / speed
 
 
-def random_profile(length, spacing, roughness, waviness=DEFAULT_WAVINESS, seed=0,
-                   band=ISO_8608_BAND):
+def random_profile(length: float, spacing: float, roughness: float,
+                   waviness: float = DEFAULT_WAVINESS, seed: int = 0,
+                   band: tuple[float, float] = ISO_8608_BAND) -> tuple[Any, Any]:
     """A random road of the given roughness, as a table of heights [m] along the track.
 
     A sum of cosines ``h(x) = sum A_k cos(2 pi n_k x + phi_k)`` with ``n_k = k dn`` in
@@ -142,7 +143,7 @@ def random_profile(length, spacing, roughness, waviness=DEFAULT_WAVINESS, seed=0
     return index * spacing, height[index % count]
 
 
-def cosine_bump(distance, start, length, height):
+def cosine_bump(distance: Any, start: float, length: float, height: float) -> Any:
     """A cosine bump (or a pothole when ``height < 0``) [m], 0 outside it.
 
     ``height (1 - cos(2 pi (x - start)/length))/2`` for ``start <= x <= start + length``.
@@ -161,7 +162,7 @@ def cosine_bump(distance, start, length, height):
     return np.where(inside, 0.5 * height * (1.0 - np.cos(2.0 * math.pi * x / length)), 0.0)
 
 
-def check_table(distance, height, parameter="road.profile") -> None:
+def check_table(distance: Any, height: Any, parameter: str = "road.profile") -> None:
     """Raise :class:`ModelInputError` unless a profile table is usable.
 
     At least 2 points, finite, distances strictly increasing, as many heights.
@@ -182,7 +183,7 @@ def check_table(distance, height, parameter="road.profile") -> None:
                               parameter=f"{parameter}.height")
 
 
-def tabulated_profile(distance, table_distance, table_height):
+def tabulated_profile(distance: Any, table_distance: Any, table_height: Any) -> Any:
     """Height of a tabulated road [m]: linear between points, 0 outside the table.
 
     Parameters

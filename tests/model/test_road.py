@@ -9,7 +9,7 @@ import pytest
 from scipy.integrate import quad
 from scipy.signal import welch
 
-from service.model.errors import ModelInputError, parameter_name
+from service.model.errors import ModelInputError
 from service.model.road import (
     check_table,
     class_roughness,
@@ -34,7 +34,7 @@ def test_class_values(name, value):
 def test_unknown_class(name):
     with pytest.raises(ModelInputError) as error:
         class_roughness(name)
-    assert error.value.parameter == parameter_name(("road", "class"))
+    assert error.value.parameter == "road.class"
 
 
 def test_psd_in_space_and_time():
@@ -96,4 +96,4 @@ def test_table_is_linear_and_zero_outside():
 def test_bad_tables(distance, height, field):
     with pytest.raises(ModelInputError) as error:
         check_table(distance, height)
-    assert error.value.parameter == parameter_name(("road", "profile", field))
+    assert error.value.parameter == f"road.profile.{field}"
