@@ -6,6 +6,8 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from service.model.quantities import MAX_BAND_FREQUENCY
+
 from .requests import ModalSuspension, StrictModel, Vehicle
 from .results import DynamicsModel, ResultModel
 from .roads import RoadClass, RoughRoad
@@ -14,7 +16,7 @@ __all__ = ["Seat", "FrequencyGrid", "Band", "RideRequest", "RoadEcho", "Transmis
            "RideRms", "Reaction", "SeatComfort", "Comfort", "RideResponse"]
 
 #: Highest frequency of a curve or an rms band [Hz].
-MAX_FREQUENCY = 200.0
+MAX_FREQUENCY = MAX_BAND_FREQUENCY
 
 
 class Seat(StrictModel):

@@ -213,7 +213,8 @@ def max_deceleration(a, b, cg_height, front_fraction, adhesion):
     ------
     ModelInputError
         At that rate the rear axle would carry no load (``z >= a/h``: only when all
-        the braking is on the front axle), ``loc = ("adhesion", i)``.
+        the braking is on the front axle), naming the parameter ``"adhesion"`` and the
+        rate's index.
     """
     mu = np.asarray(adhesion, dtype=float)
     wheelbase, h, phi = a + b, cg_height, front_fraction
@@ -242,8 +243,8 @@ def check_rates(a, cg_height, z, parameter="decelerations") -> None:
         Height h of the c.g. above the ground [m].
     z : float or array
         Braking rates [g]; each must be below ``a/h``, where ``N2 = 0``.
-    loc : tuple
-        Where the rates are in the request.
+    parameter : str
+        The model parameter the rates are (``"decelerations"``), named by the error.
     """
     index = first_false_index(np.asarray(z) < a / cg_height)
     if index is not None:
@@ -372,7 +373,7 @@ def brake_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion,
     Raises
     ------
     ModelInputError
-        A rate at which the rear axle carries no load (``loc = ("decelerations",)``),
+        A rate at which the rear axle carries no load (parameter ``"decelerations"``),
         an adhesion at which it would lift off before locking, or a result that
         overflows.
     """

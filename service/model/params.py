@@ -132,12 +132,6 @@ class Vehicle:
     rear: Axle
     coupling_stiffness: Value = 0.0
 
-    @property
-    def linear(self) -> bool:
-        """Whether the steady state is the paper's linear closed form."""
-        return (self.front.linear and self.rear.linear and self.front.tyre_stiffness is None
-                and self.rear.tyre_stiffness is None)
-
     def check(self, wheelbase: Value | None = None) -> None:
         """Raise :class:`ModelInputError` unless the vehicle has one static attitude.
 

@@ -23,10 +23,14 @@ from dataclasses import dataclass
 from typing import Any
 
 __all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
-           "by_path", "label"]
+           "by_path", "label", "MAX_BAND_FREQUENCY"]
 
 #: The axles, in response order.
 AXLES = ("front", "rear")
+
+#: Highest frequency of a ride's frequencies and band [Hz] (the model's check and the
+#: schema's bound).
+MAX_BAND_FREQUENCY = 200.0
 
 _DEG = 180.0 / math.pi
 

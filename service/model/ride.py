@@ -26,6 +26,7 @@ from .comfort import (
 from .errors import ModelInputError
 from .modes import damped_poles
 from .params import STANDARD_GRAVITY
+from .quantities import MAX_BAND_FREQUENCY
 from .road import check_speed, temporal_psd
 from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions
 
@@ -37,8 +38,6 @@ __all__ = ["frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FRE
 
 TWO_PI = 2.0 * math.pi
 
-#: Highest frequency a ride band may reach [Hz].
-MAX_BAND_FREQUENCY = 200.0
 
 
 def check_band(low: float, high: float) -> None:
