@@ -8,7 +8,7 @@ from pydantic import Field, model_validator
 
 from service.model.quantities import MAX_BAND_FREQUENCY
 
-from .requests import ModalSuspension, StrictModel, Vehicle
+from .requests import StrictModel, Suspension, Vehicle
 from .results import DynamicsModel, ResultModel
 from .roads import RoadClass, RoughRoad
 
@@ -59,7 +59,7 @@ class RideRequest(StrictModel):
     """A vehicle (mass or weight, pitch inertia), its damped suspension, a road."""
 
     vehicle: Vehicle
-    suspension: ModalSuspension
+    suspension: Suspension
     road: RoughRoad
     seats: list[Seat] = Field(default_factory=list, max_length=16,
                               description="Seats at which to report acceleration and comfort")

@@ -44,7 +44,7 @@ _RESPONSE_EXAMPLES["four-dof-bump"] = {
 
 
 def _modes(body: dict) -> dict:
-    system = ride_system_of(dynamics_params(body))
+    system = ride_system_of(dynamics_params(body, geometry=False))
     modal = modes(system)
     return {"model": system.model,
             "modes": [{name: getattr(mode, name) for name in MODE_FIELDS} for mode in modal],
