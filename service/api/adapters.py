@@ -11,13 +11,13 @@ that a problem's ``loc`` names.
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
 from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
-from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
 from service.model.pitchplane import (
     AIR_DENSITY,
@@ -27,6 +27,7 @@ from service.model.pitchplane import (
     grade_angle,
     road_load,
 )
+from service.model.response import road_displacements
 from service.model.road import (
     DEFAULT_WAVINESS,
     check_table,
@@ -41,40 +42,47 @@ __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params"
            "ride_params", "rough_road", "response_load", "force_profile", "road_displacement",
            "loc_of"]
 
-#: Request field of each model parameter that a model error may name.
+def _request_fields() -> dict[str, tuple]:
+    """The location (``loc`` without ``"body"``) of every field of every request model
+    that the adapters read, by its dotted name: derived from the schemas, so that a new
+    field is found without a declaration here."""
+    from schemas import ModesRequest, SteadyStateRequest, TimeResponseRequest
+    from schemas.braking import BrakingRequest
+    from schemas.fields import nested_models
+    from schemas.ride import RideRequest
+
+    fields: dict[str, tuple] = {}
+
+    def walk(model, prefix: tuple) -> None:
+        for name, field in model.model_fields.items():
+            loc = (*prefix, field.alias or name)
+            fields.setdefault(".".join(loc), loc)
+            for inner in nested_models(field):
+                walk(inner, loc)
+
+    for model in (SteadyStateRequest, ModesRequest, RideRequest, TimeResponseRequest,
+                  BrakingRequest):
+        walk(model, ())
+    return fields
+
+
+#: Every request field by its dotted name (see :func:`_request_fields`).
+_FIELDS = _request_fields()
+#: Model parameters named otherwise than their request field (the request's name of a
+#: parameter's leading part); an axle's parameters are under "suspension".
+_RENAMED = {"body": "vehicle", "load": "longitudinal",
+            "coupling_stiffness": "suspension.coupling_stiffness"}
+#: Model parameters whose error is about a group of request fields, or a field of
+#: another name: located here, not by the schemas.
 _LOCS = {
     "": (),
-    "body.wheelbase": ("vehicle", "wheelbase"),
-    "body.mass": ("vehicle",),
-    "body.pitch_inertia": ("vehicle",),
-    "coupling_stiffness": ("suspension", "coupling_stiffness"),
+    "body.mass": ("vehicle",),            # weight or mass
+    "body.pitch_inertia": ("vehicle",),   # with the mass
+    "vehicle.mass": ("vehicle",),
     "front.spring": ("suspension", "front", "stiffness"),
     "rear.spring": ("suspension", "rear", "stiffness"),
-    "front.geometry": ("suspension", "front"),
+    "front.geometry": ("suspension", "front"),   # derivative, instant centre or curve
     "rear.geometry": ("suspension", "rear"),
-    "front.tyre_stiffness": ("suspension", "front", "tyre_stiffness"),
-    "rear.tyre_stiffness": ("suspension", "rear", "tyre_stiffness"),
-    "load": ("longitudinal",),
-    "simulation": ("simulation",),
-    "decelerations": ("decelerations",),
-    "vehicle.mass": ("vehicle",),
-    "vehicle.pitch_inertia": ("vehicle", "pitch_inertia"),
-    **{f"{axle}.{name}": ("suspension", axle, name) for axle in ("front", "rear")
-       for name in ("damping", "tyre_damping", "unsprung_mass")},
-    "road": ("road",),
-    "traction": ("traction",),
-    "road.speed": ("road", "speed"),
-    "road.class": ("road", "class"),
-    "road.roughness": ("road", "roughness"),
-    "road.waviness": ("road", "waviness"),
-    "road.profile.distance": ("road", "profile", "distance"),
-    "road.profile.height": ("road", "profile", "height"),
-    "band.low": ("band", "low"),
-    "band.high": ("band", "high"),
-    "seats": ("seats",),
-    "simulation.time_step": ("simulation", "time_step"),
-    "simulation.duration": ("simulation", "duration"),
-    "simulation.force_profile": ("simulation", "force_profile"),
 }
 #: Parameters that a request gives as a list: their errors name the element.
 _LISTS = {"adhesion": ("adhesion",)}
@@ -82,13 +90,23 @@ _LISTS = {"adhesion": ("adhesion",)}
 
 def loc_of(parameter: str, index: int | None = None) -> tuple:
     """The request path (``loc`` without ``"body"``) of a model parameter; for a list,
-    of its element ``index``."""
+    of its element ``index``: the request field of the same dotted name (after
+    :data:`_RENAMED`), else its nearest enclosing field, else the body."""
     if parameter in _LISTS:
         return (*_LISTS[parameter], *(() if index is None else (index,)))
     if parameter in _LOCS:
         return _LOCS[parameter]
-    axle, _, _ = parameter.partition(".")
-    return ("suspension", axle) if axle in ("front", "rear") else ()
+    head, dot, rest = parameter.partition(".")
+    if head in ("front", "rear"):
+        head = f"suspension.{head}"
+    head = _RENAMED.get(head, head)
+    parts = f"{head}{dot}{rest}".split(".")
+    while parts:
+        loc = _FIELDS.get(".".join(parts))
+        if loc is not None:
+            return loc
+        parts.pop()
+    return ()
 
 
 def _given(value, default):
@@ -222,7 +240,7 @@ def road_load_params(data: dict) -> RoadLoad:
             _given(lift.get("front"), 0.0), _given(lift.get("rear"), 0.0))
         drag_height = aero["drag_height"]
     drive = None if traction is None else traction["drive"]
-    share = DRIVES[drive] if drive is not None else None
+    share: Any = DRIVES[drive] if drive is not None else None
     if longitudinal.get("front_force") is not None:
         forces = {"front_force": longitudinal["front_force"],
                   "rear_force": longitudinal["rear_force"]}
@@ -247,7 +265,7 @@ def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
 def dynamics_params(data: dict, geometry: bool = True) -> Vehicle:
     """The vehicle of a dynamics request: mass (or weight) and pitch inertia required,
     the geometry unless ``geometry`` is False (the modes, the ride). Tyres and unsprung
-    masses are checked by the half car (:func:`service.model.halfcar.ride_system`):
+    masses are checked by the half car (:func:`service.model.systems.ride_system`):
     unsprung masses on both axles or neither, tyre stiffness with them only."""
     vehicle = vehicle_params(data, geometry)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
@@ -267,7 +285,7 @@ def rough_road(road: dict) -> dict:
 
 def ride_params(data: dict) -> tuple[Vehicle, dict]:
     """The vehicle of a ride request and the keyword inputs of
-    :func:`service.model.halfcar.ride` other than the vehicle's: ``speed``,
+    :func:`service.model.ride.ride` other than the vehicle's: ``speed``,
     ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
     road, grid, band = rough_road(data["road"]), data["frequencies"], data["band"]
     return dynamics_params(data, geometry=False), {

@@ -17,7 +17,7 @@ from service.model.pitchplane import LIMITED_BY
 from service.model.quantities import OUTPUTS, STEADY_STATE, TRACTION, TRACTION_OUTPUTS, by_path
 
 __all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
-           "steady_state_responses_json", "responses_json", "traction_columns"]
+           "responses_json", "traction_columns"]
 
 
 def _nest(flat: dict) -> dict:
@@ -127,11 +127,6 @@ def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
         body["traction"] = _traction_object({q.path: np.ravel(q.get(vehicle, load, result))[0]
                                              for q in TRACTION})
     return body
-
-
-def steady_state_responses_json(vehicle: Vehicle, load: Load, result: dict, size: int) -> bytes:
-    """``{"results": [...]}`` for column arrays of ``size`` (> 0) points, as JSON bytes."""
-    return responses_json(output_columns(vehicle, load, result, size=size))
 
 
 def responses_json(columns: dict) -> bytes:

@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
-from types import SimpleNamespace
-
 from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.ride import RideRequest, RideResponse
 from service.lazy import numpy as np
-from service.model.halfcar import check_band, ride, ride_parameters, rms_grid
+from service.model.ride import check_band, ride, rms_grid
+from service.model.systems import ride_system_of
 
-from .adapters import body_params, ride_params, rough_road
+from .adapters import ride_params, rough_road
 from .admission import compute, plot_cost, ride_cost
 from .body import JsonRoute
 from .media import PNG, SVG, accepts, json_response
@@ -44,7 +43,7 @@ _EXAMPLES = {
 def _ride(body: dict) -> dict:
     """The ride of a validated request (plain data), as the response has it."""
     vehicle, inputs = ride_params(body)
-    result = ride(**inputs, **ride_parameters(vehicle))
+    result = ride(ride_system_of(vehicle), **inputs)
     road = rough_road(body["road"])
     result["road"] = {"speed": road["speed"], "class": road["road_class"],
                       "roughness": road["roughness"], "waviness": road["waviness"]}
@@ -90,10 +89,9 @@ _POLE_POINTS = 4 * 121
 def _cost(data: dict, image: str | None) -> int:
     """The memory a ride holds: its rms grid (that of :func:`rms_grid` without the
     points about the poles, counted at most), its answered frequencies and seats."""
-    wheelbase = float(body_params(data["vehicle"]).wheelbase)
-    band = (data["band"]["low"], data["band"]["high"])
-    check_band(*band)
-    grid = rms_grid(SimpleNamespace(wheelbase=wheelbase), rough_road(data["road"])["speed"],
-                    band, poles=np.empty(0)).size + _POLE_POINTS
+    vehicle, inputs = ride_params(data)
+    check_band(*inputs["band"])
+    grid = rms_grid(ride_system_of(vehicle), inputs["speed"], inputs["band"],
+                    poles=np.empty(0)).size + _POLE_POINTS
     cost = ride_cost(grid, data["frequencies"]["num"], len(data["seats"]))
     return cost + (plot_cost(data["frequencies"]["num"], 0) if image is not None else 0)

@@ -11,10 +11,22 @@ The service builds them from a validated request in one place
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
+
+if TYPE_CHECKING:
+    import numpy as np
+    import numpy.typing as npt
+
+    from .geometry import Geometry
+    from .springs import Spring
+
+    #: A numpy array of floats (a sweep's values, a time series, a matrix).
+    FloatArray: TypeAlias = npt.NDArray[np.floating[Any]]
+    #: A model parameter: one number, or one per point of a sweep, a batch or a column.
+    Value: TypeAlias = float | FloatArray
 
 __all__ = ["STANDARD_GRAVITY", "WHEELBASE_TOLERANCE", "Body", "Axle", "Vehicle", "Load",
            "check_suspension"]
@@ -41,27 +53,28 @@ class Body:
         Pitch moment of inertia I_y about the c.g. [kg m^2]; None when unknown.
     """
 
-    a: Any
-    b: Any
-    cg_height: Any
-    mass: Any = None
-    pitch_inertia: Any = None
+    a: Value
+    b: Value
+    cg_height: Value
+    mass: Value | None = None
+    pitch_inertia: Value | None = None
 
     @property
-    def wheelbase(self):
+    def wheelbase(self) -> Value:
         """L = a + b [m]."""
         return self.a + self.b
 
     @property
-    def weight(self):
+    def weight(self) -> Value | None:
         """W = M g [N], or None when the mass is unknown."""
         return None if self.mass is None else self.mass * STANDARD_GRAVITY
 
-    def check(self, wheelbase=None) -> None:
+    def check(self, wheelbase: Value | None = None) -> None:
         """Raise :class:`ModelInputError` unless ``wheelbase`` [m], when given, equals
         ``a + b`` within :data:`WHEELBASE_TOLERANCE`."""
         if wheelbase is not None:
-            index = first_true_index(abs(wheelbase - self.wheelbase) > WHEELBASE_TOLERANCE)
+            difference: Any = abs(wheelbase - self.wheelbase)
+            index = first_true_index(difference > WHEELBASE_TOLERANCE)
             if index is not None:
                 raise ModelInputError(
                     f"wheelbase must equal a + b within {WHEELBASE_TOLERANCE * 1000:g} mm",
@@ -88,12 +101,12 @@ class Axle:
         Unsprung mass of the axle's wheels [kg]; None: no wheel degrees of freedom.
     """
 
-    spring: Any
-    geometry: Any = field(default_factory=lambda: Constant(0.0))
-    damping: Any = 0.0
-    tyre_stiffness: Any = None
-    tyre_damping: Any = 0.0
-    unsprung_mass: Any = None
+    spring: Spring
+    geometry: Geometry = field(default_factory=lambda: Constant(0.0))
+    damping: Value = 0.0
+    tyre_stiffness: Value | None = None
+    tyre_damping: Value = 0.0
+    unsprung_mass: Value | None = None
 
     @property
     def linear(self) -> bool:
@@ -117,15 +130,9 @@ class Vehicle:
     body: Body
     front: Axle
     rear: Axle
-    coupling_stiffness: Any = 0.0
+    coupling_stiffness: Value = 0.0
 
-    @property
-    def linear(self) -> bool:
-        """Whether the steady state is the paper's linear closed form."""
-        return (self.front.linear and self.rear.linear and self.front.tyre_stiffness is None
-                and self.rear.tyre_stiffness is None)
-
-    def check(self, wheelbase=None) -> None:
+    def check(self, wheelbase: Value | None = None) -> None:
         """Raise :class:`ModelInputError` unless the vehicle has one static attitude.
 
         ``wheelbase`` [m], when given, must equal ``a + b`` within
@@ -147,16 +154,17 @@ class Load:
         Fx1 and Fx2 [N].
     """
 
-    front_force: Any
-    rear_force: Any
+    front_force: Value
+    rear_force: Value
 
     @property
-    def force(self):
+    def force(self) -> Value:
         """Fx = Fx1 + Fx2 [N]."""
         return self.front_force + self.rear_force
 
     @classmethod
-    def split(cls, force, *, force_ratio=None, front_fraction=None) -> Load:
+    def split(cls, force: Value, *, force_ratio: Value | None = None,
+              front_fraction: Value | None = None) -> Load:
         """Split a total force Fx [N] by ``force_ratio`` lambda = Fx1/Fx2 [-] (the
         paper's Table 2 definition; its eq. (11) substitutes the reciprocal: erratum 1)
         or by ``front_fraction`` Fx1/Fx [-]: exactly one of the two."""
@@ -164,12 +172,14 @@ class Load:
             raise ModelInputError("give exactly one of force_ratio and front_fraction",
                                   parameter="load")
         if front_fraction is None:
+            assert force_ratio is not None
             front_fraction = force_ratio / (1.0 + force_ratio)
         front = force * front_fraction
         return cls(front, force - front)
 
 
-def check_suspension(front_stiffness, rear_stiffness, coupling_stiffness=0.0) -> None:
+def check_suspension(front_stiffness: Value, rear_stiffness: Value,
+                     coupling_stiffness: Value = 0.0) -> None:
     """Raise :class:`ModelInputError` unless the suspension matrix is positive definite.
 
     The suspension matrix ``Ks = [[K1, Kc], [Kc, K2]]`` (eq. (16) with Maxwell
