@@ -2,7 +2,8 @@
 
 Checks: no 5xx, responses conform to the documented schema, content types match.
 The limits are set small (they are settings), so that generated grids and time
-runs stay quick.
+runs stay quick. The schemas are loaded by fixtures, when the tests run: collecting
+this module builds nothing (each operation is a subtest of its test).
 """
 
 from __future__ import annotations
@@ -20,9 +21,6 @@ from schemathesis.specs.openapi.checks import (
     response_schema_conformance,
 )
 
-from service.main import create_app
-from service.settings import Settings
-
 from .conftest import running_service
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -31,13 +29,21 @@ CHECKS = (not_a_server_error, response_schema_conformance, content_type_conforma
 FUZZ = settings(max_examples=int(os.environ.get("FUZZ_EXAMPLES", "25")), deadline=None,
                 suppress_health_check=list(HealthCheck), derandomize=True)
 
-in_process = schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings(**LIMITS)))
+
+@pytest.fixture(scope="module")
+def in_process_schema():
+    """The app's own document, served in-process by an app with the small limits."""
+    from service.main import create_app
+    from service.settings import Settings
+
+    return schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings(**LIMITS)))
 
 
-@in_process.parametrize()
-@FUZZ
-def test_every_operation_in_process(case):
-    case.call_and_validate(checks=CHECKS)
+@pytest.fixture(scope="module")
+def committed_schema():
+    """The committed openapi/openapi.json, the contract clients are generated from."""
+    return schemathesis.openapi.from_dict(
+        json.loads((ROOT / "openapi" / "openapi.json").read_text()))
 
 
 @pytest.fixture(scope="module")
@@ -46,8 +52,22 @@ def small_live_server():
         yield url
 
 
-committed = schemathesis.openapi.from_dict(
-    json.loads((ROOT / "openapi" / "openapi.json").read_text()))
+@pytest.fixture(autouse=True)
+def _node_id_for_schemathesis(request):
+    """schemathesis's fixture-loaded schemas (4.32) name each operation's subtest through
+    ``Node._nodeid``, an attribute pytest 9 no longer has: give it one."""
+    if not hasattr(request.node, "_nodeid"):
+        request.node._nodeid = request.node.nodeid
+
+
+in_process = schemathesis.pytest.from_fixture("in_process_schema")
+committed = schemathesis.pytest.from_fixture("committed_schema")
+
+
+@in_process.parametrize()
+@FUZZ
+def test_every_operation_in_process(case):
+    case.call_and_validate(checks=CHECKS)
 
 
 @committed.parametrize()

@@ -90,6 +90,7 @@ async def test_attitude_against_an_independent_solve(client):
     assert attitude["pitch_deg"][0] < 0                      # nose down under braking
 
 
+@pytest.mark.slow  # figures
 @pytest.mark.parametrize("accept,media", [("image/svg+xml", "image/svg+xml"),
                                           ("image/png", "image/png")])
 async def test_plot(client, accept, media):

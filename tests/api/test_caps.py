@@ -25,6 +25,7 @@ async def test_a_plot_of_thousands_of_curves_is_refused_before_any_drawing(clien
     assert f"at most {PLOT_MAX_SERIES} curves" in response.json()["detail"]
 
 
+@pytest.mark.slow  # a figure of 20 curves
 @pytest.mark.filterwarnings("error")          # the legend fits: no tight-layout warning
 async def test_a_plot_at_the_curve_cap_is_drawn(client):
     body = {"base": preset_request("paper-conventional"), "x": "longitudinal.force_ratio",

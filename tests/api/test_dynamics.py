@@ -110,6 +110,7 @@ async def test_bad_simulations_are_422(client, simulation, loc):
     assert any(e["loc"] == ["body", *loc] for e in response.json()["errors"])
 
 
+@pytest.mark.slow  # a figure
 async def test_response_plot_shows_the_dive_settling(client):
     body = {**preset_request("paper-conventional"), "simulation": SIMULATION}
     response = await client.post("/v1/response", json=body, headers={"accept": "image/svg+xml"})

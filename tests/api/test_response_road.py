@@ -157,6 +157,7 @@ async def test_pothole_drops_the_wheel(client):
     assert tyre.min() < 0                                        # the tyre unloads
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_two_dof_braking_profile_against_solve_ivp_and_the_steady_state(client):
     profile = {"time": [0.0, 0.3, 1.0], "scale": [0.0, 1.0, 0.5]}
     body = request(rigid(FRONT), rigid(REAR),
@@ -260,6 +261,7 @@ async def test_ramp_ending_between_samples_is_exact(client, four_dof):
                                    atol=1e-7 * np.max(np.abs(y[row])))
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_four_dof_with_a_bump_stop_over_a_bump_against_solve_ivp(client):
     """Braking into a bump with a bump stop of 10 mm clearance at the front: the service
     locates each contact as an event; the reference integrates the same equations with
@@ -307,6 +309,7 @@ async def test_four_dof_with_a_bump_stop_over_a_bump_against_solve_ivp(client):
     assert result["steady_state"] == {"bounce": steady["bounce"], "pitch": steady["pitch"]}
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_two_dof_spring_and_derivative_curves_against_solve_ivp(client):
     """A tabulated front spring (stiffer in bump) and a rear derivative curve, braking:
     against the reference with the same tables by numpy.interp."""

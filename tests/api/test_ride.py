@@ -144,6 +144,7 @@ async def post_ride(client, body):
     return result
 
 
+@pytest.mark.slow  # adaptive quadrature reference
 async def test_four_dof_rms_against_adaptive_quadrature(client):
     body = ride_body(seats=[{"name": "driver", "x": 0.3}])
     result = await post_ride(client, body)
@@ -228,6 +229,7 @@ async def test_wheelbase_delay_cancels_bounce_in_antiphase(client):
     assert answers["in phase"]["pitch_acceleration"][0] < 1e-9 * in_phase
 
 
+@pytest.mark.slow  # a figure
 async def test_ride_plot(client):
     body = ride_body(seats=[{"name": "driver", "x": 0.3}])
     response = await client.post("/v1/ride", json=body, headers={"accept": "image/svg+xml"})

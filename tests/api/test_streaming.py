@@ -30,6 +30,7 @@ def test_blocks_are_byte_for_byte_the_whole_answer(size):
     assert np.array_equal(b, columns["b"], equal_nan=True)
 
 
+@pytest.mark.slow  # a sweep of a million points
 async def test_a_large_sweep_streams_json_holding_the_npz_numbers(client):
     body = {"base": preset_request("paper-coupled"), "axes": [
         {"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0, "num": 300},

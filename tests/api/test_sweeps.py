@@ -195,6 +195,7 @@ PLOT = {"base": preset_request("paper-conventional"),
         "series": "suspension.rear.derivative"}
 
 
+@pytest.mark.slow  # a figure
 async def test_plot_svg_has_labels_with_units_and_a_legend(client):
     response = await client.post("/v1/sweeps/plot", json=PLOT)
     assert response.status_code == 200
@@ -207,6 +208,7 @@ async def test_plot_svg_has_labels_with_units_and_a_legend(client):
         assert words in text, words
 
 
+@pytest.mark.slow  # a figure
 async def test_plot_png_signature_and_size(client):
     response = await client.post("/v1/sweeps/plot", json=PLOT, headers={"accept": "image/png"})
     assert response.status_code == 200

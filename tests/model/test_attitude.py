@@ -170,6 +170,7 @@ derivative = st.floats(min_value=-2.0, max_value=2.0)
 force = st.floats(min_value=-5e4, max_value=5e4)
 
 
+@pytest.mark.slow  # hypothesis
 @settings(max_examples=200, deadline=None)
 @given(a=length, b=length, h=st.floats(min_value=0.1, max_value=2.0), k1=positive,
        k2=positive, share=st.floats(min_value=0.0, max_value=0.95), fx1=force, fx2=force,

@@ -99,6 +99,7 @@ def test_no_critical_deceleration_when_the_rear_always_locks_first():
     assert critical_deceleration(A, B, H, (B + H * 0.003) / L) == pytest.approx(0.003)
 
 
+@pytest.mark.slow  # symbolic derivation
 def test_symbolic_derivation():
     z, mu, phi, a, b, h = sp.symbols("z mu phi a b h", positive=True)
     wheelbase = a + b

@@ -101,6 +101,7 @@ def test_a_nonlinear_equality_against_a_grid_search():
     np.testing.assert_allclose(s.x, [x1[best], x2[best]], atol=2e-6)
 
 
+@pytest.mark.slow  # a grid search
 def test_nonlinear_objective_with_an_inequality_against_a_grid_search():
     # least x1^2 + x2^2 with x1 x2 >= 1 on [0.1, 3]^2: x = (1, 1)
     s = solve(nonlinear, [2.5, 2.5], [0.1, 0.1], [3.0, 3.0], [Target(0, low=1.0)],

@@ -189,6 +189,7 @@ def test_response_summary_by_hand():
 extreme = st.floats(min_value=5e-324, max_value=1e308, allow_nan=False, allow_infinity=False)
 
 
+@pytest.mark.slow  # hypothesis, 300 examples
 @settings(max_examples=300, deadline=None)
 @given(m=extreme, i=extreme, a=extreme, b=extreme, k1=extreme, k2=extreme,
        c1=st.one_of(st.just(0.0), extreme), c2=st.one_of(st.just(0.0), extreme))

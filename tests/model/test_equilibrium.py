@@ -148,6 +148,7 @@ rates = st.floats(min_value=1e3, max_value=1e6)
 clearances = st.one_of(st.just(0.0), st.floats(min_value=1e-6, max_value=0.2))
 
 
+@pytest.mark.slow  # hypothesis
 @settings(max_examples=100, deadline=None)
 @given(k1=rates, k2=rates, kb=rates, kr=rates, cb=clearances, cr=clearances,
        bend=st.floats(min_value=0.2, max_value=5.0), share=st.floats(0.0, 1.0))

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -76,6 +77,7 @@ def same(x, y):
             or abs(x - y) <= 1e-12 * max(abs(x), abs(y)))
 
 
+@pytest.mark.slow  # hypothesis over random nonlinear cars
 @settings(max_examples=300, deadline=None)
 @given(vehicle=cars(), fx=st.floats(-3e4, 1.5e4), share=st.floats(0.0, 1.0))
 def test_one_point_equals_the_array_path(vehicle, fx, share):

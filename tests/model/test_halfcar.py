@@ -406,6 +406,7 @@ def reference(p, t_end, knots, road, road_rate, force=None, rtol=1e-11):
     return state
 
 
+@pytest.mark.slow  # solve_ivp reference
 def test_table_road_is_integrated_exactly():
     """A trapezoid ramp whose knots fall on samples: the first-order hold is the road
     itself, so the matrix exponential has no error left to make."""
@@ -454,6 +455,7 @@ def test_table_road_is_integrated_exactly():
     assert np.abs(got["rear"]["tyre_load_change"]).max() > 1000       # the ramp is felt
 
 
+@pytest.mark.slow  # solve_ivp reference
 def test_cosine_bump_against_solve_ivp():
     """A 5 cm bump, 0.6 m long, at 20 m/s (30 ms): the road sampled at h and held
     linearly between samples, against solve_ivp on the exact cosine. The hold's error is

@@ -56,6 +56,7 @@ def same(x, y):
     return sp.simplify(sp.together(x - y)) == 0
 
 
+@pytest.mark.slow  # symbolic derivation
 @pytest.mark.parametrize("kc", [sp.Integer(0), Kc], ids=["conventional", "coupled"])
 def test_tyres_in_series_equal_the_derived_equilibrium(kc):
     z, theta, tyre1, tyre2 = derived(kc)
@@ -69,6 +70,7 @@ def test_tyres_in_series_equal_the_derived_equilibrium(kc):
     assert same(result["rear_deflection"], z + b * theta - tyre2)
 
 
+@pytest.mark.slow  # symbolic derivation
 @pytest.mark.parametrize("kc", [sp.Integer(0), Kc], ids=["conventional", "coupled"])
 def test_components_are_the_symmetric_split_of_the_derived_pitch(kc):
     def pitch(front_on, rear_on):
