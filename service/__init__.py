@@ -1,3 +1,3 @@
 """Suspension Attitude Service: steady-state bounce and pitch under braking and drive."""
 
-__version__ = "1.0.0"
+__version__ = "1.2.0"
