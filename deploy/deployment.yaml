@@ -31,7 +31,7 @@ spec:
           type: RuntimeDefault
       containers:
         - name: api
-          image: suspension-attitude:1.0.0
+          image: suspension-attitude:1.2.0
           imagePullPolicy: IfNotPresent
           ports:
             - name: http

@@ -12,8 +12,8 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
-import shutil
 import pathlib
+import shutil
 import socket
 import subprocess
 import sys

@@ -61,7 +61,7 @@ def test_the_comparison_fails_past_the_printed_digits():
     assert doc_examples.differences(shown, {"a": 11192.34, "b": [0.5, 2],
                                             "c": {"x": 1.04, "y": 7}}) == []
     assert doc_examples.differences(shown, {"a": 11192.0, "b": [0.5, 2], "c": {"x": 1}})
-    assert doc_examples.differences(shown, {"a": 11192.3, "b": [0.5, 2.4], "c": {"x": 1}})
+    assert doc_examples.differences(shown, {"a": 11192.3, "b": [0.5, 2.6], "c": {"x": 1}})
     assert doc_examples.differences(shown, {"a": 11192.3, "b": [0.5], "c": {"x": 1}})
     assert doc_examples.differences(shown, {"a": 11192.3, "b": [0.5, 2], "c": {"x": 1.06}})
     whole = doc_examples.printed('{"a": "front", "b": null}')
@@ -133,3 +133,11 @@ def test_the_explorer_screenshot_shows_the_current_page(service_url):
     width, height = int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
     assert (width, height) == (render_figures.EXPLORER_VIEWPORT["width"],
                                render_figures.EXPLORER_VIEWPORT["height"])
+
+
+def test_the_image_tag_the_documents_and_the_deployment_give_is_the_version():
+    from service import __version__
+
+    for path in ("README.md", "deploy/deployment.yaml"):
+        tags = re.findall(r"suspension-attitude:([\w.-]+)", (ROOT / path).read_text())
+        assert tags and set(tags) == {__version__}, (path, tags)

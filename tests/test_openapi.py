@@ -166,3 +166,19 @@ async def test_a_probe_answers_413_for_an_oversized_content_length(make_app):
         response = await c.request("GET", "/healthz", content=b"x" * 101)
     assert response.status_code == 413
     assert response.headers["content-type"] == "application/problem+json"
+
+
+def test_info_version_is_the_package_version_and_the_changelog_release():
+    import tomllib
+
+    from service import __version__
+
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    assert doc["info"]["version"] == __version__
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert "version" not in project["project"] and "version" in project["project"]["dynamic"]
+    assert project["tool"]["setuptools"]["dynamic"]["version"] == {
+        "attr": "service.__version__"}
+    releases = re.findall(r"^## (\S+)", (ROOT / "CHANGELOG.md").read_text(), re.M)
+    assert releases[0] == __version__, releases[:2]
+    assert re.fullmatch(r"\d+\.\d+\.\d+", __version__)
