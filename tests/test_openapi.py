@@ -62,13 +62,32 @@ def test_every_reference_resolves():
     assert names <= set(doc["components"]["schemas"]), names - set(doc["components"]["schemas"])
 
 
-def test_sweep_outputs_are_the_registry_enum():
-    from service.model.quantities import OUTPUTS
+def _numeric_leaves(schemas, schema, prefix=()):
+    """The dotted paths of the numbers an object schema holds, its references followed."""
+    if "$ref" in schema:
+        schema = schemas[schema["$ref"].rsplit("/", 1)[1]]
+    kinds = [schemas[k["$ref"].rsplit("/", 1)[1]] if "$ref" in k else k
+             for k in [schema, *schema.get("anyOf", [])]]
+    for kind in kinds:
+        if "properties" in kind:
+            return [leaf for name, spec in kind["properties"].items()
+                    for leaf in _numeric_leaves(schemas, spec, (*prefix, name))]
+    if any(kind.get("type") in ("number", "integer") for kind in kinds):
+        return [".".join(prefix)]
+    return []
 
+
+def test_sweep_outputs_are_the_numbers_of_the_steady_state_response():
+    """Every number the steady state answers can be swept, and nothing else: the enum of
+    sweep outputs against the response schema, walked here."""
     doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
-    outputs = doc["components"]["schemas"]["SweepRequest"]["properties"]["outputs"]
-    items = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]
-    assert items["enum"] == list(OUTPUTS)
+    schemas = doc["components"]["schemas"]
+    outputs = schemas["SweepRequest"]["properties"]["outputs"]
+    enum = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]["enum"]
+    numbers = _numeric_leaves(schemas, {"$ref": "#/components/schemas/SteadyStateResponse"})
+    assert len(enum) == len(set(enum))
+    assert set(enum) == set(numbers), set(enum) ^ set(numbers)
+    assert {"bounce", "pitch_deg", "front.anti_percent", "gradients.pitch_deg_per_g"} <= set(enum)
 
 
 def _operations(doc):

@@ -2,24 +2,28 @@
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from service.api.presets import preset_request
 from service.api.sweeps import PLOT_MAX_SERIES
 
 
-async def test_a_plot_of_thousands_of_curves_is_refused_before_any_drawing(client):
-    """Before: 2 000 series took 18 s, 5 000 took 109 s of CPU."""
+async def test_a_plot_of_thousands_of_curves_is_refused_before_any_drawing(client,
+                                                                           monkeypatch):
+    """Refused before a point is computed (so before any drawing): counted, not timed."""
+    import service.api.sweeps
+
+    computed = []
+    compute = service.api.sweeps._compute
+    monkeypatch.setattr(service.api.sweeps, "_compute",
+                        lambda *args: computed.append(args) or compute(*args))
     body = {"base": preset_request("paper-conventional"), "x": "longitudinal.force_ratio",
             "y": "pitch", "series": "suspension.rear.derivative", "axes": [
                 {"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0, "num": 2},
                 {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
                  "num": 5000}]}
-    start = time.perf_counter()
     response = await client.post("/v1/sweeps/plot", json=body)
-    assert time.perf_counter() - start < 1.0
+    assert computed == []
     assert response.status_code == 422
     assert response.json()["errors"][0]["loc"] == ["body", "series"]
     assert f"at most {PLOT_MAX_SERIES} curves" in response.json()["detail"]
