@@ -156,6 +156,23 @@ def node_env() -> dict:
 _FAST_FOLDERS = ("model", "api")
 
 
+def _slow_deselected(config) -> bool:
+    """Whether the ``-m`` expression is make test-fast's, which deselects every slow test."""
+    return " ".join(config.getoption("markexpr", "").split()) == "not slow"
+
+
+def pytest_ignore_collect(collection_path, config):
+    """Under ``-m "not slow"`` (make test-fast), the test modules outside tests/model and
+    tests/api are not even imported: all their tests are slow (see below), and importing
+    them (schemathesis, playwright, live-server helpers) is most of the collection."""
+    path = pathlib.Path(collection_path)
+    if path.suffix != ".py" or not path.name.startswith("test_"):
+        return None
+    if path.parent.name not in _FAST_FOLDERS and _slow_deselected(config):
+        return True
+    return None
+
+
 def pytest_collection_modifyitems(config, items):
     """Mark every test outside tests/model and tests/api as ``slow``; tests inside them
     that start processes, draw figures or derive symbolically carry the mark themselves."""

@@ -129,6 +129,7 @@ async def test_a_single_error_problem_counts_one(client):
     assert response.status_code == 422 and response.json()["error_count"] == 1
 
 
+@pytest.mark.slow  # a body of a million keys
 def test_a_flat_object_of_a_million_keys_is_refused_before_parsing():
     raw = b"{" + b",".join(b'"k%d":0' % i for i in range(10**6)) + b"}"
     with pytest.raises(ProblemError) as info:

@@ -190,6 +190,7 @@ async def test_instant_centre_heights_are_linear(client):
                                rtol=1e-9)
 
 
+@pytest.mark.slow  # a grid search
 async def test_a_nonlinear_design_against_a_grid_search(client):
     # free: the front SVIC distance e1 (D1 = h1/e1, not affine) and the rear SVIC height
     z = 0.8

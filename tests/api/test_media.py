@@ -6,10 +6,12 @@ import csv
 import io
 
 import numpy as np
+import pytest
 
 from service.api.media import CSV_BLOCK_ROWS, csv_bytes, npz_bytes
 
 
+@pytest.mark.slow  # blocks of CSV_BLOCK_ROWS rows, several of them
 def test_csv_round_trips_across_blocks_with_nan_as_empty():
     rng = np.random.default_rng(7)
     size = 2 * CSV_BLOCK_ROWS + 11

@@ -120,6 +120,7 @@ def bump_road(speed, start, length, height):
     return (lambda t: at(shape, t, False)), (lambda t: at(rate, t, True))
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_four_dof_over_a_bump_against_solve_ivp(client):
     road = {"speed": 10.0, "bump": {"start": 2.0, "length": 0.6, "height": 0.04}}
     body = request(longitudinal=None, road=road,

@@ -14,7 +14,8 @@ from service.api.presets import preset_request
 
 
 @pytest.mark.parametrize("size", [0, 1, JSON_BLOCK_VALUES, JSON_BLOCK_VALUES + 1,
-                                  3 * JSON_BLOCK_VALUES + 7])
+                                  pytest.param(3 * JSON_BLOCK_VALUES + 7,
+                                               marks=pytest.mark.slow)])
 def test_blocks_are_byte_for_byte_the_whole_answer(size):
     rng = np.random.default_rng(size)
     columns = {"a": rng.normal(size=size) * 10.0 ** rng.integers(-300, 300, size),

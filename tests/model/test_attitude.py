@@ -203,6 +203,7 @@ def test_properties_over_physical_ranges(a, b, h, k1, k2, share, fx1, fx2, x1, x
                     rtol=1e-7, atol=1e-6 * (abs(fx1) + abs(fx2)) + 1e-9)
 
 
+@pytest.mark.slow  # hypothesis
 @settings(max_examples=100, deadline=None)
 @given(a=length, b=length, h=st.floats(min_value=0.1, max_value=2.0), k1=positive,
        k2=positive, share=st.floats(min_value=0.0, max_value=0.95),

@@ -146,6 +146,7 @@ def reference_integration(p, t_eval, rise_time):
     return sol.y[0], sol.y[1]
 
 
+@pytest.mark.slow  # solve_ivp reference
 @pytest.mark.parametrize("system", ["conventional", "coupled"])
 @pytest.mark.parametrize("rise_time", [0.0, 0.2, 0.2137])
 def test_response_agrees_with_an_independent_integration(system, rise_time):

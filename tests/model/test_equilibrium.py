@@ -164,6 +164,7 @@ def test_pitch_is_monotone_in_the_deceleration(k1, k2, kb, kr, cb, cr, bend, sha
     assert np.all(np.diff(pitch) >= -1e-12 * np.abs(pitch).max())
 
 
+@pytest.mark.slow  # hypothesis
 @settings(max_examples=100, deadline=None)
 @given(k1=rates, k2=rates, kc=st.floats(-1e6, 1e6), cb=clearances, kb=rates,
        d0=st.floats(-3.0, 3.0), d1=st.floats(-3.0, 3.0), fx=st.floats(-5e4, 5e4))

@@ -291,6 +291,7 @@ LIGHT = dict(CAR, front_damping=600.0, rear_damping=700.0, front_tyre_damping=0.
              rear_tyre_damping=0.0)
 
 
+@pytest.mark.slow  # adaptive quadrature reference
 @pytest.mark.parametrize("car,speed,band", [
     (CAR, 25.0, (0.5, 80.0)),
     (CAR, 4.0, (0.5, 80.0)),
