@@ -365,6 +365,7 @@ def test_tyre_stiffness_without_unsprung_masses_is_refused():
     assert error.value.parameter == parameter_name(("suspension", "front", "tyre_stiffness"))
 
 
+@pytest.mark.slow  # a fresh interpreter
 def test_ride_physics_imports_no_web_layer():
     code = ("import sys, service.model.road, service.model.comfort, service.model.halfcar; "
             "bad = sorted(m for m in ('fastapi', 'pydantic', 'starlette') if m in sys.modules); "
