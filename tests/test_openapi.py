@@ -62,8 +62,9 @@ def test_every_reference_resolves():
     assert names <= set(doc["components"]["schemas"]), names - set(doc["components"]["schemas"])
 
 
-def _numeric_leaves(schemas, schema, prefix=()):
-    """The dotted paths of the numbers an object schema holds, its references followed."""
+def _scalar_leaves(schemas, schema, prefix=()):
+    """The dotted paths of the scalars (numbers, strings, booleans) an object schema holds,
+    its references followed."""
     if "$ref" in schema:
         schema = schemas[schema["$ref"].rsplit("/", 1)[1]]
     kinds = [schemas[k["$ref"].rsplit("/", 1)[1]] if "$ref" in k else k
@@ -71,22 +72,22 @@ def _numeric_leaves(schemas, schema, prefix=()):
     for kind in kinds:
         if "properties" in kind:
             return [leaf for name, spec in kind["properties"].items()
-                    for leaf in _numeric_leaves(schemas, spec, (*prefix, name))]
-    if any(kind.get("type") in ("number", "integer") for kind in kinds):
+                    for leaf in _scalar_leaves(schemas, spec, (*prefix, name))]
+    if any(kind.get("type") in ("number", "integer", "string", "boolean") for kind in kinds):
         return [".".join(prefix)]
     return []
 
 
-def test_sweep_outputs_are_the_numbers_of_the_steady_state_response():
-    """Every number the steady state answers can be swept, and nothing else: the enum of
+def test_sweep_outputs_are_the_leaves_of_the_steady_state_response():
+    """Every value the steady state answers can be swept, and nothing else: the enum of
     sweep outputs against the response schema, walked here."""
     doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
     schemas = doc["components"]["schemas"]
     outputs = schemas["SweepRequest"]["properties"]["outputs"]
     enum = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]["enum"]
-    numbers = _numeric_leaves(schemas, {"$ref": "#/components/schemas/SteadyStateResponse"})
+    leaves = _scalar_leaves(schemas, {"$ref": "#/components/schemas/SteadyStateResponse"})
     assert len(enum) == len(set(enum))
-    assert set(enum) == set(numbers), set(enum) ^ set(numbers)
+    assert set(enum) == set(leaves), set(enum) ^ set(leaves)
     assert {"bounce", "pitch_deg", "front.anti_percent", "gradients.pitch_deg_per_g"} <= set(enum)
 
 
