@@ -11,13 +11,13 @@ that a problem's ``loc`` names.
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
 from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
 from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
-from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
 from service.model.pitchplane import (
     AIR_DENSITY,
@@ -27,6 +27,7 @@ from service.model.pitchplane import (
     grade_angle,
     road_load,
 )
+from service.model.response import road_displacements
 from service.model.road import (
     DEFAULT_WAVINESS,
     check_table,
@@ -222,7 +223,7 @@ def road_load_params(data: dict) -> RoadLoad:
             _given(lift.get("front"), 0.0), _given(lift.get("rear"), 0.0))
         drag_height = aero["drag_height"]
     drive = None if traction is None else traction["drive"]
-    share = DRIVES[drive] if drive is not None else None
+    share: Any = DRIVES[drive] if drive is not None else None
     if longitudinal.get("front_force") is not None:
         forces = {"front_force": longitudinal["front_force"],
                   "rear_force": longitudinal["rear_force"]}
@@ -247,7 +248,7 @@ def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
 def dynamics_params(data: dict, geometry: bool = True) -> Vehicle:
     """The vehicle of a dynamics request: mass (or weight) and pitch inertia required,
     the geometry unless ``geometry`` is False (the modes, the ride). Tyres and unsprung
-    masses are checked by the half car (:func:`service.model.halfcar.ride_system`):
+    masses are checked by the half car (:func:`service.model.systems.ride_system`):
     unsprung masses on both axles or neither, tyre stiffness with them only."""
     vehicle = vehicle_params(data, geometry)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
@@ -267,7 +268,7 @@ def rough_road(road: dict) -> dict:
 
 def ride_params(data: dict) -> tuple[Vehicle, dict]:
     """The vehicle of a ride request and the keyword inputs of
-    :func:`service.model.halfcar.ride` other than the vehicle's: ``speed``,
+    :func:`service.model.ride.ride` other than the vehicle's: ``speed``,
     ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
     road, grid, band = rough_road(data["road"]), data["frequencies"], data["band"]
     return dynamics_params(data, geometry=False), {
