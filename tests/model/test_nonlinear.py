@@ -87,6 +87,7 @@ def test_the_work_is_counted_and_capped():
     assert cap < w.evaluations <= cap + 20         # stopped at the first evaluation past it
 
 
+@pytest.mark.slow  # long integrations up to the cap
 def test_one_event_per_axle_whatever_the_curve_length(solver_calls):
     d = np.linspace(-0.1, 0.1, 401)
     curve = Curve(d, 30000.0 * d * (1.0 + np.abs(d)))
@@ -98,6 +99,7 @@ def test_one_event_per_axle_whatever_the_curve_length(solver_calls):
 STIFF_DERIVATIVE = DerivativeCurve([-1e-9, 1e-9], [-1e6, 1e6])
 
 
+@pytest.mark.slow  # long integrations up to the cap
 @pytest.mark.parametrize("vehicle", [stiff(), car(front_geometry=STIFF_DERIVATIVE)],
                          ids=["spring", "derivative"])
 def test_a_stiff_curve_under_a_step_is_refused_by_the_cap(vehicle, solver_calls):
