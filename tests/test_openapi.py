@@ -62,13 +62,33 @@ def test_every_reference_resolves():
     assert names <= set(doc["components"]["schemas"]), names - set(doc["components"]["schemas"])
 
 
-def test_sweep_outputs_are_the_registry_enum():
-    from service.model.quantities import OUTPUTS, TRACTION_OUTPUTS
+def _scalar_leaves(schemas, schema, prefix=()):
+    """The dotted paths of the scalars (numbers, strings, booleans) an object schema holds,
+    its references followed."""
+    if "$ref" in schema:
+        schema = schemas[schema["$ref"].rsplit("/", 1)[1]]
+    kinds = [schemas[k["$ref"].rsplit("/", 1)[1]] if "$ref" in k else k
+             for k in [schema, *schema.get("anyOf", [])]]
+    for kind in kinds:
+        if "properties" in kind:
+            return [leaf for name, spec in kind["properties"].items()
+                    for leaf in _scalar_leaves(schemas, spec, (*prefix, name))]
+    if any(kind.get("type") in ("number", "integer", "string", "boolean") for kind in kinds):
+        return [".".join(prefix)]
+    return []
 
+
+def test_sweep_outputs_are_the_leaves_of_the_steady_state_response():
+    """Every value the steady state answers can be swept, and nothing else: the enum of
+    sweep outputs against the response schema, walked here."""
     doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
-    outputs = doc["components"]["schemas"]["SweepRequest"]["properties"]["outputs"]
-    items = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]
-    assert items["enum"] == list(OUTPUTS + TRACTION_OUTPUTS)
+    schemas = doc["components"]["schemas"]
+    outputs = schemas["SweepRequest"]["properties"]["outputs"]
+    enum = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]["enum"]
+    leaves = _scalar_leaves(schemas, {"$ref": "#/components/schemas/SteadyStateResponse"})
+    assert len(enum) == len(set(enum))
+    assert set(enum) == set(leaves), set(enum) ^ set(leaves)
+    assert {"bounce", "pitch_deg", "front.anti_percent", "gradients.pitch_deg_per_g"} <= set(enum)
 
 
 def _operations(doc):
@@ -166,3 +186,19 @@ async def test_a_probe_answers_413_for_an_oversized_content_length(make_app):
         response = await c.request("GET", "/healthz", content=b"x" * 101)
     assert response.status_code == 413
     assert response.headers["content-type"] == "application/problem+json"
+
+
+def test_info_version_is_the_package_version_and_the_changelog_release():
+    import tomllib
+
+    from service import __version__
+
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    assert doc["info"]["version"] == __version__
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    assert "version" not in project["project"] and "version" in project["project"]["dynamic"]
+    assert project["tool"]["setuptools"]["dynamic"]["version"] == {
+        "attr": "service.__version__"}
+    releases = re.findall(r"^## (\S+)", (ROOT / "CHANGELOG.md").read_text(), re.M)
+    assert releases[0] == __version__, releases[:2]
+    assert re.fullmatch(r"\d+\.\d+\.\d+", __version__)

@@ -120,6 +120,7 @@ def bump_road(speed, start, length, height):
     return (lambda t: at(shape, t, False)), (lambda t: at(rate, t, True))
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_four_dof_over_a_bump_against_solve_ivp(client):
     road = {"speed": 10.0, "bump": {"start": 2.0, "length": 0.6, "height": 0.04}}
     body = request(longitudinal=None, road=road,
@@ -157,6 +158,7 @@ async def test_pothole_drops_the_wheel(client):
     assert tyre.min() < 0                                        # the tyre unloads
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_two_dof_braking_profile_against_solve_ivp_and_the_steady_state(client):
     profile = {"time": [0.0, 0.3, 1.0], "scale": [0.0, 1.0, 0.5]}
     body = request(rigid(FRONT), rigid(REAR),
@@ -260,6 +262,7 @@ async def test_ramp_ending_between_samples_is_exact(client, four_dof):
                                    atol=1e-7 * np.max(np.abs(y[row])))
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_four_dof_with_a_bump_stop_over_a_bump_against_solve_ivp(client):
     """Braking into a bump with a bump stop of 10 mm clearance at the front: the service
     locates each contact as an event; the reference integrates the same equations with
@@ -307,6 +310,7 @@ async def test_four_dof_with_a_bump_stop_over_a_bump_against_solve_ivp(client):
     assert result["steady_state"] == {"bounce": steady["bounce"], "pitch": steady["pitch"]}
 
 
+@pytest.mark.slow  # solve_ivp reference at a relative 1e-11
 async def test_two_dof_spring_and_derivative_curves_against_solve_ivp(client):
     """A tabulated front spring (stiffer in bump) and a rear derivative curve, braking:
     against the reference with the same tables by numpy.interp."""

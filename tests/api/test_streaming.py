@@ -14,7 +14,8 @@ from service.api.presets import preset_request
 
 
 @pytest.mark.parametrize("size", [0, 1, JSON_BLOCK_VALUES, JSON_BLOCK_VALUES + 1,
-                                  3 * JSON_BLOCK_VALUES + 7])
+                                  pytest.param(3 * JSON_BLOCK_VALUES + 7,
+                                               marks=pytest.mark.slow)])
 def test_blocks_are_byte_for_byte_the_whole_answer(size):
     rng = np.random.default_rng(size)
     columns = {"a": rng.normal(size=size) * 10.0 ** rng.integers(-300, 300, size),
@@ -30,6 +31,7 @@ def test_blocks_are_byte_for_byte_the_whole_answer(size):
     assert np.array_equal(b, columns["b"], equal_nan=True)
 
 
+@pytest.mark.slow  # a sweep of a million points
 async def test_a_large_sweep_streams_json_holding_the_npz_numbers(client):
     body = {"base": preset_request("paper-coupled"), "axes": [
         {"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0, "num": 300},

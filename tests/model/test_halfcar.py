@@ -286,6 +286,7 @@ LIGHT = dict(CAR, front_damping=600.0, rear_damping=700.0, front_tyre_damping=0.
              rear_tyre_damping=0.0)
 
 
+@pytest.mark.slow  # adaptive quadrature reference
 @pytest.mark.parametrize("car,speed,band", [
     (CAR, 25.0, (0.5, 80.0)),
     (CAR, 4.0, (0.5, 80.0)),
@@ -360,6 +361,7 @@ def test_tyre_stiffness_without_unsprung_masses_is_refused():
     assert error.value.parameter == "front.tyre_stiffness"
 
 
+@pytest.mark.slow  # a fresh interpreter
 def test_ride_physics_imports_no_web_layer():
     code = ("import sys, service.model.road, service.model.comfort, service.model.ride, "
             "service.model.response, service.model.nonlinear; "
@@ -403,6 +405,7 @@ def reference(p, t_end, knots, road, road_rate, force=None, rtol=1e-11):
     return state
 
 
+@pytest.mark.slow  # solve_ivp reference
 def test_table_road_is_integrated_exactly():
     """A trapezoid ramp whose knots fall on samples: the first-order hold is the road
     itself, so the matrix exponential has no error left to make."""
@@ -451,6 +454,7 @@ def test_table_road_is_integrated_exactly():
     assert np.abs(got["rear"]["tyre_load_change"]).max() > 1000       # the ramp is felt
 
 
+@pytest.mark.slow  # solve_ivp reference
 def test_cosine_bump_against_solve_ivp():
     """A 5 cm bump, 0.6 m long, at 20 m/s (30 ms): the road sampled at h and held
     linearly between samples, against solve_ivp on the exact cosine. The hold's error is
