@@ -15,6 +15,7 @@ from service.api import (
     design,
     dynamics,
     explorer,
+    jobs,
     operations,
     paper,
     presets,
@@ -38,8 +39,8 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, design, dynamics, ride, braking, presets, paper, operations,
-             explorer)
+RESOURCES = (steady_state, sweeps, design, jobs, dynamics, ride, braking, presets, paper,
+             operations, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -61,6 +62,8 @@ TAGS = [
                                     "and ISO 2631-1 comfort"},
     {"name": "braking", "description": "Brake balance: adhesion utilisation, locking order "
                                        "and the UN ECE R13 checks"},
+    {"name": "jobs", "description": "Long studies run as jobs (Prefer: respond-async): "
+                                    "status, progress events, results, dismissal"},
     {"name": "presets", "description": "The paper's Table 1 vehicles, ready to post"},
     {"name": "paper", "description": "The paper's study and figures, recomputed"},
     {"name": "operations", "description": "Probes and metrics"},
@@ -123,9 +126,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         np.ndarray  # noqa: B018
         gc.freeze()
         gc.set_threshold(*GC_THRESHOLDS)
+        await jobs.start(app)     # takes over the jobs of a process that died
         app.state.ready = True
         yield
         app.state.ready = False
+        await jobs.stop(app)
 
     # The resources' routes are served flat, not through include_router: an included
     # router adds a layer of matching to every request (about 14 us of the ~100 us a
@@ -153,17 +158,20 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.admission = Admission(settings.points_in_flight, settings.admission_wait_seconds,
                                     registry=app.state.metrics.registry)
     problems.install(app)
+    jobs.install(app)
     # From the outside in: telemetry, security headers, CORS, the API key, then the
     # app. CORS sits outside the key check, so that a browser's preflight (which
     # carries no credentials) and a 401 alike get their CORS headers.
     inner = release_after_response(app.guarded)
-    if settings.api_key is not None:
-        inner = ApiKey(inner, settings.api_key.get_secret_value())
+    keys = [k.get_secret_value() for k in ([settings.api_key] if settings.api_key else [])
+            + settings.api_keys]
+    if keys:
+        inner = ApiKey(inner, keys)
     if settings.cors_origins:
         inner = CORSMiddleware(inner, allow_origins=settings.cors_origins,
                                allow_methods=["GET", "POST"], allow_headers=["*"],
                                expose_headers=["X-Request-ID"])
-    inner = SecurityHeaders(inner, private=settings.api_key is not None)
+    inner = SecurityHeaders(inner, private=bool(keys))
     app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log,
                          fixed=frozenset({app.openapi_url or "/openapi.json"}),
                          prefixes={operations.ASSETS_URL + "/": operations.ASSETS_URL + "/{path}"})

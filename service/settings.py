@@ -30,6 +30,9 @@ class Settings(BaseSettings):
         default_factory=list, description="Origins allowed by CORS; empty: CORS off")
     api_key: SecretStr | None = Field(
         None, description="When set, /v1/* requires 'Authorization: Bearer <key>'")
+    api_keys: list[SecretStr] = Field(
+        default_factory=list, description="More keys, a JSON list, beside api_key: any of "
+                                          "them opens /v1/*; each sees only its own jobs")
     access_log: bool = Field(True, description="One JSON log line per request")
     keep_alive_seconds: int = Field(
         75, ge=1, description="HTTP keep-alive timeout, above common proxy idle timeouts [s]")
@@ -66,3 +69,32 @@ class Settings(BaseSettings):
     body_timeout_seconds: float = Field(
         30.0, gt=0, description="Time allowed for a request body to arrive, from the end "
                                 "of its headers [s]")
+    data_dir: str = Field(
+        "data", description="Folder of the service's state: the jobs' SQLite database and "
+                            "results when no other URL is given")
+    database_url: str | None = Field(
+        None, description="SQLAlchemy URL of the job records, e.g. "
+                          "'postgresql://user:password@host/db' (psycopg 3); default a SQLite "
+                          "file in data_dir")
+    results_url: str | None = Field(
+        None, description="fsspec URL under which job results are written, e.g. "
+                          "'s3://bucket/prefix'; default the folder 'results' in data_dir")
+    dask_scheduler: str | None = Field(
+        None, description="Dask distributed scheduler, e.g. 'tcp://host:8786': job chunks "
+                          "run on its workers; default on this process's threads")
+    job_max_points: int = Field(
+        100_000_000, ge=1, description="Most points (grid points, rows) of one job")
+    job_chunk_points: int = Field(
+        100_000, ge=1, description="Points computed and written as one chunk of a job")
+    job_chunks_in_flight: int = Field(
+        2, ge=1, description="Chunks of one job submitted at once (their answers are held "
+                             "until written)")
+    job_workers: int = Field(
+        1, ge=1, description="Threads computing chunks on this process (without Dask)")
+    job_runners: int = Field(
+        2, ge=1, description="Jobs this process runs at once; more wait, accepted")
+    job_retries: int = Field(
+        3, ge=0, description="Times Dask runs a chunk again whose worker died")
+    job_stale_seconds: float = Field(
+        15.0, gt=0, description="A running job whose process has not been heard of for this "
+                                "long is taken over by another [s]")

@@ -1,33 +1,53 @@
-"""Optional API key: when one is configured, ``/v1/*`` needs ``Authorization: Bearer``."""
+"""Optional API keys: when any is configured, ``/v1/*`` needs ``Authorization: Bearer``.
+
+Each request that passes carries its key's owner name in the scope (:data:`OWNER`): a
+digest of the key, so that job records never hold a key. Without keys every request
+is the one owner ``""``.
+"""
 
 from __future__ import annotations
 
+import hashlib
 import hmac
 
 from .problems import problem_response
 
-__all__ = ["ApiKey"]
+__all__ = ["ApiKey", "OWNER", "owner_of"]
+
+#: Scope key: the owner of the request's key.
+OWNER = "attitude.owner"
+
+
+def owner_of(key: str) -> str:
+    """The owner name of ``key`` (a SHA-256 digest, hex, of 32 characters)."""
+    return hashlib.sha256(key.encode()).hexdigest()[:32]
 
 
 class ApiKey:
-    """ASGI middleware: 401 problem+json on ``/v1/*`` without the configured key.
+    """ASGI middleware: 401 problem+json on ``/v1/*`` without one of the configured keys.
 
     Probes, metrics and docs stay open.
     """
 
-    def __init__(self, app, key: str, prefix: str = "/v1/") -> None:
+    def __init__(self, app, key: str | list[str], prefix: str = "/v1/") -> None:
         self.app = app
-        self.expected = f"Bearer {key}".encode()
+        keys = [key] if isinstance(key, str) else list(key)
+        self.expected = [(f"Bearer {k}".encode(), owner_of(k)) for k in keys]
         self.prefix = prefix
 
     async def __call__(self, scope, receive, send) -> None:
         if scope["type"] == "http" and scope["path"].startswith(self.prefix):
             given = next((v for n, v in scope["headers"] if n == b"authorization"), b"")
-            if not hmac.compare_digest(given, self.expected):
+            owner = None
+            for expected, name in self.expected:   # every key compared: no timing by position
+                if hmac.compare_digest(given, expected):
+                    owner = name
+            if owner is None:
                 detail = ("a valid API key is required: send 'Authorization: Bearer <key>'"
                           if given else "this API requires 'Authorization: Bearer <key>'")
                 response = problem_response(401, detail, instance=scope["path"],
                                             headers={"WWW-Authenticate": "Bearer"})
                 await response(scope, receive, send)
                 return
+            scope[OWNER] = owner
         await self.app(scope, receive, send)

@@ -19,6 +19,7 @@ from service.model.quantities import by_path
 from .adapters import steady_state_params
 from .body import JsonRoute
 from .columns import evaluate_located
+from .jobs import respond_async
 from .media import json_response
 from .openapi import described_examples, operation_id, problems
 from .parameters import numeric_field, out_of_range
@@ -152,6 +153,28 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     }
 
 
+def design_spec(request: DesignRequest, settings) -> tuple[dict, int]:
+    """A validated design request with its free fields checked (the route's 422s) and
+    the service's search limits, as plain data: one point of work."""
+    _free(request.base.model_dump(exclude_none=True), request)
+    limits = [settings.design_max_evaluations, settings.design_max_seconds]
+    return {"request": request.model_dump(mode="json", exclude_unset=True),
+            "limits": limits}, 1
+
+
+def design_cut(spec: dict, start: int, stop: int) -> dict:
+    """A design is one piece."""
+    return spec
+
+
+def design_chunk(piece: dict) -> dict:
+    """The answer of a design spec: linear equalities at once, else the search."""
+    request = DesignRequest.model_validate(piece["request"])
+    limits = piece["limits"]
+    answer = design_answer(request, *limits, exact_only=True)
+    return answer if answer is not None else design_answer(request, *limits)
+
+
 @router.post(
     "/design",
     summary="Solve for the free fields that meet targets on the outputs",
@@ -165,7 +188,10 @@ async def design(body: DesignRequest,
     with the smallest normalised change from the base (or the best ``objective``);
     the steady state there. Problems linear in the free fields are solved as linear
     algebra; others by scipy.optimize from a fixed set of starts. Targets that cannot
-    all be met answer ``met: false`` and the point of least squared violation."""
+    all be met answer ``met: false`` and the point of least squared violation.
+    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``)."""
+    if (job := await respond_async(request, "design", body)) is not None:
+        return job
     settings = request.app.state.settings
     limits = (settings.design_max_evaluations, settings.design_max_seconds)
     # linear equalities take about a millisecond: answered at once; others, whose

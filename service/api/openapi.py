@@ -109,6 +109,7 @@ def problems(*statuses: int) -> dict:
               401: "Missing or wrong API key (only when the server has one)",
               404: "Not found",
               413: "Request too large (a body, or a Content-Length, over the limit)",
+              406: "Not acceptable: no such representation", 409: "Conflict: no results yet",
               415: "Unsupported media type", 422: "Invalid input",
               500: "Internal error"}
     return {status: {"description": titles[status],

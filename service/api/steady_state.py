@@ -18,6 +18,7 @@ from .adapters import steady_state_params
 from .admission import ITEM_POINTS, admit
 from .body import JsonRoute, read_json
 from .columns import evaluate_located
+from .jobs import respond_async
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
 from .openapi import json_body, operation_id, problems, returns
 from .presets import PRESETS
@@ -147,11 +148,32 @@ def _columns_plan(body: BaseModel, limit: int) -> tuple[dict, dict, int]:
     return data, columns, _rows(columns, limit)
 
 
+def columns_spec(body: BaseModel, limit: int) -> tuple[dict, int]:
+    """A validated column request, its rows counted and checked: ``({"data"}, rows)``."""
+    data, _, size = _columns_plan(body, limit)
+    return {"data": data}, size
+
+
+def columns_cut(spec: dict, start: int, stop: int) -> dict:
+    """Rows ``[start, stop)`` of a column request: each array cut, scalars kept."""
+    data = spec["data"]
+    rows = {path: values[start:stop] for path, values in array_leaves(data).items()}
+    return {"data": with_values(data, rows), "offset": start, "size": stop - start}
+
+
+def columns_chunk(piece: dict) -> dict[str, np.ndarray]:
+    """The output columns of rows of a column request: the one evaluation of the
+    route, run on every row by it and chunk by chunk by a job."""
+    data = piece["data"]
+    arrays = {path: np.asarray(values, dtype=float)
+              for path, values in array_leaves(data).items()}
+    vehicle, load, result = evaluate_located(data, arrays, (), "row", offset=piece["offset"])
+    return output_columns(vehicle, load, result, size=piece["size"])
+
+
 def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
-    arrays = {path: np.asarray(values, dtype=float) for path, values in columns.items()}
-    vehicle, load, result = evaluate_located(data, arrays, (), "row")
-    return columns_response(size, output_columns(vehicle, load, result, size=size),
-                            media_type)
+    outputs = columns_chunk(columns_cut({"data": data}, 0, size))
+    return columns_response(size, outputs, media_type)
 
 
 @router.post(
@@ -172,6 +194,8 @@ async def steady_state_columns(request: Request) -> Response:
     # A fast path, as for the batch: a typed body of a million numbers would be
     # decoded to Python objects before validation.
     body = await read_json(request, ColumnsRequest)
+    if (job := await respond_async(request, "columns", body)) is not None:
+        return job
     limit = request.app.state.settings.sweep_max_points
     data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
     async with admit(request, size):

@@ -16,6 +16,7 @@ from service.model.sweep import axis_values, grid
 from .admission import admit
 from .body import JsonRoute
 from .columns import evaluate_located
+from .jobs import respond_async
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
 from .openapi import IMAGES, examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
@@ -83,22 +84,50 @@ def _grid_size(request: SweepRequest) -> int:
     return math.prod(_axis_length(axis) for axis in request.axes)
 
 
-def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.ndarray], int]:
+def sweep_spec(request: SweepRequest, max_points: int) -> tuple[dict, int]:
+    """The grid of a validated sweep request, checked (422s naming the axis), as plain
+    data: ``({"base", "parameters", "axes", "outputs"}, points)``; the grid itself is
+    expanded chunk by chunk (:func:`sweep_chunk`)."""
     base = request.base.model_dump()
     size = _grid_size(request)
     if size > max_points:
         raise invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
                                  "points per sweep")
-    axes = [_axis(base, i, axis) for i, axis in enumerate(request.axes)]
-    columns = dict(zip((a.parameter for a in request.axes), grid(axes)))
-    return base, columns, size
+    axes = [_axis(base, i, axis).tolist() for i, axis in enumerate(request.axes)]
+    return {"base": base, "parameters": [a.parameter for a in request.axes], "axes": axes,
+            "outputs": request.outputs}, size
+
+
+def sweep_cut(spec: dict, start: int, stop: int) -> dict:
+    """The grid points ``[start, stop)`` of a sweep (flat index, first axis slowest)."""
+    return {**spec, "start": start, "stop": stop}
+
+
+def sweep_chunk(piece: dict) -> dict[str, np.ndarray]:
+    """The swept columns and the output columns of a slice of the grid: the one
+    evaluation of a sweep, run on the whole grid by the route and chunk by chunk by a
+    job."""
+    axes = [np.asarray(values, dtype=float) for values in piece["axes"]]
+    start, stop = piece["start"], piece["stop"]
+    shape = tuple(len(axis) for axis in axes)
+    if start == 0 and stop == math.prod(shape):
+        flat = grid(axes)
+    else:
+        index = np.unravel_index(np.arange(start, stop), shape)
+        flat = [axis[i] for axis, i in zip(axes, index)]
+    columns = dict(zip(piece["parameters"], flat))
+    vehicle, load, result = evaluate_located(piece["base"], columns, ("base",), "grid point",
+                                             offset=start)
+    return {**columns, **output_columns(vehicle, load, result, piece["outputs"],
+                                        size=stop - start)}
 
 
 def _compute(request: SweepRequest, max_points: int) -> Sweep:
-    base, columns, size = _plan(request, max_points)
-    vehicle, load, result = evaluate_located(base, columns, ("base",), "grid point")
-    outputs = output_columns(vehicle, load, result, request.outputs, size=size)
-    return Sweep(size, columns, outputs)
+    spec, size = sweep_spec(request, max_points)
+    columns = sweep_chunk(sweep_cut(spec, 0, size))
+    swept = spec["parameters"]
+    return Sweep(size, {name: columns[name] for name in swept},
+                 {name: values for name, values in columns.items() if name not in swept})
 
 
 async def _run(function, *args, size: int):
@@ -124,7 +153,10 @@ async def sweep(request: Request, body: SweepRequest) -> Response:
 
     ``Accept: text/csv`` for CSV, ``Accept: application/x-npz`` for numpy's
     uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
+    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``).
     """
+    if (job := await respond_async(request, "sweeps", body)) is not None:
+        return job
     limit = request.app.state.settings.sweep_max_points
     async with admit(request, min(_grid_size(body), limit)):
         return await _run(_sweep_response, body, limit, column_media_type(request),

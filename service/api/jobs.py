@@ -1,0 +1,313 @@
+"""``/v1/jobs``: long studies run as jobs, and the ``Prefer: respond-async`` hook of the
+study routes (:func:`respond_async`). Thin: the jobs themselves are :mod:`service.jobs`.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import math
+import re
+
+import orjson
+from anyio import to_thread
+from fastapi import APIRouter, FastAPI, Request
+from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
+from starlette.responses import Response, StreamingResponse
+
+from schemas.jobs import JobList, JobStatus
+
+from .auth import OWNER
+from .media import CSV, JSON, NPZ, TimedStreamingResponse, accepts, json_response
+from .openapi import operation_id, path_parameter, problems, ref
+from .problems import ProblemError, invalid
+
+__all__ = ["router", "respond_async", "prefers_async", "install", "start", "stop",
+           "PARQUET", "EVENT_SECONDS"]
+
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"], generate_unique_id_function=operation_id)
+
+DOCUMENTED = (JobStatus, JobList)
+
+PARQUET = "application/vnd.apache.parquet"
+EVENT_STREAM = "text/event-stream"
+#: Seconds between two progress events of a running job (the contract: at most 2).
+EVENT_SECONDS = 1.0
+#: A token of RFC 9110 (the name of a preference).
+_TOKEN = re.compile(r"^[!#$%&'*+\-.^_`|~0-9A-Za-z]+$")
+_STATUSES = ("accepted", "running", "successful", "failed", "dismissed")
+
+
+# --- the hook of the study routes -------------------------------------------------------
+
+def prefers_async(request: Request) -> bool:
+    """Whether the request's ``Prefer`` headers (RFC 7240) ask for ``respond-async``.
+
+    Other preferences are ignored, as RFC 7240 asks; a header that is not a list of
+    preferences, or ``respond-async`` given a value, is a 400."""
+    wanted = False
+    for header in request.headers.getlist("prefer"):
+        for part in header.split(","):
+            part = part.strip()
+            if not part:
+                continue
+            preference = part.split(";", 1)[0]
+            name, equals, value = (s.strip() for s in preference.partition("="))
+            if not _TOKEN.match(name):
+                raise ProblemError(400, f"the Prefer header is not a list of preferences "
+                                        f"(RFC 7240): {part[:64]!r}")
+            if name.lower() == "respond-async":
+                if equals:
+                    raise ProblemError(400, "the preference respond-async takes no value")
+                wanted = True
+    return wanted
+
+
+async def respond_async(request: Request, process_id: str, body) -> Response | None:
+    """None without ``Prefer: respond-async``; else the job of ``body`` (validated as
+    the synchronous route validates it, before the job exists): 201 with its status."""
+    if not prefers_async(request):
+        return None
+    from service.jobs.processes import process
+
+    manager = await _manager(request.app)
+    settings = request.app.state.settings
+    spec, points = await to_thread.run_sync(process(process_id).prepare_spec, body, settings)
+    owner = request.scope.get(OWNER, "")
+    job = await to_thread.run_sync(manager.create, process_id, owner, spec, points,
+                                   request.url.path)
+    headers = {"Location": f"/v1/jobs/{job.id}", "Preference-Applied": "respond-async"}
+    return Response(orjson.dumps(_status(job, manager)), status_code=201,
+                    media_type="application/json", headers=headers)
+
+
+# --- the manager of the app -------------------------------------------------------------
+
+def install(app: FastAPI) -> None:
+    """The app's jobs: made on start-up or on first use; their figures on /metrics."""
+    app.state.jobs = None
+    app.state.jobs_lock = asyncio.Lock()
+    app.state.metrics.registry.register(_Collector(app))
+
+
+async def _manager(app: FastAPI):
+    if app.state.jobs is None:
+        async with app.state.jobs_lock:
+            if app.state.jobs is None:
+                from service.jobs.manager import Manager
+
+                manager = await to_thread.run_sync(Manager, app.state.settings)
+                await to_thread.run_sync(manager.start)
+                app.state.jobs = manager
+    return app.state.jobs
+
+
+async def start(app: FastAPI) -> None:
+    await _manager(app)
+
+
+async def stop(app: FastAPI) -> None:
+    if app.state.jobs is not None:
+        await to_thread.run_sync(app.state.jobs.stop)
+        app.state.jobs = None
+
+
+class _Collector:
+    """``jobs{status}``, ``job_chunks_done_total``, ``job_points_per_second``,
+    ``job_queue_length``."""
+
+    def __init__(self, app: FastAPI) -> None:
+        self.app = app
+
+    def describe(self):
+        return []
+
+    def collect(self):
+        manager = self.app.state.jobs
+        jobs = GaugeMetricFamily("jobs", "Jobs by status, in the database shared by the "
+                                         "service's processes", labels=["status"])
+        counts = manager.store.counts() if manager is not None else dict.fromkeys(_STATUSES, 0)
+        for status, count in counts.items():
+            jobs.add_metric([status], count)
+        yield jobs
+        yield CounterMetricFamily("job_chunks_done", "Job chunks computed and written by "
+                                                     "this process",
+                                  value=manager.chunks_done if manager else 0)
+        yield GaugeMetricFamily("job_points_per_second", "Job points computed and written "
+                                "per second by this process, over the last 10 s",
+                                value=manager.points_per_second() if manager else 0.0)
+        yield GaugeMetricFamily("job_queue_length", "Jobs accepted by this process and "
+                                "waiting for a runner", value=manager.queue_length()
+                                if manager else 0)
+
+
+# --- status documents -------------------------------------------------------------------
+
+_RESULT_TYPES = {"columns": (JSON, CSV, NPZ, PARQUET), "document": (JSON,)}
+
+
+def _status(job, manager) -> dict:
+    from service.jobs.records import rfc3339
+
+    base = f"/v1/jobs/{job.id}"
+    done = job.points_total if job.status == "successful" else job.points_done
+    progress = 100 if job.status == "successful" else (
+        math.floor(100 * done / job.points_total) if job.points_total else 0)
+    links = [{"href": base, "rel": "self", "type": JSON, "title": "This status"},
+             {"href": base + "/events", "rel": "monitor", "type": EVENT_STREAM,
+              "title": "Progress events"}]
+    for index, media_type in enumerate(_RESULT_TYPES[job.kind]):
+        links.append({"href": base + "/results", "rel": "results" if index == 0 else "alternate",
+                      "type": media_type, "title": "The results"})
+    body = {"jobID": job.id, "processID": job.process_id, "type": "process",
+            "status": job.status, "message": job.message, "progress": min(progress, 100),
+            "points": {"done": done, "total": job.points_total},
+            "chunks": {"done": job.chunks_total if job.status == "successful"
+                       else job.chunks_done, "total": job.chunks_total},
+            "created": rfc3339(job.created), "started": rfc3339(job.started),
+            "finished": rfc3339(job.finished), "updated": rfc3339(job.updated),
+            "links": links}
+    if job.problem:
+        body["problem"] = orjson.loads(job.problem)
+    return body
+
+
+async def _job(request: Request):
+    manager = await _manager(request.app)
+    job_id = request.path_params["job_id"]
+    job = await to_thread.run_sync(manager.store.get, job_id, request.scope.get(OWNER, ""))
+    if job is None:
+        raise ProblemError(404, f"no job {job_id[:64]!r}")
+    return manager, job
+
+
+_JOB_ID = path_parameter("job_id", {"type": "string"}, "The job's id")
+_STATUS_RESPONSE = {200: {"description": "The job's status",
+                          "content": {"application/json": {"schema": ref(JobStatus)}}}}
+
+
+@router.get("", summary="The caller's jobs, newest first",
+            responses={200: {"description": "The jobs", "content": {
+                "application/json": {"schema": ref(JobList)}}}, **problems(422)},
+            openapi_extra={"parameters": [
+                {"name": "status", "in": "query", "required": False,
+                 "schema": {"type": "string", "enum": list(_STATUSES)},
+                 "description": "Only jobs in this status"},
+                {"name": "limit", "in": "query", "required": False,
+                 "schema": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 100},
+                 "description": "Most jobs listed"}]})
+async def list_jobs(request: Request) -> Response:
+    """The jobs made with the caller's key (``?status=``, ``?limit=``)."""
+    status = request.query_params.get("status")
+    if status is not None and status not in _STATUSES:
+        raise invalid(["status"], f"status must be one of {', '.join(_STATUSES)}",
+                      where="query")
+    text = request.query_params.get("limit", "100")
+    if not text.isdigit() or not 1 <= int(text) <= 1000:
+        raise invalid(["limit"], "limit must be an integer from 1 to 1000", where="query")
+    manager = await _manager(request.app)
+    jobs = await to_thread.run_sync(manager.store.list, request.scope.get(OWNER, ""), status,
+                                    int(text))
+    return json_response({"jobs": [_status(job, manager) for job in jobs],
+                          "links": [{"href": "/v1/jobs", "rel": "self", "type": JSON}]})
+
+
+@router.get("/{job_id}", summary="A job's status", responses={**_STATUS_RESPONSE,
+                                                                **problems(404)},
+            openapi_extra=_JOB_ID)
+async def job_status(request: Request) -> Response:
+    """Status, progress, times and links of a job (OGC API - Processes statusInfo)."""
+    manager, job = await _job(request)
+    return json_response(_status(job, manager))
+
+
+def _event(name: str, body: dict) -> bytes:
+    return b"event: " + name.encode() + b"\ndata: " + orjson.dumps(body) + b"\n\n"
+
+
+@router.get("/{job_id}/events", summary="A job's progress as server-sent events",
+            response_class=StreamingResponse,
+            responses={200: {"description": "progress events, then the final status",
+                             "content": {EVENT_STREAM: {"schema": {"type": "string"}}}},
+                       **problems(404)}, openapi_extra=_JOB_ID)
+async def job_events(request: Request) -> Response:
+    """``event: progress`` with the status at least every 2 s while the job is accepted
+    or running, then ``event: status`` with its final status, and the stream ends."""
+    manager, job = await _job(request)
+    owner = request.scope.get(OWNER, "")
+
+    async def events():
+        current = job
+        while True:
+            if current is None:
+                return
+            body = _status(current, manager)
+            if current.status not in ("accepted", "running"):
+                yield _event("status", body)
+                return
+            yield _event("progress", body)
+            await asyncio.sleep(EVENT_SECONDS)
+            current = await to_thread.run_sync(manager.store.get, current.id, owner)
+
+    return TimedStreamingResponse(events(), media_type=EVENT_STREAM,
+                                  headers={"X-Accel-Buffering": "no"})
+
+
+def _result_type(request: Request, kind: str) -> str:
+    offered = _RESULT_TYPES[kind]
+    for media_type in offered[1:]:
+        if accepts(request, media_type):
+            return media_type
+    accept = request.headers.get("accept", "")
+    if (accept and not accepts(request, JSON) and "*/*" not in accept
+            and not accepts(request, "application/*")):
+        raise ProblemError(406, f"this job's results are {', '.join(offered)}")
+    return JSON
+
+
+@router.get("/{job_id}/results", summary="A successful job's results",
+            responses={200: {"description": "The synchronous request's answer", "content": {
+                JSON: {"schema": {"type": "object"}}, CSV: {"schema": {"type": "string"}},
+                NPZ: {"schema": {"type": "string", "contentMediaType": NPZ}},
+                PARQUET: {"schema": {"type": "string", "contentMediaType": PARQUET}}}},
+                       **problems(404, 406, 409)}, openapi_extra=_JOB_ID)
+async def job_results(request: Request) -> Response:
+    """The answer the synchronous request gives (JSON and CSV byte for byte), or
+    ``.npz``, or the Parquet file (one row group per chunk). 409 until successful."""
+    manager, job = await _job(request)
+    media_type = _result_type(request, job.kind)
+    if job.status != "successful":
+        why = {"failed": "the job failed: " + job.message.removeprefix("failed: "),
+               "dismissed": "the job was dismissed and its results deleted"}
+        raise ProblemError(409, why.get(job.status, f"the job is {job.status}: its results "
+                                                    "are not ready"))
+    results = manager.results
+    if job.kind == "document":
+        return Response(await to_thread.run_sync(results.document, job.id), media_type=JSON)
+    blocks = {JSON: results.json_blocks, CSV: results.csv_blocks, NPZ: results.npz_blocks,
+              PARQUET: results.parquet_blocks}[media_type](job.id)
+    disposition = {CSV: "csv", NPZ: "npz", PARQUET: "parquet"}.get(media_type)
+    headers = ({"Content-Disposition": f'attachment; filename="{job.id}.{disposition}"'}
+               if disposition else None)
+    return TimedStreamingResponse(_threaded(blocks), media_type=media_type, headers=headers)
+
+
+async def _threaded(blocks):
+    """Blocks of a generator that reads files, each made off the event loop."""
+    sentinel = object()
+    try:
+        while (block := await to_thread.run_sync(next, blocks, sentinel)) is not sentinel:
+            yield block
+    finally:
+        blocks.close()
+
+
+@router.delete("/{job_id}", summary="Stop a job and delete its results",
+               responses={**_STATUS_RESPONSE, **problems(404)}, openapi_extra=_JOB_ID)
+async def dismiss_job(request: Request) -> Response:
+    """A running job stops within 2 s; its results are deleted; status ``dismissed``."""
+    manager, job = await _job(request)
+    await to_thread.run_sync(manager.dismiss, job.id)
+    job = await to_thread.run_sync(manager.store.get, job.id)
+    return json_response(_status(job, manager))
+
+

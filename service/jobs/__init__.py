@@ -1,0 +1,16 @@
+"""Long studies as jobs: records in SQL, results as Parquet, chunks run by an executor.
+
+- :mod:`.chunks`: a job's points cut into chunks (pure);
+- :mod:`.processes`: the registry of what a job may run (``sweeps``, ``columns``,
+  ``design``): each process validates a request as its synchronous route does and
+  names the chunk function that route itself uses;
+- :mod:`.records`: the job records (SQLAlchemy 2: SQLite by default, PostgreSQL);
+- :mod:`.results`: the Parquet file of a job's results (pyarrow on fsspec) and every
+  other format streamed from it;
+- :mod:`.executors`: where chunks run: threads of the service's own process, or a
+  Dask distributed cluster;
+- :mod:`.manager`: a job's life: queued, run chunk by chunk, watched, stopped,
+  resumed after its process died.
+
+Nothing here knows HTTP: :mod:`service.api.jobs` is the routes.
+"""

@@ -1,0 +1,333 @@
+"""A job's life: created (accepted), queued, run chunk by chunk (running), finished
+(successful or failed) or stopped (dismissed); taken over when its process died.
+
+One :class:`Manager` per service process. Its runner threads take queued jobs and
+submit their chunks to the executor, at most ``job_chunks_in_flight`` at a time, and
+write each chunk's answer, in order, as it comes: a row group of the Parquet file.
+The record says how far the job is after every chunk; results are complete (the file
+renamed to its name) before the status says successful.
+
+A watch thread, every :data:`BEAT` seconds: the heartbeat of the jobs this process
+holds; a job dismissed elsewhere (another pod) is stopped here; a job whose process
+died is taken over. A job is taken over when its runner's heartbeat is older than
+``job_stale_seconds``, or at once when its runner was a process of this host that is
+gone (a restart on the same data directory), or when it was let go by a process that
+stopped (runner empty). Taking over runs it again from its first chunk (chunks are
+deterministic), at most :data:`MAX_ATTEMPTS` times; then it is failed with a message.
+"""
+
+from __future__ import annotations
+
+import collections
+import logging
+import os
+import socket
+import threading
+import time
+import uuid
+from dataclasses import dataclass
+
+import orjson
+
+from .chunks import chunk_ranges
+from .executors import make_executor
+from .processes import ChunkFailure, process, run_chunk
+from .records import ACTIVE, Store, View, database_url
+from .results import Results
+
+__all__ = ["Manager", "JobProblem", "BEAT", "MAX_ATTEMPTS"]
+
+log = logging.getLogger("service.jobs")
+
+#: Seconds between heartbeats and checks of the watch thread.
+BEAT = 0.5
+#: Times a job is run before a process that keeps dying fails it.
+MAX_ATTEMPTS = 3
+#: Seconds over which the points-per-second figure is averaged.
+RATE_WINDOW = 10.0
+
+
+class _Dismissed(Exception):
+    pass
+
+
+@dataclass
+class JobProblem:
+    """The problem+json a failed job carries."""
+
+    status: int
+    detail: str
+    errors: list | None = None
+
+    def body(self, instance: str | None) -> dict:
+        from http import HTTPStatus
+
+        body: dict = {"type": "about:blank", "title": HTTPStatus(self.status).phrase,
+                      "status": self.status, "detail": self.detail}
+        if instance is not None:
+            body["instance"] = instance
+        if self.errors is not None:
+            body["errors"] = self.errors
+            body["error_count"] = len(self.errors)
+        return body
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+class Manager:
+    """The jobs of one service process: records, results, executor, runner threads."""
+
+    def __init__(self, settings) -> None:
+        self.settings = settings
+        data_dir = os.path.abspath(settings.data_dir)
+        os.makedirs(data_dir, exist_ok=True)
+        self.store = Store(database_url(settings.database_url, data_dir))
+        self.results = Results(settings.results_url or os.path.join(data_dir, "results"))
+        self.host = socket.gethostname()
+        self.runner = f"{self.host}:{os.getpid()}:{uuid.uuid4().hex[:8]}"
+        self.executor = make_executor(settings.dask_scheduler, settings.job_workers,
+                                      settings.job_retries)
+        self.queue: collections.deque[str] = collections.deque()
+        self.wake = threading.Condition()
+        self.cancels: dict[str, threading.Event] = {}
+        self.stopping = threading.Event()
+        self.threads: list[threading.Thread] = []
+        self.chunks_done = 0
+        self._rate: collections.deque[tuple[float, int]] = collections.deque()
+        self._lock = threading.Lock()
+        self.started = False
+
+    # --- life of the manager ---------------------------------------------------------
+
+    def start(self) -> None:
+        if self.started:
+            return
+        self.started = True
+        self.take_over()
+        for index in range(self.settings.job_runners):
+            self._thread(self._run_loop, f"job-runner-{index}")
+        self._thread(self._watch_loop, "job-watch")
+
+    def _thread(self, target, name: str) -> None:
+        thread = threading.Thread(target=target, name=name, daemon=True)
+        thread.start()
+        self.threads.append(thread)
+
+    def stop(self) -> None:
+        """Stop running; the jobs held are let go (runner emptied) for the next process."""
+        self.stopping.set()
+        for event in list(self.cancels.values()):
+            event.set()
+        with self.wake:
+            self.wake.notify_all()
+        for thread in self.threads:
+            thread.join(timeout=5)
+        for job in self.store.active():
+            if job.runner == self.runner:
+                self.store.change(job.id, only_if=ACTIVE, holder=self.runner,
+                                  status="accepted", runner="",
+                                  message="waiting: the service that ran it stopped")
+        self.executor.close()
+        self.store.close()
+
+    # --- jobs ------------------------------------------------------------------------
+
+    def create(self, process_id: str, owner: str, spec: dict, points: int,
+               instance: str) -> View:
+        proc = process(process_id)
+        chunks = 1 if proc.one_piece else len(chunk_ranges(points, self.settings.job_chunk_points))
+        job = self.store.add(id=uuid.uuid4().hex, process_id=process_id, owner=owner,
+                             request=orjson.dumps({"spec": spec, "instance": instance}).decode(),
+                             points_total=points, chunks_total=chunks, kind=proc.kind,
+                             runner=self.runner, message="accepted: waiting to run")
+        self._enqueue(job.id)
+        return job
+
+    def dismiss(self, job_id: str) -> None:
+        """Stop a job and delete its results."""
+        self.store.change(job_id, status="dismissed", finished=time.time(),
+                          message="dismissed: stopped and its results deleted")
+        event = self.cancels.get(job_id)
+        if event is not None:
+            event.set()
+        self.results.delete(job_id)
+
+    def instance(self, job: View) -> str:
+        return orjson.loads(job.request)["instance"]
+
+    def _enqueue(self, job_id: str) -> None:
+        with self.wake:
+            self.cancels.setdefault(job_id, threading.Event())
+            self.queue.append(job_id)
+            self.wake.notify()
+
+    def queue_length(self) -> int:
+        return len(self.queue)
+
+    def points_per_second(self) -> float:
+        now = time.monotonic()
+        with self._lock:
+            while self._rate and self._rate[0][0] < now - RATE_WINDOW:
+                self._rate.popleft()
+            return sum(points for _, points in self._rate) / RATE_WINDOW
+
+    # --- taking over -----------------------------------------------------------------
+
+    def _orphaned(self, job: View, now: float) -> bool:
+        if job.runner == self.runner:
+            return False
+        if not job.runner:
+            return True
+        host, _, rest = job.runner.partition(":")
+        pid = rest.partition(":")[0]
+        if host == self.host and pid.isdigit() and (int(pid) == os.getpid()
+                                                    or not _alive(int(pid))):
+            return True
+        return now - job.heartbeat > self.settings.job_stale_seconds
+
+    def take_over(self) -> None:
+        """Claim the active jobs whose process died: run again, or failed after
+        MAX_ATTEMPTS."""
+        now = time.time()
+        for job in self.store.active():
+            if not self._orphaned(job, now) or not self.store.claim(job.id, job.runner,
+                                                                    self.runner):
+                continue
+            self.results.delete(job.id)
+            if job.status == "running" and job.attempts + 1 >= MAX_ATTEMPTS:
+                problem = JobProblem(500, f"the job's process stopped {job.attempts + 1} "
+                                          "times while running it")
+                self._fail(job.id, problem, self.instance(job))
+                continue
+            attempts = job.attempts + (job.status == "running")
+            self.store.change(job.id, only_if=ACTIVE, status="accepted", points_done=0,
+                              chunks_done=0, attempts=attempts, started=None,
+                              message="resumed: the process that ran it stopped; run again "
+                                      "from its first chunk" if job.status == "running"
+                                      else "accepted: waiting to run")
+            log.warning("job %s taken over from %s", job.id, job.runner or "(none)")
+            self._enqueue(job.id)
+
+    def _watch_loop(self) -> None:
+        last_take_over = time.monotonic()
+        while not self.stopping.wait(BEAT):
+            try:
+                self.store.beat(self.runner)
+                for job_id, event in list(self.cancels.items()):
+                    job = self.store.get(job_id)
+                    if job is None or job.status not in ACTIVE:
+                        event.set()
+                        self.cancels.pop(job_id, None)
+                if time.monotonic() - last_take_over > min(5.0, self.settings.job_stale_seconds):
+                    last_take_over = time.monotonic()
+                    self.take_over()
+            except Exception:  # a database that is away for a while: try again next beat
+                log.exception("jobs: watch failed")
+
+    # --- running ---------------------------------------------------------------------
+
+    def _run_loop(self) -> None:
+        while not self.stopping.is_set():
+            with self.wake:
+                while not self.queue and not self.stopping.is_set():
+                    self.wake.wait(1.0)
+                if self.stopping.is_set():
+                    return
+                job_id = self.queue.popleft()
+            try:
+                self._run(job_id)
+            except Exception:
+                log.exception("job %s failed unexpectedly", job_id)
+                job = self.store.get(job_id)
+                if job is not None and job.status in ACTIVE:
+                    self._fail(job_id, JobProblem(500, "internal error"), self.instance(job))
+
+    def _fail(self, job_id: str, problem: JobProblem, instance: str | None) -> None:
+        self.results.delete(job_id)
+        self.store.change(job_id, only_if=ACTIVE, status="failed", finished=time.time(),
+                          problem=orjson.dumps(problem.body(instance)).decode(),
+                          message=f"failed: {problem.detail}")
+
+    def _run(self, job_id: str) -> None:
+        job = self.store.get(job_id)
+        cancel = self.cancels.setdefault(job_id, threading.Event())
+        if job is None or job.status not in ACTIVE or job.runner != self.runner:
+            self.cancels.pop(job_id, None)
+            return
+        proc = process(job.process_id)
+        stored = orjson.loads(job.request)
+        spec, instance = stored["spec"], stored["instance"]
+        if not self.store.change(job_id, only_if=ACTIVE, holder=self.runner, status="running",
+                                 started=time.time(), message="running"):
+            return
+        ranges = ([(0, job.points_total)] if proc.one_piece
+                  else chunk_ranges(job.points_total, self.settings.job_chunk_points))
+        window = max(1, self.settings.job_chunks_in_flight)
+        writer = self.results.writer(job_id) if proc.kind == "columns" else None
+        pending: collections.deque = collections.deque()
+        submitted = done_points = done_chunks = 0
+        try:
+            while pending or submitted < len(ranges):
+                while submitted < len(ranges) and len(pending) < window:
+                    start, stop = ranges[submitted]
+                    piece = proc.cut_spec(spec, start, stop)
+                    pending.append((start, stop,
+                                    self.executor.submit(run_chunk, proc.id, piece)))
+                    submitted += 1
+                start, stop, future = pending[0]
+                while not future.done():
+                    if cancel.is_set() or self.stopping.is_set():
+                        raise _Dismissed
+                    cancel.wait(0.01)
+                pending.popleft()
+                answer = future.result()
+                if isinstance(answer, ChunkFailure):
+                    raise _Failed(JobProblem(answer.status, answer.detail, answer.errors))
+                if writer is not None:
+                    writer.write(answer)
+                else:
+                    self.results.write_document(
+                        job_id, orjson.dumps(answer, option=orjson.OPT_SERIALIZE_NUMPY))
+                del answer
+                done_points += stop - start
+                done_chunks += 1
+                with self._lock:
+                    self.chunks_done += 1
+                    self._rate.append((time.monotonic(), stop - start))
+                if not self.store.change(job_id, only_if=("running",), holder=self.runner,
+                                         points_done=done_points, chunks_done=done_chunks):
+                    raise _Dismissed
+            if writer is not None:
+                writer.close()
+            self.store.change(job_id, only_if=("running",), holder=self.runner,
+                              status="successful", finished=time.time(),
+                              message="successful: results ready")
+        except _Dismissed:
+            for _, _, future in pending:
+                future.cancel()
+            if writer is not None:
+                writer.abort()
+            if not self.stopping.is_set():
+                self.results.delete(job_id)
+        except _Failed as failure:
+            for _, _, future in pending:
+                future.cancel()
+            if writer is not None:
+                writer.abort()
+            self._fail(job_id, failure.problem, instance)
+        finally:
+            self.cancels.pop(job_id, None)
+
+
+class _Failed(Exception):
+    def __init__(self, problem: JobProblem) -> None:
+        super().__init__(problem.detail)
+        self.problem = problem

@@ -1,0 +1,235 @@
+"""The jobs API in process: Prefer: respond-async, status, results, dismissal, keys."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+import pytest
+
+from service.api.presets import preset_request
+from tests.conftest import problem
+
+from .conftest import ASYNC, sweep_body, wait_final
+
+
+async def _job(client, path, body, headers=None):
+    response = await client.post(path, json=body, headers={**ASYNC, **(headers or {})})
+    assert response.status_code == 201, response.text
+    assert response.headers["preference-applied"] == "respond-async"
+    location = response.headers["location"]
+    assert location == f"/v1/jobs/{response.json()['jobID']}"
+    return location, response.json()
+
+
+async def test_sweep_job_answers_as_the_synchronous_route(jobs_client):
+    # chunks of 7 points: the 100-point grid is 15 row groups, the last of 2 points
+    async with jobs_client(job_chunk_points=7) as client:
+        body = sweep_body(10)
+        location, created = await _job(client, "/v1/sweeps", body)
+        assert created["status"] in ("accepted", "running", "successful")
+        assert created["processID"] == "sweeps" and created["points"]["total"] == 100
+        assert created["chunks"]["total"] == 15
+        status = await wait_final(client, location)
+        assert status["status"] == "successful", status
+        assert status["progress"] == 100 and status["points"]["done"] == 100
+        for stamp in ("created", "started", "finished", "updated"):
+            assert status[stamp].endswith("Z")
+        results = location + "/results"
+        for accept in ("application/json", "text/csv"):
+            sync = await client.post("/v1/sweeps", json=body, headers={"Accept": accept})
+            job = await client.get(results, headers={"Accept": accept})
+            assert job.status_code == 200
+            assert job.headers["content-type"].startswith(accept)
+            assert job.content == sync.content, accept
+        sync = np.load(io.BytesIO((await client.post(
+            "/v1/sweeps", json=body, headers={"Accept": "application/x-npz"})).content))
+        npz = np.load(io.BytesIO((await client.get(
+            results, headers={"Accept": "application/x-npz"})).content))
+        assert list(npz.keys()) == list(sync.keys())
+        for name in sync:
+            np.testing.assert_array_equal(npz[name], sync[name])
+        parquet = await client.get(results, headers={"Accept": "application/vnd.apache.parquet"})
+        file = pq.ParquetFile(pa.BufferReader(parquet.content))
+        assert file.num_row_groups == 15
+        table = file.read()
+        assert table.column_names == list(sync.keys())
+        for name in sync:
+            np.testing.assert_array_equal(table.column(name).to_numpy(), sync[name])
+
+
+async def test_a_large_json_answer_is_byte_equal(jobs_client):
+    # 300 x 300 = 90 000 points: the synchronous JSON is streamed in blocks of 65 536
+    # numbers, the job's in row groups of 40 000: both give the same bytes
+    async with jobs_client(job_chunk_points=40_000) as client:
+        body = sweep_body(300, outputs=["bounce", "pitch_deg", "front.anti_percent"])
+        location, _ = await _job(client, "/v1/sweeps", body)
+        assert (await wait_final(client, location))["status"] == "successful"
+        sync = await client.post("/v1/sweeps", json=body)
+        job = await client.get(location + "/results")
+        assert job.content == sync.content
+
+
+async def test_a_nonlinear_sweep_job_is_byte_equal(jobs_client):
+    base = preset_request("paper-conventional")
+    base["suspension"]["front"]["tyre_stiffness"] = 200_000
+    base["suspension"]["front"]["bump_stop"] = {"clearance": 0.05, "stiffness": 200_000}
+    body = {"base": base, "axes": [{"parameter": "longitudinal.force_ratio", "start": 0.5,
+                                    "stop": 2.5, "num": 40},
+                                   {"parameter": "suspension.front.stiffness",
+                                    "start": 20_000, "stop": 60_000, "num": 30}]}
+    async with jobs_client(job_chunk_points=111) as client:
+        sync = await client.post("/v1/sweeps", json=body, headers={"Accept": "text/csv"})
+        assert sync.status_code == 200, sync.text
+        location, _ = await _job(client, "/v1/sweeps", body)
+        assert (await wait_final(client, location))["status"] == "successful"
+        job = await client.get(location + "/results", headers={"Accept": "text/csv"})
+        assert job.content == sync.content
+
+
+async def test_columns_job_answers_as_the_synchronous_route(jobs_client):
+    request = preset_request("paper-conventional")
+    request["longitudinal"]["force_ratio"] = list(np.linspace(0.5, 2.0, 25))
+    request["suspension"]["front"]["derivative"] = list(np.linspace(-0.5, 0.5, 25))
+    async with jobs_client(job_chunk_points=6) as client:
+        location, created = await _job(client, "/v1/steady-state/columns", request)
+        assert created["processID"] == "columns" and created["chunks"]["total"] == 5
+        assert (await wait_final(client, location))["status"] == "successful"
+        for accept in ("application/json", "text/csv"):
+            sync = await client.post("/v1/steady-state/columns", json=request,
+                                     headers={"Accept": accept})
+            job = await client.get(location + "/results", headers={"Accept": accept})
+            assert job.content == sync.content
+
+
+async def test_design_job_answers_as_the_synchronous_route(jobs_client):
+    body = {"base": preset_request("paper-conventional"),
+            "free": [{"parameter": "suspension.front.derivative", "min": -1, "max": 1},
+                     {"parameter": "suspension.rear.derivative", "min": -1, "max": 1}],
+            "targets": [{"output": "pitch_deg", "equals": 0}]}
+    async with jobs_client() as client:
+        location, created = await _job(client, "/v1/design", body)
+        assert created["processID"] == "design"
+        assert (await wait_final(client, location))["status"] == "successful"
+        sync = await client.post("/v1/design", json=body)
+        job = await client.get(location + "/results")
+        assert job.content == sync.content
+        problem(await client.get(location + "/results", headers={"Accept": "text/csv"}), 406)
+
+
+async def test_a_bad_body_is_the_synchronous_422_and_makes_no_job(jobs_client):
+    async with jobs_client() as client:
+        bad = sweep_body(3)
+        bad["axes"][0]["parameter"] = "vehicle.nothing"
+        sync = problem(await client.post("/v1/sweeps", json=bad), 422)
+        job = problem(await client.post("/v1/sweeps", json=bad, headers=ASYNC), 422)
+        assert job == sync
+        missing = {"axes": []}
+        assert (problem(await client.post("/v1/sweeps", json=missing, headers=ASYNC), 422)
+                == problem(await client.post("/v1/sweeps", json=missing), 422))
+        assert (await client.get("/v1/jobs")).json()["jobs"] == []
+
+
+async def test_a_point_the_model_refuses_fails_the_job_with_the_synchronous_problem(
+        jobs_client):
+    # the coupled preset with a coupling stiffness that leaves the suspension matrix
+    # not positive definite past some value: the synchronous route answers a 422
+    # naming the first bad grid point; the job, in chunks of 3 points, fails with the
+    # same problem (the same index, counted over the whole grid)
+    body = {"base": preset_request("paper-coupled"),
+            "axes": [{"parameter": "longitudinal.force_ratio", "values": [1.0, 1.5, 2.0]},
+                     {"parameter": "suspension.coupling_stiffness",
+                      "values": [0.0, 5000.0, 10000.0, 15000.0, 20000.0, 25000.0, 30000.0,
+                                 35000.0, 40000.0, 45000.0]}]}
+    async with jobs_client(job_chunk_points=3) as client:
+        sync_problem = problem(await client.post("/v1/sweeps", json=body), 422)
+        assert sync_problem["detail"].startswith("grid point ")
+        index = int(sync_problem["detail"].split()[2])
+        assert index % 3 != 0          # not the first point of a chunk: offsets matter
+        location, _ = await _job(client, "/v1/sweeps", body)
+        status = await wait_final(client, location)
+        assert status["status"] == "failed"
+        assert status["problem"] == sync_problem
+        failed = problem(await client.get(location + "/results"), 409)
+        assert "failed" in failed["detail"]
+
+
+async def test_over_the_cap_and_bad_prefer_are_problems(jobs_client):
+    async with jobs_client(job_max_points=99) as client:
+        over = problem(await client.post("/v1/sweeps", json=sweep_body(10), headers=ASYNC), 422)
+        assert "99" in over["detail"]
+        for value in ("respond-async=yes", "respond async", "@@@", "respond-async, =1"):
+            problem(await client.post("/v1/sweeps", json=sweep_body(3),
+                                      headers={"Prefer": value}), 400)
+        # unknown preferences are ignored (RFC 7240): synchronous
+        plain = await client.post("/v1/sweeps", json=sweep_body(3),
+                                  headers={"Prefer": "return=minimal, wait=5"})
+        assert plain.status_code == 200 and "preference-applied" not in plain.headers
+        # respond-async among others, with parameters of another preference
+        mixed = await client.post("/v1/sweeps", json=sweep_body(3),
+                                  headers={"Prefer": "wait=5, respond-async"})
+        assert mixed.status_code == 201
+
+
+async def test_unknown_job_and_bad_queries(jobs_client):
+    async with jobs_client() as client:
+        for path in ("/v1/jobs/nope", "/v1/jobs/nope/results", "/v1/jobs/nope/events"):
+            problem(await client.get(path), 404)
+        problem(await client.delete("/v1/jobs/nope"), 404)
+        problem(await client.get("/v1/jobs?status=done"), 422)
+        problem(await client.get("/v1/jobs?limit=0"), 422)
+        problem(await client.get("/v1/jobs?limit=x"), 422)
+
+
+async def test_list_newest_first_with_status_and_limit(jobs_client):
+    async with jobs_client() as client:
+        made = [(await _job(client, "/v1/sweeps", sweep_body(2)))[0] for _ in range(3)]
+        for location in made:
+            await wait_final(client, location)
+        listed = (await client.get("/v1/jobs")).json()["jobs"]
+        assert [f"/v1/jobs/{job['jobID']}" for job in listed] == made[::-1]
+        assert len((await client.get("/v1/jobs?limit=2")).json()["jobs"]) == 2
+        assert len((await client.get("/v1/jobs?status=successful")).json()["jobs"]) == 3
+        assert (await client.get("/v1/jobs?status=failed")).json()["jobs"] == []
+
+
+async def test_keys_see_only_their_own_jobs(jobs_client):
+    async with jobs_client(api_key="alpha", api_keys=["beta"]) as client:
+        alpha = {"Authorization": "Bearer alpha"}
+        beta = {"Authorization": "Bearer beta"}
+        problem(await client.post("/v1/sweeps", json=sweep_body(2), headers=ASYNC), 401)
+        location, _ = await _job(client, "/v1/sweeps", sweep_body(2), headers=alpha)
+        await wait_final(client, location, headers=alpha)
+        assert (await client.get(location, headers=alpha)).status_code == 200
+        for path in (location, location + "/results", location + "/events"):
+            problem(await client.get(path, headers=beta), 404)
+        problem(await client.delete(location, headers=beta), 404)
+        assert (await client.get("/v1/jobs", headers=beta)).json()["jobs"] == []
+        assert len((await client.get("/v1/jobs", headers=alpha)).json()["jobs"]) == 1
+
+
+async def test_results_409_until_successful_and_dismissal(jobs_client):
+    # a slow job: 400 chunks of 5 000 points, one at a time
+    async with jobs_client(job_chunk_points=5_000, job_chunks_in_flight=1) as client:
+        location, _ = await _job(client, "/v1/sweeps", sweep_body(1414))
+        early = problem(await client.get(location + "/results"), 409)
+        assert "not ready" in early["detail"]
+        dismissed = await client.delete(location)
+        assert dismissed.status_code == 200 and dismissed.json()["status"] == "dismissed"
+        status = await wait_final(client, location, timeout=5)
+        assert status["status"] == "dismissed"
+        problem(await client.get(location + "/results"), 409)
+        manager = client._transport.app.state.jobs
+        assert not manager.results.exists(status["jobID"], "columns")
+
+
+async def test_metrics_show_jobs(jobs_client):
+    async with jobs_client() as client:
+        location, _ = await _job(client, "/v1/sweeps", sweep_body(4))
+        await wait_final(client, location)
+        text = (await client.get("/metrics")).text
+        assert 'jobs{status="successful"} 1.0' in text
+        assert "job_chunks_done_total 1.0" in text
+        assert "job_points_per_second" in text and "job_queue_length 0.0" in text
