@@ -18,11 +18,16 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     ATTITUDE_HOST=0.0.0.0 \
     ATTITUDE_PORT=8000 \
     ATTITUDE_WORKERS=1 \
+    ATTITUDE_DATA_DIR=/data \
     MPLCONFIGDIR=/tmp/matplotlib
 COPY --from=build /wheels /wheels
 RUN pip install --no-cache-dir --no-index --find-links=/wheels /wheels/suspension_attitude-*.whl \
     && rm -rf /wheels \
-    && useradd --uid 10001 --no-create-home --shell /usr/sbin/nologin app
+    && useradd --uid 10001 --no-create-home --shell /usr/sbin/nologin app \
+    && mkdir /data && chown 10001:10001 /data
+# job records (SQLite) and results when no database or results URL is given; the same
+# image runs `dask scheduler` and `dask worker` (deploy/dask-*.yaml)
+VOLUME ["/data"]
 USER 10001
 EXPOSE 8000
 HEALTHCHECK --interval=15s --timeout=3s --start-period=10s --retries=3 \

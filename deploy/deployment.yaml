@@ -1,4 +1,7 @@
-# Stateless, horizontally scaled: every replica answers any request.
+# Horizontally scaled: every replica answers any request; job records are in
+# PostgreSQL (the Secret suspension-attitude-jobs, key database-url), results on the
+# shared volume suspension-attitude-results, job chunks on the Dask cluster
+# (dask-scheduler.yaml, dask-workers.yaml).
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -20,6 +23,7 @@ spec:
     metadata:
       labels:
         app.kubernetes.io/name: suspension-attitude
+        app.kubernetes.io/part-of: suspension-attitude
     spec:
       # preStop sleep (10 s) + drain (5 s) + graceful shutdown (20 s) < 45 s
       terminationGracePeriodSeconds: 45
@@ -49,6 +53,19 @@ spec:
               value: "4000000"
             - name: MPLCONFIGDIR          # matplotlib's cache, on the writable /tmp
               value: /tmp/matplotlib
+            - name: ATTITUDE_DATABASE_URL
+              valueFrom:
+                secretKeyRef:
+                  name: suspension-attitude-jobs
+                  key: database-url
+            - name: ATTITUDE_DASK_SCHEDULER
+              value: tcp://suspension-attitude-dask-scheduler:8786
+            - name: ATTITUDE_DATA_DIR
+              value: /data
+            - name: ATTITUDE_RESULTS_URL
+              value: /data/results
+            - name: TMPDIR                # .npz answers are built here, not in /tmp
+              value: /data
           resources:
             requests:
               cpu: 500m
@@ -87,7 +104,12 @@ spec:
           volumeMounts:
             - name: tmp
               mountPath: /tmp
+            - name: results
+              mountPath: /data
       volumes:
         - name: tmp
           emptyDir:
             sizeLimit: 64Mi
+        - name: results
+          persistentVolumeClaim:
+            claimName: suspension-attitude-results

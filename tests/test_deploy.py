@@ -15,7 +15,11 @@ MANIFESTS = sorted((ROOT / "deploy").glob("*.yaml"))
 
 def load() -> dict:
     documents = [d for path in MANIFESTS for d in yaml.safe_load_all(path.read_text()) if d]
-    return {d["kind"]: d for d in documents}
+    kinds = {d["kind"]: d for d in documents}
+    # the service's own Deployment (the Dask scheduler's and workers' are in their files)
+    kinds["Deployment"] = next(d for d in documents if d["kind"] == "Deployment"
+                               and d["metadata"]["name"] == "suspension-attitude")
+    return kinds
 
 
 def test_manifests_validate_strictly():
@@ -39,7 +43,7 @@ def test_deployment_is_a_hardened_horizontal_deployment():
     assert container["livenessProbe"]["httpGet"]["path"] == "/healthz"
     for kind in ("requests", "limits"):
         assert {"cpu", "memory"} <= set(container["resources"][kind])
-    env = {e["name"]: e["value"] for e in container["env"]}
+    env = {e["name"]: e.get("value") for e in container["env"]}
     pre_stop = int(container["lifecycle"]["preStop"]["exec"]["command"][-1])
     drain = float(env["ATTITUDE_DRAIN_SECONDS"])
     graceful = float(env["ATTITUDE_GRACEFUL_SHUTDOWN_SECONDS"])
@@ -62,7 +66,7 @@ def test_the_points_budget_fits_the_memory_limit():
     from service.settings import Settings
 
     container = load()["Deployment"]["spec"]["template"]["spec"]["containers"][0]
-    env = {e["name"]: e["value"] for e in container["env"]}
+    env = {e["name"]: e.get("value") for e in container["env"]}
     limit = mebibytes(container["resources"]["limits"]["memory"])
     workers = int(env["ATTITUDE_WORKERS"])
     budget = int(env.get("ATTITUDE_POINTS_IN_FLIGHT", Settings().points_in_flight))

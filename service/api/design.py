@@ -170,9 +170,12 @@ def design_cut(spec: dict, start: int, stop: int) -> dict:
 def design_chunk(piece: dict) -> dict:
     """The answer of a design spec: linear equalities at once, else the search."""
     request = DesignRequest.model_validate(piece["request"])
-    limits = piece["limits"]
-    answer = design_answer(request, *limits, exact_only=True)
-    return answer if answer is not None else design_answer(request, *limits)
+    evaluations, seconds = piece["limits"]
+    answer = design_answer(request, evaluations, seconds, exact_only=True)
+    if answer is None:
+        answer = design_answer(request, evaluations, seconds)
+    assert answer is not None      # without exact_only there is always an answer
+    return answer
 
 
 @router.post(

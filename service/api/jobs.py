@@ -7,6 +7,7 @@ from __future__ import annotations
 import asyncio
 import math
 import re
+from typing import Any
 
 import orjson
 from anyio import to_thread
@@ -181,7 +182,7 @@ async def _job(request: Request):
 
 
 _JOB_ID = path_parameter("job_id", {"type": "string"}, "The job's id")
-_STATUS_RESPONSE = {200: {"description": "The job's status",
+_STATUS_RESPONSE: dict[int | str, dict[str, Any]] = {200: {"description": "The job's status",
                           "content": {"application/json": {"schema": ref(JobStatus)}}}}
 
 
@@ -205,7 +206,7 @@ async def list_jobs(request: Request) -> Response:
     if not text.isdigit() or not 1 <= int(text) <= 1000:
         raise invalid(["limit"], "limit must be an integer from 1 to 1000", where="query")
     manager = await _manager(request.app)
-    jobs = await to_thread.run_sync(manager.store.list, request.scope.get(OWNER, ""), status,
+    jobs = await to_thread.run_sync(manager.store.owned, request.scope.get(OWNER, ""), status,
                                     int(text))
     return json_response({"jobs": [_status(job, manager) for job in jobs],
                           "links": [{"href": "/v1/jobs", "rel": "self", "type": JSON}]})

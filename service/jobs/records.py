@@ -149,7 +149,8 @@ class Store:
                 return None
             return _view(job)
 
-    def list(self, owner: str, status: str | None = None, limit: int = 100) -> list[View]:
+    def owned(self, owner: str, status: str | None = None, limit: int = 100) -> list[View]:
+        """The jobs of ``owner``, newest first."""
         query = select(Job).where(Job.owner == owner)
         if status is not None:
             query = query.where(Job.status == status)

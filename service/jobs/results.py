@@ -19,6 +19,7 @@ import os
 import tempfile
 import zipfile
 from collections.abc import Iterator
+from typing import Any
 
 import fsspec
 import orjson
@@ -40,7 +41,7 @@ class ColumnWriter:
 
     def __init__(self, fs, path: str) -> None:
         self.fs, self.path, self.partial = fs, path, path + ".partial"
-        self._file = None
+        self._file: Any = None
         self._writer: pq.ParquetWriter | None = None
         self.rows = 0
 
@@ -57,14 +58,14 @@ class ColumnWriter:
         """Finish the file and give it its name."""
         if self._writer is not None:
             self._writer.close()
-            self._file.close()  # type: ignore[union-attr]
+            self._file.close()
             self.fs.mv(self.partial, self.path)
 
     def abort(self) -> None:
         with contextlib.suppress(Exception):
             if self._writer is not None:
                 self._writer.close()
-                self._file.close()  # type: ignore[union-attr]
+                self._file.close()
         with contextlib.suppress(FileNotFoundError, OSError):
             self.fs.rm(self.partial)
 

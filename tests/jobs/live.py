@@ -19,7 +19,10 @@ import pytest
 from tests.conftest import free_port, wait_until_up
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-PG_BIN = pathlib.Path("/usr/lib/postgresql/15/bin")
+#: Debian's PostgreSQL programs (off the PATH), the newest version first.
+PG_BINS = sorted(pathlib.Path("/usr/lib/postgresql").glob("*/bin"),
+                 key=lambda path: int(path.parent.name) if path.parent.name.isdigit() else 0,
+                 reverse=True)
 
 
 def _environment(**settings) -> dict:
@@ -93,7 +96,8 @@ def tree_rss(pid: int) -> int:
 
 
 def _tool(name: str) -> str:
-    found = shutil.which(name) or (str(PG_BIN / name) if (PG_BIN / name).exists() else None)
+    found = shutil.which(name) or next(
+        (str(folder / name) for folder in PG_BINS if (folder / name).exists()), None)
     if found is None:
         if os.environ.get("CI") == "true":
             pytest.fail(f"{name} is needed in CI (.ci/run installs postgresql)")

@@ -7,7 +7,6 @@ import io
 import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
-import pytest
 
 from service.api.presets import preset_request
 from tests.conftest import problem

@@ -70,8 +70,6 @@ def test_two_services_share_jobs_through_postgresql(tmp_path):
             assert on_b.get(location + "/results",
                             headers={"Accept": "text/csv"}).content == sync.content
             # a job running on one service, dismissed through the other
-            slow = {**shared, "job_chunk_points": 5_000, "job_chunks_in_flight": 1}
-            del slow
             long = _submit(on_a, sweep_body(2000, outputs=["bounce"]))
             wait_for(on_a, long, lambda s: s["points"]["done"] > 0, timeout=60)
             assert on_b.delete(long).json()["status"] == "dismissed"
