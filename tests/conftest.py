@@ -153,7 +153,7 @@ def node_env() -> dict:
 
 #: Test modules that are not among the fast ones: live processes, browsers, linters,
 #: generated clients, the container recipe, benchmarks (``make test-fast`` skips them).
-_FAST_FOLDERS = ("model", "api")
+_FAST_FOLDERS = ("model", "api", "jobs")
 
 
 def pytest_collection_modifyitems(config, items):

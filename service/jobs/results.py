@@ -19,14 +19,25 @@ import os
 import tempfile
 import zipfile
 from collections.abc import Iterator
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import fsspec
 import orjson
-import pyarrow as pa
-import pyarrow.parquet as pq
 
 from service.lazy import numpy as np
+
+if TYPE_CHECKING:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+
+def _arrow():
+    """pyarrow and its Parquet module, imported on first use: a service that runs no
+    job does not pay their memory (about 100 MiB resident)."""
+    import pyarrow
+    import pyarrow.parquet
+
+    return pyarrow, pyarrow.parquet
 
 __all__ = ["Results", "ColumnWriter", "PARQUET_NAME", "DOCUMENT_NAME"]
 
@@ -42,10 +53,11 @@ class ColumnWriter:
     def __init__(self, fs, path: str) -> None:
         self.fs, self.path, self.partial = fs, path, path + ".partial"
         self._file: Any = None
-        self._writer: pq.ParquetWriter | None = None
+        self._writer: Any = None
         self.rows = 0
 
     def write(self, columns: dict[str, np.ndarray]) -> None:
+        pa, pq = _arrow()
         table = pa.table({name: pa.array(np.asarray(values, dtype=float))
                           for name, values in columns.items()})
         if self._writer is None:
@@ -103,7 +115,7 @@ class Results:
     # --- reading ---------------------------------------------------------------------
 
     def _parquet(self, job_id: str) -> pq.ParquetFile:
-        return pq.ParquetFile(self.fs.open(self._path(job_id, PARQUET_NAME), "rb"))
+        return _arrow()[1].ParquetFile(self.fs.open(self._path(job_id, PARQUET_NAME), "rb"))
 
     def size(self, job_id: str) -> int:
         with contextlib.closing(self._parquet(job_id)) as parquet:

@@ -1,0 +1,124 @@
+"""Benchmark of the jobs, as ratios measured in one run (A and B alternating).
+
+- a 10^7-point sweep as a job (computed and written as Parquet) against ten
+  10^6-point synchronous sweeps (``.npz`` over HTTP), in points per second;
+- job overhead: creation to the first chunk written, against a whole 10^6-point job;
+- a sweep job on a Dask cluster of two workers against one (speedup).
+
+    python bench/jobs.py            # the full run (a few minutes)
+    python bench/jobs.py --tiny     # seconds: keeps the script working, checks nothing
+
+Everything runs on 127.0.0.1 and stops by itself; figures are min/median/max.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+import httpx  # noqa: E402
+
+from service.api.presets import preset_request  # noqa: E402
+from tests.jobs.live import dask_cluster, service  # noqa: E402
+
+OUTPUTS = ["bounce", "pitch_deg", "front.deflection", "rear.deflection", "front.anti_percent"]
+
+
+def sweep(points: int, offset: float = 0.0) -> dict:
+    """A linear sweep of ``points`` grid points (1000 force ratios by points/1000
+    derivatives); ``offset`` moves the derivatives so that no two requests are alike."""
+    return {"base": preset_request("paper-conventional"), "outputs": OUTPUTS,
+            "axes": [{"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0,
+                      "num": 1000},
+                     {"parameter": "suspension.rear.derivative", "start": -0.5 + offset,
+                      "stop": 0.5, "num": points // 1000}]}
+
+
+def run_job(client: httpx.Client, body: dict) -> tuple[float, float]:
+    """(seconds from creation to the first chunk written, seconds to successful)."""
+    start = time.perf_counter()
+    response = client.post("/v1/sweeps", json=body, headers={"Prefer": "respond-async"})
+    assert response.status_code == 201, response.text
+    location = response.headers["location"]
+    first = None
+    while True:
+        status = client.get(location).json()
+        if first is None and status["points"]["done"] > 0:
+            first = time.perf_counter() - start
+        if status["status"] in ("successful", "failed", "dismissed"):
+            assert status["status"] == "successful", status
+            elapsed = time.perf_counter() - start
+            client.delete(location)                  # its results are not kept
+            return (first if first is not None else elapsed), elapsed
+        time.sleep(0.005)
+
+
+def synchronous(client: httpx.Client, points: int, count: int) -> float:
+    start = time.perf_counter()
+    for index in range(count):
+        response = client.post("/v1/sweeps", json=sweep(points, 1e-6 * index),
+                               headers={"Accept": "application/x-npz"})
+        assert response.status_code == 200, response.text
+    return time.perf_counter() - start
+
+
+def spread(values: list[float]) -> str:
+    return (f"{statistics.median(values):.3g} ({min(values):.3g}-{max(values):.3g}, "
+            f"n={len(values)})")
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--tiny", action="store_true", help="seconds; checks nothing")
+    parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--no-dask", action="store_true", help="skip the Dask section")
+    options = parser.parse_args()
+    big, small, count = (10_000_000, 1_000_000, 10) if not options.tiny else (20_000, 2_000, 10)
+    runs = options.runs if not options.tiny else 1
+    with tempfile.TemporaryDirectory() as data, \
+            service(data_dir=data, job_chunk_points=200_000, job_workers=1) as live, \
+            httpx.Client(base_url=live.url, timeout=300) as client:
+        run_job(client, sweep(small))                                   # warm up
+        ratios, overheads, job_rates, sync_rates = [], [], [], []
+        for _ in range(runs):
+            _, job_seconds = run_job(client, sweep(big))
+            sync_seconds = synchronous(client, small, count)
+            job_rates.append(big / job_seconds)
+            sync_rates.append(small * count / sync_seconds)
+            ratios.append(job_rates[-1] / sync_rates[-1])
+            first, whole = run_job(client, sweep(small))
+            overheads.append(first / whole)
+        print(f"sweep job of {big:.0e} points: {spread([r / 1e6 for r in job_rates])} M points/s")
+        print(f"{count} synchronous sweeps of {small:.0e} (npz): "
+              f"{spread([r / 1e6 for r in sync_rates])} M points/s")
+        print(f"job / synchronous, points per second: {spread(ratios)}  (target >= 0.9)")
+        print(f"job overhead, creation to first chunk / a {small:.0e}-point job: "
+              f"{spread(overheads)}  (target < 0.05)")
+    if not options.no_dask:
+        points = 4_000_000 if not options.tiny else 20_000
+        seconds: dict[int, list[float]] = {1: [], 2: []}
+        for workers in (1, 2):
+            with dask_cluster(workers) as cluster, tempfile.TemporaryDirectory() as data, \
+                    service(data_dir=data, dask_scheduler=cluster.address,
+                            job_chunk_points=100_000, job_chunks_in_flight=4) as live, \
+                    httpx.Client(base_url=live.url, timeout=300) as client:
+                run_job(client, sweep(points // 4))                          # warm up
+                for _ in range(runs):
+                    seconds[workers].append(run_job(client, sweep(points))[1])
+        speedups = [one / two for one, two in zip(seconds[1], seconds[2])]
+        print(f"sweep job of {points:.0e} points on Dask, 2 workers / 1 (time): "
+              f"{spread(speedups)}  (target >= 1.6)")
+    return 0
+
+
+if __name__ == "__main__":
+    os.environ.setdefault("PYTHONPATH", str(ROOT))
+    raise SystemExit(main())
