@@ -2,7 +2,8 @@
 
 - a 10^7-point sweep as a job (computed and written as Parquet) against ten
   10^6-point synchronous sweeps (``.npz`` over HTTP), in points per second;
-- job overhead: creation to the first chunk written, against a whole 10^6-point job;
+- job overhead: creation to the first chunk's start (the record's ``created`` to
+  ``started``), and to the first chunk written, against a whole 10^6-point job;
 - a sweep job on a Dask cluster of two workers against one (speedup).
 
     python bench/jobs.py            # the full run (a few minutes)
@@ -14,6 +15,7 @@ Everything runs on 127.0.0.1 and stops by itself; figures are min/median/max.
 from __future__ import annotations
 
 import argparse
+import datetime
 import os
 import statistics
 import sys
@@ -29,6 +31,8 @@ import httpx  # noqa: E402
 from service.api.presets import preset_request  # noqa: E402
 from tests.jobs.live import dask_cluster, service  # noqa: E402
 
+#: Points per chunk of the local jobs.
+CHUNK = 200_000
 OUTPUTS = ["bounce", "pitch_deg", "front.deflection", "rear.deflection", "front.anti_percent"]
 
 
@@ -42,8 +46,13 @@ def sweep(points: int, offset: float = 0.0) -> dict:
                       "stop": 0.5, "num": points // 1000}]}
 
 
-def run_job(client: httpx.Client, body: dict) -> tuple[float, float]:
-    """(seconds from creation to the first chunk written, seconds to successful)."""
+def _stamp(text: str) -> float:
+    return datetime.datetime.fromisoformat(text.replace("Z", "+00:00")).timestamp()
+
+
+def run_job(client: httpx.Client, body: dict) -> tuple[float, float, float]:
+    """Seconds from creation to the first chunk written, to successful, and from the
+    record's creation to its start (the runner taking it)."""
     start = time.perf_counter()
     response = client.post("/v1/sweeps", json=body, headers={"Prefer": "respond-async"})
     assert response.status_code == 201, response.text
@@ -57,7 +66,8 @@ def run_job(client: httpx.Client, body: dict) -> tuple[float, float]:
             assert status["status"] == "successful", status
             elapsed = time.perf_counter() - start
             client.delete(location)                  # its results are not kept
-            return (first if first is not None else elapsed), elapsed
+            waited = _stamp(status["started"]) - _stamp(status["created"])
+            return (first if first is not None else elapsed), elapsed, waited
         time.sleep(0.005)
 
 
@@ -84,24 +94,28 @@ def main() -> int:
     big, small, count = (10_000_000, 1_000_000, 10) if not options.tiny else (20_000, 2_000, 10)
     runs = options.runs if not options.tiny else 1
     with tempfile.TemporaryDirectory() as data, \
-            service(data_dir=data, job_chunk_points=200_000, job_workers=1) as live, \
+            service(data_dir=data, job_chunk_points=CHUNK, job_workers=1) as live, \
             httpx.Client(base_url=live.url, timeout=300) as client:
         run_job(client, sweep(small))                                   # warm up
-        ratios, overheads, job_rates, sync_rates = [], [], [], []
+        ratios, overheads, starts, job_rates, sync_rates = [], [], [], [], []
         for _ in range(runs):
-            _, job_seconds = run_job(client, sweep(big))
+            _, job_seconds, _ = run_job(client, sweep(big))
             sync_seconds = synchronous(client, small, count)
             job_rates.append(big / job_seconds)
             sync_rates.append(small * count / sync_seconds)
             ratios.append(job_rates[-1] / sync_rates[-1])
-            first, whole = run_job(client, sweep(small))
+            first, whole, waited = run_job(client, sweep(small))
             overheads.append(first / whole)
+            starts.append(waited / whole)
         print(f"sweep job of {big:.0e} points: {spread([r / 1e6 for r in job_rates])} M points/s")
         print(f"{count} synchronous sweeps of {small:.0e} (npz): "
               f"{spread([r / 1e6 for r in sync_rates])} M points/s")
         print(f"job / synchronous, points per second: {spread(ratios)}  (target >= 0.9)")
-        print(f"job overhead, creation to first chunk / a {small:.0e}-point job: "
-              f"{spread(overheads)}  (target < 0.05)")
+        print(f"job overhead, creation to start / a {small:.0e}-point job: "
+              f"{spread(starts)}  (target < 0.05)")
+        print(f"creation to first chunk written / a {small:.0e}-point job: "
+              f"{spread(overheads)}  (includes computing that chunk: "
+              f"{min(1.0, CHUNK / small):.2f} of the job)")
     if not options.no_dask:
         points = 4_000_000 if not options.tiny else 20_000
         seconds: dict[int, list[float]] = {1: [], 2: []}
