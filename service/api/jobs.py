@@ -5,6 +5,7 @@ study routes (:func:`respond_async`). Thin: the jobs themselves are :mod:`servic
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import math
 import re
 from typing import Any
@@ -103,10 +104,17 @@ async def _manager(app: FastAPI):
 
 
 async def start(app: FastAPI) -> None:
-    await _manager(app)
+    """Start the manager beside the server's start-up, not in its way: it imports the
+    database and Parquet libraries and takes over the jobs of a process that died. A
+    job request in the meantime waits for it."""
+    app.state.jobs_starting = asyncio.get_running_loop().create_task(_manager(app))
 
 
 async def stop(app: FastAPI) -> None:
+    starting = getattr(app.state, "jobs_starting", None)
+    if starting is not None:
+        with contextlib.suppress(Exception):
+            await starting
     if app.state.jobs is not None:
         await to_thread.run_sync(app.state.jobs.stop)
         app.state.jobs = None
