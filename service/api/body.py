@@ -1,14 +1,11 @@
-"""Reading JSON request bodies, with the work of a bad body bounded: typed routes
-(:class:`JsonRoute`) and raw bytes (:func:`read_json`).
+"""Reading JSON request bodies, once, with the work of a bad body bounded.
 
-Typed routes declare their body as a FastAPI parameter, so FastAPI validates and
-documents it; :class:`JsonRoute` gives them the service's rules for what comes
-before validation: a JSON content type (415 otherwise), a non-empty body, the JSON
-parsed by pydantic's parser (which, unlike the standard library's, reads ``NaN``,
-``Infinity`` and ``1e400`` as numbers, so that the schema's finiteness rule reports
-them with their location), and, for a body over :data:`SMALL_BODY`, the bounded
-validation below first. :func:`read_json` validates raw bytes straight into a
-model, for the fast paths.
+Routes declare their body as a typed FastAPI parameter (a pydantic model), so that
+FastAPI documents it; :class:`JsonRoute` reads and validates it: a JSON content type
+(415 otherwise), a non-empty body, then :func:`validate_json` on the raw bytes
+(pydantic's JSON parser reads ``NaN``, ``Infinity`` and ``1e400`` as numbers, so that
+the schema's finiteness rule reports them with their location). FastAPI receives the
+validated model instance and takes it as it is: every body is validated once.
 
 Pydantic reports every error of a body: ``{"items": [0, 0, ...]}`` of 8 MB holds
 4 M of them, which take seconds and gigabytes to build. :func:`validate_json`
@@ -27,19 +24,20 @@ decides how many errors to look for while it parses, before validating the whole
 
 At most :data:`MAX_ERRORS` errors are reported, with the count found; when the
 search stopped early the count is a lower bound and the problem says so. The
-bound does not depend on :func:`read_json`: :func:`validate_json` takes raw bytes
-and a model, and :mod:`service.api.problems` caps the errors it renders.
+bound does not depend on the route: :func:`validate_json` takes raw bytes and a
+model, and :mod:`service.api.problems` caps the errors it renders.
 """
 
 from __future__ import annotations
 
+import inspect
 import json
+import typing
 import warnings
 from collections.abc import Callable, Coroutine
 from typing import Any, TypeVar
 
 import orjson
-import pydantic_core
 from anyio import to_thread
 from fastapi import Request
 from fastapi.exceptions import RequestValidationError
@@ -51,7 +49,7 @@ from schemas.columns import UNION_TAGS
 
 from .problems import MAX_ERRORS, ProblemError, invalid
 
-__all__ = ["read_json", "validate_json", "JsonRoute", "MAX_KEYS", "KEEP", "SMALL_BODY"]
+__all__ = ["validate_json", "JsonRoute", "MAX_KEYS", "KEEP", "SMALL_BODY"]
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -85,15 +83,26 @@ class _Found(Exception):
         self.errors, self.count, self.complete = errors, count, complete
 
 
-def _errors(exc: ValidationError, remap=None) -> list[dict]:
-    """The first MAX_ERRORS errors of ``exc``, located from "body"."""
-    errors = exc.errors(include_url=False, include_input=False, include_context=False)
+def _errors(exc: ValidationError, remap=None, keep=None) -> tuple[list[dict], int]:
+    """The first MAX_ERRORS errors of ``exc`` (those whose location ``keep`` accepts,
+    if given), located from "body", and how many there are; an input kept only where
+    the problem names it (a short string not among a choice's values)."""
     out: list[dict] = []
-    for error in errors[:MAX_ERRORS]:
+    count = 0
+    for error in exc.errors(include_url=False):
         loc = [p for p in error["loc"] if p not in UNION_TAGS]   # as the handler does
-        error["loc"] = ("body", *(remap(loc) if remap else loc))
-        out.append(dict(error))
-    return out
+        loc = remap(loc) if remap else loc
+        if keep is not None and not keep(loc):
+            continue
+        count += 1
+        if len(out) == MAX_ERRORS:
+            continue
+        item: dict = {**error, "loc": ("body", *loc)}
+        given = item.pop("input", None)
+        if item["type"] == "literal_error" and isinstance(given, str) and len(given) <= 64:
+            item["input"] = given
+        out.append(item)
+    return out, count
 
 
 def _prune(node, path: tuple, cut: list):
@@ -123,29 +132,62 @@ def _replace(tree, path: tuple, value):
     return copy
 
 
-def _check(model: type[M], doc, dumps, remap=None) -> M:
+def _check(model: type[M], doc, dumps) -> M:
+    """``doc`` validated as ``model``; raises :class:`_Found` with its errors."""
     try:
         return model.model_validate_json(dumps(doc))
     except ValidationError as exc:
-        raise _Found(_errors(exc, remap), exc.error_count(), True) from None
+        errors, count = _errors(exc)
+        raise _Found(errors, count, True) from None
+
+
+def _look(model: type[M], doc, dumps, remap, keep) -> M | None:
+    """``doc`` validated as ``model``; raises :class:`_Found` with the errors whose
+    location ``keep`` accepts; None if it accepts none of them."""
+    try:
+        return model.model_validate_json(dumps(doc))
+    except ValidationError as exc:
+        errors, count = _errors(exc, remap, keep)
+        if errors:
+            raise _Found(errors, count, True) from None
+        return None
+
+
+def _not_above(cut: list):
+    """Whether an error's location is off every cut array and its containers: the
+    errors of a pruned body that the cut cannot have caused (a rule between paired
+    arrays, a curve's point (0, 0), sees only what was kept)."""
+    paths = [path for path, _ in cut]
+
+    def keep(loc) -> bool:
+        here = tuple(loc)
+        return not any(path[:len(here)] == here for path in paths)
+
+    return keep
 
 
 def _windows(model: type[M], pruned, path: tuple, array: list, dumps) -> None:
     """Validate ``array[KEEP:]`` in the frame of ``pruned``, window by window; raise
-    :class:`_Found` at the first window with errors (a lower bound on the count if
-    elements remain after it)."""
+    :class:`_Found` at the first window with errors of its own elements (a lower bound
+    on the count if elements remain after it). Errors elsewhere (a rule pairing the
+    window with a sibling array's first elements) are not the window's: the whole body
+    is validated once every element is known to be valid."""
     start, width, depth = KEEP, KEEP, len(path)
     while start < len(array):
         window = array[start:start + width]
         offset = start
 
+        def inside(loc) -> bool:
+            return (tuple(loc[:depth]) == path and len(loc) > depth
+                    and isinstance(loc[depth], int))
+
         def remap(loc, offset=offset):
-            if tuple(loc[:depth]) == path and len(loc) > depth and isinstance(loc[depth], int):
+            if inside(loc):
                 return [*loc[:depth], loc[depth] + offset, *loc[depth + 1:]]
             return loc
 
         try:
-            _check(model, _replace(pruned, path, window), dumps, remap)
+            _look(model, _replace(pruned, path, window), dumps, remap, inside)
         except _Found as found:
             found.complete = start + width >= len(array)
             raise
@@ -196,13 +238,13 @@ def validate_json(raw: bytes, model: type[M]) -> M:
             pruned = _prune(doc, (), cut)
         except RecursionError:     # nesting past Python's limit: no model goes so deep
             return _check(model, raw, lambda doc: doc)
-        try:
-            result = _check(model, pruned, dumps)
-        except _Found as found:
-            found.complete = not cut
-            raise
         if not cut:
-            return result
+            return _check(model, pruned, dumps)
+        try:
+            _look(model, pruned, dumps, None, _not_above(cut))
+        except _Found as found:
+            found.complete = False
+            raise
         if sum(len(array) - KEEP for _, array in cut) <= DIRECT_ELEMENTS:
             # few elements were cut: their errors, if any, are few; one pass, not two
             return _check(model, raw, lambda doc: doc)
@@ -226,55 +268,72 @@ warnings.filterwarnings("ignore", message="The 'alias' attribute with value 'bod
 _NOT_JSON = "the body must be JSON, sent as 'Content-Type: application/json'"
 
 
-class _JsonRequest(Request):
-    """A request whose ``json()`` is pydantic's parser, errors as JSON decode errors."""
+class _ValidatedRequest(Request):
+    """A request whose ``json()`` is its body already validated as the route's model:
+    FastAPI takes a model instance as it is, so that the body is validated once."""
+
+    validated: BaseModel
 
     async def json(self) -> Any:
-        if not hasattr(self, "_json"):
-            body = await self.body()
-            try:
-                self._json = pydantic_core.from_json(body, allow_inf_nan=True)
-            except ValueError as exc:
-                raise json.JSONDecodeError(str(exc), "", 0) from None
-        return self._json
+        return self.validated
 
 
 class JsonRoute(APIRoute):
-    """A FastAPI route that checks the content type and an empty body itself, parses
-    JSON with pydantic's parser and validates a large body with :func:`validate_json`
-    first, so that a bad one costs bounded work (see the module's description)."""
+    """A FastAPI route whose typed body (a pydantic model) is read and validated once,
+    from its bytes, by :func:`validate_json`: a JSON content type (415 otherwise), a
+    non-empty body (400), malformed JSON a 400, the work on a bad body bounded (see the
+    module's description), a large body validated off the event loop. FastAPI then
+    receives the model instance, which it takes as it is."""
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         handler = super().get_route_handler()
         if self.body_field is None:
             return handler
         model = self.body_field.field_info.annotation
+        if not (isinstance(model, type) and issubclass(model, BaseModel)):
+            raise TypeError(f"{self.path}: a JsonRoute's body is a pydantic model")
+        direct = self._direct_call()
 
         async def route_handler(request: Request) -> Response:
             if not _is_json(request.scope["headers"]):
                 raise ProblemError(415, _NOT_JSON)
-            request = _JsonRequest(request.scope, request.receive)
+            request = _ValidatedRequest(request.scope, request.receive)
             raw = await request.body()
             if not raw:
                 raise ProblemError(400, "the body is not valid JSON: it is empty")
-            if len(raw) > SMALL_BODY and isinstance(model, type) and issubclass(model,
-                                                                                BaseModel):
-                await to_thread.run_sync(validate_json, raw, model)
+            if len(raw) > THREAD_BODY:
+                request.validated = await to_thread.run_sync(validate_json, raw, model)
+            else:
+                request.validated = validate_json(raw, model)
+            if direct is not None:
+                return await direct(request)
             return await handler(request)
 
         return route_handler
 
+    def _direct_call(self):
+        """For an async endpoint that takes only its body (and perhaps the request) and
+        returns a Response: a call of it with the validated body, without FastAPI's
+        request handler around it (which would read the content type again and pass
+        the model through its own validation). None for any other endpoint."""
+        dependant = self.dependant
+        if (dependant.path_params or dependant.query_params or dependant.header_params
+                or dependant.cookie_params or dependant.dependencies
+                or len(dependant.body_params) != 1 or dependant.websocket_param_name
+                or dependant.http_connection_param_name or dependant.response_param_name
+                or dependant.background_tasks_param_name
+                or dependant.security_scopes_param_name
+                or not inspect.iscoroutinefunction(self.endpoint)):
+            return None
+        returns = typing.get_type_hints(self.endpoint).get("return")
+        if not (isinstance(returns, type) and issubclass(returns, Response)):
+            return None
+        endpoint, name = self.endpoint, dependant.body_params[0].name
+        request_name = dependant.request_param_name
 
-async def read_json(request: Request, model: type[M]) -> M:
-    """Validate the body of ``request`` as ``model`` (see :func:`validate_json`; a large
-    body is validated off the event loop).
+        async def call(request: _ValidatedRequest) -> Response:
+            if request_name is None:
+                return await endpoint(**{name: request.validated})
+            return await endpoint(**{name: request.validated, request_name: request})
 
-    Raises a 415 problem for a non-JSON content type and a
-    :class:`RequestValidationError` (400 for malformed JSON, 422 otherwise).
-    """
-    if not _is_json(request.scope["headers"]):
-        raise ProblemError(415, _NOT_JSON)
-    raw = await request.body()
-    if len(raw) > THREAD_BODY:
-        return await to_thread.run_sync(validate_json, raw, model)
-    return validate_json(raw, model)
+        return call

@@ -9,28 +9,27 @@ from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
 from schemas.columns import ColumnsRequest, ColumnsResponse
-from schemas.fields import array_leaves, with_values
+from schemas.fields import array_leaves, get_in, with_values
 from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.errors import ModelInputError
 
 from .adapters import steady_state_params
 from .admission import ITEM_POINTS, admit
-from .body import JsonRoute, read_json
+from .body import JsonRoute
 from .columns import evaluate_located
 from .jobs import respond_async
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
-from .openapi import json_body, operation_id, problems, returns
+from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
-from .results import output_columns, responses_json, steady_state_json
+from .results import TRACTION_OUTPUTS, output_columns, responses_json, steady_state_json
 
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
-#: Models the raw-body routes refer to (see openapi.py).
-DOCUMENTED = (SteadyStateRequest, SteadyStateResponse, BatchRequest, BatchResponse, ColumnsRequest,
-              ColumnsResponse)
+#: Models the answers refer to (see openapi.py).
+DOCUMENTED = (SteadyStateResponse, BatchResponse, ColumnsResponse)
 
 _EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
 _ERRORS = problems(400, 413, 415, 422)
@@ -39,16 +38,11 @@ _ERRORS = problems(400, 413, 415, 422)
 @router.post(
     "/steady-state",
     summary="Steady-state bounce and pitch under a longitudinal force",
-    openapi_extra=json_body(SteadyStateRequest, _EXAMPLES),
+    openapi_extra=examples(_EXAMPLES),
     responses={**returns(SteadyStateResponse), **_ERRORS},
 )
-async def steady_state_single(request: Request) -> Response:
+async def steady_state_single(body: SteadyStateRequest) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results."""
-    # A fast path: the body is validated from bytes by model_validate_json. As a typed
-    # FastAPI body (decoded to Python objects, then validated, with FastAPI's dependency
-    # machinery around it) it cost about 90 us of the 350 us this route took in process
-    # (one request of the paper's car; bench/run.py's single-request floors).
-    body = await read_json(request, SteadyStateRequest)
     vehicle, load = steady_state_params(body.model_dump(exclude_none=True))
     return Response(steady_state_json(vehicle, load, steady_state(vehicle, load)),
                     media_type="application/json")
@@ -95,6 +89,9 @@ def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
             vehicle, load = steady_state_params(with_values(template, arrays))
             outputs = output_columns(vehicle, load, steady_state(vehicle, load),
                                      size=len(indices))
+            if TRACTION_OUTPUTS[0] in outputs:    # the items without traction: NaN
+                for path in TRACTION_OUTPUTS:
+                    columns.setdefault(path, np.full(size, np.nan))
         except ModelInputError as exc:
             failures.append((indices[exc.index or 0], exc))
             continue
@@ -110,15 +107,10 @@ def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
 @router.post(
     "/steady-state/batch",
     summary="Many steady states in one call",
-    openapi_extra=json_body(BatchRequest),
     responses={**returns(BatchResponse), **_ERRORS},
 )
-async def steady_state_batch(request: Request) -> Response:
+async def steady_state_batch(body: BatchRequest, request: Request) -> Response:
     """The steady state of each item, in order. The item limit is a setting."""
-    # A fast path: the body is validated from bytes by model_validate_json, not as a
-    # typed FastAPI body (decoded to Python objects first, then validated), which the
-    # batch floors of `make bench` put at about 1.4x the time of this whole route.
-    body = await read_json(request, BatchRequest)
     limit = request.app.state.settings.batch_max_items
     if len(body.items) > limit:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
@@ -144,45 +136,46 @@ def _rows(columns: dict[str, list], limit: int) -> int:
 
 def _columns_plan(body: BaseModel, limit: int) -> tuple[dict, dict, int]:
     data = body.model_dump()
-    columns = array_leaves(data)
+    columns = array_leaves(data, type(body))
     return data, columns, _rows(columns, limit)
 
 
 def columns_spec(body: BaseModel, limit: int) -> tuple[dict, int]:
-    """A validated column request, its rows counted and checked: ``({"data"}, rows)``."""
-    data, _, size = _columns_plan(body, limit)
-    return {"data": data}, size
+    """A validated column request, its rows counted and checked:
+    ``({"data", "paths"}, rows)``, ``paths`` its columns."""
+    data, columns, size = _columns_plan(body, limit)
+    return {"data": data, "paths": list(columns)}, size
 
 
 def columns_cut(spec: dict, start: int, stop: int) -> dict:
-    """Rows ``[start, stop)`` of a column request: each array cut, scalars kept."""
+    """Rows ``[start, stop)`` of a column request: each column cut, the rest kept."""
     data = spec["data"]
-    rows = {path: values[start:stop] for path, values in array_leaves(data).items()}
-    return {"data": with_values(data, rows), "offset": start, "size": stop - start}
+    rows = {path: get_in(data, path)[start:stop] for path in spec["paths"]}
+    return {"data": with_values(data, rows), "paths": spec["paths"], "offset": start,
+            "size": stop - start}
 
 
 def columns_chunk(piece: dict) -> dict[str, np.ndarray]:
     """The output columns of rows of a column request: the one evaluation of the
     route, run on every row by it and chunk by chunk by a job."""
     data = piece["data"]
-    arrays = {path: np.asarray(values, dtype=float)
-              for path, values in array_leaves(data).items()}
+    arrays = {path: np.asarray(get_in(data, path), dtype=float) for path in piece["paths"]}
     vehicle, load, result = evaluate_located(data, arrays, (), "row", offset=piece["offset"])
     return output_columns(vehicle, load, result, size=piece["size"])
 
 
 def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
-    outputs = columns_chunk(columns_cut({"data": data}, 0, size))
+    outputs = columns_chunk(columns_cut({"data": data, "paths": list(columns)}, 0, size))
     return columns_response(size, outputs, media_type)
 
 
 @router.post(
     "/steady-state/columns",
     summary="Many steady states in column form",
-    openapi_extra=json_body(ColumnsRequest),
     responses={**returns(ColumnsResponse, media_types=COLUMN_MEDIA), **_ERRORS},
 )
-async def steady_state_columns(request: Request) -> Response:
+async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
+                               request: Request) -> Response:
     """A steady-state request whose numbers may be arrays, one value per row.
 
     Scalars apply to every row. The answer holds one array per output, named by its
@@ -191,9 +184,6 @@ async def steady_state_columns(request: Request) -> Response:
     and write than a batch of objects; use a batch when rows differ in structure
     (suspension type, derivative or instant centre, distribution form).
     """
-    # A fast path, as for the batch: a typed body of a million numbers would be
-    # decoded to Python objects before validation.
-    body = await read_json(request, ColumnsRequest)
     if (job := await respond_async(request, "columns", body)) is not None:
         return job
     limit = request.app.state.settings.sweep_max_points
