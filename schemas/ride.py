@@ -6,6 +6,8 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
+from service.model.quantities import MAX_BAND_FREQUENCY
+
 from .requests import StrictModel, Suspension, Vehicle
 from .results import DynamicsModel, ResultModel
 from .roads import RoadClass, RoughRoad
@@ -14,7 +16,7 @@ __all__ = ["Seat", "FrequencyGrid", "Band", "RideRequest", "RoadEcho", "Transmis
            "RideRms", "Reaction", "SeatComfort", "Comfort", "RideResponse"]
 
 #: Highest frequency of a curve or an rms band [Hz].
-MAX_FREQUENCY = 200.0
+MAX_FREQUENCY = MAX_BAND_FREQUENCY
 
 
 class Seat(StrictModel):
@@ -27,8 +29,10 @@ class Seat(StrictModel):
 class FrequencyGrid(StrictModel):
     """Log-spaced frequencies at which the transmissibilities are returned."""
 
-    start: float = Field(0.5, gt=0, le=MAX_FREQUENCY, description="First frequency [Hz]")
-    stop: float = Field(50.0, gt=0, le=MAX_FREQUENCY, description="Last frequency [Hz]")
+    start: float = Field(0.5, gt=0, le=MAX_FREQUENCY,
+                         description="First frequency, below stop [Hz]")
+    stop: float = Field(50.0, gt=0, le=MAX_FREQUENCY,
+                        description="Last frequency, above start (not equal to it) [Hz]")
     num: int = Field(200, ge=2, le=2000, description="Number of frequencies [-]")
 
     @model_validator(mode="after")
