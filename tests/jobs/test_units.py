@@ -9,7 +9,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from service.api.media import csv_bytes, json_blocks
+from service.api.media import csv_blocks, json_blocks
 from service.jobs.chunks import chunk_count, chunk_ranges
 from service.jobs.processes import PROCESSES
 from service.jobs.records import Store, database_url, rfc3339
@@ -110,7 +110,7 @@ def test_results_give_the_synchronous_encodings(tmp_path):
     writer.close()
     assert results.exists("job", "columns") and results.size("job") == 70_001
     assert b"".join(results.json_blocks("job")) == b"".join(json_blocks(70_001, columns))
-    assert b"".join(results.csv_blocks("job")) == csv_bytes(columns)
+    assert b"".join(results.csv_blocks("job")) == b"".join(csv_blocks(columns))
     npz = b"".join(results.npz_blocks("job"))
     assert zipfile.is_zipfile(io.BytesIO(npz))   # (its entries dated: not byte-equal)
     loaded = np.load(io.BytesIO(npz))
