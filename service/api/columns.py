@@ -35,7 +35,8 @@ def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
 
     A model error becomes a 422 naming the first bad ``what`` ("grid point", "row")
     with its column values; ``prefix`` locates ``data`` in the request (``("base",)``
-    for a sweep); ``offset`` is the index of the columns' first point.
+    for a sweep); ``offset`` is the index of the columns' first element in the whole
+    (a chunk of a job names the point as the whole request would).
     """
     try:
         vehicle, load = steady_state_params(with_values(data, columns))
@@ -49,7 +50,8 @@ def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
 
 
 def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
-                     size: int, names=None, breakpoints: int = 0) -> dict[str, np.ndarray]:
+                     size: int, names=None, breakpoints: int = 0,
+                     offset: int = 0) -> dict[str, np.ndarray]:
     """The output columns ``names`` (default all) of ``size`` points, as
     :func:`evaluate_located` and :func:`service.api.results.output_columns` give them,
     evaluated :func:`chunk_points` at a time (for ``breakpoints`` table elements in
@@ -57,7 +59,7 @@ def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
     the same numbers as one call (the model is evaluated point by point, vectorized)."""
     chunk = chunk_points(breakpoints)
     if size <= chunk:
-        vehicle, load, result = evaluate_located(data, columns, prefix, what)
+        vehicle, load, result = evaluate_located(data, columns, prefix, what, offset=offset)
         outputs = output_columns(vehicle, load, result, names, size=size)
         work.check(size)
         return outputs
@@ -65,7 +67,8 @@ def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
     for start in range(0, size, chunk):
         stop = min(start + chunk, size)
         part = {path: values[start:stop] for path, values in columns.items()}
-        vehicle, load, result = evaluate_located(data, part, prefix, what, offset=start)
+        vehicle, load, result = evaluate_located(data, part, prefix, what,
+                                                 offset=offset + start)
         outputs = output_columns(vehicle, load, result, names, size=stop - start)
         del vehicle, load, result
         for name, values in outputs.items():

@@ -9,7 +9,7 @@ from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
 from schemas.columns import ColumnsRequest, ColumnsResponse
-from schemas.fields import array_leaves, with_values
+from schemas.fields import array_leaves, get_in, with_values
 from service.lazy import numpy as np
 from service.model import work
 from service.model.attitude import steady_state
@@ -19,6 +19,7 @@ from .adapters import steady_state_params
 from .admission import PER_LIST_NUMBER, batch_cost, column_cost, compute, table_elements
 from .body import JsonRoute
 from .columns import evaluate_columns
+from .jobs import respond_async
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
 from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
@@ -163,10 +164,32 @@ def _breakpoints(data: dict, columns: dict) -> int:
     return max(0, table_elements(data) - sum(len(values) for values in columns.values()))
 
 
+def columns_spec(body: BaseModel, limit: int) -> tuple[dict, int]:
+    """A validated column request, its rows counted and checked:
+    ``({"data", "paths"}, rows)``, ``paths`` its columns."""
+    data, columns, size = _columns_plan(body, limit)
+    return {"data": data, "paths": list(columns)}, size
+
+
+def columns_cut(spec: dict, start: int, stop: int) -> dict:
+    """Rows ``[start, stop)`` of a column request: each column cut, the rest kept."""
+    data = spec["data"]
+    rows = {path: get_in(data, path)[start:stop] for path in spec["paths"]}
+    return {"data": with_values(data, rows), "paths": spec["paths"], "offset": start,
+            "size": stop - start}
+
+
+def columns_chunk(piece: dict) -> dict[str, np.ndarray]:
+    """The output columns of rows of a column request: the one evaluation of the
+    route, run on every row by it and chunk by chunk by a job."""
+    data = piece["data"]
+    arrays = {path: np.asarray(get_in(data, path), dtype=float) for path in piece["paths"]}
+    return evaluate_columns(data, arrays, (), "row", piece["size"], offset=piece["offset"],
+                            breakpoints=_breakpoints(data, arrays))
+
+
 def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
-    arrays = {path: np.asarray(values, dtype=float) for path, values in columns.items()}
-    outputs = evaluate_columns(data, arrays, (), "row", size,
-                               breakpoints=_breakpoints(data, columns))
+    outputs = columns_chunk(columns_cut({"data": data, "paths": list(columns)}, 0, size))
     return columns_response(size, outputs, media_type)
 
 
@@ -185,6 +208,8 @@ async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
     and write than a batch of objects; use a batch when rows differ in structure
     (suspension type, derivative or instant centre, distribution form).
     """
+    if (job := await respond_async(request, "columns", body)) is not None:
+        return job
     limit = request.app.state.settings.sweep_max_points
     data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
     media_type = column_media_type(request)

@@ -16,6 +16,7 @@ from service.model.sweep import axis_values, grid
 from .admission import column_cost, compute, plot_cost, table_elements
 from .body import JsonRoute
 from .columns import evaluate_columns
+from .jobs import respond_async
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
 from .openapi import IMAGES, examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
@@ -81,22 +82,50 @@ def _grid_size(request: SweepRequest) -> int:
     return math.prod(_axis_length(axis) for axis in request.axes)
 
 
-def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.ndarray], int]:
+def sweep_spec(request: SweepRequest, max_points: int) -> tuple[dict, int]:
+    """The grid of a validated sweep request, checked (422s naming the axis), as plain
+    data: ``({"base", "parameters", "axes", "outputs"}, points)``; the grid itself is
+    expanded chunk by chunk (:func:`sweep_chunk`)."""
     base = request.base.model_dump()
     size = _grid_size(request)
     if size > max_points:
         raise invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
                                  "points per sweep")
-    axes = [_axis(base, i, axis) for i, axis in enumerate(request.axes)]
-    columns = dict(zip((a.parameter for a in request.axes), grid(axes)))
-    return base, columns, size
+    axes = [_axis(base, i, axis).tolist() for i, axis in enumerate(request.axes)]
+    return {"base": base, "parameters": [a.parameter for a in request.axes], "axes": axes,
+            "outputs": request.outputs}, size
+
+
+def sweep_cut(spec: dict, start: int, stop: int) -> dict:
+    """The grid points ``[start, stop)`` of a sweep (flat index, first axis slowest)."""
+    return {**spec, "start": start, "stop": stop}
+
+
+def sweep_chunk(piece: dict) -> dict[str, np.ndarray]:
+    """The swept columns and the output columns of a slice of the grid: the one
+    evaluation of a sweep, run on the whole grid by the route and chunk by chunk by a
+    job."""
+    axes = [np.asarray(values, dtype=float) for values in piece["axes"]]
+    start, stop = piece["start"], piece["stop"]
+    shape = tuple(len(axis) for axis in axes)
+    if start == 0 and stop == math.prod(shape):
+        flat = grid(axes)
+    else:
+        index = np.unravel_index(np.arange(start, stop), shape)
+        flat = [axis[i] for axis, i in zip(axes, index)]
+    columns = dict(zip(piece["parameters"], flat))
+    outputs = evaluate_columns(piece["base"], columns, ("base",), "grid point", stop - start,
+                               names=piece["outputs"], offset=start,
+                               breakpoints=table_elements(piece["base"]))
+    return {**columns, **outputs}
 
 
 def _compute(request: SweepRequest, max_points: int) -> Sweep:
-    base, columns, size = _plan(request, max_points)
-    outputs = evaluate_columns(base, columns, ("base",), "grid point", size,
-                               names=request.outputs, breakpoints=table_elements(base))
-    return Sweep(size, columns, outputs)
+    spec, size = sweep_spec(request, max_points)
+    columns = sweep_chunk(sweep_cut(spec, 0, size))
+    swept = spec["parameters"]
+    return Sweep(size, {name: columns[name] for name in swept},
+                 {name: values for name, values in columns.items() if name not in swept})
 
 
 def _cost(request: SweepRequest, max_points: int, media_type: str) -> int:
@@ -125,7 +154,10 @@ async def sweep(request: Request, body: SweepRequest) -> Response:
 
     ``Accept: text/csv`` for CSV, ``Accept: application/x-npz`` for numpy's
     uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
+    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``).
     """
+    if (job := await respond_async(request, "sweeps", body)) is not None:
+        return job
     limit = request.app.state.settings.sweep_max_points
     media_type = column_media_type(request)
     return await compute(request, _cost(body, limit, media_type), _sweep_response, body,
