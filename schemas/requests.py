@@ -153,6 +153,10 @@ class ModalAxle(StrictModel):
                           "[-]")
     instant_centre: InstantCentre | None = Field(
         None, description="Side-view instant centre, instead of derivative")
+    anti_percent: float | None = Field(
+        None, description="Anti-dive, anti-lift or anti-squat of the axle for the request's "
+                          "own force distribution, instead of derivative, instant_centre or "
+                          "derivative_curve; needs a longitudinal force on the axle [%]")
     torque_reaction: Literal["outboard", "inboard"] = Field(
         "outboard", description="With instant_centre: 'outboard' (torque reacted by the "
                                 "upright) or 'inboard' (by the body; needs wheel_radius)")
@@ -174,6 +178,11 @@ class ModalAxle(StrictModel):
     @model_validator(mode="after")
     def _geometry(self):
         _exactly_one(self, ("stiffness", "spring_curve"), "the spring")
+        if self.anti_percent is not None and (self.derivative is not None
+                                              or self.instant_centre is not None
+                                              or self.derivative_curve is not None):
+            raise ValueError("anti_percent replaces derivative, instant_centre and "
+                             "derivative_curve: give one")
         if self.derivative_curve is not None and (self.derivative is not None
                                                   or self.instant_centre is not None):
             raise ValueError("derivative_curve replaces derivative and instant_centre: "
@@ -196,8 +205,9 @@ class Axle(ModalAxle):
     @model_validator(mode="after")
     def _derivative_or_centre(self):
         if (self.derivative_curve is None and self.derivative is None
-                and self.instant_centre is None):
-            raise ValueError("give derivative or instant_centre (or derivative_curve)")
+                and self.instant_centre is None and self.anti_percent is None):
+            raise ValueError("give derivative or instant_centre (or derivative_curve or "
+                             "anti_percent)")
         return self
 
 

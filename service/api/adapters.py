@@ -15,7 +15,7 @@ import dataclasses
 from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
-from service.model.geometry import OUTBOARD, Constant, derivative_from_svic
+from service.model.geometry import OUTBOARD, Constant, derivative_from_anti, derivative_from_svic
 from service.model.geometry import Curve as GeometryCurve
 from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
@@ -52,7 +52,7 @@ _LOCS = {
     "vehicle.mass": ("vehicle",),
     "vehicle.pitch_inertia": ("vehicle", "pitch_inertia"),
     **{f"{axle}.{name}": ("suspension", axle, name) for axle in ("front", "rear")
-       for name in ("damping", "tyre_damping", "unsprung_mass")},
+       for name in ("damping", "tyre_damping", "unsprung_mass", "anti_percent")},
     "road": ("road",),
     "road.speed": ("road", "speed"),
     "road.class": ("road", "class"),
@@ -87,7 +87,15 @@ def _given(value, default):
     return default if value is None else value
 
 
-def _geometry(axle: str, data: dict):
+def _geometry(axle: str, data: dict, request: dict):
+    anti = data.get("anti_percent")
+    if anti is not None:
+        if request.get("longitudinal") is None:
+            return Constant(0.0)        # the dynamics do not use the geometry
+        load, vehicle = load_params(request), request["vehicle"]
+        return Constant(derivative_from_anti(
+            axle, anti, getattr(load, f"{axle}_force"), load.front_force + load.rear_force,
+            vehicle["cg_height"], vehicle["a"] + vehicle["b"]))
     curve = data.get("derivative_curve")
     if curve is not None:
         return GeometryCurve(curve["deflection"], curve["derivative"])
@@ -119,16 +127,16 @@ _PLAIN_AXLE = tuple(f.name for f in dataclasses.fields(Axle)
                     if f.name not in ("spring", "geometry"))
 
 
-def _axle(axle: str, data: dict) -> Axle:
+def _axle(axle: str, data: dict, request: dict) -> Axle:
     get = data.get
     has_geometry = (get("derivative") is not None or get("instant_centre") is not None
-                    or get("derivative_curve") is not None)
+                    or get("derivative_curve") is not None or get("anti_percent") is not None)
     plain = {}
     for name in _PLAIN_AXLE:
         value = get(name)
         if value is not None:
             plain[name] = value
-    return Axle(_spring(data), _geometry(axle, data) if has_geometry else Constant(0.0),
+    return Axle(_spring(data), _geometry(axle, data, request) if has_geometry else Constant(0.0),
                 **plain)
 
 
@@ -155,8 +163,8 @@ def vehicle_params(data: dict) -> Vehicle:
     result = Vehicle(
         body=Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle),
                   vehicle.get("pitch_inertia")),
-        front=_axle("front", suspension["front"]),
-        rear=_axle("rear", suspension["rear"]),
+        front=_axle("front", suspension["front"], data),
+        rear=_axle("rear", suspension["rear"], data),
         coupling_stiffness=_given(suspension.get("coupling_stiffness"), 0.0),
     )
     result.check(vehicle.get("wheelbase"))

@@ -26,8 +26,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from service.lazy import numpy as np
+from service.model.errors import ModelInputError, first_true_index
 
-__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "Constant", "Curve"]
+__all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "derivative_from_anti",
+           "Constant", "Curve"]
 
 OUTBOARD = "outboard"
 INBOARD = "inboard"
@@ -75,6 +77,46 @@ def derivative_from_svic(axle, distance, height, torque_reaction=OUTBOARD,
     if axle == "rear":
         return -slope
     raise ValueError(f"unknown axle {axle!r}")
+
+
+def derivative_from_anti(axle, anti_percent, axle_force, total_force, cg_height, wheelbase):
+    """Suspension derivative ``dX/dZ`` of an axle from its anti percentage [-].
+
+    The inverse of the anti percentage of the steady state
+    (:func:`service.model.attitude.steady_state`): front
+    ``anti = 100 (Fx1/Fx) dX/dZ|1 L/h``, rear ``anti = -100 (Fx2/Fx) dX/dZ|2 L/h``
+    (``docs/GEOMETRY.md``), so
+
+    - front: ``dX/dZ|1 = +anti/100 h/L / (Fx1/Fx)``;
+    - rear: ``dX/dZ|2 = -anti/100 h/L / (Fx2/Fx)``.
+
+    Parameters
+    ----------
+    axle : {"front", "rear"}
+        Which axle.
+    anti_percent : float or array
+        Anti-dive, anti-lift or anti-squat of the axle [%].
+    axle_force, total_force : float or array
+        The axle's longitudinal ground force Fx1 or Fx2 and the total Fx [N].
+    cg_height, wheelbase : float or array
+        h and L [m].
+
+    Raises
+    ------
+    ModelInputError
+        (parameter ``"<axle>.anti_percent"``) where the axle carries no force or the total
+        force is 0: no geometry gives an anti percentage there.
+    """
+    if axle not in ("front", "rear"):
+        raise ValueError(f"unknown axle {axle!r}")
+    index = first_true_index((np.asarray(axle_force) == 0) | (np.asarray(total_force) == 0))
+    if index is not None:
+        raise ModelInputError(
+            f"anti_percent needs a longitudinal force on the {axle} axle (and a total force "
+            "that is not 0): with none, no geometry gives an anti percentage",
+            parameter=f"{axle}.anti_percent", index=index)
+    sign = 1.0 if axle == "front" else -1.0
+    return sign * anti_percent / 100.0 * cg_height / wheelbase * total_force / axle_force
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from service.model.attitude import closed_form
-from service.model.geometry import derivative_from_svic, svic_slope
+from service.model.errors import ModelInputError
+from service.model.geometry import derivative_from_anti, derivative_from_svic, svic_slope
 
 
 def test_outboard_line_starts_at_the_contact_patch():
@@ -72,3 +73,18 @@ def test_svics_on_the_hundred_percent_lines_hold_the_body_level(front_share):
         assert r["front_anti_percent"] == pytest.approx(100)
         assert r["rear_anti_percent"] == pytest.approx(100)
         assert abs(r["bounce"]) < 1e-15 and abs(r["pitch"]) < 1e-15
+
+
+def test_derivative_from_anti_inverts_the_milliken_example():
+    # docs/GEOMETRY.md: 60 % front braking, h = 0.6 m, L = 2.55 m, tan 5.6 deg is 25 % anti-dive
+    anti = 0.6 * math.tan(math.radians(5.6)) * 2.55 / 0.6 * 100
+    d1 = derivative_from_anti("front", anti, -6000.0, -10000.0, 0.6, 2.55)
+    assert d1 == pytest.approx(math.tan(math.radians(5.6)), rel=1e-12)
+    d2 = derivative_from_anti("rear", anti, -4000.0, -10000.0, 0.6, 2.55)
+    assert d2 == pytest.approx(-0.6 / 0.4 * math.tan(math.radians(5.6)), rel=1e-12)
+
+
+def test_derivative_from_anti_refuses_an_axle_without_force():
+    with pytest.raises(ModelInputError) as caught:
+        derivative_from_anti("rear", 10.0, np.array([-1.0, 0.0]), -2.0, 0.6, 2.5)
+    assert caught.value.parameter == "rear.anti_percent" and caught.value.index == 1
