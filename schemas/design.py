@@ -6,7 +6,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from .requests import SteadyStateRequest, StrictModel
+from .points import DesignPoint
+from .requests import StrictModel
 from .results import SteadyStateResponse
 from .sweeps import Output
 
@@ -81,7 +82,8 @@ class DesignObjective(StrictModel):
 class DesignRequest(StrictModel):
     """The base request, the fields free to change, the targets and the objective."""
 
-    base: SteadyStateRequest = Field(description="The design to start from")
+    base: DesignPoint = Field(description="The design to start from (with the other "
+                                          "analyses' inputs where their outputs are asked)")
     free: list[FreeField] = Field(
         min_length=1, max_length=MAX_FREE,
         description=f"The fields to solve for, 1 to {MAX_FREE}, each once")

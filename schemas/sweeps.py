@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Literal
-
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from service.model.quantities import OUTPUTS
+from .points import AnyOutput, DesignPoint
+from .requests import StrictModel
 
-from .requests import SteadyStateRequest, StrictModel
-
-#: An output column, by its dotted response path (the quantity registry's).
-Output = Literal[OUTPUTS]  # type: ignore[valid-type]  # built from the registry
+#: An output column, by its dotted response path (the quantity registry's), of any
+#: analysis of the design point.
+Output = AnyOutput
 
 __all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "SweepResponse"]
 
@@ -42,7 +40,9 @@ class Axis(StrictModel):
 class SweepRequest(StrictModel):
     """A Cartesian grid of steady states around a base request."""
 
-    base: SteadyStateRequest = Field(description="The request every grid point starts from")
+    base: DesignPoint = Field(description="The request every grid point starts from: a "
+                                          "steady-state request, with the other analyses' "
+                                          "inputs where their outputs are asked")
     axes: list[Axis] = Field(
         min_length=1, max_length=8, description="Swept parameters; the first varies slowest")
     outputs: list[Output] | None = Field(

@@ -63,12 +63,12 @@ def test_every_reference_resolves():
 
 
 def test_sweep_outputs_are_the_registry_enum():
-    from service.model.quantities import OUTPUTS
+    from service.model.quantities import ALL_OUTPUTS
 
     doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
     outputs = doc["components"]["schemas"]["SweepRequest"]["properties"]["outputs"]
     items = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]
-    assert items["enum"] == list(OUTPUTS)
+    assert items["enum"] == list(ALL_OUTPUTS)
 
 
 def _operations(doc):

@@ -17,6 +17,7 @@ from service.model.errors import ModelInputError
 from service.model.quantities import by_path
 
 from .adapters import steady_state_params
+from .analyses import Plan, evaluate_outputs, plan_outputs
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import json_response
@@ -79,11 +80,18 @@ class _Outputs:
     steady state (the solver's last single point, as a rule) is not computed again.
     """
 
-    def __init__(self, base: dict, paths: list[str], names: list[str]) -> None:
+    def __init__(self, base: dict, paths: list[str], names: list[str],
+                 plan: Plan | None = None) -> None:
         self.base, self.paths, self.names = base, paths, names
         self.last: tuple[bytes, tuple] | None = None
+        self.plan = plan if plan is not None and set(plan.analyses) != {"steady"} else None
 
     def __call__(self, points: np.ndarray) -> np.ndarray:
+        if self.plan is not None:         # outputs of other analyses than the steady state
+            columns = {path: points[:, i] for i, path in enumerate(self.paths)}
+            values = evaluate_outputs(self.base, columns, self.plan, len(points), ("base",),
+                                      "design point")
+            return np.column_stack([values[name] for name in self.names])
         if len(points) == 1:
             vehicle, load, result = self.state(points[0])
             return np.array([[float(by_path(name).get(vehicle, load, result))
@@ -128,7 +136,11 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
                       low=t.min, high=t.max) for t in request.targets]
     objective = (Objective(column[request.objective.output], request.objective.sense)
                  if request.objective else None)
-    outputs = _Outputs(base, paths, names)
+    where = {t.output: ["targets", i, "output"] for i, t in enumerate(request.targets)}
+    if request.objective:
+        where.setdefault(request.objective.output, ["objective", request.objective.sense])
+    plan = plan_outputs(base, names, lambda i: where[names[i]])
+    outputs = _Outputs(base, paths, names, plan)
     solution = solve(outputs, x_base, lower, upper, targets, objective,
                      max_evaluations=max_evaluations, max_seconds=max_seconds,
                      exact_only=exact_only)

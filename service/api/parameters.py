@@ -13,8 +13,8 @@ from typing import Annotated
 from pydantic import TypeAdapter, ValidationError
 from pydantic.fields import FieldInfo
 
-from schemas import SteadyStateRequest
 from schemas.fields import field_at, get_in, is_number_field
+from schemas.points import DesignPoint
 
 from .problems import invalid
 
@@ -36,15 +36,17 @@ def _values_adapter(field: FieldInfo) -> TypeAdapter:
 
 
 def numeric_field(base: dict, path: str, loc: Sequence, verb: str) -> FieldInfo:
-    """The field at ``path`` of the steady-state request, a number that ``base`` sets.
+    """The field at ``path`` of the design point (the steady-state request and the other
+    analyses' inputs), a number that ``base`` sets.
 
     Raises a 422 at ``loc`` otherwise; ``verb`` ("sweep it", "free it") ends the
     message for a field the base leaves out.
     """
     try:
-        field = field_at(SteadyStateRequest, path)
+        field = field_at(DesignPoint, path)
     except KeyError:
-        raise invalid(loc, f"'{path}' is not a field of the steady-state request") from None
+        raise invalid(loc, f"'{path}' is not a field of the steady-state request or of "
+                           "the design point's analyses") from None
     if not is_number_field(field):
         raise invalid(loc, f"'{path}' is not a numeric field")
     if get_in(base, path) is None:

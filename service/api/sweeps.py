@@ -11,9 +11,11 @@ from starlette.responses import Response
 
 from schemas.sweeps import SweepPlotRequest, SweepRequest, SweepResponse
 from service.lazy import numpy as np
+from service.model.quantities import analysis_of
 from service.model.sweep import axis_values, grid
 
 from .admission import admit
+from .analyses import evaluate_outputs, plan_outputs
 from .body import JsonRoute
 from .columns import evaluate_located
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
@@ -96,8 +98,12 @@ def _plan(request: SweepRequest, max_points: int) -> tuple[dict, dict[str, np.nd
 
 def _compute(request: SweepRequest, max_points: int) -> Sweep:
     base, columns, size = _plan(request, max_points)
-    vehicle, load, result = evaluate_located(base, columns, ("base",), "grid point")
-    outputs = output_columns(vehicle, load, result, request.outputs, size=size)
+    if request.outputs is None or all(analysis_of(name) is None for name in request.outputs):
+        vehicle, load, result = evaluate_located(base, columns, ("base",), "grid point")
+        outputs = output_columns(vehicle, load, result, request.outputs, size=size)
+    else:
+        plan = plan_outputs(base, request.outputs, lambda i: ["outputs", i])
+        outputs = evaluate_outputs(base, columns, plan, size, ("base",), "grid point")
     return Sweep(size, columns, outputs)
 
 

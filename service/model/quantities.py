@@ -23,7 +23,8 @@ from dataclasses import dataclass
 from typing import Any
 
 __all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
-           "by_path", "label"]
+           "by_path", "label", "AnalysisQuantity", "ANALYSES", "ANALYSIS_OUTPUTS", "ALL_OUTPUTS",
+           "SEAT_OUTPUT", "analysis_of", "unit_of"]
 
 #: The axles, in response order.
 AXLES = ("front", "rear")
@@ -173,4 +174,126 @@ def by_path(path: str) -> Quantity:
 
 def label(path: str) -> str:
     """A plot label: the path with its unit, ``"pitch_deg [deg]"``."""
-    return f"{path} [{by_path(path).unit}]"
+    return f"{path} [{unit_of(path)}]"
+
+
+# --- the other analyses' outputs: a design point's modes, ride and braking ----------------
+
+@dataclass(frozen=True)
+class AnalysisQuantity:
+    """An output of another analysis than the steady state, named
+    ``<analysis>.<path of a scalar in that analysis' own answer>``.
+
+    ``key`` is that path inside the analysis' answer (for modes, ``<mode>.<field>`` with
+    the mode by its name, or ``ride.<field>``); ``nullable`` where the answer may hold
+    null (a 4-DOF-only field of a 2-DOF car).
+    """
+
+    analysis: str
+    key: str
+    unit: str
+    description: str
+    nullable: bool = False
+
+    @property
+    def path(self) -> str:
+        return f"{self.analysis}.{self.key}"
+
+    @property
+    def field_description(self) -> str:
+        return f"{self.description} [{self.unit}]"
+
+
+#: The analyses a design point may run besides the steady state.
+ANALYSES = ("modes", "ride", "braking")
+
+_MODE_NAMES = ("bounce", "pitch", "front_wheel_hop", "rear_wheel_hop")
+_MODE_FIELDS = (("natural_frequency", "Hz", "Undamped natural frequency of the {} mode"),
+                ("damped_frequency", "Hz", "Damped frequency |Im(s)|/(2 pi) of the {} mode"),
+                ("damping_ratio", "-", "Damping ratio -Re(s)/|s| of the {} mode"),
+                ("node", "m", "Centre of oscillation of the {} mode, forward of the c.g. "
+                              "positive; null for a pure bounce"))
+_MODAL_RIDE = (("front_frequency", "Hz", "Front uncoupled ride frequency", False),
+               ("rear_frequency", "Hz", "Rear uncoupled ride frequency", False),
+               ("pitch_to_bounce_ratio", "-", "Pitch mode over bounce mode frequency", False),
+               ("dynamic_index", "-", "Dynamic index I_y/(M a b)", False),
+               ("front_ride_rate", "N/m", "Front ride rate K Kt/(K + Kt); 4-DOF only", True),
+               ("rear_ride_rate", "N/m", "Rear ride rate K Kt/(K + Kt); 4-DOF only", True),
+               ("front_hop_frequency", "Hz", "Front wheel-hop frequency; 4-DOF only", True),
+               ("rear_hop_frequency", "Hz", "Rear wheel-hop frequency; 4-DOF only", True))
+_RIDE_RMS = (("bounce_acceleration", "m/s^2", "Rms bounce acceleration over the band", False),
+             ("pitch_acceleration", "rad/s^2", "Rms pitch acceleration over the band", False),
+             ("front_suspension_travel", "m", "Rms front suspension travel", False),
+             ("rear_suspension_travel", "m", "Rms rear suspension travel", False),
+             ("front_tyre_load", "N", "Rms front dynamic tyre load; 4-DOF only", True),
+             ("rear_tyre_load", "N", "Rms rear dynamic tyre load; 4-DOF only", True),
+             ("front_load_ratio", "-", "Rms front tyre load over the static load; 4-DOF only",
+              True),
+             ("rear_load_ratio", "-", "Rms rear tyre load over the static load; 4-DOF only",
+              True))
+
+#: Every output of the other analyses with a fixed name, in analysis order (the seats'
+#: comfort, named by the request's seats, is :data:`SEAT_OUTPUT`).
+ANALYSIS_OUTPUTS: tuple[AnalysisQuantity, ...] = (
+    *(AnalysisQuantity("modes", f"{mode}.{name}", unit, text.format(mode.replace("_", " ")),
+                       nullable=name == "node" or "hop" in mode)
+      for mode in _MODE_NAMES for name, unit, text in _MODE_FIELDS),
+    *(AnalysisQuantity("modes", f"ride.{name}", unit, text, nullable)
+      for name, unit, text, nullable in _MODAL_RIDE),
+    AnalysisQuantity("ride", "comfort.total", "m/s^2",
+                     "ISO 2631-1 vibration total value at the c.g., "
+                     "sqrt(vertical^2 + (0.4 pitch)^2)"),
+    AnalysisQuantity("ride", "comfort.vertical", "m/s^2", "Wk-weighted rms vertical "
+                                                          "acceleration at the c.g."),
+    AnalysisQuantity("ride", "comfort.pitch", "rad/s^2", "We-weighted rms pitch acceleration"),
+    *(AnalysisQuantity("ride", f"rms.{name}", unit, text, nullable)
+      for name, unit, text, nullable in _RIDE_RMS),
+    AnalysisQuantity("braking", "critical_deceleration", "g",
+                     "Critical braking rate z* at which both axles lock; null when none"
+                     , nullable=True),
+    AnalysisQuantity("braking", "efficiency", "-",
+                     "Braking efficiency z/max(f1, f2) at the design's own braking rate"),
+    AnalysisQuantity("braking", "adhesion_utilisation.front", "-",
+                     "Front adhesion utilisation f1 at the design's own braking rate"),
+    AnalysisQuantity("braking", "adhesion_utilisation.rear", "-",
+                     "Rear adhesion utilisation f2 at the design's own braking rate"),
+    AnalysisQuantity("braking", "max_deceleration", "g",
+                     "Largest braking rate on the road of braking.adhesion"),
+    AnalysisQuantity("braking", "regulation.passes", "-",
+                     "1 when the distribution passes UN ECE R13 (braking.category), else 0"),
+)
+
+_SEAT_FIELDS = {"total": ("m/s^2", "ISO 2631-1 vibration total value at the seat"),
+                "vertical": ("m/s^2", "Wk-weighted rms vertical acceleration at the seat")}
+#: The pattern of a seat's comfort output, ``ride.comfort.seats.<name>.total|vertical``.
+SEAT_OUTPUT = r"^ride\.comfort\.seats\.[^.]+\.(total|vertical)$"
+
+_ANALYSIS_BY_PATH = {q.path: q for q in ANALYSIS_OUTPUTS}
+
+#: Every output with a fixed name: the steady state's, then the other analyses'.
+ALL_OUTPUTS: tuple[str, ...] = OUTPUTS + tuple(_ANALYSIS_BY_PATH)
+
+
+def _seat(path: str) -> AnalysisQuantity | None:
+    parts = path.split(".")
+    if len(parts) == 5 and parts[:3] == ["ride", "comfort", "seats"] and parts[4] in _SEAT_FIELDS:
+        unit, text = _SEAT_FIELDS[parts[4]]
+        return AnalysisQuantity("ride", ".".join(parts[1:]), unit, f"{text} {parts[3]!r}")
+    return None
+
+
+def analysis_of(path: str) -> AnalysisQuantity | None:
+    """The quantity of another analysis at ``path``; None for a steady-state output
+    (KeyError when ``path`` is neither)."""
+    if path in _BY_PATH:
+        return None
+    found = _ANALYSIS_BY_PATH.get(path) or _seat(path)
+    if found is None:
+        raise KeyError(path)
+    return found
+
+
+def unit_of(path: str) -> str:
+    """The unit of any output."""
+    found = analysis_of(path)
+    return by_path(path).unit if found is None else found.unit

@@ -10,7 +10,7 @@ from service.model import quantities
 def unit(path: str) -> str:
     """The unit of a response output or a request field at dotted ``path``."""
     try:
-        return quantities.by_path(path).unit
+        return quantities.unit_of(path)
     except KeyError:
         pass
     try:

@@ -1,0 +1,231 @@
+"""Every analysis of a design point as columns: the steady state, modes, ride, braking.
+
+A study (sweep, design, samples, sensitivity) asks for outputs by name over arrays of
+design points (the base with some fields set to arrays). :func:`evaluate_outputs` runs
+only the analyses those outputs need: the steady state in one vectorised call; the
+braking outputs from the brake-balance closed forms over all points at once
+(:func:`service.model.braking_columns.braking_columns`); the modes and the ride per
+point through the very functions their endpoints call, so that every value equals the
+endpoint's answer for that point.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from schemas.fields import with_values
+from service.lazy import numpy as np
+from service.model.attitude import steady_state
+from service.model.braking_columns import braking_columns
+from service.model.errors import ModelInputError
+from service.model.halfcar import ride, ride_parameters
+from service.model.quantities import analysis_of
+
+from .adapters import loc_of, ride_params, steady_state_params
+from .problems import ProblemError, invalid
+from .results import output_columns
+
+__all__ = ["Plan", "plan_outputs", "evaluate_outputs", "evaluate_valid", "point_values"]
+
+#: What each analysis needs in the design point (its key), None when nothing.
+_NEEDS = {"modes": None, "ride": ("ride", "road"), "braking": ("braking",)}
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The asked outputs grouped by analysis (``"steady"`` for the steady state)."""
+
+    names: tuple[str, ...]
+    by_analysis: dict[str, list[str]]
+
+    @property
+    def analyses(self) -> tuple[str, ...]:
+        return tuple(self.by_analysis)
+
+
+def plan_outputs(base: dict, names: Sequence[str], loc: Callable[[int], Sequence]) -> Plan:
+    """The analyses that ``names`` need, each output's inputs checked in ``base``: a 422
+    at ``loc(i)`` for an output whose analysis lacks its inputs, or an unknown seat."""
+    groups: dict[str, list[str]] = {}
+    for index, name in enumerate(names):
+        try:
+            quantity = analysis_of(name)
+        except KeyError:
+            raise invalid(loc(index), f"'{name}' is not an output") from None
+        analysis = "steady" if quantity is None else quantity.analysis
+        need = _NEEDS.get(analysis)
+        if need is not None:
+            node = base
+            for key in need:
+                node = node.get(key) if isinstance(node, dict) else None
+            if node is None:
+                raise invalid(loc(index), f"'{name}' needs the {analysis} analysis' inputs: "
+                                          f"set base.{'.'.join(need)}")
+        if analysis == "ride" and name.startswith("ride.comfort.seats."):
+            seat = name.split(".")[3]
+            if seat not in {s["name"] for s in base["ride"].get("seats") or ()}:
+                raise invalid(loc(index), f"'{name}': no seat named {seat!r} in base.ride.seats")
+        groups.setdefault(analysis, []).append(name)
+    return Plan(tuple(names), groups)
+
+
+def point_values(columns: dict, index: int) -> dict:
+    """The column values of one point, as floats."""
+    return {path: float(values[index]) for path, values in columns.items()}
+
+
+def _loc(analysis: str, parameter: str) -> tuple:
+    """Where in a design point a model error of ``analysis`` is."""
+    head = parameter.split(".")[0]
+    if analysis == "braking" and parameter == "adhesion":
+        return ("braking", "adhesion")
+    if analysis == "modes" and head == "modes":
+        return ("modes", "model")
+    if analysis == "ride" and head in ("road", "band", "seats"):
+        return ("ride", *loc_of(parameter))
+    return loc_of(parameter)
+
+
+def _point_problem(exc: ModelInputError, prefix: tuple, columns: dict, index: int,
+                   what: str, analysis: str = "steady") -> ProblemError:
+    """A 422 at the field of a model error, naming the point ``index``; the problem
+    carries the index (``problem.index``)."""
+    loc = (*prefix, *_loc(analysis, exc.parameter))
+    point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())
+    problem = invalid(loc, f"{what} {index} ({point}): {exc}" if columns else str(exc))
+    problem.index = index  # type: ignore[attr-defined]
+    return problem
+
+
+def _steady(base: dict, columns: dict, prefix: tuple, what: str):
+    try:
+        vehicle, load = steady_state_params(with_values(base, columns))
+        return vehicle, load, steady_state(vehicle, load)
+    except ModelInputError as exc:
+        raise _point_problem(exc, prefix, columns, exc.index or 0, what) from None
+
+
+def _get(tree: dict, key: str) -> float:
+    """The number at ``key`` of an answer; NaN where it is null or absent (a wheel-hop
+    mode of the 2-DOF body)."""
+    node = tree
+    for part in key.split("."):
+        node = node.get(part) if isinstance(node, dict) else None
+    return float("nan") if node is None else float(node)
+
+
+def _mode_answer(data: dict) -> dict:
+    """The ``/v1/modes`` answer of a design point, modes by name."""
+    from .dynamics import _modes
+
+    answer = _modes(data)
+    model = (data.get("modes") or {}).get("model")
+    if model is not None and model != answer["model"]:
+        raise ModelInputError(f"modes.model is {model!r} but the suspension makes the "
+                              f"{answer['model']} car (unsprung masses on both axles or "
+                              "neither)", parameter="modes.model")
+    return {**{mode["name"]: mode for mode in answer["modes"]}, "ride": answer["ride"]}
+
+
+def _ride_answer(data: dict) -> dict:
+    """The ``/v1/ride`` answer's rms and comfort of a design point."""
+    body = {"vehicle": data["vehicle"], "suspension": data["suspension"],
+            **data["ride"], "frequencies": {"start": 1.0, "stop": 2.0, "num": 2}}
+    vehicle, inputs = ride_params(body)
+    inputs.pop("frequency")
+    return ride(**inputs, **ride_parameters(vehicle))
+
+
+_PER_POINT = {"modes": _mode_answer, "ride": _ride_answer}
+
+
+def _per_point(analysis: str, base: dict, columns: dict, size: int, names: list[str],
+               prefix: tuple, what: str, keep) -> dict:
+    answer_of = _PER_POINT[analysis]
+    keys = [analysis_of(name).key for name in names]
+    out = {name: np.full(size, np.nan) for name in names}
+    for i in range(size):
+        if keep is not None and not keep[i]:
+            continue
+        data = with_values(base, point_values(columns, i)) if columns else base
+        try:
+            answer = answer_of(data)
+        except ModelInputError as exc:
+            raise _point_problem(exc, prefix, columns, i, what, analysis) from None
+        for name, key in zip(names, keys):
+            out[name][i] = _get(answer, key)
+        if size == 1 and not columns:
+            break
+    if size > 1 and not columns:          # one design for every row
+        for name in names:
+            out[name][:] = out[name][0]
+    return out
+
+
+def _braking(base: dict, vehicle, load, names: list[str], size: int) -> dict:
+    inputs = base["braking"]
+    body = vehicle.body
+    weight = body.weight
+    fx = load.front_force + load.rear_force
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = -fx / weight if weight is not None else np.nan
+        phi = load.front_force / fx
+    values = braking_columns(a=body.a, b=body.b, cg_height=body.cg_height, front_fraction=phi,
+                             deceleration=z, adhesion=inputs["adhesion"],
+                             category=inputs.get("category") or "M1",
+                             names=[analysis_of(n).key for n in names])
+    return {name: _column(values[analysis_of(name).key], size) for name in names}
+
+
+def _column(value, size: int):
+    array = np.asarray(value, dtype=float)
+    return np.ascontiguousarray(array) if array.shape == (size,) else np.full(size, array)
+
+
+def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
+                     prefix: tuple = ("base",), what: str = "grid point") -> dict:
+    """The outputs of ``plan`` at the design points ``base`` with ``columns`` set (each an
+    array of ``size``), as float arrays (NaN where undefined), by name.
+
+    A model error is a 422 naming the first bad point (``what`` and its index and
+    column values); the problem carries that index as ``index``.
+    """
+    out: dict = {}
+    steady = plan.by_analysis.get("steady", [])
+    vehicle = load = None
+    if steady or "braking" in plan.by_analysis:
+        vehicle, load, result = _steady(base, columns, prefix, what)
+        if steady:
+            out.update(output_columns(vehicle, load, result, steady, size=size))
+    if "braking" in plan.by_analysis:
+        names = plan.by_analysis["braking"]
+        try:
+            out.update(_braking(base, vehicle, load, names, size))
+        except ModelInputError as exc:
+            raise _point_problem(exc, prefix, columns, exc.index or 0, what,
+                                 "braking") from None
+    for analysis in ("modes", "ride"):
+        if analysis in plan.by_analysis:
+            out.update(_per_point(analysis, base, columns, size, plan.by_analysis[analysis],
+                                  prefix, what, None))
+    return {name: out[name] for name in plan.names}
+
+
+def evaluate_valid(base: dict, columns: dict, plan: Plan, size: int,
+                   prefix: tuple = ("base",), what: str = "point") -> tuple[dict, np.ndarray]:
+    """As :func:`evaluate_outputs`, but points the model refuses are dropped: ``(outputs
+    of the kept points, the kept mask)``. Each refused point is found by one evaluation."""
+    keep = np.ones(size, dtype=bool)
+    while True:
+        index = np.flatnonzero(keep)
+        if index.size == 0:
+            return {name: np.empty(0) for name in plan.names}, keep
+        sub = {path: np.asarray(values)[index] for path, values in columns.items()}
+        try:
+            return evaluate_outputs(base, sub, plan, int(index.size), prefix, what), keep
+        except ProblemError as exc:
+            bad = getattr(exc, "index", None)
+            if bad is None:
+                raise
+            keep[index[bad]] = False
