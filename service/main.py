@@ -20,6 +20,7 @@ from service.api import (
     presets,
     problems,
     ride,
+    samples,
     steady_state,
     sweeps,
 )
@@ -38,8 +39,8 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, design, dynamics, ride, braking, presets, paper, operations,
-             explorer)
+RESOURCES = (steady_state, sweeps, samples, design, dynamics, ride, braking, presets, paper,
+             operations, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -54,6 +55,8 @@ DESCRIPTION = (
 TAGS = [
     {"name": "steady state", "description": "Steady-state bounce, pitch and its breakdown"},
     {"name": "sweeps", "description": "Parameter grids, as columns or curves"},
+    {"name": "studies", "description": "Sampled designs, tolerance analysis and global "
+                                       "sensitivity"},
     {"name": "design", "description": "Solve for the free fields that meet targets on "
                                       "the outputs"},
     {"name": "dynamics", "description": "Vibration modes and time responses"},

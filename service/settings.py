@@ -20,6 +20,10 @@ class Settings(BaseSettings):
     max_body_bytes: int = Field(8 * 1024 * 1024, ge=0, description="Largest request body [B]")
     batch_max_items: int = Field(10_000, ge=1, description="Most items in one batch request")
     sweep_max_points: int = Field(1_000_000, ge=1, description="Largest sweep grid")
+    samples_max_points: int = Field(1_000_000, ge=1, description="Most points of one sample")
+    sensitivity_max_evaluations: int = Field(
+        1_000_000, ge=1, description="Most design points one sensitivity request evaluates, "
+                                     "N (D + 2)")
     response_max_samples: int = Field(
         100_000, ge=2, description="Most time samples in one time response")
     design_max_evaluations: int = Field(

@@ -15,13 +15,15 @@ from service.lazy import numpy as np
 
 __all__ = ["accepts", "json_response", "json_blocks", "TimedStreamingResponse", "csv_blocks",
            "csv_bytes", "npz_bytes", "columns_response",
-           "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PNG", "SVG", "JSON"]
+           "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PARQUET", "parquet_bytes", "PNG",
+           "SVG", "JSON"]
 
 log = logging.getLogger("service.media")
 
 JSON = "application/json"
 CSV = "text/csv"
 NPZ = "application/x-npz"
+PARQUET = "application/vnd.apache.parquet"
 PNG = "image/png"
 SVG = "image/svg+xml"
 
@@ -138,14 +140,27 @@ def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
     return buffer.getvalue()
 
 
+def parquet_bytes(columns: dict[str, np.ndarray]) -> bytes:
+    """Columns as an Apache Parquet file (pyarrow), one float64 column each, NaN as null."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    table = pa.table({name: pa.array(np.asarray(v, dtype=float), from_pandas=True)
+                      for name, v in columns.items()})
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink)
+    return sink.getvalue().to_pybytes()
+
+
 #: OpenAPI content of a column answer other than JSON.
 COLUMN_MEDIA = {CSV: {"schema": {"type": "string"}},
-                NPZ: {"schema": {"type": "string", "contentMediaType": NPZ}}}
+                NPZ: {"schema": {"type": "string", "contentMediaType": NPZ}},
+                PARQUET: {"schema": {"type": "string", "contentMediaType": PARQUET}}}
 
 
 def column_media_type(request: Request) -> str:
-    """CSV or NPZ when the Accept header names it, else JSON."""
-    for media_type in (CSV, NPZ):
+    """CSV, NPZ or Parquet when the Accept header names it, else JSON."""
+    for media_type in (CSV, NPZ, PARQUET):
         if accepts(request, media_type):
             return media_type
     return JSON
@@ -158,6 +173,8 @@ def columns_response(size: int, columns: dict[str, np.ndarray], media_type: str)
         return TimedStreamingResponse(csv_blocks(columns), media_type=CSV)
     if media_type == NPZ:
         return Response(npz_bytes(columns), media_type=NPZ)
+    if media_type == PARQUET:
+        return Response(parquet_bytes(columns), media_type=PARQUET)
     if size > JSON_BLOCK_VALUES:
         return TimedStreamingResponse(json_blocks(size, columns), media_type=JSON)
     return json_response({"size": size, "columns": columns})

@@ -107,7 +107,8 @@ def _compute(request: SweepRequest, max_points: int) -> Sweep:
     return Sweep(size, columns, outputs)
 
 
-async def _run(function, *args, size: int):
+async def run_sized(function, *args, size: int):
+    """``function(*args)``, off the event loop when ``size`` points are many."""
     if size > THREAD_THRESHOLD:
         return await to_thread.run_sync(function, *args)
     return function(*args)
@@ -133,7 +134,7 @@ async def sweep(request: Request, body: SweepRequest) -> Response:
     """
     limit = request.app.state.settings.sweep_max_points
     async with admit(request, min(_grid_size(body), limit)):
-        return await _run(_sweep_response, body, limit, column_media_type(request),
+        return await run_sized(_sweep_response, body, limit, column_media_type(request),
                           size=_grid_size(body))
 
 

@@ -1,0 +1,144 @@
+"""``POST /v1/samples``: sampled studies and tolerance analysis."""
+
+from __future__ import annotations
+
+import math
+
+from fastapi import APIRouter, Request
+from pydantic.fields import FieldInfo
+from starlette.responses import Response
+
+from schemas.studies import SamplesRequest, SamplesResponse
+from service.lazy import numpy as np
+from service.model.quantities import OUTPUTS
+from service.studies.sampling import Distribution, map_points, unit_points
+from service.studies.summary import summarize
+
+from .admission import admit
+from .analyses import evaluate_outputs, evaluate_valid, plan_outputs
+from .body import JsonRoute
+from .media import COLUMN_MEDIA, JSON, column_media_type, columns_response, json_response
+from .openapi import examples, operation_id, problems, returns
+from .parameters import numeric_field, out_of_range
+from .presets import PRESETS
+from .problems import invalid
+from .sweeps import run_sized
+
+__all__ = ["samples_columns", "field_bounds"]
+
+router = APIRouter(prefix="/v1", tags=["studies"], route_class=JsonRoute,
+                   generate_unique_id_function=operation_id)
+
+_BASE = PRESETS["paper-conventional"]["request"]
+_EXAMPLE = {
+    "tolerances": {
+        "base": _BASE,
+        "parameters": [
+            {"parameter": "suspension.front.stiffness", "min": 38000, "max": 46000},
+            {"parameter": "vehicle.cg_height", "distribution": "normal", "mean": 0.6,
+             "std": 0.02}],
+        "sampling": {"method": "sobol", "count": 1024, "seed": 1},
+        "outputs": ["pitch_deg", "bounce"]},
+}
+
+
+def field_bounds(field: FieldInfo) -> tuple[float, float]:
+    """The closed hull ``(low, high)`` of a numeric field's own bounds (``gt``, ``ge``,
+    ``lt``, ``le``), infinite where it has none."""
+    low, high = -math.inf, math.inf
+    for item in field.metadata:
+        for name in ("gt", "ge"):
+            if getattr(item, name, None) is not None:
+                low = max(low, float(getattr(item, name)))
+        for name in ("lt", "le"):
+            if getattr(item, name, None) is not None:
+                high = min(high, float(getattr(item, name)))
+    return low, high
+
+
+def _distribution(base: dict, index: int, parameter) -> tuple[FieldInfo, Distribution]:
+    loc = ["parameters", index]
+    field = numeric_field(base, parameter.parameter, [*loc, "parameter"], "sample it")
+    for name in ("min", "max", "mean"):
+        value = getattr(parameter, name)
+        if value is not None:
+            bad = out_of_range(field, [value])
+            if bad is not None:
+                raise invalid([*loc, name], f"{name} {value:g} is out of range for "
+                                            f"'{parameter.parameter}': {bad[1]}")
+    low, high = field_bounds(field)
+    if parameter.min is not None:
+        low = max(low, parameter.min)
+    if parameter.max is not None:
+        high = min(high, parameter.max)
+    if parameter.distribution == "uniform":
+        return field, Distribution("uniform", low, high)
+    if not low < high:
+        raise invalid(loc, "the truncation leaves no interval")
+    return field, Distribution("normal", low, high, parameter.mean, parameter.std)
+
+
+def _points(request: SamplesRequest, base: dict) -> dict[str, np.ndarray]:
+    """The sampled columns, by parameter path, each checked within its field's bounds."""
+    fields, distributions = zip(*(_distribution(base, i, p)
+                                  for i, p in enumerate(request.parameters)))
+    sampling = request.sampling
+    unit = unit_points(sampling.method, sampling.count, len(distributions), sampling.seed)
+    columns = {}
+    for index, (parameter, field, values) in enumerate(
+            zip(request.parameters, fields, map_points(unit, list(distributions)))):
+        bad = ((0, "not a finite number") if not np.all(np.isfinite(values))
+               else out_of_range(field, [float(values.min()), float(values.max())]))
+        if bad is not None:
+            raise invalid(["parameters", index], f"a sampled value of '{parameter.parameter}' "
+                                                 f"is out of the field's range: {bad[1]}; "
+                                                 "truncate it with min and max")
+        columns[parameter.parameter] = np.ascontiguousarray(values, dtype=float)
+    return columns
+
+
+def samples_columns(request: SamplesRequest, max_points: int) -> tuple[int, dict, dict]:
+    """``(size, columns, summary)`` of a validated samples request: the kept points'
+    parameter and output columns, and per output its statistics plus ``invalid``."""
+    count = request.sampling.count
+    if count > max_points:
+        raise invalid(["sampling", "count"], f"{count} points is over the limit of "
+                                             f"{max_points} points per sample")
+    base = request.base.model_dump()
+    names = list(request.outputs) if request.outputs is not None else list(OUTPUTS)
+    plan = plan_outputs(base, names, lambda i: ["outputs", i])
+    columns = _points(request, base)
+    if request.on_invalid == "skip":
+        outputs, keep = evaluate_valid(base, columns, plan, count, ("base",), "sample point")
+        columns = {path: values[keep] for path, values in columns.items()}
+    else:
+        outputs = evaluate_outputs(base, columns, plan, count, ("base",), "sample point")
+        keep = np.ones(count, dtype=bool)
+    size = int(keep.sum())
+    summary: dict = {name: summarize(values) for name, values in outputs.items()}
+    summary["invalid"] = int(count - size)
+    return size, {**columns, **outputs}, summary
+
+
+def _answer(request: SamplesRequest, max_points: int, media_type: str) -> Response:
+    size, columns, summary = samples_columns(request, max_points)
+    if media_type == JSON:
+        return json_response({"size": size, "columns": columns, "summary": summary})
+    return columns_response(size, columns, media_type)
+
+
+@router.post(
+    "/samples",
+    summary="Sampled designs (Sobol', Halton, Latin hypercube, random): columns and statistics",
+    response_model=SamplesResponse,
+    openapi_extra=examples(_EXAMPLE),
+    responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
+)
+async def samples(request: Request, body: SamplesRequest) -> Response:
+    """The outputs at quasi-random (or random) points of the parameters' distributions,
+    seeded: one column per parameter and output (JSON with ``summary``; ``text/csv``,
+    ``application/x-npz`` or ``application/vnd.apache.parquet`` for the columns alone)."""
+    limit = request.app.state.settings.samples_max_points
+    size = min(body.sampling.count, limit)
+    async with admit(request, size):
+        return await run_sized(_answer, body, limit, column_media_type(request), size=size)

@@ -1,0 +1,76 @@
+"""Sampled design points: quasi-random or random points of the unit cube, mapped
+through each parameter's distribution.
+
+The unit points come from :mod:`scipy.stats.qmc` (``Sobol`` and ``Halton`` scrambled,
+``LatinHypercube``) or from numpy's ``default_rng`` (``random``), all seeded: the same
+``(method, count, dimensions, seed)`` gives the same points. A uniform parameter is
+``min + u (max - min)``; a normal one the inverse CDF of the normal truncated to
+``[low, high]`` (:data:`scipy.stats.truncnorm`), which keeps the stratification of the
+unit points.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+from service.lazy import numpy as np
+
+__all__ = ["METHODS", "Distribution", "unit_points", "map_points"]
+
+#: The sampling methods.
+METHODS = ("sobol", "halton", "lhs", "random")
+
+
+def unit_points(method: str, count: int, dimensions: int, seed: int):
+    """``(count, dimensions)`` points in the unit cube [-].
+
+    Parameters
+    ----------
+    method : {"sobol", "halton", "lhs", "random"}
+        Scrambled Sobol' (best with a power-of-2 ``count``), scrambled Halton, Latin
+        hypercube (each of ``count`` equal bins of each dimension holds one point), or
+        independent uniform draws.
+    count, dimensions : int
+        Number of points and of parameters, > 0.
+    seed : int
+        The scrambling or drawing seed.
+    """
+    if method == "random":
+        return np.random.default_rng(seed).random((count, dimensions))
+    from scipy.stats import qmc
+
+    engines = {"sobol": qmc.Sobol, "halton": qmc.Halton, "lhs": qmc.LatinHypercube}
+    if method not in engines:
+        raise ValueError(f"unknown sampling method {method!r}")
+    engine = engines[method](d=dimensions, seed=seed)
+    with warnings.catch_warnings():          # Sobol' balance with a count not 2^m
+        warnings.simplefilter("ignore", UserWarning)
+        return engine.random(count)
+
+
+@dataclass(frozen=True)
+class Distribution:
+    """One parameter's distribution: ``uniform`` on ``[low, high]``, or ``normal`` of
+    ``mean`` and ``std`` truncated to ``[low, high]`` (either may be infinite)."""
+
+    kind: str
+    low: float
+    high: float
+    mean: float = math.nan
+    std: float = math.nan
+
+    def ppf(self, u):
+        """The values at the unit points ``u`` (the inverse CDF) [as the parameter]."""
+        if self.kind == "uniform":
+            return self.low + u * (self.high - self.low)
+        from scipy.stats import truncnorm
+
+        a, b = (self.low - self.mean) / self.std, (self.high - self.mean) / self.std
+        return truncnorm.ppf(u, a, b, loc=self.mean, scale=self.std)
+
+
+def map_points(unit, distributions: list[Distribution]):
+    """Each column of the unit points through its parameter's distribution."""
+    return [distribution.ppf(unit[:, j]) for j, distribution in enumerate(distributions)]
