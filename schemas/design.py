@@ -12,7 +12,7 @@ from .results import SteadyStateResponse
 from .sweeps import Output
 
 __all__ = ["FreeField", "DesignTarget", "DesignObjective", "DesignRequest",
-           "TargetResult", "DesignResponse", "MAX_FREE"]
+           "TargetResult", "DesignResponse", "ParetoDesign", "ParetoResponse", "MAX_FREE"]
 
 #: The most free fields of one design [-].
 MAX_FREE = 8
@@ -88,10 +88,42 @@ class DesignRequest(StrictModel):
         min_length=1, max_length=MAX_FREE,
         description=f"The fields to solve for, 1 to {MAX_FREE}, each once")
     targets: list[DesignTarget] = Field(
-        min_length=1, max_length=32, description="Targets on outputs, all to be met")
+        default_factory=list, max_length=32,
+        description="Targets on outputs, all to be met (the constraints of a Pareto "
+                    "search); may be empty when an objective or objectives are given")
     objective: DesignObjective | None = Field(
         None, description="Optional; by default the smallest change from the base, "
                           "sum(((x - x_base)/(max - min))^2)")
+    objectives: list[DesignObjective] | None = Field(
+        None, min_length=2, max_length=3,
+        description="2 or 3 objectives instead of objective: the answer is their Pareto "
+                    "front under the targets")
+    population: int | None = Field(
+        None, ge=2, le=64, description="With objectives: the epsilon steps per constrained "
+                                       "objective (the front's resolution); absent: 12 "
+                                       "(two objectives) or 5 (three) [-]")
+    generations: int | None = Field(
+        None, ge=1, le=1000, description="With objectives: accepted for an evolutionary "
+                                         "search; the epsilon-constraint sweep does not use "
+                                         "it [-]")
+    seed: int | None = Field(None, ge=0, le=2**32 - 1,
+                             description="With objectives: the search's seed (the sweep is "
+                                         "deterministic whatever it is) [-]")
+
+    @model_validator(mode="after")
+    def _objectives(self):
+        if self.objectives is not None and self.objective is not None:
+            raise ValueError("give objective or objectives, not both")
+        if not self.targets and self.objective is None and self.objectives is None:
+            raise ValueError("give at least one target, or an objective")
+        if self.objectives is None and any(v is not None for v in
+                                           (self.population, self.generations, self.seed)):
+            raise ValueError("population, generations and seed go with objectives")
+        if self.objectives is not None:
+            outputs = [o.output for o in self.objectives]
+            if len(set(outputs)) != len(outputs):
+                raise ValueError("each objective must name a different output")
+        return self
 
     @field_validator("free")
     @classmethod
@@ -133,5 +165,29 @@ class DesignResponse(_Result):
     method: Literal["linear", "optimizer"] = Field(
         description="'linear': every output used was found affine in the free fields and "
                     "the problem solved as linear algebra; 'optimizer': scipy.optimize")
+    stopped_by: Literal["evaluations", "seconds"] | None = Field(
+        description="The cap that stopped the search (service settings), else null")
+
+
+class ParetoDesign(_Result):
+    """One design of a Pareto front."""
+
+    values: dict[str, float] = Field(description="Each free field's value, by its path "
+                                                 "[as the field]")
+    outputs: dict[str, float | None] = Field(
+        description="The objectives' and targets' outputs there; null where undefined "
+                    "[output unit]")
+
+
+class ParetoResponse(_Result):
+    """The Pareto front of a design with objectives."""
+
+    pareto: list[ParetoDesign] = Field(
+        description="Designs that meet every target, none dominated by another, sorted by "
+                    "the first objective")
+    evaluations: int = Field(description="Design points evaluated in all [-]")
+    method: Literal["epsilon-constraint"] = Field(
+        description="'epsilon-constraint': the first objective optimised under a grid of "
+                    "bounds on the others, by the design optimiser")
     stopped_by: Literal["evaluations", "seconds"] | None = Field(
         description="The cap that stopped the search (service settings), else null")

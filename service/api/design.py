@@ -8,13 +8,14 @@ from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
-from schemas.design import DesignRequest, DesignResponse
+from schemas.design import DesignRequest, DesignResponse, ParetoResponse
 from schemas.fields import get_in, with_values
 from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.design import Objective, Target, met_each, solve
 from service.model.errors import ModelInputError
 from service.model.quantities import by_path
+from service.studies.pareto import epsilon_front
 
 from .adapters import steady_state_params
 from .analyses import Plan, evaluate_outputs, plan_outputs
@@ -123,10 +124,79 @@ def _finite(value: float) -> float | None:
     return value if math.isfinite(value) else None
 
 
+#: Epsilon steps per constrained objective, by the number of objectives.
+_STEPS = {2: 12, 3: 5}
+
+
+def _epsilon_targets(column: int, sense: str, eps: float) -> list[Target]:
+    """``g <= eps`` on the objective output ``column`` as a target on the output."""
+    if sense == "maximize":
+        return [Target(column, low=-eps)]
+    if sense == "minimize_abs":
+        return [Target(column, low=-eps, high=eps)]
+    return [Target(column, high=eps)]
+
+
+def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: float) -> dict:
+    """The response of a validated design request with ``objectives``: the
+    epsilon-constraint sweep of the design optimiser
+    (:func:`service.studies.pareto.epsilon_front`), the targets as constraints; the
+    caps bound the whole sweep."""
+    import time
+
+    base = request.base.model_dump(exclude_none=True)
+    paths, x_base, lower, upper = _free(base, request)
+    objectives = request.objectives or []
+    names = list(dict.fromkeys([o.output for o in objectives]
+                               + [t.output for t in request.targets]))
+    column = {name: i for i, name in enumerate(names)}
+    where = {o.output: ["objectives", i, o.sense] for i, o in enumerate(objectives)}
+    for i, t in enumerate(request.targets):
+        where.setdefault(t.output, ["targets", i, "output"])
+    plan = plan_outputs(base, names, lambda i: where[names[i]])
+    outputs = _Outputs(base, paths, names, plan)
+    targets = [Target(column[t.output], equals=t.equals, tolerance=t.tolerance,
+                      low=t.min, high=t.max) for t in request.targets]
+    senses = [o.sense for o in objectives]
+    used = {"evaluations": 0, "stopped_by": None}
+    deadline = time.monotonic() + max_seconds
+
+    def solve_one(index: int, eps):
+        extra = [] if eps is None else [
+            t for j, e in enumerate(eps, start=1)
+            for t in _epsilon_targets(column[objectives[j].output], senses[j], float(e))]
+        left = max_evaluations - used["evaluations"]
+        seconds = deadline - time.monotonic()
+        if left < 1 or seconds <= 0:
+            used["stopped_by"] = "evaluations" if left < 1 else "seconds"
+            return x_base, np.full(len(objectives), np.nan), False
+        solution = solve(outputs, x_base, lower, upper, targets + extra,
+                         Objective(column[objectives[index].output], senses[index]),
+                         max_evaluations=left, max_seconds=seconds)
+        used["evaluations"] += solution.evaluations
+        if solution.stopped_by is not None:
+            used["stopped_by"] = solution.stopped_by
+        values = np.array([solution.outputs[column[o.output]] for o in objectives])
+        met = bool(np.all(met_each(targets, solution.violations[:len(targets)])))
+        return solution.x, values, met and bool(np.all(np.isfinite(values)))
+
+    steps = request.population or _STEPS[len(objectives)]
+    front = epsilon_front(solve_one, senses, steps)
+    pareto = []
+    for x, _ in front:
+        at = outputs(np.atleast_2d(x))[0]
+        pareto.append({"values": {path: float(v) for path, v in zip(paths, x)},
+                       "outputs": {name: _finite(float(at[column[name]])) for name in names}})
+    return {"pareto": pareto, "evaluations": used["evaluations"],
+            "method": "epsilon-constraint", "stopped_by": used["stopped_by"]}
+
+
 def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
                   exact_only: bool = False) -> dict | None:
     """The response of a validated design request; with ``exact_only``, None unless it
     is linear equalities (see :func:`service.model.design.solve`)."""
+    if request.objectives is not None:
+        return None if exact_only else pareto_answer(request, max_evaluations, max_seconds)
     base = request.base.model_dump(exclude_none=True)
     paths, x_base, lower, upper = _free(base, request)
     names = list(dict.fromkeys([t.output for t in request.targets]
@@ -167,7 +237,7 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
 @router.post(
     "/design",
     summary="Solve for the free fields that meet targets on the outputs",
-    response_model=DesignResponse,
+    response_model=DesignResponse | ParetoResponse,
     responses=problems(400, 413, 415, 422),
     openapi_extra=described_examples(_EXAMPLES),
 )
