@@ -4,9 +4,10 @@ A study (sweep, design, samples, sensitivity) asks for outputs by name over arra
 design points (the base with some fields set to arrays). :func:`evaluate_outputs` runs
 only the analyses those outputs need: the steady state in one vectorised call; the
 braking outputs from the brake-balance closed forms over all points at once
-(:func:`service.model.braking_columns.braking_columns`); the modes and the ride per
-point through the very functions their endpoints call, so that every value equals the
-endpoint's answer for that point.
+(:func:`service.model.braking_columns.braking_columns`); the ride over all points at
+once (:func:`service.model.ride_columns.ride_columns`: batched eigen- and linear
+solves on each design's own grid); the modes per point through the function the
+``/v1/modes`` endpoint calls. Every value equals the endpoint's answer for that point.
 """
 
 from __future__ import annotations
@@ -19,10 +20,11 @@ from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
-from service.model.halfcar import ride, ride_parameters
+from service.model.halfcar import ride_parameters
 from service.model.quantities import analysis_of
+from service.model.ride_columns import ride_columns
 
-from .adapters import loc_of, ride_params, steady_state_params
+from .adapters import dynamics_params, loc_of, rough_road, steady_state_params
 from .problems import ProblemError, invalid
 from .results import output_columns
 
@@ -128,16 +130,24 @@ def _mode_answer(data: dict) -> dict:
     return {**{mode["name"]: mode for mode in answer["modes"]}, "ride": answer["ride"]}
 
 
-def _ride_answer(data: dict) -> dict:
-    """The ``/v1/ride`` answer's rms and comfort of a design point."""
-    body = {"vehicle": data["vehicle"], "suspension": data["suspension"],
-            **data["ride"], "frequencies": {"start": 1.0, "stop": 2.0, "num": 2}}
-    vehicle, inputs = ride_params(body)
-    inputs.pop("frequency")
-    return ride(**inputs, **ride_parameters(vehicle))
+_PER_POINT = {"modes": _mode_answer}
 
 
-_PER_POINT = {"modes": _mode_answer, "ride": _ride_answer}
+def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
+          what: str) -> dict:
+    """The ride outputs of every point at once (:func:`ride_columns`)."""
+    try:
+        data = with_values(base, columns)
+        vehicle = dynamics_params(data)
+        inputs = data["ride"]
+        road = rough_road(inputs["road"])
+        values = ride_columns(ride_parameters(vehicle), size, speed=road["speed"],
+                              roughness=road["roughness"], waviness=road["waviness"],
+                              band=(inputs["band"]["low"], inputs["band"]["high"]),
+                              seats={seat["name"]: seat["x"] for seat in inputs["seats"]})
+    except ModelInputError as exc:
+        raise _point_problem(exc, prefix, columns, exc.index or 0, what, "ride") from None
+    return {name: _column(values[analysis_of(name).key], size) for name in names}
 
 
 def _per_point(analysis: str, base: dict, columns: dict, size: int, names: list[str],
@@ -205,10 +215,11 @@ def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
         except ModelInputError as exc:
             raise _point_problem(exc, prefix, columns, exc.index or 0, what,
                                  "braking") from None
-    for analysis in ("modes", "ride"):
-        if analysis in plan.by_analysis:
-            out.update(_per_point(analysis, base, columns, size, plan.by_analysis[analysis],
-                                  prefix, what, None))
+    if "modes" in plan.by_analysis:
+        out.update(_per_point("modes", base, columns, size, plan.by_analysis["modes"],
+                              prefix, what, None))
+    if "ride" in plan.by_analysis:
+        out.update(_ride(base, columns, size, plan.by_analysis["ride"], prefix, what))
     return {name: out[name] for name in plan.names}
 
 
