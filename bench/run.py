@@ -576,15 +576,110 @@ def bench_startup(report: Report, args) -> None:
     report.ratio("start-up: import service.main / bare FastAPI", ratios, 1.5, higher=False)
 
 
+def bench_studies(report: Report, args) -> None:
+    """Populations of designs, in process through the whole app, A and B alternating:
+    comfort of many designs in one sweep against one ``/v1/ride`` request each (designs
+    per second); a sample of steady-state points against a sweep of as many (time);
+    a sensitivity request against the evaluation of its N (D + 2) points alone (time)."""
+    from schemas.points import DesignPoint
+    from service.api.analyses import evaluate_outputs, plan_outputs
+    from service.api.ride import _EXAMPLES
+    from service.main import create_app
+    from service.settings import Settings
+
+    app = create_app(Settings(points_in_flight=10_000_000))
+    ride_request = _EXAMPLES["four-dof"]["value"]
+    point = {**preset_request("paper-conventional"), "suspension": ride_request["suspension"],
+             "ride": {"road": ride_request["road"], "seats": ride_request["seats"]}}
+    designs = 20 if args.tiny else 10_000
+    singles = 5 if args.tiny else 200          # /v1/ride requests timed per run
+    sweep_body = orjson.dumps({"base": point, "outputs": ["ride.comfort.total"], "axes": [
+        {"parameter": "suspension.front.damping", "start": 4000.0, "stop": 12000.0,
+         "num": designs}]})
+    ride_bodies = []
+    for damping in np.linspace(4000.0, 12000.0, singles):
+        one = orjson.loads(orjson.dumps(ride_request))
+        one["suspension"]["front"]["damping"] = float(damping)
+        ride_bodies.append(orjson.dumps(one))
+
+    async def seconds(path, bodies, accept="application/json"):
+        start = time.perf_counter()
+        for body in bodies:
+            await asgi_post_size(app, path, body, accept)
+        return time.perf_counter() - start
+
+    asyncio.run(seconds("/v1/ride", ride_bodies[:1]))
+    asyncio.run(seconds("/v1/sweeps", [orjson.dumps({**orjson.loads(sweep_body), "axes": [
+        {"parameter": "suspension.front.damping", "values": [5000.0, 6000.0]}]})]))
+    ratios = []
+    for _ in range(args.runs):
+        per_request = asyncio.run(seconds("/v1/ride", ride_bodies)) / singles
+        per_design = asyncio.run(seconds("/v1/sweeps", [sweep_body])) / designs
+        ratios.append(per_request / per_design)
+    report.ratio(f"comfort of {designs} designs: one sweep / one /v1/ride each, designs/s",
+                 ratios, 10.0, higher=True)
+    report.value("  (target 20x)", f"/v1/ride {per_request * 1000:.2f} ms per design, sweep "
+                                  f"{per_design * 1000:.2f} ms per design (last run)")
+
+    count = 1000 if args.tiny else 100_000
+    npz = "application/x-npz"
+    steady = preset_request("paper-conventional")
+    samples_body = orjson.dumps({"base": steady, "sampling": {"method": "sobol", "count": count,
+                                                             "seed": 1},
+                                 "parameters": [{"parameter": "suspension.front.stiffness",
+                                                 "min": 38000.0, "max": 46000.0}]})
+    grid_body = orjson.dumps({"base": steady, "axes": [
+        {"parameter": "suspension.front.stiffness", "start": 38000.0, "stop": 46000.0,
+         "num": count}]})
+    asyncio.run(seconds("/v1/samples", [samples_body], npz))
+    asyncio.run(seconds("/v1/sweeps", [grid_body], npz))
+    ratios = []
+    for _ in range(args.runs):
+        grid = asyncio.run(seconds("/v1/sweeps", [grid_body], npz))
+        sampled = asyncio.run(seconds("/v1/samples", [samples_body], npz))
+        ratios.append(sampled / grid)
+    report.ratio(f"samples of {count} steady states / a sweep of as many, time", ratios, 1.2,
+                 higher=False)
+
+    n = 256 if args.tiny else 8192
+    parameters = [{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},
+                  {"parameter": "suspension.rear.derivative", "min": -0.5, "max": 0.5},
+                  {"parameter": "vehicle.cg_height", "min": 0.5, "max": 0.7}]
+    outputs = ["pitch_deg", "bounce"]
+    sensitivity_body = orjson.dumps({"base": steady, "parameters": parameters,
+                                     "outputs": outputs, "samples": n, "seed": 1})
+    base = DesignPoint.model_validate(steady).model_dump()
+    plan = plan_outputs(base, outputs, lambda i: [i])
+    rng = np.random.default_rng(0)
+    total = n * (len(parameters) + 2)
+
+    def evaluations_alone() -> float:
+        start = time.perf_counter()
+        for size in (n, n, n * len(parameters)):        # A, B and the D matrices A_B
+            columns = {p["parameter"]: rng.uniform(p["min"], p["max"], size)
+                       for p in parameters}
+            evaluate_outputs(base, columns, plan, size)
+        return time.perf_counter() - start
+
+    asyncio.run(seconds("/v1/sensitivity", [sensitivity_body]))
+    ratios = []
+    for _ in range(args.runs):
+        alone = evaluations_alone()
+        whole = asyncio.run(seconds("/v1/sensitivity", [sensitivity_body]))
+        ratios.append(whole / alone)
+    report.ratio(f"sensitivity, {total} evaluations: request / evaluations alone", ratios,
+                 1.10, higher=False)
+
+
 def main(argv: list[str]) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tiny", action="store_true", help="a few seconds; check nothing")
     parser.add_argument("--only", choices=["requests", "batch", "design", "nonlinear", "startup",
-                                           "sweep", "ride", "stops"],
+                                           "sweep", "ride", "stops", "studies"],
                         action="append", help="run only these parts (repeatable)")
     args = parser.parse_args(argv)
     parts = set(args.only or ["requests", "batch", "design", "nonlinear", "startup", "sweep",
-                              "ride", "stops"])
+                              "ride", "stops", "studies"])
     args.runs, args.seconds = (1, 1) if args.tiny else (5, 3)
     args.batch, args.sweep = (100, 10_000) if args.tiny else (10_000, 1_000_000)
     report = Report(check=not args.tiny)
@@ -636,6 +731,8 @@ def main(argv: list[str]) -> int:
         bench_ride(report, args)
     if "stops" in parts:
         bench_stops(report, args)
+    if "studies" in parts:
+        bench_studies(report, args)
     if report.missed:
         print("missed: " + ", ".join(report.missed))
         return 1

@@ -150,9 +150,9 @@ class OutputSensitivity(_Result):
     first_order: dict[str, float] = Field(description="First-order indices S1 [-]")
     total: dict[str, float] = Field(description="Total-order indices ST [-]")
     first_order_confidence: dict[str, float] = Field(
-        description="Half-width of the 95 % bootstrap confidence interval of S1 [-]")
+        description="Half-width of the asymptotic 95 % confidence interval of S1 [-]")
     total_confidence: dict[str, float] = Field(
-        description="Half-width of the 95 % bootstrap confidence interval of ST [-]")
+        description="Half-width of the asymptotic 95 % confidence interval of ST [-]")
 
 
 class SensitivityResponse(_Result):

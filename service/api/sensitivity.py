@@ -102,7 +102,7 @@ def _answer(request: SensitivityRequest, max_evaluations: int) -> Response:
 )
 async def sensitivity(request: Request, body: SensitivityRequest) -> Response:
     """First-order and total Sobol' indices of each output over independent uniform
-    parameters, with bootstrap 95 % confidence half-widths: N (D + 2) evaluations."""
+    parameters, with asymptotic 95 % confidence half-widths: N (D + 2) evaluations."""
     limit = request.app.state.settings.sensitivity_max_evaluations
     size = min(evaluations(body.samples, len(body.parameters)), limit)
     async with admit(request, size):

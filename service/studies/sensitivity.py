@@ -4,7 +4,7 @@
 ``N`` points, evaluates the function at A, B and the ``D`` matrices ``A_B^(i)`` (A with
 column i from B): ``N (D + 2)`` evaluations, the whole population in one call. Its
 estimators are Saltelli et al. (2010) for the first order and Jansen's for the total
-order. Confidence intervals come from its bootstrap over the N rows.
+order. The confidence intervals are asymptotic (:func:`_half_widths`).
 
 References
 ----------
@@ -15,6 +15,7 @@ References
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -22,8 +23,6 @@ from service.lazy import numpy as np
 
 __all__ = ["SobolIndices", "sobol_sensitivity", "evaluations"]
 
-#: Bootstrap resamples of the confidence intervals.
-BOOTSTRAP_RESAMPLES = 100
 #: The confidence level of the intervals [-].
 CONFIDENCE_LEVEL = 0.95
 
@@ -45,8 +44,8 @@ class SobolIndices:
     evaluations: int
 
 
-def sobol_sensitivity(function: Callable, lows, highs, samples: int, seed: int,
-                      resamples: int = BOOTSTRAP_RESAMPLES) -> SobolIndices:
+def sobol_sensitivity(function: Callable, lows, highs, samples: int,
+                      seed: int) -> SobolIndices:
     """Sobol' indices of ``function`` over independent uniform parameters.
 
     Parameters
@@ -59,7 +58,7 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int, seed: int,
     samples : int
         N, a power of 2.
     seed : int
-        Seed of the Sobol' matrices and of the bootstrap.
+        Seed of the scrambled Sobol' matrices.
     """
     from scipy.stats import sobol_indices, uniform
 
@@ -76,22 +75,34 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int, seed: int,
     with np.errstate(divide="ignore", invalid="ignore"):
         result = sobol_indices(func=recorded, n=samples, dists=dists, rng=rng)
     first, total = np.atleast_2d(result.first_order), np.atleast_2d(result.total_order)
-    # the bootstrap over the N rows, each resample's indices by scipy's own estimator
-    # (its dict form); scipy's BootstrapSobolResult re-enters the whole function per
-    # resample, far slower
-    f_a, f_b, f_ab = calls[0], calls[1], calls[2]
-    dimensions = len(dists)
-    f_ab = np.moveaxis(f_ab.reshape((-1, samples, dimensions)), -1, 0)   # (D, S, N)
-    draws = np.empty((resamples, 2, *first.shape))
-    for k in range(resamples):
-        rows = rng.integers(0, samples, samples)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            again = sobol_indices(func={"f_A": f_a[:, rows], "f_B": f_b[:, rows],
-                                        "f_AB": f_ab[:, :, rows]}, n=samples)
-        draws[k, 0], draws[k, 1] = (np.atleast_2d(again.first_order),
-                                    np.atleast_2d(again.total_order))
-    tail = (1.0 - CONFIDENCE_LEVEL) / 2.0 * 100.0
-    low, high = np.percentile(draws, [tail, 100.0 - tail], axis=0)
-    half = (high - low) / 2.0
+    f_a, f_b = calls[0], calls[1]                                       # (S, N)
+    f_ab = np.moveaxis(calls[2].reshape((-1, samples, len(dists))), -1, 0)   # (D, S, N)
+    first_half, total_half = _half_widths(f_a, f_b, f_ab)
     count = sum(values.shape[1] for values in calls)
-    return SobolIndices(first, total, half[0], half[1], count)
+    return SobolIndices(first, total, first_half, total_half, count)
+
+
+def _half_widths(f_a, f_b, f_ab):
+    """Half-widths of the asymptotic confidence intervals of the indices, ``(S, D)``.
+
+    Both estimators are a mean over the N rows divided by the variance V:
+    ``S_i = mean(f_B (f_ABi - f_A))/V`` and ``ST_i = mean((f_A - f_ABi)^2 / 2)/V``
+    (Saltelli et al. 2010, Table 2 (b) and (f)); by the central limit theorem each
+    mean's standard error is the rows' standard deviation over sqrt(N), so the
+    half-width is ``z std(terms) / (sqrt(N) V)``, ``z`` the normal quantile of
+    :data:`CONFIDENCE_LEVEL` (V taken as known). One pass over the evaluations: a
+    bootstrap would recompute the indices hundreds of times.
+    """
+    from scipy.stats import norm
+
+    z = norm.ppf(0.5 + CONFIDENCE_LEVEL / 2.0)
+    mean = np.mean([f_a, f_b], axis=(0, -1))[:, None]
+    f_a, f_b, f_ab = f_a - mean, f_b - mean, f_ab - mean
+    variance = np.var([f_a, f_b], axis=(0, -1))                          # (S,)
+    n = f_a.shape[-1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        first = z * np.std(f_b * (f_ab - f_a), axis=-1) / (math.sqrt(n) * variance)
+        total = z * np.std(0.5 * (f_a - f_ab) ** 2, axis=-1) / (math.sqrt(n) * variance)
+    # a constant output has null indices, known exactly
+    return (np.where(np.isfinite(first), first, 0.0).T,
+            np.where(np.isfinite(total), total, 0.0).T)
