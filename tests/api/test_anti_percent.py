@@ -111,3 +111,22 @@ async def test_a_sweep_point_with_no_axle_force_is_located(client):
                                 "values": [0.5, 0.0]}]}), 422)
     assert found["errors"][0]["loc"] == ["body", "base", "suspension", "front", "anti_percent"]
     assert "grid point 1" in found["detail"]
+
+
+async def test_anti_percent_is_free_in_design(client):
+    # zero pitch with the front anti-dive free: pitch is affine in dX/dZ|1 and so in the
+    # anti %, and the answer's derivative is the one that zeroes pitch with the rear fixed
+    base = _request({"anti_percent": 10.0}, {"derivative": 0.5})
+    response = await client.post("/v1/design", json={
+        "base": base, "free": [{"parameter": "suspension.front.anti_percent",
+                                "min": -500.0, "max": 500.0}],
+        "targets": [{"output": "pitch", "equals": 0.0}]})
+    assert response.status_code == 200, response.text
+    found = response.json()
+    assert found["met"]
+    anti = found["values"]["suspension.front.anti_percent"]
+    assert found["result"]["front"]["anti_percent"] == pytest.approx(anti, rel=1e-9)
+    d1, _ = _hand_derivatives(base, anti, 0.0)
+    plain = _request({"derivative": d1}, {"derivative": 0.5})
+    one = (await client.post("/v1/steady-state", json=plain)).json()
+    assert abs(one["pitch"]) < 1e-6
