@@ -31,16 +31,24 @@ def minimised(values, senses):
     return np.column_stack(columns)
 
 
+#: Objective values this close, relative to the column's largest magnitude, are equal:
+#: an output that does not depend on a free parameter differs by rounding only.
+EQUAL_RELATIVE = 1e-9
+
+
 def nondominated(objectives) -> np.ndarray:
     """Mask of the rows of ``objectives`` ``(m, k)`` (to minimise) that no other row
-    dominates; of equal rows the first is kept."""
+    dominates; of equal rows the first is kept. Values within :data:`EQUAL_RELATIVE` of
+    the column's largest magnitude count as equal."""
     g = np.asarray(objectives, dtype=float)
+    tolerance = EQUAL_RELATIVE * np.max(np.abs(g), axis=0, initial=0.0)
     keep = np.ones(len(g), dtype=bool)
     for i in range(len(g)):
-        no_worse = np.all(g <= g[i], axis=1)
-        better = np.any(g < g[i], axis=1)
+        no_worse = np.all(g <= g[i] + tolerance, axis=1)
+        better = np.any(g < g[i] - tolerance, axis=1)
         dominated_by = no_worse & better
-        equal_before = np.all(g == g[i], axis=1) & (np.arange(len(g)) < i)
+        same = np.all(np.abs(g - g[i]) <= tolerance, axis=1)
+        equal_before = same & (np.arange(len(g)) < i)
         if np.any(dominated_by | equal_before):
             keep[i] = False
     return keep
