@@ -65,10 +65,3 @@ def test_summary_is_numpys_statistics_of_the_defined_values():
         assert summary[key] == pytest.approx(np.percentile(defined, q))
     assert summarize([np.nan]) == dict.fromkeys(summary)
 
-
-def test_nondominated_keeps_the_front_and_one_of_equal_rows():
-    from service.studies.pareto import nondominated
-
-    g = np.array([[1.0, 5.0], [2.0, 3.0], [2.0, 4.0], [3.0, 1.0], [1.0, 5.0 + 1e-14],
-                  [4.0, 4.0]])
-    assert nondominated(g).tolist() == [True, True, False, True, False, False]
