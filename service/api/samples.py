@@ -97,9 +97,12 @@ def _points(request: SamplesRequest, base: dict) -> dict[str, np.ndarray]:
     return columns
 
 
-def samples_columns(request: SamplesRequest, max_points: int) -> tuple[int, dict, dict]:
+def samples_columns(request: SamplesRequest, max_points: int,
+                    with_summary: bool = True) -> tuple[int, dict, dict]:
     """``(size, columns, summary)`` of a validated samples request: the kept points'
-    parameter and output columns, and per output its statistics plus ``invalid``."""
+    parameter and output columns, and per output its statistics (only ``with_summary``:
+    sorting every column for its percentiles costs more than a steady state) plus
+    ``invalid``."""
     count = request.sampling.count
     if count > max_points:
         raise invalid(["sampling", "count"], f"{count} points is over the limit of "
@@ -115,13 +118,14 @@ def samples_columns(request: SamplesRequest, max_points: int) -> tuple[int, dict
         outputs = evaluate_outputs(base, columns, plan, count, ("base",), "sample point")
         keep = np.ones(count, dtype=bool)
     size = int(keep.sum())
-    summary: dict = {name: summarize(values) for name, values in outputs.items()}
+    summary: dict = ({name: summarize(values) for name, values in outputs.items()}
+                     if with_summary else {})
     summary["invalid"] = int(count - size)
     return size, {**columns, **outputs}, summary
 
 
 def _answer(request: SamplesRequest, max_points: int, media_type: str) -> Response:
-    size, columns, summary = samples_columns(request, max_points)
+    size, columns, summary = samples_columns(request, max_points, media_type == JSON)
     if media_type == JSON:
         return json_response({"size": size, "columns": columns, "summary": summary})
     return columns_response(size, columns, media_type)
