@@ -12,13 +12,13 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
-    "ModalAxle", "Suspension", "ModalSuspension", "ConventionalSuspension", "CoupledSuspension",
-    "ConventionalModalSuspension", "CoupledModalSuspension", "Longitudinal", "SteadyStateRequest",
-    "BatchRequest", "ModesRequest",
+    "Suspension", "ConventionalSuspension", "CoupledSuspension", "Longitudinal",
+    "SteadyStateRequest", "BatchRequest", "ModesRequest", "MAX_CURVE_POINTS",
+    "Grade", "LiftArea", "Aero", "Traction", "SteadyLongitudinal",
 ]
 
 
@@ -47,12 +47,13 @@ def _exactly_one(model: BaseModel, names: tuple[str, ...], what: str) -> None:
 
 
 class Vehicle(StrictModel):
-    """The rigid body: weight or mass, pitch inertia, c.g. position."""
+    """The rigid body: weight or mass (not both), pitch inertia, c.g. position."""
+
 
     weight: float | None = Field(
-        None, gt=0, description="Vehicle weight W; or give mass instead [N]")
+        None, gt=0, description="Vehicle weight W; or give mass instead, not both [N]")
     mass: float | None = Field(
-        None, gt=0, description="Vehicle mass M = W/g; or give weight instead [kg]")
+        None, gt=0, description="Vehicle mass M = W/g; or give weight instead, not both [kg]")
     pitch_inertia: float | None = Field(
         None, gt=0,
         description="Pitch mass moment of inertia I_y about the c.g.; needed for dynamics "
@@ -79,6 +80,10 @@ class InstantCentre(StrictModel):
     height: float = Field(description="Height of the SVIC above the ground [m]")
 
 
+#: Most points of one tabulated curve (a spring curve, a derivative curve) [-].
+MAX_CURVE_POINTS = 10_000
+
+
 def _strictly_increasing(values: list[float]) -> bool:
     return all(x < y for x, y in zip(values, values[1:]))
 
@@ -87,11 +92,13 @@ class SpringCurve(StrictModel):
     """A tabulated spring: linear between points, the end slopes beyond."""
 
     deflection: list[float] = Field(
-        min_length=2, description="Deflections from the static position, compression "
-                                  "positive, strictly increasing, 0 among them [m]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description=f"Deflections from the static position, compression positive, strictly "
+                    f"increasing, 0 among them; 2 to {MAX_CURVE_POINTS} points [m]")
     force: list[float] = Field(
-        min_length=2, description="Suspension force change at the wheel at each deflection, "
-                                  "strictly increasing, 0 at deflection 0 [N]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description="Suspension force change at the wheel at each deflection (one per "
+                    "deflection), strictly increasing, 0 at deflection 0 [N]")
 
     @model_validator(mode="after")
     def _rules(self):
@@ -116,10 +123,13 @@ class DerivativeCurve(StrictModel):
     """The suspension derivative against travel: linear between points, end values beyond."""
 
     deflection: list[float] = Field(
-        min_length=2, description="Suspension deflections, compression positive, strictly "
-                                  "increasing [m]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description=f"Suspension deflections, compression positive, strictly increasing; 2 "
+                    f"to {MAX_CURVE_POINTS} points [m]")
     derivative: list[float] = Field(
-        min_length=2, description="Suspension derivative dX/dZ at each deflection [-]")
+        min_length=2, max_length=MAX_CURVE_POINTS,
+        description="Suspension derivative dX/dZ at each deflection (one per deflection) "
+                    "[-]")
 
     @model_validator(mode="after")
     def _rules(self):
@@ -130,14 +140,17 @@ class DerivativeCurve(StrictModel):
         return self
 
 
-class ModalAxle(StrictModel):
-    """One axle: spring (stiffness or curve, optional stops), damper, geometry (optional
-    here: the dynamics do not use it), tyres and unsprung mass. Linear analyses (modes,
-    ride) use a spring curve's static rate and do not see the stops."""
+class Axle(StrictModel):
+    """One axle: spring (stiffness or curve, optional stops), damper, geometry, tyres
+    and unsprung mass. The geometry (derivative, instant centre or derivative curve) is
+    needed by every analysis with a longitudinal force (steady state, sweeps, columns,
+    design, braking, time response) and not used by the modes and the ride, which
+    take a spring curve's static rate and do not see the stops."""
 
     stiffness: float | None = Field(
         None, gt=0, description="Effective spring stiffness at the wheel, K1 or K2 (1K1 or "
-                                "2K2 when coupled); or give spring_curve [N/m]")
+                                "2K2 when coupled); exactly one of stiffness and spring_curve "
+                                "[N/m]")
     spring_curve: SpringCurve | None = Field(
         None, description="Tabulated spring force against deflection, instead of stiffness")
     bump_stop: Stop | None = Field(None, description="Bump stop, acting in compression")
@@ -150,7 +163,8 @@ class ModalAxle(StrictModel):
                                 "[N s/m]")
     derivative: float | None = Field(
         None, description="Suspension derivative dX/dZ of the axle; or give instant_centre "
-                          "[-]")
+                          "or derivative_curve (one of the three, except for the modes and "
+                          "the ride) [-]")
     instant_centre: InstantCentre | None = Field(
         None, description="Side-view instant centre, instead of derivative")
     anti_percent: float | None = Field(
@@ -197,69 +211,42 @@ class ModalAxle(StrictModel):
         return self
 
 
-class Axle(ModalAxle):
-    """One axle's spring (stiffness or curve, optional stops), damper, geometry
-    (derivative, instant centre or derivative curve, required here), and optionally its
-    tyres and unsprung mass."""
-
-    @model_validator(mode="after")
-    def _derivative_or_centre(self):
-        if (self.derivative_curve is None and self.derivative is None
-                and self.instant_centre is None and self.anti_percent is None):
-            raise ValueError("give derivative or instant_centre (or derivative_curve or "
-                             "anti_percent)")
-        return self
-
-
 _TYPE = ("'conventional' (independent axles) or 'coupled' (front-rear interconnected, "
          "with coupling_stiffness)")
 
 
-class _Conventional(StrictModel):
+class _Axles(StrictModel):
+    front: Axle = Field(description="Front axle (index 1; stiffness 1K1 when coupled)")
+    rear: Axle = Field(description="Rear axle (index 2; stiffness 2K2 when coupled)")
+
+
+class ConventionalSuspension(_Axles):
+    """Independent front and rear axles (no coupling_stiffness; a null one, which v1.0
+    accepted, is taken as absent)."""
+
     type: Literal["conventional"] = Field(description=_TYPE)
 
+    @model_validator(mode="before")
+    @classmethod
+    def _null_coupling_is_absent(cls, data):
+        if isinstance(data, dict) and "coupling_stiffness" in data \
+                and data["coupling_stiffness"] is None:
+            return {key: value for key, value in data.items() if key != "coupling_stiffness"}
+        return data
 
-class _Coupled(StrictModel):
+
+class CoupledSuspension(_Axles):
+    """Front and rear axles interconnected: 1K1, 2K2 and the coupling 1K2 = 2K1."""
+
     type: Literal["coupled"] = Field(description=_TYPE)
     coupling_stiffness: float = Field(
         description="Coupling stiffness 1K2 = 2K1 = Kc, negative when it stiffens pitch; "
                     "[[K1, Kc], [Kc, K2]] must be positive definite [N/m]")
 
 
-class ConventionalSuspension(_Conventional):
-    """Independent front and rear axles."""
-
-    front: Axle = Field(description="Front axle (index 1)")
-    rear: Axle = Field(description="Rear axle (index 2)")
-
-
-class CoupledSuspension(_Coupled):
-    """Front and rear axles interconnected: 1K1, 2K2 and the coupling 1K2 = 2K1."""
-
-    front: Axle = Field(description="Front axle (index 1): stiffness 1K1")
-    rear: Axle = Field(description="Rear axle (index 2): stiffness 2K2")
-
-
-class ConventionalModalSuspension(_Conventional):
-    """Independent front and rear axles, for the dynamics: geometry optional."""
-
-    front: ModalAxle = Field(description="Front axle (index 1)")
-    rear: ModalAxle = Field(description="Rear axle (index 2)")
-
-
-class CoupledModalSuspension(_Coupled):
-    """Interconnected front and rear axles, for the dynamics: geometry optional."""
-
-    front: ModalAxle = Field(description="Front axle (index 1): stiffness 1K1")
-    rear: ModalAxle = Field(description="Rear axle (index 2): stiffness 2K2")
-
-
 #: The suspension, a union discriminated by ``type``.
 Suspension = Annotated[ConventionalSuspension | CoupledSuspension,
                        Field(discriminator="type")]
-#: The suspension of a dynamics request, a union discriminated by ``type``.
-ModalSuspension = Annotated[ConventionalModalSuspension | CoupledModalSuspension,
-                            Field(discriminator="type")]
 
 
 class Longitudinal(StrictModel):
@@ -284,33 +271,130 @@ class Longitudinal(StrictModel):
 
     @model_validator(mode="after")
     def _one_form(self):
-        axle_forces = _given(self, "front_force", "rear_force")
-        if axle_forces:
-            if len(axle_forces) == 1:
-                raise ValueError("give front_force and rear_force together")
-            extra = _given(self, "force", "acceleration_g", "force_ratio", "front_fraction")
-            if extra:
-                raise ValueError(
-                    f"front_force and rear_force replace {', '.join(extra)}: give one form")
-            return self
-        _exactly_one(self, ("force", "acceleration_g"), "the longitudinal force")
-        _exactly_one(self, ("force_ratio", "front_fraction"), "the force distribution "
-                     "(or give front_force and rear_force)")
+        _longitudinal_forms(self, distribution=True)
         return self
 
 
+def _longitudinal_forms(model: BaseModel, *, distribution: bool) -> None:
+    """One form of the force: ``front_force`` and ``rear_force``, or ``force`` or
+    ``acceleration_g`` with one distribution (``distribution``: required; else at most
+    one)."""
+    axle_forces = _given(model, "front_force", "rear_force")
+    if axle_forces:
+        if len(axle_forces) == 1:
+            raise ValueError("give front_force and rear_force together")
+        extra = _given(model, "force", "acceleration_g", "force_ratio", "front_fraction")
+        if extra:
+            raise ValueError(
+                f"front_force and rear_force replace {', '.join(extra)}: give one form")
+        return
+    _exactly_one(model, ("force", "acceleration_g"), "the longitudinal force")
+    if distribution or _given(model, "force_ratio", "front_fraction"):
+        _exactly_one(model, ("force_ratio", "front_fraction"), "the force distribution "
+                     "(or give front_force and rear_force)")
+
+
+class Grade(StrictModel):
+    """The road under a steady state: its grade (level when absent)."""
+
+    grade_percent: float = Field(
+        ge=-100, le=100, description="Road grade 100 tan(alpha), uphill positive, downhill "
+                                     "negative, within +-100 (45 deg) [%]")
+
+
+class LiftArea(StrictModel):
+    """Aerodynamic lift areas ClA at each axle, up positive (negative: downforce)."""
+
+    front: float = Field(0.0, description="Lift area ClA_1 at the front axle; absent: 0 [m^2]")
+    rear: float = Field(0.0, description="Lift area ClA_2 at the rear axle; absent: 0 [m^2]")
+
+
+class Aero(StrictModel):
+    """Aerodynamic drag and lift at a speed in still air."""
+
+    speed: float = Field(ge=0, description="Air speed v, the car's speed in still air [m/s]")
+    air_density: float = Field(
+        1.204, gt=0, description="Air density rho; absent: 1.204, dry air at 20 degC and "
+                                 "101.325 kPa [kg/m^3]")
+    drag_area: float = Field(ge=0, description="Drag area CdA; the drag D = rho CdA v^2/2 "
+                                               "acts rearward [m^2]")
+    drag_height: float = Field(
+        ge=0, description="Height hd of the drag's line of action above the ground [m]")
+    lift_area: LiftArea | None = Field(
+        None, description="Lift areas per axle, L_i = rho ClA_i v^2/2 on the body at that "
+                          "axle; absent: no lift")
+
+
+class Traction(StrictModel):
+    """The driven axles and the road's adhesion: the answer adds the traction limit."""
+
+    drive: Literal["front", "rear", "all"] = Field(
+        description="'front' or 'rear' drive puts the whole force on that axle (then "
+                    "longitudinal gives no distribution); 'all' takes longitudinal's own")
+    adhesion: float = Field(gt=0, le=2, description="Tyre-road adhesion coefficient mu, > 0 "
+                                                    "and at most 2 [-]")
+
+
+class SteadyLongitudinal(Longitudinal):
+    """The longitudinal ground force and its front-rear distribution; with a front- or
+    rear-drive ``traction`` the distribution is the drive's, and none is given."""
+
+    @model_validator(mode="after")
+    def _one_form(self):        # replaces Longitudinal's: the distribution optional here
+        _longitudinal_forms(self, distribution=False)
+        return self
+
+
+def _distribution(longitudinal: Longitudinal) -> list[str]:
+    return _given(longitudinal, "force_ratio", "front_fraction", "front_force")
+
+
 class SteadyStateRequest(StrictModel):
-    """A vehicle, its suspension and a constant longitudinal force."""
+    """A vehicle, its suspension and a constant longitudinal force; optionally on a
+    grade, with aerodynamic drag and lift, and a traction question."""
 
     vehicle: Vehicle
     suspension: Suspension
-    longitudinal: Longitudinal
+    road: Grade | None = Field(None, description="The road's grade; absent: level")
+    aero: Aero | None = Field(None, description="Aerodynamic drag and lift; absent: still "
+                                                "air, no aerodynamic load")
+    traction: Traction | None = Field(
+        None, description="Driven axles and adhesion: the answer adds the traction limit "
+                          "(driving only; braking: /v1/braking)")
+    longitudinal: SteadyLongitudinal
+
+    @field_validator("longitudinal")
+    @classmethod
+    def _distribution_of_the_drive(cls, value: Longitudinal, info: ValidationInfo):
+        if "traction" not in info.data:        # traction itself invalid: reported there
+            return value
+        traction = info.data["traction"]
+        given = _distribution(value)
+        if traction is not None and traction.drive != "all":
+            if given:
+                raise ValueError(
+                    f"a {traction.drive}-drive traction puts the whole force on the "
+                    f"{traction.drive} axle: give no distribution ({', '.join(given)}), "
+                    "or use drive 'all'")
+        elif not given:
+            raise ValueError("give exactly one of 'force_ratio', 'front_fraction' for the "
+                             "force distribution (or give front_force and rear_force)")
+        if traction is not None and any(
+                isinstance(number, float | int) and number < 0 for number in (
+                    value.force, value.acceleration_g, value.front_force, value.rear_force)):
+            raise ValueError("traction is for driving (a force or acceleration >= 0); for "
+                             "braking ask /v1/braking")
+        return value
 
     @model_validator(mode="after")
     def _acceleration_needs_weight(self):
         if (self.longitudinal.acceleration_g is not None
                 and self.vehicle.weight is None and self.vehicle.mass is None):
             raise ValueError("longitudinal.acceleration_g needs vehicle.weight or vehicle.mass")
+        for name in ("road", "traction"):
+            if (getattr(self, name) is not None and self.vehicle.weight is None
+                    and self.vehicle.mass is None):
+                raise ValueError(f"{name} needs vehicle.weight or vehicle.mass")
         return self
 
 
@@ -329,4 +413,4 @@ class ModesRequest(StrictModel):
     """
 
     vehicle: Vehicle
-    suspension: ModalSuspension
+    suspension: Suspension

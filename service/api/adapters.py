@@ -19,6 +19,14 @@ from service.model.geometry import OUTBOARD, Constant, derivative_from_anti, der
 from service.model.geometry import Curve as GeometryCurve
 from service.model.halfcar import road_displacements
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from service.model.pitchplane import (
+    AIR_DENSITY,
+    DRIVES,
+    RoadLoad,
+    aero_forces,
+    grade_angle,
+    road_load,
+)
 from service.model.road import (
     DEFAULT_WAVINESS,
     check_table,
@@ -54,6 +62,7 @@ _LOCS = {
     **{f"{axle}.{name}": ("suspension", axle, name) for axle in ("front", "rear")
        for name in ("damping", "tyre_damping", "unsprung_mass", "anti_percent")},
     "road": ("road",),
+    "traction": ("traction",),
     "road.speed": ("road", "speed"),
     "road.class": ("road", "class"),
     "road.roughness": ("road", "roughness"),
@@ -127,10 +136,13 @@ _PLAIN_AXLE = tuple(f.name for f in dataclasses.fields(Axle)
                     if f.name not in ("spring", "geometry"))
 
 
-def _axle(axle: str, data: dict, request: dict) -> Axle:
+def _axle(axle: str, data: dict, geometry: bool, request: dict) -> Axle:
     get = data.get
     has_geometry = (get("derivative") is not None or get("instant_centre") is not None
                     or get("derivative_curve") is not None or get("anti_percent") is not None)
+    if geometry and not has_geometry:
+        raise ModelInputError("give derivative or instant_centre (or derivative_curve or "
+                              "anti_percent)", parameter=f"{axle}.geometry")
     plain = {}
     for name in _PLAIN_AXLE:
         value = get(name)
@@ -156,15 +168,17 @@ def body_params(vehicle: dict) -> Body:
     return body
 
 
-def vehicle_params(data: dict) -> Vehicle:
+def vehicle_params(data: dict, geometry: bool = True) -> Vehicle:
     """The :class:`Vehicle` of a request's ``vehicle`` and ``suspension``, checked
-    (wheelbase, positive definite suspension matrix)."""
+    (wheelbase, positive definite suspension matrix); each axle's geometry required
+    unless ``geometry`` is False (the modes and the ride do not use it: then an axle
+    without one has derivative 0)."""
     vehicle, suspension = data["vehicle"], data["suspension"]
     result = Vehicle(
         body=Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle),
                   vehicle.get("pitch_inertia")),
-        front=_axle("front", suspension["front"], data),
-        rear=_axle("rear", suspension["rear"], data),
+        front=_axle("front", suspension["front"], geometry, data),
+        rear=_axle("rear", suspension["rear"], geometry, data),
         coupling_stiffness=_given(suspension.get("coupling_stiffness"), 0.0),
     )
     result.check(vehicle.get("wheelbase"))
@@ -172,7 +186,11 @@ def vehicle_params(data: dict) -> Vehicle:
 
 
 def load_params(data: dict) -> Load:
-    """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``)."""
+    """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``); on a
+    grade, with aero or with traction the :class:`RoadLoad` of :func:`road_load_params`."""
+    if (_grade_percent(data) is not None or data.get("aero") is not None
+            or data.get("traction") is not None):
+        return road_load_params(data)
     longitudinal, vehicle = data["longitudinal"], data["vehicle"]
     if longitudinal.get("front_force") is not None:
         return Load(longitudinal["front_force"], longitudinal["rear_force"])
@@ -184,17 +202,62 @@ def load_params(data: dict) -> Load:
                       front_fraction=longitudinal.get("front_fraction"))
 
 
+def _grade_percent(data: dict):
+    """The steady-state road's grade [%], or None (no road, or a time response's road)."""
+    road = data.get("road")
+    return None if not isinstance(road, dict) else road.get("grade_percent")
+
+
+def road_load_params(data: dict) -> RoadLoad:
+    """The :class:`RoadLoad` of a request with ``road``, ``aero`` or ``traction``.
+
+    ``longitudinal.acceleration_g`` is the acceleration along the road:
+    ``X = W (acceleration_g + sin(alpha))`` and the tyre force ``Fx = X + D``;
+    ``force`` or ``front_force``/``rear_force`` are the tyre forces (``X = Fx - D``).
+    Front or rear drive put the whole tyre force on that axle; otherwise the
+    distribution splits it.
+    """
+    longitudinal, vehicle = data["longitudinal"], data["vehicle"]
+    body = Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle))
+    weight = _given(vehicle.get("weight"), body.weight)     # as given, not via the mass
+    grade_percent, aero, traction = _grade_percent(data), data.get("aero"), data.get("traction")
+    grade = 0.0 if grade_percent is None else grade_angle(grade_percent)
+    drag = front_lift = rear_lift = drag_height = 0.0
+    if aero is not None:
+        lift = _given(aero.get("lift_area"), {})
+        drag, front_lift, rear_lift = aero_forces(
+            aero["speed"], _given(aero.get("air_density"), AIR_DENSITY), aero["drag_area"],
+            _given(lift.get("front"), 0.0), _given(lift.get("rear"), 0.0))
+        drag_height = aero["drag_height"]
+    drive = None if traction is None else traction["drive"]
+    share = DRIVES[drive] if drive is not None else None
+    if longitudinal.get("front_force") is not None:
+        forces = {"front_force": longitudinal["front_force"],
+                  "rear_force": longitudinal["rear_force"]}
+    else:
+        if share is None:
+            share = Load.split(1.0, force_ratio=longitudinal.get("force_ratio"),
+                               front_fraction=longitudinal.get("front_fraction")).front_force
+        forces = {"force": longitudinal.get("force"),
+                  "acceleration_g": longitudinal.get("acceleration_g"), "front_share": share}
+    return road_load(a=body.a, b=body.b, cg_height=body.cg_height, weight=weight, grade=grade,
+                     drag_force=drag, drag_height=drag_height, front_lift=front_lift,
+                     rear_lift=rear_lift,
+                     adhesion=None if traction is None else traction["adhesion"],
+                     drive_share=None if drive is None else DRIVES[drive], **forces)
+
+
 def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
     """Vehicle and load of a steady-state request."""
     return vehicle_params(data), load_params(data)
 
 
-def dynamics_params(data: dict) -> Vehicle:
-    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required.
-    Tyres and unsprung masses are checked by
-    the half car (:func:`service.model.halfcar.ride_system`): unsprung masses on both
-    axles or neither, tyre stiffness with them only."""
-    vehicle = vehicle_params(data)
+def dynamics_params(data: dict, geometry: bool = True) -> Vehicle:
+    """The vehicle of a dynamics request: mass (or weight) and pitch inertia required,
+    the geometry unless ``geometry`` is False (the modes, the ride). Tyres and unsprung
+    masses are checked by the half car (:func:`service.model.halfcar.ride_system`):
+    unsprung masses on both axles or neither, tyre stiffness with them only."""
+    vehicle = vehicle_params(data, geometry)
     if vehicle.body.mass is None or vehicle.body.pitch_inertia is None:
         raise ModelInputError("the dynamics need vehicle.pitch_inertia and vehicle.mass or "
                               "vehicle.weight", parameter="body.pitch_inertia")
@@ -215,7 +278,7 @@ def ride_params(data: dict) -> tuple[Vehicle, dict]:
     :func:`service.model.halfcar.ride` other than the vehicle's: ``speed``,
     ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
     road, grid, band = rough_road(data["road"]), data["frequencies"], data["band"]
-    return dynamics_params(data), {
+    return dynamics_params(data, geometry=False), {
         "speed": road["speed"], "roughness": road["roughness"], "waviness": road["waviness"],
         "band": (band["low"], band["high"]),
         "seats": {seat["name"]: seat["x"] for seat in data["seats"]},
