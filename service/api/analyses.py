@@ -4,10 +4,9 @@ A study (sweep, design, samples, sensitivity) asks for outputs by name over arra
 design points (the base with some fields set to arrays). :func:`evaluate_outputs` runs
 only the analyses those outputs need: the steady state in one vectorised call; the
 braking outputs from the brake-balance closed forms over all points at once
-(:func:`service.model.braking_columns.braking_columns`); the ride over all points at
-once (:func:`service.model.ride_columns.ride_columns`: batched eigen- and linear
-solves on each design's own grid); the modes per point through the function the
-``/v1/modes`` endpoint calls. Every value equals the endpoint's answer for that point.
+(:func:`service.model.braking_columns.braking_columns`); the modes and the ride per
+point through the functions the ``/v1/modes`` and ``/v1/ride`` routes call. Every value
+equals the endpoint's answer for that point.
 """
 
 from __future__ import annotations
@@ -20,11 +19,9 @@ from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
-from service.model.halfcar import ride_parameters
 from service.model.quantities import analysis_of
-from service.model.ride_columns import ride_columns
 
-from .adapters import dynamics_params, loc_of, rough_road, steady_state_params
+from .adapters import loc_of, steady_state_params
 from .problems import ProblemError, invalid
 from .results import output_columns
 
@@ -130,24 +127,21 @@ def _mode_answer(data: dict) -> dict:
     return {**{mode["name"]: mode for mode in answer["modes"]}, "ride": answer["ride"]}
 
 
-_PER_POINT = {"modes": _mode_answer}
+_PER_POINT = {"modes": _mode_answer, "ride": lambda data: _ride_answer(data)}
+
+
+def _ride_answer(data: dict) -> dict:
+    """The ``/v1/ride`` answer's rms and comfort of a design point."""
+    from .ride import _ride
+
+    return _ride({"vehicle": data["vehicle"], "suspension": data["suspension"],
+                  **data["ride"], "frequencies": {"start": 1.0, "stop": 2.0, "num": 2}})
 
 
 def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
           what: str) -> dict:
-    """The ride outputs of every point at once (:func:`ride_columns`)."""
-    try:
-        data = with_values(base, columns)
-        vehicle = dynamics_params(data)
-        inputs = data["ride"]
-        road = rough_road(inputs["road"])
-        values = ride_columns(ride_parameters(vehicle), size, speed=road["speed"],
-                              roughness=road["roughness"], waviness=road["waviness"],
-                              band=(inputs["band"]["low"], inputs["band"]["high"]),
-                              seats={seat["name"]: seat["x"] for seat in inputs["seats"]})
-    except ModelInputError as exc:
-        raise _point_problem(exc, prefix, columns, exc.index or 0, what, "ride") from None
-    return {name: _column(values[analysis_of(name).key], size) for name in names}
+    """The ride outputs, point by point through the ``/v1/ride`` route's own function."""
+    return _per_point("ride", base, columns, size, names, prefix, what, None)
 
 
 def _per_point(analysis: str, base: dict, columns: dict, size: int, names: list[str],
