@@ -78,16 +78,39 @@ def _scalar_leaves(schemas, schema, prefix=()):
     return []
 
 
+#: The answer schema of each analysis whose outputs a design point gives.
+ANALYSIS_RESPONSES = {"modes": "ModesResponse", "ride": "RideResponse",
+                      "braking": "BrakingResponse"}
+
+
+def _mode_names(schemas, mode):
+    spec = mode["properties"]["name"]
+    if "$ref" in spec:
+        spec = schemas[spec["$ref"].rsplit("/", 1)[1]]
+    return spec["enum"]
+
+
 def test_sweep_outputs_are_the_leaves_of_the_steady_state_response():
-    """Every value the steady state answers can be swept, and nothing else: the enum of
-    sweep outputs against the response schema, walked here."""
+    """Every value the steady state answers can be swept, and nothing else beside the
+    other analyses' outputs, each a field of that analysis' answer: the enum of sweep
+    outputs against the response schemas, walked here."""
     doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
     schemas = doc["components"]["schemas"]
     outputs = schemas["SweepRequest"]["properties"]["outputs"]
     enum = next(s for s in outputs["anyOf"] if s.get("type") == "array")["items"]["enum"]
     leaves = _scalar_leaves(schemas, {"$ref": "#/components/schemas/SteadyStateResponse"})
     assert len(enum) == len(set(enum))
-    assert set(enum) == set(leaves), set(enum) ^ set(leaves)
+    steady = {name for name in enum if name.split(".")[0] not in ANALYSIS_RESPONSES}
+    assert steady == set(leaves), steady ^ set(leaves)
+    for name in set(enum) - steady:     # another analysis' output: a field of its answer
+        analysis, first, *rest = name.split(".")
+        answer = schemas[ANALYSIS_RESPONSES[analysis]]
+        if analysis == "modes" and first != "ride":     # a mode by its name
+            mode = schemas[answer["properties"]["modes"]["items"]["$ref"].rsplit("/", 1)[1]]
+            assert first in _mode_names(schemas, mode), name
+            assert rest and rest[0] in mode["properties"], name
+        else:
+            assert first in answer["properties"], name
     assert {"bounce", "pitch_deg", "front.anti_percent", "gradients.pitch_deg_per_g"} <= set(enum)
 
 

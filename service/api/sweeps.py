@@ -11,9 +11,11 @@ from starlette.responses import Response
 from schemas.columns import ColumnsResponse
 from schemas.sweeps import SweepPlotRequest, SweepRequest
 from service.lazy import numpy as np
+from service.model.quantities import analysis_of
 from service.model.sweep import axis_values, grid
 
 from .admission import column_cost, compute, plot_cost, table_elements
+from .analyses import evaluate_outputs, plan_outputs
 from .body import JsonRoute
 from .columns import evaluate_columns
 from .jobs import respond_async
@@ -92,6 +94,8 @@ def sweep_spec(request: SweepRequest, max_points: int) -> tuple[dict, int]:
         raise invalid(["axes"], f"the grid has {size} points, over the limit of {max_points} "
                                  "points per sweep")
     axes = [_axis(base, i, axis).tolist() for i, axis in enumerate(request.axes)]
+    if request.outputs is not None:     # each output's analysis has its inputs: 422s now
+        plan_outputs(base, request.outputs, lambda i: ["outputs", i])
     return {"base": base, "parameters": [a.parameter for a in request.axes], "axes": axes,
             "outputs": request.outputs}, size
 
@@ -114,6 +118,11 @@ def sweep_chunk(piece: dict) -> dict[str, np.ndarray]:
         index = np.unravel_index(np.arange(start, stop), shape)
         flat = [axis[i] for axis, i in zip(axes, index)]
     columns = dict(zip(piece["parameters"], flat))
+    names = piece["outputs"]
+    if names is not None and any(analysis_of(name) is not None for name in names):
+        plan = plan_outputs(piece["base"], names, lambda i: ["outputs", i])
+        return {**columns, **evaluate_outputs(piece["base"], columns, plan, stop - start,
+                                              ("base",), "grid point")}
     outputs = evaluate_columns(piece["base"], columns, ("base",), "grid point", stop - start,
                                names=piece["outputs"], offset=start,
                                breakpoints=table_elements(piece["base"]))
