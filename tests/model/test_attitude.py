@@ -167,14 +167,17 @@ def test_wheelbase_must_match():
 positive = st.floats(min_value=1e3, max_value=1e6)
 length = st.floats(min_value=0.3, max_value=3.0)
 derivative = st.floats(min_value=-2.0, max_value=2.0)
-force = st.floats(min_value=-5e4, max_value=5e4)
+# Subnormal forces (below 2.2e-308 N) carry fewer than 53 bits, so no relative comparison
+# holds for them: the forces are normal numbers or zero.
+force = st.floats(min_value=-5e4, max_value=5e4, allow_subnormal=False)
 
 
 @pytest.mark.slow  # hypothesis
 @settings(max_examples=200, deadline=None)
 @given(a=length, b=length, h=st.floats(min_value=0.1, max_value=2.0), k1=positive,
        k2=positive, share=st.floats(min_value=0.0, max_value=0.95), fx1=force, fx2=force,
-       x1=derivative, x2=derivative, scale=st.floats(min_value=-10, max_value=10))
+       x1=derivative, x2=derivative,
+       scale=st.floats(min_value=-10, max_value=10, allow_subnormal=False))
 def test_properties_over_physical_ranges(a, b, h, k1, k2, share, fx1, fx2, x1, x2, scale):
     kc = share * math.sqrt(k1 * k2)
     p = dict(a=a, b=b, cg_height=h, front_stiffness=k1, rear_stiffness=k2,
