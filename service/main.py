@@ -17,6 +17,7 @@ from service.api import (
     explorer,
     operations,
     paper,
+    plots,
     presets,
     problems,
     ride,
@@ -38,8 +39,8 @@ __all__ = ["create_app", "app"]
 GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
-RESOURCES = (steady_state, sweeps, design, dynamics, ride, braking, presets, paper, operations,
-             explorer)
+RESOURCES = (steady_state, sweeps, design, dynamics, ride, braking, plots, presets, paper,
+             operations, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "

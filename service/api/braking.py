@@ -16,8 +16,8 @@ from service.model.sweep import axis_values
 from .adapters import body_params
 from .body import JsonRoute
 from .columns import evaluate_located
-from .media import PNG, SVG, accepts
-from .openapi import IMAGES, described_examples, operation_id, problems, returns
+from .media import PNG, SVG, image_format
+from .openapi import described_examples, operation_id, problems
 from .presets import PRESETS
 from .problems import invalid
 
@@ -81,7 +81,7 @@ def _lists(tree):
     "/braking",
     summary="Brake balance: adhesion utilisation, locking, efficiency and UN ECE R13",
     response_model=BrakingResponse,
-    responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
+    responses=problems(400, 413, 415, 422),
     openapi_extra=described_examples(_EXAMPLES),
 )
 async def braking(body: BrakingRequest,
@@ -89,10 +89,10 @@ async def braking(body: BrakingRequest,
     """Axle loads, each axle's adhesion utilisation, the ideal distribution, the
     critical rate z*, which axle locks first, the efficiency, the largest rate on
     each road, and the regulation's failing ranges; with a suspension, bounce and
-    pitch at each rate. ``Accept: image/svg+xml`` or ``image/png`` plots the
-    utilisation curves against the regulation's bounds."""
+    pitch at each rate. ``POST /v1/braking/plot`` plots the utilisation curves
+    against the regulation's bounds."""
     result = _braking(body.model_dump(exclude_none=True))
-    image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    image = image_format(request)
     if image is not None:
         from service.plots.braking import plot_braking
 

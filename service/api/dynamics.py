@@ -25,8 +25,8 @@ from service.model.params import Load
 from .adapters import dynamics_params, force_profile, response_load, road_displacement
 from .admission import admit
 from .body import JsonRoute
-from .media import PNG, SVG, accepts, json_response
-from .openapi import IMAGES, examples, operation_id, problems, returns
+from .media import PNG, SVG, image_format, json_response
+from .openapi import examples, operation_id, problems
 from .presets import PRESETS
 
 router = APIRouter(prefix="/v1", tags=["dynamics"], route_class=JsonRoute,
@@ -126,15 +126,15 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
 
 @router.post("/response", summary="Time response from rest to a longitudinal force and a road",
              response_model=TimeResponse, openapi_extra=examples(_RESPONSE_EXAMPLES),
-             responses={**returns(None, media_types=IMAGES), **_ERRORS})
+             responses=_ERRORS)
 async def time_response(request: Request, body: TimeResponseRequest) -> Response:
     """Bounce, pitch, their accelerations and each axle's suspension deflection (with
     unsprung masses also the wheels and tyre loads) against time, from rest under a
     ramped or tabulated longitudinal force and a road (a table, a cosine bump or
-    pothole, a random ISO 8608 road); ``Accept: image/svg+xml`` or ``image/png`` plots
-    bounce and pitch. Linear cars are integrated exactly; with spring curves, stops or
+    pothole, a random ISO 8608 road); ``POST /v1/response/plot`` plots bounce and
+    pitch. Linear cars are integrated exactly; with spring curves, stops or
     derivative curves numerically, each kink (a stop contact) located as an event."""
-    image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    image = image_format(request)
     limit = request.app.state.settings.response_max_samples
     samples = sample_count(body.simulation.duration, body.simulation.time_step, limit)
     async with admit(request, samples):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import asyncio
 import io
 import logging
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 
 import orjson
 from fastapi import Request
@@ -13,8 +13,8 @@ from starlette.responses import Response, StreamingResponse
 
 from service.lazy import numpy as np
 
-__all__ = ["accepts", "json_response", "json_blocks", "TimedStreamingResponse", "csv_blocks",
-           "csv_bytes", "npz_bytes", "columns_response",
+__all__ = ["negotiate", "image_format", "json_response", "json_blocks",
+           "TimedStreamingResponse", "csv_blocks", "csv_bytes", "npz_bytes", "columns_response",
            "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PNG", "SVG", "JSON"]
 
 log = logging.getLogger("service.media")
@@ -26,11 +26,71 @@ PNG = "image/png"
 SVG = "image/svg+xml"
 
 
-def accepts(request: Request, media_type: str) -> bool:
-    """Whether the Accept header names ``media_type`` (exactly, with any parameters)."""
-    accept = request.headers.get("accept", "")
-    return any(part.split(";", 1)[0].strip().lower() == media_type
-               for part in accept.split(","))
+def _media_ranges(accept: str) -> list[tuple[str, str, float]]:
+    """The media ranges of an Accept header as ``(type, subtype, q)``, lower case.
+
+    A range whose q-value is not a number from 0 to 1 is left out (RFC 9110, 12.4.2);
+    parameters other than ``q`` are not compared.
+    """
+    ranges = []
+    for part in accept.split(","):
+        media, *parameters = part.split(";")
+        kind, slash, subtype = media.strip().lower().partition("/")
+        if not slash or not kind or not subtype:
+            continue
+        q = 1.0
+        for parameter in parameters:
+            name, _, value = parameter.partition("=")
+            if name.strip().lower() == "q":
+                try:
+                    q = float(value.strip())
+                except ValueError:
+                    q = -1.0
+        if 0.0 <= q <= 1.0:
+            ranges.append((kind, subtype.strip(), q))
+    return ranges
+
+
+def _quality(ranges: list[tuple[str, str, float]], media_type: str) -> tuple[float, int]:
+    """``(q, specificity)`` of ``media_type`` by the most specific range naming it
+    (``type/subtype`` 2, ``type/*`` 1, ``*/*`` 0); ``(0, -1)`` when none does."""
+    kind, _, subtype = media_type.partition("/")
+    best = (0.0, -1)
+    for range_kind, range_subtype, q in ranges:
+        if (range_kind, range_subtype) == (kind, subtype):
+            specificity = 2
+        elif range_kind == kind and range_subtype == "*":
+            specificity = 1
+        elif (range_kind, range_subtype) == ("*", "*"):
+            specificity = 0
+        else:
+            continue
+        if specificity > best[1]:
+            best = (q, specificity)
+    return best
+
+
+def negotiate(request: Request, offered: Sequence[str]) -> str:
+    """The one of ``offered`` the Accept header prefers (RFC 9110, 12.5.1).
+
+    The highest q-value wins; at equal q, a type the header names outright wins over
+    one matched by a wildcard, then the earlier offer. With no Accept header, or none
+    of ``offered`` acceptable, the first offer (the route's default): never a 406.
+    """
+    ranges = _media_ranges(request.headers.get("accept", ""))
+    best, best_key = offered[0], (0.0, -1)
+    for media_type in offered:
+        key = _quality(ranges, media_type)
+        if key[0] > 0.0 and key > best_key:
+            best, best_key = media_type, key
+    return best
+
+
+def image_format(request: Request) -> str | None:
+    """``"png"`` or ``"svg"`` when the Accept header prefers that image to JSON, else
+    ``None`` (the answer is JSON): the v1 image forms of the JSON operations."""
+    chosen = negotiate(request, (JSON, PNG, SVG))
+    return "png" if chosen == PNG else "svg" if chosen == SVG else None
 
 
 def json_response(body, status_code: int = 200) -> Response:
@@ -140,15 +200,12 @@ def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
 
 #: OpenAPI content of a column answer other than JSON.
 COLUMN_MEDIA = {CSV: {"schema": {"type": "string"}},
-                NPZ: {"schema": {"type": "string", "contentMediaType": NPZ}}}
+                NPZ: {"schema": {"type": "string", "format": "binary", "contentMediaType": NPZ}}}
 
 
 def column_media_type(request: Request) -> str:
-    """CSV or NPZ when the Accept header names it, else JSON."""
-    for media_type in (CSV, NPZ):
-        if accepts(request, media_type):
-            return media_type
-    return JSON
+    """JSON, CSV or NPZ, as the Accept header prefers (JSON by default)."""
+    return negotiate(request, (JSON, CSV, NPZ))
 
 
 def columns_response(size: int, columns: dict[str, np.ndarray], media_type: str) -> Response:

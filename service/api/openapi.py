@@ -26,15 +26,21 @@ from schemas import Problem
 from .media import PNG, SVG
 
 __all__ = ["ref", "json_body", "examples", "described_examples", "returns", "problems",
-           "build_openapi", "operation_id", "path_parameter", "status_returns", "IMAGES",
+           "build_openapi", "operation_id", "path_parameter", "status_returns", "binary", "IMAGES",
            "PROBLEM_MEDIA_TYPE", "SECURITY_SCHEME"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
 
-#: The images a figure or plot may be: SVG text, or PNG bytes (OpenAPI 3.1).
-IMAGES = {SVG: {"schema": {"type": "string"}},
-          PNG: {"schema": {"type": "string", "contentMediaType": PNG}}}
+
+def binary(media_type: str) -> dict:
+    """The content of a ``media_type`` answer read as bytes: ``format: binary``, which
+    every generator maps to a Blob or a file, with the OpenAPI 3.1 ``contentMediaType``."""
+    return {"schema": {"type": "string", "format": "binary", "contentMediaType": media_type}}
+
+
+#: The images a figure or plot may be, as bytes: SVG or PNG.
+IMAGES = {SVG: binary(SVG), PNG: binary(PNG)}
 
 #: The name of the optional bearer key's security scheme.
 SECURITY_SCHEME = "apiKey"
@@ -103,17 +109,35 @@ def returns(model: type[BaseModel] | None = None, description: str = "Success",
     return {200: {"description": description, "content": content}}
 
 
+_TITLES = {400: "Malformed JSON",
+           401: "Missing or wrong API key (only when the server has one)",
+           404: "Not found",
+           408: "The request head did not arrive in time (the connection is closed)",
+           413: "Request too large (a body, or a Content-Length, over the limit)",
+           415: "Unsupported media type", 422: "Invalid input",
+           431: "Request line and headers too large (the connection is closed)",
+           500: "Internal error",
+           503: "Busy: too many points in flight, or too many open connections; retry after "
+                "Retry-After seconds"}
+
+_HEADERS = {
+    401: {"WWW-Authenticate": {"description": "The scheme to authenticate with: Bearer",
+                               "schema": {"type": "string", "enum": ["Bearer"]}}},
+    503: {"Retry-After": {"description": "Seconds to wait before retrying", "required": True,
+                          "schema": {"type": "integer", "minimum": 1}}},
+}
+
+
 def problems(*statuses: int) -> dict:
     """``responses`` entries of the problem+json errors a route can return."""
-    titles = {400: "Malformed JSON",
-              401: "Missing or wrong API key (only when the server has one)",
-              404: "Not found",
-              413: "Request too large (a body, or a Content-Length, over the limit)",
-              415: "Unsupported media type", 422: "Invalid input",
-              500: "Internal error"}
-    return {status: {"description": titles[status],
-                     "content": {PROBLEM_MEDIA_TYPE: {"schema": ref(Problem)}}}
-            for status in statuses}
+    responses: dict = {}
+    for status in statuses:
+        response = {"description": _TITLES[status],
+                    "content": {PROBLEM_MEDIA_TYPE: {"schema": ref(Problem)}}}
+        if status in _HEADERS:
+            response["headers"] = _HEADERS[status]
+        responses[status] = response
+    return responses
 
 
 def status_returns(*values: str, description: str = "Status") -> dict:
@@ -137,8 +161,10 @@ def _problems_for_validation(doc: dict) -> None:
 def _edge_responses(doc: dict) -> None:
     """Document what the service's edge adds to every operation, and who may call it.
 
-    Any request may get a 413 (its ``Content-Length`` over the limit, answered before
-    routing) or a 500; a ``/v1/*`` one a 401 when the server has an API key, which is
+    Any request may get a 408 or a 431 (the connection limits, see connections.py), a
+    413 (its ``Content-Length`` over the limit, answered before routing), a 503 with
+    ``Retry-After`` (a connection over the cap; on ``/v1/*`` also the admission
+    budget) or a 500; a ``/v1/*`` one a 401 when the server has an API key, which is
     why its security is the bearer key *or* nothing.
     """
     doc.setdefault("components", {})["securitySchemes"] = _SECURITY_SCHEMES
@@ -146,7 +172,8 @@ def _edge_responses(doc: dict) -> None:
         guarded = path.startswith(_GUARDED)
         for operation in operations.values():
             responses = operation.setdefault("responses", {})
-            for status, response in problems(*((401,) if guarded else ()), 413, 500).items():
+            edge = problems(*((401,) if guarded else ()), 408, 413, 431, 500, 503)
+            for status, response in edge.items():
                 responses.setdefault(str(status), response)
             operation["security"] = [{SECURITY_SCHEME: []}, {}] if guarded else []
 

@@ -11,7 +11,7 @@ from starlette.responses import Response
 from schemas import Study
 from service.model.paper import STUDY_ASSUMPTIONS, study
 
-from .media import PNG, SVG, accepts, json_response
+from .media import PNG, SVG, json_response, negotiate
 from .openapi import IMAGES, operation_id, path_parameter, problems, returns
 from .problems import ProblemError, invalid
 
@@ -58,6 +58,6 @@ async def paper_figure(request: Request) -> Response:
     number = int(text)
     if not FIRST <= number <= LAST:
         raise ProblemError(404, f"the paper has Figures {FIRST} to {LAST}; no Figure {number}")
-    fmt = "png" if accepts(request, PNG) else "svg"
+    fmt = "png" if negotiate(request, (SVG, PNG)) == PNG else "svg"
     image = await to_thread.run_sync(_figure, number, fmt)
     return Response(image, media_type=PNG if fmt == "png" else SVG)

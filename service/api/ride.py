@@ -11,8 +11,8 @@ from service.model.halfcar import ride, ride_parameters
 
 from .adapters import ride_params, rough_road
 from .body import JsonRoute
-from .media import PNG, SVG, accepts, json_response
-from .openapi import IMAGES, described_examples, operation_id, problems, returns
+from .media import PNG, SVG, image_format, json_response
+from .openapi import described_examples, operation_id, problems
 from .presets import PRESETS
 
 router = APIRouter(prefix="/v1", tags=["ride"], route_class=JsonRoute,
@@ -61,7 +61,7 @@ def _answer(body: dict, image: str | None) -> Response:
     "/ride",
     summary="Ride on a rough road: transmissibilities, rms values and ISO 2631-1 comfort",
     response_model=RideResponse,
-    responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
+    responses=problems(400, 413, 415, 422),
     openapi_extra=described_examples(_EXAMPLES),
 )
 async def ride_on_road(body: RideRequest,
@@ -70,6 +70,6 @@ async def ride_on_road(body: RideRequest,
     else the 2-DOF body) to an ISO 8608 road at a speed, the rear wheel meeting the
     front wheel's road L/V later; rms values over the band; Wk- and We-weighted comfort,
     the vibration total value and the ISO 2631-1 Annex C reactions, at the c.g. and
-    each seat. ``Accept: image/svg+xml`` or ``image/png`` plots the transmissibilities."""
-    image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    each seat. ``POST /v1/ride/plot`` plots the transmissibilities."""
+    image = image_format(request)
     return await to_thread.run_sync(_answer, body.model_dump(), image)

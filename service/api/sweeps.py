@@ -16,7 +16,7 @@ from service.model.sweep import axis_values, grid
 from .admission import admit
 from .body import JsonRoute
 from .columns import evaluate_located
-from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
+from .media import COLUMN_MEDIA, PNG, SVG, column_media_type, columns_response, negotiate
 from .openapi import IMAGES, examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
@@ -168,4 +168,5 @@ async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
     """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
     limit = request.app.state.settings.sweep_max_points
     async with admit(request, min(_grid_size(body), PLOT_MAX_POINTS)):
-        return await to_thread.run_sync(_plot, body, limit, accepts(request, PNG))
+        return await to_thread.run_sync(_plot, body, limit,
+                                           negotiate(request, (SVG, PNG)) == PNG)

@@ -1,0 +1,84 @@
+"""``POST /v1/ride/plot``, ``/v1/braking/plot`` and ``/v1/response/plot``: the JSON
+operations' answers drawn, SVG by default or PNG by ``Accept``.
+
+Each takes the body of its JSON operation and computes what that operation does; an
+image is an operation of its own so that no 200 of the document mixes JSON with
+images (a generated client reads one way per operation). The v1 forms, ``Accept:
+image/*`` on the JSON operations themselves, still answer images for existing callers
+but are no longer documented there.
+"""
+
+from __future__ import annotations
+
+from anyio import to_thread
+from fastapi import APIRouter, Request
+from starlette.responses import Response
+
+from schemas import TimeResponseRequest
+from schemas.braking import BrakingRequest
+from schemas.ride import RideRequest
+from service.model.dynamics import sample_count
+
+from . import braking, dynamics, ride
+from .admission import admit
+from .body import JsonRoute
+from .media import PNG, SVG, negotiate
+from .openapi import IMAGES, described_examples, examples, operation_id, problems, returns
+
+router = APIRouter(prefix="/v1", route_class=JsonRoute, generate_unique_id_function=operation_id)
+
+_ERRORS = problems(400, 413, 415, 422)
+
+
+def _format(request: Request) -> str:
+    return "png" if negotiate(request, (SVG, PNG)) == PNG else "svg"
+
+
+def _image(picture: bytes, fmt: str) -> Response:
+    return Response(picture, media_type=PNG if fmt == "png" else SVG)
+
+
+@router.post("/ride/plot", tags=["ride"], summary="The ride's transmissibilities drawn",
+             response_class=Response, responses={**returns(None, media_types=IMAGES), **_ERRORS},
+             openapi_extra=described_examples(ride._EXAMPLES))
+async def ride_plot(body: RideRequest, request: Request) -> Response:
+    """The body of ``POST /v1/ride``; its transmissibilities drawn, SVG or PNG."""
+    fmt = _format(request)
+
+    def draw() -> bytes:
+        from service.plots.ride import plot_ride
+
+        return plot_ride(ride._ride(body.model_dump()), fmt)
+
+    return _image(await to_thread.run_sync(draw), fmt)
+
+
+@router.post("/braking/plot", tags=["braking"],
+             summary="The brake balance's adhesion utilisation drawn against UN ECE R13",
+             response_class=Response, responses={**returns(None, media_types=IMAGES), **_ERRORS},
+             openapi_extra=described_examples(braking._EXAMPLES))
+async def braking_plot(body: BrakingRequest, request: Request) -> Response:
+    """The body of ``POST /v1/braking``; each axle's adhesion utilisation against the
+    regulation's bounds, SVG or PNG."""
+    fmt = _format(request)
+
+    def draw() -> bytes:
+        from service.plots.braking import plot_braking
+
+        return plot_braking(braking._braking(body.model_dump(exclude_none=True)), fmt)
+
+    return _image(await to_thread.run_sync(draw), fmt)
+
+
+@router.post("/response/plot", tags=["dynamics"], summary="The time response's bounce and "
+             "pitch drawn", response_class=Response,
+             responses={**returns(None, media_types=IMAGES), **_ERRORS},
+             openapi_extra=examples(dynamics._RESPONSE_EXAMPLES))
+async def time_response_plot(body: TimeResponseRequest, request: Request) -> Response:
+    """The body of ``POST /v1/response``; bounce and pitch against time with their
+    steady states, SVG or PNG."""
+    fmt = _format(request)
+    limit = request.app.state.settings.response_max_samples
+    samples = sample_count(body.simulation.duration, body.simulation.time_step, limit)
+    async with admit(request, samples):
+        return await to_thread.run_sync(dynamics._response, body, limit, fmt)
