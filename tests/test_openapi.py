@@ -104,9 +104,14 @@ def test_every_operation_documents_its_errors():
     problem = {"$ref": "#/components/schemas/Problem"}
     for path, method, op in _operations(doc):
         responses = op["responses"]
-        assert {"413", "500"} <= set(responses), (method, path)
+        # the edge's: connection limits, body limit, busy (connections or admission)
+        assert {"408", "413", "431", "500", "503"} <= set(responses), (method, path)
+        if path != "/readyz":
+            retry = responses["503"]["headers"]["Retry-After"]
+            assert retry["required"] and retry["schema"]["type"] == "integer"
         if path.startswith("/v1/"):
             assert "401" in responses, (method, path)
+            assert "WWW-Authenticate" in responses["401"]["headers"]
         if method == "post":
             assert {"400", "413", "415", "422"} <= set(responses), (method, path)
         for status, response in responses.items():
@@ -123,13 +128,28 @@ def test_only_media_types_the_server_sends():
 
     images = {"image/svg+xml", "image/png"}
     assert ok("/v1/paper/figures/{number}") == images
-    assert ok("/v1/sweeps/plot", "post") == images
-    assert ok("/v1/response", "post") == images | {"application/json"}
+    for path in ("/v1/sweeps", "/v1/ride", "/v1/braking", "/v1/response"):
+        assert ok(path + "/plot", "post") == images
+        # no 200 mixes JSON with bytes: a generated client reads one way per operation
+        assert ok(path, "post") == {"application/json"}
+    for path in ("/v1/sweeps", "/v1/steady-state/columns"):
+        assert ok(path, "post") == {"application/json"}
+        assert ok(path + "/csv", "post") == {"text/csv"}
+        assert ok(path + "/npz", "post") == {"application/x-npz"}
     assert ok("/metrics") == {"text/plain"}
-    png = doc["paths"]["/v1/paper/figures/{number}"]["get"]["responses"]["200"]["content"]
-    assert png["image/png"]["schema"] == {"type": "string", "contentMediaType": "image/png"}
+    for path, method, op in _operations(doc):
+        content = op["responses"]["200"]["content"]
+        kinds = {"json" if "json" in media else "text" if media.startswith("text/")
+                 else "binary" for media in content}
+        assert len(kinds) == 1, (method, path, content)
+        for media, spec in content.items():
+            # bytes are binary, typed as such; text is a string
+            if kinds == {"binary"}:
+                assert spec["schema"] == {"type": "string", "format": "binary",
+                                          "contentMediaType": media}, (path, media)
+            elif kinds == {"text"}:
+                assert spec["schema"] == {"type": "string"}, (path, media)
     for node in _walk(doc):
-        assert node.get("format") != "binary"
         assert not ("default" in node and node["default"] is None)
         # an empty schema {} (anything) is what FastAPI writes for an undeclared body
         assert node.get("schema", {"type": "x"}) != {}

@@ -18,7 +18,7 @@ from .adapters import steady_state_params
 from .admission import ITEM_POINTS, admit
 from .body import JsonRoute, read_json
 from .columns import evaluate_located
-from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
+from .media import COLUMN_MEDIA, CSV, NPZ, column_media_type, columns_response, json_response
 from .openapi import json_body, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
@@ -109,7 +109,7 @@ def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
 @router.post(
     "/steady-state/batch",
     summary="Many steady states in one call",
-    openapi_extra=json_body(BatchRequest),
+    openapi_extra=json_body(BatchRequest, {"both-presets": {"items": list(_EXAMPLES.values())}}),
     responses={**returns(BatchResponse), **_ERRORS},
 )
 async def steady_state_batch(request: Request) -> Response:
@@ -154,26 +154,62 @@ def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Re
                             media_type)
 
 
+_COLUMNS_EXAMPLE = {"two-force-ratios": {
+    **PRESETS["paper-conventional"]["request"],
+    "longitudinal": {**PRESETS["paper-conventional"]["request"]["longitudinal"],
+                     "force_ratio": [1.0, 1.5, 2.0]}}}
+
+
 @router.post(
     "/steady-state/columns",
     summary="Many steady states in column form",
-    openapi_extra=json_body(ColumnsRequest),
-    responses={**returns(ColumnsResponse, media_types=COLUMN_MEDIA), **_ERRORS},
+    openapi_extra=json_body(ColumnsRequest, _COLUMNS_EXAMPLE),
+    responses={**returns(ColumnsResponse), **_ERRORS},
 )
 async def steady_state_columns(request: Request) -> Response:
     """A steady-state request whose numbers may be arrays, one value per row.
 
     Scalars apply to every row. The answer holds one array per output, named by its
-    dotted response path, as for sweeps (``Accept: text/csv`` or
-    ``application/x-npz`` too). For many rows this is far cheaper to parse, compute
-    and write than a batch of objects; use a batch when rows differ in structure
-    (suspension type, derivative or instant centre, distribution form).
+    dotted response path, as for sweeps; ``POST /v1/steady-state/columns/csv`` and
+    ``/npz`` answer the same table as CSV and as numpy's ``.npz``. For many rows this
+    is far cheaper to parse, compute and write than a batch of objects; use a batch
+    when rows differ in structure (suspension type, derivative or instant centre,
+    distribution form).
     """
+    return await _columns(request, column_media_type(request))
+
+
+@router.post(
+    "/steady-state/columns/csv",
+    summary="Many steady states in column form, as CSV",
+    openapi_extra=json_body(ColumnsRequest, _COLUMNS_EXAMPLE),
+    response_class=Response,
+    responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}), **_ERRORS},
+)
+async def steady_state_columns_csv(request: Request) -> Response:
+    """The column form's table as CSV: a header row of the dotted output paths, one
+    row per input row, empty where an output is undefined."""
+    return await _columns(request, CSV)
+
+
+@router.post(
+    "/steady-state/columns/npz",
+    summary="Many steady states in column form, as numpy's .npz",
+    openapi_extra=json_body(ColumnsRequest, _COLUMNS_EXAMPLE),
+    response_class=Response,
+    responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}), **_ERRORS},
+)
+async def steady_state_columns_npz(request: Request) -> Response:
+    """The column form's table as an uncompressed ``.npz``, one float64 array per
+    output (NaN where undefined)."""
+    return await _columns(request, NPZ)
+
+
+async def _columns(request: Request, media_type: str) -> Response:
     # A fast path, as for the batch: a typed body of a million numbers would be
     # decoded to Python objects before validation.
     body = await read_json(request, ColumnsRequest)
     limit = request.app.state.settings.sweep_max_points
     data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
     async with admit(request, size):
-        return await to_thread.run_sync(_columns_answer, data, columns, size,
-                                        column_media_type(request))
+        return await to_thread.run_sync(_columns_answer, data, columns, size, media_type)

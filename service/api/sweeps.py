@@ -16,7 +16,16 @@ from service.model.sweep import axis_values, grid
 from .admission import admit
 from .body import JsonRoute
 from .columns import evaluate_located
-from .media import COLUMN_MEDIA, PNG, SVG, column_media_type, columns_response, negotiate
+from .media import (
+    COLUMN_MEDIA,
+    CSV,
+    NPZ,
+    PNG,
+    SVG,
+    column_media_type,
+    columns_response,
+    negotiate,
+)
 from .openapi import IMAGES, examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
@@ -117,18 +126,42 @@ def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> 
     summary="Steady states over a Cartesian grid of parameters",
     response_model=SweepResponse,
     openapi_extra=examples(_EXAMPLE),
-    responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
+    responses=problems(400, 413, 415, 422),
 )
 async def sweep(request: Request, body: SweepRequest) -> Response:
     """Every output as a column over the grid.
 
-    ``Accept: text/csv`` for CSV, ``Accept: application/x-npz`` for numpy's
-    uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
+    ``POST /v1/sweeps/csv`` answers the same grid as CSV, ``POST /v1/sweeps/npz`` as
+    numpy's uncompressed ``.npz`` (one float64 array per column: the fastest for big
+    grids).
     """
+    return await _sweep(request, body, column_media_type(request))
+
+
+@router.post("/csv", summary="Steady states over a grid of parameters, as CSV",
+             response_class=Response, openapi_extra=examples(_EXAMPLE),
+             responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}),
+                        **problems(400, 413, 415, 422)})
+async def sweep_csv(request: Request, body: SweepRequest) -> Response:
+    """The grid as CSV: a header row of the column names, one row per grid point,
+    empty where an output is undefined."""
+    return await _sweep(request, body, CSV)
+
+
+@router.post("/npz", summary="Steady states over a grid of parameters, as numpy's .npz",
+             response_class=Response, openapi_extra=examples(_EXAMPLE),
+             responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}),
+                        **problems(400, 413, 415, 422)})
+async def sweep_npz(request: Request, body: SweepRequest) -> Response:
+    """The grid as an uncompressed ``.npz``, one float64 array per column (NaN where
+    an output is undefined)."""
+    return await _sweep(request, body, NPZ)
+
+
+async def _sweep(request: Request, body: SweepRequest, media_type: str) -> Response:
     limit = request.app.state.settings.sweep_max_points
     async with admit(request, min(_grid_size(body), limit)):
-        return await _run(_sweep_response, body, limit, column_media_type(request),
-                          size=_grid_size(body))
+        return await _run(_sweep_response, body, limit, media_type, size=_grid_size(body))
 
 
 def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
@@ -162,6 +195,9 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
     "/plot",
     summary="A sweep drawn as curves",
     response_class=Response,
+    openapi_extra=examples({"pitch-against-force-ratio": {
+        **_EXAMPLE["paper-grid"], "x": "longitudinal.force_ratio", "y": "pitch",
+        "series": "suspension.rear.derivative"}}),
     responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
 )
 async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
