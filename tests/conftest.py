@@ -138,7 +138,9 @@ def node_tools() -> pathlib.Path:
         pytest.skip("node or npm missing")
     bin_dir = ROOT / "node_modules" / ".bin"
     if not all((bin_dir / tool).exists() for tool in ("redocly", "spectral", "tsc",
-                                                      "openapi-typescript")):
+                                                      "openapi-typescript", "openapi-ts",
+                                                      "orval")) \
+            or not (ROOT / "node_modules" / "api-smart-diff").is_dir():
         run = subprocess.run(["npm", "ci", "--no-audit", "--no-fund"], cwd=ROOT, env=NODE_ENV,
                              capture_output=True, text=True, timeout=600)
         assert run.returncode == 0, run.stdout + run.stderr
