@@ -96,7 +96,7 @@ def test_document_fits_typed_clients_servers_licence_and_security():
     for path, method, op in _operations(doc):
         # /v1/* takes the key or nothing (it is optional); probes and metrics are open
         expected = [{"apiKey": []}, {}] if path.startswith("/v1/") else []
-        assert op["security"] == expected, (method, path)
+        assert op.get("security", doc["security"]) == expected, (method, path)
 
 
 def test_every_operation_documents_its_errors():

@@ -165,7 +165,10 @@ def _edge_responses(doc: dict) -> None:
     413 (its ``Content-Length`` over the limit, answered before routing), a 503 with
     ``Retry-After`` (a connection over the cap; on ``/v1/*`` also the admission
     budget) or a 500; a ``/v1/*`` one a 401 when the server has an API key, which is
-    why its security is the bearer key *or* nothing.
+    why its security is the bearer key *or* nothing. That is the document's own
+    security, which the ``/v1/*`` operations inherit, and the others override with
+    none: a generator that reads an operation's own security as "a key is required"
+    (openapi-python-client) then takes a client with or without one.
     """
     doc.setdefault("components", {})["securitySchemes"] = _SECURITY_SCHEMES
     for path, operations in doc.get("paths", {}).items():
@@ -175,7 +178,11 @@ def _edge_responses(doc: dict) -> None:
             edge = problems(*((401,) if guarded else ()), 408, 413, 431, 500, 503)
             for status, response in edge.items():
                 responses.setdefault(str(status), response)
-            operation["security"] = [{SECURITY_SCHEME: []}, {}] if guarded else []
+            if guarded:
+                operation.pop("security", None)
+            else:
+                operation["security"] = []
+    doc["security"] = [{SECURITY_SCHEME: []}, {}]
 
 
 def _without_null_defaults(schema):
