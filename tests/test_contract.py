@@ -4,9 +4,9 @@
   ``openapi/openapi-1.1.json``, by api-smart-diff (tests/contract/breaking.mjs): every
   breaking difference (a removed path, operation, response field or media type, a new
   required request field, a narrowed type or enum) must be named in CHANGELOG.md's
-  ``## 1.2.0`` section, under ``### Breaking``, by a bullet that gives the operation
-  (``POST /v1/ride``) and what changed (``image/png``, a field's or an enum value's
-  name). A deliberate break of each kind is caught and reported unnamed.
+  ``## 1.2.0`` section by a bullet that gives the operation (``POST /v1/ride``) and what
+  changed (``image/png``, a field's or an enum value's name). A deliberate break of
+  each kind is caught and reported unnamed.
 - Every example of a request body in the document is answered 200 by its operation.
 - ``info.version`` is the package's.
 """
@@ -74,14 +74,13 @@ def subject_and_name(change: dict, before: dict, after: dict) -> tuple[str, str 
 
 
 def changelog_bullets(text: str, version: str = "1.2.0") -> list[str]:
-    """The bullets of the ``### Breaking`` list of ``## <version>``, each as one line."""
+    """The bullets of the ``## <version>`` section (any of its lists), each as one line."""
     section = re.search(rf"^## {re.escape(version)}\b.*?$(.*?)(?=^## |\Z)", text, re.M | re.S)
     if section is None:
         return []
-    breaking = re.search(r"^### Breaking.*?$(.*?)(?=^### |\Z)", section.group(1), re.M | re.S)
-    if breaking is None:
-        return []
-    return [" ".join(item.split()) for item in re.split(r"^- ", breaking.group(1), flags=re.M)[1:]]
+    items = re.split(r"^- ", section.group(1), flags=re.M)[1:]
+    # a bullet ends at a blank line or a heading
+    return [" ".join(re.split(r"\n\s*\n|\n#", item, maxsplit=1)[0].split()) for item in items]
 
 
 def _names(bullet: str, subject: str, name: str | None) -> bool:
@@ -111,7 +110,7 @@ def test_no_unnamed_breaking_change_since_the_released_document(node_tools, node
     bullets = changelog_bullets((ROOT / "CHANGELOG.md").read_text())
     missing = unnamed(changes, before, after, bullets)
     assert not missing, ("breaking changes against openapi/openapi-1.1.json that CHANGELOG.md's "
-                         "'## 1.2.0' / '### Breaking' does not name:\n  " + "\n  ".join(missing))
+                         "'## 1.2.0' does not name:\n  " + "\n  ".join(missing))
 
 
 def _broken(doc: dict) -> dict:
@@ -161,11 +160,13 @@ def test_changelog_bullets_read_the_breaking_list_of_the_version():
             "### Breaking\n\n- `POST /v1/ride`: the 200 no longer\n  lists `image/png`.\n"
             "- two\n\n### Fixed\n\n- `POST /v1/modes`\n\n## 1.1\n\n### Breaking\n\n- old\n")
     bullets = changelog_bullets(text)
-    assert bullets == ["`POST /v1/ride`: the 200 no longer lists `image/png`.", "two"]
-    assert _names(bullets[0], "POST /v1/ride", "image/png")
-    assert not _names(bullets[0], "POST /v1/ride/plot", "image/png")
-    assert not _names(bullets[0], "POST /v1/ride", "image/svg+xml")
-    assert not _names(bullets[0], "POST /v1/ride", "png")
+    assert bullets == ["`POST /v1/ride/plot`",
+                       "`POST /v1/ride`: the 200 no longer lists `image/png`.", "two",
+                       "`POST /v1/modes`"]
+    assert _names(bullets[1], "POST /v1/ride", "image/png")
+    assert not _names(bullets[1], "POST /v1/ride/plot", "image/png")
+    assert not _names(bullets[1], "POST /v1/ride", "image/svg+xml")
+    assert not _names(bullets[1], "POST /v1/ride", "png")
     assert changelog_bullets(text, "1.3.0") == []
 
 

@@ -56,11 +56,14 @@ async def ride_plot(body: RideRequest, request: Request) -> Response:
 @router.post("/braking/plot", tags=["braking"],
              summary="The brake balance's adhesion utilisation drawn against UN ECE R13",
              response_class=Response, responses={**returns(None, media_types=IMAGES), **_ERRORS},
-             openapi_extra=described_examples(braking._EXAMPLES))
+             openapi_extra=described_examples({  # a plot draws one vehicle
+                 name: example for name, example in braking._EXAMPLES.items()
+                 if "states" not in example["value"]}))
 async def braking_plot(body: BrakingRequest, request: Request) -> Response:
     """The body of ``POST /v1/braking``; each axle's adhesion utilisation against the
     regulation's bounds, SVG or PNG."""
     fmt = _format(request)
+    braking.plottable(body)
 
     def draw() -> bytes:
         from service.plots.braking import plot_braking

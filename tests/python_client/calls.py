@@ -53,7 +53,6 @@ from attitude_client.models import (
     Study,
     SweepPlotRequest,
     SweepRequest,
-    SweepResponse,
     TimeResponse,
     TimeResponseRequest,
 )
@@ -166,7 +165,7 @@ def main(base_url: str) -> None:
                      {"parameter": "suspension.rear.derivative", "start": -0.5, "stop": 0.5,
                       "num": 3}]}
     sweep_body = SweepRequest.from_dict(grid)
-    swept = ok(sweep.sync(client=client, body=sweep_body), SweepResponse, "sweep")
+    swept = ok(sweep.sync(client=client, body=sweep_body), ColumnsResponse, "sweep")
     assert swept.size == 15
     pitch = swept.columns["pitch"]
     same(csv_column(ok(sweep_csv.sync(client=client, body=sweep_body), str, "sweep_csv"), "pitch"),

@@ -92,7 +92,7 @@ const sweepBody: Schemas["SweepRequest"] = {
          { parameter: "suspension.rear.derivative", start: -0.5, stop: 0.5, num: 3 }],
   outputs: ["pitch"],
 };
-const sweep: Schemas["SweepResponse"] = data(await client.POST("/v1/sweeps", { body: sweepBody }),
+const sweep: Schemas["ColumnsResponse"] = data(await client.POST("/v1/sweeps", { body: sweepBody }),
                                              "sweep");
 check(sweep.size === 15, "15 grid points");
 const sweepPitch = sweep.columns["pitch"] ?? [];

@@ -10,7 +10,7 @@ import { client } from "./hey/client.gen.js";
 import * as sdk from "./hey/sdk.gen.js";
 import type {
   BrakingRequest, ColumnsResponse, ColumnsSteadyStateRequest, ModeResult, PresetList, Problem,
-  RideRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest, SweepResponse,
+  RideRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest,
   TimeResponseRequest,
 } from "./hey/types.gen.js";
 
@@ -92,7 +92,7 @@ const sweepBody: SweepRequest = {
          { parameter: "suspension.rear.derivative", start: -0.5, stop: 0.5, num: 3 }],
   outputs: ["pitch"],
 };
-const sweep: SweepResponse = data(await sdk.sweep({ body: sweepBody }), "sweep");
+const sweep: ColumnsResponse = data(await sdk.sweep({ body: sweepBody }), "sweep");
 check(sweep.size === 15, "15 grid points");
 const sweepPitch = sweep.columns["pitch"] ?? [];
 check(sweepPitch.length === 15, "a pitch per grid point");

@@ -10,7 +10,7 @@ import {
 import * as o from "./orval/client.js";
 import type {
   BrakingRequest, ColumnsResponse, ColumnsSteadyStateRequest, ModeResult, PresetList, Problem,
-  RideRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest, SweepResponse,
+  RideRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest,
   TimeResponseRequest,
 } from "./orval/client.js";
 
@@ -94,7 +94,7 @@ const sweepBody: SweepRequest = {
          { parameter: "suspension.rear.derivative", start: -0.5, stop: 0.5, num: 3 }],
   outputs: ["pitch"],
 };
-const sweep: SweepResponse = data(await o.sweep(sweepBody), "sweep");
+const sweep: ColumnsResponse = data(await o.sweep(sweepBody), "sweep");
 check(sweep.size === 15, "15 grid points");
 const sweepPitch = sweep.columns["pitch"] ?? [];
 check(sweepPitch.length === 15, "a pitch per grid point");
