@@ -129,7 +129,8 @@ check(modal.model === "2-dof", "the body on its springs");
 const names: Array<Schemas["ModeResult"]["name"]> = modal.modes.map((m) => m.name);
 check(names.slice().sort().join() === "bounce,pitch", "a bounce and a pitch mode");
 const responseBody: Schemas["TimeResponseRequest"] = {
-  ...request, simulation: { duration: 1.0, time_step: 0.01, rise_time: 0.2 } };
+  vehicle: request.vehicle, suspension: request.suspension, longitudinal: request.longitudinal,
+  simulation: { duration: 1.0, time_step: 0.01, rise_time: 0.2 } };
 const run = data(await client.POST("/v1/response", { body: responseBody }), "time_response");
 check(run.time[0] === 0 && run.time.length === run.pitch.length, "time and pitch align");
 close(run.time[run.time.length - 1], 1.0, 1e-9, "the run ends at its duration");
@@ -157,6 +158,8 @@ const brakingBody: Schemas["BrakingRequest"] = {
   vehicle: BRAKING_VEHICLE, distribution: { front_fraction: 0.7 },
   decelerations: { start: 0.1, stop: 1.0, num: 10 } };
 const balance = data(await client.POST("/v1/braking", { body: brakingBody }), "braking");
+// one vehicle, not states: the 200's first form
+check("critical_deceleration" in balance, "the balance of one vehicle");
 close(balance.critical_deceleration, CRITICAL_DECELERATION, 1e-9, "z*");
 await image(await client.POST("/v1/braking/plot", { body: brakingBody, parseAs: "blob" }),
             "braking_plot", false);
