@@ -72,7 +72,7 @@ def _braking(request: dict) -> dict:
     if request.get("states") is not None:
         return _states(request)
     body = body_params(request["vehicle"])
-    front_fraction = Load.split(1.0, **request["distribution"]).front_force
+    front_fraction = float(Load.split(1.0, **request["distribution"]).front_force)
     rates = request["decelerations"]
     z = axis_values(start=rates["start"], stop=rates["stop"], num=rates["num"])
     road = request.get("road")

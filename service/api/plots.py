@@ -17,7 +17,7 @@ from starlette.responses import Response
 from schemas import TimeResponseRequest
 from schemas.braking import BrakingRequest
 from schemas.ride import RideRequest
-from service.model.dynamics import sample_count
+from service.model.response import sample_count
 
 from . import braking, dynamics, ride
 from .admission import admit
