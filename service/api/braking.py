@@ -18,8 +18,8 @@ from .adapters import body_params
 from .admission import column_cost, compute, plot_cost, table_elements
 from .body import JsonRoute
 from .columns import evaluate_located
-from .media import JSON, PNG, SVG, accepts
-from .openapi import IMAGES, described_examples, operation_id, problems, returns
+from .media import JSON, PNG, SVG, image_format
+from .openapi import described_examples, operation_id, problems
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
 
@@ -112,6 +112,12 @@ def _states(request: dict) -> dict:
                            "failures": failures}}
 
 
+def plottable(body: BrakingRequest) -> None:
+    """Refuse a plot of a request the plot cannot draw (one vehicle, not states)."""
+    if body.states is not None:
+        raise invalid(("states",), "a plot draws one vehicle: give vehicle, not states")
+
+
 def _lists(tree):
     """The result with its arrays as lists, for the response model."""
     if isinstance(tree, dict):
@@ -123,7 +129,7 @@ def _lists(tree):
     "/braking",
     summary="Brake balance: adhesion utilisation, locking, efficiency and UN ECE R13",
     response_model=BrakingResponse | StatesBrakingResponse,
-    responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
+    responses=problems(400, 413, 415, 422),
     openapi_extra=described_examples(_EXAMPLES),
 )
 async def braking(body: BrakingRequest,
@@ -131,12 +137,17 @@ async def braking(body: BrakingRequest,
     """Axle loads, each axle's adhesion utilisation, the ideal distribution, the
     critical rate z*, which axle locks first, the efficiency, the largest rate on
     each road, and the regulation's failing ranges; with a suspension, bounce and
-    pitch at each rate. ``Accept: image/svg+xml`` or ``image/png`` plots the
-    utilisation curves against the regulation's bounds."""
+    pitch at each rate. ``POST /v1/braking/plot`` plots the utilisation curves
+    against the regulation's bounds."""
+    return await answer(request, body, image_format(request))
+
+
+async def answer(request: Request, body: BrakingRequest, image: str | None) -> Response:
+    """The brake balance of ``body`` (drawn as ``image``, "svg" or "png", when given),
+    under the request's share of the memory budget and its bounds."""
+    if image is not None:
+        plottable(body)
     data = body.model_dump(exclude_none=True)
-    image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
-    if image is not None and body.states is not None:
-        raise invalid(("states",), "a plot draws one vehicle: give vehicle, not states")
     rates = data["decelerations"]["num"]
     vehicles = len(data["states"]) if data.get("states") is not None else 1
     cost = vehicles * column_cost(rates, 2, table_elements(data.get("suspension")), JSON)

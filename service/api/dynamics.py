@@ -25,8 +25,8 @@ from .adapters import (
 )
 from .admission import compute, plot_cost, response_cost, table_elements
 from .body import JsonRoute
-from .media import PNG, SVG, accepts, json_response
-from .openapi import IMAGES, examples, operation_id, problems, returns
+from .media import PNG, SVG, image_format, json_response
+from .openapi import examples, operation_id, problems
 from .presets import PRESETS
 
 router = APIRouter(prefix="/v1", tags=["dynamics"], route_class=JsonRoute,
@@ -116,15 +116,20 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
 
 @router.post("/response", summary="Time response from rest to a longitudinal force and a road",
              response_model=TimeResponse, openapi_extra=examples(_RESPONSE_EXAMPLES),
-             responses={**returns(None, media_types=IMAGES), **_ERRORS})
+             responses=_ERRORS)
 async def time_response(request: Request, body: TimeResponseRequest) -> Response:
     """Bounce, pitch, their accelerations and each axle's suspension deflection (with
     unsprung masses also the wheels and tyre loads) against time, from rest under a
     ramped or tabulated longitudinal force and a road (a table, a cosine bump or
-    pothole, a random ISO 8608 road); ``Accept: image/svg+xml`` or ``image/png`` plots
-    bounce and pitch. Linear cars are integrated exactly; with spring curves, stops or
+    pothole, a random ISO 8608 road); ``POST /v1/response/plot`` plots bounce and
+    pitch. Linear cars are integrated exactly; with spring curves, stops or
     derivative curves numerically, each kink (a stop contact) located as an event."""
-    image = "png" if accepts(request, PNG) else "svg" if accepts(request, SVG) else None
+    return await answer(request, body, image_format(request))
+
+
+async def answer(request: Request, body: TimeResponseRequest, image: str | None) -> Response:
+    """The time response of ``body`` (drawn as ``image``, "svg" or "png", when given),
+    under the request's share of the memory budget and its bounds."""
     limit = request.app.state.settings.response_max_samples
     samples = sample_count(body.simulation.duration, body.simulation.time_step, limit)
     return await compute(request, _cost(body, samples, image), _response, body, limit,

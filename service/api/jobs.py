@@ -19,7 +19,15 @@ from starlette.responses import Response, StreamingResponse
 from schemas.jobs import JobList, JobStatus
 
 from .auth import OWNER
-from .media import CSV, JSON, NPZ, TimedStreamingResponse, accepts, json_response
+from .media import (
+    CSV,
+    JSON,
+    NPZ,
+    TimedStreamingResponse,
+    acceptable,
+    json_response,
+    negotiate,
+)
 from .openapi import operation_id, path_parameter, problems, ref
 from .problems import ProblemError, invalid
 
@@ -262,15 +270,13 @@ async def job_events(request: Request) -> Response:
 
 
 def _result_type(request: Request, kind: str) -> str:
+    """The results' media type the Accept header prefers among the job's (JSON first);
+    406 when it admits none of them."""
     offered = _RESULT_TYPES[kind]
-    for media_type in offered[1:]:
-        if accepts(request, media_type):
-            return media_type
-    accept = request.headers.get("accept", "")
-    if (accept and not accepts(request, JSON) and "*/*" not in accept
-            and not accepts(request, "application/*")):
+    chosen = negotiate(request, offered)
+    if not acceptable(request, chosen):
         raise ProblemError(406, f"this job's results are {', '.join(offered)}")
-    return JSON
+    return chosen
 
 
 @router.get("/{job_id}/results", summary="A successful job's results",

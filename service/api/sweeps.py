@@ -19,7 +19,16 @@ from .analyses import evaluate_outputs, plan_outputs
 from .body import JsonRoute
 from .columns import evaluate_columns
 from .jobs import respond_async
-from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
+from .media import (
+    COLUMN_MEDIA,
+    CSV,
+    NPZ,
+    PNG,
+    SVG,
+    column_media_type,
+    columns_response,
+    negotiate,
+)
 from .openapi import IMAGES, examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
@@ -156,19 +165,42 @@ def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> 
     summary="Steady states over a Cartesian grid of parameters",
     response_model=ColumnsResponse,
     openapi_extra=examples(_EXAMPLE),
-    responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
+    responses=problems(400, 413, 415, 422),
 )
 async def sweep(request: Request, body: SweepRequest) -> Response:
     """Every output as a column over the grid.
 
-    ``Accept: text/csv`` for CSV, ``Accept: application/x-npz`` for numpy's
-    uncompressed ``.npz`` (one float64 array per column: the fastest for big grids).
-    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``).
+    ``POST /v1/sweeps/csv`` answers the same grid as CSV, ``POST /v1/sweeps/npz`` as
+    numpy's uncompressed ``.npz`` (one float64 array per column: the fastest for big
+    grids). ``Prefer: respond-async`` runs it as a job (``/v1/jobs``).
     """
+    return await _sweep(request, body, column_media_type(request))
+
+
+@router.post("/csv", summary="Steady states over a grid of parameters, as CSV",
+             response_class=Response, openapi_extra=examples(_EXAMPLE),
+             responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}),
+                        **problems(400, 413, 415, 422)})
+async def sweep_csv(request: Request, body: SweepRequest) -> Response:
+    """The grid as CSV: a header row of the column names, one row per grid point,
+    empty where an output is undefined."""
+    return await _sweep(request, body, CSV)
+
+
+@router.post("/npz", summary="Steady states over a grid of parameters, as numpy's .npz",
+             response_class=Response, openapi_extra=examples(_EXAMPLE),
+             responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}),
+                        **problems(400, 413, 415, 422)})
+async def sweep_npz(request: Request, body: SweepRequest) -> Response:
+    """The grid as an uncompressed ``.npz``, one float64 array per column (NaN where
+    an output is undefined)."""
+    return await _sweep(request, body, NPZ)
+
+
+async def _sweep(request: Request, body: SweepRequest, media_type: str) -> Response:
     if (job := await respond_async(request, "sweeps", body)) is not None:
         return job
     limit = request.app.state.settings.sweep_max_points
-    media_type = column_media_type(request)
     return await compute(request, _cost(body, limit, media_type), _sweep_response, body,
                          limit, media_type)
 
@@ -204,6 +236,9 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
     "/plot",
     summary="A sweep drawn as curves",
     response_class=Response,
+    openapi_extra=examples({"pitch-against-force-ratio": {
+        **_EXAMPLE["paper-grid"], "x": "longitudinal.force_ratio", "y": "pitch",
+        "series": "suspension.rear.derivative"}}),
     responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
 )
 async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
@@ -211,4 +246,5 @@ async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
     limit = request.app.state.settings.sweep_max_points
     cost = plot_cost(min(_grid_size(body), PLOT_MAX_POINTS),
                      table_elements(body.base.model_dump()))
-    return await compute(request, cost, _plot, body, limit, accepts(request, PNG))
+    return await compute(request, cost, _plot, body, limit,
+                         negotiate(request, (SVG, PNG)) == PNG)
