@@ -151,7 +151,9 @@ def test_every_operation_documents_its_errors():
         assert {"408", "413", "431", "500", "503"} <= set(responses), (method, path)
         if path != "/readyz":
             retry = responses["503"]["headers"]["Retry-After"]
-            assert retry["required"] and retry["schema"]["type"] == "integer"
+            # sent with admission's 503, not with a deadline's: documented, not required
+            assert retry["schema"]["type"] == "integer" and "deadline" in retry["description"]
+            assert not retry.get("required", False)
         if path.startswith("/v1/"):
             assert "401" in responses, (method, path)
             assert "WWW-Authenticate" in responses["401"]["headers"]
