@@ -4,8 +4,10 @@ A study (sweep, design, samples, sensitivity) asks for outputs by name over arra
 design points (the base with some fields set to arrays). :func:`evaluate_outputs` runs
 only the analyses those outputs need: the steady state in one vectorised call; the
 braking outputs from the brake-balance closed forms over all points at once
-(:func:`service.model.braking_columns.braking_columns`); the modes and the ride per
-point through the functions the ``/v1/modes`` and ``/v1/ride`` routes call. Every value
+(:func:`service.model.braking_columns.braking_columns`); the ride over all points at
+once (:func:`service.model.ride_batch.ride_many`, each point's system built as the
+``/v1/ride`` route builds it); the modes per point through the function the
+``/v1/modes`` route calls. Every value
 equals the endpoint's answer for that point.
 """
 
@@ -127,21 +129,48 @@ def _mode_answer(data: dict) -> dict:
     return {**{mode["name"]: mode for mode in answer["modes"]}, "ride": answer["ride"]}
 
 
-_PER_POINT = {"modes": _mode_answer, "ride": lambda data: _ride_answer(data)}
+_PER_POINT = {"modes": _mode_answer}
 
 
-def _ride_answer(data: dict) -> dict:
-    """The ``/v1/ride`` answer's rms and comfort of a design point."""
-    from .ride import _ride
-
-    return _ride({"vehicle": data["vehicle"], "suspension": data["suspension"],
-                  **data["ride"], "frequencies": {"start": 1.0, "stop": 2.0, "num": 2}})
+def _ride_body(data: dict) -> dict:
+    """The ``/v1/ride`` request of a design point (its answered frequencies unused)."""
+    return {"vehicle": data["vehicle"], "suspension": data["suspension"], **data["ride"],
+            "frequencies": {"start": 1.0, "stop": 2.0, "num": 2}}
 
 
 def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
           what: str) -> dict:
-    """The ride outputs, point by point through the ``/v1/ride`` route's own function."""
-    return _per_point("ride", base, columns, size, names, prefix, what, None)
+    """The ride outputs of every point in one vectorised evaluation
+    (:func:`service.model.ride_batch.ride_many`), each point's system and inputs built
+    as the ``/v1/ride`` route builds them."""
+    from service.model.ride_batch import ride_many
+    from service.model.systems import ride_system_of
+
+    from .adapters import ride_params
+
+    count = size if columns else 1          # no columns: one design for every row
+    systems, inputs = [], []
+    for i in range(count):
+        data = with_values(base, point_values(columns, i)) if columns else base
+        try:
+            vehicle, given = ride_params(_ride_body(data))
+            systems.append(ride_system_of(vehicle))
+        except ModelInputError as exc:
+            raise _point_problem(exc, prefix, columns, i, what, "ride") from None
+        given.pop("frequency")
+        inputs.append(given)
+    try:
+        answer = ride_many(systems, inputs)
+    except ModelInputError as exc:
+        raise _point_problem(exc, prefix, columns, exc.index or 0, what, "ride") from None
+    out = {}
+    for name in names:
+        node = answer
+        for part in analysis_of(name).key.split("."):
+            node = node.get(part) if isinstance(node, dict) else None
+        values = np.full(count, np.nan) if node is None else np.asarray(node, dtype=float)
+        out[name] = values if count == size else np.full(size, values[0])
+    return out
 
 
 def _per_point(analysis: str, base: dict, columns: dict, size: int, names: list[str],

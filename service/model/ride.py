@@ -34,7 +34,8 @@ if TYPE_CHECKING:
 
     from .params import FloatArray
 
-__all__ = ["frequency_response", "rms_grid", "ride", "check_band", "MAX_BAND_FREQUENCY"]
+__all__ = ["frequency_response", "rms_grid", "ride", "check_band", "checked_grid",
+           "static_loads", "MAX_BAND_FREQUENCY"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -168,7 +169,26 @@ def rms_grid(system: LinearSystem, speed: float, band: tuple[float, float],
     return result
 
 
-def _static_loads(system: LinearSystem) -> tuple[float, float]:
+def checked_grid(system: LinearSystem, *, speed: float, roughness: float,
+                 waviness: float, band: tuple[float, float],
+                 seats: dict[str, float] | None = None) -> FloatArray:
+    """The rms grid of :func:`ride` (:func:`rms_grid`) after checking its inputs: the
+    speed, the band, the road, the seats' positions and that the ride is damped.
+    :class:`ModelInputError` naming the parameter otherwise."""
+    check_speed(speed)
+    check_band(*band)
+    if not (math.isfinite(roughness) and roughness > 0):
+        raise ModelInputError("the road roughness Gd(n0) must be > 0 [m^3]",
+                              parameter="road.roughness")
+    if not math.isfinite(waviness):
+        raise ModelInputError("the road waviness must be finite", parameter="road.waviness")
+    for name, x in (seats or {}).items():
+        if not math.isfinite(x):
+            raise ModelInputError(f"seat {name!r}: x must be finite [m]", parameter="seats")
+    return rms_grid(system, speed, band, _check_damped(system))
+
+
+def static_loads(system: LinearSystem) -> tuple[float, float]:
     """Static axle loads ``M g b/L``, ``M g a/L`` [N], ``M`` the whole mass (body and
     wheels)."""
     a, b = axle_positions(system)
@@ -218,18 +238,8 @@ def ride(system: LinearSystem, *, speed: float, roughness: float, waviness: floa
         ``sqrt(vertical^2 + (0.4 pitch)^2)``) [m/s^2], ``reaction`` (ISO 2631-1 Annex C)
         and ``seats``: name -> ``{vertical, total, reaction}``.
     """
-    check_speed(speed)
-    check_band(*band)
-    if not (math.isfinite(roughness) and roughness > 0):
-        raise ModelInputError("the road roughness Gd(n0) must be > 0 [m^3]",
-                              parameter="road.roughness")
-    if not math.isfinite(waviness):
-        raise ModelInputError("the road waviness must be finite", parameter="road.waviness")
-    for name, x in (seats or {}).items():
-        if not math.isfinite(x):
-            raise ModelInputError(f"seat {name!r}: x must be finite [m]", parameter="seats")
-    poles = _check_damped(system)
-    grid = rms_grid(system, speed, band, poles)
+    grid = checked_grid(system, speed=speed, roughness=roughness, waviness=waviness,
+                        band=band, seats=seats)
     road = temporal_psd(grid, speed, roughness, waviness)
     h = _response(system, grid, speed, seats)
 
@@ -243,7 +253,7 @@ def ride(system: LinearSystem, *, speed: float, roughness: float, waviness: floa
              "rear_suspension_travel", "front_tyre_load", "rear_tyre_load")
     values: dict[str, float | None] = {name: None if h[name] is None else rms(h[name])
                                        for name in names}
-    static = dict(zip(("front", "rear"), _static_loads(system)))
+    static = dict(zip(("front", "rear"), static_loads(system)))
     for side in ("front", "rear"):
         load = values[f"{side}_tyre_load"]
         values[f"{side}_load_ratio"] = None if load is None else load / static[side]

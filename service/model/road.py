@@ -64,7 +64,7 @@ def check_speed(speed: float) -> None:
                               parameter="road.speed")
 
 
-def displacement_psd(n: Any, roughness: float, waviness: float = DEFAULT_WAVINESS) -> Any:
+def displacement_psd(n: Any, roughness: Any, waviness: Any = DEFAULT_WAVINESS) -> Any:
     """ISO 8608 displacement PSD ``Gd(n) = Gd(n0) (n/n0)^-w`` [m^3].
 
     Parameters
@@ -79,18 +79,19 @@ def displacement_psd(n: Any, roughness: float, waviness: float = DEFAULT_WAVINES
     return roughness * (np.asarray(n, dtype=float) / REFERENCE_SPATIAL_FREQUENCY) ** -waviness
 
 
-def temporal_psd(frequency: Any, speed: float, roughness: float,
-                 waviness: float = DEFAULT_WAVINESS) -> Any:
+def temporal_psd(frequency: Any, speed: Any, roughness: Any,
+                 waviness: Any = DEFAULT_WAVINESS) -> Any:
     """One-sided PSD of the road height met at speed V, ``G(f) = Gd(f/V)/V`` [m^2/Hz].
 
     Parameters
     ----------
     frequency : float or array
         Time frequency f [Hz], > 0.
-    speed : float
+    speed : float or array
         Vehicle speed V [m/s], > 0.
-    roughness, waviness : float
-        Gd(n0) [m^3] and w [-], as for :func:`displacement_psd`.
+    roughness, waviness : float or array
+        Gd(n0) [m^3] and w [-], as for :func:`displacement_psd` (arrays broadcast with
+        ``frequency``).
     """
     return displacement_psd(np.asarray(frequency, dtype=float) / speed, roughness,
                             waviness) / speed
