@@ -17,13 +17,15 @@ from service.studies.summary import summarize
 from .admission import column_cost, compute, table_elements
 from .analyses import evaluate_outputs, evaluate_valid, plan_outputs
 from .body import JsonRoute
+from .jobs import respond_async
 from .media import COLUMN_MEDIA, JSON, column_media_type, columns_response, json_response
 from .openapi import examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
 
-__all__ = ["samples_columns", "field_bounds"]
+__all__ = ["samples_columns", "field_bounds", "samples_spec", "samples_cut",
+           "samples_chunk"]
 
 router = APIRouter(prefix="/v1", tags=["studies"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -96,6 +98,40 @@ def _points(request: SamplesRequest, base: dict) -> dict[str, np.ndarray]:
     return columns
 
 
+def _check(request: SamplesRequest, max_points: int, base: dict) -> list[str]:
+    """The request's own 422s (its size, outputs and distributions), before any point is
+    sampled or evaluated; the output names."""
+    count = request.sampling.count
+    if count > max_points:
+        raise invalid(["sampling", "count"], f"{count} points is over the limit of "
+                                             f"{max_points} points per sample")
+    names = list(request.outputs) if request.outputs is not None else list(OUTPUTS)
+    plan_outputs(base, names, lambda i: ["outputs", i])
+    for index, parameter in enumerate(request.parameters):
+        _distribution(base, index, parameter)
+    return names
+
+
+def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict, int]:
+    """A job of a samples request, checked as the route checks it: one piece (its
+    summary needs every point) of ``sampling.count`` points."""
+    _check(request, max_points, request.base.model_dump())
+    return {"request": request.model_dump(mode="json", exclude_unset=True),
+            "limit": max_points}, request.sampling.count
+
+
+def samples_cut(spec: dict, start: int, stop: int) -> dict:
+    """A sample is one piece."""
+    return spec
+
+
+def samples_chunk(piece: dict) -> dict:
+    """The JSON answer of a samples job: the route's own."""
+    request = SamplesRequest.model_validate(piece["request"])
+    size, columns, summary = samples_columns(request, piece["limit"])
+    return {"size": size, "columns": columns, "summary": summary}
+
+
 def samples_columns(request: SamplesRequest, max_points: int,
                     with_summary: bool = True) -> tuple[int, dict, dict]:
     """``(size, columns, summary)`` of a validated samples request: the kept points'
@@ -103,11 +139,8 @@ def samples_columns(request: SamplesRequest, max_points: int,
     sorting every column for its percentiles costs more than a steady state) plus
     ``invalid``."""
     count = request.sampling.count
-    if count > max_points:
-        raise invalid(["sampling", "count"], f"{count} points is over the limit of "
-                                             f"{max_points} points per sample")
     base = request.base.model_dump()
-    names = list(request.outputs) if request.outputs is not None else list(OUTPUTS)
+    names = _check(request, max_points, base)
     plan = plan_outputs(base, names, lambda i: ["outputs", i])
     columns = _points(request, base)
     if request.on_invalid == "skip":
@@ -140,7 +173,11 @@ def _answer(request: SamplesRequest, max_points: int, media_type: str) -> Respon
 async def samples(request: Request, body: SamplesRequest) -> Response:
     """The outputs at quasi-random (or random) points of the parameters' distributions,
     seeded: one column per parameter and output (JSON with ``summary``; ``text/csv``,
-    ``application/x-npz`` or ``application/vnd.apache.parquet`` for the columns alone)."""
+    ``application/x-npz`` or ``application/vnd.apache.parquet`` for the columns alone).
+    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``; its result is the JSON
+    answer)."""
+    if (job := await respond_async(request, "samples", body)) is not None:
+        return job
     limit = request.app.state.settings.samples_max_points
     size = min(body.sampling.count, limit)
     media_type = column_media_type(request)

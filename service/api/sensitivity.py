@@ -12,13 +12,14 @@ from service.studies.sensitivity import evaluations, sobol_sensitivity
 from .admission import column_cost, compute, table_elements
 from .analyses import evaluate_outputs, plan_outputs
 from .body import JsonRoute
+from .jobs import respond_async
 from .media import json_response
 from .openapi import examples, operation_id, problems
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
 
-__all__ = ["sensitivity_answer"]
+__all__ = ["sensitivity_answer", "sensitivity_spec", "sensitivity_cut", "sensitivity_chunk"]
 
 router = APIRouter(prefix="/v1", tags=["studies"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -45,8 +46,9 @@ def _ranges(base: dict, request: SensitivityRequest) -> None:
                           f"'{parameter.parameter}': {bad[1]}")
 
 
-def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dict:
-    """The response of a validated sensitivity request."""
+def _check(request: SensitivityRequest, max_evaluations: int, base: dict) -> int:
+    """The request's own 422s (samples, size, ranges, outputs) before any evaluation;
+    its number of evaluations."""
     samples, dimensions = request.samples, len(request.parameters)
     if samples & (samples - 1):
         raise invalid(["samples"], "samples must be a power of 2 (the balance of Sobol' "
@@ -55,8 +57,35 @@ def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dic
     if count > max_evaluations:
         raise invalid(["samples"], f"{samples} samples of {dimensions} parameters is "
                                    f"{count} evaluations, over the limit of {max_evaluations}")
-    base = request.base.model_dump()
     _ranges(base, request)
+    plan_outputs(base, list(request.outputs), lambda i: ["outputs", i])
+    return count
+
+
+def sensitivity_spec(request: SensitivityRequest, max_evaluations: int) -> tuple[dict, int]:
+    """A job of a sensitivity request, checked as the route checks it: one piece of its
+    N (D + 2) evaluations."""
+    count = _check(request, max_evaluations, request.base.model_dump())
+    return {"request": request.model_dump(mode="json", exclude_unset=True),
+            "limit": max_evaluations}, count
+
+
+def sensitivity_cut(spec: dict, start: int, stop: int) -> dict:
+    """A sensitivity study is one piece."""
+    return spec
+
+
+def sensitivity_chunk(piece: dict) -> dict:
+    """The answer of a sensitivity job: the route's own."""
+    return sensitivity_answer(SensitivityRequest.model_validate(piece["request"]),
+                              piece["limit"])
+
+
+def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dict:
+    """The response of a validated sensitivity request."""
+    samples = request.samples
+    base = request.base.model_dump()
+    _check(request, max_evaluations, base)
     names = list(request.outputs)
     plan = plan_outputs(base, names, lambda i: ["outputs", i])
     paths = [p.parameter for p in request.parameters]
@@ -101,7 +130,10 @@ def _answer(request: SensitivityRequest, max_evaluations: int) -> Response:
 )
 async def sensitivity(request: Request, body: SensitivityRequest) -> Response:
     """First-order and total Sobol' indices of each output over independent uniform
-    parameters, with asymptotic 95 % confidence half-widths: N (D + 2) evaluations."""
+    parameters, with asymptotic 95 % confidence half-widths: N (D + 2) evaluations.
+    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``)."""
+    if (job := await respond_async(request, "sensitivity", body)) is not None:
+        return job
     limit = request.app.state.settings.sensitivity_max_evaluations
     size = min(evaluations(body.samples, len(body.parameters)), limit)
     # the evaluations' parameter and output columns are held as arrays (npz's cost)

@@ -13,7 +13,7 @@ registry imports no route), three functions of its synchronous route's module:
   on the whole (``cut(spec, 0, points)``): a dict of columns for a column study,
   the response document for a one-piece study.
 
-A study route added later (samples, sensitivity) is one :func:`register` line below.
+A study route added later is one :func:`register` line below.
 """
 
 from __future__ import annotations
@@ -70,6 +70,11 @@ register("columns", "columns", "service.api.steady_state", "columns_spec", "colu
          "columns_chunk")
 register("design", "document", "service.api.design", "design_spec", "design_cut",
          "design_chunk", one_piece=True, limit=None)
+register("samples", "document", "service.api.samples", "samples_spec", "samples_cut",
+         "samples_chunk", one_piece=True, limit="samples_max_points")
+register("sensitivity", "document", "service.api.sensitivity", "sensitivity_spec",
+         "sensitivity_cut", "sensitivity_chunk", one_piece=True,
+         limit="sensitivity_max_evaluations")
 
 
 @dataclass(frozen=True)

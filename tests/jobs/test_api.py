@@ -232,3 +232,47 @@ async def test_metrics_show_jobs(jobs_client):
         assert 'jobs{status="successful"} 1.0' in text
         assert "job_chunks_done_total 1.0" in text
         assert "job_points_per_second" in text and "job_queue_length 0.0" in text
+
+
+def _samples_body() -> dict:
+    return {"base": preset_request("paper-conventional"),
+            "parameters": [{"parameter": "suspension.front.stiffness", "min": 38000.0,
+                            "max": 46000.0},
+                           {"parameter": "vehicle.cg_height", "distribution": "normal",
+                            "mean": 0.6, "std": 0.02}],
+            "sampling": {"method": "sobol", "count": 64, "seed": 1},
+            "outputs": ["pitch_deg", "bounce"]}
+
+
+def _sensitivity_body() -> dict:
+    return {"base": preset_request("paper-conventional"),
+            "parameters": [{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},
+                           {"parameter": "suspension.rear.derivative", "min": -0.2, "max": 0.6}],
+            "outputs": ["pitch"], "samples": 64, "seed": 1}
+
+
+async def test_samples_and_sensitivity_jobs_answer_as_the_synchronous_routes(jobs_client):
+    async with jobs_client() as client:
+        for path, body, process_id, points in (
+                ("/v1/samples", _samples_body(), "samples", 64),
+                ("/v1/sensitivity", _sensitivity_body(), "sensitivity", 64 * (2 + 2))):
+            location, created = await _job(client, path, body)
+            assert created["processID"] == process_id
+            assert created["points"]["total"] == points
+            assert (await wait_final(client, location))["status"] == "successful"
+            sync = await client.post(path, json=body)
+            assert sync.status_code == 200
+            job = await client.get(location + "/results")
+            assert job.status_code == 200
+            assert job.content == sync.content, path
+
+
+async def test_a_bad_samples_or_sensitivity_body_is_the_synchronous_422(jobs_client):
+    bad_samples = _samples_body()
+    bad_samples["outputs"] = ["ride.comfort.total"]          # no base.ride
+    bad_sensitivity = {**_sensitivity_body(), "samples": 48}  # not a power of 2
+    async with jobs_client() as client:
+        for path, body in (("/v1/samples", bad_samples), ("/v1/sensitivity", bad_sensitivity)):
+            sync = problem(await client.post(path, json=body), 422)
+            job = problem(await client.post(path, json=body, headers=ASYNC), 422)
+            assert job["errors"] == sync["errors"], path
