@@ -80,7 +80,8 @@ def axle_loads(weight, a, b, cg_height, z):
     return weight * (b + transfer) / wheelbase, weight * (a - transfer) / wheelbase
 
 
-def adhesion_utilisation(a, b, cg_height, front_fraction, z):
+def adhesion_utilisation(a: Any, b: Any, cg_height: Any, front_fraction: Any,
+                         z: Any) -> tuple[Any, Any]:
     """Adhesion utilisation of each axle: its brake force over its normal load.
 
     Parameters
@@ -171,7 +172,7 @@ def locks_first(f1, f2):
     return _which(f1, f2)
 
 
-def efficiency(z, f1, f2):
+def efficiency(z: Any, f1: Any, f2: Any) -> Any:
     """Braking efficiency ``E = z/max(f1, f2)`` [-]: the rate reached per unit of the
     adhesion the most demanding axle needs (1 at the ideal distribution, never above).
 
@@ -185,7 +186,8 @@ def efficiency(z, f1, f2):
     return z / np.maximum(f1, f2)
 
 
-def max_deceleration(a, b, cg_height, front_fraction, adhesion):
+def max_deceleration(a: Any, b: Any, cg_height: Any, front_fraction: Any,
+                     adhesion: Any) -> tuple[Any, Any]:
     """The largest braking rate with no axle locked, on a road of adhesion ``mu``.
 
     The front axle locks where ``f1 = mu``, at ``mu b/(phi L - mu h)`` (only where
@@ -278,7 +280,8 @@ def _ranges(z, failing, rule: str) -> list[dict]:
     return failures
 
 
-def regulation_failures(a, b, cg_height, front_fraction, category: str) -> list[dict]:
+def regulation_failures(a: Any, b: Any, cg_height: Any, front_fraction: Any,
+                        category: str) -> list[dict[str, Any]]:
     """Where the distribution breaks UN ECE R13 Annex 10 3.1 (one load state).
 
     - ``k_line`` (3.1.1): at every rate where an axle's utilisation k is between

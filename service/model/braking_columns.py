@@ -8,6 +8,9 @@ broadcast over the designs; the regulation's verdict is
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
 from service.lazy import numpy as np
 from service.model.braking import (
     adhesion_utilisation,
@@ -25,8 +28,9 @@ BRAKING_COLUMNS = ("critical_deceleration", "efficiency", "adhesion_utilisation.
                    "adhesion_utilisation.rear", "max_deceleration", "regulation.passes")
 
 
-def braking_columns(*, a, b, cg_height, front_fraction, deceleration, adhesion,
-                    category: str = "M1", names=BRAKING_COLUMNS) -> dict:
+def braking_columns(*, a: Any, b: Any, cg_height: Any, front_fraction: Any,
+                    deceleration: Any, adhesion: float, category: str = "M1",
+                    names: Sequence[str] = BRAKING_COLUMNS) -> dict[str, Any]:
     """Brake-balance numbers of designs (floats or arrays, broadcast together).
 
     Parameters
@@ -65,7 +69,7 @@ def braking_columns(*, a, b, cg_height, front_fraction, deceleration, adhesion,
                               "and longitudinal.acceleration_g < 0 (or a negative force)",
                               parameter="load", index=index)
     check_rates(a, cg_height, z, parameter="load")
-    out = {}
+    out: dict[str, Any] = {}
     wanted = set(names)
     if wanted & {"efficiency", "adhesion_utilisation.front", "adhesion_utilisation.rear"}:
         f1, f2 = adhesion_utilisation(a, b, cg_height, front_fraction, z)
@@ -82,7 +86,8 @@ def braking_columns(*, a, b, cg_height, front_fraction, deceleration, adhesion,
                                               (a, b, cg_height, front_fraction, z))), -1)
         flat = rows.reshape(-1, 5)
         unique, inverse = np.unique(flat[:, :4], axis=0, return_inverse=True)
-        passes = np.array([0.0 if regulation_failures(*row, category) else 1.0
+        passes = np.array([0.0 if regulation_failures(row[0], row[1], row[2], row[3],
+                                                          category) else 1.0
                            for row in unique])
         out["regulation.passes"] = passes[inverse.ravel()].reshape(rows.shape[:-1])
     if not all(np.all(np.isfinite(out[n])) for n in names if n != "critical_deceleration"):

@@ -80,7 +80,8 @@ def derivative_from_svic(axle: str, distance: Any, height: Any,
     raise ValueError(f"unknown axle {axle!r}")
 
 
-def derivative_from_anti(axle, anti_percent, axle_force, total_force, cg_height, wheelbase):
+def derivative_from_anti(axle: str, anti_percent: Any, axle_force: Any, total_force: Any,
+                         cg_height: Any, wheelbase: Any) -> Any:
     """Suspension derivative ``dX/dZ`` of an axle from its anti percentage [-].
 
     The inverse of the anti percentage of the steady state
