@@ -167,7 +167,7 @@ def _chunk(systems: Sequence[LinearSystem], inputs: Sequence[dict[str, Any]],
     suspensions = [s.element(SUSPENSION) for s in systems]
     g = np.stack([e.travel for e in suspensions if e is not None])      # (N, 2, n)
     h = np.stack([e.travel_input for e in suspensions if e is not None])
-    travel = np.einsum("nfj,nkj->nfk", q, g) + np.einsum("nfj,nkj->nfk", road, h)
+    travel = q @ g.transpose(0, 2, 1) + road @ h.transpose(0, 2, 1)       # e = G q + H r
     out: dict[str, Any] = {"bounce_acceleration": rms(acceleration[..., 0]),
                            "pitch_acceleration": rms(acceleration[..., 1]),
                            "front_suspension_travel": rms(travel[..., 0]),
@@ -178,7 +178,7 @@ def _chunk(systems: Sequence[LinearSystem], inputs: Sequence[dict[str, Any]],
         ht = np.stack([e.travel_input for e in tyres if e is not None])
         kt = np.stack([np.diag(e.stiffness) for e in tyres if e is not None])   # (N, 2)
         ct = np.stack([np.diag(e.damping) for e in tyres if e is not None])
-        tyre = np.einsum("nfj,nkj->nfk", q, gt) + np.einsum("nfj,nkj->nfk", road, ht)
+        tyre = q @ gt.transpose(0, 2, 1) + road @ ht.transpose(0, 2, 1)
         static = np.array([static_loads(s) for s in systems])              # (N, 2)
         for i, side in enumerate(("front", "rear")):
             load = rms((kt[:, i, None] + iw * ct[:, i, None]) * tyre[..., i])
