@@ -23,11 +23,16 @@ References
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
 from .errors import ModelInputError, first_false_index
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
+    from .params import FloatArray, Value
 
 __all__ = [
     "REGULATION_STEP", "K_LINE", "FRONT_ABOVE_REAR", "axle_loads", "adhesion_utilisation",
@@ -55,7 +60,8 @@ FRONT_ABOVE_REAR: dict[str, dict[str, Any]] = {
 EQUAL_TOLERANCE = 1e-9
 
 
-def axle_loads(weight, a, b, cg_height, z):
+def axle_loads(weight: Value, a: Value, b: Value, cg_height: Value,
+               z: Value) -> tuple[Value, Value]:
     """Dynamic axle normal loads while braking at the rate ``z``.
 
     Parameters
@@ -80,7 +86,8 @@ def axle_loads(weight, a, b, cg_height, z):
     return weight * (b + transfer) / wheelbase, weight * (a - transfer) / wheelbase
 
 
-def adhesion_utilisation(a, b, cg_height, front_fraction, z):
+def adhesion_utilisation(a: Value, b: Value, cg_height: Value, front_fraction: Value,
+                         z: Value) -> tuple[Value, Value]:
     """Adhesion utilisation of each axle: its brake force over its normal load.
 
     Parameters
@@ -106,7 +113,7 @@ def adhesion_utilisation(a, b, cg_height, front_fraction, z):
             (1.0 - front_fraction) * z * wheelbase / (a - transfer))
 
 
-def ideal_front_fraction(a, b, cg_height, z):
+def ideal_front_fraction(a: Value, b: Value, cg_height: Value, z: Value) -> Value:
     """The front share that makes both axles use the same adhesion, ``(b + z h)/L`` [-].
 
     Parameters
@@ -121,7 +128,8 @@ def ideal_front_fraction(a, b, cg_height, z):
     return (b + z * cg_height) / (a + b)
 
 
-def critical_deceleration(a, b, cg_height, front_fraction):
+def critical_deceleration(a: float, b: float, cg_height: float,
+                          front_fraction: float) -> float | None:
     """The braking rate at which both axles lock together, ``z* = (phi L - b)/h`` [g].
 
     The installed share equals the ideal one there (``phi_ideal(z*) = phi``), so
@@ -147,7 +155,7 @@ def critical_deceleration(a, b, cg_height, front_fraction):
     return rate if rate > 0 else None
 
 
-def _which(front, rear):
+def _which(front: Value, rear: Value) -> npt.NDArray[np.str_]:
     """'front', 'rear' or 'both' (equal to a relative EQUAL_TOLERANCE), elementwise."""
     front, rear = np.asarray(front, dtype=float), np.asarray(rear, dtype=float)
     scale = np.maximum(np.abs(front), np.abs(rear))
@@ -155,7 +163,7 @@ def _which(front, rear):
     return np.where(both, "both", np.where(front > rear, "front", "rear"))
 
 
-def locks_first(f1, f2):
+def locks_first(f1: Value, f2: Value) -> npt.NDArray[np.str_]:
     """Which axle locks first as the brake pressure rises: the one of higher utilisation.
 
     Parameters
@@ -171,7 +179,7 @@ def locks_first(f1, f2):
     return _which(f1, f2)
 
 
-def efficiency(z, f1, f2):
+def efficiency(z: Value, f1: Value, f2: Value) -> Value:
     """Braking efficiency ``E = z/max(f1, f2)`` [-]: the rate reached per unit of the
     adhesion the most demanding axle needs (1 at the ideal distribution, never above).
 
@@ -185,7 +193,8 @@ def efficiency(z, f1, f2):
     return z / np.maximum(f1, f2)
 
 
-def max_deceleration(a, b, cg_height, front_fraction, adhesion):
+def max_deceleration(a: Value, b: Value, cg_height: Value, front_fraction: Value,
+                     adhesion: Value) -> tuple[FloatArray, npt.NDArray[np.str_]]:
     """The largest braking rate with no axle locked, on a road of adhesion ``mu``.
 
     The front axle locks where ``f1 = mu``, at ``mu b/(phi L - mu h)`` (only where
@@ -232,7 +241,8 @@ def max_deceleration(a, b, cg_height, front_fraction, adhesion):
     return rate, _which(rear, front)   # the lower rate is the axle that locks
 
 
-def check_rates(a, cg_height, z, parameter="decelerations") -> None:
+def check_rates(a: Value, cg_height: Value, z: Value,
+                parameter: str = "decelerations") -> None:
     """Raise :class:`ModelInputError` where the rear axle would carry no load.
 
     Parameters
@@ -254,7 +264,7 @@ def check_rates(a, cg_height, z, parameter="decelerations") -> None:
             parameter=parameter, index=index)
 
 
-def regulation_grid(top: float = 0.80):
+def regulation_grid(top: float = 0.80) -> FloatArray:
     """The rates ``0, 0.005, ..., top`` [g] on which the regulation is checked.
 
     ``k/200`` is the double nearest to each multiple of 0.005, so that the rule's
@@ -264,7 +274,8 @@ def regulation_grid(top: float = 0.80):
     return np.arange(steps + 1) / round(1 / REGULATION_STEP)
 
 
-def _ranges(z, failing, rule: str) -> list[dict]:
+def _ranges(z: FloatArray, failing: npt.NDArray[np.bool_],
+            rule: str) -> list[dict[str, Any]]:
     """The runs of consecutive failing grid points as ``{rule, from, to}`` [g]."""
     failures = []
     start = None
@@ -278,7 +289,8 @@ def _ranges(z, failing, rule: str) -> list[dict]:
     return failures
 
 
-def regulation_failures(a, b, cg_height, front_fraction, category: str) -> list[dict]:
+def regulation_failures(a: float, b: float, cg_height: float, front_fraction: float,
+                        category: str) -> list[dict[str, Any]]:
     """Where the distribution breaks UN ECE R13 Annex 10 3.1 (one load state).
 
     - ``k_line`` (3.1.1): at every rate where an axle's utilisation k is between
@@ -329,7 +341,7 @@ def regulation_failures(a, b, cg_height, front_fraction, category: str) -> list[
     return [*_ranges(z, k_fails, "k_line"), *_ranges(z, order_fails, "front_above_rear")]
 
 
-def _check_finite(values: dict) -> None:
+def _check_finite(values: dict[str, Any]) -> None:
     for name, value in values.items():
         index = first_false_index(np.isfinite(value))
         if index is not None:
@@ -338,8 +350,9 @@ def _check_finite(values: dict) -> None:
                 "non-finite number; use physical values", index=index)
 
 
-def brake_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion,
-                  category: str = "M1", weight=None, grade=0.0) -> dict:
+def brake_balance(*, a: float, b: float, cg_height: float, front_fraction: float,
+                  decelerations: Value, adhesion: Value, category: str = "M1",
+                  weight: float | None = None, grade: float = 0.0) -> dict[str, Any]:
     """Everything about one fixed brake distribution: loads, utilisation, locking,
     efficiency, limits on given roads and the regulation's verdict.
 
@@ -416,8 +429,9 @@ def brake_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion,
     }
 
 
-def _graded_balance(*, a, b, cg_height, front_fraction, decelerations, adhesion, category,
-                    weight, grade) -> dict:
+def _graded_balance(*, a: float, b: float, cg_height: float, front_fraction: float,
+                    decelerations: Value, adhesion: Value, category: str,
+                    weight: float | None, grade: float) -> dict[str, Any]:
     """:func:`brake_balance` on a grade (:func:`service.model.pitchplane.graded_braking`)."""
     from .pitchplane import graded_braking
 

@@ -8,6 +8,9 @@ broadcast over the designs; the regulation's verdict is
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
 from service.lazy import numpy as np
 from service.model.braking import (
     adhesion_utilisation,
@@ -18,6 +21,9 @@ from service.model.braking import (
 )
 from service.model.errors import ModelInputError, first_false_index
 
+if TYPE_CHECKING:
+    from service.model.params import Value
+
 __all__ = ["BRAKING_COLUMNS", "braking_columns"]
 
 #: The columns, by their path in the ``/v1/braking`` answer.
@@ -25,8 +31,9 @@ BRAKING_COLUMNS = ("critical_deceleration", "efficiency", "adhesion_utilisation.
                    "adhesion_utilisation.rear", "max_deceleration", "regulation.passes")
 
 
-def braking_columns(*, a, b, cg_height, front_fraction, deceleration, adhesion,
-                    category: str = "M1", names=BRAKING_COLUMNS) -> dict:
+def braking_columns(*, a: Value, b: Value, cg_height: Value, front_fraction: Value,
+                    deceleration: Value, adhesion: Value, category: str = "M1",
+                    names: Sequence[str] = BRAKING_COLUMNS) -> dict[str, Value]:
     """Brake-balance numbers of designs (floats or arrays, broadcast together).
 
     Parameters
@@ -65,7 +72,7 @@ def braking_columns(*, a, b, cg_height, front_fraction, deceleration, adhesion,
                               "and longitudinal.acceleration_g < 0 (or a negative force)",
                               parameter="load", index=index)
     check_rates(a, cg_height, z, parameter="load")
-    out = {}
+    out: dict[str, Value] = {}
     wanted = set(names)
     if wanted & {"efficiency", "adhesion_utilisation.front", "adhesion_utilisation.rear"}:
         f1, f2 = adhesion_utilisation(a, b, cg_height, front_fraction, z)
@@ -82,8 +89,9 @@ def braking_columns(*, a, b, cg_height, front_fraction, deceleration, adhesion,
                                               (a, b, cg_height, front_fraction, z))), -1)
         flat = rows.reshape(-1, 5)
         unique, inverse = np.unique(flat[:, :4], axis=0, return_inverse=True)
-        passes = np.array([0.0 if regulation_failures(*row, category) else 1.0
-                           for row in unique])
+        passes = np.array([0.0 if regulation_failures(float(row[0]), float(row[1]),
+                                                      float(row[2]), float(row[3]), category)
+                           else 1.0 for row in unique])
         out["regulation.passes"] = passes[inverse.ravel()].reshape(rows.shape[:-1])
     if not all(np.all(np.isfinite(out[n])) for n in names if n != "critical_deceleration"):
         bad = next(n for n in names if n != "critical_deceleration"

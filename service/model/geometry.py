@@ -23,10 +23,13 @@ anti-squat percentages of Milliken & Milliken, *Race Car Vehicle Dynamics*, ch. 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 from service.model.errors import ModelInputError, first_true_index
+
+if TYPE_CHECKING:
+    from service.model.params import Value
 
 __all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "derivative_from_anti",
            "Constant", "Curve", "Geometry"]
@@ -80,7 +83,8 @@ def derivative_from_svic(axle: str, distance: Any, height: Any,
     raise ValueError(f"unknown axle {axle!r}")
 
 
-def derivative_from_anti(axle, anti_percent, axle_force, total_force, cg_height, wheelbase):
+def derivative_from_anti(axle: str, anti_percent: Value, axle_force: Value, total_force: Value,
+                         cg_height: Value, wheelbase: Value) -> Value:
     """Suspension derivative ``dX/dZ`` of an axle from its anti percentage [-].
 
     The inverse of the anti percentage of the steady state
