@@ -22,12 +22,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
 from .errors import ModelInputError, first_true_index
 from .params import Load
+
+if TYPE_CHECKING:
+    from .params import Body, Value, Vehicle
 
 __all__ = ["AIR_DENSITY", "DRIVES", "LIMITED_BY", "RoadLoad", "grade_angle", "aero_forces",
            "load_changes", "road_load", "load_changes_of", "traction_limit", "traction",
@@ -44,13 +47,15 @@ LIMITED_BY = ("front", "rear", "both")
 EQUAL_TOLERANCE = 1e-9
 
 
-def grade_angle(grade_percent):
+def grade_angle(grade_percent: Value) -> Value:
     """The road's angle ``alpha = atan(grade_percent/100)`` [rad], uphill positive."""
     return np.arctan(np.asarray(grade_percent, dtype=float) / 100.0) if isinstance(
         grade_percent, np.ndarray) else math.atan(grade_percent / 100.0)
 
 
-def aero_forces(speed, air_density, drag_area, front_lift_area=0.0, rear_lift_area=0.0):
+def aero_forces(speed: Value, air_density: Value, drag_area: Value,
+                front_lift_area: Value = 0.0,
+                rear_lift_area: Value = 0.0) -> tuple[Value, Value, Value]:
     """Aerodynamic drag and lift ``(D, L_1, L_2)`` [N] at a speed.
 
     Parameters
@@ -74,8 +79,10 @@ def aero_forces(speed, air_density, drag_area, front_lift_area=0.0, rear_lift_ar
     return pressure * drag_area, pressure * front_lift_area, pressure * rear_lift_area
 
 
-def load_changes(*, a, b, cg_height, along_force, weight=0.0, grade=0.0, drag_force=0.0,
-                 drag_height=0.0, front_lift=0.0, rear_lift=0.0):
+def load_changes(*, a: Value, b: Value, cg_height: Value, along_force: Value,
+                 weight: Value = 0.0, grade: Value = 0.0, drag_force: Value = 0.0,
+                 drag_height: Value = 0.0, front_lift: Value = 0.0,
+                 rear_lift: Value = 0.0) -> tuple[Value, Value]:
     """Tyre load changes ``(dW1, dW2)`` [N] from the level static loads, more load positive.
 
     Parameters
@@ -133,21 +140,25 @@ class RoadLoad(Load):
         Front share phi of the drive force with traction [-] (1 front drive, 0 rear).
     """
 
-    front_load_change: Any = 0.0
-    rear_load_change: Any = 0.0
-    grade: Any = 0.0
-    along_force: Any = 0.0
-    drag_force: Any = 0.0
-    drag_height: Any = 0.0
-    front_aero_load: Any = 0.0
-    rear_aero_load: Any = 0.0
-    adhesion: Any = None
-    drive_share: Any = None
+    front_load_change: Value = 0.0
+    rear_load_change: Value = 0.0
+    grade: Value = 0.0
+    along_force: Value = 0.0
+    drag_force: Value = 0.0
+    drag_height: Value = 0.0
+    front_aero_load: Value = 0.0
+    rear_aero_load: Value = 0.0
+    adhesion: Value | None = None
+    drive_share: Value | None = None
 
 
-def road_load(*, a, b, cg_height, weight=None, grade=0.0, drag_force=0.0, drag_height=0.0,
-              front_lift=0.0, rear_lift=0.0, acceleration_g=None, force=None, front_share=None,
-              front_force=None, rear_force=None, adhesion=None, drive_share=None) -> RoadLoad:
+def road_load(*, a: Value, b: Value, cg_height: Value, weight: Value | None = None,
+              grade: Value = 0.0, drag_force: Value = 0.0, drag_height: Value = 0.0,
+              front_lift: Value = 0.0, rear_lift: Value = 0.0,
+              acceleration_g: Value | None = None, force: Value | None = None,
+              front_share: Value | None = None, front_force: Value | None = None,
+              rear_force: Value | None = None, adhesion: Value | None = None,
+              drive_share: Value | None = None) -> RoadLoad:
     """The tyre forces and load changes of a car on a grade, with aero loads.
 
     Give the acceleration along the road ``acceleration_g`` [g] (then
@@ -166,11 +177,14 @@ def road_load(*, a, b, cg_height, weight=None, grade=0.0, drag_force=0.0, drag_h
     """
     if front_force is None:
         if force is None:
+            assert weight is not None and acceleration_g is not None, "no force, no weight"
             sine = np.sin(grade) if isinstance(grade, np.ndarray) else math.sin(grade)
             force = weight * (acceleration_g + sine) + drag_force
+        assert front_share is not None, "a force needs its front share"
         front_force = force * front_share
         rear_force = force - front_force
     else:
+        assert rear_force is not None, "a front force needs its rear force"
         force = front_force + rear_force
     along = force - drag_force
     front_change, rear_change = load_changes(
@@ -190,7 +204,7 @@ def road_load(*, a, b, cg_height, weight=None, grade=0.0, drag_force=0.0, drag_h
                     rear_aero_load=rear_lift, adhesion=adhesion, drive_share=drive_share)
 
 
-def load_changes_of(body, load):
+def load_changes_of(body: Body, load: Load) -> tuple[Value, Value]:
     """``(dW1, dW2)`` [N] of a load on a body: those of a :class:`RoadLoad`, else the
     level, still-air load transfer ``(-T, +T)``, ``T = Fx h/L``."""
     if isinstance(load, RoadLoad):
@@ -199,8 +213,10 @@ def load_changes_of(body, load):
     return -transfer, transfer
 
 
-def traction_limit(*, a, b, cg_height, weight, adhesion, front_share, grade=0.0,
-                   drag_force=0.0, drag_height=0.0, front_lift=0.0, rear_lift=0.0):
+def traction_limit(*, a: Value, b: Value, cg_height: Value, weight: Value, adhesion: Value,
+                   front_share: Value, grade: Value = 0.0, drag_force: Value = 0.0,
+                   drag_height: Value = 0.0, front_lift: Value = 0.0,
+                   rear_lift: Value = 0.0) -> tuple[Value, Value]:
     """The largest acceleration the tyres can transmit, and the axle that limits it.
 
     Each axle must carry its share of the tyre force within its adhesion,
@@ -259,7 +275,8 @@ def traction_limit(*, a, b, cg_height, weight, adhesion, front_share, grade=0.0,
     return acceleration, code
 
 
-def traction(vehicle, load: RoadLoad, front_wheel_load, rear_wheel_load) -> dict:
+def traction(vehicle: Vehicle, load: RoadLoad, front_wheel_load: Value,
+             rear_wheel_load: Value) -> dict[str, Any]:
     """The traction answer of a steady state on adhesion ``load.adhesion``.
 
     Returns
@@ -283,6 +300,8 @@ def traction(vehicle, load: RoadLoad, front_wheel_load, rear_wheel_load) -> dict
             "traction is for driving: an axle's tyre force is negative (braking); "
             "ask /v1/braking for the brake balance", parameter="traction", index=index)
     body = vehicle.body
+    assert body.weight is not None and load.adhesion is not None \
+        and load.drive_share is not None, "traction needs a weight, an adhesion and a share"
     limit, code = traction_limit(
         a=body.a, b=body.b, cg_height=body.cg_height, weight=body.weight,
         adhesion=load.adhesion, front_share=load.drive_share, grade=load.grade,
@@ -303,8 +322,9 @@ def traction(vehicle, load: RoadLoad, front_wheel_load, rear_wheel_load) -> dict
     return answer
 
 
-def graded_braking(*, a, b, cg_height, front_fraction, decelerations, adhesion, grade,
-                   weight=None) -> dict:
+def graded_braking(*, a: float, b: float, cg_height: float, front_fraction: float,
+                   decelerations: Value, adhesion: Value, grade: float,
+                   weight: float | None = None) -> dict[str, Any]:
     """The brake balance of MODEL_NOTES.md section 5 on a road of grade ``alpha``.
 
     Braking at the rate z (deceleration along the road over g), the brake force is
