@@ -20,7 +20,15 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
+
+if TYPE_CHECKING:
+    from .params import Load, Vehicle
+
+#: A quantity's getter: ``get(vehicle, load, result)``, result the model's dict.
+Getter: TypeAlias = "Callable[[Vehicle, Load, dict[str, Any]], Any]"
+#: A per-axle getter: ``get(vehicle, load, result, axle)``.
+AxleGetter: TypeAlias = "Callable[[Vehicle, Load, dict[str, Any], str], Any]"
 
 __all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
            "TRACTION", "TRACTION_OUTPUTS", "by_path", "label", "MAX_BAND_FREQUENCY",
@@ -44,7 +52,7 @@ class Quantity:
     path: str
     unit: str
     description: str
-    get: Callable[[Any, Any, dict], Any]
+    get: Getter
     nullable: bool = False       #: null in a response where NaN (undefined)
 
     @property
@@ -61,15 +69,16 @@ class Group:
     description: str
 
 
-def _key(key: str) -> Callable[[Any, Any, dict], Any]:
+def _key(key: str) -> Getter:
     """A getter of the model's result ``key``."""
     return lambda v, l, r: r[key]
 
 
-def _axle(name: str, unit: str, description: str, get=None, nullable: bool = False):
+def _axle(name: str, unit: str, description: str, get: AxleGetter | None = None,
+          nullable: bool = False) -> tuple[Quantity, ...]:
     """The quantity ``name`` of each axle: ``get(vehicle, load, result, axle)``, or by
     default the model's result ``<axle>_<name>``."""
-    def getter(axle: str) -> Callable[[Any, Any, dict], Any]:
+    def getter(axle: str) -> Getter:
         if get is None:
             return _key(f"{axle}_{name}")
         return lambda v, l, r: get(v, l, r, axle)
@@ -78,20 +87,20 @@ def _axle(name: str, unit: str, description: str, get=None, nullable: bool = Fal
                  for axle in AXLES)
 
 
-def _per_axle(*quantities):
+def _per_axle(*quantities: tuple[Quantity, ...]) -> tuple[Quantity, ...]:
     """Reorder per-axle tuples so that each axle's quantities stay together."""
     return tuple(q for index in range(len(AXLES)) for pair in quantities for q in (pair[index],))
 
 
-def _axle_force(v, l, r, axle):
+def _axle_force(v: Vehicle, l: Load, r: dict[str, Any], axle: str) -> Any:
     return l.front_force if axle == "front" else l.rear_force
 
 
-def _aero_load(v, l, r, axle):
+def _aero_load(v: Vehicle, l: Load, r: dict[str, Any], axle: str) -> Any:
     return getattr(l, f"{axle}_aero_load", 0.0)
 
 
-def _derivative(v, l, r, axle):
+def _derivative(v: Vehicle, l: Load, r: dict[str, Any], axle: str) -> Any:
     key = f"{axle}_derivative"           # at the solution, when it varies with travel
     return r[key] if key in r else getattr(v, axle).geometry.value
 
