@@ -39,10 +39,15 @@ from __future__ import annotations
 import functools
 import itertools
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from typing import Any, TypeAlias
 
 from service.lazy import numpy as np
+
+#: An objective in ``(u, y)`` and its gradient in ``(u, y, jacobian)``.
+_Fun: TypeAlias = "Callable[[np.ndarray, np.ndarray], Any]"
+_Grad: TypeAlias = "Callable[[np.ndarray, np.ndarray, np.ndarray], Any]"
 
 __all__ = ["Target", "Objective", "Solution", "solve", "violations", "met_each", "AFFINE_RTOL",
            "MET_RTOL"]
@@ -169,7 +174,8 @@ def _met(targets: list[Target], v: np.ndarray) -> bool:
 class _Counted:
     """``f`` in the normalised variables, counted and capped, the last call cached."""
 
-    def __init__(self, f, base, scale, max_evaluations: int, max_seconds: float) -> None:
+    def __init__(self, f: Callable[[np.ndarray], np.ndarray], base: np.ndarray,
+                 scale: np.ndarray, max_evaluations: int, max_seconds: float) -> None:
         self.f, self.base, self.scale = f, base, scale
         self.max_evaluations, self.deadline = max_evaluations, time.monotonic() + max_seconds
         self.evaluations = 0
@@ -193,7 +199,8 @@ class _Counted:
             self._cache = {key: self.points(u)[0]}
         return self._cache[key]
 
-    def jacobian(self, u: np.ndarray, lower: np.ndarray, upper: np.ndarray):
+    def jacobian(self, u: np.ndarray, lower: np.ndarray,
+                 upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Outputs at ``u`` and their forward-difference Jacobian ``(k, n)``, one call
         (cached: SLSQP asks once per constraint)."""
         key = np.asarray(u, dtype=float).tobytes()
@@ -230,7 +237,8 @@ def _weights(rows: int, n: int) -> np.ndarray:
 
 
 
-def _affine(counted: _Counted, problem: _Problem, start: np.ndarray):
+def _affine(counted: _Counted, problem: _Problem,
+            start: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     """``(y0, A)`` with ``y(u) = y0 + A (u - start)`` when the outputs the problem uses
     are affine in ``u`` at the probes (to :data:`AFFINE_RTOL` of their size), else None.
 
@@ -256,7 +264,8 @@ def _affine(counted: _Counted, problem: _Problem, start: np.ndarray):
     return None
 
 
-def _linear_equalities(problem: _Problem, y0, slope, start):
+def _linear_equalities(problem: _Problem, y0: np.ndarray, slope: np.ndarray,
+                       start: np.ndarray) -> np.ndarray:
     """The minimum-norm ``u`` of the equalities of a linear problem within bounds, or
     the least squared violation: ``u``."""
     from scipy.optimize import lsq_linear
@@ -264,7 +273,7 @@ def _linear_equalities(problem: _Problem, y0, slope, start):
     rows = [t.column for t in problem.targets]
     a = slope[rows]
     c = np.array([t.equals for t in problem.targets]) - y0[rows] + a @ start
-    u = np.linalg.lstsq(a, c, rcond=None)[0]
+    u: np.ndarray = np.linalg.lstsq(a, c, rcond=None)[0]
     consistent = (np.abs(a @ u - c) <= 1e-12 * (1.0 + np.abs(c) + np.abs(a).sum(axis=1))).all()
     if consistent and (u >= problem.lower).all() and (u <= problem.upper).all():
         return u
@@ -274,10 +283,12 @@ def _linear_equalities(problem: _Problem, y0, slope, start):
             return u_qp
     fit = lsq_linear(a, c, bounds=(problem.lower, problem.upper), method="bvls",
                      tol=1e-14, lsmr_tol=None)
-    return np.clip(fit.x, problem.lower, problem.upper)
+    u_fit: np.ndarray = np.clip(fit.x, problem.lower, problem.upper)
+    return u_fit
 
 
-def _quadratic_program(a, c, lower, upper):
+def _quadratic_program(a: np.ndarray, c: np.ndarray, lower: np.ndarray,
+                       upper: np.ndarray) -> np.ndarray | None:
     """``min |u|^2`` subject to ``a u = c`` and the bounds, by SLSQP; None if it fails
     to meet the equalities to 1e-10 of their scale."""
     from scipy.optimize import minimize
@@ -319,29 +330,32 @@ def _residual_jacobian(problem: _Problem, y: np.ndarray, jac: np.ndarray) -> np.
             active = ((t.low is not None and value < t.low)
                       or (t.high is not None and value > t.high))
             rows.append(grad if active else np.zeros_like(grad))
-    return np.nan_to_num(np.asarray(rows), nan=0.0, posinf=0.0, neginf=0.0)
+    jacobian: np.ndarray = np.nan_to_num(np.asarray(rows), nan=0.0, posinf=0.0, neginf=0.0)
+    return jacobian
 
 
 class _Model:
     """Outputs and Jacobians at normalised points: from ``f`` (counted), or from the
     exact linear model of a linear problem (free)."""
 
-    def __init__(self, counted: _Counted, problem: _Problem, linear=None) -> None:
+    def __init__(self, counted: _Counted, problem: _Problem,
+                 linear: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> None:
         self.counted, self.problem, self.linear = counted, problem, linear
 
-    def value(self, u):
+    def value(self, u: np.ndarray) -> np.ndarray:
         if self.linear is not None:
             y0, slope, start = self.linear
-            return y0 + slope @ (u - start)
+            value: np.ndarray = y0 + slope @ (u - start)
+            return value
         return self.counted.at(u)
 
-    def value_and_jacobian(self, u):
+    def value_and_jacobian(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         if self.linear is not None:
             return self.value(u), self.linear[1]
         return self.counted.jacobian(u, self.problem.lower, self.problem.upper)
 
 
-def _feasible(model: _Model, u0) -> np.ndarray:
+def _feasible(model: _Model, u0: np.ndarray) -> np.ndarray:
     """The point of least squared violation that least_squares reaches from ``u0``."""
     from scipy.optimize import least_squares
 
@@ -353,10 +367,11 @@ def _feasible(model: _Model, u0) -> np.ndarray:
         u0, jac=lambda u: _residual_jacobian(p, *model.value_and_jacobian(u)),
         bounds=(p.lower, p.upper), method="trf", xtol=1e-15, ftol=1e-15, gtol=1e-15,
         max_nfev=200)
-    return np.clip(result.x, p.lower, p.upper)
+    u_least: np.ndarray = np.clip(result.x, p.lower, p.upper)
+    return u_least
 
 
-def _objective(problem: _Problem, scale: float):
+def _objective(problem: _Problem, scale: float) -> tuple[_Fun, _Grad]:
     """The objective and its gradient in ``(u, y, jacobian)``."""
     o = problem.objective
     if o is None:
@@ -369,7 +384,7 @@ def _objective(problem: _Problem, scale: float):
             (lambda u, y, jac: 2.0 * y[o.column] * jac[o.column] / scale ** 2))
 
 
-def _optimal(model: _Model, u0, scale: float) -> np.ndarray:
+def _optimal(model: _Model, u0: np.ndarray, scale: float) -> np.ndarray:
     """SLSQP on the objective subject to the targets, from the feasible ``u0``."""
     from scipy.optimize import minimize
 
@@ -391,19 +406,20 @@ def _optimal(model: _Model, u0, scale: float) -> np.ndarray:
                                 hi - model.value(u)[c],
                                 "jac": lambda u, c=c: -model.value_and_jacobian(u)[1][c]})
 
-    def f(u):
+    def f(u: np.ndarray) -> Any:
         return fun(u, model.value(u))
 
-    def g(u):
+    def g(u: np.ndarray) -> Any:
         y, jac = model.value_and_jacobian(u)
         return grad(u, y, jac)
 
     result = minimize(f, u0, jac=g, method="SLSQP", bounds=list(zip(p.lower, p.upper)),
                       constraints=constraints, options={"ftol": 1e-14, "maxiter": 200})
-    return np.clip(result.x, p.lower, p.upper)
+    u_best: np.ndarray = np.clip(result.x, p.lower, p.upper)
+    return u_best
 
 
-def _starts(problem: _Problem, base: np.ndarray):
+def _starts(problem: _Problem, base: np.ndarray) -> Iterator[np.ndarray]:
     """Starts in a fixed order: the base, the bounds' midpoint, then corners."""
     yield base
     yield (problem.lower + problem.upper) / 2
@@ -412,7 +428,8 @@ def _starts(problem: _Problem, base: np.ndarray):
         yield np.array(corner)
 
 
-def solve(f: Callable[[np.ndarray], np.ndarray], base, lower, upper,
+def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.ndarray,
+          upper: np.ndarray,
           targets: list[Target], objective: Objective | None = None, *,
           max_evaluations: int = 10_000, max_seconds: float = 10.0,
           exact_only: bool = False) -> Solution | None:
@@ -454,10 +471,10 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base, lower, upper,
     counted = _Counted(f, base, scale, max_evaluations, max_seconds)
     problem = _Problem(targets, objective, (lower - base) / scale, (upper - base) / scale)
     start = np.clip(np.zeros_like(base), problem.lower, problem.upper)
-    best: dict = {"u": start, "y": None, "linear": False}
+    best: dict[str, Any] = {"u": start, "y": None, "linear": False}
     stopped_by = None
 
-    def consider(u):
+    def consider(u: np.ndarray) -> tuple[int, float]:
         """Evaluate ``u`` and keep it when it is the best so far: met first, then by
         objective; else by the sum of squared violations."""
         u = np.clip(u, problem.lower, problem.upper)
@@ -509,7 +526,7 @@ def _scale(problem: _Problem, y0: np.ndarray) -> float:
     return value if np.isfinite(value) and value > 0 else 1.0
 
 
-def _objective_value(problem: _Problem, u, y) -> float:
+def _objective_value(problem: _Problem, u: np.ndarray, y: np.ndarray) -> float:
     o = problem.objective
     if o is None:
         return float(u @ u)
@@ -517,7 +534,8 @@ def _objective_value(problem: _Problem, u, y) -> float:
     return {"minimize": value, "maximize": -value, "minimize_abs": abs(value)}[o.sense]
 
 
-def _search(model: _Model, problem: _Problem, base_start, consider, scale: float) -> None:
+def _search(model: _Model, problem: _Problem, base_start: np.ndarray,
+            consider: Callable[[np.ndarray], tuple[int, float]], scale: float) -> None:
     """Feasibility from each start in turn until one is met, then optimality."""
     for u0 in _starts(problem, base_start):
         u = _feasible(model, u0)
