@@ -28,12 +28,23 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from typing import TYPE_CHECKING, TypeAlias
 
 from service.lazy import numpy as np
 
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
 from .pitchplane import load_changes_of
+
+if TYPE_CHECKING:
+    from .params import Axle, FloatArray, Load, Value, Vehicle
+
+    #: One axle's equilibrium: its name, the axle, its tyre force Fx_i and dW_i.
+    AxleCase: TypeAlias = tuple[str, Axle, Value, Value]
+    #: An axle's breakpoints and its residuals there, on axis 0.
+    Table: TypeAlias = tuple[FloatArray, FloatArray]
+    #: An axle's breakpoints and its residuals there, for one point.
+    PointTable: TypeAlias = tuple[list[float], list[float]]
 
 __all__ = ["TOLERANCE", "axle_residual", "solve"]
 
@@ -43,18 +54,20 @@ TOLERANCE = 1e-9
 MAX_ITERATIONS = 100
 
 
-def axle_residual(axle, force, load_change, deflection):
+def axle_residual(axle: Axle, force: Value, load_change: Value, deflection: Value) -> Value:
     """``spring(d) - Fx_i D(d) - dW_i`` [N] of one axle without the coupling."""
-    return (axle.spring.force(deflection) - force * axle.geometry.derivative(deflection)
-            - load_change)
+    residual: Value = (axle.spring.force(deflection)
+                       - force * axle.geometry.derivative(deflection) - load_change)
+    return residual
 
 
-def _net_rate(axle, force, deflection):
+def _net_rate(axle: Axle, force: Value, deflection: Value) -> Value:
     """``dS/dd - Fx_i dD/dd`` [N/m] of one axle without the coupling (right-hand)."""
-    return axle.spring.rate(deflection) - force * axle.geometry.slope(deflection)
+    rate: Value = axle.spring.rate(deflection) - force * axle.geometry.slope(deflection)
+    return rate
 
 
-def _segments(axle, force, load_change):
+def _segments(axle: Axle, force: Value, load_change: Value) -> Table:
     """Breakpoints (axis 0, sorted, extended by 1 m at each end) and the residual there."""
     breakpoints = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
     shape = np.shape(axle_residual(axle, force, load_change, 0.0))
@@ -66,17 +79,17 @@ def _segments(axle, force, load_change):
         points = np.sort(np.stack([np.broadcast_to(np.asarray(p, dtype=float), shape)
                                    for p in breakpoints]), axis=0)
     points = np.concatenate([points[:1] - 1.0, points, points[-1:] + 1.0])
-    return points, axle_residual(axle, force, load_change, points)
+    return points, np.asarray(axle_residual(axle, force, load_change, points))
 
 
-def _min_rate(axle, force, points, name):
+def _min_rate(axle: Axle, force: Value, points: FloatArray, name: str) -> FloatArray:
     """Smallest net rate of the segments [N/m] (each from the rates at its midpoint, so
     that a short segment is not lost to rounding); ModelInputError where one is not
     positive."""
     width = np.diff(points, axis=0)
     middle = points[:-1] + width / 2.0
     slope = np.where(width > 0, _net_rate(axle, force, middle), np.inf)
-    smallest = np.min(slope, axis=0)
+    smallest: FloatArray = np.min(slope, axis=0)
     index = first_false_index(smallest > 0)
     if index is not None:
         raise ModelInputError(
@@ -86,7 +99,7 @@ def _min_rate(axle, force, points, name):
     return smallest
 
 
-def _root(points, residuals):
+def _root(points: FloatArray, residuals: FloatArray) -> FloatArray:
     """The zero of a piecewise-linear increasing function given at ``points`` [m]."""
     count = np.sum(residuals < 0, axis=0)
     upper = np.clip(count, 1, points.shape[0] - 1)[None]
@@ -96,32 +109,36 @@ def _root(points, residuals):
     hi_r = np.take_along_axis(residuals, upper, 0)[0]
     rise = (hi_d - lo_d) / (hi_r - lo_r)
     # interpolate from the nearer end, so that a root at a breakpoint is exact
-    return np.where(-lo_r <= hi_r, lo_d - lo_r * rise, hi_d - hi_r * rise)
+    root: FloatArray = np.where(-lo_r <= hi_r, lo_d - lo_r * rise, hi_d - hi_r * rise)
+    return root
 
 
-def _scale(axle, force, load_change, deflection, coupling=0.0):
+def _scale(axle: Axle, force: Value, load_change: Value, deflection: Value,
+           coupling: Value = 0.0) -> Value:
     """Size of the terms of an axle's equilibrium [N], for the relative tolerance."""
-    return (abs(axle.spring.force(deflection)) + abs(coupling)
-            + abs(force * axle.geometry.derivative(deflection)) + abs(load_change))
+    scale: Value = (abs(axle.spring.force(deflection)) + abs(coupling)
+                    + abs(force * axle.geometry.derivative(deflection)) + abs(load_change))
+    return scale
 
 
-def _check_residual(residual, scale, name):
-    index = first_true_index(~(abs(residual) <= TOLERANCE * scale))
+def _check_residual(residual: Value, scale: Value, name: str) -> None:
+    index = first_true_index(~(np.abs(residual) <= TOLERANCE * np.asarray(scale)))
     if index is not None:
         raise ModelInputError(f"the {name} equilibrium could not be solved to a relative "
                               f"{TOLERANCE:g}", parameter=name, index=index)
 
 
-def solve(vehicle, load) -> tuple:
+def solve(vehicle: Vehicle, load: Load) -> tuple[Value, Value]:
     """Deflections ``(d1, d2)`` [m] of the axle equilibria, checked unique and solved
     to a relative :data:`TOLERANCE`."""
     front_change, rear_change = load_changes_of(vehicle.body, load)
     axles = (("front", vehicle.front, load.front_force, front_change),
              ("rear", vehicle.rear, load.rear_force, rear_change))
     if _is_point(vehicle.coupling_stiffness):
-        tables = [_point_segments(axle, force, change) for _, axle, force, change in axles]
-        if None not in tables:
-            return _solve_point(axles, tables, vehicle.coupling_stiffness)
+        points = [_point_segments(axle, force, change) for _, axle, force, change in axles]
+        found = [table for table in points if table is not None]
+        if len(found) == len(points):
+            return _solve_point(axles, found, vehicle.coupling_stiffness)
     tables = [_segments(axle, force, change) for _, axle, force, change in axles]
     rates = [_min_rate(axle, force, points, name)
              for (name, axle, force, _), (points, _) in zip(axles, tables)]
@@ -141,11 +158,11 @@ def solve(vehicle, load) -> tuple:
     return _newton(axles, kc)
 
 
-def _newton(axles, kc):
+def _newton(axles: tuple[AxleCase, AxleCase], kc: Value) -> tuple[Value, Value]:
     """Safeguarded semismooth Newton iteration for the coupled pair."""
     (_, front, fx1, w1), (_, rear, fx2, w2) = axles
 
-    def residual(d1, d2):
+    def residual(d1: Value, d2: Value) -> tuple[Value, Value]:
         return (axle_residual(front, fx1, w1, d1) + kc * d2,
                 axle_residual(rear, fx2, w2, d2) + kc * d1)
 
@@ -158,8 +175,8 @@ def _newton(axles, kc):
     d2 = -(k1 * r2 - kc * r1) / det
     for _ in range(MAX_ITERATIONS):
         r1, r2 = residual(d1, d2)
-        done = ((abs(r1) <= TOLERANCE * _scale(front, fx1, w1, d1, kc * d2))
-                & (abs(r2) <= TOLERANCE * _scale(rear, fx2, w2, d2, kc * d1)))
+        done = ((np.abs(r1) <= TOLERANCE * np.asarray(_scale(front, fx1, w1, d1, kc * d2)))
+                & (np.abs(r2) <= TOLERANCE * np.asarray(_scale(rear, fx2, w2, d2, kc * d1))))
         if np.all(done):
             return d1 + 0.0 * d2, d2 + 0.0 * d1
         j1 = _net_rate(front, fx1, d1)
@@ -184,12 +201,12 @@ def _newton(axles, kc):
 
 # --- one point in plain floats: the steps of the array path above, point by point ---
 
-def _is_point(value) -> bool:
+def _is_point(value: Value) -> bool:
     """Whether ``value`` is one number (a float or a 0-d array), not a sweep's array."""
     return type(value) is float or np.ndim(value) == 0
 
 
-def _point_segments(axle, force, load_change):
+def _point_segments(axle: Axle, force: Value, load_change: Value) -> PointTable | None:
     """Sorted breakpoints [m], extended by 1 m at each end, and the residual [N] there,
     as :func:`_segments` for one point; None when a parameter is an array (a sweep).
 
@@ -206,7 +223,7 @@ def _point_segments(axle, force, load_change):
     return at.tolist(), residuals.tolist()
 
 
-def _point_min_rate(axle, force, points, name):
+def _point_min_rate(axle: Axle, force: Value, points: list[float], name: str) -> float:
     """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point (the
     rates at all the midpoints in one call)."""
     at = np.asarray(points, dtype=float)
@@ -221,7 +238,7 @@ def _point_min_rate(axle, force, points, name):
     return float(np.min(slopes)) if slopes.size else math.inf
 
 
-def _point_root(points, residuals):
+def _point_root(points: list[float], residuals: list[float]) -> float:
     """The zero of a piecewise-linear increasing function given at ``points`` [m], as
     :func:`_root` for one point."""
     upper = min(max(sum(r < 0 for r in residuals), 1), len(points) - 1)
@@ -231,7 +248,8 @@ def _point_root(points, residuals):
     return lo_d - lo_r * rise if -lo_r <= hi_r else hi_d - hi_r * rise
 
 
-def _solve_point(axles, tables, kc) -> tuple:
+def _solve_point(axles: tuple[AxleCase, AxleCase], tables: list[PointTable],
+                 kc: Value) -> tuple[float, float]:
     """:func:`solve` for one point, given the tables of :func:`_point_segments`: the
     same steps on plain floats."""
     kc = float(kc)
@@ -240,8 +258,8 @@ def _solve_point(axles, tables, kc) -> tuple:
     if kc == 0:
         d1, d2 = (_point_root(points, residuals) for points, residuals in tables)
         for (name, axle, force, change), d in zip(axles, (d1, d2)):
-            if not (abs(axle_residual(axle, force, change, d))
-                    <= TOLERANCE * _scale(axle, force, change, d)):
+            if not (abs(float(axle_residual(axle, force, change, d)))
+                    <= TOLERANCE * float(_scale(axle, force, change, d))):
                 raise ModelInputError(f"the {name} equilibrium could not be solved to a "
                                       f"relative {TOLERANCE:g}", parameter=name, index=0)
         return d1, d2
@@ -253,11 +271,11 @@ def _solve_point(axles, tables, kc) -> tuple:
     return _point_newton(axles, kc)
 
 
-def _point_newton(axles, kc):
+def _point_newton(axles: tuple[AxleCase, AxleCase], kc: float) -> tuple[float, float]:
     """:func:`_newton` for one point: the same iteration on plain floats."""
     (_, front, fx1, w1), (_, rear, fx2, w2) = axles
 
-    def residual(d1, d2):
+    def residual(d1: float, d2: float) -> tuple[float, float]:
         return (float(axle_residual(front, fx1, w1, d1)) + kc * d2,
                 float(axle_residual(rear, fx2, w2, d2)) + kc * d1)
 
@@ -293,6 +311,6 @@ def _point_newton(axles, kc):
 _NO_GEOMETRY = Constant(0.0)
 
 
-def without_geometry(axle):
+def without_geometry(axle: Axle) -> Axle:
     """The axle with its derivative switched off (0), for the symmetric split."""
     return replace(axle, geometry=_NO_GEOMETRY)
