@@ -26,15 +26,21 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
 from .equilibrium import solve as solve_equilibrium
 from .equilibrium import without_geometry
 from .errors import ModelInputError, first_false_index, first_true_index
+from .geometry import Constant
 from .params import STANDARD_GRAVITY, Load, Vehicle
 from .pitchplane import RoadLoad, load_changes_of
 from .pitchplane import traction as traction_answer
+from .springs import Linear
+
+if TYPE_CHECKING:
+    from .params import FloatArray, Value
 
 __all__ = [
     "ModelInputError",
@@ -51,7 +57,8 @@ __all__ = [
 ]
 
 
-def stiffness_matrix(a, b, front_stiffness, rear_stiffness, coupling_stiffness=0.0):
+def stiffness_matrix(a: float, b: float, front_stiffness: float, rear_stiffness: float,
+                     coupling_stiffness: float = 0.0) -> FloatArray:
     """Body stiffness matrix ``K = T^T Ks T`` for ``q = (Z, theta)`` [N/m, N, N m/rad].
 
     ``T = [[1, -a], [1, b]]`` maps ``q`` to the wheel deflections (eq. (1)) and
@@ -64,11 +71,13 @@ def stiffness_matrix(a, b, front_stiffness, rear_stiffness, coupling_stiffness=0
     ks = np.array(
         [[front_stiffness, coupling_stiffness], [coupling_stiffness, rear_stiffness]]
     )
-    return t.T @ ks @ t
+    k: FloatArray = t.T @ ks @ t
+    return k
 
 
-def generalized_forces(a, b, cg_height, front_force, rear_force, front_derivative,
-                       rear_derivative):
+def generalized_forces(a: float, b: float, cg_height: float, front_force: float,
+                       rear_force: float, front_derivative: float,
+                       rear_derivative: float) -> FloatArray:
     """Generalized forces ``Q = (Q_z, Q_theta)`` from virtual work [N, N m].
 
     From eqs. (4)-(6) of [1]: ``dW = Fx1 dX/dZ|1 dZ1 + Fx2 dX/dZ|2 dZ2 + Fx h dtheta``
@@ -82,9 +91,10 @@ def generalized_forces(a, b, cg_height, front_force, rear_force, front_derivativ
     return np.array([g1 + g2, -a * g1 + b * g2 + (front_force + rear_force) * cg_height])
 
 
-def solve_stiffness_system(a, b, cg_height, front_stiffness, rear_stiffness,
-                           coupling_stiffness, front_force, rear_force,
-                           front_derivative, rear_derivative):
+def solve_stiffness_system(a: float, b: float, cg_height: float, front_stiffness: float,
+                           rear_stiffness: float, coupling_stiffness: float,
+                           front_force: float, rear_force: float,
+                           front_derivative: float, rear_derivative: float) -> FloatArray:
     """Reference steady state: solve ``K q = Q`` (eq. (10), and eq. (19) at rest).
 
     Returns
@@ -98,12 +108,12 @@ def solve_stiffness_system(a, b, cg_height, front_stiffness, rear_stiffness,
     return np.linalg.solve(k, q)
 
 
-def _percent(numerator, denominator):
+def _percent(numerator: Value, denominator: Value) -> Value:
     """``100 numerator / denominator``, NaN where the denominator is 0."""
     return _divide(100.0 * numerator, denominator)
 
 
-def _divide(numerator, denominator):
+def _divide(numerator: Value, denominator: Value) -> Value:
     """``numerator / denominator``, NaN where the denominator is 0."""
     if isinstance(denominator, np.ndarray) or isinstance(numerator, np.ndarray):
         numerator, denominator = np.broadcast_arrays(
@@ -115,9 +125,12 @@ def _divide(numerator, denominator):
     return math.nan if denominator == 0 else numerator / denominator
 
 
-def linear_parameters(vehicle: Vehicle, load: Load) -> dict:
+def linear_parameters(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     """Keyword arguments of :func:`closed_form` for a linear vehicle and its load."""
     body, front, rear = vehicle.body, vehicle.front, vehicle.rear
+    if not (isinstance(front.spring, Linear) and isinstance(rear.spring, Linear)
+            and isinstance(front.geometry, Constant) and isinstance(rear.geometry, Constant)):
+        raise ValueError("linear_parameters needs linear springs and constant geometry")
     parameters = {"a": body.a, "b": body.b, "cg_height": body.cg_height,
                   "front_stiffness": front.spring.stiffness,
                   "rear_stiffness": rear.spring.stiffness,
@@ -131,7 +144,7 @@ def linear_parameters(vehicle: Vehicle, load: Load) -> dict:
     return parameters
 
 
-def steady_state(vehicle: Vehicle, load: Load) -> dict:
+def steady_state(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     """Steady-state attitude of ``vehicle`` under ``load``, checked finite.
 
     Returns the results of :func:`closed_form`, with the tyres in series
@@ -154,7 +167,7 @@ def steady_state(vehicle: Vehicle, load: Load) -> dict:
     return result
 
 
-def nonlinear(vehicle: Vehicle, load: Load) -> dict:
+def nonlinear(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     """Steady state of a car with stops, spring curves or derivative curves, rigid tyres.
 
     The deflections solve the axle equilibria (:func:`equilibrium.solve`); the
@@ -171,7 +184,7 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict:
     fx = load.force
     front_change, rear_change = load_changes_of(body, load)
 
-    def pitch(front_on, rear_on):
+    def pitch(front_on: bool, rear_on: bool) -> tuple[Value, Value, Value]:
         switched = replace(vehicle, front=front if front_on else without_geometry(front),
                            rear=rear if rear_on else without_geometry(rear))
         d1, d2 = solve_equilibrium(switched, load)
@@ -213,12 +226,12 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict:
     }
 
 
-def _tyre_deflection(load_change, tyre_stiffness):
+def _tyre_deflection(load_change: Value, tyre_stiffness: Value | None) -> Value:
     """``dW/Kt`` [m], 0 for a rigid tyre (``tyre_stiffness`` None)."""
     return 0.0 if tyre_stiffness is None else load_change / tyre_stiffness
 
 
-def add_tyres(result: dict, vehicle: Vehicle, load: Load) -> None:
+def add_tyres(result: dict[str, Any], vehicle: Vehicle, load: Load) -> None:
     """Add the deflections of tyres in series to a suspension solution, in place.
 
     The tyre load changes ``dW1 = -T``, ``dW2 = +T`` (``T = Fx h/L``; on a grade or
@@ -248,7 +261,7 @@ def add_tyres(result: dict, vehicle: Vehicle, load: Load) -> None:
     })
 
 
-def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
+def wheel_loads(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[str, Any]:
     """Tyre load changes, wheel loads and the gradients of a steady state.
 
     Returns
@@ -288,7 +301,7 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict) -> dict:
     return out
 
 
-def _check_wheel_loads(result: dict) -> None:
+def _check_wheel_loads(result: dict[str, Any]) -> None:
     """Raise :class:`ModelInputError` naming the axle where a wheel lifts off."""
     for axle in ("front", "rear"):
         index = first_true_index(result[f"{axle}_wheel_load"] < 0.0)   # NaN (unknown): no
@@ -298,10 +311,11 @@ def _check_wheel_loads(result: dict) -> None:
                 "transfer exceeds the static axle load", parameter=axle, index=index)
 
 
-def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
-                coupling_stiffness=0.0, front_force, rear_force,
-                front_derivative=0.0, rear_derivative=0.0, front_load_change=None,
-                rear_load_change=None) -> dict:
+def closed_form(*, a: Value, b: Value, cg_height: Value, front_stiffness: Value,
+                rear_stiffness: Value, coupling_stiffness: Value = 0.0, front_force: Value,
+                rear_force: Value, front_derivative: Value = 0.0,
+                rear_derivative: Value = 0.0, front_load_change: Value | None = None,
+                rear_load_change: Value | None = None) -> dict[str, Any]:
     """Steady-state attitude under constant longitudinal axle forces.
 
     Each axle carries the vertical force of its geometry and its share of the load
@@ -367,6 +381,7 @@ def closed_form(*, a, b, cg_height, front_stiffness, rear_stiffness,
         f2 = g2 + transfer
         theta0 = transfer * (k1 + k2 + 2.0 * kc) / (wheelbase * det)
     else:
+        assert rear_load_change is not None, "the load changes come in pairs"
         f1 = g1 + front_load_change
         f2 = g2 + rear_load_change
         theta0 = (((k1 + kc) * rear_load_change - (k2 + kc) * front_load_change)
@@ -402,7 +417,7 @@ UNDEFINED_WHEN_ZERO = frozenset(
 )
 
 
-def _check_finite(result: dict) -> None:
+def _check_finite(result: dict[str, Any]) -> None:
     """Raise :class:`ModelInputError` if inputs of extreme magnitude overflowed.
 
     Every result must be finite, except the ratios of :data:`UNDEFINED_WHEN_ZERO`,
@@ -429,7 +444,8 @@ def _check_finite(result: dict) -> None:
             )
 
 
-def longitudinal_force(acceleration_g, *, weight=None, mass=None):
+def longitudinal_force(acceleration_g: Value, *, weight: Value | None = None,
+                       mass: Value | None = None) -> Value:
     """Total longitudinal force of a given acceleration, ``Fx = (a_x/g) W`` [N].
 
     Parameters
