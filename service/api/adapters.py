@@ -11,7 +11,7 @@ that a problem's ``loc`` names.
 from __future__ import annotations
 
 import dataclasses
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
@@ -37,6 +37,9 @@ from service.model.road import (
     tabulated_profile,
 )
 from service.model.springs import Curve, Linear, Stop, WithStops
+
+if TYPE_CHECKING:
+    from service.model.params import Value
 
 __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
            "ride_params", "rough_road", "response_load", "force_profile", "road_displacement",
@@ -240,7 +243,10 @@ def road_load_params(data: dict) -> RoadLoad:
     weight = _given(vehicle.get("weight"), body.weight)     # as given, not via the mass
     grade_percent, aero, traction = _grade_percent(data), data.get("aero"), data.get("traction")
     grade = 0.0 if grade_percent is None else grade_angle(grade_percent)
-    drag = front_lift = rear_lift = drag_height = 0.0
+    drag: Value = 0.0
+    front_lift: Value = 0.0
+    rear_lift: Value = 0.0
+    drag_height = 0.0
     if aero is not None:
         lift = _given(aero.get("lift_area"), {})
         drag, front_lift, rear_lift = aero_forces(

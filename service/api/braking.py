@@ -76,11 +76,12 @@ def _braking(request: dict) -> dict:
     rates = request["decelerations"]
     z = axis_values(start=rates["start"], stop=rates["stop"], num=rates["num"])
     road = request.get("road")
-    result = brake_balance(a=body.a, b=body.b, cg_height=body.cg_height,
+    result = brake_balance(a=float(body.a), b=float(body.b), cg_height=float(body.cg_height),
                            front_fraction=front_fraction, decelerations=z,
                            adhesion=request["adhesion"], category=request["category"],
-                           weight=body.weight,
-                           grade=0.0 if road is None else grade_angle(road["grade_percent"]))
+                           weight=None if body.weight is None else float(body.weight),
+                           grade=0.0 if road is None
+                           else float(grade_angle(road["grade_percent"])))
     result["attitude"] = (attitude(request, front_fraction, z)
                           if request.get("suspension") is not None else None)
     return result

@@ -17,7 +17,7 @@ from service.model.pitchplane import LIMITED_BY
 from service.model.quantities import OUTPUTS, STEADY_STATE, TRACTION, TRACTION_OUTPUTS, by_path
 
 __all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
-           "responses_json", "traction_columns"]
+           "responses_json"]
 
 
 def _nest(flat: dict) -> dict:
@@ -62,13 +62,6 @@ def output_columns(vehicle: Vehicle, load: Load, result: dict, names=None,
 
 def _has_traction(result: dict) -> bool:
     return "traction_max_acceleration_g" in result
-
-
-def traction_columns(result: dict, size: int) -> dict:
-    """The traction outputs of a result as float arrays of ``size``; empty without."""
-    if not _has_traction(result):
-        return {}
-    return {q.path: _column(q.get(None, None, result), size) for q in TRACTION}
 
 
 def _traction_object(values: dict) -> dict:
