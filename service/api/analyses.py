@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from schemas.fields import with_values
 from service.lazy import numpy as np
@@ -55,7 +56,7 @@ def plan_outputs(base: dict, names: Sequence[str], loc: Callable[[int], Sequence
         analysis = "steady" if quantity is None else quantity.analysis
         need = _NEEDS.get(analysis)
         if need is not None:
-            node = base
+            node: Any = base
             for key in need:
                 node = node.get(key) if isinstance(node, dict) else None
             if node is None:
@@ -105,10 +106,17 @@ def _steady(base: dict, columns: dict, prefix: tuple, what: str):
         raise _point_problem(exc, prefix, columns, exc.index or 0, what) from None
 
 
+def _key(name: str) -> str:
+    """The model's key of an analysis output (not a steady-state one)."""
+    quantity = analysis_of(name)
+    assert quantity is not None, f"{name} is a steady-state output"
+    return quantity.key
+
+
 def _get(tree: dict, key: str) -> float:
     """The number at ``key`` of an answer; NaN where it is null or absent (a wheel-hop
     mode of the 2-DOF body)."""
-    node = tree
+    node: Any = tree
     for part in key.split("."):
         node = node.get(part) if isinstance(node, dict) else None
     return float("nan") if node is None else float(node)
@@ -147,7 +155,7 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
 def _per_point(analysis: str, base: dict, columns: dict, size: int, names: list[str],
                prefix: tuple, what: str, keep) -> dict:
     answer_of = _PER_POINT[analysis]
-    keys = [analysis_of(name).key for name in names]
+    keys = [_key(name) for name in names]
     out = {name: np.full(size, np.nan) for name in names}
     for i in range(size):
         if keep is not None and not keep[i]:
@@ -178,8 +186,8 @@ def _braking(base: dict, vehicle, load, names: list[str], size: int) -> dict:
     values = braking_columns(a=body.a, b=body.b, cg_height=body.cg_height, front_fraction=phi,
                              deceleration=z, adhesion=inputs["adhesion"],
                              category=inputs.get("category") or "M1",
-                             names=[analysis_of(n).key for n in names])
-    return {name: _column(values[analysis_of(name).key], size) for name in names}
+                             names=[_key(n) for n in names])
+    return {name: _column(values[_key(name)], size) for name in names}
 
 
 def _column(value, size: int):

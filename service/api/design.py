@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from fastapi import APIRouter, Request
 from starlette.responses import Response
@@ -161,7 +162,7 @@ def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     targets = [Target(column[t.output], equals=t.equals, tolerance=t.tolerance,
                       low=t.min, high=t.max) for t in request.targets]
     senses = [o.sense for o in objectives]
-    used = {"evaluations": 0, "stopped_by": None}
+    used: dict[str, Any] = {"evaluations": 0, "stopped_by": None}
     deadline = time.monotonic() + max_seconds
 
     def solve_one(index: int, eps):
@@ -176,6 +177,7 @@ def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
         solution = solve(outputs, x_base, lower, upper, targets + extra,
                          Objective(column[objectives[index].output], senses[index]),
                          max_evaluations=left, max_seconds=seconds)
+        assert solution is not None, "solve answers None only when exact_only"
         used["evaluations"] += solution.evaluations
         if solution.stopped_by is not None:
             used["stopped_by"] = solution.stopped_by
