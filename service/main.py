@@ -18,6 +18,7 @@ from service.api import (
     jobs,
     operations,
     paper,
+    plots,
     presets,
     problems,
     ride,
@@ -42,7 +43,7 @@ GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
 RESOURCES = (steady_state, sweeps, samples, sensitivity, design, jobs, dynamics, ride, braking,
-             presets, paper, operations, explorer)
+             plots, presets, paper, operations, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
