@@ -24,7 +24,7 @@ from .body import JsonRoute
 from .columns import evaluate_located
 from .jobs import respond_async
 from .media import json_response
-from .openapi import described_examples, operation_id, problems
+from .openapi import described_examples, job_created, operation_id, problems
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid, model_error
@@ -266,7 +266,7 @@ def design_chunk(piece: dict) -> dict:
     "/design",
     summary="Solve for the free fields that meet targets on the outputs",
     response_model=DesignResponse | ParetoResponse,
-    responses=problems(400, 413, 415, 422),
+    responses={**job_created(), **problems(400, 413, 415, 422)},
     openapi_extra=described_examples(_EXAMPLES),
 )
 async def design(body: DesignRequest,

@@ -22,11 +22,13 @@ from pydantic import BaseModel
 from pydantic.json_schema import models_json_schema
 
 from schemas import Problem
+from schemas.jobs import JobStatus
 
 from .media import PNG, SVG
 
 __all__ = ["ref", "json_body", "examples", "described_examples", "returns", "problems",
-           "build_openapi", "operation_id", "path_parameter", "status_returns", "IMAGES",
+           "build_openapi", "operation_id", "path_parameter", "status_returns", "job_created",
+           "IMAGES",
            "PROBLEM_MEDIA_TYPE", "SECURITY_SCHEME"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
@@ -101,6 +103,20 @@ def returns(model: type[BaseModel] | None = None, description: str = "Success",
     if model is not None:
         content["application/json"] = {"schema": ref(model)}
     return {200: {"description": description, "content": content}}
+
+
+def job_created() -> dict:
+    """The 201 entry of a study route's ``responses``: under ``Prefer: respond-async`` it
+    answers the new job's status, its ``Location`` and the preference applied (the
+    route's module lists :class:`JobStatus` in ``DOCUMENTED``)."""
+    text = {"schema": {"type": "string"}}
+    return {201: {"description": "Created, with 'Prefer: respond-async': the study runs as "
+                                 "a job; its status now, its URL in Location (see /v1/jobs)",
+                  "headers": {"Location": {**text, "description": "The job: /v1/jobs/{id}"},
+                              "Preference-Applied": {
+                                  "schema": {"type": "string", "enum": ["respond-async"]},
+                                  "description": "respond-async, the preference applied"}},
+                  "content": {"application/json": {"schema": ref(JobStatus)}}}}
 
 
 def problems(*statuses: int) -> dict:

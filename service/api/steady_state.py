@@ -21,7 +21,7 @@ from .body import JsonRoute
 from .columns import evaluate_columns
 from .jobs import respond_async
 from .media import COLUMN_MEDIA, column_media_type, columns_response, json_response
-from .openapi import examples, operation_id, problems, returns
+from .openapi import examples, job_created, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
 from .results import (
@@ -196,7 +196,8 @@ def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Re
 @router.post(
     "/steady-state/columns",
     summary="Many steady states in column form",
-    responses={**returns(ColumnsResponse, media_types=COLUMN_MEDIA), **_ERRORS},
+    responses={**returns(ColumnsResponse, media_types=COLUMN_MEDIA), **job_created(),
+               **_ERRORS},
 )
 async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
                                request: Request) -> Response:

@@ -20,7 +20,7 @@ from .body import JsonRoute
 from .columns import evaluate_columns
 from .jobs import respond_async
 from .media import COLUMN_MEDIA, PNG, SVG, accepts, column_media_type, columns_response
-from .openapi import IMAGES, examples, operation_id, problems, returns
+from .openapi import IMAGES, examples, job_created, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
@@ -156,7 +156,8 @@ def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> 
     summary="Steady states over a Cartesian grid of parameters",
     response_model=ColumnsResponse,
     openapi_extra=examples(_EXAMPLE),
-    responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
+    responses={**returns(None, media_types=COLUMN_MEDIA), **job_created(),
+               **problems(400, 413, 415, 422)},
 )
 async def sweep(request: Request, body: SweepRequest) -> Response:
     """Every output as a column over the grid.
