@@ -42,6 +42,7 @@ lock: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python bench/run.py
+	$(BIN)/python bench/jobs.py
 
 lint: $(STAMP) $(NODE_STAMP)
 	$(BIN)/ruff check service schemas tests bench scripts

@@ -85,9 +85,16 @@ def test_wheel_in_a_fresh_venv_serves_with_the_container_command(tmp_path):
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     python = venv / "bin" / "python"
     wheel = next(wheels.glob("suspension_attitude-*.whl"))
+    # Not the tests' PYTHONPATH: through it pip would find the tree's egg-info (which
+    # building the wheel leaves) as the same version installed, and skip the wheel.
+    clean = {name: value for name, value in os.environ.items() if name != "PYTHONPATH"}
     subprocess.run([str(python), "-m", "pip", "install", "--quiet",
                     "--disable-pip-version-check", "--constraint", str(ROOT / "requirements.lock"),
-                    str(wheel)], check=True, timeout=900)
+                    str(wheel)], check=True, timeout=900, cwd=tmp_path, env=clean)
+    installed = subprocess.run([str(python), "-m", "pip", "show", "--files",
+                                "suspension-attitude"], cwd=tmp_path, env=clean,
+                               capture_output=True, text=True, check=True).stdout
+    assert str(venv) in installed and "service/__main__.py" in installed
 
     port = free_port()
     env = {**os.environ, **dockerfile_env(), "ATTITUDE_PORT": str(port),
