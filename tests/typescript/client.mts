@@ -59,7 +59,8 @@ check((batch.results[1]?.bounce ?? 0) > 0, "coupled bounce is positive (down)");
 const columnsBody: Schemas["ColumnsSteadyStateRequest"] = {
   ...request, longitudinal: { ...request.longitudinal, force_ratio: [1.5, 1.0] } };
 const columns: Schemas["ColumnsResponse"] = data(
-  await client.POST("/v1/steady-state/columns", { body: columnsBody }), "steady_state_columns");
+  await client.POST("/v1/steady-state/columns", { body: columnsBody }),
+  "steady_state_columns") as Schemas["ColumnsResponse"];  // 200: no Prefer: respond-async
 check(columns.size === 2, "two column rows");
 close(columns.columns["pitch"]?.[0], single.pitch, 1e-12, "columns row 0 is the single answer");
 
@@ -69,7 +70,7 @@ const sweep: Schemas["ColumnsResponse"] = data(await client.POST("/v1/sweeps", {
   axes: [{ parameter: "longitudinal.force_ratio", values: [1.0, 1.2, 1.4, 1.5, 1.7] },
          { parameter: "suspension.rear.derivative", start: -0.5, stop: 0.5, num: 3 }],
   outputs: ["pitch"],
-} }), "sweep");
+} }), "sweep") as Schemas["ColumnsResponse"];  // 200: no Prefer: respond-async
 check(sweep.size === 15, "15 grid points");
 check(sweep.columns["pitch"]?.length === 15, "a pitch per grid point");
 
