@@ -19,7 +19,7 @@ from .analyses import evaluate_outputs, evaluate_valid, plan_outputs
 from .body import JsonRoute
 from .jobs import respond_async
 from .media import COLUMN_MEDIA, JSON, column_media_type, columns_response, json_response
-from .openapi import examples, operation_id, problems, returns
+from .openapi import examples, job_created, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
@@ -168,7 +168,8 @@ def _answer(request: SamplesRequest, max_points: int, media_type: str) -> Respon
     summary="Sampled designs (Sobol', Halton, Latin hypercube, random): columns and statistics",
     response_model=SamplesResponse,
     openapi_extra=examples(_EXAMPLE),
-    responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
+    responses={**returns(None, media_types=COLUMN_MEDIA), **job_created(),
+               **problems(400, 413, 415, 422)},
 )
 async def samples(request: Request, body: SamplesRequest) -> Response:
     """The outputs at quasi-random (or random) points of the parameters' distributions,

@@ -14,7 +14,7 @@ from .analyses import evaluate_outputs, plan_outputs
 from .body import JsonRoute
 from .jobs import respond_async
 from .media import json_response
-from .openapi import examples, operation_id, problems
+from .openapi import examples, job_created, operation_id, problems
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
@@ -126,7 +126,7 @@ def _answer(request: SensitivityRequest, max_evaluations: int) -> Response:
     summary="Sobol' global sensitivity indices (Saltelli's scheme) of outputs",
     response_model=SensitivityResponse,
     openapi_extra=examples(_EXAMPLE),
-    responses=problems(400, 413, 415, 422),
+    responses={**job_created(), **problems(400, 413, 415, 422)},
 )
 async def sensitivity(request: Request, body: SensitivityRequest) -> Response:
     """First-order and total Sobol' indices of each output over independent uniform

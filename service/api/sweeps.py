@@ -29,7 +29,7 @@ from .media import (
     columns_response,
     negotiate,
 )
-from .openapi import IMAGES, examples, operation_id, problems, returns
+from .openapi import IMAGES, examples, job_created, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid
@@ -165,7 +165,7 @@ def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> 
     summary="Steady states over a Cartesian grid of parameters",
     response_model=ColumnsResponse,
     openapi_extra=examples(_EXAMPLE),
-    responses=problems(400, 413, 415, 422),
+    responses={**job_created(), **problems(400, 413, 415, 422)},
 )
 async def sweep(request: Request, body: SweepRequest) -> Response:
     """Every output as a column over the grid.
@@ -179,7 +179,7 @@ async def sweep(request: Request, body: SweepRequest) -> Response:
 
 @router.post("/csv", summary="Steady states over a grid of parameters, as CSV",
              response_class=Response, openapi_extra=examples(_EXAMPLE),
-             responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}),
+             responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}), **job_created(),
                         **problems(400, 413, 415, 422)})
 async def sweep_csv(request: Request, body: SweepRequest) -> Response:
     """The grid as CSV: a header row of the column names, one row per grid point,
@@ -189,7 +189,7 @@ async def sweep_csv(request: Request, body: SweepRequest) -> Response:
 
 @router.post("/npz", summary="Steady states over a grid of parameters, as numpy's .npz",
              response_class=Response, openapi_extra=examples(_EXAMPLE),
-             responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}),
+             responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}), **job_created(),
                         **problems(400, 413, 415, 422)})
 async def sweep_npz(request: Request, body: SweepRequest) -> Response:
     """The grid as an uncompressed ``.npz``, one float64 array per column (NaN where
