@@ -28,7 +28,7 @@ from .media import (
     json_response,
     negotiate,
 )
-from .openapi import operation_id, path_parameter, problems, ref
+from .openapi import binary, operation_id, path_parameter, problems, ref
 from .problems import ProblemError, invalid
 
 __all__ = ["router", "respond_async", "prefers_async", "install", "start", "stop",
@@ -160,6 +160,8 @@ class _Collector:
 # --- status documents -------------------------------------------------------------------
 
 _RESULT_TYPES = {"columns": (JSON, CSV, NPZ, PARQUET), "document": (JSON,)}
+#: The path segment of each byte form's own results operation.
+_RESULT_FORMS = {CSV: "csv", NPZ: "npz", PARQUET: "parquet"}
 
 
 def _status(job, manager) -> dict:
@@ -173,7 +175,9 @@ def _status(job, manager) -> dict:
              {"href": base + "/events", "rel": "monitor", "type": EVENT_STREAM,
               "title": "Progress events"}]
     for index, media_type in enumerate(_RESULT_TYPES[job.kind]):
-        links.append({"href": base + "/results", "rel": "results" if index == 0 else "alternate",
+        suffix = "" if index == 0 else "/" + _RESULT_FORMS[media_type]
+        links.append({"href": base + "/results" + suffix,
+                      "rel": "results" if index == 0 else "alternate",
                       "type": media_type, "title": "The results"})
     body = {"jobID": job.id, "processID": job.process_id, "type": "process",
             "status": job.status, "message": job.message, "progress": min(progress, 100),
@@ -280,16 +284,42 @@ def _result_type(request: Request, kind: str) -> str:
 
 
 @router.get("/{job_id}/results", summary="A successful job's results",
-            responses={200: {"description": "The synchronous request's answer", "content": {
-                JSON: {"schema": {"type": "object"}}, CSV: {"schema": {"type": "string"}},
-                NPZ: {"schema": {"type": "string", "contentMediaType": NPZ}},
-                PARQUET: {"schema": {"type": "string", "contentMediaType": PARQUET}}}},
+            responses={200: {"description": "The synchronous request's JSON answer",
+                             "content": {JSON: {"schema": {"type": "object"}}}},
                        **problems(404, 406, 409)}, openapi_extra=_JOB_ID)
 async def job_results(request: Request) -> Response:
-    """The answer the synchronous request gives (JSON and CSV byte for byte), or
-    ``.npz``, or the Parquet file (one row group per chunk). 409 until successful."""
+    """The JSON answer the synchronous request gives, byte for byte; 409 until
+    successful. ``/results/csv``, ``/results/npz`` and ``/results/parquet`` give a column
+    job's results as CSV (the synchronous request's, byte for byte), ``.npz`` or Parquet
+    (one row group per chunk), as does this operation with that ``Accept``."""
     manager, job = await _job(request)
-    media_type = _result_type(request, job.kind)
+    return await _results(manager, job, _result_type(request, job.kind))
+
+
+def _byte_results(media_type: str, name: str):
+    async def results(request: Request) -> Response:
+        manager, job = await _job(request)
+        if media_type not in _RESULT_TYPES[job.kind]:
+            raise ProblemError(406, f"this job's results are {', '.join(_RESULT_TYPES[job.kind])}")
+        return await _results(manager, job, media_type)
+
+    results.__name__ = f"job_results_{name}"
+    results.__doc__ = f"A successful column job's results as {name.upper()}; 409 until successful."
+    content = {media_type: ({"schema": {"type": "string"}} if media_type == CSV
+                            else binary(media_type))}
+    return router.get(f"/{{job_id}}/results/{name}",
+                      summary=f"A successful column job's results, as {name}",
+                      response_class=Response,
+                      responses={200: {"description": "The results", "content": content},
+                                 **problems(404, 406, 409)}, openapi_extra=_JOB_ID)(results)
+
+
+job_results_csv = _byte_results(CSV, "csv")
+job_results_npz = _byte_results(NPZ, "npz")
+job_results_parquet = _byte_results(PARQUET, "parquet")
+
+
+async def _results(manager, job, media_type: str) -> Response:
     if job.status != "successful":
         why = {"failed": "the job failed: " + job.message.removeprefix("failed: "),
                "dismissed": "the job was dismissed and its results deleted"}
@@ -300,7 +330,7 @@ async def job_results(request: Request) -> Response:
         return Response(await to_thread.run_sync(results.document, job.id), media_type=JSON)
     blocks = {JSON: results.json_blocks, CSV: results.csv_blocks, NPZ: results.npz_blocks,
               PARQUET: results.parquet_blocks}[media_type](job.id)
-    disposition = {CSV: "csv", NPZ: "npz", PARQUET: "parquet"}.get(media_type)
+    disposition = _RESULT_FORMS.get(media_type)
     headers = ({"Content-Disposition": f'attachment; filename="{job.id}.{disposition}"'}
                if disposition else None)
     return TimedStreamingResponse(_threaded(blocks), media_type=media_type, headers=headers)

@@ -17,7 +17,16 @@ from service.studies.summary import summarize
 from .admission import column_cost, compute, table_elements
 from .analyses import evaluate_outputs, evaluate_valid, plan_outputs
 from .body import JsonRoute
-from .media import COLUMN_MEDIA, JSON, column_media_type, columns_response, json_response
+from .media import (
+    COLUMN_MEDIA,
+    CSV,
+    JSON,
+    NPZ,
+    PARQUET,
+    column_media_type,
+    columns_response,
+    json_response,
+)
 from .openapi import examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
@@ -135,15 +144,40 @@ def _answer(request: SamplesRequest, max_points: int, media_type: str) -> Respon
     summary="Sampled designs (Sobol', Halton, Latin hypercube, random): columns and statistics",
     response_model=SamplesResponse,
     openapi_extra=examples(_EXAMPLE),
-    responses={**returns(None, media_types=COLUMN_MEDIA), **problems(400, 413, 415, 422)},
+    responses=problems(400, 413, 415, 422),
 )
 async def samples(request: Request, body: SamplesRequest) -> Response:
     """The outputs at quasi-random (or random) points of the parameters' distributions,
-    seeded: one column per parameter and output (JSON with ``summary``; ``text/csv``,
-    ``application/x-npz`` or ``application/vnd.apache.parquet`` for the columns alone)."""
+    seeded: one column per parameter and output, with ``summary``.
+
+    ``POST /v1/samples/csv``, ``/v1/samples/npz`` and ``/v1/samples/parquet`` answer the
+    columns alone as CSV, numpy's ``.npz`` or Parquet (as does this operation with that
+    ``Accept``)."""
+    return await _samples(request, body, column_media_type(request))
+
+
+def _byte_form(media_type: str, name: str):
+    async def form(request: Request, body: SamplesRequest) -> Response:
+        return await _samples(request, body, media_type)
+
+    form.__name__ = f"samples_{name}"
+    form.__doc__ = (f"The sampled columns alone (no summary) as {name.upper()}: the "
+                    "parameters' and outputs' columns of ``POST /v1/samples``.")
+    return router.post(f"/samples/{name}", summary=f"Sampled designs' columns, as {name}",
+                       response_class=Response, openapi_extra=examples(_EXAMPLE),
+                       responses={**returns(None, media_types={media_type:
+                                                               COLUMN_MEDIA[media_type]}),
+                                  **problems(400, 413, 415, 422)})(form)
+
+
+samples_csv = _byte_form(CSV, "csv")
+samples_npz = _byte_form(NPZ, "npz")
+samples_parquet = _byte_form(PARQUET, "parquet")
+
+
+async def _samples(request: Request, body: SamplesRequest, media_type: str) -> Response:
     limit = request.app.state.settings.samples_max_points
     size = min(body.sampling.count, limit)
-    media_type = column_media_type(request)
     outputs = len(body.outputs) if body.outputs is not None else len(OUTPUTS)
     cost = column_cost(size, len(body.parameters) + outputs,
                        table_elements(body.base.model_dump()), media_type)
