@@ -24,7 +24,9 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 BIN = pathlib.Path(sys.executable).parent
 PROGRAM = ROOT / "tests" / "python_client" / "calls.py"
 OVERRIDES = {"image/png": "application/octet-stream", "image/svg+xml": "application/octet-stream",
-             "application/x-npz": "application/octet-stream", "text/csv": "text/plain"}
+             "application/x-npz": "application/octet-stream",
+             "application/vnd.apache.parquet": "application/octet-stream",
+             "text/csv": "text/plain", "text/event-stream": "text/plain"}
 
 
 @pytest.fixture(scope="module")

@@ -13,6 +13,7 @@ import io
 import math
 import struct
 import sys
+import time
 import zipfile
 from typing import TypeVar
 
@@ -20,6 +21,16 @@ from attitude_client import Client
 from attitude_client.api.braking import braking, braking_plot
 from attitude_client.api.design import design
 from attitude_client.api.dynamics import time_response, time_response_plot, vibration_modes
+from attitude_client.api.jobs import (
+    dismiss_job,
+    job_events,
+    job_results,
+    job_results_csv,
+    job_results_npz,
+    job_results_parquet,
+    job_status,
+    list_jobs,
+)
 from attitude_client.api.operations import healthz, metrics, readyz
 from attitude_client.api.paper import paper_figure, paper_study
 from attitude_client.api.presets import get_preset, list_presets
@@ -30,6 +41,13 @@ from attitude_client.api.steady_state import (
     steady_state_columns_csv,
     steady_state_columns_npz,
     steady_state_single,
+)
+from attitude_client.api.studies import (
+    samples,
+    samples_csv,
+    samples_npz,
+    samples_parquet,
+    sensitivity,
 )
 from attitude_client.api.sweeps import sweep, sweep_csv, sweep_npz, sweep_plot
 from attitude_client.models import (
@@ -42,6 +60,8 @@ from attitude_client.models import (
     DesignRequest,
     DesignResponse,
     HealthzResponse200,
+    JobList,
+    JobStatus,
     ModesRequest,
     ModesResponse,
     Preset,
@@ -49,6 +69,10 @@ from attitude_client.models import (
     ReadyzResponse200,
     RideRequest,
     RideResponse,
+    SamplesRequest,
+    SamplesResponse,
+    SensitivityRequest,
+    SensitivityResponse,
     SteadyStateResponse,
     Study,
     SweepPlotRequest,
@@ -63,6 +87,7 @@ CALLED: set[str] = set()
 PAPER_PITCH, PAPER_FRONT_EFFECTIVENESS = -0.068597, 76.47
 CRITICAL_DECELERATION = (0.7 * 2.6 - 1.4) / 0.6   # 70 % front: (b + z h) / L = 0.7
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+PARQUET_MAGIC = b"PAR1"   # a Parquet file begins and ends with it
 
 
 def ok(result: object, kind: type[T], operation: str) -> T:
@@ -121,7 +146,7 @@ def main(base_url: str) -> None:
 
     assert ok(healthz.sync(client=client), HealthzResponse200, "healthz").status == "ok"
     assert ok(readyz.sync(client=client), ReadyzResponse200, "readyz").status == "ready"
-    assert "admission_points_budget" in ok(metrics.sync(client=client), str, "metrics")
+    assert "admission_bytes_budget" in ok(metrics.sync(client=client), str, "metrics")
 
     presets = list_presets.sync(client=client)
     assert isinstance(presets, list), presets
@@ -176,6 +201,71 @@ def main(base_url: str) -> None:
                                             "series": "suspension.rear.derivative"})
     image(sweep_plot.sync(client=svg, body=plot_body), "sweep_plot", png=False)
     image(sweep_plot.sync(client=png, body=plot_body), "sweep_plot", png=True)
+
+    # the sweep as a job: its results are the synchronous sweep's
+    # a client of its own: with_headers on a client in use changes its headers in place
+    started = sweep.sync_detailed(client=Client(base_url=base_url,
+                                                headers={"prefer": "respond-async"}),
+                                  body=sweep_body)
+    assert started.status_code == 201, started   # Created, Location: the job
+    job_id = started.headers["location"].rsplit("/", 1)[-1]
+    status = ok(job_status.sync(job_id, client=client), JobStatus, "job_status")
+    deadline = time.monotonic() + 60.0
+    while str(status.status) in ("accepted", "running") and time.monotonic() < deadline:
+        time.sleep(0.1)
+        status = ok(job_status.sync(job_id, client=client), JobStatus, "job_status")
+    assert str(status.status) == "successful", status
+    assert status.points.done == status.points.total == swept.size
+    events = ok(job_events.sync(job_id, client=client), str, "job_events")
+    assert "event: status" in events and '"successful"' in events, events
+    listed = ok(list_jobs.sync(client=client), JobList, "list_jobs")
+    assert job_id in [job.job_id for job in listed.jobs]
+    results = job_results.sync(job_id, client=client)
+    assert results is not None, "job_results"
+    CALLED.add("job_results")
+    answer = results.to_dict()
+    assert answer["size"] == swept.size and answer["columns"]["pitch"] == pitch, answer
+    same(csv_column(ok(job_results_csv.sync(job_id, client=client), str, "job_results_csv"),
+                    "pitch"), pitch, "job CSV")
+    same(npz_column(ok(job_results_npz.sync(job_id, client=client), File,
+                       "job_results_npz").payload.read(), "pitch"), pitch, "job NPZ")
+    parquet = ok(job_results_parquet.sync(job_id, client=client), File,
+                 "job_results_parquet").payload.read()
+    assert parquet[:4] == parquet[-4:] == PARQUET_MAGIC, "job Parquet"
+    dismissed = ok(dismiss_job.sync(job_id, client=client), JobStatus, "dismiss_job")
+    assert str(dismissed.status) == "dismissed"
+
+    # samples: the summary's mean is the mean of the returned column
+    drawn = {"base": body, "outputs": ["pitch_deg"],
+             "parameters": [{"parameter": "suspension.front.stiffness", "min": 38000,
+                             "max": 46000}],
+             "sampling": {"method": "sobol", "count": 64, "seed": 1}}
+    samples_body = SamplesRequest.from_dict(drawn)
+    sampled = ok(samples.sync(client=client, body=samples_body), SamplesResponse, "samples")
+    column = sampled.columns["pitch_deg"]
+    assert sampled.size == len(column) == 64
+    values = [value for value in column if value is not None]
+    statistics = sampled.summary["pitch_deg"]
+    assert not isinstance(statistics, int)
+    close(statistics.mean, math.fsum(values) / len(values), 1e-12, "samples mean")
+    stiffness = sampled.columns["suspension.front.stiffness"]
+    assert all(v is not None and 38000 <= v <= 46000 for v in stiffness), "within min, max"
+    same(csv_column(ok(samples_csv.sync(client=client, body=samples_body), str, "samples_csv"),
+                    "pitch_deg"), column, "samples CSV")
+    same(npz_column(ok(samples_npz.sync(client=client, body=samples_body), File,
+                       "samples_npz").payload.read(), "pitch_deg"), column, "samples NPZ")
+    parquet = ok(samples_parquet.sync(client=client, body=samples_body), File,
+                 "samples_parquet").payload.read()
+    assert parquet[:4] == parquet[-4:] == PARQUET_MAGIC, "samples Parquet"
+
+    # Saltelli's scheme evaluates N (D + 2) points
+    indices = ok(sensitivity.sync(client=client, body=SensitivityRequest.from_dict({
+        "base": body, "outputs": ["pitch_deg"], "samples": 64, "seed": 1,
+        "parameters": [{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},
+                       {"parameter": "suspension.rear.derivative", "min": -0.5, "max": 0.5}]})),
+        SensitivityResponse, "sensitivity")
+    assert indices.evaluations == 64 * (2 + 2)
+    assert set(indices.outputs.additional_properties) == {"pitch_deg"}
 
     # the front derivative that levels the car (pitch is affine in it: client.mts)
     parts = single.pitch_components

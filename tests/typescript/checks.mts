@@ -96,3 +96,27 @@ export function sameSeries(actual: number[], expected: Array<number | null>, wha
     }
   });
 }
+
+/** A Parquet file: it begins and ends with "PAR1". */
+export function isParquet(data: Uint8Array): boolean {
+  const magic = [0x50, 0x41, 0x52, 0x31];
+  return data.length >= 8 && magic.every((value, index) =>
+    data[index] === value && data[data.length - 4 + index] === value);
+}
+
+/** The mean of a column's defined values. */
+export function meanOf(values: Array<number | null>): number {
+  const defined = values.filter((value): value is number => value !== null);
+  return defined.reduce((sum, value) => sum + value, 0) / defined.length;
+}
+
+/** Waits a little (the polling of a job's status). */
+export function pause(milliseconds: number): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, milliseconds));
+}
+
+/** The bodies of the studies and the jobs, the same for the three clients. */
+export const SAMPLED_STIFFNESS = { parameter: "suspension.front.stiffness", min: 38000, max: 46000 };
+export const SENSITIVITY_PARAMETERS = [
+  { parameter: "suspension.front.derivative", min: -0.5, max: 0.5 },
+  { parameter: "suspension.rear.derivative", min: -0.5, max: 0.5 }];

@@ -6,7 +6,8 @@
 import createClient from "openapi-fetch";
 import {
   BRAKING_VEHICLE, CRITICAL_DECELERATION, PAPER_FRONT_EFFECTIVENESS, PAPER_PITCH, bytes, called,
-  check, close, csvColumn, done, isPng, isSvg, npzArray, sameSeries,
+  SAMPLED_STIFFNESS, SENSITIVITY_PARAMETERS, check, close, csvColumn, done, isParquet, isPng,
+  isSvg, meanOf, npzArray, pause, sameSeries,
 } from "./checks.mjs";
 import type { components, paths } from "./schema.d.mts";
 
@@ -35,7 +36,7 @@ async function image(result: { data?: Blob; error?: unknown; response: Response 
 check(data(await client.GET("/healthz"), "healthz").status === "ok", "healthz says ok");
 check(data(await client.GET("/readyz"), "readyz").status === "ready", "readyz says ready");
 const metrics: string = data(await client.GET("/metrics", { parseAs: "text" }), "metrics");
-check(metrics.includes("admission_points_budget"), "metrics in the text format");
+check(metrics.includes("admission_bytes_budget"), "metrics in the text format");
 
 // Presets: the two Table 1 vehicles, each a ready-to-post request
 const presets: Schemas["PresetList"] = data(await client.GET("/v1/presets"), "list_presets");
@@ -110,6 +111,66 @@ await image(await client.POST("/v1/sweeps/plot", { body: plotBody, parseAs: "blo
                                                    headers: { accept: "image/png" } }),
             "sweep_plot", true);
 
+// The sweep as a job (Prefer: respond-async, 201 with its Location): its results are
+// the synchronous sweep's, as JSON, CSV, NPZ and Parquet
+const started = await client.POST("/v1/sweeps", { body: sweepBody,
+                                                   headers: { prefer: "respond-async" } });
+check(started.response.status === 201, `a job: ${started.response.status}`);
+const jobId = (started.response.headers.get("location") ?? "").split("/").pop() ?? "";
+const job = { params: { path: { job_id: jobId } } };
+let status = data(await client.GET("/v1/jobs/{job_id}", job), "job_status");
+for (let tries = 0; tries < 600 && (status.status === "accepted" || status.status === "running");
+     tries += 1) {
+  await pause(100);
+  status = data(await client.GET("/v1/jobs/{job_id}", job), "job_status");
+}
+check(status.status === "successful", `the job succeeded: ${status.status}`);
+check(status.points.done === sweep.size && status.points.total === sweep.size, "every point done");
+const events: string = data(await client.GET("/v1/jobs/{job_id}/events",
+                                             { ...job, parseAs: "text" }), "job_events");
+check(events.includes("event: status") && events.includes('"successful"'), "the final event");
+const listed = data(await client.GET("/v1/jobs"), "list_jobs");
+check(listed.jobs.some((j) => j.jobID === jobId), "the job is listed");
+const results = data(await client.GET("/v1/jobs/{job_id}/results", job), "job_results");
+check(JSON.stringify(results) === JSON.stringify(sweep), "the job's results are the sweep's");
+sameSeries(csvColumn(data(await client.GET("/v1/jobs/{job_id}/results/csv",
+                                           { ...job, parseAs: "text" }), "job_results_csv"),
+                     "pitch"), sweepPitch, "job CSV pitch");
+sameSeries(npzArray(await bytes(data(await client.GET("/v1/jobs/{job_id}/results/npz",
+                                                      { ...job, parseAs: "blob" }),
+                                     "job_results_npz")), "pitch"), sweepPitch, "job NPZ pitch");
+check(isParquet(await bytes(data(await client.GET("/v1/jobs/{job_id}/results/parquet",
+                                                  { ...job, parseAs: "blob" }),
+                                 "job_results_parquet"))), "job Parquet");
+check(data(await client.DELETE("/v1/jobs/{job_id}", job), "dismiss_job").status === "dismissed",
+      "the job dismissed");
+
+// Samples: the summary's mean is the mean of the returned column
+const samplesBody: Schemas["SamplesRequest"] = {
+  base: request, outputs: ["pitch_deg"], parameters: [SAMPLED_STIFFNESS],
+  sampling: { method: "sobol", count: 64, seed: 1 } };
+const sampled = data(await client.POST("/v1/samples", { body: samplesBody }), "samples");
+const sampledPitch = sampled.columns["pitch_deg"] ?? [];
+check(sampled.size === 64 && sampledPitch.length === 64, "64 sampled points");
+const statistics = sampled.summary["pitch_deg"];
+check(typeof statistics === "object" && statistics !== undefined, "the pitch's statistics");
+close(statistics.mean, meanOf(sampledPitch), 1e-12, "samples mean");
+sameSeries(csvColumn(data(await client.POST("/v1/samples/csv", { body: samplesBody, parseAs: "text" }),
+                          "samples_csv"), "pitch_deg"), sampledPitch, "samples CSV pitch");
+sameSeries(npzArray(await bytes(data(await client.POST("/v1/samples/npz",
+                                                       { body: samplesBody, parseAs: "blob" }),
+                                     "samples_npz")), "pitch_deg"), sampledPitch, "samples NPZ");
+check(isParquet(await bytes(data(await client.POST("/v1/samples/parquet",
+                                                   { body: samplesBody, parseAs: "blob" }),
+                                 "samples_parquet"))), "samples Parquet");
+
+// Sensitivity: Saltelli's scheme evaluates N (D + 2) points
+const indices = data(await client.POST("/v1/sensitivity", { body: {
+  base: request, outputs: ["pitch_deg"], samples: 64, seed: 1,
+  parameters: SENSITIVITY_PARAMETERS } }), "sensitivity");
+check(indices.evaluations === 64 * (2 + 2), "N (D + 2) evaluations");
+check(Object.keys(indices.outputs).join() === "pitch_deg", "the indices of pitch_deg");
+
 // Design: the front derivative that levels the car. Pitch is affine in it (only the
 // front-geometry component depends on it, in proportion: the paper's eq. for the
 // pitch's breakdown), so from the single answer at derivative -0.5 it is
@@ -119,6 +180,8 @@ const level = -(parts.load_transfer + parts.rear_geometry) / (parts.front_geomet
 const designed = data(await client.POST("/v1/design", { body: {
   base: request, free: [{ parameter: "suspension.front.derivative", min: -1.0, max: 1.0 }],
   targets: [{ output: "pitch_deg", equals: 0.0 }] } }), "design");
+// one design, not a Pareto front: the 200's first form
+check("met" in designed, "a design, not a front");
 check(designed.met, "the design meets its target");
 close(designed.values["suspension.front.derivative"], level, 1e-6, "the levelling derivative");
 

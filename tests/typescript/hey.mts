@@ -4,13 +4,14 @@
 // Blob), as the document types it: no cast. Run as `node build/hey.mjs <base URL>`.
 import {
   BRAKING_VEHICLE, CRITICAL_DECELERATION, PAPER_FRONT_EFFECTIVENESS, PAPER_PITCH, bytes, called,
-  check, close, csvColumn, done, isPng, isSvg, npzArray, sameSeries,
+  SAMPLED_STIFFNESS, SENSITIVITY_PARAMETERS, check, close, csvColumn, done, isParquet, isPng,
+  isSvg, meanOf, npzArray, pause, sameSeries,
 } from "./checks.mjs";
 import { client } from "./hey/client.gen.js";
 import * as sdk from "./hey/sdk.gen.js";
 import type {
   BrakingRequest, ColumnsResponse, ColumnsSteadyStateRequest, ModeResult, PresetList, Problem,
-  RideRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest,
+  RideRequest, SamplesRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest,
   TimeResponseRequest,
 } from "./hey/types.gen.js";
 
@@ -39,7 +40,7 @@ async function image(result: { data: Blob | undefined; error: unknown; response?
 check(data(await sdk.healthz(), "healthz").status === "ok", "healthz says ok");
 check(data(await sdk.readyz(), "readyz").status === "ready", "readyz says ready");
 const metrics: string = data(await sdk.metrics(), "metrics");
-check(metrics.includes("admission_points_budget"), "metrics in the text format");
+check(metrics.includes("admission_bytes_budget"), "metrics in the text format");
 
 // Presets: the two Table 1 vehicles, each a ready-to-post request
 const presets: PresetList = data(await sdk.listPresets(), "list_presets");
@@ -107,6 +108,65 @@ await image(await sdk.sweepPlot({ body: plotBody }),
 await image(await sdk.sweepPlot({ body: plotBody, headers: { accept: "image/png" } }),
             "sweep_plot", true);
 
+// The sweep as a job (Prefer: respond-async, 201 with its Location): its results are
+// the synchronous sweep's, as JSON, CSV, NPZ and Parquet
+const started = await sdk.sweep({ body: sweepBody, headers: { prefer: "respond-async" } });
+check(started.response?.status === 201, `a job: ${started.response?.status}`);
+const jobId = (started.response?.headers.get("location") ?? "").split("/").pop() ?? "";
+const job = { path: { job_id: jobId } };
+let status = data(await sdk.jobStatus(job), "job_status");
+for (let tries = 0; tries < 600 && (status.status === "accepted" || status.status === "running");
+     tries += 1) {
+  await pause(100);
+  status = data(await sdk.jobStatus(job), "job_status");
+}
+check(status.status === "successful", `the job succeeded: ${status.status}`);
+check(status.points.done === sweep.size && status.points.total === sweep.size, "every point done");
+// server-sent events, read as hey-api's SSE client does: up to the final status
+const { stream } = await sdk.jobEvents({ ...job, sseMaxRetryAttempts: 1 });
+const events: string[] = [];
+for await (const event of stream) {
+  events.push(JSON.stringify(event));
+  if (events.length > 1000 || events.join().includes('"successful"')) break;
+}
+called.add("job_events");
+check(events.join().includes('"successful"'), `the final event: ${events.join()}`);
+const listed = data(await sdk.listJobs(), "list_jobs");
+check(listed.jobs.some((j) => j.jobID === jobId), "the job is listed");
+const results = data(await sdk.jobResults(job), "job_results");
+check(JSON.stringify(results) === JSON.stringify(sweep), "the job's results are the sweep's");
+sameSeries(csvColumn(data(await sdk.jobResultsCsv(job), "job_results_csv"), "pitch"),
+           sweepPitch, "job CSV pitch");
+sameSeries(npzArray(await bytes(data(await sdk.jobResultsNpz(job), "job_results_npz")), "pitch"),
+           sweepPitch, "job NPZ pitch");
+check(isParquet(await bytes(data(await sdk.jobResultsParquet(job), "job_results_parquet"))),
+      "job Parquet");
+check(data(await sdk.dismissJob(job), "dismiss_job").status === "dismissed", "the job dismissed");
+
+// Samples: the summary's mean is the mean of the returned column
+const samplesBody: SamplesRequest = {
+  base: request, outputs: ["pitch_deg"], parameters: [SAMPLED_STIFFNESS],
+  sampling: { method: "sobol", count: 64, seed: 1 } };
+const sampled = data(await sdk.samples({ body: samplesBody }), "samples");
+const sampledPitch = sampled.columns["pitch_deg"] ?? [];
+check(sampled.size === 64 && sampledPitch.length === 64, "64 sampled points");
+const statistics = sampled.summary["pitch_deg"];
+check(typeof statistics === "object" && statistics !== undefined, "the pitch's statistics");
+close(statistics.mean, meanOf(sampledPitch), 1e-12, "samples mean");
+sameSeries(csvColumn(data(await sdk.samplesCsv({ body: samplesBody }), "samples_csv"),
+                     "pitch_deg"), sampledPitch, "samples CSV pitch");
+sameSeries(npzArray(await bytes(data(await sdk.samplesNpz({ body: samplesBody }), "samples_npz")),
+                    "pitch_deg"), sampledPitch, "samples NPZ");
+check(isParquet(await bytes(data(await sdk.samplesParquet({ body: samplesBody }),
+                                 "samples_parquet"))), "samples Parquet");
+
+// Sensitivity: Saltelli's scheme evaluates N (D + 2) points
+const indices = data(await sdk.sensitivity({ body: {
+  base: request, outputs: ["pitch_deg"], samples: 64, seed: 1,
+  parameters: SENSITIVITY_PARAMETERS } }), "sensitivity");
+check(indices.evaluations === 64 * (2 + 2), "N (D + 2) evaluations");
+check(Object.keys(indices.outputs).join() === "pitch_deg", "the indices of pitch_deg");
+
 // Design: the front derivative that levels the car. Pitch is affine in it (only the
 // front-geometry component depends on it, in proportion: the paper's eq. for the
 // pitch's breakdown), so from the single answer at derivative -0.5 it is
@@ -116,6 +176,8 @@ const level = -(parts.load_transfer + parts.rear_geometry) / (parts.front_geomet
 const designed = data(await sdk.design({ body: {
   base: request, free: [{ parameter: "suspension.front.derivative", min: -1.0, max: 1.0 }],
   targets: [{ output: "pitch_deg", equals: 0.0 }] } }), "design");
+// one design, not a Pareto front: the 200's first form
+check("met" in designed, "a design, not a front");
 check(designed.met, "the design meets its target");
 close(designed.values["suspension.front.derivative"], level, 1e-6, "the levelling derivative");
 

@@ -5,12 +5,13 @@
 // `node build/orval.mjs <base URL>` (orval writes the base URL into the client).
 import {
   BRAKING_VEHICLE, CRITICAL_DECELERATION, PAPER_FRONT_EFFECTIVENESS, PAPER_PITCH, bytes, called,
-  check, close, csvColumn, done, isPng, isSvg, npzArray, sameSeries,
+  SAMPLED_STIFFNESS, SENSITIVITY_PARAMETERS, check, close, csvColumn, done, isParquet, isPng,
+  isSvg, meanOf, npzArray, pause, sameSeries,
 } from "./checks.mjs";
 import * as o from "./orval/client.js";
 import type {
   BrakingRequest, ColumnsResponse, ColumnsSteadyStateRequest, ModeResult, PresetList, Problem,
-  RideRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest,
+  RideRequest, SamplesRequest, SteadyStateRequest, SweepPlotRequest, SweepRequest,
   TimeResponseRequest,
 } from "./orval/client.js";
 
@@ -42,7 +43,7 @@ async function image<R extends { status: number; data: unknown }>(result: R, id:
 check(data(await o.healthz(), "healthz").status === "ok", "healthz says ok");
 check(data(await o.readyz(), "readyz").status === "ready", "readyz says ready");
 const metrics: string = data(await o.metrics(), "metrics");
-check(metrics.includes("admission_points_budget"), "metrics in the text format");
+check(metrics.includes("admission_bytes_budget"), "metrics in the text format");
 
 // Presets: the two Table 1 vehicles, each a ready-to-post request
 const presets: PresetList = data(await o.listPresets(), "list_presets");
@@ -109,6 +110,58 @@ await image(await o.sweepPlot(plotBody),
 await image(await o.sweepPlot(plotBody, PNG),
             "sweep_plot", true);
 
+// The sweep as a job (Prefer: respond-async, 201 with its Location): its results are
+// the synchronous sweep's, as JSON, CSV, NPZ and Parquet
+const started = await o.sweep(sweepBody, { headers: { prefer: "respond-async" } });
+const startedStatus: number = started.status;
+check(startedStatus === 201, `a job: ${startedStatus}`);
+const jobId = (started.headers.get("location") ?? "").split("/").pop() ?? "";
+let status = data(await o.jobStatus(jobId), "job_status");
+for (let tries = 0; tries < 600 && (status.status === "accepted" || status.status === "running");
+     tries += 1) {
+  await pause(100);
+  status = data(await o.jobStatus(jobId), "job_status");
+}
+check(status.status === "successful", `the job succeeded: ${status.status}`);
+check(status.points.done === sweep.size && status.points.total === sweep.size, "every point done");
+const events: string = data(await o.jobEvents(jobId), "job_events");
+check(events.includes("event: status") && events.includes('"successful"'), "the final event");
+const listed = data(await o.listJobs(), "list_jobs");
+check(listed.jobs.some((j) => j.jobID === jobId), "the job is listed");
+const results = data(await o.jobResults(jobId), "job_results");
+check(JSON.stringify(results) === JSON.stringify(sweep), "the job's results are the sweep's");
+sameSeries(csvColumn(data(await o.jobResultsCsv(jobId), "job_results_csv"), "pitch"),
+           sweepPitch, "job CSV pitch");
+sameSeries(npzArray(await bytes(data(await o.jobResultsNpz(jobId), "job_results_npz")), "pitch"),
+           sweepPitch, "job NPZ pitch");
+check(isParquet(await bytes(data(await o.jobResultsParquet(jobId), "job_results_parquet"))),
+      "job Parquet");
+check(data(await o.dismissJob(jobId), "dismiss_job").status === "dismissed", "the job dismissed");
+
+// Samples: the summary's mean is the mean of the returned column
+const samplesBody: SamplesRequest = {
+  base: request, outputs: ["pitch_deg"], parameters: [SAMPLED_STIFFNESS],
+  sampling: { method: "sobol", count: 64, seed: 1 } };
+const sampled = data(await o.samples(samplesBody), "samples");
+const sampledPitch = sampled.columns["pitch_deg"] ?? [];
+check(sampled.size === 64 && sampledPitch.length === 64, "64 sampled points");
+const statistics = sampled.summary["pitch_deg"];
+check(typeof statistics === "object" && statistics !== undefined, "the pitch's statistics");
+close(statistics.mean, meanOf(sampledPitch), 1e-12, "samples mean");
+sameSeries(csvColumn(data(await o.samplesCsv(samplesBody), "samples_csv"), "pitch_deg"),
+           sampledPitch, "samples CSV pitch");
+sameSeries(npzArray(await bytes(data(await o.samplesNpz(samplesBody), "samples_npz")),
+                    "pitch_deg"), sampledPitch, "samples NPZ");
+check(isParquet(await bytes(data(await o.samplesParquet(samplesBody), "samples_parquet"))),
+      "samples Parquet");
+
+// Sensitivity: Saltelli's scheme evaluates N (D + 2) points
+const indices = data(await o.sensitivity({
+  base: request, outputs: ["pitch_deg"], samples: 64, seed: 1,
+  parameters: SENSITIVITY_PARAMETERS }), "sensitivity");
+check(indices.evaluations === 64 * (2 + 2), "N (D + 2) evaluations");
+check(Object.keys(indices.outputs).join() === "pitch_deg", "the indices of pitch_deg");
+
 // Design: the front derivative that levels the car. Pitch is affine in it (only the
 // front-geometry component depends on it, in proportion: the paper's eq. for the
 // pitch's breakdown), so from the single answer at derivative -0.5 it is
@@ -118,6 +171,8 @@ const level = -(parts.load_transfer + parts.rear_geometry) / (parts.front_geomet
 const designed = data(await o.design({
   base: request, free: [{ parameter: "suspension.front.derivative", min: -1.0, max: 1.0 }],
   targets: [{ output: "pitch_deg", equals: 0.0 }] }), "design");
+// one design, not a Pareto front: the 200's first form
+check("met" in designed, "a design, not a front");
 check(designed.met, "the design meets its target");
 close(designed.values["suspension.front.derivative"], level, 1e-6, "the levelling derivative");
 
