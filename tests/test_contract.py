@@ -202,9 +202,13 @@ async def test_every_example_is_answered_200(client):
 def test_info_version_is_the_package_version():
     from service import __version__
 
-    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    # the package's version is read from service.__version__, its one home
+    assert pyproject["project"]["dynamic"] == ["version"]
+    assert pyproject["tool"]["setuptools"]["dynamic"]["version"] == {
+        "attr": "service.__version__"}
     doc = json.loads(CURRENT.read_text())
-    assert doc["info"]["version"] == __version__ == project["version"]
+    assert doc["info"]["version"] == __version__
 
 
 @pytest.mark.parametrize("path", ["/v1/ride", "/v1/braking", "/v1/response"])
