@@ -151,7 +151,8 @@ def test_every_operation_documents_its_errors():
         assert {"408", "413", "431", "500", "503"} <= set(responses), (method, path)
         if path != "/readyz":
             retry = responses["503"]["headers"]["Retry-After"]
-            assert retry["required"] and retry["schema"]["type"] == "integer"
+            # not required: a deadline's 503 sends none
+            assert not retry.get("required") and retry["schema"]["type"] == "integer"
         if path.startswith("/v1/"):
             assert "401" in responses, (method, path)
             assert "WWW-Authenticate" in responses["401"]["headers"]
