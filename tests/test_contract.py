@@ -50,7 +50,12 @@ def _at(doc, path):
         if isinstance(node, dict) and "$ref" in node and part not in node:
             target = _at(doc, node["$ref"].removeprefix("#/").split("/"))
             siblings = {key: value for key, value in node.items() if key != "$ref"}
-            node = {"allOf": [target, siblings]} if part == "allOf" else target
+            if part == "allOf" and "allOf" not in target:
+                # [target, siblings]; a bare reference's siblings are none, and its
+                # reading names the target at either place
+                node = {"allOf": [target, siblings or target]}
+            else:
+                node = target
         node = node[part]
     return node
 
@@ -202,9 +207,13 @@ async def test_every_example_is_answered_200(client):
 def test_info_version_is_the_package_version():
     from service import __version__
 
-    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    # the package's version is read from service.__version__, its one home
+    assert pyproject["project"]["dynamic"] == ["version"]
+    assert pyproject["tool"]["setuptools"]["dynamic"]["version"] == {
+        "attr": "service.__version__"}
     doc = json.loads(CURRENT.read_text())
-    assert doc["info"]["version"] == __version__ == project["version"]
+    assert doc["info"]["version"] == __version__
 
 
 @pytest.mark.parametrize("path", ["/v1/ride", "/v1/braking", "/v1/response"])

@@ -21,7 +21,7 @@ from .body import JsonRoute
 from .columns import evaluate_columns
 from .jobs import respond_async
 from .media import COLUMN_MEDIA, CSV, NPZ, column_media_type, columns_response, json_response
-from .openapi import examples, job_created, operation_id, problems, returns
+from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
 from .results import (
@@ -204,7 +204,7 @@ _COLUMNS_EXAMPLE = {"two-force-ratios": {
     "/steady-state/columns",
     summary="Many steady states in column form",
     openapi_extra=examples(_COLUMNS_EXAMPLE),
-    responses={**returns(ColumnsResponse), **job_created(), **_ERRORS},
+    responses={**returns(ColumnsResponse), **_ERRORS},
 )
 async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
                                request: Request) -> Response:
@@ -213,7 +213,8 @@ async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
     Scalars apply to every row. The answer holds one array per output, named by its
     dotted response path, as for sweeps; ``POST /v1/steady-state/columns/csv`` and
     ``/npz`` answer the same table as CSV and as numpy's ``.npz``. For many rows this
-    is far cheaper to parse, compute and write than a batch of objects; use a batch
+    is far cheaper to parse, compute and write than a batch of objects (``Prefer:
+    respond-async`` runs it as a job, ``/v1/jobs``); use a batch
     when rows differ in structure (suspension type, derivative or instant centre,
     distribution form).
     """
@@ -225,8 +226,7 @@ async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
     summary="Many steady states in column form, as CSV",
     openapi_extra=examples(_COLUMNS_EXAMPLE),
     response_class=Response,
-    responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}), **job_created(),
-               **_ERRORS},
+    responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}), **_ERRORS},
 )
 async def steady_state_columns_csv(body: ColumnsRequest,  # type: ignore[valid-type]
                                    request: Request) -> Response:
@@ -240,8 +240,7 @@ async def steady_state_columns_csv(body: ColumnsRequest,  # type: ignore[valid-t
     summary="Many steady states in column form, as numpy's .npz",
     openapi_extra=examples(_COLUMNS_EXAMPLE),
     response_class=Response,
-    responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}), **job_created(),
-               **_ERRORS},
+    responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}), **_ERRORS},
 )
 async def steady_state_columns_npz(body: ColumnsRequest,  # type: ignore[valid-type]
                                    request: Request) -> Response:

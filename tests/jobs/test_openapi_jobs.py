@@ -24,30 +24,23 @@ def _body(doc: dict, path: str) -> dict:
     return next(iter(content["examples"].values()))["value"]
 
 
-async def test_every_study_route_documents_the_201_it_answers(jobs_client):
+async def test_every_study_route_answers_a_job_under_prefer(jobs_client):
+    """Each study route answers 201 with the job's status, its Location and the
+    preference applied; the document keeps one 200 per operation (a 201 there would make
+    every generated client's answer a union of the study's answer and a job status), so
+    the 201 is stated in the routes' descriptions, not as a response."""
     async with jobs_client() as client:
         doc = (await client.get("/openapi.json")).json()
-        created_somewhere = False
         for path in STUDIES:
-            responses = doc["paths"][path]["post"]["responses"]
+            assert "201" not in doc["paths"][path]["post"]["responses"], path
+            assert "respond-async" in doc["paths"][path]["post"]["description"], path
             response = await client.post(path, json=_body(doc, path), headers=ASYNC)
-            assert response.status_code in (200, 201), (path, response.text)
-            documented = "201" in responses
-            assert documented == (response.status_code == 201), path
-            if not documented:
-                continue
-            created_somewhere = True
-            entry = responses["201"]
-            assert entry["content"]["application/json"]["schema"] == {
-                "$ref": "#/components/schemas/JobStatus"}
-            assert set(entry["headers"]) == {"Location", "Preference-Applied"}
-            assert response.headers["preference-applied"] in (
-                entry["headers"]["Preference-Applied"]["schema"]["enum"])
+            assert response.status_code == 201, (path, response.text)
+            assert response.headers["preference-applied"] == "respond-async"
             status = JobStatus.model_validate(response.json())
             assert response.headers["location"] == f"/v1/jobs/{status.jobID}"
             assert (await wait_final(client, response.headers["location"]))["status"] == (
                 "successful")
-        assert created_somewhere
         assert "JobStatus" in doc["components"]["schemas"]
 
 
