@@ -101,14 +101,22 @@ def test_the_paper_figures_are_current(tmp_path):
     assert not failures, "\n".join(failures)
 
 
+#: Figures drawn by a study script rather than an example: the figure and its script.
+STUDY_FIGURES = {"docs/figures/trade-off.svg": "scripts/trade_off_study.py"}
+
+
 def test_every_figure_shown_is_drawn_by_the_renderer_and_committed():
     paper = {f"docs/figures/figure-{n:02d}.svg" for n in range(3, 17)}
     examples = {e.figure for e in doc_examples.every_example() if e.figure is not None}
+    # figures of studies too long for an example, each drawn by its script
+    studies = {path for path, script in STUDY_FIGURES.items()
+               if pathlib.PurePath(path).name in (ROOT / script).read_text()}
+    assert studies == set(STUDY_FIGURES)
     shown = shown_images() - {"docs/explorer.png"}
     assert shown, "no figure found in the documents"
-    assert shown <= paper | examples, shown - paper - examples
+    assert shown <= paper | examples | studies, shown - paper - examples - studies
     committed = {p.relative_to(ROOT).as_posix() for p in (ROOT / "docs/figures").glob("*")}
-    assert committed == paper | examples, committed ^ (paper | examples)
+    assert committed == paper | examples | studies, committed ^ (paper | examples | studies)
 
 
 def test_a_figure_that_drifts_is_caught():
