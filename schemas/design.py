@@ -9,7 +9,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from .points import DesignPoint
 from .requests import StrictModel
 from .results import SteadyStateResponse
-from .sweeps import Output, check_traction_outputs
+from .sweeps import Output
 
 __all__ = ["FreeField", "DesignTarget", "DesignObjective", "DesignRequest",
            "TargetResult", "DesignResponse", "ParetoDesign", "ParetoResponse", "MAX_FREE"]
@@ -139,14 +139,6 @@ class DesignRequest(StrictModel):
         if repeated:
             raise ValueError(f"each field may be free once; repeated: {', '.join(repeated)}")
         return free
-
-    @model_validator(mode="after")
-    def _traction_outputs(self):
-        names = [target.output for target in self.targets]
-        if self.objective is not None:
-            names.append(self.objective.output)
-        check_traction_outputs(self.base, names)
-        return self
 
 
 class _Result(BaseModel):

@@ -4,23 +4,14 @@ from __future__ import annotations
 
 from pydantic import Field, model_validator
 
-from service.model.quantities import TRACTION_OUTPUTS
-
 from .points import AnyOutput, DesignPoint
-from .requests import SteadyStateRequest, StrictModel
+from .requests import StrictModel
 
 #: An output column, by its dotted response path (the quantity registry's), of any
 #: analysis of the design point.
 Output = AnyOutput
 
-__all__ = ["Axis", "SweepRequest", "SweepPlotRequest", "check_traction_outputs"]
-
-
-def check_traction_outputs(base: SteadyStateRequest, names) -> None:
-    """Raise ValueError where a traction output is asked of a base without traction."""
-    asked = [name for name in names if name in TRACTION_OUTPUTS]
-    if asked and base.traction is None:
-        raise ValueError(f"{', '.join(asked)} need base.traction (drive and adhesion)")
+__all__ = ["Axis", "SweepRequest", "SweepPlotRequest"]
 
 
 class Axis(StrictModel):
@@ -67,7 +58,6 @@ class SweepRequest(StrictModel):
         repeated = sorted({n for n in names if names.count(n) > 1})
         if repeated:
             raise ValueError(f"each parameter may be swept once; repeated: {', '.join(repeated)}")
-        check_traction_outputs(self.base, [*(self.outputs or ()), getattr(self, "y", None)])
         return self
 
 

@@ -45,7 +45,7 @@ from .problems import ProblemError
 
 __all__ = ["Admission", "admit", "compute", "run_bounded", "release_after_response", "column_cost",
            "batch_cost", "response_cost", "ride_cost", "design_cost", "plot_cost",
-           "table_elements", "SMALL", "INLINE_BYTES", "MiB"]
+           "table_elements", "base_elements", "SMALL", "INLINE_BYTES", "MiB"]
 
 MiB = 2**20
 #: Requests estimated at most this never wait for the budget (a steady state, a
@@ -92,15 +92,24 @@ PLOT_BYTES = 48 * MiB
 FLOOR = 256 * 1024
 
 
+_CONTAINERS = (dict, list, tuple)
+
+
 def table_elements(tree) -> int:
     """Numbers in the lists of a request's data (curve breakpoints, profile points,
     tabulated forces), however deeply nested."""
     if isinstance(tree, dict):
         return sum(table_elements(value) for value in tree.values())
     if isinstance(tree, list | tuple):
-        return sum(table_elements(value) if isinstance(value, dict | list | tuple) else 1
-                   for value in tree)
+        # a class tuple, not a union: isinstance is several times faster with it
+        nested = [value for value in tree if isinstance(value, _CONTAINERS)]
+        return len(tree) - len(nested) + sum(table_elements(value) for value in nested)
     return 0
+
+
+def base_elements(body) -> int:
+    """:func:`table_elements` of a study request's ``base`` (a pydantic model)."""
+    return table_elements(body.base.model_dump())
 
 
 def column_cost(points: int, columns: int, breakpoints: int, media_type: str) -> int:

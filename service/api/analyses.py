@@ -22,7 +22,7 @@ from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
-from service.model.quantities import analysis_of
+from service.model.quantities import TRACTION_OUTPUTS, analysis_of
 
 from .adapters import loc_of, steady_state_params
 from .problems import ProblemError, invalid
@@ -31,7 +31,8 @@ from .results import output_columns
 __all__ = ["Plan", "plan_outputs", "evaluate_outputs", "evaluate_valid", "point_values"]
 
 #: What each analysis needs in the design point (its key), None when nothing.
-_NEEDS = {"modes": None, "ride": ("ride", "road"), "braking": ("braking",)}
+_NEEDS = {"modes": None, "ride": ("ride", "road"), "braking": ("braking",),
+          "traction": ("traction",)}
 
 
 @dataclass(frozen=True)
@@ -56,13 +57,13 @@ def plan_outputs(base: dict, names: Sequence[str], loc: Callable[[int], Sequence
         except KeyError:
             raise invalid(loc(index), f"'{name}' is not an output") from None
         analysis = "steady" if quantity is None else quantity.analysis
-        need = _NEEDS.get(analysis)
+        need = _NEEDS.get("traction" if name in TRACTION_OUTPUTS else analysis)
         if need is not None:
             node: Any = base
             for key in need:
                 node = node.get(key) if isinstance(node, dict) else None
             if node is None:
-                raise invalid(loc(index), f"'{name}' needs the {analysis} analysis' inputs: "
+                raise invalid(loc(index), f"'{name}' needs the {need[0]} analysis' inputs: "
                                           f"set base.{'.'.join(need)}")
         if analysis == "ride" and name.startswith("ride.comfort.seats."):
             seat = name.split(".")[3]

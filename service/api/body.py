@@ -49,9 +49,10 @@ from schemas.columns import UNION_TAGS
 
 from .problems import MAX_ERRORS, ProblemError, invalid
 
-__all__ = ["validate_json", "JsonRoute", "MAX_KEYS", "KEEP", "SMALL_BODY"]
+__all__ = ["validate_json", "JsonRoute", "off_loop_if_large", "MAX_KEYS", "KEEP", "SMALL_BODY"]
 
 M = TypeVar("M", bound=BaseModel)
+T = TypeVar("T")
 
 #: Most keys of one JSON object; no request model comes near (a test checks).
 MAX_KEYS = 64
@@ -64,6 +65,8 @@ DIRECT_ELEMENTS = 10_000
 SMALL_BODY = 16 * 1024
 #: Bodies over this size are validated off the event loop [B].
 THREAD_BODY = 256 * 1024
+#: Scope key: the size of the request's body as read by a JsonRoute [B].
+BODY_BYTES = "attitude.body_bytes"
 
 
 def _is_json(headers: list[tuple[bytes, bytes]]) -> bool:
@@ -278,6 +281,16 @@ class _ValidatedRequest(Request):
         return self.validated
 
 
+async def off_loop_if_large(request: Request, function: Callable[..., T], *args: Any) -> T:
+    """``function(*args)``, run off the event loop where the request's body was large
+    (over THREAD_BODY, as its validation was): for work that walks the body, such as
+    an estimate of its cost, which on a body of 10^5 numbers takes a tenth of a second
+    the loop would otherwise wait."""
+    if request.scope.get(BODY_BYTES, 0) > THREAD_BODY:
+        return await to_thread.run_sync(function, *args)
+    return function(*args)
+
+
 class JsonRoute(APIRoute):
     """A FastAPI route whose typed body (a pydantic model) is read and validated once,
     from its bytes, by :func:`validate_json`: a JSON content type (415 otherwise), a
@@ -301,6 +314,7 @@ class JsonRoute(APIRoute):
             raw = await request.body()
             if not raw:
                 raise ProblemError(400, "the body is not valid JSON: it is empty")
+            request.scope[BODY_BYTES] = len(raw)
             if len(raw) > THREAD_BODY:
                 request.validated = await to_thread.run_sync(validate_json, raw, model)
             else:

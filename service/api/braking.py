@@ -16,7 +16,7 @@ from service.model.sweep import axis_values
 
 from .adapters import body_params
 from .admission import column_cost, compute, plot_cost, table_elements
-from .body import JsonRoute
+from .body import JsonRoute, off_loop_if_large
 from .columns import evaluate_located
 from .media import JSON, PNG, SVG, image_format
 from .openapi import described_examples, operation_id, problems
@@ -149,12 +149,15 @@ async def answer(request: Request, body: BrakingRequest, image: str | None) -> R
     if image is not None:
         plottable(body)
     data = body.model_dump(exclude_none=True)
+    cost = await off_loop_if_large(request, _cost, data, image)
+    return await compute(request, cost, _answer, data, image)
+
+
+def _cost(data: dict, image: str | None) -> int:
     rates = data["decelerations"]["num"]
     vehicles = len(data["states"]) if data.get("states") is not None else 1
     cost = vehicles * column_cost(rates, 2, table_elements(data.get("suspension")), JSON)
-    if image is not None:
-        cost += plot_cost(rates, 0)
-    return await compute(request, cost, _answer, data, image)
+    return cost + (plot_cost(rates, 0) if image is not None else 0)
 
 
 def _answer(data: dict, image: str | None):

@@ -19,9 +19,9 @@ from service.model.quantities import by_path
 from service.studies.pareto import epsilon_front
 
 from .adapters import steady_state_params
-from .admission import INLINE_BYTES, admit, design_cost, run_bounded, table_elements
+from .admission import INLINE_BYTES, admit, base_elements, design_cost, run_bounded
 from .analyses import Plan, evaluate_outputs, plan_outputs
-from .body import JsonRoute
+from .body import JsonRoute, off_loop_if_large
 from .columns import evaluate_located
 from .jobs import respond_async
 from .media import json_response
@@ -283,7 +283,7 @@ async def design(body: DesignRequest,
         return job
     settings = request.app.state.settings
     limits = (settings.design_max_evaluations, settings.design_max_seconds)
-    cost = design_cost(BATCH_POINTS, table_elements(body.base.model_dump()))
+    cost = design_cost(BATCH_POINTS, await off_loop_if_large(request, base_elements, body))
     async with admit(request, cost):
         # linear equalities of short curves take about a millisecond: answered at
         # once; others, whose search may run to the time cap, off the event loop

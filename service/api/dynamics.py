@@ -24,7 +24,7 @@ from .adapters import (
     road_displacement,
 )
 from .admission import compute, plot_cost, response_cost, table_elements
-from .body import JsonRoute
+from .body import JsonRoute, off_loop_if_large
 from .media import PNG, SVG, image_format, json_response
 from .openapi import examples, operation_id, problems
 from .presets import PRESETS
@@ -132,7 +132,8 @@ async def answer(request: Request, body: TimeResponseRequest, image: str | None)
     under the request's share of the memory budget and its bounds."""
     limit = request.app.state.settings.response_max_samples
     samples = sample_count(body.simulation.duration, body.simulation.time_step, limit)
-    return await compute(request, _cost(body, samples, image), _response, body, limit,
+    cost = await off_loop_if_large(request, _cost, body, samples, image)
+    return await compute(request, cost, _response, body, limit,
                          image)
 
 

@@ -14,9 +14,9 @@ from service.model.quantities import OUTPUTS
 from service.studies.sampling import Distribution, map_points, unit_points
 from service.studies.summary import summarize
 
-from .admission import column_cost, compute, table_elements
+from .admission import base_elements, column_cost, compute
 from .analyses import evaluate_outputs, evaluate_valid, plan_outputs
-from .body import JsonRoute
+from .body import JsonRoute, off_loop_if_large
 from .jobs import respond_async
 from .media import (
     COLUMN_MEDIA,
@@ -216,5 +216,5 @@ async def _samples(request: Request, body: SamplesRequest, media_type: str) -> R
     size = min(body.sampling.count, limit)
     outputs = len(body.outputs) if body.outputs is not None else len(OUTPUTS)
     cost = column_cost(size, len(body.parameters) + outputs,
-                       table_elements(body.base.model_dump()), media_type)
+                       await off_loop_if_large(request, base_elements, body), media_type)
     return await compute(request, cost, _answer, body, limit, media_type)

@@ -9,9 +9,9 @@ from schemas.studies import SensitivityRequest, SensitivityResponse
 from service.lazy import numpy as np
 from service.studies.sensitivity import evaluations, sobol_sensitivity
 
-from .admission import column_cost, compute, table_elements
+from .admission import base_elements, column_cost, compute
 from .analyses import evaluate_outputs, plan_outputs
-from .body import JsonRoute
+from .body import JsonRoute, off_loop_if_large
 from .jobs import respond_async
 from .media import json_response
 from .openapi import examples, operation_id, problems
@@ -138,5 +138,6 @@ async def sensitivity(request: Request, body: SensitivityRequest) -> Response:
     size = min(evaluations(body.samples, len(body.parameters)), limit)
     # the evaluations' parameter and output columns are held as arrays (npz's cost)
     cost = column_cost(size, len(body.parameters) + len(body.outputs),
-                       table_elements(body.base.model_dump()), "application/x-npz")
+                       await off_loop_if_large(request, base_elements, body),
+                       "application/x-npz")
     return await compute(request, cost, _answer, body, limit)

@@ -17,7 +17,7 @@ from service.model.errors import ModelInputError
 
 from .adapters import steady_state_params
 from .admission import PER_LIST_NUMBER, batch_cost, column_cost, compute, table_elements
-from .body import JsonRoute
+from .body import JsonRoute, off_loop_if_large
 from .columns import evaluate_columns
 from .jobs import respond_async
 from .media import COLUMN_MEDIA, CSV, NPZ, column_media_type, columns_response, json_response
@@ -160,6 +160,11 @@ def _columns_plan(body: BaseModel, limit: int) -> tuple[dict, dict, int]:
     return data, columns, _rows(columns, limit)
 
 
+def _columns_cost(data: dict, columns: dict, size: int, media_type: str) -> int:
+    return (column_cost(size, len(OUTPUTS), _breakpoints(data, columns), media_type)
+            + size * len(columns) * PER_LIST_NUMBER)
+
+
 def _breakpoints(data: dict, columns: dict) -> int:
     """Table elements of a column request other than its row columns."""
     return max(0, table_elements(data) - sum(len(values) for values in columns.values()))
@@ -254,6 +259,5 @@ async def _columns(body: BaseModel, request: Request, media_type: str) -> Respon
         return job
     limit = request.app.state.settings.sweep_max_points
     data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
-    cost = (column_cost(size, len(OUTPUTS), _breakpoints(data, columns), media_type)
-            + size * len(columns) * PER_LIST_NUMBER)
+    cost = await off_loop_if_large(request, _columns_cost, data, columns, size, media_type)
     return await compute(request, cost, _columns_answer, data, columns, size, media_type)

@@ -14,9 +14,9 @@ from service.lazy import numpy as np
 from service.model.quantities import analysis_of
 from service.model.sweep import axis_values, grid
 
-from .admission import column_cost, compute, plot_cost, table_elements
+from .admission import base_elements, column_cost, compute, plot_cost, table_elements
 from .analyses import evaluate_outputs, plan_outputs
-from .body import JsonRoute
+from .body import JsonRoute, off_loop_if_large
 from .columns import evaluate_columns
 from .jobs import respond_async
 from .media import (
@@ -201,7 +201,8 @@ async def _sweep(request: Request, body: SweepRequest, media_type: str) -> Respo
     if (job := await respond_async(request, "sweeps", body)) is not None:
         return job
     limit = request.app.state.settings.sweep_max_points
-    return await compute(request, _cost(body, limit, media_type), _sweep_response, body,
+    cost = await off_loop_if_large(request, _cost, body, limit, media_type)
+    return await compute(request, cost, _sweep_response, body,
                          limit, media_type)
 
 
@@ -245,6 +246,6 @@ async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
     """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
     limit = request.app.state.settings.sweep_max_points
     cost = plot_cost(min(_grid_size(body), PLOT_MAX_POINTS),
-                     table_elements(body.base.model_dump()))
+                     await off_loop_if_large(request, base_elements, body))
     return await compute(request, cost, _plot, body, limit,
                          negotiate(request, (SVG, PNG)) == PNG)

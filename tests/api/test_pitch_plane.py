@@ -401,11 +401,34 @@ async def test_grade_needs_the_weight(client):
     assert "road needs vehicle.weight" in result["detail"]
 
 
-async def test_traction_outputs_need_traction(client):
-    result = problem(await client.post("/v1/sweeps", json={
-        "base": paper(), "outputs": ["traction.max_acceleration_g"],
-        "axes": [{"parameter": "vehicle.cg_height", "values": [0.5]}]}), 422)
-    assert "need base.traction" in result["detail"]
+_TRACTION_OUT = "traction.max_acceleration_g"
+
+
+@pytest.mark.parametrize("path, extra, loc", [
+    ("/v1/sweeps", {"outputs": [_TRACTION_OUT],
+                    "axes": [{"parameter": "vehicle.cg_height", "values": [0.5]}]},
+     ["outputs", 0]),
+    ("/v1/sweeps/plot", {"x": "vehicle.cg_height", "y": _TRACTION_OUT,
+                         "axes": [{"parameter": "vehicle.cg_height", "values": [0.5, 0.6]}]},
+     None),
+    ("/v1/samples", {"outputs": ["pitch_deg", _TRACTION_OUT], "sampling": {"count": 4},
+                     "parameters": [{"parameter": "vehicle.cg_height", "min": 0.5,
+                                     "max": 0.6}]}, ["outputs", 1]),
+    ("/v1/sensitivity", {"outputs": [_TRACTION_OUT], "samples": 8, "parameters": [
+        {"parameter": "vehicle.cg_height", "min": 0.5, "max": 0.6},
+        {"parameter": "vehicle.a", "min": 1.0, "max": 1.2}]}, ["outputs", 0]),
+    ("/v1/design", {"free": [{"parameter": "vehicle.cg_height", "min": 0.5, "max": 0.6}],
+                    "objectives": [{"minimize": "pitch_deg"},
+                                   {"maximize": _TRACTION_OUT}]},
+     ["objectives", 1, "maximize"]),
+])
+async def test_traction_outputs_need_traction(client, path, extra, loc):
+    """A traction output of a base without ``traction`` is a 422 at that output, from
+    every study route (never a 500 for want of the traction answer)."""
+    result = problem(await client.post(path, json={"base": paper(), **extra}), 422)
+    assert "set base.traction" in result["detail"], result
+    if loc is not None:
+        assert any(e["loc"] == ["body", *loc] for e in result["errors"]), result["errors"]
 
 
 async def test_braking_bad_states(client):
