@@ -14,13 +14,15 @@ from __future__ import annotations
 import re
 import types
 import typing
+from dataclasses import dataclass
 from typing import Any
 
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 
 __all__ = ["annotation_args", "is_optional", "nested_models", "is_number_field", "field_at",
-           "split_unit",
+           "split_unit", "Travel", "TRAVEL", "UnitRule", "UNIT_RULES", "unit_rule",
+           "unit_checks", "implausible",
            "get_in", "with_values", "array_leaves"]
 
 
@@ -149,3 +151,105 @@ def split_unit(description: str | None) -> tuple[str, str | None]:
     text = description or ""
     match = _UNIT.search(text)
     return (text[:match.start()], match.group(1)) if match else (text, None)
+
+
+@dataclass(frozen=True)
+class Travel:
+    """The mark of a length [m] that is a travel: a displacement from the static
+    position (a stop's clearance, a curve's deflections) or a road's height, as
+    opposed to a dimension of the car (a, b, h, an instant centre, a radius). Given in
+    a field's annotation, ``Annotated[float, TRAVEL]``; it changes nothing in the
+    schema."""
+
+
+#: The mark of a travel (see :class:`Travel`).
+TRAVEL = Travel()
+
+
+@dataclass(frozen=True)
+class UnitRule:
+    """A plausible range of the numbers of one unit: a number outside it is probably
+    in another unit (mm or N/mm typed as SI). ``low``: a nonzero magnitude below it;
+    ``high``: a magnitude above it; ``travel_only``: only for travels."""
+
+    unit: str
+    what: str
+    low: float | None = None
+    high: float | None = None
+    travel_only: bool = False
+
+    def breaks(self, value: float) -> bool:
+        """Whether ``value`` lies outside the plausible range."""
+        size = abs(value)
+        return ((self.low is not None and 0 < size < self.low)
+                or (self.high is not None and size > self.high))
+
+    def message(self, value: float) -> str:
+        limit = (f"under {self.low:g} {self.unit}" if self.low is not None
+                 and abs(value) < self.low else f"over {self.high:g} {self.unit}")
+        return f"{self.what} of {value:g} {self.unit} is {limit}: {_HINT[self.unit]}"
+
+
+_HINT = {"m": "millimetres typed as metres?", "N/m": "N/mm typed as N/m?",
+         "kg": "grams, or a weight in N, typed as kilograms?"}
+
+#: The plausible ranges by unit (API.md "Warnings"): a travel over 0.3 m, a stiffness
+#: under 1 000 N/m, a mass over 100 t.
+UNIT_RULES: dict[str, UnitRule] = {
+    "m": UnitRule("m", "a travel", high=0.3, travel_only=True),
+    "N/m": UnitRule("N/m", "a stiffness", low=1000.0),
+    "kg": UnitRule("kg", "a mass", high=100_000.0),
+}
+
+
+def unit_rule(field: FieldInfo) -> UnitRule | None:
+    """The plausibility rule of a number field, from its declared unit (and, for a
+    length, whether it is a travel); None when its unit has none."""
+    rule = UNIT_RULES.get(split_unit(field.description)[1] or "")
+    if rule is None or (rule.travel_only and TRAVEL not in field.metadata):
+        return None
+    return rule
+
+
+_CHECKS: dict[type[BaseModel], tuple] = {}
+
+
+def unit_checks(model: type[BaseModel]) -> tuple[tuple[tuple[str, ...], tuple, UnitRule], ...]:
+    """Every field of ``model`` (through nested models and every member of a union)
+    that a unit rule covers, as ``(keys in the data, loc, rule)``; built once per model."""
+    checks = _CHECKS.get(model)
+    if checks is None:
+        found: dict[tuple, tuple] = {}
+
+        def walk(inner: type[BaseModel], keys: tuple, loc: tuple) -> None:
+            for name, field in inner.model_fields.items():
+                here, at = (*keys, name), (*loc, field.alias or name)
+                rule = unit_rule(field)
+                if rule is not None:
+                    found.setdefault(here, (here, at, rule))
+                for member in nested_models(field):
+                    walk(member, here, at)
+
+        walk(model, (), ())
+        checks = _CHECKS[model] = tuple(found.values())
+    return checks
+
+
+def implausible(data: dict, model: type[BaseModel]):
+    """``(loc, rule, value)`` of each number of validated ``data`` (``model_dump`` of a
+    ``model``) outside its unit's plausible range; for a list (a table), its first
+    element outside."""
+    for keys, loc, rule in unit_checks(model):
+        node: Any = data
+        for key in keys:
+            node = node.get(key) if isinstance(node, dict) else None
+            if node is None:
+                break
+        if node is None:
+            continue
+        if isinstance(node, list):
+            index = next((i for i, value in enumerate(node) if rule.breaks(value)), None)
+            if index is not None:
+                yield (*loc, index), rule, node[index]
+        elif isinstance(node, float | int) and rule.breaks(node):
+            yield loc, rule, node

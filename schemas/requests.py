@@ -14,6 +14,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
+from .fields import TRAVEL
+
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
     "Suspension", "ConventionalSuspension", "CoupledSuspension", "Longitudinal",
@@ -91,7 +93,7 @@ def _strictly_increasing(values: list[float]) -> bool:
 class SpringCurve(StrictModel):
     """A tabulated spring: linear between points, the end slopes beyond."""
 
-    deflection: list[float] = Field(
+    deflection: Annotated[list[float], TRAVEL] = Field(
         min_length=2, max_length=MAX_CURVE_POINTS,
         description=f"Deflections from the static position, compression positive, strictly "
                     f"increasing, 0 among them; 2 to {MAX_CURVE_POINTS} points [m]")
@@ -114,15 +116,15 @@ class SpringCurve(StrictModel):
 class Stop(StrictModel):
     """A bump or rebound stop at the wheel."""
 
-    clearance: float = Field(ge=0, description="Travel from the static position before the "
-                                               "stop engages [m]")
+    clearance: Annotated[float, TRAVEL] = Field(
+        ge=0, description="Travel from the static position before the stop engages [m]")
     stiffness: float = Field(gt=0, description="Rate of the stop at the wheel [N/m]")
 
 
 class DerivativeCurve(StrictModel):
     """The suspension derivative against travel: linear between points, end values beyond."""
 
-    deflection: list[float] = Field(
+    deflection: Annotated[list[float], TRAVEL] = Field(
         min_length=2, max_length=MAX_CURVE_POINTS,
         description=f"Suspension deflections, compression positive, strictly increasing; 2 "
                     f"to {MAX_CURVE_POINTS} points [m]")

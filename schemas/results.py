@@ -14,6 +14,7 @@ from pydantic import BaseModel, ConfigDict, Field, create_model
 from service.model import quantities
 
 from .requests import SteadyStateRequest
+from .warnings import Warnings
 
 __all__ = [
     "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse", "TractionResult",
@@ -51,6 +52,7 @@ def _registry_models() -> dict[str, type[ResultModel]]:
     top["traction"] = (TractionResult | None, Field(
         None, description="With traction in the request only: the traction limit and the "
                           "tyres' adhesion utilisation"))
+    top["warnings"] = (Warnings, None)
     models["SteadyStateResponse"] = create_model(
         "SteadyStateResponse", __base__=ResultModel,
         __doc__="Steady-state attitude and its breakdown.", **top)
@@ -174,6 +176,7 @@ class ModesResponse(ResultModel):
                     "unsprung masses and tyres)")
     modes: list[ModeResult]
     ride: Ride
+    warnings: Warnings = None
 
 
 class AttitudePair(ResultModel):
@@ -227,6 +230,7 @@ class TimeResponse(ResultModel):
         description="Time after which each stays within 2 % of its steady state; null if "
                     "not within the run, or never (no damping) [s]")
     settles: bool = Field(description="False when the system has no damping: it never settles")
+    warnings: Warnings = None
 
 
 class StudyCase(ResultModel):

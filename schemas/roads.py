@@ -5,10 +5,11 @@ Heights are up positive, along the track [m]; ISO 8608 classes by letter.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, field_validator, model_validator
 
+from .fields import TRAVEL
 from .requests import StrictModel
 
 __all__ = ["RoadClass", "RoughRoad", "ProfileTable", "Bump", "ResponseRoad",
@@ -53,7 +54,7 @@ class ProfileTable(StrictModel):
         min_length=2, max_length=MAX_PROFILE_POINTS,
         description=f"Distances along the track, strictly increasing; the front wheel is at "
                     f"0 at t = 0; 2 to {MAX_PROFILE_POINTS} points [m]")
-    height: list[float] = Field(
+    height: Annotated[list[float], TRAVEL] = Field(
         min_length=2, max_length=MAX_PROFILE_POINTS,
         description="Road height at each distance (one per distance), up positive [m]")
 
@@ -76,7 +77,8 @@ class Bump(StrictModel):
 
     start: float = Field(ge=0, description="Distance along the track where it begins [m]")
     length: float = Field(gt=0, description="Its length along the track [m]")
-    height: float = Field(description="Peak height, up positive; negative: a pothole [m]")
+    height: Annotated[float, TRAVEL] = Field(
+        description="Peak height, up positive; negative: a pothole [m]")
 
 
 class ResponseRoad(StrictModel):

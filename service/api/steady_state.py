@@ -23,6 +23,7 @@ from .jobs import respond_async
 from .media import COLUMN_MEDIA, CSV, NPZ, column_media_type, columns_response, json_response
 from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
+from .warnings import field_warnings, steady_warnings, with_warnings
 from .problems import ProblemError, invalid, model_error
 from .results import (
     OUTPUTS,
@@ -49,9 +50,15 @@ _ERRORS = problems(400, 413, 415, 422)
     responses={**returns(SteadyStateResponse), **_ERRORS},
 )
 async def steady_state_single(body: SteadyStateRequest) -> Response:
-    """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results."""
-    vehicle, load = steady_state_params(body.model_dump(exclude_none=True))
-    return Response(steady_state_json(vehicle, load, steady_state(vehicle, load)),
+    """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results;
+    ``warnings`` when a number looks like another unit, an axle has more than 100 %
+    anti or a wheel is near lift-off."""
+    data = body.model_dump(exclude_none=True)
+    vehicle, load = steady_state_params(data)
+    result = steady_state(vehicle, load)
+    warnings = field_warnings(data, SteadyStateRequest) + steady_warnings(vehicle, load,
+                                                                          result, data)
+    return Response(with_warnings(steady_state_json(vehicle, load, result), warnings),
                     media_type="application/json")
 
 

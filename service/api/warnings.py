@@ -1,0 +1,115 @@
+"""The ``warnings`` of an answer (API.md "Warnings"), from the schemas' unit rules and
+the model's findings: the one place that turns them into ``{"code", "message", "loc"}``.
+
+A request field's warning is located from ``"body"``, as a problem's ``loc`` is; a
+number of the answer from ``"response"`` and its path in the answer. The routes call
+these after computing their answer and add the list only when it is not empty, so that
+an answer with nothing to say is the same as before.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from typing import Any
+
+import orjson
+from pydantic import BaseModel
+
+from schemas.fields import UNIT_RULES, implausible
+from service.model.params import Load, Vehicle
+from service.model.quantities import STEADY_STATE
+from service.model.warnings import Finding, steady_state_findings
+
+from .adapters import loc_of
+
+__all__ = ["field_warnings", "output_warnings", "finding_warnings", "steady_warnings",
+           "with_warnings", "in_json"]
+
+#: The steady state's outputs that are lengths [m] (bounce, deflections): all travels,
+#: checked against the length rule.
+_LENGTH_OUTPUTS = tuple(q for q in STEADY_STATE if q.unit == "m")
+_LENGTH = UNIT_RULES["m"]
+#: An axle's geometry fields, any one of which its anti % comes from.
+_GEOMETRY = ("anti_percent", "derivative", "instant_centre", "derivative_curve")
+
+
+def _warning(code: str, message: str, loc: Iterable) -> dict:
+    return {"code": code, "message": message, "loc": list(loc)}
+
+
+def field_warnings(data: dict, model: type[BaseModel], prefix: tuple = ("body",)) -> list[dict]:
+    """A ``units`` warning per number of validated ``data`` (of ``model``) outside its
+    unit's plausible range, located from ``prefix``."""
+    return [_warning("units", f"{'.'.join(map(str, loc))}: {rule.message(value)}",
+                     (*prefix, *loc))
+            for loc, rule, value in implausible(data, model)]
+
+
+def _float(value: Any) -> float:
+    try:
+        return float(value)
+    except TypeError:          # a one-element array of a nonlinear solve
+        return float(value.ravel()[0])
+
+
+def output_warnings(values: dict[str, Any], prefix: tuple = ("response",)) -> list[dict]:
+    """A ``units`` warning per length of an answer (by its dotted path in ``values``)
+    over the length rule's limit."""
+    warnings = []
+    for path, value in values.items():
+        number = _float(value)
+        if not math.isnan(number) and _LENGTH.breaks(number):
+            warnings.append(_warning(
+                "units", f"{path} is {number:.6g} m, over {_LENGTH.high:g} m: millimetres "
+                         "typed as metres, or a stiffness in N/mm typed as N/m?",
+                (*prefix, *path.split("."))))
+    return warnings
+
+
+def _loc(concerns: str, request: dict) -> tuple:
+    """The request field a finding concerns: an axle's geometry by the field given."""
+    axle, _, what = concerns.partition(".")
+    if what == "geometry":
+        given = request.get("suspension", {}).get(axle, {})
+        field = next((name for name in _GEOMETRY if given.get(name) is not None), None)
+        return ("suspension", axle) if field is None else ("suspension", axle, field)
+    if concerns in ("front", "rear"):
+        return ("suspension", concerns)
+    return loc_of(concerns)
+
+
+def finding_warnings(findings: Iterable[Finding], request: dict,
+                     prefix: tuple = ("body",)) -> list[dict]:
+    """The model's findings as warnings located at the fields of ``request`` (its
+    validated data) they concern, from ``prefix``."""
+    return [_warning(f.code, f.message, (*prefix, *_loc(f.concerns, request)))
+            for f in findings]
+
+
+def steady_warnings(vehicle: Vehicle, load: Load, result: dict, request: dict,
+                    prefix: tuple = ("body",), answer: tuple = ("response",)) -> list[dict]:
+    """The answer's warnings of one steady state: its lengths over 0.3 m (located from
+    ``answer``), anti over 100 % and wheels near lift off (at the request's fields,
+    from ``prefix``)."""
+    body = vehicle.body
+    weight = body.weight
+    warnings = output_warnings({q.path: q.get(vehicle, load, result) for q in _LENGTH_OUTPUTS},
+                               answer)
+    return warnings + finding_warnings(
+        steady_state_findings(None if weight is None else _float(weight), _float(body.a),
+                              _float(body.b), result), request, prefix)
+
+
+def with_warnings(answer: bytes, warnings: list[dict]) -> bytes:
+    """A JSON object's bytes with ``"warnings"`` last, when there are any."""
+    if not warnings:
+        return answer
+    return answer[:-1] + b',"warnings":' + orjson.dumps(warnings) + b"}"
+
+
+def in_json(answer: dict, warnings: list[dict]) -> dict:
+    """An answer (a dict) with its ``warnings``, when there are any."""
+    if warnings:
+        answer["warnings"] = warnings
+    return answer
