@@ -211,45 +211,60 @@ def unit_rule(field: FieldInfo) -> UnitRule | None:
     return rule
 
 
-_CHECKS: dict[type[BaseModel], tuple] = {}
+_CHECKS: dict[type[BaseModel], dict] = {}
 
 
-def unit_checks(model: type[BaseModel]) -> tuple[tuple[tuple[str, ...], tuple, UnitRule], ...]:
-    """Every field of ``model`` (through nested models and every member of a union)
-    that a unit rule covers, as ``(keys in the data, loc, rule)``; built once per model."""
+def unit_checks(model: type[BaseModel]) -> dict:
+    """The fields of ``model`` (through nested models and every member of a union) that
+    a unit rule covers, as a tree of the data's keys: ``{key: (loc key, rule or
+    subtree)}``; built once per model."""
     checks = _CHECKS.get(model)
     if checks is None:
-        found: dict[tuple, tuple] = {}
-
-        def walk(inner: type[BaseModel], keys: tuple, loc: tuple) -> None:
+        def walk(inner: type[BaseModel], tree: dict) -> dict:
             for name, field in inner.model_fields.items():
-                here, at = (*keys, name), (*loc, field.alias or name)
                 rule = unit_rule(field)
                 if rule is not None:
-                    found.setdefault(here, (here, at, rule))
+                    tree.setdefault(name, (field.alias or name, rule))
                 for member in nested_models(field):
-                    walk(member, here, at)
+                    _, subtree = tree.setdefault(name, (field.alias or name, {}))
+                    if isinstance(subtree, dict):
+                        walk(member, subtree)
+            return tree
 
-        walk(model, (), ())
-        checks = _CHECKS[model] = tuple(found.values())
+        def prune(tree: dict) -> dict:
+            pruned = {}
+            for key, (loc, sub) in tree.items():
+                if isinstance(sub, dict):
+                    sub = prune(sub)
+                    if not sub:
+                        continue
+                pruned[key] = (loc, sub)
+            return pruned
+
+        checks = _CHECKS[model] = prune(walk(model, {}))
     return checks
 
 
-def implausible(data: dict, model: type[BaseModel]):
+def implausible(data: dict, model: type[BaseModel]) -> list[tuple[tuple, UnitRule, float]]:
     """``(loc, rule, value)`` of each number of validated ``data`` (``model_dump`` of a
     ``model``) outside its unit's plausible range; for a list (a table), its first
     element outside."""
-    for keys, loc, rule in unit_checks(model):
-        node: Any = data
-        for key in keys:
-            node = node.get(key) if isinstance(node, dict) else None
-            if node is None:
-                break
-        if node is None:
+    found: list[tuple[tuple, UnitRule, float]] = []
+    _check(data, unit_checks(model), (), found)
+    return found
+
+
+def _check(node: dict, tree: dict, loc: tuple, found: list) -> None:
+    for key, (name, sub) in tree.items():
+        value = node.get(key)
+        if value is None:
             continue
-        if isinstance(node, list):
-            index = next((i for i, value in enumerate(node) if rule.breaks(value)), None)
+        if type(sub) is dict:
+            if isinstance(value, dict):
+                _check(value, sub, (*loc, name), found)
+        elif isinstance(value, list):
+            index = next((i for i, number in enumerate(value) if sub.breaks(number)), None)
             if index is not None:
-                yield (*loc, index), rule, node[index]
-        elif isinstance(node, float | int) and rule.breaks(node):
-            yield loc, rule, node
+                found.append(((*loc, name, index), sub, value[index]))
+        elif sub.breaks(value):
+            found.append(((*loc, name), sub, value))

@@ -9,7 +9,6 @@ an answer with nothing to say is the same as before.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable
 from typing import Any
 
@@ -55,14 +54,15 @@ def _float(value: Any) -> float:
 
 def output_warnings(values: dict[str, Any], prefix: tuple = ("response",)) -> list[dict]:
     """A ``units`` warning per length of an answer (by its dotted path in ``values``)
-    over the length rule's limit."""
+    over the length rule's limit (never for an undefined one, NaN)."""
+    limit = _LENGTH.high
     warnings = []
     for path, value in values.items():
         number = _float(value)
-        if not math.isnan(number) and _LENGTH.breaks(number):
+        if abs(number) > limit:          # type: ignore[operator]  # the rule has a high
             warnings.append(_warning(
-                "units", f"{path} is {number:.6g} m, over {_LENGTH.high:g} m: millimetres "
-                         "typed as metres, or a stiffness in N/mm typed as N/m?",
+                "units", f"{path} is {number:.6g} m, over {limit:g} m: millimetres typed "
+                         "as metres, or a stiffness in N/mm typed as N/m?",
                 (*prefix, *path.split("."))))
     return warnings
 

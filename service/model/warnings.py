@@ -11,7 +11,6 @@ the schemas' field declarations (``schemas/fields.py``), not here.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -94,11 +93,11 @@ def steady_state_findings(weight: float | None, a: float, b: float,
                 "its geometry more than cancels its load transfer, so the body "
                 f"{'rises' if _number(result[f'{axle}_load_change']) > 0 else 'sinks'} "
                 "there instead"))
-    if weight is not None and not math.isnan(weight):
-        front, rear = static_axle_loads(weight, a, b)
-        findings += lift_off_findings(
-            {axle: _number(result[f"{axle}_wheel_load"]) for axle in AXLES},
-            {"front": front, "rear": rear})
+    if weight is not None:
+        static = static_axle_loads(weight, a, b)
+        loads = (_number(result["front_wheel_load"]), _number(result["rear_wheel_load"]))
+        if near_lift_off(loads[0], static[0]) or near_lift_off(loads[1], static[1]):
+            findings += lift_off_findings(dict(zip(AXLES, loads)), dict(zip(AXLES, static)))
     return findings
 
 
