@@ -8,6 +8,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validat
 from pydantic_core import PydanticCustomError
 
 from .requests import Grade, StrictModel, Suspension, Vehicle, _exactly_one
+from .warnings import Warnings
 
 __all__ = ["Distribution", "Decelerations", "BrakingRequest", "AxlePair",
            "MaxDeceleration", "RegulationFailure", "Regulation", "BrakingAttitude",
@@ -185,6 +186,7 @@ class BrakingResponse(ResultModel):
     regulation: Regulation
     attitude: BrakingAttitude | None = Field(
         description="With a suspension in the request; else null")
+    warnings: Warnings = None
 
 
 class StateFailure(RegulationFailure):
@@ -212,3 +214,4 @@ class StatesBrakingResponse(ResultModel):
 
     states: list[StateResult] = Field(description="Each state's answer, in request order")
     regulation: StatesRegulation
+    warnings: Warnings = None

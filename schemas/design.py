@@ -10,6 +10,7 @@ from .points import DesignPoint
 from .requests import StrictModel
 from .results import SteadyStateResponse
 from .sweeps import Output
+from .warnings import Warnings
 
 __all__ = ["FreeField", "DesignTarget", "DesignObjective", "DesignRequest",
            "TargetResult", "DesignResponse", "ParetoDesign", "ParetoResponse", "MAX_FREE"]
@@ -173,6 +174,7 @@ class DesignResponse(_Result):
                     "the problem solved as linear algebra; 'optimizer': scipy.optimize")
     stopped_by: Literal["evaluations", "seconds"] | None = Field(
         description="The cap that stopped the search (service settings), else null")
+    warnings: Warnings = None
 
 
 class ParetoDesign(_Result):
@@ -197,3 +199,4 @@ class ParetoResponse(_Result):
                     "bounds on the others, by the design optimiser")
     stopped_by: Literal["evaluations", "seconds"] | None = Field(
         description="The cap that stopped the search (service settings), else null")
+    warnings: Warnings = None

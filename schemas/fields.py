@@ -22,7 +22,7 @@ from pydantic.fields import FieldInfo
 
 __all__ = ["annotation_args", "is_optional", "nested_models", "is_number_field", "field_at",
            "split_unit", "Travel", "TRAVEL", "UnitRule", "UNIT_RULES", "unit_rule",
-           "unit_checks", "implausible",
+           "unit_checks", "rule_at", "implausible",
            "get_in", "with_values", "array_leaves"]
 
 
@@ -184,6 +184,17 @@ class UnitRule:
         return ((self.low is not None and 0 < size < self.low)
                 or (self.high is not None and size > self.high))
 
+    def breaks_each(self, values):
+        """:meth:`breaks` of each element of a numpy array (the schemas import no numpy:
+        the caller's array does the arithmetic)."""
+        size = abs(values)
+        out = size != size                       # all False (NaN never breaks a rule)
+        if self.low is not None:
+            out |= (size > 0) & (size < self.low)
+        if self.high is not None:
+            out |= size > self.high
+        return out
+
     def message(self, value: float) -> str:
         limit = (f"under {self.low:g} {self.unit}" if self.low is not None
                  and abs(value) < self.low else f"over {self.high:g} {self.unit}")
@@ -243,6 +254,19 @@ def unit_checks(model: type[BaseModel]) -> dict:
 
         checks = _CHECKS[model] = prune(walk(model, {}))
     return checks
+
+
+def rule_at(model: type[BaseModel], keys: tuple[str, ...]) -> tuple[tuple, UnitRule] | None:
+    """The loc and unit rule of the field at the data's ``keys`` in ``model``, if a rule
+    covers it."""
+    tree: Any = unit_checks(model)
+    loc: tuple = ()
+    for key in keys:
+        if type(tree) is not dict or key not in tree:
+            return None
+        name, tree = tree[key]
+        loc = (*loc, name)
+    return None if type(tree) is dict else (loc, tree)
 
 
 def implausible(data: dict, model: type[BaseModel]) -> list[tuple[tuple, UnitRule, float]]:

@@ -11,6 +11,7 @@ from service.model.quantities import MAX_BAND_FREQUENCY
 from .requests import StrictModel, Suspension, Vehicle
 from .results import DynamicsModel, ResultModel
 from .roads import RoadClass, RoughRoad
+from .warnings import Warnings
 
 __all__ = ["Seat", "FrequencyGrid", "Band", "RideRequest", "RoadEcho", "Transmissibility",
            "RideRms", "Reaction", "SeatComfort", "Comfort", "RideResponse"]
@@ -155,3 +156,4 @@ class RideResponse(ResultModel):
     transmissibility: Transmissibility
     rms: RideRms
     comfort: Comfort
+    warnings: Warnings = None

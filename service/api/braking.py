@@ -13,6 +13,7 @@ from service.model.errors import ModelInputError
 from service.model.params import Load
 from service.model.pitchplane import grade_angle
 from service.model.sweep import axis_values
+from service.model.warnings import braking_findings
 
 from .adapters import body_params
 from .admission import column_cost, compute, plot_cost, table_elements
@@ -22,6 +23,7 @@ from .media import JSON, PNG, SVG, image_format
 from .openapi import described_examples, operation_id, problems
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
+from .warnings import field_warnings, in_json
 
 router = APIRouter(prefix="/v1", tags=["braking"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -166,4 +168,21 @@ def _answer(data: dict, image: str | None):
         from service.plots.braking import plot_braking
 
         return Response(plot_braking(result, image), media_type=PNG if image == "png" else SVG)
-    return _lists(result)
+    return in_json(_lists(result), _warnings(data, result))
+
+
+def _warnings(data: dict, result: dict) -> list[dict]:
+    """Numbers outside their unit's range, and axles near lift-off at a braking rate
+    (located at the rates, or at the state's vehicle)."""
+    warnings = field_warnings(data, BrakingRequest)
+    answers = ([(("body", "decelerations"), data["vehicle"], result)]
+               if data.get("states") is None else
+               [(("body", "states", index, "vehicle"), state["vehicle"], answer)
+                for index, (state, answer) in enumerate(zip(data["states"], result["states"]))])
+    for loc, vehicle, answer in answers:
+        body = body_params(vehicle)
+        findings = braking_findings(
+            answer["deceleration"], answer["axle_load"],
+            None if body.weight is None else float(body.weight), float(body.a), float(body.b))
+        warnings += [{"code": f.code, "message": f.message, "loc": list(loc)} for f in findings]
+    return warnings

@@ -10,6 +10,7 @@ from starlette.responses import Response
 
 from schemas.design import DesignRequest, DesignResponse, ParetoResponse
 from schemas.fields import get_in, with_values
+from schemas.points import DesignPoint
 from service.lazy import numpy as np
 from service.model import work
 from service.model.attitude import steady_state
@@ -30,11 +31,14 @@ from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
 from .problems import invalid, model_error
 from .results import output_columns, steady_state_response
+from .warnings import field_warnings, in_json, steady_values, steady_warnings
 
 router = APIRouter(prefix="/v1", tags=["design"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 _BASE = PRESETS["paper-conventional"]["request"]
+#: Where the base's fields are in a design request.
+_BASE_LOC = ("body", "base")
 _EXAMPLES = {
     "zero-pitch": {
         "summary": "Zero pitch at 0.8 g with the least change of both derivatives",
@@ -192,8 +196,9 @@ def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
         at = outputs(np.atleast_2d(x))[0]
         pareto.append({"values": {path: float(v) for path, v in zip(paths, x)},
                        "outputs": {name: _finite(float(at[column[name]])) for name in names}})
-    return {"pareto": pareto, "evaluations": used["evaluations"],
-            "method": "epsilon-constraint", "stopped_by": used["stopped_by"]}
+    return in_json({"pareto": pareto, "evaluations": used["evaluations"],
+                    "method": "epsilon-constraint", "stopped_by": used["stopped_by"]},
+                   field_warnings(base, DesignPoint, _BASE_LOC))
 
 
 def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
@@ -224,7 +229,11 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     values = {path: float(x) for path, x in zip(paths, solution.x)}
     vehicle, load, result = outputs.state(solution.x)
     met = met_each(targets, solution.violations)
-    return {
+    answered = with_values(base, values)
+    warnings = (field_warnings(answered, DesignPoint, _BASE_LOC)
+                + steady_warnings(steady_values(vehicle, load, result), answered, _BASE_LOC,
+                                  ("response", "result")))
+    return in_json({
         "met": solution.met,
         "values": values,
         "result": steady_state_response(vehicle, load, result),
@@ -236,7 +245,7 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
         "evaluations": solution.evaluations,
         "method": "linear" if solution.linear else "optimizer",
         "stopped_by": solution.stopped_by,
-    }
+    }, warnings)
 
 
 def design_spec(request: DesignRequest, settings) -> tuple[dict, int]:

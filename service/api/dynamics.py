@@ -14,6 +14,7 @@ from service.model.params import Load
 from service.model.response import response_summary, sample_count, system_response
 from service.model.road import ISO_8608_BAND
 from service.model.systems import ride_system_of
+from service.model.warnings import rigid_tyres, steady_state_findings
 
 from .adapters import (
     RANDOM_ROAD_POINTS,
@@ -28,6 +29,13 @@ from .body import JsonRoute, off_loop_if_large
 from .media import PNG, SVG, image_format, json_response
 from .openapi import examples, operation_id, problems
 from .presets import PRESETS
+from .warnings import (
+    field_warnings,
+    finding_warnings,
+    in_json,
+    output_warnings,
+    steady_values,
+)
 
 router = APIRouter(prefix="/v1", tags=["dynamics"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -66,7 +74,8 @@ async def vibration_modes(body: ModesRequest) -> Response:
     the body's two (2-DOF), or with unsprung masses on both axles the 4-DOF half car's
     four (body bounce and pitch, front and rear wheel hop), with ride rates and hop
     frequencies."""
-    return json_response(_modes(body.model_dump()))
+    data = body.model_dump()
+    return json_response(in_json(_modes(data), field_warnings(data, ModesRequest)))
 
 
 def _contiguous(values):
@@ -91,7 +100,8 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
             vehicle, duration=simulation.duration, time_step=simulation.time_step, road=road,
             force_profile=profile, front_force=float(load.front_force),
             rear_force=float(load.rear_force))
-    steady = steady_state(vehicle, Load(load.front_force * final, load.rear_force * final))
+    final_load = Load(load.front_force * final, load.rear_force * final)
+    steady = steady_state(vehicle, final_load)
     settles = bool(vehicle.front.damping > 0 or vehicle.rear.damping > 0)
     if image is not None:
         from service.plots.response import plot_response
@@ -102,7 +112,7 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
                for key in ("bounce", "pitch")}
     no_stop = np.zeros(count)
     series = ("time", "bounce", "pitch", "bounce_acceleration", "pitch_acceleration")
-    return json_response({
+    return json_response(in_json({
         "model": run["model"], **{name: _contiguous(run[name]) for name in series},
         **{side: {"stop_force": no_stop,
                   **{name: _contiguous(values) for name, values in run[side].items()}}
@@ -111,7 +121,17 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
         **{name: {key: summary[key][name] for key in ("bounce", "pitch")}
            for name in ("peak", "overshoot_percent", "settling_time")},
         "settles": settles,
-    })
+    }, _response_warnings(body, run["model"], vehicle, final_load, steady)))
+
+
+def _response_warnings(body: dict, model: str, vehicle, load: Load, steady: dict) -> list[dict]:
+    """Numbers outside their unit's range, the 2-DOF body on rigid tyres, and the steady
+    state's bounce over 0.3 m, anti over 100 % or a wheel near lift-off."""
+    return (field_warnings(body, TimeResponseRequest)
+            + finding_warnings(rigid_tyres(model), body)
+            + output_warnings({"bounce": steady["bounce"]}, ("response", "steady_state"))
+            + finding_warnings(steady_state_findings(steady_values(vehicle, load, steady)),
+                               body))
 
 
 @router.post("/response", summary="Time response from rest to a longitudinal force and a road",

@@ -122,9 +122,10 @@ def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
     return body
 
 
-def responses_json(columns: dict) -> bytes:
+def responses_json(columns: dict, warnings: dict[int, list] | None = None) -> bytes:
     """``{"results": [...]}`` of the output ``columns`` (every output, in OUTPUTS order,
-    of one length > 0), as JSON bytes.
+    of one length > 0), as JSON bytes; ``warnings`` by item index, for the items that
+    have any.
 
     The numbers of all points are written at once by orjson (as a 2-D array, NaN as
     null) and spliced into the one-response template: no dicts per point.
@@ -142,4 +143,6 @@ def responses_json(columns: dict) -> bytes:
             if not math.isnan(limit):
                 items[index] = _with_traction(items[index], {path: values[index] for path,
                                                              values in traction.items()})
+    for index, found in (warnings or {}).items():
+        items[index] = items[index][:-1] + b',"warnings":' + orjson.dumps(found) + b"}"
     return b'{"results":[' + b",".join(items) + b"]}"

@@ -10,12 +10,14 @@ from schemas.ride import RideRequest, RideResponse
 from service.lazy import numpy as np
 from service.model.ride import check_band, ride, rms_grid
 from service.model.systems import ride_system_of
+from service.model.warnings import rigid_tyres
 
 from .adapters import ride_params, rough_road
 from .admission import compute, plot_cost, ride_cost
 from .body import JsonRoute
 from .media import PNG, SVG, image_format, json_response
 from .openapi import described_examples, operation_id, problems
+from .warnings import field_warnings, finding_warnings, in_json
 from .presets import PRESETS
 
 router = APIRouter(prefix="/v1", tags=["ride"], route_class=JsonRoute,
@@ -57,7 +59,8 @@ def _answer(body: dict, image: str | None) -> Response:
         from service.plots.ride import plot_ride
 
         return Response(plot_ride(result, image), media_type=PNG if image == "png" else SVG)
-    return json_response(result)
+    return json_response(in_json(result, field_warnings(body, RideRequest)
+                                 + finding_warnings(rigid_tyres(result["model"]), body)))
 
 
 @router.post(

@@ -9,7 +9,7 @@ from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
 from schemas.columns import ColumnsRequest, ColumnsResponse
-from schemas.fields import array_leaves, get_in, with_values
+from schemas.fields import array_leaves, get_in, rule_at, with_values
 from service.lazy import numpy as np
 from service.model import work
 from service.model.attitude import steady_state
@@ -23,7 +23,7 @@ from .jobs import respond_async
 from .media import COLUMN_MEDIA, CSV, NPZ, column_media_type, columns_response, json_response
 from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
-from .warnings import field_warnings, steady_warnings, with_warnings
+from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
 from .problems import ProblemError, invalid, model_error
 from .results import (
     OUTPUTS,
@@ -56,8 +56,8 @@ async def steady_state_single(body: SteadyStateRequest) -> Response:
     data = body.model_dump(exclude_none=True)
     vehicle, load = steady_state_params(data)
     result = steady_state(vehicle, load)
-    warnings = field_warnings(data, SteadyStateRequest) + steady_warnings(vehicle, load,
-                                                                          result, data)
+    warnings = (field_warnings(data, SteadyStateRequest)
+                + steady_warnings(steady_values(vehicle, load, result), data))
     return Response(with_warnings(steady_state_json(vehicle, load, result), warnings),
                     media_type="application/json")
 
@@ -75,7 +75,7 @@ def _leaves(node: dict, prefix: str, numbers: dict, form: list) -> None:
             form.append((path, tuple(value) if isinstance(value, list) else value))
 
 
-def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
+def _batch_columns(items: list[dict], groups_out: list | None = None) -> dict[str, np.ndarray]:
     """Every output of every item, in order, as columns.
 
     Items of the same form (the same fields given, the same strings and tables: a
@@ -116,6 +116,8 @@ def _batch_columns(items: list[dict]) -> dict[str, np.ndarray]:
     if failures:
         first, error = min(failures, key=lambda failure: failure[0])
         raise model_error(error, prefix=("items", first))
+    if groups_out is not None:
+        groups_out.extend(groups.values())
     return columns
 
 
@@ -145,7 +147,35 @@ def _batch_plan(body: BatchRequest) -> tuple[list[dict], int]:
 
 
 def _batch_answer(items: list[dict]) -> Response:
-    return Response(responses_json(_batch_columns(items)), media_type="application/json")
+    groups: list = []
+    columns = _batch_columns(items, groups)
+    return Response(responses_json(columns, _batch_warnings(items, columns, groups)),
+                    media_type="application/json")
+
+
+def _batch_warnings(items: list[dict], columns: dict, groups: list) -> dict[int, list[dict]]:
+    """Each item's warnings, as its single request has them but located in the batch
+    (``["body", "items", index, ...]``), by item index. The numbers of each group of
+    items of one form are checked as arrays; an item with a number outside its unit's
+    range (rare) is then checked whole, as a single request is."""
+    suspects: set[int] = set()
+    for template, indices, values in groups:
+        if field_warnings(template, SteadyStateRequest):       # its tables, or its numbers
+            suspects.update(indices)
+            continue
+        for path, numbers in values.items():
+            found = rule_at(SteadyStateRequest, tuple(path.split(".")))
+            if found is not None:
+                bad = found[1].breaks_each(np.asarray(numbers, dtype=float))
+                suspects.update(np.asarray(indices)[bad].tolist())
+    warnings = {index: found for index in sorted(suspects)
+                if (found := field_warnings(items[index], SteadyStateRequest,
+                                            ("body", "items", index)))}
+    for index in flagged_rows(columns).tolist():
+        warnings.setdefault(index, []).extend(steady_warnings(
+            {path: values[index] for path, values in columns.items()}, items[index],
+            ("body", "items", index), ("response", "results", index)))
+    return warnings
 
 
 def _rows(columns: dict[str, list], limit: int) -> int:

@@ -17,18 +17,26 @@ from pydantic import BaseModel
 
 from schemas.fields import UNIT_RULES, implausible
 from service.model.params import Load, Vehicle
-from service.model.quantities import STEADY_STATE
-from service.model.warnings import Finding, steady_state_findings
+from service.model.quantities import AXLES, STEADY_STATE, by_path
+from service.model.warnings import (
+    STEADY_STATE_INPUTS,
+    Finding,
+    near_lift_off,
+    over_anti,
+    steady_state_findings,
+)
 
 from .adapters import loc_of
 
-__all__ = ["field_warnings", "output_warnings", "finding_warnings", "steady_warnings",
-           "with_warnings", "in_json"]
+__all__ = ["field_warnings", "output_warnings", "finding_warnings", "steady_values",
+           "steady_warnings", "flagged_rows", "with_warnings", "in_json"]
 
 #: The steady state's outputs that are lengths [m] (bounce, deflections): all travels,
 #: checked against the length rule.
 _LENGTH_OUTPUTS = tuple(q for q in STEADY_STATE if q.unit == "m")
 _LENGTH = UNIT_RULES["m"]
+#: Every output the steady state's warnings read.
+_READ = (*_LENGTH_OUTPUTS, *(by_path(path) for path in STEADY_STATE_INPUTS))
 #: An axle's geometry fields, any one of which its anti % comes from.
 _GEOMETRY = ("anti_percent", "derivative", "instant_centre", "derivative_curve")
 
@@ -87,18 +95,35 @@ def finding_warnings(findings: Iterable[Finding], request: dict,
             for f in findings]
 
 
-def steady_warnings(vehicle: Vehicle, load: Load, result: dict, request: dict,
-                    prefix: tuple = ("body",), answer: tuple = ("response",)) -> list[dict]:
-    """The answer's warnings of one steady state: its lengths over 0.3 m (located from
-    ``answer``), anti over 100 % and wheels near lift off (at the request's fields,
+def steady_values(vehicle: Vehicle, load: Load, result: dict) -> dict[str, Any]:
+    """The outputs of one steady state that its warnings read, by response path."""
+    return {q.path: q.get(vehicle, load, result) for q in _READ}
+
+
+def steady_warnings(values: dict[str, Any], request: dict, prefix: tuple = ("body",),
+                    answer: tuple = ("response",)) -> list[dict]:
+    """The answer's warnings of one steady state, from its outputs by path
+    (:func:`steady_values`, or one row of columns): its lengths over 0.3 m (located
+    from ``answer``), anti over 100 % and wheels near lift off (at the request's fields,
     from ``prefix``)."""
-    body = vehicle.body
-    weight = body.weight
-    warnings = output_warnings({q.path: q.get(vehicle, load, result) for q in _LENGTH_OUTPUTS},
-                               answer)
-    return warnings + finding_warnings(
-        steady_state_findings(None if weight is None else _float(weight), _float(body.a),
-                              _float(body.b), result), request, prefix)
+    return (output_warnings({q.path: values[q.path] for q in _LENGTH_OUTPUTS}, answer)
+            + finding_warnings(steady_state_findings(values), request, prefix))
+
+
+def flagged_rows(columns: dict[str, Any]) -> Any:
+    """The rows of steady-state output ``columns`` (arrays by path) that have a
+    warning of their answer: a length over the rule's limit, anti over 100 %, a wheel
+    near lift-off (the same tests as :func:`steady_warnings`, on arrays)."""
+    from service.lazy import numpy as np
+
+    rows = np.zeros(len(columns["bounce"]), dtype=bool)
+    for q in _LENGTH_OUTPUTS:
+        rows |= np.abs(columns[q.path]) > _LENGTH.high
+    for axle in AXLES:
+        load = columns[f"{axle}.wheel_load"]
+        rows |= over_anti(columns[f"{axle}.anti_percent"])
+        rows |= near_lift_off(load, load - columns[f"{axle}.load_change"])
+    return np.flatnonzero(rows)
 
 
 def with_warnings(answer: bytes, warnings: list[dict]) -> bytes:

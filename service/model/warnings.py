@@ -17,7 +17,8 @@ from typing import Any
 from .quantities import AXLES
 
 __all__ = ["ANTI_LIMIT_PERCENT", "LIFT_OFF_FRACTION", "Finding", "over_anti", "near_lift_off",
-           "static_axle_loads", "steady_state_findings", "rigid_tyres", "lift_off_findings"]
+           "static_axle_loads", "STEADY_STATE_INPUTS", "steady_state_findings", "rigid_tyres", "lift_off_findings",
+           "braking_findings"]
 
 #: Anti-dive, anti-lift or anti-squat above which an axle is reported [%].
 ANTI_LIMIT_PERCENT = 100.0
@@ -78,27 +79,28 @@ def lift_off_findings(wheel_loads: dict[str, float], static_loads: dict[str, flo
     return findings
 
 
-def steady_state_findings(weight: float | None, a: float, b: float,
-                          result: dict[str, Any]) -> list[Finding]:
-    """The findings of one steady state (floats): anti over 100 % and wheels near lift
-    off, from the result of :func:`service.model.attitude.steady_state` and the
-    vehicle's weight [N] (None when unknown) and c.g. distances [m]."""
+#: The steady-state outputs (by response path) that :func:`steady_state_findings` reads.
+STEADY_STATE_INPUTS = tuple(f"{axle}.{name}" for axle in AXLES
+                            for name in ("anti_percent", "wheel_load", "load_change"))
+
+
+def steady_state_findings(values: dict[str, Any]) -> list[Finding]:
+    """The findings of one steady state: anti over 100 % and wheels near lift off, from
+    its outputs by response path (:data:`STEADY_STATE_INPUTS`; NaN where undefined).
+    An axle's static load is its wheel load less its load change (``W b/L``, ``W a/L``)."""
     findings = []
     for axle in AXLES:
-        anti = _number(result[f"{axle}_anti_percent"])
+        anti = _number(values[f"{axle}.anti_percent"])
         if over_anti(anti):
             findings.append(Finding(
                 "anti_over_100", f"{axle}.geometry",
                 f"the {axle} axle's anti is {anti:.4g} %, over {ANTI_LIMIT_PERCENT:g} %: "
                 "its geometry more than cancels its load transfer, so the body "
-                f"{'rises' if _number(result[f'{axle}_load_change']) > 0 else 'sinks'} "
+                f"{'rises' if _number(values[f'{axle}.load_change']) > 0 else 'sinks'} "
                 "there instead"))
-    if weight is not None:
-        static = static_axle_loads(weight, a, b)
-        loads = (_number(result["front_wheel_load"]), _number(result["rear_wheel_load"]))
-        if near_lift_off(loads[0], static[0]) or near_lift_off(loads[1], static[1]):
-            findings += lift_off_findings(dict(zip(AXLES, loads)), dict(zip(AXLES, static)))
-    return findings
+    loads = {axle: _number(values[f"{axle}.wheel_load"]) for axle in AXLES}
+    static = {axle: loads[axle] - _number(values[f"{axle}.load_change"]) for axle in AXLES}
+    return findings + lift_off_findings(loads, static)
 
 
 def rigid_tyres(model: str) -> list[Finding]:
@@ -109,3 +111,24 @@ def rigid_tyres(model: str) -> list[Finding]:
                     "no unsprung masses were given, so this is the 2-DOF body on rigid "
                     "tyres: give unsprung_mass and tyre_stiffness on both axles for the "
                     "4-DOF half car")]
+
+
+def braking_findings(deceleration: Any, axle_load: dict[str, Any] | None, weight: float | None,
+                     a: float, b: float) -> list[Finding]:
+    """A ``wheel_near_lift_off`` finding per axle whose load under braking falls under
+    10 % of its static load at one of the rates ``deceleration`` [g]: at the first such
+    rate. ``axle_load`` holds each axle's loads [N] at those rates (None, as ``weight``,
+    when the weight is unknown)."""
+    if axle_load is None or weight is None:
+        return []
+    static = dict(zip(AXLES, static_axle_loads(weight, a, b)))
+    findings = []
+    for axle in AXLES:
+        loads = axle_load[axle]
+        index = next((i for i, load in enumerate(loads) if near_lift_off(load, static[axle])),
+                     None)
+        if index is not None:
+            findings += [f for f in lift_off_findings(
+                {name: loads[index] if name == axle else static[name] for name in AXLES},
+                static, f" at z = {float(deceleration[index]):.4g} g") if f.concerns == axle]
+    return findings

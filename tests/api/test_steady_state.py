@@ -80,8 +80,13 @@ async def test_batch_matches_single_requests_in_order(client):
     results = response.json()["results"]
     BatchResponse.model_validate({"results": results})
     assert len(results) == len(items)
-    for item, result in zip(items, results):
+    assert [index for index, result in enumerate(results) if "warnings" in result] == [4]
+    for index, (item, result) in enumerate(zip(items, results)):
         single = (await client.post("/v1/steady-state", json=item)).json()
+        for warning in single.get("warnings", ()):     # located in the batch
+            head, *rest = warning["loc"]
+            where = ("items", index) if head == "body" else ("results", index)
+            warning["loc"] = [head, *where, *rest]
         assert _close(result, single)
 
 
@@ -90,6 +95,12 @@ def _close(a, b):
         assert a.keys() == b.keys()
         for k in a:
             _close(a[k], b[k])
+    elif isinstance(a, list | str):
+        assert type(a) is type(b) and len(a) == len(b)
+        if isinstance(a, str):
+            assert a == b
+        for x, y in zip(a, b) if isinstance(a, list) else ():
+            _close(x, y)
     elif a is None or b is None:
         assert a is b
     else:
