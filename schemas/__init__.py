@@ -21,19 +21,19 @@ from .results import (
     ModesResponse,
     OptionalAttitudePair,
     PitchComponents,
-    Preset,
     Ride,
     SteadyStateResponse,
     Study,
     StudyCase,
     TimeResponse,
 )
+from .presets import Preset, PresetBodies
 from .simulation import ForceProfile, Simulation, TimeResponseRequest
 
 __all__ = [
     "Axle", "AxleResult", "BatchRequest", "BatchResponse", "Effectiveness", "ErrorItem",
     "InstantCentre", "Longitudinal", "PitchComponents",
-    "Preset", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
+    "Preset", "PresetBodies", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
     "ModesRequest", "TimeResponseRequest", "Simulation", "AttitudePair", "ModeResult",
     "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse", "Study",
     "StudyCase", "ForceProfile",

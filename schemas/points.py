@@ -6,13 +6,12 @@ from __future__ import annotations
 import re
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, Field, WithJsonSchema, model_validator
+from pydantic import AfterValidator, Field, WithJsonSchema
 
 from service.model.quantities import ALL_OUTPUTS, SEAT_OUTPUT
 
 from .requests import SteadyStateRequest, StrictModel
-from .ride import Band, Seat
-from .roads import RoughRoad
+from .ride import RideInputs
 
 __all__ = ["ModesInputs", "RideInputs", "BrakingInputs", "DesignPoint", "AnyOutput"]
 
@@ -43,22 +42,6 @@ class ModesInputs(StrictModel):
     model: Literal["2-dof", "4-dof"] | None = Field(
         None, description="'4-dof' needs unsprung masses and tyre stiffnesses on both axles; "
                           "'2-dof' needs neither; absent: as the suspension gives")
-
-
-class RideInputs(StrictModel):
-    """The ride's inputs: the road, the seats and the rms band (as ``/v1/ride`` takes)."""
-
-    road: RoughRoad = Field(description="The ISO 8608 road and the speed")
-    seats: list[Seat] = Field(default_factory=list, max_length=16,
-                              description="Seats at which to report comfort")
-    band: Band = Field(default_factory=Band, description="The rms band")
-
-    @model_validator(mode="after")
-    def _unique_seats(self):
-        names = [seat.name for seat in self.seats]
-        if len(set(names)) != len(names):
-            raise ValueError("seat names must be unique")
-        return self
 
 
 class BrakingInputs(StrictModel):

@@ -19,7 +19,7 @@ from .fields import TRAVEL
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
     "Suspension", "ConventionalSuspension", "CoupledSuspension", "Longitudinal",
-    "SteadyStateRequest", "BatchRequest", "ModesRequest", "MAX_CURVE_POINTS",
+    "SteadyStateRequest", "BatchRequest", "ModesRequest", "SteadyStateOnly", "Car", "MAX_CURVE_POINTS",
     "Grade", "LiftArea", "Aero", "Traction", "SteadyLongitudinal",
 ]
 
@@ -408,12 +408,32 @@ class BatchRequest(StrictModel):
         description="Steady-state requests; answered in the same order")
 
 
-class ModesRequest(StrictModel):
-    """A vehicle and its suspension, for the vibration modes.
+_IGNORED = "Accepted and not used here, so that a steady-state request posts as it is"
 
-    Mass (or weight) and pitch_inertia are required; absent damping is 0; any
-    suspension geometry is accepted and not used.
-    """
+
+class SteadyStateOnly(StrictModel):
+    """The fields of a steady-state request that the modes and the ride accept and do
+    not use (a longitudinal force, aerodynamics, traction), so that a steady-state
+    request posts to them as it is."""
+
+    longitudinal: SteadyLongitudinal | None = Field(None, description=_IGNORED)
+    aero: Aero | None = Field(None, description=_IGNORED)
+    traction: Traction | None = Field(None, description=_IGNORED)
+
+
+class Car(StrictModel):
+    """A vehicle and its suspension: the car of the dynamics requests."""
 
     vehicle: Vehicle
     suspension: Suspension
+
+
+class ModesRequest(SteadyStateOnly, Car):
+    """A vehicle and its suspension, for the vibration modes.
+
+    Mass (or weight) and pitch_inertia are required; absent damping is 0; any
+    suspension geometry is accepted and not used, and so are the other fields of a
+    steady-state request (a longitudinal force, a road's grade, aerodynamics, traction).
+    """
+
+    road: Grade | None = Field(None, description=_IGNORED)

@@ -19,7 +19,7 @@ from .warnings import Warnings
 __all__ = [
     "PitchComponents", "Effectiveness", "AxleResult", "SteadyStateResponse", "TractionResult",
     "Utilisation",
-    "BatchResponse", "Preset", "ModeShape", "ModeName", "ModeResult", "Ride", "ModesResponse",
+    "BatchResponse", "ModeShape", "ModeName", "ModeResult", "Ride", "ModesResponse",
     "DynamicsModel",
     "AttitudePair", "OptionalAttitudePair", "AxleSeries", "TimeResponse", "StudyCase", "Study",
 ]
@@ -95,15 +95,6 @@ class BatchResponse(ResultModel):
     """Steady-state results in the order of the request's items."""
 
     results: list[SteadyStateResponse]  # type: ignore[valid-type]  # built from the registry
-
-
-class Preset(ResultModel):
-    """A published vehicle as a ready-to-post steady-state request."""
-
-    id: str = Field(description="Preset id")
-    title: str = Field(description="Short title")
-    description: str = Field(description="What the preset is and where it comes from")
-    request: SteadyStateRequest = Field(description="Steady-state request body, ready to POST")
 
 
 class ModeShape(ResultModel):

@@ -8,12 +8,12 @@ from pydantic import Field, model_validator
 
 from service.model.quantities import MAX_BAND_FREQUENCY
 
-from .requests import StrictModel, Suspension, Vehicle
+from .requests import Car, SteadyStateOnly, StrictModel
 from .results import DynamicsModel, ResultModel
 from .roads import RoadClass, RoughRoad
 from .warnings import Warnings
 
-__all__ = ["Seat", "FrequencyGrid", "Band", "RideRequest", "RoadEcho", "Transmissibility",
+__all__ = ["Seat", "FrequencyGrid", "Band", "RideInputs", "RideRequest", "RoadEcho", "Transmissibility",
            "RideRms", "Reaction", "SeatComfort", "Comfort", "RideResponse"]
 
 #: Highest frequency of a curve or an rms band [Hz].
@@ -58,16 +58,13 @@ class Band(StrictModel):
         return self
 
 
-class RideRequest(StrictModel):
-    """A vehicle (mass or weight, pitch inertia), its damped suspension, a road."""
+class RideInputs(StrictModel):
+    """The ride's inputs besides the car: the road, the seats and the rms band (a
+    design point's ``ride``, and part of ``/v1/ride``'s body)."""
 
-    vehicle: Vehicle
-    suspension: Suspension
-    road: RoughRoad
+    road: RoughRoad = Field(description="The ISO 8608 road and the speed")
     seats: list[Seat] = Field(default_factory=list, max_length=16,
                               description="Seats at which to report acceleration and comfort")
-    frequencies: FrequencyGrid = Field(default_factory=FrequencyGrid,
-                                       description="The returned curves' frequencies")
     band: Band = Field(default_factory=Band, description="The rms band")
 
     @model_validator(mode="after")
@@ -76,6 +73,17 @@ class RideRequest(StrictModel):
         if len(set(names)) != len(names):
             raise ValueError("seat names must be unique")
         return self
+
+
+class _Curves(StrictModel):
+    frequencies: FrequencyGrid = Field(default_factory=FrequencyGrid,
+                                       description="The returned curves' frequencies")
+
+
+class RideRequest(SteadyStateOnly, _Curves, RideInputs, Car):
+    """A vehicle (mass or weight, pitch inertia), its damped suspension, a road; the
+    other fields of a steady-state request but its road's grade are accepted and not
+    used."""
 
 
 class RoadEcho(ResultModel):

@@ -66,6 +66,53 @@ def preset_request(preset_id: str) -> dict:
     return copy.deepcopy(PRESETS[preset_id]["request"])
 
 
+#: Wheels and tyres for the dynamics bodies, which Table 1 does not give: unsprung
+#: masses of a medium saloon [kg] and a radial tyre's rate and damping per axle [N/m],
+#: [N s/m], so that the ride and the time response are the 4-DOF half car's.
+WHEELS = {"front": {"unsprung_mass": 80.0, "tyre_stiffness": 220000.0, "tyre_damping": 150.0},
+          "rear": {"unsprung_mass": 70.0, "tyre_stiffness": 220000.0, "tyre_damping": 150.0}}
+
+
+def with_wheels(request: dict) -> dict:
+    """A request whose axles also carry :data:`WHEELS`."""
+    suspension = request["suspension"]
+    return {**request, "suspension": {**suspension, **{
+        side: {**suspension[side], **WHEELS[side]} for side in ("front", "rear")}}}
+
+
+def preset_bodies(preset_id: str) -> dict[str, dict]:
+    """A preset's vehicle as one ready body per endpoint, by the endpoint's path after
+    ``/v1/``: the steady-state request as it is for the steady state and the modes;
+    with wheels and tyres (:data:`WHEELS`) for the ride (a class C road at 25 m/s, a
+    driver's seat) and the time response (the force ramped over 0.2 s); its axle
+    forces' distribution for the brake balance; at most 2 deg of nose-down pitch and
+    90 % anti-dive by the least change of both derivatives for the design; Table 2's force ratios against the rear derivative for a sweep."""
+    request = preset_request(preset_id)
+    wheeled = with_wheels(request)
+    derivatives = [{"parameter": f"suspension.{side}.derivative", "min": -0.5, "max": 0.5}
+                   for side in ("front", "rear")]
+    return {
+        "steady-state": request,
+        "modes": copy.deepcopy(request),
+        "ride": {**copy.deepcopy(wheeled), "road": {"speed": 25.0, "class": "C"},
+                 "seats": [{"name": "driver", "x": 0.3}]},
+        "response": {**copy.deepcopy(wheeled),
+                     "simulation": {"duration": 4.0, "time_step": 0.005, "rise_time": 0.2}},
+        "braking": {"vehicle": copy.deepcopy(request["vehicle"]),
+                    "suspension": copy.deepcopy(request["suspension"]),
+                    "distribution": {"force_ratio": request["longitudinal"]["force_ratio"]},
+                    "adhesion": [0.3, 0.5, 0.8, 1.0], "category": "M1"},
+        "design": {"base": copy.deepcopy(request), "free": derivatives,
+                   "targets": [{"output": "pitch_deg", "min": -2.0},
+                               {"output": "front.anti_percent", "max": 90.0}]},
+        "sweeps": {"base": copy.deepcopy(request),
+                   "axes": [{"parameter": "longitudinal.force_ratio",
+                             "values": [1.0, 1.2, 1.4, 1.5, 1.7]},
+                            {"parameter": "suspension.rear.derivative",
+                             "values": [-0.5, 0.0, 0.5]}]},
+    }
+
+
 
 router = APIRouter(prefix="/v1/presets", tags=["presets"],
                    generate_unique_id_function=operation_id)
@@ -82,7 +129,7 @@ DOCUMENTED = (PresetList, Preset)
 def _preset(preset_id: str) -> dict:
     preset = PRESETS[preset_id]
     return {"id": preset_id, "title": preset["title"], "description": preset["description"],
-            "request": preset_request(preset_id)}
+            "request": preset_request(preset_id), "bodies": preset_bodies(preset_id)}
 
 
 _ALL = orjson.dumps([_preset(preset_id) for preset_id in PRESETS])
@@ -90,7 +137,8 @@ _ALL = orjson.dumps([_preset(preset_id) for preset_id in PRESETS])
 
 @router.get("", summary="List the paper's vehicles", responses=returns(PresetList))
 async def list_presets() -> Response:
-    """Table 1's conventional and coupled vehicles, each a ready-to-post request."""
+    """Table 1's conventional and coupled vehicles, each a ready-to-post request and a
+    body for every analysis."""
     return Response(_ALL, media_type="application/json")
 
 
@@ -98,7 +146,11 @@ async def list_presets() -> Response:
             responses={**returns(Preset), **problems(404)},
             openapi_extra=path_parameter("preset_id", {"type": "string"}, "Preset id"))
 async def get_preset(request: Request) -> Response:
-    """One preset by id: ``paper-conventional`` or ``paper-coupled``."""
+    """One preset by id: ``paper-conventional`` or ``paper-coupled``: its steady-state
+    ``request``, and in ``bodies`` one body per endpoint (``steady-state``, ``modes``,
+    ``ride``, ``response``, ``braking``, ``design``, ``sweeps``), each answered 200 as
+    it is; the ride and response bodies add wheels and tyres, which Table 1 does not
+    give."""
     preset_id = request.path_params["preset_id"]
     if preset_id not in PRESETS:
         known = ", ".join(PRESETS)

@@ -94,7 +94,7 @@ def steady_state_findings(values: dict[str, Any]) -> list[Finding]:
         if over_anti(anti):
             findings.append(Finding(
                 "anti_over_100", f"{axle}.geometry",
-                f"the {axle} axle's anti is {anti:.4g} %, over {ANTI_LIMIT_PERCENT:g} %: "
+                f"the {axle} axle's anti is {anti:.6g} %, over {ANTI_LIMIT_PERCENT:g} %: "
                 "its geometry more than cancels its load transfer, so the body "
                 f"{'rises' if _number(values[f'{axle}.load_change']) > 0 else 'sinks'} "
                 "there instead"))
