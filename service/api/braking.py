@@ -132,6 +132,7 @@ def _lists(tree):
     "/braking",
     summary="Brake balance: adhesion utilisation, locking, efficiency and UN ECE R13",
     response_model=BrakingResponse | StatesBrakingResponse,
+    response_model_exclude_unset=True,      # warnings: absent when there are none
     responses=problems(400, 413, 415, 422),
     openapi_extra=described_examples(_EXAMPLES),
 )

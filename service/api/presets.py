@@ -86,7 +86,8 @@ def preset_bodies(preset_id: str) -> dict[str, dict]:
     with wheels and tyres (:data:`WHEELS`) for the ride (a class C road at 25 m/s, a
     driver's seat) and the time response (the force ramped over 0.2 s); its axle
     forces' distribution for the brake balance; at most 2 deg of nose-down pitch and
-    90 % anti-dive by the least change of both derivatives for the design; Table 2's force ratios against the rear derivative for a sweep."""
+    90 % anti-dive by the least change of both derivatives for the design; Table 2's
+    force ratios against the rear derivative for a sweep."""
     request = preset_request(preset_id)
     wheeled = with_wheels(request)
     derivatives = [{"parameter": f"suspension.{side}.derivative", "min": -0.5, "max": 0.5}
