@@ -1,5 +1,6 @@
 """Pydantic v2 models of the public contract: requests, results, problems."""
 
+from .presets import Preset, PresetBodies
 from .problems import ErrorItem, Problem
 from .requests import (
     Axle,
@@ -27,13 +28,13 @@ from .results import (
     StudyCase,
     TimeResponse,
 )
-from .presets import Preset, PresetBodies
 from .simulation import ForceProfile, Simulation, TimeResponseRequest
 
 __all__ = [
     "Axle", "AxleResult", "BatchRequest", "BatchResponse", "Effectiveness", "ErrorItem",
     "InstantCentre", "Longitudinal", "PitchComponents",
-    "Preset", "PresetBodies", "Problem", "SteadyStateRequest", "SteadyStateResponse", "Suspension", "Vehicle",
+    "Preset", "PresetBodies", "Problem", "SteadyStateRequest", "SteadyStateResponse",
+    "Suspension", "Vehicle",
     "ModesRequest", "TimeResponseRequest", "Simulation", "AttitudePair", "ModeResult",
     "ModesResponse", "ModeShape", "OptionalAttitudePair", "Ride", "TimeResponse", "Study",
     "StudyCase", "ForceProfile",

@@ -19,7 +19,8 @@ from .fields import TRAVEL
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
     "Suspension", "ConventionalSuspension", "CoupledSuspension", "Longitudinal",
-    "SteadyStateRequest", "BatchRequest", "ModesRequest", "SteadyStateOnly", "Car", "MAX_CURVE_POINTS",
+    "SteadyStateRequest", "BatchRequest", "ModesRequest", "SteadyStateOnly", "Car",
+    "MAX_CURVE_POINTS",
     "Grade", "LiftArea", "Aero", "Traction", "SteadyLongitudinal",
 ]
 

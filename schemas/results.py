@@ -13,7 +13,6 @@ from pydantic import BaseModel, ConfigDict, Field, create_model
 
 from service.model import quantities
 
-from .requests import SteadyStateRequest
 from .warnings import Warnings
 
 __all__ = [

@@ -13,7 +13,8 @@ from .results import DynamicsModel, ResultModel
 from .roads import RoadClass, RoughRoad
 from .warnings import Warnings
 
-__all__ = ["Seat", "FrequencyGrid", "Band", "RideInputs", "RideRequest", "RoadEcho", "Transmissibility",
+__all__ = ["Seat", "FrequencyGrid", "Band", "RideInputs", "RideRequest", "RoadEcho",
+           "Transmissibility",
            "RideRms", "Reaction", "SeatComfort", "Comfort", "RideResponse"]
 
 #: Highest frequency of a curve or an rms band [Hz].

@@ -17,8 +17,8 @@ from .admission import compute, plot_cost, ride_cost
 from .body import JsonRoute
 from .media import PNG, SVG, image_format, json_response
 from .openapi import described_examples, operation_id, problems
-from .warnings import field_warnings, finding_warnings, in_json
 from .presets import PRESETS
+from .warnings import field_warnings, finding_warnings, in_json
 
 router = APIRouter(prefix="/v1", tags=["ride"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)

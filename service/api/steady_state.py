@@ -23,7 +23,6 @@ from .jobs import respond_async
 from .media import COLUMN_MEDIA, CSV, NPZ, column_media_type, columns_response, json_response
 from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
-from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
 from .problems import ProblemError, invalid, model_error
 from .results import (
     OUTPUTS,
@@ -32,6 +31,7 @@ from .results import (
     responses_json,
     steady_state_json,
 )
+from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
 
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -164,9 +164,9 @@ def _batch_warnings(items: list[dict], columns: dict, groups: list) -> dict[int,
             suspects.update(indices)
             continue
         for path, numbers in values.items():
-            found = rule_at(SteadyStateRequest, tuple(path.split(".")))
-            if found is not None:
-                bad = found[1].breaks_each(np.asarray(numbers, dtype=float))
+            covered = rule_at(SteadyStateRequest, tuple(path.split(".")))
+            if covered is not None:
+                bad = covered[1].breaks_each(np.asarray(numbers, dtype=float))
                 suspects.update(np.asarray(indices)[bad].tolist())
     warnings = {index: found for index in sorted(suspects)
                 if (found := field_warnings(items[index], SteadyStateRequest,

@@ -17,8 +17,8 @@ from typing import Any
 from .quantities import AXLES
 
 __all__ = ["ANTI_LIMIT_PERCENT", "LIFT_OFF_FRACTION", "Finding", "over_anti", "near_lift_off",
-           "static_axle_loads", "STEADY_STATE_INPUTS", "steady_state_findings", "rigid_tyres", "lift_off_findings",
-           "braking_findings"]
+           "static_axle_loads", "STEADY_STATE_INPUTS", "steady_state_findings", "rigid_tyres",
+           "lift_off_findings", "braking_findings"]
 
 #: Anti-dive, anti-lift or anti-squat above which an axle is reported [%].
 ANTI_LIMIT_PERCENT = 100.0

@@ -64,9 +64,9 @@ async def test_columns_equal_single_requests_point_by_point(client, preset, form
         single["longitudinal"] = dict(longitudinal)
         set_path(single, parameter, v)
         set_path(single, "suspension.front.derivative", d)
-        answer = (await client.post("/v1/steady-state", json=single)).json()
-        answer.pop("warnings", None)            # notes on the answer, not outputs
-        expected = flat(answer)
+        one = (await client.post("/v1/steady-state", json=single)).json()
+        one.pop("warnings", None)               # notes on the answer, not outputs
+        expected = flat(one)
         for name, value in expected.items():
             got = columns[name][i]
             if value is None:
@@ -263,9 +263,9 @@ async def test_column_request_equals_single_requests(client):
         single = preset_request("paper-coupled")
         single["longitudinal"]["force_ratio"] = ratio
         single["suspension"]["rear"]["derivative"] = rear
-        answer = (await client.post("/v1/steady-state", json=single)).json()
-        answer.pop("warnings", None)            # notes on the answer, not outputs
-        expected = flat(answer)
+        one = (await client.post("/v1/steady-state", json=single)).json()
+        one.pop("warnings", None)               # notes on the answer, not outputs
+        expected = flat(one)
         for name, value in expected.items():
             got = answer["columns"][name][i]
             assert (got is None) if value is None else math.isclose(got, value, rel_tol=1e-12,
