@@ -188,7 +188,7 @@ class UnitRule:
         """:meth:`breaks` of each element of a numpy array (the schemas import no numpy:
         the caller's array does the arithmetic)."""
         size = abs(values)
-        out = size != size                       # all False (NaN never breaks a rule)
+        out = size < 0                           # all False (NaN never breaks a rule)
         if self.low is not None:
             out |= (size > 0) & (size < self.low)
         if self.high is not None:

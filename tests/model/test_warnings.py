@@ -1,0 +1,138 @@
+"""The warnings' pure checks (service/model/warnings.py) and the schemas' unit rules
+(schemas/fields.py): thresholds at both sides, undefined values, which fields a rule
+covers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from schemas import ModesRequest, SteadyStateRequest, TimeResponseRequest
+from schemas.braking import BrakingRequest
+from schemas.fields import UNIT_RULES, implausible, rule_at, unit_checks
+from schemas.ride import RideRequest
+from service.model.warnings import (
+    braking_findings,
+    near_lift_off,
+    over_anti,
+    rigid_tyres,
+    static_axle_loads,
+    steady_state_findings,
+)
+
+
+def test_anti_over_100_is_strict_and_never_for_an_undefined_one():
+    assert not over_anti(100.0)
+    assert over_anti(math.nextafter(100.0, math.inf))
+    assert not over_anti(-250.0)
+    assert not over_anti(math.nan)
+
+
+def test_near_lift_off_is_under_a_tenth_of_the_static_load():
+    assert not near_lift_off(100.0, 1000.0)
+    assert near_lift_off(math.nextafter(100.0, 0.0), 1000.0)
+    assert near_lift_off(-5.0, 1000.0)
+    assert not near_lift_off(math.nan, 1000.0)
+    assert not near_lift_off(50.0, math.nan)
+
+
+def test_static_axle_loads_balance_the_weight_about_the_cg():
+    front, rear = static_axle_loads(15000.0, 1.2, 1.4)
+    assert front + rear == pytest.approx(15000.0, rel=1e-15)
+    assert front * 1.2 == pytest.approx(rear * 1.4, rel=1e-15)   # moments about the c.g.
+
+
+def _values(front_anti, rear_anti, front_load, rear_load, front_change, rear_change):
+    return {"front.anti_percent": front_anti, "rear.anti_percent": rear_anti,
+            "front.wheel_load": front_load, "rear.wheel_load": rear_load,
+            "front.load_change": front_change, "rear.load_change": rear_change}
+
+
+def test_steady_state_findings_name_the_axle():
+    # static 8000 front, 7000 rear; braking moves 6400 N forward: rear at 600 N (8.6 %)
+    found = steady_state_findings(_values(120.0, 50.0, 14400.0, 600.0, 6400.0, -6400.0))
+    assert [(f.code, f.concerns) for f in found] == [("anti_over_100", "front.geometry"),
+                                                     ("wheel_near_lift_off", "rear")]
+    assert "rises" in found[0].message and "7000 N" in found[1].message
+    # 700 N is 10 % exactly: no warning; an unknown weight (NaN loads): none
+    assert steady_state_findings(_values(50.0, 50.0, 14300.0, 700.0, 6300.0, -6300.0)) == []
+    assert steady_state_findings(_values(math.nan, math.nan, math.nan, math.nan, 0.0, 0.0)) == []
+
+
+def test_braking_findings_give_the_first_rate_past_the_limit():
+    z = np.array([0.5, 1.0, 1.81, 1.9])
+    weight, a, b, h = 15000.0, 1.2, 1.4, 0.6
+    rear = weight * (a - z * h) / (a + b)
+    front = weight * (b + z * h) / (a + b)
+    found = braking_findings(z, {"front": front, "rear": rear}, weight, a, b)
+    assert [(f.code, f.concerns) for f in found] == [("wheel_near_lift_off", "rear")]
+    assert "z = 1.81 g" in found[0].message
+    assert braking_findings(z, None, None, a, b) == []
+
+
+def test_rigid_tyres_only_for_the_two_dof_body():
+    assert [f.code for f in rigid_tyres("2-dof")] == ["rigid_tyres"]
+    assert rigid_tyres("4-dof") == []
+
+
+@pytest.mark.parametrize(("unit", "inside", "outside"), [
+    ("m", [0.3, -0.3, 0.0, 0.1], [0.30001, -0.31, 60.0]),
+    ("N/m", [1000.0, -1000.0, 0.0, 42000.0], [999.9, 42.0, -16.0]),
+    ("kg", [100000.0, 0.0, 1500.0], [100000.5, 1.5e6]),
+])
+def test_unit_rules_at_both_sides(unit, inside, outside):
+    rule = UNIT_RULES[unit]
+    assert not any(rule.breaks(v) for v in inside)
+    assert all(rule.breaks(v) for v in outside)
+    np.testing.assert_array_equal(rule.breaks_each(np.array(inside + outside + [math.nan])),
+                                  [False] * len(inside) + [True] * len(outside) + [False])
+
+
+def _covered(tree, prefix=()):
+    for key, (_, sub) in tree.items():
+        if isinstance(sub, dict):
+            yield from _covered(sub, (*prefix, key))
+        else:
+            yield ".".join((*prefix, key)), sub.unit
+
+
+def test_the_lengths_a_rule_covers_are_the_travels_and_every_stiffness_and_mass_is_covered():
+    # the declared decision: of the fields in metres, the travels (stop clearances, curve
+    # deflections, road heights) and no dimension of the car or distance along the road
+    covered = {}
+    for model in (SteadyStateRequest, ModesRequest, RideRequest, TimeResponseRequest,
+                  BrakingRequest):
+        covered.update(_covered(unit_checks(model)))
+    lengths = {path for path, unit in covered.items() if unit == "m"}
+    axles = {f"suspension.{side}.{field}" for side in ("front", "rear")
+             for field in ("spring_curve.deflection", "derivative_curve.deflection",
+                           "bump_stop.clearance", "rebound_stop.clearance")}
+    assert lengths == axles | {"road.bump.height", "road.profile.height"}
+    for side in ("front", "rear"):
+        for field in ("stiffness", "tyre_stiffness", "bump_stop.stiffness",
+                      "rebound_stop.stiffness"):
+            assert covered[f"suspension.{side}.{field}"] == "N/m"
+        assert covered[f"suspension.{side}.unsprung_mass"] == "kg"
+    assert covered["suspension.coupling_stiffness"] == "N/m"
+    assert covered["vehicle.mass"] == "kg"
+    assert "vehicle.a" not in covered and "vehicle.cg_height" not in covered
+    assert rule_at(SteadyStateRequest, ("vehicle", "a")) is None
+    assert rule_at(SteadyStateRequest, ("vehicle", "mass"))[1].unit == "kg"
+
+
+def test_implausible_reads_validated_data_and_names_a_tables_first_element():
+    data = SteadyStateRequest.model_validate({
+        "vehicle": {"mass": 150000.0, "a": 1200.0, "b": 1.4, "cg_height": 0.6},
+        "suspension": {"type": "conventional",
+                       "front": {"spring_curve": {"deflection": [-0.5, 0.0, 0.4],
+                                                  "force": [-1.0, 0.0, 1.0]},
+                                 "derivative": 0.0},
+                       "rear": {"stiffness": 60.0, "derivative": 0.0}},
+        "longitudinal": {"force": -100.0, "force_ratio": 1.0}}).model_dump(exclude_none=True)
+    found = {loc: (rule.unit, value) for loc, rule, value in implausible(data,
+                                                                          SteadyStateRequest)}
+    assert found == {("vehicle", "mass"): ("kg", 150000.0),
+                     ("suspension", "front", "spring_curve", "deflection", 0): ("m", -0.5),
+                     ("suspension", "rear", "stiffness"): ("N/m", 60.0)}
