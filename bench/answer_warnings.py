@@ -1,0 +1,72 @@
+"""What the warnings cost a single steady-state request, in one process.
+
+Times the route function ``steady_state_single`` on the paper's conventional car
+(validated body in, response out, no HTTP), and the same route without its warnings,
+interleaved so that both see the same machine; then the two parts of the warnings
+alone, and a 10 000-item batch's warnings. Prints microseconds and the ratio.
+
+    PYTHONPATH=. python bench/answer_warnings.py [--repeat 7] [--number 5000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import copy
+import timeit
+
+from starlette.responses import Response
+
+from schemas import SteadyStateRequest
+from service.api import steady_state as route
+from service.api.adapters import steady_state_params
+from service.api.presets import PRESETS
+from service.api.results import steady_state_json
+from service.api.warnings import field_warnings, steady_values, steady_warnings
+from service.model.attitude import steady_state
+
+
+async def _without_warnings(body: SteadyStateRequest) -> Response:
+    vehicle, load = steady_state_params(body.model_dump(exclude_none=True))
+    return Response(steady_state_json(vehicle, load, steady_state(vehicle, load)),
+                    media_type="application/json")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--number", type=int, default=5000)
+    args = parser.parse_args()
+    body = SteadyStateRequest.model_validate(PRESETS["paper-conventional"]["request"])
+    loop = asyncio.new_event_loop()
+    data = body.model_dump(exclude_none=True)
+    vehicle, load = steady_state_params(data)
+    result = steady_state(vehicle, load)
+    cases = {
+        "route with warnings": lambda: loop.run_until_complete(route.steady_state_single(body)),
+        "route without": lambda: loop.run_until_complete(_without_warnings(body)),
+        "field rules alone": lambda: field_warnings(data, SteadyStateRequest),
+        "answer checks alone": lambda: steady_warnings(steady_values(vehicle, load, result),
+                                                       data),
+    }
+    best = dict.fromkeys(cases, float("inf"))
+    for _ in range(args.repeat):                     # interleaved: the same load on each
+        for name, case in cases.items():
+            best[name] = min(best[name], timeit.timeit(case, number=args.number) / args.number)
+    for name, seconds in best.items():
+        print(f"{name}: {seconds * 1e6:.1f} us")
+    print(f"single request, with/without warnings: "
+          f"{best['route with warnings'] / best['route without']:.3f}")
+    items = [copy.deepcopy(PRESETS["paper-conventional"]["request"]) for _ in range(10_000)]
+    for index, item in enumerate(items):
+        item["longitudinal"]["force_ratio"] = 1.0 + index / 10_000
+    groups: list = []
+    columns = route._batch_columns(items, groups)
+    batch = min(timeit.repeat(lambda: route._batch_warnings(items, columns, groups),
+                              number=1, repeat=3))
+    plain = min(timeit.repeat(lambda: route._batch_columns(items), number=1, repeat=3))
+    print(f"batch of 10 000: warnings {batch * 1e3:.1f} ms, its columns {plain * 1e3:.1f} ms")
+
+
+if __name__ == "__main__":
+    main()
