@@ -7,6 +7,12 @@ or a choice of springs, is searched whole); :func:`get_in` and :func:`with_value
 read and replace values at paths in the request's data (nested dicts, as
 ``model_dump`` gives); :func:`array_leaves` finds the arrays of a column request.
 Sweeps, column requests and the design endpoint all use these.
+
+Each number field declares its unit at the end of its description (:func:`split_unit`);
+:data:`UNIT_RULES` gives the plausible range of a unit, which the answers' ``units``
+warnings check (:func:`implausible`). The rule of metres covers only the lengths marked
+as travels where they are declared (``Annotated[float, TRAVEL]``): a stop's clearance,
+a curve's deflections, a road's heights; not a dimension of the car.
 """
 
 from __future__ import annotations
