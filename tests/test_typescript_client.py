@@ -44,7 +44,8 @@ def _run(command, cwd, env, timeout=300, check=True):
 
 
 def _no_warning(run, generator):
-    text = run.stdout + run.stderr
+    # the generator's words, without the paths it echoes (a checkout's may hold "warn")
+    text = (run.stdout + run.stderr).replace(str(ROOT), "")
     assert not re.search(r"warn", text, re.I), f"{generator} warned:\n{text}"
 
 

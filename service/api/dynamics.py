@@ -44,6 +44,7 @@ _ERRORS = problems(400, 413, 415, 422)
 _MODES_EXAMPLES = {pid: {"vehicle": p["request"]["vehicle"],
                          "suspension": p["request"]["suspension"]}
                    for pid, p in PRESETS.items()}
+_MODES_EXAMPLES["a-steady-state-request"] = PRESETS["paper-conventional"]["request"]
 _RESPONSE_EXAMPLES = {pid: {**p["request"], "simulation": {"duration": 4.0, "time_step": 0.005,
                                                            "rise_time": 0.2}}
                       for pid, p in PRESETS.items()}
