@@ -148,6 +148,16 @@ def node_tools() -> pathlib.Path:
 
 
 @pytest.fixture(scope="session")
+def project_wheel(tmp_path_factory) -> pathlib.Path:
+    """The project's wheel, built once per run as the container's first stage builds it
+    (``pip wheel``, build isolation, no dependencies)."""
+    wheels = tmp_path_factory.mktemp("wheels")
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
+                    "--wheel-dir", str(wheels), str(ROOT)], check=True, timeout=600)
+    return next(wheels.glob("suspension_attitude-*.whl"))
+
+
+@pytest.fixture(scope="session")
 def node_env() -> dict:
     """The environment to run the npm tools in (see ``NODE_ENV``)."""
     return NODE_ENV

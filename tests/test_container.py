@@ -77,18 +77,17 @@ def dockerfile_env() -> dict:
     return dict(re.findall(r"(\w+)=(\S+)", body))
 
 
-def test_wheel_in_a_fresh_venv_serves_with_the_container_command(tmp_path):
-    wheels = tmp_path / "wheels"
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--wheel-dir", str(wheels), str(ROOT)], check=True, timeout=600)
+def test_wheel_in_a_fresh_venv_serves_with_the_container_command(tmp_path, project_wheel):
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     python = venv / "bin" / "python"
-    wheel = next(wheels.glob("suspension_attitude-*.whl"))
+    wheel = project_wheel
     # Not the tests' PYTHONPATH: through it pip would find the tree's egg-info (which
     # building the wheel leaves) as the same version installed, and skip the wheel.
     clean = {name: value for name, value in os.environ.items() if name != "PYTHONPATH"}
-    subprocess.run([str(python), "-m", "pip", "install", "--quiet",
+    # --no-compile: bytecode is not what this test checks, and compiling every
+    # dependency's modules was most of its time
+    subprocess.run([str(python), "-m", "pip", "install", "--quiet", "--no-compile",
                     "--disable-pip-version-check", "--constraint", str(ROOT / "requirements.lock"),
                     str(wheel)], check=True, timeout=900, cwd=tmp_path, env=clean)
     installed = subprocess.run([str(python), "-m", "pip", "show", "--files",

@@ -16,8 +16,6 @@ import os
 import re
 import shutil
 import struct
-import subprocess
-import sys
 import zipfile
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -89,11 +87,8 @@ def test_no_file_of_the_page_names_another_origin():
         assert not re.search(r"https?://|//[a-z0-9.-]+\.[a-z]{2,}/", text, re.I), path.name
 
 
-def test_the_wheel_ships_the_page(tmp_path):
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--wheel-dir", str(tmp_path), str(ROOT)], check=True, timeout=600)
-    wheel = next(tmp_path.glob("suspension_attitude-*.whl"))
-    names = set(zipfile.ZipFile(wheel).namelist())
+def test_the_wheel_ships_the_page(project_wheel):
+    names = set(zipfile.ZipFile(project_wheel).namelist())
     for path in WEB.iterdir():
         assert f"service/web/{path.name}" in names, path.name
 
