@@ -5,7 +5,7 @@ Times the route function ``steady_state_single`` on the paper's conventional car
 interleaved so that both see the same machine; then the two parts of the warnings
 alone, and a 10 000-item batch's warnings. Prints microseconds and the ratio.
 
-    PYTHONPATH=. python bench/answer_warnings.py [--repeat 7] [--number 5000]
+    PYTHONPATH=. python bench/answer_warnings.py [--repeat 100] [--number 2000]
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import copy
+import time
 import timeit
 
 from starlette.responses import Response
@@ -34,25 +35,37 @@ async def _without_warnings(body: SteadyStateRequest) -> Response:
 
 def main() -> None:
     parser = argparse.ArgumentParser()
-    parser.add_argument("--repeat", type=int, default=7)
-    parser.add_argument("--number", type=int, default=5000)
+    parser.add_argument("--repeat", type=int, default=100)
+    parser.add_argument("--number", type=int, default=2000)
     args = parser.parse_args()
     body = SteadyStateRequest.model_validate(PRESETS["paper-conventional"]["request"])
     loop = asyncio.new_event_loop()
     data = body.model_dump(exclude_none=True)
     vehicle, load = steady_state_params(data)
     result = steady_state(vehicle, load)
-    cases = {
-        "route with warnings": lambda: loop.run_until_complete(route.steady_state_single(body)),
-        "route without": lambda: loop.run_until_complete(_without_warnings(body)),
+    async def calls(route_function, count):
+        for _ in range(count):
+            await route_function(body)
+
+    def per_call(route_function, count=200) -> float:
+        """Seconds per call of one loop run of ``count`` awaits (the route's own time,
+        not the event loop's start-up)."""
+        start = time.perf_counter()
+        loop.run_until_complete(calls(route_function, count))
+        return (time.perf_counter() - start) / count
+
+    best = {"route with warnings": float("inf"), "route without": float("inf")}
+    for _ in range(args.repeat):                     # interleaved: the same load on each
+        best["route with warnings"] = min(best["route with warnings"],
+                                          per_call(route.steady_state_single))
+        best["route without"] = min(best["route without"], per_call(_without_warnings))
+    parts = {
         "field rules alone": lambda: field_warnings(data, SteadyStateRequest),
         "answer checks alone": lambda: steady_warnings(steady_values(vehicle, load, result),
                                                        data),
     }
-    best = dict.fromkeys(cases, float("inf"))
-    for _ in range(args.repeat):                     # interleaved: the same load on each
-        for name, case in cases.items():
-            best[name] = min(best[name], timeit.timeit(case, number=args.number) / args.number)
+    for name, case in parts.items():
+        best[name] = min(timeit.repeat(case, number=args.number, repeat=5)) / args.number
     for name, seconds in best.items():
         print(f"{name}: {seconds * 1e6:.1f} us")
     print(f"single request, with/without warnings: "

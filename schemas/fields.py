@@ -285,10 +285,11 @@ def implausible(data: dict, model: type[BaseModel]) -> list[tuple[tuple, UnitRul
 
 
 def _check(node: dict, tree: dict, loc: tuple, found: list) -> None:
-    for key, (name, sub) in tree.items():
-        value = node.get(key)
-        if value is None:
+    for key, value in node.items():        # the data's keys: fewer than the tree's
+        entry = tree.get(key)
+        if entry is None or value is None:
             continue
+        name, sub = entry
         if type(sub) is dict:
             if isinstance(value, dict):
                 _check(value, sub, (*loc, name), found)
