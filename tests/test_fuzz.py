@@ -1,9 +1,11 @@
 """Property-based fuzzing of every operation with schemathesis: in-process and live.
 
 Checks: no 5xx, responses conform to the documented schema, content types match.
-The limits are set small (they are settings), so that generated grids and time
-runs stay quick. The schemas are loaded by fixtures, when the tests run: collecting
-this module builds nothing (each operation is a subtest of its test).
+The limits are set small (they are settings), so that generated grids, time runs,
+samples, sensitivity evaluations, designs and jobs stay quick (a generated sensitivity
+of modes outputs may evaluate 10^6 points at the default limit, one modal solve each).
+The schemas are loaded by fixtures, when the tests run: collecting this module builds
+nothing (each operation is a subtest of its test).
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import pathlib
 
 import pytest
 import schemathesis
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 from schemathesis.checks import not_a_server_error
 from schemathesis.specs.openapi.checks import (
     content_type_conformance,
@@ -24,10 +26,15 @@ from schemathesis.specs.openapi.checks import (
 from .conftest import running_service
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-LIMITS = {"sweep_max_points": 2000, "response_max_samples": 2000, "batch_max_items": 50}
+LIMITS = {"sweep_max_points": 2000, "response_max_samples": 2000, "batch_max_items": 50,
+          "samples_max_points": 2000, "sensitivity_max_evaluations": 2000,
+          "design_max_evaluations": 500, "design_max_seconds": 1.0, "job_max_points": 2000}
 CHECKS = (not_a_server_error, response_schema_conformance, content_type_conformance)
+#: No shrink phase: a failure is reported as found (with its curl line), not first
+#: reduced to a smallest example, which took minutes per failing operation.
 FUZZ = settings(max_examples=int(os.environ.get("FUZZ_EXAMPLES", "25")), deadline=None,
-                suppress_health_check=list(HealthCheck), derandomize=True)
+                suppress_health_check=list(HealthCheck), derandomize=True,
+                phases=(Phase.explicit, Phase.generate))
 
 
 @pytest.fixture(scope="module")
