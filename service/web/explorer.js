@@ -548,6 +548,7 @@ async function recomputeSteady() {
   try {
     const answer = await call("v1/steady-state", {body, panel: "steady"});
     hideProblem("steady", problemBox, [formRoot()]);
+    showWarnings("steady", answer.warnings, document.getElementById("steady-warnings"), [formRoot()]);
     document.getElementById("steady").classList.remove("stale");
     showSteady(answer, body);
     setStatus(`Computed by POST /v1/steady-state in ${Math.round(performance.now() - started)} ms`);
@@ -576,7 +577,7 @@ function showSteady(answer, request) {
   const tables = document.getElementById("tables");
   tables.replaceChildren();
   const axles = ["front", "rear"].filter((k) => answer[k] && typeof answer[k] === "object");
-  const done = new Set([...axles, "pitch_components"]);
+  const done = new Set([...axles, "pitch_components", "warnings"]);
   // objects of scalars, one table each (effectiveness, gradients, ...)
   for (const [key, value] of Object.entries(answer)) {
     if (done.has(key) || !value || typeof value !== "object" || Array.isArray(value)) continue;
@@ -591,8 +592,9 @@ function showSteady(answer, request) {
 function keyValueTable(title, values, unit) {
   const table = el("table", {class: "kv", "data-key": title}, el("caption", {text: title}));
   for (const [key, value] of Object.entries(values)) {
-    const shown = typeof value === "object" && value !== null
-      ? {text: JSON.stringify(value), unit: ""} : display(value, unit(key));
+    const shown = Array.isArray(value) && value.length > 6 ? {text: `${value.length} values`, unit: ""}
+      : typeof value === "object" && value !== null
+        ? {text: JSON.stringify(value), unit: ""} : display(value, unit(key));
     table.append(el("tr", {"data-key": key}, el("th", {scope: "row", text: key}),
       el("td", {text: shown.text}), el("td", {class: "unit", text: shown.unit})));
   }
@@ -880,9 +882,15 @@ async function recomputeResponse() {
     const table = document.getElementById("response-table");
     table.replaceChildren();
     const scalars = {};
+    showWarnings("response", answer.warnings, document.getElementById("response-warnings"), roots);
     for (const [key, value] of Object.entries(answer)) {
+      if (key === "warnings") continue;
       if (value && typeof value === "object" && !Array.isArray(value)) {
-        table.append(keyValueTable(key, value, (k) => unitOf(schema, key + "." + k)));
+        // series (arrays) belong in the plot and the download, never in text
+        const scalarsOnly = Object.fromEntries(Object.entries(value).filter(([, x]) => !Array.isArray(x)));
+        if (Object.keys(scalarsOnly).length) {
+          table.append(keyValueTable(key, scalarsOnly, (k) => unitOf(schema, key + "." + k)));
+        }
       } else if (!Array.isArray(value)) scalars[key] = value;
     }
     if (Object.keys(scalars).length) table.append(keyValueTable("more", scalars, (k) => unitOf(schema, k)));
@@ -905,12 +913,14 @@ async function recomputeModes() {
   try {
     const answer = await call("v1/modes", {body, panel: "modes"});
     hideProblem("modes", box, [formRoot()]);
+    showWarnings("modes", answer.warnings, document.getElementById("modes-warnings"), [formRoot()]);
     stale(["modes-table"], false);
     const schema = answerSchema("/v1/modes");
     const out = document.getElementById("modes-table");
     out.replaceChildren();
     const scalars = {};
     for (const [key, value] of Object.entries(answer)) {
+      if (key === "warnings") continue;
       if (Array.isArray(value)) out.append(listTable(key, value, schema));
       else if (value && typeof value === "object") {
         out.append(keyValueTable(key, value, (k) => unitOf(schema, key + "." + k)));
@@ -944,6 +954,557 @@ function listTable(title, rows, schema) {
   return table;
 }
 
+// ---------------------------------------------------------------- shared by the analyses' panels
+
+function designNow() { return form.get() || {}; }
+
+function only(request, keys) {
+  return Object.fromEntries(keys.filter((k) => request[k] !== undefined).map((k) => [k, request[k]]));
+}
+
+function numbersIn(text) {
+  return String(text || "").split(/[,;\s]+/).filter((t) => t !== "").map(parseNumber);
+}
+
+function saveBlob(blob, name) {
+  const link = el("a", {href: URL.createObjectURL(blob), download: name});
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(link.href), 10000);
+}
+
+// The service's warnings ({code, message, loc}) beside the fields their loc names, the
+// others in the panel's own box.
+function showWarnings(source, warnings, box, roots) {
+  for (const root of roots) {
+    for (const item of root.querySelectorAll(`.warning-item[data-source="${source}"]`)) item.remove();
+  }
+  box.replaceChildren();
+  const loose = [];
+  for (const warning of warnings || []) {
+    let placed = false;
+    for (const root of roots) {
+      const field = fieldFor(root, warning.loc);
+      if (!field) continue;
+      const slot = field.querySelector(":scope > .error") || field;
+      slot.append(el("span", {class: "warning-item", "data-source": source, "data-code": warning.code,
+        text: warning.message}));
+      placed = true;
+      break;
+    }
+    if (!placed) loose.push(warning);
+  }
+  box.hidden = loose.length === 0;
+  if (loose.length) {
+    box.append(el("strong", {text: "Warnings: "}),
+      el("ul", {}, ...loose.map((w) => el("li", {"data-code": w.code, text: w.message}))));
+  }
+}
+
+// A panel's request: the problem beside its fields, or the answer to `show`.
+async function runPanel(name, path, body, roots, show, {picture} = {}) {
+  const box = document.getElementById(name + "-problem");
+  const ids = [name + "-tables", picture ? name + "-img" : null].filter(Boolean);
+  try {
+    const calls = [call(path, {body, panel: name})];
+    if (picture) calls.push(call(picture, {body, accept: "image/svg+xml", panel: name + "-svg"}));
+    const [answer, image] = await Promise.all(calls);
+    hideProblem(name, box, roots);
+    stale(ids, false);
+    showWarnings(name, answer.warnings, document.getElementById(name + "-warnings"), roots);
+    show(answer, body);
+    if (image) showImage(document.getElementById(name + "-img"), image, document.getElementById(name + "-img").alt);
+    return answer;
+  } catch (error) {
+    if (!failed(error)) return null;
+    showProblem(name, error.problem || {detail: String(error)}, box, roots);
+    stale(ids, true);
+    return null;
+  }
+}
+
+// A table of rows (arrays of cells); the first row is the header.
+function gridTable(key, caption, rows) {
+  const table = el("table", {class: "grid", "data-key": key}, el("caption", {text: caption}));
+  rows.forEach((cells, i) => {
+    const tr = el("tr", i === 0 ? {} : {"data-key": String(cells[0])});
+    cells.forEach((cell, j) => {
+      const tag = i === 0 ? "th" : j === 0 ? "th" : "td";
+      const attrs = i === 0 ? {scope: "col"} : j === 0 ? {scope: "row"} : {};
+      tr.append(el(tag, {...attrs, text: typeof cell === "number" ? fmt(cell) : String(cell ?? "")}));
+    });
+    table.append(tr);
+  });
+  return table;
+}
+
+// A row of a list editor: a select of fields or outputs and number inputs, each labelled.
+function choiceRow(container, prefix, index, choices, controls, start = {}) {
+  const row = el("div", {class: "row", "data-index": String(index)});
+  const parts = {};
+  for (const control of controls) {
+    const id = `${prefix}-${index}-${control.key}`;
+    let input;
+    if (control.options) {
+      input = el("select", {id});
+      for (const option of control.options) input.append(el("option", {value: option, text: option || "(none)"}));
+    } else if (control.choices) {
+      input = el("select", {id});
+      input.append(el("option", {value: "", text: "(none)"}));
+      for (const choice of choices) input.append(el("option", {value: choice, text: choice}));
+    } else {
+      input = el("input", {id, inputmode: "decimal", autocomplete: "off"});
+    }
+    if (start[control.key] !== undefined) input.value = String(start[control.key]);
+    parts[control.key] = input;
+    row.append(el("div", {class: "field", "data-path": `${prefix}.${index}.${control.key}`},
+      el("label", {for: id, text: control.label}), input, el("div", {class: "error"})));
+  }
+  container.append(row);
+  return parts;
+}
+
+// ---------------------------------------------------------------- time response download
+
+async function downloadResponse() {
+  const body = {...designNow(), ...responseExtra.get()};
+  try {
+    const answer = await call("v1/response", {body, panel: "response-json"});
+    saveBlob(new Blob([JSON.stringify(answer)], {type: "application/json"}), "response.json");
+  } catch (error) {
+    if (failed(error)) showProblem("response", error.problem || {detail: String(error)},
+      document.getElementById("response-problem"), [document.getElementById("response-form"), formRoot()]);
+  }
+}
+
+
+// A line plot of the answer's own numbers: x and named series, log axes where asked.
+// Nothing is computed but the drawing's coordinates.
+const LINE_COLOURS = ["#1f5fa8", "#b5471b", "#2a7a3b", "#7a3b9a", "#8a6d00", "#444444"];
+
+function drawLines(box, x, series, {logX = false, logY = false, xLabel = "", yLabel = ""} = {}) {
+  box.replaceChildren();
+  const W = 480;
+  const H = 260;
+  const left = 56;
+  const right = 10;
+  const top = 10;
+  const bottom = 36;
+  const tx = (v) => (logX ? Math.log10(v) : v);
+  const ty = (v) => (logY ? Math.log10(v) : v);
+  const ok = (v, log) => typeof v === "number" && Number.isFinite(v) && (!log || v > 0);
+  const xs = x.filter((v) => ok(v, logX)).map(tx);
+  const ys = series.flatMap((s) => s.values.filter((v) => ok(v, logY)).map(ty));
+  if (!xs.length || !ys.length) { box.hidden = true; return; }
+  const [x0, x1] = [Math.min(...xs), Math.max(...xs)];
+  let [y0, y1] = [Math.min(...ys), Math.max(...ys)];
+  if (y1 === y0) { y0 -= 1; y1 += 1; }
+  const X = (v) => left + (tx(v) - x0) / (x1 - x0 || 1) * (W - left - right);
+  const Y = (v) => H - bottom - (ty(v) - y0) / (y1 - y0) * (H - top - bottom);
+  box.setAttribute("viewBox", `0 0 ${W} ${H}`);
+  box.append(svg("line", {x1: left, x2: W - right, y1: H - bottom, y2: H - bottom, class: "axis"}));
+  box.append(svg("line", {x1: left, x2: left, y1: top, y2: H - bottom, class: "axis"}));
+  const tick = (v, log) => fmt(log ? 10 ** v : v, 3);
+  for (const [v, anchor] of [[x0, "start"], [x1, "end"]]) {
+    box.append(svg("text", {x: left + (v - x0) / (x1 - x0 || 1) * (W - left - right), y: H - bottom + 14,
+      "text-anchor": anchor, class: "label"}, tick(v, logX)));
+  }
+  for (const v of [y0, y1]) {
+    box.append(svg("text", {x: left - 4, y: H - bottom - (v - y0) / (y1 - y0) * (H - top - bottom) + 4,
+      "text-anchor": "end", class: "label"}, tick(v, logY)));
+  }
+  box.append(svg("text", {x: (left + W - right) / 2, y: H - 6, "text-anchor": "middle", class: "label"}, xLabel));
+  box.append(svg("text", {x: 12, y: top + 2, class: "label", transform: `rotate(90 12 ${top + 2})`}, yLabel));
+  series.forEach((s, i) => {
+    const colour = s.colour || LINE_COLOURS[i % LINE_COLOURS.length];
+    const points = x.map((xv, j) => [xv, s.values[j]]).filter(([a, b]) => ok(a, logX) && ok(b, logY));
+    box.append(svg("polyline", {points: points.map(([a, b]) => `${X(a).toFixed(1)},${Y(b).toFixed(1)}`).join(" "),
+      fill: "none", stroke: colour, "stroke-width": 1.6, "stroke-dasharray": s.dashed ? "5 3" : "none",
+      "data-series": s.name}));
+    box.append(svg("text", {x: W - right - 4, y: top + 12 + 13 * i, "text-anchor": "end", class: "label",
+      fill: colour}, s.name));
+  });
+  box.hidden = false;
+}
+
+// ---------------------------------------------------------------- ride panel
+
+const KMH = 3.6;  // km/h per m/s
+
+function rideBody() {
+  const design = designNow();
+  const road = {speed: parseNumber(document.getElementById("ride-speed").value)};
+  if (typeof road.speed === "number") road.speed /= KMH;
+  const cls = document.getElementById("ride-class").value;
+  if (cls) road.class = cls;
+  else road.roughness = parseNumber(document.getElementById("ride-roughness").value);
+  const seats = document.getElementById("ride-seats").value.split(";").map((t) => t.trim()).filter(Boolean)
+    .map((t) => { const m = /^(.*\S)\s+(\S+)$/.exec(t); return m ? {name: m[1], x: parseNumber(m[2])} : {name: t}; });
+  const body = {...only(design, ["vehicle", "suspension"]), road};
+  if (seats.length) body.seats = seats;
+  return body;
+}
+
+function rideRoots() { return [document.getElementById("ride-form"), formRoot()]; }
+
+async function recomputeRide() {
+  if (!document.getElementById("ride-panel").open) return;
+  await runPanel("ride", "v1/ride", rideBody(), rideRoots(), showRide);
+}
+
+function showRide(answer) {
+  const out = document.getElementById("ride-tables");
+  out.replaceChildren();
+  const comfort = answer.comfort || {};
+  const rows = [["where", "vertical [m/s^2]", "total [m/s^2]", "ISO 2631-1 reaction"],
+    ["body at the c.g.", comfort.vertical, comfort.total, (comfort.reaction || []).join(", ")]];
+  for (const [name, seat] of Object.entries(comfort.seats || {})) {
+    rows.push([name, seat.vertical, seat.total, (seat.reaction || []).join(", ")]);
+  }
+  out.append(gridTable("comfort", `Comfort (${answer.model}; weighted rms, pitch ${fmt(comfort.pitch)} rad/s^2)`, rows));
+  const schema = answerSchema("/v1/ride");
+  out.append(keyValueTable("rms", answer.rms || {}, (k) => unitOf(schema, "rms." + k)));
+  const t = answer.transmissibility || {};
+  const series = [{name: "bounce (c.g.)", values: t.bounce_acceleration || []},
+    ...Object.entries(t.seats || {}).map(([name, values]) => ({name, values}))];
+  drawLines(document.getElementById("ride-plot"), answer.frequency || [], series,
+    {logX: true, logY: true, xLabel: "frequency [Hz]", yLabel: "vertical acceleration per m of road [m/s^2 per m]"});
+}
+
+// ---------------------------------------------------------------- brake balance panel
+
+function brakingBody() {
+  const design = designNow();
+  const body = only(design, ["vehicle", "suspension"]);
+  const share = parseNumber(document.getElementById("braking-front").value);
+  const lon = design.longitudinal || {};
+  if (share !== undefined) body.distribution = {front_fraction: share};
+  else if (lon.force_ratio !== undefined) body.distribution = {force_ratio: lon.force_ratio};
+  else if (lon.front_fraction !== undefined) body.distribution = {front_fraction: lon.front_fraction};
+  else body.distribution = {front_fraction: 0.7};
+  const adhesion = numbersIn(document.getElementById("braking-adhesion").value);
+  if (adhesion.length) body.adhesion = adhesion;
+  body.category = document.getElementById("braking-category").value;
+  return body;
+}
+
+function brakingRoots() { return [document.getElementById("braking-form"), formRoot()]; }
+
+async function recomputeBraking() {
+  if (!document.getElementById("braking-panel").open) return;
+  await runPanel("braking", "v1/braking", brakingBody(), brakingRoots(), showBraking,
+    {picture: "v1/braking/plot"});
+}
+
+function showBraking(answer) {
+  const out = document.getElementById("braking-tables");
+  out.replaceChildren();
+  const regulation = answer.regulation || {};
+  const verdict = el("p", {class: "verdict " + (regulation.passes ? "pass" : "fail"), "data-key": "passes",
+    text: `UN ECE R13 (${regulation.category || ""}): ${regulation.passes ? "passes" : "fails"}` +
+      (answer.critical_deceleration == null ? "; no critical deceleration"
+        : `; both axles lock together at z* = ${fmt(answer.critical_deceleration)} g`)});
+  out.append(verdict);
+  if ((regulation.failures || []).length) {
+    out.append(gridTable("failures", "Where the regulation is not met",
+      [["rule", "from [g]", "to [g]"], ...regulation.failures.map((f) => [f.rule, f.from, f.to])]));
+  }
+  out.append(gridTable("max_deceleration", "Largest braking rate with no axle locked",
+    [["adhesion [-]", "deceleration [g]", "locks first"],
+      ...(answer.max_deceleration || []).map((m) => [m.adhesion, m.deceleration, m.locks])]));
+}
+
+// ---------------------------------------------------------------- design panel
+
+let designAnswer = null;
+let designParts = null;
+
+function outputChoices(schemaName) {
+  const s = doc.components.schemas[schemaName];
+  const info = s && s.properties && s.properties.output ? describe(s.properties.output) : {};
+  return info.kind === "enum" ? info.values : outputs.map((o) => o.path);
+}
+
+function buildDesignForm() {
+  const fields = numericFields();
+  const free = document.getElementById("design-free");
+  const targets = document.getElementById("design-targets");
+  const objective = document.getElementById("design-objective");
+  const names = outputChoices("DesignTarget");
+  free.replaceChildren(); targets.replaceChildren(); objective.replaceChildren();
+  const freeControls = [{key: "parameter", label: "field", choices: true},
+    {key: "min", label: "from"}, {key: "max", label: "to"}];
+  const starts = [{parameter: "suspension.front.derivative", min: -1, max: 1},
+    {parameter: "suspension.rear.derivative", min: -1, max: 1}, {}];
+  designParts = {
+    free: starts.map((s, i) => choiceRow(free, "design-free", i, fields, freeControls,
+      fields.includes(s.parameter) ? s : {})),
+    targets: [{output: "pitch_deg", kind: "equals", value: 0}, {}].map((s, i) => choiceRow(targets,
+      "design-target", i, names, [{key: "output", label: "output", choices: true},
+        {key: "kind", label: "kind", options: ["equals", "min", "max"]}, {key: "value", label: "value"}], s)),
+    objective: choiceRow(objective, "design-objective", 0, names,
+      [{key: "kind", label: "kind", options: ["", "minimize", "maximize", "minimize_abs"]},
+        {key: "output", label: "output", choices: true}], {kind: "minimize_abs", output: "bounce"}),
+  };
+}
+
+function designBody() {
+  const body = {base: designNow(), free: [], targets: []};
+  for (const row of designParts.free) {
+    if (!row.parameter.value) continue;
+    body.free.push({parameter: row.parameter.value, min: parseNumber(row.min.value), max: parseNumber(row.max.value)});
+  }
+  for (const row of designParts.targets) {
+    if (!row.output.value) continue;
+    body.targets.push({output: row.output.value, [row.kind.value]: parseNumber(row.value.value)});
+  }
+  const o = designParts.objective;
+  if (o.kind.value && o.output.value) body.objective = {[o.kind.value]: o.output.value};
+  return body;
+}
+
+function designRoots() { return [document.getElementById("design-form"), formRoot()]; }
+
+async function recomputeDesign() {
+  const body = designBody();
+  designAnswer = await runPanel("design", "v1/design", body, designRoots(), showDesign);
+  document.getElementById("design-apply").disabled = !designAnswer;
+}
+
+function valueAt(request, path) {
+  return path.split(".").reduce((node, key) => (node == null ? undefined : node[key]), request);
+}
+
+function setAt(request, path, value) {
+  const keys = path.split(".");
+  let node = request;
+  for (const key of keys.slice(0, -1)) node = node[key] = node[key] && typeof node[key] === "object" ? node[key] : {};
+  node[keys[keys.length - 1]] = value;
+}
+
+function showDesign(answer, body) {
+  const out = document.getElementById("design-tables");
+  out.replaceChildren();
+  out.append(el("p", {class: "verdict " + (answer.met ? "pass" : "fail"), "data-key": "met",
+    text: (answer.met ? "Every target met" : "Not every target can be met: the closest design") +
+      ` (${answer.method || ""}, ${answer.evaluations} evaluations)`}));
+  out.append(gridTable("values", "The design", [["field", "now", "solved"],
+    ...Object.entries(answer.values || {}).map(([path, v]) => [path, valueAt(body.base, path), v])]));
+  out.append(gridTable("targets", "Targets", [["output", "value", "met", "violation"],
+    ...(answer.targets || []).map((t) => [t.output, t.value, t.met ? "yes" : "no", t.violation])]));
+  const result = answer.result || {};
+  out.append(gridTable("result", "At the solution", [["output", "value"],
+    ["bounce [m]", result.bounce], ["pitch_deg [deg]", result.pitch_deg]]));
+}
+
+function applyDesign() {
+  if (!designAnswer) return;
+  const request = designNow();
+  for (const [path, value] of Object.entries(designAnswer.values || {})) setAt(request, path, value);
+  form.set(request);
+  recomputeAll();
+}
+
+// ---------------------------------------------------------------- studies panel (jobs)
+
+let studyParts = null;
+let studyJob = null;       // the running job's status URL
+let studyTimer = null;
+
+function buildStudiesForm() {
+  const fields = numericFields();
+  const names = outputChoices("DesignTarget");
+  const params = document.getElementById("study-parameters");
+  const outs = document.getElementById("study-outputs");
+  params.replaceChildren(); outs.replaceChildren();
+  const starts = [{parameter: "suspension.front.derivative", min: -1, max: 1},
+    {parameter: "suspension.rear.derivative", min: -1, max: 1}, {}];
+  studyParts = {
+    parameters: starts.map((s, i) => choiceRow(params, "study-parameter", i, fields,
+      [{key: "parameter", label: "field", choices: true}, {key: "min", label: "from"}, {key: "max", label: "to"}],
+      fields.includes(s.parameter) ? s : {})),
+    outputs: [{output: "pitch_deg", kind: "minimize_abs"}, {output: "bounce", kind: "minimize_abs"}].map((s, i) =>
+      choiceRow(outs, "study-output", i, names, [{key: "output", label: "output", choices: true},
+        {key: "kind", label: "Pareto objective", options: ["minimize", "maximize", "minimize_abs"]}], s)),
+  };
+}
+
+function studyRequest() {
+  const kind = document.getElementById("study-kind").value;
+  const base = designNow();
+  const parameters = studyParts.parameters.filter((r) => r.parameter.value).map((r) =>
+    ({parameter: r.parameter.value, min: parseNumber(r.min.value), max: parseNumber(r.max.value)}));
+  const chosen = studyParts.outputs.filter((r) => r.output.value);
+  const count = parseNumber(document.getElementById("study-count").value);
+  if (kind === "samples") {
+    return {kind, path: "v1/samples", body: {base, parameters, sampling: {method: "sobol", count, seed: 1},
+      outputs: chosen.map((r) => r.output.value)}};
+  }
+  if (kind === "sensitivity") {
+    return {kind, path: "v1/sensitivity", body: {base, parameters, outputs: chosen.map((r) => r.output.value),
+      samples: count, seed: 1}};
+  }
+  return {kind, path: "v1/design", body: {base, free: parameters, targets: [],
+    objectives: chosen.map((r) => ({[r.kind.value]: r.output.value})), seed: 1}};
+}
+
+function studyRoots() { return [document.getElementById("studies-form"), formRoot()]; }
+
+function setProgress(percent, text) {
+  const bar = document.getElementById("study-progress");
+  bar.setAttribute("aria-valuenow", String(Math.round(percent)));
+  bar.querySelector(".done").style.width = `${Math.max(0, Math.min(100, percent))}%`;
+  document.getElementById("study-status").textContent = text;
+}
+
+function jobHeaders() {
+  const headers = {Accept: "application/json"};
+  if (apiKey) headers.Authorization = "Bearer " + apiKey;
+  return headers;
+}
+
+async function runStudy() {
+  stopPolling();
+  const {kind, path, body} = studyRequest();
+  const box = document.getElementById("study-problem");
+  document.getElementById("study-tables").replaceChildren();
+  document.getElementById("study-plot").hidden = true;
+  setProgress(0, "sending");
+  let response;
+  try {
+    response = await fetch(path, {method: "POST", body: JSON.stringify(body),
+      headers: {...jobHeaders(), "Content-Type": "application/json", Prefer: "respond-async"}});
+  } catch (error) { setProgress(0, String(error)); return; }
+  const answer = await response.json().catch(() => ({detail: response.statusText}));
+  if (!response.ok) {
+    showProblem("study", {status: response.status, ...answer}, box, studyRoots());
+    setProgress(0, "refused");
+    return;
+  }
+  hideProblem("study", box, studyRoots());
+  if (response.status !== 201) { finishStudy(kind, answer, body); return; }   // answered at once
+  studyJob = response.headers.get("Location") || `/v1/jobs/${answer.jobID}`;
+  document.getElementById("study-cancel").disabled = false;
+  showJob(answer);
+  poll(kind, body);
+}
+
+function showJob(status) {
+  setProgress(Number(status.progress) || 0, `${status.status}: ${status.message || ""}` +
+    (status.points ? ` (${status.points.done} of ${status.points.total} points)` : ""));
+  document.getElementById("study-progress").dataset.status = status.status;
+}
+
+function stopPolling() { clearTimeout(studyTimer); studyTimer = null; }
+
+function poll(kind, body) {
+  studyTimer = setTimeout(async () => {
+    if (!studyJob) return;
+    const url = studyJob;
+    const status = await fetch(url, {headers: jobHeaders()}).then((r) => r.json()).catch(() => null);
+    if (!status || url !== studyJob) return;
+    showJob(status);
+    if (status.status === "successful") {
+      const results = await fetch(url + "/results", {headers: jobHeaders()}).then((r) => r.json());
+      endJob();
+      finishStudy(kind, results, body);
+    } else if (status.status === "failed") {
+      endJob();
+      showProblem("study", status.problem || {detail: status.message}, document.getElementById("study-problem"),
+        studyRoots());
+    } else if (status.status === "dismissed") {
+      endJob();
+    } else poll(kind, body);
+  }, 250);
+}
+
+function endJob() {
+  stopPolling();
+  studyJob = null;
+  document.getElementById("study-cancel").disabled = true;
+}
+
+async function cancelStudy() {
+  if (!studyJob) return;
+  const url = studyJob;
+  endJob();
+  const response = await fetch(url, {method: "DELETE", headers: jobHeaders()});
+  const status = await response.json().catch(() => ({status: "dismissed"}));
+  showJob({...status, progress: status.progress ?? 0, message: status.message || "cancelled"});
+}
+
+function finishStudy(kind, answer, body) {
+  setProgress(100, "done");
+  showWarnings("study", answer.warnings, document.getElementById("study-warnings"), studyRoots());
+  const out = document.getElementById("study-tables");
+  out.replaceChildren();
+  const plot = document.getElementById("study-plot");
+  if (kind === "samples") {
+    const summary = answer.summary || {};
+    const keys = ["mean", "std", "min", "p05", "p50", "p95", "max"];
+    out.append(gridTable("summary", `Summary of ${answer.size ?? ""} samples` +
+      (summary.invalid ? `, ${summary.invalid} invalid` : ""), [["output", ...keys],
+      ...Object.entries(summary).filter(([, s]) => s && typeof s === "object").map(([name, s]) =>
+        [name, ...keys.map((k) => s[k])])]));
+    plot.hidden = true;
+  } else if (kind === "sensitivity") {
+    const rows = [["output", "parameter", "first order S1", "total ST"]];
+    for (const [name, s] of Object.entries(answer.outputs || {})) {
+      for (const p of Object.keys(s.total || {})) rows.push([name + " / " + p, p, s.first_order[p], s.total[p]]);
+    }
+    out.append(gridTable("indices", `Sobol' indices (${answer.evaluations} evaluations)`, rows));
+    drawBars(plot, rows.slice(1));
+  } else {
+    const names = body.objectives.map((o) => Object.values(o)[0]);
+    const points = (answer.pareto || []).map((p) => names.map((n) => p.outputs[n]));
+    out.append(gridTable("pareto", `Pareto front (${answer.method}, ${answer.evaluations} evaluations)`,
+      [["point", ...names], ...points.map((p, i) => [i + 1, ...p])]));
+    drawScatter(plot, points, names);
+  }
+}
+
+// Horizontal bars of each (output, parameter)'s S1 and ST, on [0, 1].
+function drawBars(box, rows) {
+  box.replaceChildren();
+  const rowHeight = 30;
+  const left = 260;
+  const width = 480;
+  box.setAttribute("viewBox", `0 0 ${width} ${rows.length * rowHeight + 20}`);
+  box.setAttribute("aria-label", "Sensitivity indices as bars");
+  const X = (v) => left + Math.max(0, Math.min(1, v)) * (width - left - 10);
+  box.append(svg("line", {x1: X(0), x2: X(0), y1: 0, y2: rows.length * rowHeight, class: "axis"}));
+  rows.forEach(([label, , first, total], i) => {
+    const y = i * rowHeight;
+    box.append(svg("text", {x: 4, y: y + 18, class: "label"}, label.length > 40 ? "…" + label.slice(-39) : label));
+    box.append(svg("rect", {x: X(0), y: y + 3, width: X(total) - X(0) + 0.5, height: 11, class: "bar total"}));
+    box.append(svg("rect", {x: X(0), y: y + 15, width: X(first) - X(0) + 0.5, height: 11, class: "bar"}));
+  });
+  box.append(svg("text", {x: left, y: rows.length * rowHeight + 15, class: "label"},
+    "dark: total ST, blue: first order S1 (0 to 1)"));
+  box.hidden = false;
+}
+
+// The Pareto front's first two objectives, one dot per design.
+function drawScatter(box, points, names) {
+  box.replaceChildren();
+  box.setAttribute("viewBox", "0 0 480 240");
+  box.setAttribute("aria-label", `Pareto front: ${names[1]} against ${names[0]}`);
+  const xs = points.map((p) => p[0]);
+  const ys = points.map((p) => p[1]);
+  const span = (v) => { const lo = Math.min(...v); const hi = Math.max(...v); return hi > lo ? [lo, hi] : [lo - 1, lo + 1]; };
+  const [x0, x1] = span(xs);
+  const [y0, y1] = span(ys);
+  const X = (v) => 60 + (v - x0) / (x1 - x0) * 400;
+  const Y = (v) => 200 - (v - y0) / (y1 - y0) * 180;
+  box.append(svg("line", {x1: 60, x2: 460, y1: 200, y2: 200, class: "axis"}));
+  box.append(svg("line", {x1: 60, x2: 60, y1: 20, y2: 200, class: "axis"}));
+  for (const p of points) box.append(svg("circle", {cx: X(p[0]), cy: Y(p[1]), r: 4, class: "dot"}));
+  box.append(svg("text", {x: 260, y: 225, "text-anchor": "middle", class: "label"}, `${names[0]} (${fmt(x0)} to ${fmt(x1)})`));
+  box.append(svg("text", {x: 4, y: 14, class: "label"}, `${names[1]} (${fmt(y0)} to ${fmt(y1)})`));
+  box.hidden = false;
+}
+
 // ---------------------------------------------------------------- start-up
 
 function recomputeAll() {
@@ -952,12 +1513,15 @@ function recomputeAll() {
   recomputeSweep();
   recomputeResponse();
   recomputeModes();
+  recomputeRide();
+  recomputeBraking();
 }
 
 function loadPreset(id) {
   const preset = presets.find((p) => p.id === id);
   if (!preset) return;
   form.set(preset.request);
+  if (!designParts) { buildDesignForm(); buildStudiesForm(); }
   document.getElementById("preset").title = preset.description || "";
   recomputeAll();
 }
@@ -1027,6 +1591,26 @@ async function start() {
   document.getElementById("sweep-panel").addEventListener("toggle", () => recomputeSweep());
   document.getElementById("response-panel").addEventListener("toggle", () => recomputeResponse());
   document.getElementById("modes-panel").addEventListener("toggle", () => recomputeModes());
+  document.getElementById("response-json").addEventListener("click", downloadResponse);
+  const rideEdit = debounce(recomputeRide);
+  for (const id of ["ride-class", "ride-roughness", "ride-speed", "ride-seats"]) {
+    document.getElementById(id).addEventListener("input", rideEdit);
+  }
+  document.getElementById("ride-run").addEventListener("click", recomputeRide);
+  document.getElementById("ride-panel").addEventListener("toggle", () => recomputeRide());
+  const brakingEdit = debounce(recomputeBraking);
+  for (const id of ["braking-front", "braking-adhesion", "braking-category"]) {
+    document.getElementById(id).addEventListener("input", brakingEdit);
+  }
+  document.getElementById("braking-run").addEventListener("click", recomputeBraking);
+  document.getElementById("braking-panel").addEventListener("toggle", () => recomputeBraking());
+  document.getElementById("design-run").addEventListener("click", recomputeDesign);
+  document.getElementById("design-apply").addEventListener("click", applyDesign);
+  document.getElementById("study-run").addEventListener("click", runStudy);
+  document.getElementById("study-cancel").addEventListener("click", cancelStudy);
+  for (const id of ["ride-form", "braking-form", "design-form", "studies-form"]) {
+    document.getElementById(id).addEventListener("submit", (e) => e.preventDefault());
+  }
   loadPreset(select.value);
 }
 
