@@ -60,12 +60,40 @@ function fmt(value, digits = 4) {
   return Number(value.toPrecision(digits)).toString();
 }
 
-// Display unit: lengths in mm and angles in degrees; everything else as the API says.
+// Display units. "SI" shows every number in the unit the API states; "Engineering"
+// shows (and reads) lengths in mm, rates in N/mm and N s/mm, speeds in km/h and angles
+// in degrees. Each conversion is shown = si * mul / div, read back as si = shown * div / mul
+// (so that 42 N/mm is 42000 N/m exactly). Requests are always sent in SI.
+const ENGINEERING = {
+  "m": {unit: "mm", mul: 1000, div: 1},
+  "N/m": {unit: "N/mm", mul: 1, div: 1000},
+  "N s/m": {unit: "N s/mm", mul: 1, div: 1000},
+  "m/s": {unit: "km/h", mul: 36, div: 10},
+  "rad": {unit: "deg", mul: 180, div: Math.PI},
+  "m/g": {unit: "mm/g", mul: 1000, div: 1},
+};
+let units = "SI";
+
+function conversion(unit) { return units === "Engineering" ? ENGINEERING[unit] : undefined; }
+
+function shownUnit(unit) { const c = conversion(unit); return c ? c.unit : unit; }
+
+// An SI number as shown (12 significant digits, so that 0.3 m is 300 mm, not 300.00000000000006).
+function toShown(value, unit) {
+  const c = conversion(unit);
+  if (!c || typeof value !== "number") return value;
+  return Number((value * c.mul / c.div).toPrecision(12));
+}
+
+function fromShown(value, unit) {
+  const c = conversion(unit);
+  if (!c || typeof value !== "number") return value;
+  return value * c.div / c.mul;
+}
+
 function display(value, unit) {
-  if (typeof value !== "number") return {text: fmt(value), unit};
-  if (unit === "m") return {text: fmt(value * 1000), unit: "mm"};
-  if (unit === "rad") return {text: fmt(value * 180 / Math.PI), unit: "deg"};
-  return {text: fmt(value), unit};
+  if (typeof value !== "number") return {text: fmt(value), unit: shownUnit(unit)};
+  return {text: fmt(toShown(value, unit)), unit: shownUnit(unit)};
 }
 
 // ---------------------------------------------------------------- HTTP
@@ -221,7 +249,8 @@ function optionNames(info) {
 function fieldShell(path, name, info, required) {
   const {text, unit} = splitUnit(info.description);
   const id = idFor("f", path);
-  const label = el("label", {for: id}, name, unit ? el("span", {class: "unit", text: ` [${unit}]`}) : null,
+  const label = el("label", {for: id}, words(name),
+    unit ? el("span", {class: "unit", "data-si": unit, text: ` [${shownUnit(unit)}]`}) : null,
     required ? null : el("span", {class: "optional", text: " optional"}));
   const help = text ? el("small", {class: "help", id: id + "-help", text}) : null;
   const error = el("div", {class: "error", id: id + "-error"});
@@ -273,15 +302,16 @@ function leafNode(path, name, info, required, onChange) {
       placeholder: info.kind === "numbers" ? "comma separated" :
         (info.default !== undefined && info.default !== null ? `default ${info.default}` : undefined)});
     if (info.kind === "number") {
-      get = () => parseNumber(input.value);
+      get = () => fromShown(parseNumber(input.value), shell.unit);
     } else if (info.kind === "numbers") {
       get = () => (input.value.trim() === "" ? undefined
-        : input.value.split(/[,;\s]+/).filter((t) => t !== "").map(parseNumber));
+        : input.value.split(/[,;\s]+/).filter((t) => t !== "").map((t) => fromShown(parseNumber(t), shell.unit)));
     } else {
       get = () => (input.value === "" ? undefined : input.value);
     }
     set = (v) => {
-      input.value = v === undefined || v === null ? "" : Array.isArray(v) ? v.join(", ") : String(v);
+      const shown = (x) => (numeric ? toShown(x, shell.unit) : x);
+      input.value = v === undefined || v === null ? "" : Array.isArray(v) ? v.map(shown).join(", ") : String(shown(v));
     };
     input.addEventListener("input", onChange);
     if (numeric) input.dataset.numeric = "1";
@@ -291,13 +321,35 @@ function leafNode(path, name, info, required, onChange) {
   return {el: shell.wrapper, get, set, info};
 }
 
-// Properties in the order the schema requires them (the models' own order), then the rest.
+// Fields in a working order: the geometry and the springs first, then the other required
+// fields in the schema's order, the optional numbers, and the optional groups (folded:
+// each is left out until switched on) last. Names not listed keep the schema's order.
+const FIRST = ["type", "weight", "mass", "a", "b", "wheelbase", "cg_height", "pitch_inertia",
+  "front", "rear", "coupling_stiffness", "stiffness", "damping", "derivative", "anti_percent",
+  "instant_centre", "tyre_stiffness", "unsprung_mass", "tyre_damping",
+  "acceleration_g", "force", "force_ratio", "front_fraction", "front_force", "rear_force"];
+
 function ordered(schema) {
   const entries = Object.entries(schema.properties || {});
   const required = schema.required || [];
-  const rank = (key) => (required.includes(key) ? required.indexOf(key) : required.length);
-  return entries.map((e, i) => [e, i]).sort((p, q) => rank(p[0][0]) - rank(q[0][0]) || p[1] - q[1])
-    .map(([e]) => e);
+  const rank = ([key, sub]) => {
+    if (FIRST.includes(key)) return FIRST.indexOf(key);
+    if (required.includes(key)) return 100 + required.indexOf(key);
+    const kind = describe(sub).kind;
+    return kind === "object" || kind === "choice" || kind === "json" ? 300 : 200;
+  };
+  return entries.map((e, i) => [e, i]).sort((p, q) => rank(p[0]) - rank(q[0]) || p[1] - q[1]).map(([e]) => e);
+}
+
+// A field's name in words: "cg_height" -> "c.g. height".
+const WORDS = {a: "a, c.g. to front axle", b: "b, c.g. to rear axle", cg_height: "c.g. height",
+  acceleration_g: "acceleration in g", force_ratio: "force ratio Fx1/Fx2", front_fraction: "front fraction Fx1/Fx",
+  anti_percent: "anti %", instant_centre: "instant centre", derivative: "derivative dX/dZ",
+  grade_percent: "grade %", drag_area: "drag area CdA", lift_area: "lift area ClA"};
+
+function words(name) {
+  if (!name) return name;
+  return WORDS[name] || name.replace(/_/g, " ");
 }
 
 function objectNode(path, name, info, required, onChange, bare = false) {
@@ -309,11 +361,11 @@ function objectNode(path, name, info, required, onChange, bare = false) {
   let toggle = null;
   if (path && !bare) {
     const legend = el("legend");
-    if (required) legend.append(name);
+    if (required) legend.append(words(name));
     else {
       // an optional group: left out of the request until switched on
       toggle = el("input", {type: "checkbox", id: idFor("f", path) + "-on"});
-      legend.append(el("label", {for: toggle.id}, toggle, " " + name));
+      legend.append(el("label", {for: toggle.id}, toggle, " " + words(name)));
     }
     if (text || unit) legend.append(el("small", {class: "help", text: " " + text + (unit ? ` [${unit}]` : "")}));
     box.append(legend);
@@ -363,7 +415,7 @@ function choiceNode(path, name, info, required, onChange) {
   names.forEach((n, i) => select.append(el("option", {value: String(i), text: n})));
   const {text} = splitUnit(info.description);
   const box = el("fieldset", {class: "group", "data-path": path, "data-kind": "choice"},
-    el("legend", {}, el("label", {for: id}, name + " "), select,
+    el("legend", {}, el("label", {for: id}, words(name) + " "), select,
       text ? el("small", {class: "help", text: " " + text}) : null),
     el("div", {class: "error", id: idFor("f", path) + "-error"}));
   let current = null;
@@ -567,12 +619,14 @@ function showSteady(answer, request) {
   const bounce = document.getElementById("bounce");
   const pitch = document.getElementById("pitch");
   bounce.dataset.value = String(answer.bounce);
-  bounce.textContent = (answer.bounce * 1000).toFixed(3);
+  bounce.textContent = units === "Engineering" ? toShown(answer.bounce, "m").toFixed(3) : answer.bounce.toFixed(6);
+  document.getElementById("bounce-unit").textContent = shownUnit("m");
   const pitchDeg = answer.pitch_deg ?? answer.pitch * 180 / Math.PI;
   pitch.dataset.value = String(pitchDeg);
   pitch.textContent = pitchDeg.toFixed(4);
   drawComponents(answer);
   drawSideView(answer, request);
+  showBaseline(answer);
 
   const tables = document.getElementById("tables");
   tables.replaceChildren();
@@ -774,8 +828,8 @@ function defaultRange() {
   let lo = v === 0 ? -1 : v * 0.5;
   let hi = v === 0 ? 1 : v * 1.5;
   if (lo > hi) [lo, hi] = [hi, lo];
-  if (info && typeof info.minimum === "number") lo = Math.max(lo, info.minimum);
-  if (info && typeof info.maximum === "number") hi = Math.min(hi, info.maximum);
+  if (info && typeof info.minimum === "number") lo = Math.max(lo, toShown(info.minimum, fieldUnit(path)));
+  if (info && typeof info.maximum === "number") hi = Math.min(hi, toShown(info.maximum, fieldUnit(path)));
   document.getElementById("sweep-start").value = fmt(lo);
   document.getElementById("sweep-stop").value = fmt(hi);
 }
@@ -791,16 +845,17 @@ function defaultSeries() {
 
 const fieldInfos = {};
 function fieldInfo(path) { return fieldInfos[path]; }
+function fieldUnit(path) { const info = fieldInfos[path]; return info ? splitUnit(info.description).unit : ""; }
 
 function sweepBody() {
   const x = document.getElementById("sweep-x").value;
   const series = document.getElementById("sweep-series").value;
-  const axes = [{parameter: x, start: parseNumber(document.getElementById("sweep-start").value),
-    stop: parseNumber(document.getElementById("sweep-stop").value),
+  const axes = [{parameter: x, start: fromShown(parseNumber(document.getElementById("sweep-start").value), fieldUnit(x)),
+    stop: fromShown(parseNumber(document.getElementById("sweep-stop").value), fieldUnit(x)),
     num: parseNumber(document.getElementById("sweep-num").value)}];
   if (series) {
     axes.push({parameter: series, values: document.getElementById("sweep-values").value
-      .split(/[,;\s]+/).filter((t) => t !== "").map(parseNumber)});
+      .split(/[,;\s]+/).filter((t) => t !== "").map((t) => fromShown(parseNumber(t), fieldUnit(series)))});
   }
   return {base: form.get(), axes, x, series, y: document.getElementById("sweep-y").value};
 }
@@ -819,6 +874,7 @@ async function recomputeSweep() {
     hideProblem("sweep", box, sweepRoots());
     stale(["sweep-img"], false);
     showImage(img, blob, `${y} against ${x}` + (series ? `, one curve per ${series}` : ""));
+    overlaySweep();
   } catch (error) {
     if (!failed(error)) return;
     showProblem("sweep", error.problem || {detail: String(error)}, box, sweepRoots());
@@ -895,6 +951,7 @@ async function recomputeResponse() {
     }
     if (Object.keys(scalars).length) table.append(keyValueTable("more", scalars, (k) => unitOf(schema, k)));
     showImage(document.getElementById("response-img"), picture, "Bounce and pitch against time");
+    overlayResponse(answer, responseExtra.get());
   } catch (error) {
     if (!failed(error)) return;
     showProblem("response", error.problem || {detail: String(error)}, box, roots);
@@ -1218,6 +1275,7 @@ function showBraking(answer) {
 // ---------------------------------------------------------------- design panel
 
 let designAnswer = null;
+let lastDesignBody = null;
 let designParts = null;
 
 function outputChoices(schemaName) {
@@ -1253,7 +1311,9 @@ function designBody() {
   const body = {base: designNow(), free: [], targets: []};
   for (const row of designParts.free) {
     if (!row.parameter.value) continue;
-    body.free.push({parameter: row.parameter.value, min: parseNumber(row.min.value), max: parseNumber(row.max.value)});
+    const unit = fieldUnit(row.parameter.value);
+    body.free.push({parameter: row.parameter.value, min: fromShown(parseNumber(row.min.value), unit),
+      max: fromShown(parseNumber(row.max.value), unit)});
   }
   for (const row of designParts.targets) {
     if (!row.output.value) continue;
@@ -1268,6 +1328,7 @@ function designRoots() { return [document.getElementById("design-form"), formRoo
 
 async function recomputeDesign() {
   const body = designBody();
+  lastDesignBody = body;
   designAnswer = await runPanel("design", "v1/design", body, designRoots(), showDesign);
   document.getElementById("design-apply").disabled = !designAnswer;
 }
@@ -1289,13 +1350,14 @@ function showDesign(answer, body) {
   out.append(el("p", {class: "verdict " + (answer.met ? "pass" : "fail"), "data-key": "met",
     text: (answer.met ? "Every target met" : "Not every target can be met: the closest design") +
       ` (${answer.method || ""}, ${answer.evaluations} evaluations)`}));
-  out.append(gridTable("values", "The design", [["field", "now", "solved"],
-    ...Object.entries(answer.values || {}).map(([path, v]) => [path, valueAt(body.base, path), v])]));
+  out.append(gridTable("values", "The design", [["field", "now", "solved", "unit"],
+    ...Object.entries(answer.values || {}).map(([path, v]) => [path, toShown(valueAt(body.base, path), fieldUnit(path)),
+      toShown(v, fieldUnit(path)), shownUnit(fieldUnit(path))])]));
   out.append(gridTable("targets", "Targets", [["output", "value", "met", "violation"],
     ...(answer.targets || []).map((t) => [t.output, t.value, t.met ? "yes" : "no", t.violation])]));
   const result = answer.result || {};
-  out.append(gridTable("result", "At the solution", [["output", "value"],
-    ["bounce [m]", result.bounce], ["pitch_deg [deg]", result.pitch_deg]]));
+  out.append(gridTable("result", "At the solution", [["output", "value", "unit"],
+    ["bounce", toShown(result.bounce, "m"), shownUnit("m")], ["pitch_deg", result.pitch_deg, "deg"]]));
 }
 
 function applyDesign() {
@@ -1333,8 +1395,11 @@ function buildStudiesForm() {
 function studyRequest() {
   const kind = document.getElementById("study-kind").value;
   const base = designNow();
-  const parameters = studyParts.parameters.filter((r) => r.parameter.value).map((r) =>
-    ({parameter: r.parameter.value, min: parseNumber(r.min.value), max: parseNumber(r.max.value)}));
+  const parameters = studyParts.parameters.filter((r) => r.parameter.value).map((r) => {
+    const unit = fieldUnit(r.parameter.value);
+    return {parameter: r.parameter.value, min: fromShown(parseNumber(r.min.value), unit),
+      max: fromShown(parseNumber(r.max.value), unit)};
+  });
   const chosen = studyParts.outputs.filter((r) => r.output.value);
   const count = parseNumber(document.getElementById("study-count").value);
   if (kind === "samples") {
@@ -1505,6 +1570,215 @@ function drawScatter(box, points, names) {
   box.hidden = false;
 }
 
+// ---------------------------------------------------------------- units, baseline, state
+
+let formSchema = null;
+let onEdit = null;
+let baseline = null;        // {request, answer}: the pinned design and its steady state
+let restoring = false;
+
+function rebuildForm(request) {
+  form = objectNode("", "", {kind: "object", schema: formSchema}, true, onEdit);
+  formRoot().replaceChildren(form.el);
+  if (request) form.set(request);
+}
+
+// Panel inputs typed in the fields' shown units, as SI numbers (or the text as typed).
+const UNIT_INPUTS = () => {
+  const pairs = [["sweep-start", document.getElementById("sweep-x").value],
+    ["sweep-stop", document.getElementById("sweep-x").value],
+    ["sweep-values", document.getElementById("sweep-series").value]];
+  for (const parts of [...(designParts ? designParts.free : []), ...(studyParts ? studyParts.parameters : [])]) {
+    pairs.push([parts.min.id, parts.parameter.value], [parts.max.id, parts.parameter.value]);
+  }
+  return pairs;
+};
+
+function switchUnits(next) {
+  if (next === units) return;
+  const request = form.get();
+  const typed = UNIT_INPUTS().map(([id, path]) => {
+    const input = document.getElementById(id);
+    return [input, fieldUnit(path), numbersIn(input.value).map((v) => fromShown(v, fieldUnit(path)))];
+  });
+  units = next;
+  document.getElementById("units").value = next;
+  rebuildForm(request);
+  for (const [input, unit, values] of typed) {
+    if (values.length) input.value = values.map((v) => (typeof v === "number" ? fmt(toShown(v, unit), 12) : v)).join(", ");
+  }
+  for (const span of document.querySelectorAll("span[data-si]")) span.textContent = ` [${shownUnit(span.dataset.si)}]`;
+  if (designAnswer && lastDesignBody) showDesign(designAnswer, lastDesignBody);
+  recomputeAll();
+}
+
+// ---- baseline
+
+async function pinBaseline() {
+  const request = form.get();
+  try {
+    const answer = await call("v1/steady-state", {body: request, panel: "baseline"});
+    baseline = {request, answer};
+    document.getElementById("unpin").disabled = false;
+    recomputeAll();
+  } catch (error) {
+    if (failed(error)) setStatus("The baseline was not pinned: the service rejected its design");
+  }
+}
+
+function unpinBaseline() {
+  baseline = null;
+  document.getElementById("unpin").disabled = true;
+  document.getElementById("baseline").replaceChildren();
+  for (const id of ["sweep-overlay", "response-overlay"]) document.getElementById(id).hidden = true;
+  saveState();
+}
+
+const COMPARED = [["bounce", "m"], ["pitch_deg", "deg"], ["front.deflection", "m"], ["rear.deflection", "m"],
+  ["front.anti_percent", "%"], ["rear.anti_percent", "%"], ["front.wheel_load", "N"], ["rear.wheel_load", "N"]];
+
+function showBaseline(answer) {
+  const box = document.getElementById("baseline");
+  box.replaceChildren();
+  if (!baseline) return;
+  const rows = [["output", "baseline", "current", "difference", "unit"]];
+  for (const [path, unit] of COMPARED) {
+    const was = valueAt(baseline.answer, path);
+    const now = valueAt(answer, path);
+    if (typeof was !== "number" || typeof now !== "number") continue;
+    rows.push([path, toShown(was, unit), toShown(now, unit), toShown(now - was, unit), shownUnit(unit)]);
+  }
+  box.append(gridTable("baseline", "Pinned baseline beside the current design", rows));
+}
+
+// The sweep of the current design (solid) and of the baseline (dashed), from /v1/sweeps.
+async function overlaySweep() {
+  const box = document.getElementById("sweep-overlay");
+  if (!baseline || !document.getElementById("sweep-panel").open) { box.hidden = true; return; }
+  const {base, axes, x, series, y} = sweepBody();
+  try {
+    const [now, was] = await Promise.all([
+      call("v1/sweeps", {body: {base, axes}, panel: "sweep-now"}),
+      call("v1/sweeps", {body: {base: baseline.request, axes}, panel: "sweep-was"})]);
+    const lines = [];
+    const xs = [];
+    for (const [answer, dashed, who] of [[now, false, "current"], [was, true, "baseline"]]) {
+      const c = answer.columns;
+      const keys = series ? [...new Set(c[series])] : [null];
+      keys.forEach((key, i) => {
+        const rows = c[x].map((_, j) => j).filter((j) => key === null || c[series][j] === key);
+        if (who === "current" && !xs.length) xs.push(...rows.map((j) => c[x][j]));
+        lines.push({name: `${who}${key === null ? "" : `, ${series} = ${fmt(toShown(key, fieldUnit(series)))}`}`,
+          values: rows.map((j) => c[y][j]), dashed, colour: LINE_COLOURS[i % LINE_COLOURS.length]});
+      });
+    }
+    drawLines(box, xs.map((v) => toShown(v, fieldUnit(x))), lines, {xLabel: `${x} [${shownUnit(fieldUnit(x))}]`, yLabel: y});
+  } catch (error) { box.hidden = true; }
+}
+
+// The time responses of both designs: bounce and pitch against time, from /v1/response.
+async function overlayResponse(answer, extra) {
+  const box = document.getElementById("response-overlay");
+  if (!baseline) { box.hidden = true; return; }
+  try {
+    const was = await call("v1/response", {body: {...baseline.request, ...extra}, panel: "response-was"});
+    const shown = (values, unit) => values.map((v) => toShown(v, unit));
+    drawLines(box, answer.time, [
+      {name: `bounce, current [${shownUnit("m")}]`, values: shown(answer.bounce, "m")},
+      {name: "bounce, baseline", values: shown(was.bounce, "m"), dashed: true, colour: LINE_COLOURS[0]},
+      {name: `pitch, current [${shownUnit("rad")}]`, values: shown(answer.pitch, "rad"), colour: LINE_COLOURS[1]},
+      {name: "pitch, baseline", values: shown(was.pitch, "rad"), dashed: true, colour: LINE_COLOURS[1]}],
+    {xLabel: "time [s]", yLabel: "bounce and pitch"});
+  } catch (error) { box.hidden = true; }
+}
+
+// ---- export and import
+
+function exportDesign() {
+  saveBlob(new Blob([JSON.stringify(form.get(), null, 2) + "\n"], {type: "application/json"}), "design.json");
+}
+
+async function importDesign(file) {
+  try {
+    const parsed = JSON.parse(await file.text());
+    const request = parsed && parsed.request && typeof parsed.request === "object" ? parsed.request : parsed;
+    if (!request || typeof request !== "object" || Array.isArray(request)) throw new Error("not a design");
+    form.set(request);
+    recomputeAll();
+    setStatus(`Imported ${file.name}`);
+  } catch (error) {
+    setStatus(`Could not import ${file.name}: ${error.message || error}`);
+  }
+}
+
+// ---- the whole state in the URL fragment
+
+function panelInputs() {
+  const values = {};
+  for (const node of document.querySelectorAll(".panel-form input[id], .panel-form select[id]")) {
+    if (node.closest("#response-form")) continue;      // schema-built: kept as `response`
+    values[node.id] = node.value;
+  }
+  return values;
+}
+
+function pageState() {
+  return {units, preset: document.getElementById("preset").value, design: form.get(),
+    response: responseExtra ? responseExtra.get() : undefined, inputs: panelInputs(),
+    open: [...document.querySelectorAll("details.panel[open]")].map((d) => d.id),
+    baseline: baseline ? baseline.request : null};
+}
+
+const saveState = debounce(() => {
+  if (restoring || !form) return;
+  history.replaceState(null, "", "#" + encodeURIComponent(JSON.stringify(pageState())));
+}, 150);
+
+function stateFromUrl() {
+  const hash = location.hash.slice(1);
+  if (!hash.startsWith("%7B") && !hash.startsWith("{")) return null;
+  try { return JSON.parse(decodeURIComponent(hash)); } catch (error) { return null; }
+}
+
+async function restoreState(state) {
+  restoring = true;
+  try {
+    if (state.units && state.units !== units) {
+      units = state.units;
+      document.getElementById("units").value = units;
+      rebuildForm();
+    }
+    if (state.preset) document.getElementById("preset").value = state.preset;
+    form.set(state.design || {});
+    if (state.response && responseExtra) responseExtra.set(state.response);
+    buildDesignForm();
+    buildStudiesForm();
+    refreshSweepChoices();
+    const inputs = state.inputs || {};
+    // the sweep's choices depend on each other: x first, then the rest
+    for (const id of ["sweep-x", "sweep-series", ...Object.keys(inputs)]) {
+      const node = document.getElementById(id);
+      if (node && inputs[id] !== undefined) {
+        node.value = inputs[id];
+        if (id === "sweep-x") refreshSweepChoices();
+      }
+    }
+    for (const id of state.open || []) {
+      const node = document.getElementById(id);
+      if (node && node.tagName === "DETAILS") node.open = true;
+    }
+    if (state.baseline) {
+      try {
+        baseline = {request: state.baseline, answer: await call("v1/steady-state", {body: state.baseline})};
+        document.getElementById("unpin").disabled = false;
+      } catch (error) { baseline = null; }
+    }
+  } finally {
+    restoring = false;
+  }
+  recomputeAll();
+}
+
 // ---------------------------------------------------------------- start-up
 
 function recomputeAll() {
@@ -1515,6 +1789,7 @@ function recomputeAll() {
   recomputeModes();
   recomputeRide();
   recomputeBraking();
+  saveState();
 }
 
 function loadPreset(id) {
@@ -1562,9 +1837,9 @@ async function start() {
   outputs = y.kind === "enum" ? y.values.map((path) => ({path}))
     : numericLeaves(answerSchema("/v1/steady-state"));
 
-  const onEdit = debounce(recomputeAll);
-  form = objectNode("", "", {kind: "object", schema}, true, onEdit);
-  formRoot().append(form.el);
+  onEdit = debounce(recomputeAll);
+  formSchema = schema;
+  rebuildForm();
   formRoot().addEventListener("submit", (e) => e.preventDefault());
   buildResponseForm();
 
@@ -1611,7 +1886,31 @@ async function start() {
   for (const id of ["ride-form", "braking-form", "design-form", "studies-form"]) {
     document.getElementById(id).addEventListener("submit", (e) => e.preventDefault());
   }
-  loadPreset(select.value);
+  document.getElementById("units").addEventListener("change", (e) => switchUnits(e.target.value));
+  document.getElementById("pin").addEventListener("click", pinBaseline);
+  document.getElementById("unpin").addEventListener("click", unpinBaseline);
+  document.getElementById("export").addEventListener("click", exportDesign);
+  document.getElementById("import").addEventListener("change", (e) => {
+    if (e.target.files && e.target.files[0]) importDesign(e.target.files[0]);
+    e.target.value = "";
+  });
+  for (const details of document.querySelectorAll("details.panel")) details.addEventListener("toggle", saveState);
+  for (const id of ["sweep-form", "ride-form", "braking-form", "design-form", "studies-form", "response-form"]) {
+    document.getElementById(id).addEventListener("input", saveState);
+    document.getElementById(id).addEventListener("change", saveState);
+  }
+  // in-page links scroll without replacing the state in the fragment
+  for (const link of document.querySelectorAll('nav.links a[href^="#"]')) {
+    link.addEventListener("click", (e) => {
+      e.preventDefault();
+      document.getElementById(link.getAttribute("href").slice(1)).scrollIntoView();
+    });
+  }
+  const state = stateFromUrl();
+  if (state) {
+    select.value = state.preset || select.value;
+    await restoreState(state);
+  } else loadPreset(select.value);
 }
 
 document.addEventListener("DOMContentLoaded", start);
