@@ -191,10 +191,14 @@ def steady(base: str, body: dict) -> httpx.Response:
     return httpx.post(base + "/v1/steady-state", json=body)
 
 
-def assert_shows(shown: dict, answer: dict) -> None:
+def assert_shows(shown: dict, answer: dict, units: str = "SI") -> None:
+    """The headline as the page shows it: bounce in m (SI) or mm (Engineering)."""
     assert shown["bounce"] == answer["bounce"]
     assert shown["pitch_deg"] == answer["pitch_deg"]
-    assert shown["bounce_text"] == f"{answer['bounce'] * 1000:.3f}"
+    if units == "SI":
+        assert shown["bounce_text"] == f"{answer['bounce']:.6f}"
+    else:
+        assert shown["bounce_text"] == f"{answer['bounce'] * 1000:.3f}"
     assert shown["pitch_text"] == f"{answer['pitch_deg']:.4f}"
 
 
@@ -202,7 +206,7 @@ def assert_shows(shown: dict, answer: dict) -> None:
 def test_the_page_loads_with_no_request_leaving_the_origin(visit, live_server):
     v = visit()
     page = v.open("/")
-    assert page.url == live_server + "/explorer"
+    assert page.url.split("#")[0] == live_server + "/explorer"   # the state in the fragment
     page.wait_for_function("() => document.getElementById('sweep-img').naturalWidth > 0")
     assert v.refused == []
     assert all(url.startswith(v.origin + "/") for url in v.requested)
@@ -226,8 +230,8 @@ def test_the_preset_bounce_and_pitch_are_the_apis(visit, live_server):
     for key, value in answer["front"].items():
         cell = page.locator(f'table.axles tr[data-key="{key}"] td[data-axle="front"]')
         assert cell.count() == 1, key
-        if key == "deflection":                       # shown in mm
-            assert float(cell.inner_text()) == pytest.approx(value * 1000, rel=5e-4)
+        if key == "deflection":                       # shown in m (SI, the default)
+            assert float(cell.inner_text()) == pytest.approx(value, rel=5e-4)
     assert page.locator("#side-view").get_attribute("data-exaggeration")
     assert "×" in page.locator("#side-caption").inner_text()
 
@@ -366,8 +370,7 @@ def test_the_time_response_and_modes_panels_show_the_apis_numbers(visit, live_se
     page.wait_for_function("() => document.getElementById('response-img').naturalWidth > 0")
     answer = httpx.post(live_server + "/v1/response", json=sent.value.post_data_json).json()
     cell = page.locator('table[data-key="steady_state"] tr[data-key="bounce"] td').first
-    assert float(cell.inner_text()) == pytest.approx(answer["steady_state"]["bounce"] * 1000,
-                                                     rel=5e-4)
+    assert float(cell.inner_text()) == pytest.approx(answer["steady_state"]["bounce"], rel=5e-4)
 
     with page.expect_request("**/v1/modes") as sent:
         page.locator("#modes-panel > summary").click()
@@ -525,3 +528,415 @@ def test_the_form_follows_a_changed_schema_with_no_edit(visit, live_server):
     page.locator("#f-suspension-front-stiffness").fill("-1")
     v.field("suspension.front.stiffness").locator(":scope > .error").get_by_text(
         "Input should be greater than 0").first.wait_for()
+
+
+# ---------------------------------------------------------------- every analysis, v1.2
+
+SECTIONS = ["Steady state", "Sweep", "Modes", "Time response", "Ride", "Design",
+            "Brake balance", "Studies"]
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def numbers_in(text: str) -> list[float]:
+    return [float(t) for t in NUMBER.findall(text)]
+
+
+def on_page(text: str, value: float) -> bool:
+    """``value`` among the numbers of ``text`` to the page's four significant digits."""
+    return any(n == pytest.approx(value, rel=6e-4, abs=1e-12) for n in numbers_in(text))
+
+
+def open_panel(page, name: str) -> None:
+    summary = page.locator(f"#{name}-panel > summary")
+    if page.locator(f"#{name}-panel").get_attribute("open") is None:
+        summary.click()
+
+
+def cell(page, table: str, row: str, column: int) -> str:
+    return page.locator(f'table[data-key="{table}"] tr[data-key="{row}"] > *').nth(column).inner_text()
+
+
+@needs_browser
+def test_every_section_has_its_heading(visit):
+    page = visit().open()
+    headings = page.locator("main h2").all_inner_texts()
+    assert all(name in headings for name in SECTIONS), headings
+
+
+@needs_browser
+def test_the_ride_section_shows_the_apis_comfort_per_seat(visit, live_server):
+    v = visit()
+    page = v.open()
+    with page.expect_response("**/v1/ride") as answered:
+        open_panel(page, "ride")
+    sent = answered.value.request.post_data_json
+    answer = answered.value.json()
+    assert answered.value.status == 200
+    design = preset(live_server, "paper-conventional")
+    # the speed typed in km/h is sent in m/s; the body is the design's own vehicle and suspension
+    assert sent["road"] == {"speed": pytest.approx(90 / 3.6, rel=1e-12), "class": "C"}
+    assert sent["vehicle"] == design["vehicle"] and sent["suspension"] == design["suspension"]
+    assert [seat["name"] for seat in sent["seats"]] == ["driver", "rear"]
+    comfort = answer["comfort"]
+    page.locator('table[data-key="comfort"]').wait_for()
+    assert on_page(cell(page, "comfort", "body at the c.g.", 2), comfort["total"])
+    for name, seat in comfort["seats"].items():
+        assert on_page(cell(page, "comfort", name, 1), seat["vertical"])
+        assert on_page(cell(page, "comfort", name, 2), seat["total"])
+        assert cell(page, "comfort", name, 3) == ", ".join(seat["reaction"])
+    rms = page.locator('table[data-key="rms"] tr[data-key="bounce_acceleration"] td').first
+    assert on_page(rms.inner_text(), answer["rms"]["bounce_acceleration"])
+    # the transmissibility: one curve for the body and one per seat, none as text
+    plot = page.locator("#ride-plot")
+    expect(plot).to_be_visible(timeout=TIMEOUT_MS)
+    assert plot.locator("polyline").count() == 1 + len(comfort["seats"])
+    assert len(numbers_in(page.locator("#ride-panel").inner_text())) < 100
+
+
+@needs_browser
+def test_the_brake_balance_section_shows_the_apis_verdicts_and_diagram(visit, live_server):
+    v = visit()
+    page = v.open()
+    with page.expect_response("**/v1/braking") as answered:
+        open_panel(page, "braking")
+    sent = answered.value.request.post_data_json
+    answer = answered.value.json()
+    # the design's own balance, lambda = 1.5, and the adhesion list typed
+    assert sent["distribution"] == {"force_ratio": 1.5}
+    assert sent["adhesion"] == [0.3, 0.5, 0.8, 1.0] and sent["category"] == "M1"
+    verdict = page.locator('#braking-tables [data-key="passes"]')
+    verdict.wait_for()
+    assert ("passes" if answer["regulation"]["passes"] else "fails") in verdict.inner_text()
+    assert on_page(verdict.inner_text(), answer["critical_deceleration"])
+    for failure in answer["regulation"]["failures"]:
+        assert page.locator('table[data-key="failures"]').get_by_text(failure["rule"]).count()
+    for i, limit in enumerate(answer["max_deceleration"], start=1):
+        row = page.locator('table[data-key="max_deceleration"] tr').nth(i)
+        assert on_page(row.inner_text(), limit["deceleration"]) and limit["locks"] in row.inner_text()
+    page.wait_for_function("() => document.getElementById('braking-img').naturalWidth > 0")
+    with page.expect_response("**/v1/braking") as again:
+        page.locator("#braking-front").fill("0.6")
+    assert again.value.request.post_data_json["distribution"] == {"front_fraction": 0.6}
+
+
+@needs_browser
+def test_the_design_section_solves_and_applies_the_apis_answer(visit, live_server):
+    v = visit()
+    page = v.open()
+    open_panel(page, "design")
+    with page.expect_response("**/v1/design") as answered:
+        page.locator("#design-run").click()
+    sent = answered.value.request.post_data_json
+    answer = answered.value.json()
+    assert [f["parameter"] for f in sent["free"]] == ["suspension.front.derivative",
+                                                      "suspension.rear.derivative"]
+    assert sent["targets"] == [{"output": "pitch_deg", "equals": 0}]
+    assert sent["objective"] == {"minimize_abs": "bounce"}
+    assert answer["met"] is True
+    page.locator('table[data-key="values"]').wait_for()
+    for path, value in answer["values"].items():
+        assert on_page(cell(page, "values", path, 2), value)
+    assert "Every target met" in page.locator('#design-tables [data-key="met"]').inner_text()
+    # Apply: the solved values become the design, and the steady state is asked again
+    with page.expect_request("**/v1/steady-state") as asked:
+        page.locator("#design-apply").click()
+    body = asked.value.post_data_json
+    assert body["suspension"]["front"]["derivative"] == answer["values"]["suspension.front.derivative"]
+    assert body["suspension"]["rear"]["derivative"] == answer["values"]["suspension.rear.derivative"]
+    page.wait_for_function("([want]) => document.getElementById('pitch').dataset.value === want",
+                           arg=[json.dumps(steady(live_server, body).json()["pitch_deg"])])
+
+
+def job_study(page, kind: str):
+    """Run the studies panel's ``kind`` as a job; its 201 and the results' answer."""
+    open_panel(page, "studies")
+    page.locator("#study-kind").select_option(kind)
+    path = {"samples": "/v1/samples", "sensitivity": "/v1/sensitivity", "pareto": "/v1/design"}[kind]
+    with page.expect_response(lambda r: r.request.method == "POST" and r.url.endswith(path)) as created:
+        page.locator("#study-run").click()
+    assert created.value.status == 201, created.value.text()
+    assert created.value.request.headers["prefer"] == "respond-async"
+    return created.value
+
+
+@needs_browser
+def test_studies_run_as_jobs_with_a_progress_bar(visit, live_server):
+    v = visit()
+    page = v.open()
+    bar = page.locator('[role="progressbar"]')
+    with page.expect_response(lambda r: "/results" in r.url) as results:
+        job_study(page, "samples")
+    page.wait_for_function("() => document.getElementById('study-progress')"
+                           ".getAttribute('aria-valuenow') === '100'")
+    answer = results.value.json()
+    page.locator('table[data-key="summary"]').wait_for()
+    for output, summary in answer["summary"].items():
+        if isinstance(summary, dict):
+            for column, key in enumerate(["mean", "std", "min", "p05", "p50", "p95", "max"], 1):
+                assert on_page(cell(page, "summary", output, column), summary[key]), (output, key)
+    assert bar.get_attribute("aria-valuemax") == "100"
+
+    with page.expect_response(lambda r: "/results" in r.url) as results:
+        job_study(page, "sensitivity")
+    page.locator('table[data-key="indices"]').wait_for()
+    indices = results.value.json()["outputs"]
+    rows = sum(len(s["total"]) for s in indices.values())
+    assert page.locator("#study-plot rect").count() == 2 * rows     # S1 and ST bars
+    for output, s in indices.items():
+        for parameter, total in s["total"].items():
+            assert on_page(cell(page, "indices", f"{output} / {parameter}", 3), total)
+
+    with page.expect_response(lambda r: "/results" in r.url) as results:
+        job_study(page, "pareto")
+    page.locator('table[data-key="pareto"]').wait_for()
+    front = results.value.json()["pareto"]
+    assert page.locator("#study-plot circle").count() == len(front)
+
+
+@needs_browser
+def test_a_study_is_cancelled_by_its_button(visit, live_server):
+    v = visit()
+    page = v.open()
+    open_panel(page, "studies")
+    page.locator("#study-count").fill("1000000")
+    page.locator("#study-output-0-output").select_option("modes.bounce.natural_frequency")
+    page.locator("#study-output-1-output").select_option("")
+    created = job_study(page, "samples")
+    location = created.headers["location"]
+    expect(page.locator("#study-cancel")).to_be_enabled()
+    with page.expect_request(lambda r: r.method == "DELETE") as deleted:
+        page.locator("#study-cancel").click()
+    assert deleted.value.url.endswith(location)
+    expect(page.locator("#study-status")).to_contain_text("dismissed")
+    assert httpx.get(live_server + location).json()["status"] == "dismissed"
+    expect(page.locator("#study-cancel")).to_be_disabled()
+
+
+@needs_browser
+def test_units_switch_both_ways_and_requests_stay_si(visit, live_server):
+    v = visit()
+    page = v.open()
+    stiffness = page.locator("#f-suspension-front-stiffness")
+    assert stiffness.input_value() == "42000"
+    with page.expect_request("**/v1/steady-state") as sent:
+        page.locator("#units").select_option("Engineering")
+    assert sent.value.post_data_json == preset(live_server, "paper-conventional")
+    assert stiffness.input_value() == "42"
+    assert "[N/mm]" in page.locator('label[for="f-suspension-front-stiffness"]').inner_text()
+    assert page.locator("#f-vehicle-cg_height").input_value() == "600"
+    answer = steady(live_server, preset(live_server, "paper-conventional")).json()
+    page.wait_for_function("() => document.getElementById('bounce-unit').textContent === 'mm'")
+    assert_shows(v.shown(), answer, units="Engineering")
+    # 50 N/mm typed is sent as 50 000 N/m
+    with page.expect_request(lambda r: r.url.endswith("/v1/steady-state")
+                             and r.post_data_json["suspension"]["front"]["stiffness"] == 50000):
+        stiffness.fill("50")
+    with page.expect_request("**/v1/steady-state") as sent:
+        page.locator("#units").select_option("SI")
+    assert sent.value.post_data_json["suspension"]["front"]["stiffness"] == 50000
+    assert stiffness.input_value() == "50000"
+    assert "[N/m]" in page.locator('label[for="f-suspension-front-stiffness"]').inner_text()
+    # the ride's seat positions and the sweep's range follow the units too
+    page.locator("#units").select_option("Engineering")
+    assert "[mm]" in page.locator('label[for="ride-seats"]').text_content()
+    assert page.locator("#ride-seats").input_value() == "driver 300; rear -600"
+    with page.expect_request("**/v1/ride") as ride:
+        open_panel(page, "ride")
+    assert ride.value.post_data_json["seats"] == [{"name": "driver", "x": 0.3},
+                                                 {"name": "rear", "x": -0.6}]
+
+
+@needs_browser
+def test_the_baseline_stays_beside_the_current_design(visit, live_server):
+    v = visit()
+    page = v.open()
+    page.locator("#pin").click()
+    expect(page.locator("#unpin")).to_be_enabled()
+    before = v.shown()["bounce"]
+    page.locator("#preset").select_option("paper-coupled")
+    v.wait_for_result(previous=repr(before))
+    was = steady(live_server, preset(live_server, "paper-conventional")).json()
+    now = steady(live_server, preset(live_server, "paper-coupled")).json()
+    page.wait_for_function("([want]) => document.getElementById('bounce').dataset.value === want",
+                           arg=[json.dumps(now["bounce"])])
+    for path in ("bounce", "pitch_deg", "front.deflection"):
+        keys = path.split(".")
+        old = was[keys[0]] if len(keys) == 1 else was[keys[0]][keys[1]]
+        new = now[keys[0]] if len(keys) == 1 else now[keys[0]][keys[1]]
+        assert on_page(cell(page, "baseline", path, 1), old), path
+        assert on_page(cell(page, "baseline", path, 2), new), path
+        assert on_page(cell(page, "baseline", path, 3), new - old), path
+    # the time response overlays both designs
+    open_panel(page, "response")
+    overlay = page.locator("#response-overlay")
+    expect(overlay).to_be_visible(timeout=TIMEOUT_MS)
+    assert overlay.locator("polyline").count() == 4
+    expect(page.locator("#sweep-overlay")).to_be_visible(timeout=TIMEOUT_MS)
+
+
+@needs_browser
+def test_a_copied_link_reopens_the_same_page(visit, live_server):
+    v = visit()
+    page = v.open()
+    page.locator("#units").select_option("Engineering")
+    page.locator("#f-suspension-front-stiffness").fill("45")
+    open_panel(page, "ride")
+    page.locator("#ride-speed").fill("72")
+    page.wait_for_function("() => decodeURIComponent(location.hash).includes('\"ride-speed\":\"72\"')")
+    page.wait_for_function("() => decodeURIComponent(location.hash).includes('\"stiffness\":45000')")
+    link = page.url
+    other = visit()
+    with other.page.expect_request("**/v1/ride") as ride:
+        other.page.goto(link)
+    other.wait_for_result()
+    assert other.page.locator("#units").input_value() == "Engineering"
+    assert other.page.locator("#f-suspension-front-stiffness").input_value() == "45"
+    assert other.page.locator("#ride-speed").input_value() == "72"
+    assert ride.value.post_data_json["road"]["speed"] == pytest.approx(20.0, rel=1e-12)
+    body = preset(live_server, "paper-conventional")
+    body["suspension"]["front"]["stiffness"] = 45000
+    other.page.wait_for_function(
+        "([want]) => document.getElementById('bounce').dataset.value === want",
+        arg=[json.dumps(steady(live_server, body).json()["bounce"])])
+
+
+@needs_browser
+def test_export_then_import_gives_the_same_page(visit, live_server, tmp_path):
+    v = visit()
+    page = v.open()
+    page.locator("#f-vehicle-cg_height").fill("0.55")
+    page.wait_for_function("() => decodeURIComponent(location.hash).includes('\"cg_height\":0.55')")
+    with page.expect_download() as download:
+        page.locator("#export").click()
+    exported = json.loads(Path(download.value.path()).read_text())
+    body = preset(live_server, "paper-conventional")
+    body["vehicle"]["cg_height"] = 0.55
+    assert exported == body
+    shown = v.shown()
+    before = shown["bounce"]
+    page.locator("#preset").select_option("paper-coupled")
+    v.wait_for_result(previous=repr(before))
+    with page.expect_request("**/v1/steady-state") as sent:
+        page.locator("#import").set_input_files(str(download.value.path()))
+    assert sent.value.post_data_json == exported
+    page.wait_for_function("([want]) => document.getElementById('bounce').dataset.value === want",
+                           arg=[json.dumps(before)])
+    assert v.shown() == shown
+
+
+WIDER_THAN_THE_WINDOW = """() => [...document.querySelectorAll('body *')].filter((e) => {
+    const r = e.getBoundingClientRect();
+    if (r.right <= window.innerWidth + 1) return false;
+    for (let p = e.parentElement; p; p = p.parentElement) {      // what scrolls in its own box
+      const s = getComputedStyle(p);
+      if (s.overflowX === 'auto' || s.overflowX === 'scroll' || s.overflowX === 'hidden') return false;
+    }
+    return true; }).map((e) => e.tagName + '#' + e.id + '.' + e.className)"""
+
+
+@needs_browser
+def test_no_part_of_the_page_is_wider_than_the_window_after_every_panel(visit):
+    v = visit(width=1280, height=800)
+    page = v.open()
+    page.locator("#pin").click()
+    for name in ("response", "modes", "ride", "braking", "design", "studies"):
+        open_panel(page, name)
+    page.locator("#design-run").click()
+    page.locator('table[data-key="values"]').wait_for()
+    page.locator("#study-run").click()
+    page.locator('table[data-key="summary"]').wait_for()
+    page.wait_for_function("() => document.getElementById('response-img').naturalWidth > 0")
+    page.locator('table[data-key="comfort"]').wait_for()
+    page.locator('table[data-key="modes"]').wait_for()
+    page.wait_for_function("() => document.getElementById('braking-img').naturalWidth > 0")
+    expect(page.locator("#response-overlay")).to_be_visible(timeout=TIMEOUT_MS)
+    for width in (1280, 400):
+        page.set_viewport_size({"width": width, "height": 800})
+        page.wait_for_function("([w]) => window.innerWidth === w", arg=[width])
+        assert page.evaluate("() => document.documentElement.scrollWidth") <= width
+        assert page.evaluate(WIDER_THAN_THE_WINDOW) == [], width
+
+
+@needs_browser
+def test_panels_open_and_run_from_the_keyboard(visit):
+    v = visit()
+    page = v.open()
+    page.locator("#ride-panel > summary").focus()
+    with page.expect_response("**/v1/ride"):
+        page.keyboard.press("Enter")
+    page.locator("#ride-speed").focus()
+    with page.expect_request(lambda r: r.url.endswith("/v1/ride")
+                             and r.post_data_json["road"]["speed"] == pytest.approx(30.0)):
+        page.keyboard.press("Control+A")
+        page.keyboard.type("108")
+    page.locator("#design-panel > summary").focus()
+    page.keyboard.press("Enter")
+    page.locator("#design-run").focus()
+    with page.expect_response("**/v1/design"):
+        page.keyboard.press("Enter")
+    # every control of every panel has its label, in words
+    ids = page.locator("main input, main select, main textarea, header select").evaluate_all(
+        "nodes => nodes.map(n => n.id)")
+    assert ids and all(ids)
+    for name in ids:
+        assert page.locator(f'label[for="{name}"]').count() == 1, name
+    assert "c.g. height" in page.locator('label[for="f-vehicle-cg_height"]').inner_text()
+    assert page.locator('label[for="import"]').inner_text() == "Import JSON"
+
+
+@needs_browser
+def test_the_time_response_prints_no_series(visit, live_server):
+    v = visit()
+    page = v.open()
+    with page.expect_response(lambda r: r.url.endswith("/v1/response")
+                              and r.request.headers.get("accept") == "application/json") as done:
+        open_panel(page, "response")
+    answer = done.value.json()
+    page.locator('table[data-key="peak"]').wait_for()
+    assert on_page(cell(page, "peak", "bounce", 1), answer["peak"]["bounce"])
+    text = page.locator("#response-panel").inner_text()
+    assert len(numbers_in(text)) < 60, len(numbers_in(text))
+    assert len(answer["time"]) > 100
+    with page.expect_download() as download:
+        page.locator("#response-json").click()
+    saved = json.loads(Path(download.value.path()).read_text())
+    assert saved["bounce"] == answer["bounce"]
+
+
+@needs_browser
+def test_a_presets_bodies_fill_the_panels_and_its_warnings_stand_by_their_fields(visit,
+                                                                                live_server):
+    """The service's `bodies` and `warnings` where it gives them (answers routed here
+    in the shape of the contract)."""
+    detail = httpx.get(live_server + "/v1/presets/paper-conventional").json()
+    request = detail["request"]
+    detail["bodies"] = {
+        "ride": {"vehicle": request["vehicle"], "suspension": request["suspension"],
+                 "road": {"speed": 20.0, "class": "D"}, "seats": [{"name": "driver", "x": 0.4}]},
+        "braking": {"vehicle": request["vehicle"], "distribution": {"front_fraction": 0.65},
+                    "adhesion": [0.4, 0.9], "category": "N1"}}
+    v = visit()
+    v.page.route("**/v1/presets/paper-conventional", lambda route: route.fulfill(
+        status=200, content_type="application/json", body=json.dumps(detail)))
+
+    def with_warning(route):
+        answer = route.fetch().json()
+        answer["warnings"] = [{"code": "rigid_tyres", "loc": ["suspension", "front", "unsprung_mass"],
+                               "message": "solved as the 2-DOF body on rigid tyres"},
+                              {"code": "units", "loc": ["road", "speed"], "message": "a fast road"},
+                              {"code": "units", "loc": [], "message": "a note with no field"}]
+        route.fulfill(status=200, content_type="application/json", body=json.dumps(answer))
+    v.page.route("**/v1/ride", with_warning)
+    page = v.open()
+    page.wait_for_function("() => document.getElementById('ride-class').value === 'D'")
+    assert page.locator("#ride-speed").input_value() == "72"
+    assert page.locator("#ride-seats").input_value() == "driver 0.4"
+    assert page.locator("#braking-front").input_value() == "0.65"
+    assert page.locator("#braking-adhesion").input_value() == "0.4, 0.9"
+    assert page.locator("#braking-category").input_value() == "N1"
+    open_panel(page, "ride")
+    beside = v.field("suspension.front.unsprung_mass").locator('.warning-item[data-code="rigid_tyres"]')
+    beside.wait_for()
+    # a ride's loc names the ride's own inputs first
+    assert page.locator('#ride-form [data-path="road.speed"] .warning-item').inner_text() == "a fast road"
+    assert page.locator('#ride-warnings [data-code="units"]').inner_text() == "a note with no field"

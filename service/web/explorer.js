@@ -1153,7 +1153,7 @@ function drawLines(box, x, series, {logX = false, logY = false, xLabel = "", yLa
   const ok = (v, log) => typeof v === "number" && Number.isFinite(v) && (!log || v > 0);
   const xs = x.filter((v) => ok(v, logX)).map(tx);
   const ys = series.flatMap((s) => s.values.filter((v) => ok(v, logY)).map(ty));
-  if (!xs.length || !ys.length) { box.hidden = true; return; }
+  if (!xs.length || !ys.length) { box.toggleAttribute("hidden", true); return; }
   const [x0, x1] = [Math.min(...xs), Math.max(...xs)];
   let [y0, y1] = [Math.min(...ys), Math.max(...ys)];
   if (y1 === y0) { y0 -= 1; y1 += 1; }
@@ -1182,7 +1182,7 @@ function drawLines(box, x, series, {logX = false, logY = false, xLabel = "", yLa
     box.append(svg("text", {x: W - right - 4, y: top + 12 + 13 * i, "text-anchor": "end", class: "label",
       fill: colour}, s.name));
   });
-  box.hidden = false;
+  box.toggleAttribute("hidden", false);
 }
 
 // ---------------------------------------------------------------- ride panel
@@ -1196,11 +1196,21 @@ function rideBody() {
   const cls = document.getElementById("ride-class").value;
   if (cls) road.class = cls;
   else road.roughness = parseNumber(document.getElementById("ride-roughness").value);
-  const seats = document.getElementById("ride-seats").value.split(";").map((t) => t.trim()).filter(Boolean)
-    .map((t) => { const m = /^(.*\S)\s+(\S+)$/.exec(t); return m ? {name: m[1], x: parseNumber(m[2])} : {name: t}; });
+  const seats = rideSeats();
   const body = {...only(design, ["vehicle", "suspension"]), road};
   if (seats.length) body.seats = seats;
   return body;
+}
+
+// "driver 0.3; rear -0.6": each seat's name and position, read in the shown unit.
+function rideSeats() {
+  return document.getElementById("ride-seats").value.split(";").map((t) => t.trim()).filter(Boolean)
+    .map((t) => { const m = /^(.*\S)\s+(\S+)$/.exec(t); return m ? {name: m[1], x: fromShown(parseNumber(m[2]), "m")} : {name: t}; });
+}
+
+function writeSeats(seats) {
+  document.getElementById("ride-seats").value = seats.map((seat) => (seat.x === undefined ? seat.name
+    : `${seat.name} ${typeof seat.x === "number" ? fmt(toShown(seat.x, "m"), 12) : seat.x}`)).join("; ");
 }
 
 function rideRoots() { return [document.getElementById("ride-form"), formRoot()]; }
@@ -1434,7 +1444,7 @@ async function runStudy() {
   const {kind, path, body} = studyRequest();
   const box = document.getElementById("study-problem");
   document.getElementById("study-tables").replaceChildren();
-  document.getElementById("study-plot").hidden = true;
+  document.getElementById("study-plot").toggleAttribute("hidden", true);
   setProgress(0, "sending");
   let response;
   try {
@@ -1512,7 +1522,7 @@ function finishStudy(kind, answer, body) {
       (summary.invalid ? `, ${summary.invalid} invalid` : ""), [["output", ...keys],
       ...Object.entries(summary).filter(([, s]) => s && typeof s === "object").map(([name, s]) =>
         [name, ...keys.map((k) => s[k])])]));
-    plot.hidden = true;
+    plot.toggleAttribute("hidden", true);
   } else if (kind === "sensitivity") {
     const rows = [["output", "parameter", "first order S1", "total ST"]];
     for (const [name, s] of Object.entries(answer.outputs || {})) {
@@ -1547,7 +1557,7 @@ function drawBars(box, rows) {
   });
   box.append(svg("text", {x: left, y: rows.length * rowHeight + 15, class: "label"},
     "dark: total ST, blue: first order S1 (0 to 1)"));
-  box.hidden = false;
+  box.toggleAttribute("hidden", false);
 }
 
 // The Pareto front's first two objectives, one dot per design.
@@ -1567,7 +1577,7 @@ function drawScatter(box, points, names) {
   for (const p of points) box.append(svg("circle", {cx: X(p[0]), cy: Y(p[1]), r: 4, class: "dot"}));
   box.append(svg("text", {x: 260, y: 225, "text-anchor": "middle", class: "label"}, `${names[0]} (${fmt(x0)} to ${fmt(x1)})`));
   box.append(svg("text", {x: 4, y: 14, class: "label"}, `${names[1]} (${fmt(y0)} to ${fmt(y1)})`));
-  box.hidden = false;
+  box.toggleAttribute("hidden", false);
 }
 
 // ---------------------------------------------------------------- units, baseline, state
@@ -1597,6 +1607,7 @@ const UNIT_INPUTS = () => {
 function switchUnits(next) {
   if (next === units) return;
   const request = form.get();
+  const seats = rideSeats();
   const typed = UNIT_INPUTS().map(([id, path]) => {
     const input = document.getElementById(id);
     return [input, fieldUnit(path), numbersIn(input.value).map((v) => fromShown(v, fieldUnit(path)))];
@@ -1604,6 +1615,7 @@ function switchUnits(next) {
   units = next;
   document.getElementById("units").value = next;
   rebuildForm(request);
+  writeSeats(seats);
   for (const [input, unit, values] of typed) {
     if (values.length) input.value = values.map((v) => (typeof v === "number" ? fmt(toShown(v, unit), 12) : v)).join(", ");
   }
@@ -1630,7 +1642,7 @@ function unpinBaseline() {
   baseline = null;
   document.getElementById("unpin").disabled = true;
   document.getElementById("baseline").replaceChildren();
-  for (const id of ["sweep-overlay", "response-overlay"]) document.getElementById(id).hidden = true;
+  for (const id of ["sweep-overlay", "response-overlay"]) document.getElementById(id).toggleAttribute("hidden", true);
   saveState();
 }
 
@@ -1654,7 +1666,7 @@ function showBaseline(answer) {
 // The sweep of the current design (solid) and of the baseline (dashed), from /v1/sweeps.
 async function overlaySweep() {
   const box = document.getElementById("sweep-overlay");
-  if (!baseline || !document.getElementById("sweep-panel").open) { box.hidden = true; return; }
+  if (!baseline || !document.getElementById("sweep-panel").open) { box.toggleAttribute("hidden", true); return; }
   const {base, axes, x, series, y} = sweepBody();
   try {
     const [now, was] = await Promise.all([
@@ -1673,13 +1685,13 @@ async function overlaySweep() {
       });
     }
     drawLines(box, xs.map((v) => toShown(v, fieldUnit(x))), lines, {xLabel: `${x} [${shownUnit(fieldUnit(x))}]`, yLabel: y});
-  } catch (error) { box.hidden = true; }
+  } catch (error) { box.toggleAttribute("hidden", true); }
 }
 
 // The time responses of both designs: bounce and pitch against time, from /v1/response.
 async function overlayResponse(answer, extra) {
   const box = document.getElementById("response-overlay");
-  if (!baseline) { box.hidden = true; return; }
+  if (!baseline) { box.toggleAttribute("hidden", true); return; }
   try {
     const was = await call("v1/response", {body: {...baseline.request, ...extra}, panel: "response-was"});
     const shown = (values, unit) => values.map((v) => toShown(v, unit));
@@ -1689,7 +1701,7 @@ async function overlayResponse(answer, extra) {
       {name: `pitch, current [${shownUnit("rad")}]`, values: shown(answer.pitch, "rad"), colour: LINE_COLOURS[1]},
       {name: "pitch, baseline", values: shown(was.pitch, "rad"), dashed: true, colour: LINE_COLOURS[1]}],
     {xLabel: "time [s]", yLabel: "bounce and pitch"});
-  } catch (error) { box.hidden = true; }
+  } catch (error) { box.toggleAttribute("hidden", true); }
 }
 
 // ---- export and import
@@ -1799,6 +1811,58 @@ function loadPreset(id) {
   if (!designParts) { buildDesignForm(); buildStudiesForm(); }
   document.getElementById("preset").title = preset.description || "";
   recomputeAll();
+  presetBodies(id);
+}
+
+// A preset's ready body per endpoint (`bodies`, where the service gives them): the
+// panels' own inputs are taken from them.
+async function presetBodies(id) {
+  let detail;
+  try { detail = await call(`v1/presets/${encodeURIComponent(id)}`); } catch (error) { return; }
+  const bodies = detail && detail.bodies;
+  if (!bodies || document.getElementById("preset").value !== id) return;
+  const setValue = (elId, value) => { if (value !== undefined && value !== null) document.getElementById(elId).value = String(value); };
+  const ride = bodies.ride || {};
+  if (ride.road) {
+    setValue("ride-class", ride.road.class ?? "");
+    setValue("ride-roughness", ride.road.roughness);
+    if (typeof ride.road.speed === "number") setValue("ride-speed", fmt(ride.road.speed * KMH, 12));
+  }
+  if (Array.isArray(ride.seats)) writeSeats(ride.seats);
+  const braking = bodies.braking || {};
+  if (braking.distribution && braking.distribution.front_fraction !== undefined) {
+    setValue("braking-front", braking.distribution.front_fraction);
+  }
+  if (Array.isArray(braking.adhesion)) setValue("braking-adhesion", braking.adhesion.join(", "));
+  setValue("braking-category", braking.category);
+  const design = bodies.design || {};
+  if (Array.isArray(design.free) && designParts) {
+    designParts.free.forEach((row, i) => {
+      const free = design.free[i] || {};
+      const unit = fieldUnit(free.parameter || "");
+      row.parameter.value = free.parameter && [...row.parameter.options].some((o) => o.value === free.parameter)
+        ? free.parameter : "";
+      row.min.value = free.min === undefined ? "" : fmt(toShown(free.min, unit), 12);
+      row.max.value = free.max === undefined ? "" : fmt(toShown(free.max, unit), 12);
+    });
+  }
+  if (Array.isArray(design.targets) && designParts) {
+    designParts.targets.forEach((row, i) => {
+      const target = design.targets[i] || {};
+      const kind = ["equals", "min", "max"].find((k) => target[k] !== undefined && target[k] !== null);
+      row.output.value = target.output || "";
+      row.kind.value = kind || "equals";
+      row.value.value = kind ? String(target[kind]) : "";
+    });
+  }
+  if (design.objective && designParts) {
+    const [kind, output] = Object.entries(design.objective)[0] || [];
+    designParts.objective.kind.value = kind || "";
+    designParts.objective.output.value = output || "";
+  }
+  recomputeRide();
+  recomputeBraking();
+  saveState();
 }
 
 function indexFieldInfos(schema, prefix = "", depth = 0) {
