@@ -694,22 +694,30 @@ def test_studies_run_as_jobs_with_a_progress_bar(visit, live_server):
 
 
 @needs_browser
-def test_a_study_is_cancelled_by_its_button(visit, live_server):
-    v = visit()
-    page = v.open()
-    open_panel(page, "studies")
-    page.locator("#study-count").fill("1000000")
-    page.locator("#study-output-0-output").select_option("modes.bounce.natural_frequency")
-    page.locator("#study-output-1-output").select_option("")
-    created = job_study(page, "samples")
-    location = created.headers["location"]
-    expect(page.locator("#study-cancel")).to_be_enabled()
-    with page.expect_request(lambda r: r.method == "DELETE") as deleted:
-        page.locator("#study-cancel").click()
-    assert deleted.value.url.endswith(location)
-    expect(page.locator("#study-status")).to_contain_text("dismissed")
-    assert httpx.get(live_server + location).json()["status"] == "dismissed"
-    expect(page.locator("#study-cancel")).to_be_disabled()
+def test_a_study_is_cancelled_by_its_button(browser):
+    """On a service of its own whose jobs run in small chunks, so that the cancelled job
+    stops between two of them and holds no other test's job back."""
+    with running_service(job_chunk_points="2000") as base:
+        v = Visit(browser, base)
+        try:
+            page = v.open()
+            open_panel(page, "studies")
+            page.locator("#study-count").fill("1000000")
+            created = job_study(page, "samples")
+            location = created.headers["location"]
+            assert created.json()["points"]["total"] == 1_000_000
+            expect(page.locator("#study-cancel")).to_be_enabled()
+            with page.expect_request(lambda r: r.method == "DELETE") as deleted:
+                page.locator("#study-cancel").click()
+            assert deleted.value.url == base + location
+            expect(page.locator("#study-status")).to_contain_text("dismissed")
+            expect(page.locator("#study-cancel")).to_be_disabled()
+            status = httpx.get(base + location).json()
+            assert status["status"] == "dismissed"
+            assert status["points"]["done"] < status["points"]["total"]
+            assert v.refused == [] and not v.errors
+        finally:
+            v.close()
 
 
 @needs_browser
@@ -940,3 +948,14 @@ def test_a_presets_bodies_fill_the_panels_and_its_warnings_stand_by_their_fields
     # a ride's loc names the ride's own inputs first
     assert page.locator('#ride-form [data-path="road.speed"] .warning-item').inner_text() == "a fast road"
     assert page.locator('#ride-warnings [data-code="units"]').inner_text() == "a note with no field"
+
+
+def test_every_section_screenshot_is_committed_and_shown_in_the_readme():
+    from scripts.explorer_screenshots import SECTIONS
+
+    readme = (ROOT / "README.md").read_text()
+    shown = set(re.findall(r"\]\((docs/explorer-[\w-]+\.png)\)", readme))
+    committed = {p.relative_to(ROOT).as_posix() for p in (ROOT / "docs").glob("explorer-*.png")}
+    assert shown == committed == {f"docs/explorer-{name}.png" for name in SECTIONS}
+    for path in committed:
+        assert (ROOT / path).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
