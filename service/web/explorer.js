@@ -1146,7 +1146,7 @@ function drawLines(box, x, series, {logX = false, logY = false, xLabel = "", yLa
   const H = 260;
   const left = 56;
   const right = 10;
-  const top = 10;
+  const top = 22;
   const bottom = 36;
   const tx = (v) => (logX ? Math.log10(v) : v);
   const ty = (v) => (logY ? Math.log10(v) : v);
@@ -1172,7 +1172,7 @@ function drawLines(box, x, series, {logX = false, logY = false, xLabel = "", yLa
       "text-anchor": "end", class: "label"}, tick(v, logY)));
   }
   box.append(svg("text", {x: (left + W - right) / 2, y: H - 6, "text-anchor": "middle", class: "label"}, xLabel));
-  box.append(svg("text", {x: 12, y: top + 2, class: "label", transform: `rotate(90 12 ${top + 2})`}, yLabel));
+  box.append(svg("text", {x: 4, y: 12, class: "label"}, yLabel));
   series.forEach((s, i) => {
     const colour = s.colour || LINE_COLOURS[i % LINE_COLOURS.length];
     const points = x.map((xv, j) => [xv, s.values[j]]).filter(([a, b]) => ok(a, logX) && ok(b, logY));
@@ -1555,8 +1555,8 @@ function drawBars(box, rows) {
     box.append(svg("rect", {x: X(0), y: y + 3, width: X(total) - X(0) + 0.5, height: 11, class: "bar total"}));
     box.append(svg("rect", {x: X(0), y: y + 15, width: X(first) - X(0) + 0.5, height: 11, class: "bar"}));
   });
-  box.append(svg("text", {x: left, y: rows.length * rowHeight + 15, class: "label"},
-    "dark: total ST, blue: first order S1 (0 to 1)"));
+  box.append(svg("text", {x: 4, y: rows.length * rowHeight + 15, class: "label"},
+    "dark: total ST, blue: first order S1, on 0 to 1"));
   box.toggleAttribute("hidden", false);
 }
 
