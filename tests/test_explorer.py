@@ -553,7 +553,8 @@ def open_panel(page, name: str) -> None:
 
 
 def cell(page, table: str, row: str, column: int) -> str:
-    return page.locator(f'table[data-key="{table}"] tr[data-key="{row}"] > *').nth(column).inner_text()
+    cells = page.locator(f'table[data-key="{table}"] tr[data-key="{row}"] > *')
+    return cells.nth(column).inner_text()
 
 
 @needs_browser
@@ -612,7 +613,8 @@ def test_the_brake_balance_section_shows_the_apis_verdicts_and_diagram(visit, li
         assert page.locator('table[data-key="failures"]').get_by_text(failure["rule"]).count()
     for i, limit in enumerate(answer["max_deceleration"], start=1):
         row = page.locator('table[data-key="max_deceleration"] tr').nth(i)
-        assert on_page(row.inner_text(), limit["deceleration"]) and limit["locks"] in row.inner_text()
+        assert on_page(row.inner_text(), limit["deceleration"])
+        assert limit["locks"] in row.inner_text()
     page.wait_for_function("() => document.getElementById('braking-img').naturalWidth > 0")
     with page.expect_response("**/v1/braking") as again:
         page.locator("#braking-front").fill("0.6")
@@ -641,8 +643,9 @@ def test_the_design_section_solves_and_applies_the_apis_answer(visit, live_serve
     with page.expect_request("**/v1/steady-state") as asked:
         page.locator("#design-apply").click()
     body = asked.value.post_data_json
-    assert body["suspension"]["front"]["derivative"] == answer["values"]["suspension.front.derivative"]
-    assert body["suspension"]["rear"]["derivative"] == answer["values"]["suspension.rear.derivative"]
+    for axle in ("front", "rear"):
+        solved = answer["values"][f"suspension.{axle}.derivative"]
+        assert body["suspension"][axle]["derivative"] == solved
     page.wait_for_function("([want]) => document.getElementById('pitch').dataset.value === want",
                            arg=[json.dumps(steady(live_server, body).json()["pitch_deg"])])
 
@@ -651,8 +654,10 @@ def job_study(page, kind: str):
     """Run the studies panel's ``kind`` as a job; its 201 and the results' answer."""
     open_panel(page, "studies")
     page.locator("#study-kind").select_option(kind)
-    path = {"samples": "/v1/samples", "sensitivity": "/v1/sensitivity", "pareto": "/v1/design"}[kind]
-    with page.expect_response(lambda r: r.request.method == "POST" and r.url.endswith(path)) as created:
+    path = {"samples": "/v1/samples", "sensitivity": "/v1/sensitivity",
+            "pareto": "/v1/design"}[kind]
+    with page.expect_response(lambda r: r.request.method == "POST"
+                              and r.url.endswith(path)) as created:
         page.locator("#study-run").click()
     assert created.value.status == 201, created.value.text()
     assert created.value.request.headers["prefer"] == "respond-async"
@@ -790,8 +795,8 @@ def test_a_copied_link_reopens_the_same_page(visit, live_server):
     page.locator("#f-suspension-front-stiffness").fill("45")
     open_panel(page, "ride")
     page.locator("#ride-speed").fill("72")
-    page.wait_for_function("() => decodeURIComponent(location.hash).includes('\"ride-speed\":\"72\"')")
-    page.wait_for_function("() => decodeURIComponent(location.hash).includes('\"stiffness\":45000')")
+    for text in ('"ride-speed":"72"', '"stiffness":45000'):
+        page.wait_for_function("([t]) => decodeURIComponent(location.hash).includes(t)", arg=[text])
     link = page.url
     other = visit()
     with other.page.expect_request("**/v1/ride") as ride:
@@ -837,7 +842,7 @@ WIDER_THAN_THE_WINDOW = """() => [...document.querySelectorAll('body *')].filter
     if (r.right <= window.innerWidth + 1) return false;
     for (let p = e.parentElement; p; p = p.parentElement) {      // what scrolls in its own box
       const s = getComputedStyle(p);
-      if (s.overflowX === 'auto' || s.overflowX === 'scroll' || s.overflowX === 'hidden') return false;
+      if (['auto', 'scroll', 'hidden'].includes(s.overflowX)) return false;
     }
     return true; }).map((e) => e.tagName + '#' + e.id + '.' + e.className)"""
 
@@ -929,7 +934,8 @@ def test_a_presets_bodies_fill_the_panels_and_its_warnings_stand_by_their_fields
 
     def with_warning(route):
         answer = route.fetch().json()
-        answer["warnings"] = [{"code": "rigid_tyres", "loc": ["suspension", "front", "unsprung_mass"],
+        answer["warnings"] = [{"code": "rigid_tyres",
+                               "loc": ["suspension", "front", "unsprung_mass"],
                                "message": "solved as the 2-DOF body on rigid tyres"},
                               {"code": "units", "loc": ["road", "speed"], "message": "a fast road"},
                               {"code": "units", "loc": [], "message": "a note with no field"}]
@@ -943,10 +949,12 @@ def test_a_presets_bodies_fill_the_panels_and_its_warnings_stand_by_their_fields
     assert page.locator("#braking-adhesion").input_value() == "0.4, 0.9"
     assert page.locator("#braking-category").input_value() == "N1"
     open_panel(page, "ride")
-    beside = v.field("suspension.front.unsprung_mass").locator('.warning-item[data-code="rigid_tyres"]')
+    beside = v.field("suspension.front.unsprung_mass").locator(
+        '.warning-item[data-code="rigid_tyres"]')
     beside.wait_for()
     # a ride's loc names the ride's own inputs first
-    assert page.locator('#ride-form [data-path="road.speed"] .warning-item').inner_text() == "a fast road"
+    speed = page.locator('#ride-form [data-path="road.speed"] .warning-item')
+    assert speed.inner_text() == "a fast road"
     assert page.locator('#ride-warnings [data-code="units"]').inner_text() == "a note with no field"
 
 
