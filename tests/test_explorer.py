@@ -967,3 +967,20 @@ def test_every_section_screenshot_is_committed_and_shown_in_the_readme():
     assert shown == committed == {f"docs/explorer-{name}.png" for name in SECTIONS}
     for path in committed:
         assert (ROOT / path).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
+
+
+@needs_browser
+def test_a_study_of_ride_comfort_takes_the_ride_panels_road(visit, live_server):
+    v = visit()
+    page = v.open()
+    open_panel(page, "studies")
+    page.locator("#study-count").fill("8")
+    page.locator("#study-output-1-output").select_option("ride.comfort.total")
+    with page.expect_response(lambda r: "/results" in r.url) as results:
+        created = job_study(page, "samples")
+    base = created.request.post_data_json["base"]
+    assert base["ride"]["road"] == {"speed": pytest.approx(25.0, rel=1e-12), "class": "C"}
+    assert [seat["name"] for seat in base["ride"]["seats"]] == ["driver", "rear"]
+    summary = results.value.json()["summary"]["ride.comfort.total"]
+    page.locator('table[data-key="summary"]').wait_for()
+    assert on_page(cell(page, "summary", "ride.comfort.total", 1), summary["mean"])

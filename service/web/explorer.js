@@ -1015,6 +1015,21 @@ function listTable(title, rows, schema) {
 
 function designNow() { return form.get() || {}; }
 
+// The design as a design point for outputs of other analyses: the ride and brake balance
+// panels' own inputs go with it where an output needs them.
+function designPoint(names) {
+  const base = designNow();
+  if (names.some((n) => String(n).startsWith("ride."))) {
+    const ride = rideBody();
+    base.ride = only(ride, ["road", "seats"]);
+  }
+  if (names.some((n) => String(n).startsWith("braking."))) {
+    const braking = brakingBody();
+    base.braking = {adhesion: (braking.adhesion || [])[0], category: braking.category};
+  }
+  return base;
+}
+
 function only(request, keys) {
   return Object.fromEntries(keys.filter((k) => request[k] !== undefined).map((k) => [k, request[k]]));
 }
@@ -1318,7 +1333,7 @@ function buildDesignForm() {
 }
 
 function designBody() {
-  const body = {base: designNow(), free: [], targets: []};
+  const body = {base: null, free: [], targets: []};
   for (const row of designParts.free) {
     if (!row.parameter.value) continue;
     const unit = fieldUnit(row.parameter.value);
@@ -1331,6 +1346,7 @@ function designBody() {
   }
   const o = designParts.objective;
   if (o.kind.value && o.output.value) body.objective = {[o.kind.value]: o.output.value};
+  body.base = designPoint([...body.targets.map((t) => t.output), o.output.value]);
   return body;
 }
 
@@ -1404,7 +1420,7 @@ function buildStudiesForm() {
 
 function studyRequest() {
   const kind = document.getElementById("study-kind").value;
-  const base = designNow();
+  const base = designPoint(studyParts.outputs.map((r) => r.output.value));
   const parameters = studyParts.parameters.filter((r) => r.parameter.value).map((r) => {
     const unit = fieldUnit(r.parameter.value);
     return {parameter: r.parameter.value, min: fromShown(parseNumber(r.min.value), unit),
