@@ -970,17 +970,23 @@ def test_every_section_screenshot_is_committed_and_shown_in_the_readme():
 
 
 @needs_browser
-def test_a_study_of_ride_comfort_takes_the_ride_panels_road(visit, live_server):
+def test_a_ride_target_takes_the_ride_panels_road(visit, live_server):
     v = visit()
     page = v.open()
-    open_panel(page, "studies")
-    page.locator("#study-count").fill("8")
-    page.locator("#study-output-1-output").select_option("ride.comfort.total")
-    with page.expect_response(lambda r: "/results" in r.url) as results:
-        created = job_study(page, "samples")
-    base = created.request.post_data_json["base"]
+    open_panel(page, "design")
+    page.locator("#design-target-1-output").select_option("ride.comfort.total")
+    page.locator("#design-target-1-kind").select_option("max")
+    page.locator("#design-target-1-value").fill("5")
+    with page.expect_response("**/v1/design") as answered:
+        page.locator("#design-run").click()
+    base = answered.value.request.post_data_json["base"]
     assert base["ride"]["road"] == {"speed": pytest.approx(25.0, rel=1e-12), "class": "C"}
     assert [seat["name"] for seat in base["ride"]["seats"]] == ["driver", "rear"]
-    summary = results.value.json()["summary"]["ride.comfort.total"]
-    page.locator('table[data-key="summary"]').wait_for()
-    assert on_page(cell(page, "summary", "ride.comfort.total", 1), summary["mean"])
+    answer = answered.value.json()
+    comfort = next(t for t in answer["targets"] if t["output"] == "ride.comfort.total")
+    # the design point's ride is the Ride panel's: the same comfort as /v1/ride answers
+    ride = httpx.post(live_server + "/v1/ride", json={
+        "vehicle": base["vehicle"], "suspension": base["suspension"], **base["ride"]}).json()
+    assert comfort["value"] == pytest.approx(ride["comfort"]["total"], rel=1e-9)
+    page.locator('table[data-key="targets"]').wait_for()
+    assert on_page(cell(page, "targets", "ride.comfort.total", 1), comfort["value"])
