@@ -84,9 +84,10 @@ def preset_bodies(preset_id: str) -> dict[str, dict]:
     """A preset's vehicle as one ready body per endpoint, by the endpoint's path after
     ``/v1/``: the steady-state request as it is for the steady state and the modes;
     with wheels and tyres (:data:`WHEELS`) for the ride (a class C road at 25 m/s, a
-    driver's seat) and the time response (the force ramped over 0.2 s); its axle
-    forces' distribution for the brake balance; at most 2 deg of nose-down pitch and
-    90 % anti-dive by the least change of both derivatives for the design; Table 2's
+    driver's and a rear seat) and the time response (the force ramped over 0.2 s); its axle
+    forces' distribution for the brake balance; zero pitch by both derivatives with the
+    least bounce for the design (which takes more than 100 % anti-dive, and says so in
+    its warnings); Table 2's
     force ratios against the rear derivative for a sweep."""
     request = preset_request(preset_id)
     wheeled = with_wheels(request)
@@ -96,7 +97,7 @@ def preset_bodies(preset_id: str) -> dict[str, dict]:
         "steady-state": request,
         "modes": copy.deepcopy(request),
         "ride": {**copy.deepcopy(wheeled), "road": {"speed": 25.0, "class": "C"},
-                 "seats": [{"name": "driver", "x": 0.3}]},
+                 "seats": [{"name": "driver", "x": 0.3}, {"name": "rear", "x": -0.6}]},
         "response": {**copy.deepcopy(wheeled),
                      "simulation": {"duration": 4.0, "time_step": 0.005, "rise_time": 0.2}},
         "braking": {"vehicle": copy.deepcopy(request["vehicle"]),
@@ -104,8 +105,8 @@ def preset_bodies(preset_id: str) -> dict[str, dict]:
                     "distribution": {"force_ratio": request["longitudinal"]["force_ratio"]},
                     "adhesion": [0.3, 0.5, 0.8, 1.0], "category": "M1"},
         "design": {"base": copy.deepcopy(request), "free": derivatives,
-                   "targets": [{"output": "pitch_deg", "min": -2.0},
-                               {"output": "front.anti_percent", "max": 90.0}]},
+                   "targets": [{"output": "pitch_deg", "equals": 0.0}],
+                   "objective": {"minimize_abs": "bounce"}},
         "sweeps": {"base": copy.deepcopy(request),
                    "axes": [{"parameter": "longitudinal.force_ratio",
                              "values": [1.0, 1.2, 1.4, 1.5, 1.7]},

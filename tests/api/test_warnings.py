@@ -35,8 +35,15 @@ async def test_every_body_of_every_preset_is_answered_200_without_warnings(clien
     for endpoint, body in preset["bodies"].items():
         response = await client.post(f"/v1/{endpoint}", json=body)
         assert response.status_code == 200, (endpoint, response.text[:500])
-        if response.headers["content-type"].startswith("application/json"):
-            assert "warnings" not in response.json(), (endpoint, response.json()["warnings"])
+        answer = response.json()
+        if endpoint == "design":
+            # zero pitch of the paper's cars takes more than 100 % anti-dive: said, and true
+            anti = answer["result"]["front"]["anti_percent"]
+            assert anti > 100
+            assert [(w["code"], w["loc"]) for w in answer.get("warnings", ())] == [
+                ("anti_over_100", ["body", "base", "suspension", "front", "derivative"])]
+            continue
+        assert "warnings" not in answer, (endpoint, answer["warnings"])
     listed = (await client.get("/v1/presets")).json()
     assert next(p for p in listed if p["id"] == preset_id)["bodies"] == preset["bodies"]
 
