@@ -19,6 +19,7 @@ from typing import Any
 
 from schemas.fields import with_values
 from service.lazy import numpy as np
+from service.model import work
 from service.model.attitude import steady_state
 from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
@@ -195,6 +196,7 @@ def _per_point(analysis: str, base: dict, columns: dict, size: int, names: list[
             answer = answer_of(data)
         except ModelInputError as exc:
             raise _point_problem(exc, prefix, columns, i, what, analysis) from None
+        work.check()                      # one solve per point: deadline, cancellation
         for name, key in zip(names, keys):
             out[name][i] = _get(answer, key)
         if size == 1 and not columns:

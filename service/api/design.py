@@ -244,7 +244,7 @@ def design_spec(request: DesignRequest, settings) -> tuple[dict, int]:
     the service's search limits, as plain data: one point of work."""
     _free(request.base.model_dump(exclude_none=True), request)
     limits = [settings.design_max_evaluations, settings.design_max_seconds]
-    return {"request": request.model_dump(mode="json", exclude_unset=True),
+    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
             "limits": limits}, 1
 
 

@@ -125,7 +125,7 @@ def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict, int]:
     """A job of a samples request, checked as the route checks it: one piece (its
     summary needs every point) of ``sampling.count`` points."""
     _check(request, max_points, request.base.model_dump())
-    return {"request": request.model_dump(mode="json", exclude_unset=True),
+    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
             "limit": max_points}, request.sampling.count
 
 

@@ -66,7 +66,7 @@ def sensitivity_spec(request: SensitivityRequest, max_evaluations: int) -> tuple
     """A job of a sensitivity request, checked as the route checks it: one piece of its
     N (D + 2) evaluations."""
     count = _check(request, max_evaluations, request.base.model_dump())
-    return {"request": request.model_dump(mode="json", exclude_unset=True),
+    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
             "limit": max_evaluations}, count
 
 

@@ -7,7 +7,10 @@ scheduler computes them again elsewhere), never the job.
 
 from __future__ import annotations
 
+import threading
 from concurrent.futures import ThreadPoolExecutor
+
+from service.model import work
 
 __all__ = ["LocalExecutor", "DaskExecutor", "make_executor"]
 
@@ -21,8 +24,11 @@ class LocalExecutor:
         self.workers = workers
         self.pool = ThreadPoolExecutor(workers, thread_name_prefix="job-chunk")
 
-    def submit(self, function, *args):
-        return self.pool.submit(function, *args)
+    def submit(self, function, *args, cancelled: threading.Event | None = None):
+        """``function(*args)`` on a pool thread, under ``cancelled``: a dismissed job's
+        running chunk stops at its next :func:`service.model.work.check` and frees its
+        thread for the next job's chunks."""
+        return self.pool.submit(_bounded, cancelled, function, *args)
 
     def close(self) -> None:
         self.pool.shutdown(wait=False, cancel_futures=True)
@@ -44,11 +50,18 @@ class DaskExecutor:
         threads = self.client.nthreads()
         return max(1, sum(threads.values()))
 
-    def submit(self, function, *args):
+    def submit(self, function, *args, cancelled: threading.Event | None = None):
+        """``function(*args)`` on a worker; ``cancelled`` does not reach it (the event
+        lives in this process): a dismissed job's chunk runs to its end there."""
         return self.client.submit(function, *args, retries=self.retries, pure=False)
 
     def close(self) -> None:
         self.client.close()
+
+
+def _bounded(cancelled: threading.Event | None, function, *args):
+    with work.bounded(cancelled=cancelled):
+        return function(*args)
 
 
 def make_executor(scheduler: str | None, workers: int, retries: int):

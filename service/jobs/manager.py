@@ -280,7 +280,8 @@ class Manager:
                     start, stop = ranges[submitted]
                     piece = proc.cut_spec(spec, start, stop)
                     pending.append((start, stop,
-                                    self.executor.submit(run_chunk, proc.id, piece)))
+                                    self.executor.submit(run_chunk, proc.id, piece,
+                                                         cancelled=cancel)))
                     submitted += 1
                 start, stop, future = pending[0]
                 while not future.done():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import io
 
 import numpy as np
@@ -265,6 +266,41 @@ async def test_samples_and_sensitivity_jobs_answer_as_the_synchronous_routes(job
             job = await client.get(location + "/results")
             assert job.status_code == 200
             assert job.content == sync.content, path
+
+
+async def test_study_jobs_keep_the_fields_named_by_their_aliases(jobs_client):
+    """A job's request is stored as its JSON (``road.class``, not the field's Python
+    name): a samples and a sensitivity job with ride outputs answer as the routes do."""
+    base = {**preset_request("paper-conventional"),
+            "ride": {"road": {"speed": 25.0, "class": "C"}}}
+    samples = {**_samples_body(), "base": base, "outputs": ["ride.comfort.total"]}
+    sensitivity = {**_sensitivity_body(), "base": base, "outputs": ["ride.comfort.total"],
+                   "samples": 8}
+    async with jobs_client() as client:
+        for path, body in (("/v1/samples", samples), ("/v1/sensitivity", sensitivity)):
+            location, _ = await _job(client, path, body)
+            final = await wait_final(client, location)
+            assert final["status"] == "successful", final
+            sync = await client.post(path, json=body)
+            assert sync.status_code == 200, sync.text
+            assert (await client.get(location + "/results")).content == sync.content, path
+
+
+async def test_a_dismissed_jobs_running_chunk_frees_the_worker(jobs_client):
+    """One chunk thread: a samples job of 10^6 modes solves (one piece, about a
+    millisecond each: many minutes) is dismissed while it runs; the next job, queued
+    behind it on that thread, is then answered (within wait_final's minute)."""
+    long = {**_samples_body(), "outputs": ["modes.pitch.natural_frequency"],
+            "sampling": {"method": "random", "count": 10**6, "seed": 1}}
+    async with jobs_client(job_workers=1) as client:
+        location, _ = await _job(client, "/v1/samples", long)
+        for _ in range(600):
+            if (await client.get(location)).json()["status"] == "running":
+                break
+            await asyncio.sleep(0.05)
+        assert (await client.delete(location)).status_code == 200
+        after, _ = await _job(client, "/v1/samples", _samples_body())
+        assert (await wait_final(client, after))["status"] == "successful"
 
 
 async def test_a_bad_samples_or_sensitivity_body_is_the_synchronous_422(jobs_client):
