@@ -22,7 +22,7 @@ from service.lazy import numpy as np
 from service.model.attitude import steady_state
 from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
-from service.model.quantities import TRACTION_OUTPUTS, analysis_of
+from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 
 from .adapters import loc_of, steady_state_params
 from .problems import ProblemError, invalid
@@ -101,10 +101,10 @@ def _point_problem(exc: ModelInputError, prefix: tuple, columns: dict, index: in
     return problem
 
 
-def _steady(base: dict, columns: dict, prefix: tuple, what: str):
+def _steady(base: dict, columns: dict, prefix: tuple, what: str, split: bool = True):
     try:
         vehicle, load = steady_state_params(with_values(base, columns))
-        return vehicle, load, steady_state(vehicle, load)
+        return vehicle, load, steady_state(vehicle, load, split=split)
     except ModelInputError as exc:
         raise _point_problem(exc, prefix, columns, exc.index or 0, what) from None
 
@@ -237,7 +237,7 @@ def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
     steady = plan.by_analysis.get("steady", [])
     vehicle = load = None
     if steady or "braking" in plan.by_analysis:
-        vehicle, load, result = _steady(base, columns, prefix, what)
+        vehicle, load, result = _steady(base, columns, prefix, what, needs_split(steady))
         if steady:
             out.update(output_columns(vehicle, load, result, steady, size=size))
     if "braking" in plan.by_analysis:

@@ -7,6 +7,7 @@ from service.lazy import numpy as np
 from service.model import work
 from service.model.attitude import steady_state
 from service.model.errors import ModelInputError
+from service.model.quantities import needs_split
 
 from .adapters import steady_state_params
 from .problems import model_error
@@ -29,18 +30,19 @@ def chunk_points(breakpoints: int) -> int:
 
 
 def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
-                     offset: int = 0):
+                     offset: int = 0, split: bool = True):
     """The steady state of request ``data`` with each dotted path of ``columns`` set to
     its array: ``(vehicle, load, result)``, in one vectorized call.
 
     A model error becomes a 422 naming the first bad ``what`` ("grid point", "row")
     with its column values; ``prefix`` locates ``data`` in the request (``("base",)``
     for a sweep); ``offset`` is the index of the columns' first element in the whole
-    (a chunk of a job names the point as the whole request would).
+    (a chunk of a job names the point as the whole request would); ``split=False``
+    when no output needs the pitch's split (:func:`service.model.attitude.nonlinear`).
     """
     try:
         vehicle, load = steady_state_params(with_values(data, columns))
-        return vehicle, load, steady_state(vehicle, load)
+        return vehicle, load, steady_state(vehicle, load, split=split)
     except ModelInputError as exc:
         index = exc.index or 0
         point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())
@@ -58,8 +60,10 @@ def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
     ``data``) with :func:`service.model.work.check` (counting the points) after each:
     the same numbers as one call (the model is evaluated point by point, vectorized)."""
     chunk = chunk_points(breakpoints)
+    split = needs_split(names)
     if size <= chunk:
-        vehicle, load, result = evaluate_located(data, columns, prefix, what, offset=offset)
+        vehicle, load, result = evaluate_located(data, columns, prefix, what, offset=offset,
+                                                 split=split)
         outputs = output_columns(vehicle, load, result, names, size=size)
         work.check(size)
         return outputs
@@ -68,7 +72,7 @@ def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
         stop = min(start + chunk, size)
         part = {path: values[start:stop] for path, values in columns.items()}
         vehicle, load, result = evaluate_located(data, part, prefix, what,
-                                                 offset=offset + start)
+                                                 offset=offset + start, split=split)
         outputs = output_columns(vehicle, load, result, names, size=stop - start)
         del vehicle, load, result
         for name, values in outputs.items():

@@ -144,18 +144,19 @@ def linear_parameters(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     return parameters
 
 
-def steady_state(vehicle: Vehicle, load: Load) -> dict[str, Any]:
+def steady_state(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, Any]:
     """Steady-state attitude of ``vehicle`` under ``load``, checked finite.
 
     Returns the results of :func:`closed_form`, with the tyres in series
     (:func:`add_tyres`) when an axle has a tyre stiffness, and the wheel loads and
     gradients of :func:`wheel_loads`, after checking that no result overflowed and no
-    wheel lifts off (:class:`ModelInputError` otherwise).
+    wheel lifts off (:class:`ModelInputError` otherwise). ``split=False`` tells a
+    nonlinear car that the pitch components are not wanted (see :func:`nonlinear`).
     """
     if vehicle.front.linear and vehicle.rear.linear:
         result = closed_form(**linear_parameters(vehicle, load))
     else:
-        result = nonlinear(vehicle, load)
+        result = nonlinear(vehicle, load, split=split)
     if vehicle.front.tyre_stiffness is not None or vehicle.rear.tyre_stiffness is not None:
         add_tyres(result, vehicle, load)
     result.update(wheel_loads(vehicle, load, result))
@@ -167,7 +168,7 @@ def steady_state(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     return result
 
 
-def nonlinear(vehicle: Vehicle, load: Load) -> dict[str, Any]:
+def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, Any]:
     """Steady state of a car with stops, spring curves or derivative curves, rigid tyres.
 
     The deflections solve the axle equilibria (:func:`equilibrium.solve`); the
@@ -178,6 +179,13 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     ``theta0 = th(0, 0)``, ``theta1 = [th(1,0) - th(0,0) + th(1,1) - th(0,1)]/2``,
     ``theta2 = [th(0,1) - th(0,0) + th(1,1) - th(1,0)]/2``; they sum to the pitch and
     equal the paper's components for a linear car.
+
+    ``split=False``: the components (``theta0``, ``theta1``, ``theta2`` and the
+    effectiveness) are left out when they cost solves of their own and those solves
+    can refuse no point the full car accepts: uncoupled axles (each solve with the
+    geometry off is a spring alone, whose rate is positive) or a coupled car whose
+    geometry does not vary with travel (the same net rates, so the same checks).
+    Otherwise they are computed, and checked, as with ``split=True``.
     """
     body, front, rear = vehicle.body, vehicle.front, vehicle.rear
     wheelbase = body.wheelbase
@@ -191,28 +199,12 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict[str, Any]:
         return (d2 - d1) / wheelbase, d1, d2
 
     th11, d1, d2 = pitch(True, True)
-    th00, d1_off, d2_off = pitch(False, False)
-    if not np.any(vehicle.coupling_stiffness):
-        # uncoupled axles: each deflection depends on its own geometry alone, so the two
-        # mixed cases are made of the two solves above
-        th10, th01 = (d2_off - d1) / wheelbase, (d2 - d1_off) / wheelbase
-    else:
-        th10 = pitch(True, False)[0]
-        th01 = pitch(False, True)[0]
-    theta0 = th00
-    theta1 = (th10 - th00 + th11 - th01) / 2.0
-    theta2 = (th01 - th00 + th11 - th10) / 2.0
     x1, x2 = front.geometry.derivative(d1), rear.geometry.derivative(d2)
     g1, g2 = load.front_force * x1, load.rear_force * x2
     anti_scale = wheelbase / body.cg_height
-    return {
+    result = {
         "bounce": (body.b * d1 + body.a * d2) / wheelbase,
         "pitch": th11,
-        "theta0": theta0,
-        "theta1": theta1,
-        "theta2": theta2,
-        "front_effectiveness": _percent(theta1, theta0),
-        "rear_effectiveness": _percent(theta2, theta0),
         "front_vertical_force": g1 + front_change,
         "rear_vertical_force": g2 + rear_change,
         "front_deflection": d1,
@@ -224,6 +216,24 @@ def nonlinear(vehicle: Vehicle, load: Load) -> dict[str, Any]:
         "front_stop_force": front.spring.stop_force(d1),
         "rear_stop_force": rear.spring.stop_force(d2),
     }
+    uncoupled = not np.any(vehicle.coupling_stiffness)
+    if not split and (uncoupled or not (front.geometry.breakpoints
+                                        or rear.geometry.breakpoints)):
+        return result
+    th00, d1_off, d2_off = pitch(False, False)
+    if uncoupled:
+        # uncoupled axles: each deflection depends on its own geometry alone, so the two
+        # mixed cases are made of the two solves above
+        th10, th01 = (d2_off - d1) / wheelbase, (d2 - d1_off) / wheelbase
+    else:
+        th10 = pitch(True, False)[0]
+        th01 = pitch(False, True)[0]
+    theta0 = th00
+    theta1 = (th10 - th00 + th11 - th01) / 2.0
+    theta2 = (th01 - th00 + th11 - th10) / 2.0
+    return {"bounce": result["bounce"], "pitch": th11, "theta0": theta0, "theta1": theta1,
+            "theta2": theta2, "front_effectiveness": _percent(theta1, theta0),
+            "rear_effectiveness": _percent(theta2, theta0), **result}
 
 
 def _tyre_deflection(load_change: Value, tyre_stiffness: Value | None) -> Value:
@@ -249,16 +259,19 @@ def add_tyres(result: dict[str, Any], vehicle: Vehicle, load: Load) -> None:
     t2 = _tyre_deflection(rear_change, vehicle.rear.tyre_stiffness)
     z1 = result["front_deflection"] + t1
     z2 = result["rear_deflection"] + t2
-    theta0 = result["theta0"] + (t2 - t1) / wheelbase
     result.update({
         "bounce": (body.b * z1 + body.a * z2) / wheelbase,
         "pitch": (z2 - z1) / wheelbase,
-        "theta0": theta0,
-        "front_effectiveness": _percent(result["theta1"], theta0),
-        "rear_effectiveness": _percent(result["theta2"], theta0),
         "front_tyre_deflection": t1,
         "rear_tyre_deflection": t2,
     })
+    if "theta0" in result:          # not when the split was left out (:func:`nonlinear`)
+        theta0 = result["theta0"] + (t2 - t1) / wheelbase
+        result.update({
+            "theta0": theta0,
+            "front_effectiveness": _percent(result["theta1"], theta0),
+            "rear_effectiveness": _percent(result["theta2"], theta0),
+        })
 
 
 def wheel_loads(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[str, Any]:

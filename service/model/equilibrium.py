@@ -68,28 +68,35 @@ def _net_rate(axle: Axle, force: Value, deflection: Value) -> Value:
 
 
 def _segments(axle: Axle, force: Value, load_change: Value) -> Table:
-    """Breakpoints (axis 0, sorted, extended by 1 m at each end) and the residual there."""
+    """Breakpoints (axis 0, sorted, extended by 1 m at each end) and the residual there.
+
+    When the breakpoints are the same for every point (no swept clearance), they are
+    one column, of shape ``(k, 1, ...)``, that broadcasts against the points: the
+    spring and geometry are then evaluated on ``k`` deflections, not on ``k`` per point
+    (the same numbers, elementwise)."""
     breakpoints = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
     shape = np.shape(axle_residual(axle, force, load_change, 0.0))
     if all(np.ndim(p) == 0 for p in breakpoints):      # one table for every point: one array
         table = np.sort(np.asarray(breakpoints, dtype=float))
-        points = np.broadcast_to(table.reshape(-1, *(1,) * len(shape)), (table.size, *shape))
+        points = table.reshape(-1, *(1,) * len(shape))
     else:                                               # a swept stop clearance among them
         shape = np.broadcast_shapes(shape, *(np.shape(p) for p in breakpoints))
         points = np.sort(np.stack([np.broadcast_to(np.asarray(p, dtype=float), shape)
                                    for p in breakpoints]), axis=0)
     points = np.concatenate([points[:1] - 1.0, points, points[-1:] + 1.0])
-    return points, np.asarray(axle_residual(axle, force, load_change, points))
+    residuals = np.asarray(axle_residual(axle, force, load_change, points))
+    return points, np.broadcast_to(residuals, (points.shape[0], *shape))
 
 
-def _min_rate(axle: Axle, force: Value, points: FloatArray, name: str) -> FloatArray:
+def _min_rate(axle: Axle, force: Value, table: Table, name: str) -> FloatArray:
     """Smallest net rate of the segments [N/m] (each from the rates at its midpoint, so
-    that a short segment is not lost to rounding); ModelInputError where one is not
-    positive."""
+    that a short segment is not lost to rounding), one per point; ModelInputError
+    where one is not positive."""
+    points, residuals = table
     width = np.diff(points, axis=0)
     middle = points[:-1] + width / 2.0
     slope = np.where(width > 0, _net_rate(axle, force, middle), np.inf)
-    smallest: FloatArray = np.min(slope, axis=0)
+    smallest: FloatArray = np.broadcast_to(np.min(slope, axis=0), residuals.shape[1:])
     index = first_false_index(smallest > 0)
     if index is not None:
         raise ModelInputError(
@@ -140,8 +147,8 @@ def solve(vehicle: Vehicle, load: Load) -> tuple[Value, Value]:
         if len(found) == len(points):
             return _solve_point(axles, found, vehicle.coupling_stiffness)
     tables = [_segments(axle, force, change) for _, axle, force, change in axles]
-    rates = [_min_rate(axle, force, points, name)
-             for (name, axle, force, _), (points, _) in zip(axles, tables)]
+    rates = [_min_rate(axle, force, table, name)
+             for (name, axle, force, _), table in zip(axles, tables)]
     kc = vehicle.coupling_stiffness
     if np.all(np.asarray(kc) == 0):
         d1, d2 = (_root(points, residuals) for points, residuals in tables)

@@ -31,7 +31,7 @@ Getter: TypeAlias = "Callable[[Vehicle, Load, dict[str, Any]], Any]"
 AxleGetter: TypeAlias = "Callable[[Vehicle, Load, dict[str, Any], str], Any]"
 
 __all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
-           "TRACTION", "TRACTION_OUTPUTS", "by_path", "label", "MAX_BAND_FREQUENCY",
+           "TRACTION", "TRACTION_OUTPUTS", "by_path", "needs_split", "label", "MAX_BAND_FREQUENCY",
            "AnalysisQuantity", "ANALYSES", "ANALYSIS_OUTPUTS", "ALL_OUTPUTS", "SEAT_OUTPUT",
            "analysis_of", "unit_of"]
 
@@ -54,6 +54,8 @@ class Quantity:
     description: str
     get: Getter
     nullable: bool = False       #: null in a response where NaN (undefined)
+    #: needs the symmetric split of a nonlinear car's pitch (solves of its own)
+    split: bool = False
 
     @property
     def field_description(self) -> str:
@@ -120,13 +122,13 @@ STEADY_STATE: tuple[Quantity, ...] = (
              "aero", lambda v, l, r: getattr(l, "drag_force", 0.0)),
     Quantity("pitch_components.load_transfer", "rad",
              "theta0, pitch of the load transfer alone, nose-up positive",
-             _key("theta0")),
+             _key("theta0"), split=True),
     Quantity("pitch_components.front_geometry", "rad",
              "theta1, pitch due to the front suspension derivative",
-             _key("theta1")),
+             _key("theta1"), split=True),
     Quantity("pitch_components.rear_geometry", "rad",
              "theta2, pitch due to the rear suspension derivative",
-             _key("theta2")),
+             _key("theta2"), split=True),
     Quantity("gradients.pitch_deg_per_g", "deg/g",
              "Pitch gradient, the secant pitch_deg/(Fx/W); null when W is unknown or Fx = 0",
              lambda v, l, r: r["pitch_gradient"] * _DEG, nullable=True),
@@ -134,9 +136,9 @@ STEADY_STATE: tuple[Quantity, ...] = (
              "Bounce gradient, the secant bounce/(Fx/W); null when W is unknown or Fx = 0",
              _key("bounce_gradient"), nullable=True),
     Quantity("effectiveness.front_percent", "%", "theta1/theta0*100; null when theta0 = 0",
-             _key("front_effectiveness"), nullable=True),
+             _key("front_effectiveness"), nullable=True, split=True),
     Quantity("effectiveness.rear_percent", "%", "theta2/theta0*100; null when theta0 = 0",
-             _key("rear_effectiveness"), nullable=True),
+             _key("rear_effectiveness"), nullable=True, split=True),
     *_per_axle(
         _axle("longitudinal_force", "N",
               "Longitudinal ground force of the axle, Fx1 or Fx2, negative braking",
@@ -217,6 +219,12 @@ _BY_PATH = {q.path: q for q in (*STEADY_STATE, *TRACTION)}
 def by_path(path: str) -> Quantity:
     """The quantity at ``path`` (KeyError if none)."""
     return _BY_PATH[path]
+
+
+def needs_split(paths: Any) -> bool:
+    """Whether any of the outputs ``paths`` (None: all) needs the symmetric split of a
+    nonlinear car's pitch (``steady_state(..., split=...)``)."""
+    return paths is None or any(_BY_PATH[p].split for p in paths if p in _BY_PATH)
 
 
 def label(path: str) -> str:
