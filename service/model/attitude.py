@@ -25,13 +25,12 @@ References
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
 from .equilibrium import solve as solve_equilibrium
-from .equilibrium import without_geometry
+from .equilibrium import split_axles
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
 from .params import STANDARD_GRAVITY, Load, Vehicle
@@ -192,9 +191,11 @@ def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, 
     fx = load.force
     front_change, rear_change = load_changes_of(body, load)
 
+    axles = split_axles(vehicle)
+
     def pitch(front_on: bool, rear_on: bool) -> tuple[Value, Value, Value]:
-        switched = replace(vehicle, front=front if front_on else without_geometry(front),
-                           rear=rear if rear_on else without_geometry(rear))
+        switched = Vehicle(body, axles[0 if front_on else 2], axles[1 if rear_on else 3],
+                           vehicle.coupling_stiffness)
         d1, d2 = solve_equilibrium(switched, load)
         return (d2 - d1) / wheelbase, d1, d2
 

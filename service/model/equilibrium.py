@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from typing import TYPE_CHECKING, TypeAlias
+from typing import TYPE_CHECKING, Any, TypeAlias, cast
 
 from service.lazy import numpy as np
 
@@ -38,6 +38,7 @@ from .pitchplane import load_changes_of
 
 if TYPE_CHECKING:
     from .params import Axle, FloatArray, Load, Value, Vehicle
+    from .springs import Spring
 
     #: One axle's equilibrium: its name, the axle, its tyre force Fx_i and dW_i.
     AxleCase: TypeAlias = tuple[str, Axle, Value, Value]
@@ -52,6 +53,9 @@ __all__ = ["TOLERANCE", "axle_residual", "solve"]
 TOLERANCE = 1e-9
 #: Newton iterations before the coupled solver gives up.
 MAX_ITERATIONS = 100
+#: Breakpoints of an axle's table up to which one point's residuals are evaluated
+#: point by point in floats (numpy's per-call overhead dominates on a few numbers).
+_SHORT_TABLE = 12
 
 
 def axle_residual(axle: Axle, force: Value, load_change: Value, deflection: Value) -> Value:
@@ -107,17 +111,29 @@ def _min_rate(axle: Axle, force: Value, table: Table, name: str) -> FloatArray:
 
 
 def _root(points: FloatArray, residuals: FloatArray) -> FloatArray:
-    """The zero of a piecewise-linear increasing function given at ``points`` [m]."""
-    count = np.sum(residuals < 0, axis=0)
-    upper = np.clip(count, 1, points.shape[0] - 1)[None]
-    lo_d = np.take_along_axis(points, upper - 1, 0)[0]
-    hi_d = np.take_along_axis(points, upper, 0)[0]
-    lo_r = np.take_along_axis(residuals, upper - 1, 0)[0]
-    hi_r = np.take_along_axis(residuals, upper, 0)[0]
+    """The zero of a piecewise-linear increasing function given at ``points`` [m]
+    (axis 0; ``points`` may be one column for every point)."""
+    k, shape = residuals.shape[0], residuals.shape[1:]
+    negative = (residuals < 0).reshape(k, -1)
+    if k < 128:                 # row by row in bytes: far faster than a sum along axis 0
+        count = sum(negative[i].view(np.int8) for i in range(1, k)) + negative[0].view(np.int8)
+    else:
+        count = np.sum(negative, axis=0)
+    upper = np.clip(count, 1, k - 1).astype(np.intp)
+    size = upper.size
+    flat = np.ascontiguousarray(residuals).reshape(-1)
+    at = (upper - 1) * size + np.arange(size)
+    lo_r, hi_r = flat[at], flat[at + size]
+    if points.size == k:                                # one column for every point
+        column = points.reshape(k)
+        lo_d, hi_d = column[upper - 1], column[upper]
+    else:
+        every = np.ascontiguousarray(np.broadcast_to(points, residuals.shape)).reshape(-1)
+        lo_d, hi_d = every[at], every[at + size]
     rise = (hi_d - lo_d) / (hi_r - lo_r)
     # interpolate from the nearer end, so that a root at a breakpoint is exact
     root: FloatArray = np.where(-lo_r <= hi_r, lo_d - lo_r * rise, hi_d - hi_r * rise)
-    return root
+    return root.reshape(shape)
 
 
 def _scale(axle: Axle, force: Value, load_change: Value, deflection: Value,
@@ -217,32 +233,39 @@ def _point_segments(axle: Axle, force: Value, load_change: Value) -> PointTable 
     """Sorted breakpoints [m], extended by 1 m at each end, and the residual [N] there,
     as :func:`_segments` for one point; None when a parameter is an array (a sweep).
 
-    The residuals are evaluated in one call on all the points (linear in the curve's
-    length, where one call per point would be quadratic), then kept as floats."""
+    A short table (springs, stops and derivatives given by a few numbers) is evaluated
+    point by point in floats; a long one (a tabulated curve) in one call on all its
+    points, linear in the curve's length where one call per point would be quadratic.
+    The residuals are the same numbers either way (the same arithmetic, elementwise)."""
     points = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
     if not all(_is_point(p) for p in points):      # a swept clearance: an array among them
         return None
     if not _is_point(axle_residual(axle, force, load_change, 0.0)):
         return None                                # a swept force, stiffness or derivative
-    at = np.sort(np.asarray(points, dtype=float))
-    at = np.concatenate([at[:1] - 1.0, at, at[-1:] + 1.0])
-    residuals = np.asarray(axle_residual(axle, force, load_change, at), dtype=float)
-    return at.tolist(), residuals.tolist()
+    at = sorted(float(p) for p in points)
+    at = [at[0] - 1.0, *at, at[-1] + 1.0]
+    if len(at) <= _SHORT_TABLE:
+        return at, [float(axle_residual(axle, force, load_change, d)) for d in at]
+    residuals = np.asarray(axle_residual(axle, force, load_change, np.asarray(at)),
+                           dtype=float)
+    return at, residuals.tolist()
 
 
 def _point_min_rate(axle: Axle, force: Value, points: list[float], name: str) -> float:
-    """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point (the
-    rates at all the midpoints in one call)."""
-    at = np.asarray(points, dtype=float)
-    width = np.diff(at)
-    middle = (at[:-1] + width / 2.0)[width > 0]
-    slopes = np.asarray(_net_rate(axle, force, middle), dtype=float) + np.zeros(middle.size)
-    if not bool(np.all(slopes > 0)):                # as np.min: a NaN is not positive
+    """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point (a
+    short table point by point, a long one in one call on all the midpoints)."""
+    middle = [lo + (hi - lo) / 2.0 for lo, hi in zip(points, points[1:]) if hi - lo > 0]
+    if len(middle) <= _SHORT_TABLE:
+        slopes = [float(_net_rate(axle, force, m)) for m in middle]
+    else:
+        slopes = (np.asarray(_net_rate(axle, force, np.asarray(middle)), dtype=float)
+                  + np.zeros(len(middle))).tolist()
+    if not all(slope > 0 for slope in slopes):      # as np.min: a NaN is not positive
         raise ModelInputError(
             f"the {name} equilibrium is not unique: its net rate dS/dd - Fx*dD/dd is not "
             "positive everywhere (a falling spring curve or a derivative that rises too "
             "fast with travel)", parameter=name, index=0)
-    return float(np.min(slopes)) if slopes.size else math.inf
+    return min(slopes) if slopes else math.inf
 
 
 def _point_root(points: list[float], residuals: list[float]) -> float:
@@ -312,6 +335,62 @@ def _point_newton(axles: tuple[AxleCase, AxleCase], kc: float) -> tuple[float, f
         d1, d2 = d1 + step * s1, d2 + step * s2
     raise ModelInputError("the coupled equilibrium did not converge",
                           parameter="coupling_stiffness", index=0)
+
+
+class _Remembered:
+    """One point's spring (its parameters floats) that remembers its force and rate at
+    the deflections it was asked: the solves of a symmetric split ask the same spring
+    at the same breakpoints, with the geometry on and off. The numbers are the
+    spring's own; a deflection of 0 (whose sign the spring may keep) is not
+    remembered."""
+
+    def __init__(self, spring: Spring) -> None:
+        self.spring = spring
+        self.forces: dict[float, Value] = {}
+        self.rates: dict[float, Value] = {}
+
+    def __getattr__(self, name: str) -> Any:       # breakpoints, linear, stop_force, ...
+        return getattr(self.spring, name)
+
+    def force(self, deflection: Value) -> Value:
+        if type(deflection) is not float or deflection == 0.0:
+            return self.spring.force(deflection)
+        found = self.forces.get(deflection)
+        if found is None:
+            found = self.forces[deflection] = self.spring.force(deflection)
+        return found
+
+    def rate(self, deflection: Value) -> Value:
+        if type(deflection) is not float or deflection == 0.0:
+            return self.spring.rate(deflection)
+        found = self.rates.get(deflection)
+        if found is None:
+            found = self.rates[deflection] = self.spring.rate(deflection)
+        return found
+
+
+def split_axles(vehicle: Vehicle) -> tuple[Axle, Axle, Axle, Axle]:
+    """The axles of a symmetric split: ``(front, rear, front without geometry, rear
+    without geometry)``. For one point (every spring parameter a float), each axle's
+    pair shares a spring that remembers its answers (the same numbers, asked once)."""
+    front, rear = vehicle.front, vehicle.rear
+    if _is_point(vehicle.coupling_stiffness) and all(
+            _is_point(p) for axle in (front, rear) for p in _spring_numbers(axle.spring)):
+        front = replace(front, spring=cast("Spring", _Remembered(front.spring)))
+        rear = replace(rear, spring=cast("Spring", _Remembered(rear.spring)))
+    return front, rear, without_geometry(front), without_geometry(rear)
+
+
+def _spring_numbers(spring: Any) -> list[Any]:
+    """A spring's parameters that may be swept (stiffness, stops) [N/m, m]."""
+    numbers = [getattr(spring, "stiffness", 0.0)]
+    inner = getattr(spring, "spring", None)
+    if inner is not None:
+        numbers += _spring_numbers(inner)
+    for stop in (getattr(spring, "bump", None), getattr(spring, "rebound", None)):
+        if stop is not None:
+            numbers += [stop.clearance, stop.stiffness]
+    return numbers
 
 
 #: No geometry: a derivative of 0.
