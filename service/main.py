@@ -27,10 +27,9 @@ from service.api import (
     steady_state,
     sweeps,
 )
-from service.api.admission import Admission, MiB, release_after_response
+from service.api.admission import Admission, MiB
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
-from service.api.security import SecurityHeaders
 from service.api.telemetry import Metrics, Telemetry
 from service.lazy import numpy as np
 from service.scope import OVER_CAPACITY
@@ -165,10 +164,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                                     registry=app.state.metrics.registry)
     problems.install(app)
     jobs.install(app)
-    # From the outside in: telemetry, security headers, CORS, the API key, then the
-    # app. CORS sits outside the key check, so that a browser's preflight (which
-    # carries no credentials) and a 401 alike get their CORS headers.
-    inner = release_after_response(app.guarded)
+    # From the outside in: the edge (telemetry, security headers, the admission's
+    # releases after the response: one layer), CORS, the API key, then the app. CORS
+    # sits outside the key check, so that a browser's preflight (which carries no
+    # credentials) and a 401 alike get their CORS headers.
+    inner = app.guarded
     keys = [k.get_secret_value() for k in ([settings.api_key] if settings.api_key else [])
             + settings.api_keys]
     if keys:
@@ -177,11 +177,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         inner = CORSMiddleware(inner, allow_origins=settings.cors_origins,
                                allow_methods=["GET", "POST"], allow_headers=["*"],
                                expose_headers=["X-Request-ID"])
-    inner = SecurityHeaders(inner, private=bool(keys))
     app.edge = Telemetry(inner, app.state.metrics, access_log=settings.access_log,
                          fixed=frozenset({app.openapi_url or "/openapi.json"}),
                          prefixes={operations.ASSETS_URL + "/": operations.ASSETS_URL + "/{path}"},
-                         routes=routes)
+                         routes=routes, private=bool(keys))
     app.openapi = lambda: app.openapi_schema or _cache(app)  # type: ignore[method-assign]
     return app
 

@@ -43,7 +43,7 @@ from .columns import chunk_points
 from .media import CSV, NPZ
 from .problems import ProblemError
 
-__all__ = ["Admission", "admit", "compute", "run_bounded", "release_after_response", "column_cost",
+__all__ = ["Admission", "admit", "compute", "run_bounded", "defer_releases", "column_cost",
            "batch_cost", "response_cost", "ride_cost", "design_cost", "plot_cost",
            "table_elements", "base_elements", "SMALL", "INLINE_BYTES", "MiB"]
 
@@ -158,23 +158,13 @@ def plot_cost(points: int, breakpoints: int) -> int:
 _DEFERRED = "attitude.admission_releases"
 
 
-def release_after_response(app):
-    """ASGI wrapper: the bytes a request held are released once ``app`` has sent the
-    whole response (or failed), not when the route returns."""
-
-    async def wrapped(scope, receive, send) -> None:
-        if scope["type"] != "http":
-            await app(scope, receive, send)
-            return
-        releases: list = []
-        scope[_DEFERRED] = releases
-        try:
-            await app(scope, receive, send)
-        finally:
-            for release in releases:
-                release()
-
-    return wrapped
+def defer_releases(scope) -> list:
+    """The list of releases to run once the response to the HTTP request ``scope`` has
+    been sent (or failed), not when its route returns: the edge
+    (:class:`service.api.telemetry.Telemetry`) runs them after the whole exchange."""
+    releases: list = []
+    scope[_DEFERRED] = releases
+    return releases
 
 
 class Admission:
@@ -212,7 +202,7 @@ class Admission:
     @asynccontextmanager
     async def hold(self, cost: int, scope: dict | None = None):
         """Hold ``cost`` bytes of the budget for the body of the ``async with`` (and,
-        with the ``scope`` of a request under :func:`release_after_response`, until its
+        with the ``scope`` of a request under :func:`defer_releases`, until its
         response is sent)."""
         held = min(max(int(cost), 0), self.budget)
         if held > SMALL and (self._waiters or not self._fits(held)):

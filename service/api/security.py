@@ -1,5 +1,6 @@
 """Response headers every answer carries: ``X-Content-Type-Options`` and a
-``Cache-Control`` suited to the route, as one pure ASGI middleware.
+``Cache-Control`` suited to the route, added by the service's edge
+(:class:`service.api.telemetry.Telemetry`, one pure ASGI layer with the telemetry).
 
 - computed answers, errors, probes and metrics: ``no-store`` (each is of its
   moment; with an API key they are the caller's own);
@@ -14,7 +15,9 @@ A route's own ``Cache-Control`` is kept.
 
 from __future__ import annotations
 
-__all__ = ["SecurityHeaders", "cache_control"]
+__all__ = ["cache_control", "with_security_headers"]
+
+_NOSNIFF = (b"x-content-type-options", b"nosniff")
 
 _FIXED = ("/v1/presets", "/v1/paper/", "/openapi.json")
 _ASSETS = "/docs-assets/"
@@ -33,28 +36,17 @@ def cache_control(method: str, path: str, status: int, private: bool) -> bytes:
     return b"no-store"
 
 
-class SecurityHeaders:
-    """ASGI middleware adding ``X-Content-Type-Options: nosniff`` and
-    ``Cache-Control`` to every HTTP answer."""
-
-    def __init__(self, app, private: bool) -> None:
-        self.app = app
-        self.private = private
-
-    async def __call__(self, scope, receive, send) -> None:
-        if scope["type"] != "http":
-            await self.app(scope, receive, send)
-            return
-
-        async def send_with_headers(message) -> None:
-            if message["type"] == "http.response.start":
-                headers = list(message.get("headers", ()))
-                names = {name.lower() for name, _ in headers}
-                headers.append((b"x-content-type-options", b"nosniff"))
-                if b"cache-control" not in names:
-                    headers.append((b"cache-control", cache_control(
-                        scope["method"], scope["path"], message["status"], self.private)))
-                message["headers"] = headers
-            await send(message)
-
-        await self.app(scope, receive, send_with_headers)
+def with_security_headers(headers: list, method: str, path: str, status: int,
+                          private: bool) -> list:
+    """``headers`` (a response start's, a list of byte pairs) with
+    ``X-Content-Type-Options: nosniff`` and, unless the route set its own, the
+    ``Cache-Control`` of :func:`cache_control` appended, in place."""
+    own = False
+    for name, _ in headers:
+        if name.lower() == b"cache-control":
+            own = True
+            break
+    headers.append(_NOSNIFF)
+    if not own:
+        headers.append((b"cache-control", cache_control(method, path, status, private)))
+    return headers

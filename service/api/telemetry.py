@@ -1,4 +1,8 @@
-"""Per-request telemetry as one pure ASGI middleware: request id, metrics, access log.
+"""The service's edge as one pure ASGI middleware: request id, metrics, access log,
+the security headers of :mod:`service.api.security` and the admission's releases
+after the response (:func:`service.api.admission.defer_releases`): one layer, one
+``send`` wrapper and one ``try`` per request, where a layer each would cost a call, a
+closure and a wrapped ``send`` apiece.
 
 - ``X-Request-ID``: taken from the request when it is sensible (printable ASCII, at
   most 128 characters), else generated; echoed on the response.
@@ -18,8 +22,10 @@ import time
 from prometheus_client import CollectorRegistry, Counter, Histogram
 from starlette.routing import Match
 
+from service.api.admission import defer_releases
 from service.api.media import WRITE_TIMED_OUT
 from service.api.problems import CLIENT_CLOSED
+from service.api.security import with_security_headers
 from service.logs import ACCESS_LOGGER, log_access
 
 __all__ = ["Telemetry", "Metrics"]
@@ -81,12 +87,15 @@ def _user_agent(headers) -> str | None:
 
 
 class Telemetry:
-    """ASGI middleware: request id, metrics and the access log of every HTTP request."""
+    """ASGI middleware: request id, metrics and the access log of every HTTP request,
+    its security headers (``private``: answers are an API key's own) and its
+    admission's releases once the response has been sent."""
 
     def __init__(self, app, metrics: Metrics, access_log: bool = True,
                  fixed: frozenset[str] = frozenset(), prefixes: dict[str, str] | None = None,
-                 routes: list | None = None) -> None:
+                 routes: list | None = None, private: bool = False) -> None:
         self.app = app
+        self.private = private
         self.routes = routes or []          # to label what was answered before routing
         self.metrics = metrics
         self.log = logging.getLogger(ACCESS_LOGGER) if access_log else None
@@ -117,17 +126,24 @@ class Telemetry:
         start = time.perf_counter()
         request_id = _request_id(scope["headers"])
         status = 500
+        releases = defer_releases(scope)
 
         async def send_with_id(message) -> None:
             nonlocal status
             if message["type"] == "http.response.start":
                 status = message["status"]
-                message["headers"] = [*message.get("headers", ()), (_HEADER, request_id)]
+                headers = with_security_headers(list(message.get("headers", ())),
+                                                scope["method"], scope["path"], status,
+                                                self.private)
+                headers.append((_HEADER, request_id))
+                message["headers"] = headers
             await send(message)
 
         try:
             await self.app(scope, receive, send_with_id)
         finally:
+            for release in releases:
+                release()
             duration = time.perf_counter() - start
             if scope.get(WRITE_TIMED_OUT):
                 status = CLIENT_CLOSED        # the client stopped reading the answer
