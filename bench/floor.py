@@ -1,13 +1,17 @@
 """The framework floor: routes that parse a body and answer, and do nothing else.
 
-Two floors, each with the same routes:
+Three floors, the first two with the same routes:
 
 - ``app``: the service's own application (``create_app()``: the same middleware,
   telemetry, error handlers and body limit), with each floor route placed right
   after the service route it stands beside, so that routing costs both the same.
   This isolates what a route itself costs: the benchmark's targets use it.
 - ``bare``: a bare FastAPI app with only these routes (and the same body limit),
-  the absolute floor of the framework, reported for information.
+  the floor of the framework, reported for information;
+- ``starlette``: a bare Starlette app, no middleware, whose routes parse the body with
+  orjson and answer the same bytes: the floor of any route served by this stack
+  (uvicorn, Starlette routing, one endpoint), the bare route the benchmark's
+  single-request and batch targets are set against.
 
 Each route reads the body, parses it and answers. A single request gets fixed bytes
 of the size the service answers. A batch or column request gets an answer of the
@@ -31,7 +35,9 @@ from pathlib import Path
 import numpy as np
 import orjson
 from fastapi import APIRouter, FastAPI, Request
+from starlette.applications import Starlette
 from starlette.responses import Response
+from starlette.routing import Route
 
 from schemas import BatchRequest, SteadyStateRequest
 from schemas.columns import ColumnsRequest
@@ -137,3 +143,5 @@ def _in_service_app() -> FastAPI:
 app = _in_service_app()
 bare = FastAPI(max_body_size=8 * 1024 * 1024)
 bare.router.routes.extend(floor.routes)
+starlette = Starlette(routes=[Route("/floor/raw/steady-state", raw_steady_state, methods=["POST"]),
+                              Route("/floor/raw/batch", raw_batch, methods=["POST"])])

@@ -214,6 +214,7 @@ class Report:
     def __init__(self, check: bool) -> None:
         self.check = check
         self.missed: list[str] = []
+        self.targets: list[str] = []      # every ratio with a target, for the summary
 
     def ratio(self, name: str, ratios: list[float], target: float | None, higher: bool) -> None:
         verdict = ""
@@ -224,7 +225,14 @@ class Report:
                 "met" if ok else "MISSED")
             if not ok and self.check:
                 self.missed.append(name)
+            self.targets.append(f"{name:<48} {spread(ratios)}{verdict}")
         print(f"{name:<48} {spread(ratios)}{verdict}", flush=True)
+
+    def summary(self) -> None:
+        """Every ratio that has a target, beside it, once more at the end."""
+        print("\ntargets (ratios in this run: min / median / max; the median is checked):")
+        for line in self.targets:
+            print(f"  {line}", flush=True)
 
     def value(self, name: str, text: str) -> None:
         print(f"{name:<48} {text}", flush=True)
@@ -237,9 +245,11 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     single.write_bytes(orjson.dumps(preset_request("paper-conventional")))
     floor = f"http://{LOCALHOST}:{ports['floor']}/floor"
     bare = f"http://{LOCALHOST}:{ports['bare']}/floor"
+    route = f"http://{LOCALHOST}:{ports['route']}/floor"
     service = f"http://{LOCALHOST}:{ports['service']}/v1/steady-state"
     logged = f"http://{LOCALHOST}:{ports['logged']}/v1/steady-state"
-    urls = {"service": service, "FastAPI floor": f"{floor}/fastapi/steady-state",
+    urls = {"service": service, "bare route": f"{route}/raw/steady-state",
+            "FastAPI floor": f"{floor}/fastapi/steady-state",
             "typed floor": f"{floor}/typed/steady-state",
             "raw floor": f"{floor}/raw/steady-state", "bare typed": f"{bare}/typed/steady-state",
             "service, JSON access log on": logged}
@@ -253,7 +263,9 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     def ratios(name):
         return [s / f for s, f in zip(rps["service"], rps[name])]
 
-    report.ratio("single request: service/FastAPI floor req/s", ratios("FastAPI floor"), 0.90,
+    report.ratio("single request: service/bare route req/s", ratios("bare route"), 0.75,
+                 higher=True)
+    report.ratio("single request: service/FastAPI floor req/s", ratios("FastAPI floor"), None,
                  higher=True)
     report.ratio("single request: service/typed floor req/s", ratios("typed floor"), None,
                  higher=True)
@@ -263,7 +275,7 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
                  None, higher=True)
     report.ratio("single request: access log on/off req/s",
                  [a / b for a, b in zip(rps["service, JSON access log on"], rps["service"])],
-                 None, higher=True)
+                 0.95, higher=True)
 
     load = wrk(service, single, args.seconds * 2, 64)
     report.value("under load, 64 connections", f"{load['rps']:.0f} req/s, p99 "
@@ -309,11 +321,13 @@ def bench_batch(report: Report, args, ports: dict) -> None:
         assert answer.status_code == 200, answer.text[:300]
     service = f"http://{LOCALHOST}:{service_port}/v1/steady-state"
     floor = f"http://{LOCALHOST}:{floor_port}/floor"
-    runs = {"objects": [], "objects typed": [], "objects raw": [], "columns": [],
-            "columns typed": []}
+    route = f"http://{LOCALHOST}:{ports['route']}/floor"
+    runs = {"objects bare": [], "objects": [], "objects typed": [], "objects raw": [],
+            "columns": [], "columns typed": []}
     for _ in range(args.runs):
         def median_time(url, body):
             return statistics.median(timed_posts(url, body, 3))
+        bare = median_time(f"{route}/raw/batch", objects)
         fastapi = median_time(f"{floor}/fastapi/batch", objects)
         typed = median_time(f"{floor}/typed/batch", objects)
         raw = median_time(f"{floor}/raw/batch", objects)
@@ -321,6 +335,7 @@ def bench_batch(report: Report, args, ports: dict) -> None:
         fastapi_columns = median_time(f"{floor}/fastapi/columns", columns)
         typed_columns = median_time(f"{floor}/typed/columns", columns)
         ours_columns = median_time(f"{service}/columns", columns)
+        runs["objects bare"].append(ours / bare)
         runs["objects"].append(ours / fastapi)
         runs["objects typed"].append(ours / typed)
         runs["objects raw"].append(ours / raw)
@@ -328,8 +343,10 @@ def bench_batch(report: Report, args, ports: dict) -> None:
         runs["columns typed"].append(ours_columns / typed_columns)
     report.value(f"batch of {args.batch}: body sizes", f"objects {len(objects) / 1e6:.2f} MB, "
                  f"columns {len(columns) / 1e6:.2f} MB, answer {len(answer.content) / 1e6:.2f} MB")
+    report.ratio(f"batch of {args.batch}, objects: service/bare route time",
+                 runs["objects bare"], 2.0, higher=False)
     report.ratio(f"batch of {args.batch}, objects: service/FastAPI floor time",
-                 runs["objects"], 1.5, higher=False)
+                 runs["objects"], None, higher=False)
     report.ratio(f"batch of {args.batch}, objects: service/typed floor time",
                  runs["objects typed"], None, higher=False)
     report.ratio(f"batch of {args.batch}, objects: service/raw floor time",
@@ -445,14 +462,16 @@ def bench_design(report: Report, args, ports: dict, tmp: Path) -> None:
 
 
 def in_process_ratios(app, path: str, bodies: list[bytes], accept: str, runs: int) -> list:
-    """Per run, the in-process time of posting ``bodies[1]`` over that of ``bodies[0]``."""
+    """Per run, the in-process time of posting ``bodies[1]`` over that of ``bodies[0]``:
+    the CPU time of this process (all its threads, so the work a route runs off the
+    event loop counts; other load on the machine does not)."""
     ratios = []
     for _ in range(runs):
         elapsed = []
         for body in bodies:
-            start = time.perf_counter()
+            start = time.process_time()
             asyncio.run(asgi_post_size(app, path, body, accept))
-            elapsed.append(time.perf_counter() - start)
+            elapsed.append(time.process_time() - start)
         ratios.append(elapsed[1] / elapsed[0])
     return ratios
 
@@ -754,7 +773,7 @@ def main(argv: list[str]) -> int:
     print(f"machine: {os.cpu_count()} cores, python {sys.version.split()[0]}; "
           f"{'tiny mode' if args.tiny else 'full run'}", flush=True)
     objects, columns = batch_bodies(args.batch)
-    ports = {name: free_port() for name in ("service", "floor", "bare", "logged")}
+    ports = {name: free_port() for name in ("service", "floor", "bare", "route", "logged")}
     service = serve("service.main:app", ports["service"])
     idle_rss = rss_mib(service.pid)
     others = []
@@ -771,6 +790,7 @@ def main(argv: list[str]) -> int:
         floor_env = {"FLOOR_ANSWERS": str(answers_file)}
         others = [serve("bench.floor:app", ports["floor"], floor_env),
                   serve("bench.floor:bare", ports["bare"], floor_env),
+                  serve("bench.floor:starlette", ports["route"], floor_env),
                   serve(None, ports["logged"])]
         if "requests" in parts:
             with tempfile.TemporaryDirectory() as tmp:
@@ -802,6 +822,7 @@ def main(argv: list[str]) -> int:
         bench_body(report, args)
     if "studies" in parts:
         bench_studies(report, args)
+    report.summary()
     if report.missed:
         print("missed: " + ", ".join(report.missed))
         return 1

@@ -73,6 +73,9 @@ TAGS = [
     {"name": "operations", "description": "Probes and metrics"},
 ]
 
+#: FastAPI's OpenTelemetry instrumentation switched off (``ATTITUDE_OPENTELEMETRY``).
+_NO_OPENTELEMETRY = {"tracing": False, "metrics": False, "logs": False}
+
 #: Relative, so that the document fits wherever the service is mounted.
 SERVERS = [{"url": "/", "description": "The server this document is served by"}]
 CONTACT = {"name": "Suspension Attitude Service maintainers"}
@@ -152,6 +155,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         license_info=LICENSE,
         lifespan=lifespan,
         max_body_size=settings.max_body_bytes,
+        # the service's telemetry is its own (service/api/telemetry.py); FastAPI's
+        # OpenTelemetry instrumentation, when off, costs a request nothing (on, it
+        # asks the OpenTelemetry API on every request whether a provider is set)
+        telemetry=None if settings.opentelemetry else _NO_OPENTELEMETRY,
         docs_url=None,
         redoc_url=None,
     )

@@ -38,6 +38,10 @@ class Settings(BaseSettings):
         default_factory=list, description="More keys, a JSON list, beside api_key: any of "
                                           "them opens /v1/*; each sees only its own jobs")
     access_log: bool = Field(True, description="One JSON log line per request")
+    opentelemetry: bool = Field(
+        False, description="FastAPI's OpenTelemetry instrumentation (traces, metrics, logs "
+                           "to the providers an OpenTelemetry SDK configures); off, a "
+                           "request does not ask whether a provider is configured")
     keep_alive_seconds: int = Field(
         75, ge=1, description="HTTP keep-alive timeout, above common proxy idle timeouts [s]")
     drain_seconds: float = Field(
