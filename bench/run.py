@@ -315,7 +315,7 @@ def columns_body(items: list[dict]) -> dict:
 def bench_batch(report: Report, args, ports: dict) -> None:
     service_port, floor_port = ports["service"], ports["floor"]
     objects, columns = batch_bodies(args.batch)
-    with httpx.Client() as client:
+    with httpx.Client(timeout=300) as client:
         answer = client.post(f"http://{LOCALHOST}:{service_port}/v1/steady-state/batch",
                              content=objects, headers={"content-type": "application/json"})
         assert answer.status_code == 200, answer.text[:300]

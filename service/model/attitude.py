@@ -217,7 +217,8 @@ def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, 
         "front_stop_force": front.spring.stop_force(d1),
         "rear_stop_force": rear.spring.stop_force(d2),
     }
-    uncoupled = not np.any(vehicle.coupling_stiffness)
+    kc = vehicle.coupling_stiffness
+    uncoupled = kc == 0.0 if type(kc) is float else not np.any(kc)
     if not split and (uncoupled or not (front.geometry.breakpoints
                                         or rear.geometry.breakpoints)):
         return result

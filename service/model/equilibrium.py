@@ -34,10 +34,11 @@ from service.lazy import numpy as np
 
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
+from .params import Axle
 from .pitchplane import load_changes_of
 
 if TYPE_CHECKING:
-    from .params import Axle, FloatArray, Load, Value, Vehicle
+    from .params import FloatArray, Load, Value, Vehicle
     from .springs import Spring
 
     #: One axle's equilibrium: its name, the axle, its tyre force Fx_i and dW_i.
@@ -372,13 +373,15 @@ class _Remembered:
 def split_axles(vehicle: Vehicle) -> tuple[Axle, Axle, Axle, Axle]:
     """The axles of a symmetric split: ``(front, rear, front without geometry, rear
     without geometry)``. For one point (every spring parameter a float), each axle's
-    pair shares a spring that remembers its answers (the same numbers, asked once)."""
-    front, rear = vehicle.front, vehicle.rear
+    pair shares a spring that remembers its answers (the same numbers, asked once).
+    They carry what the equilibrium reads, the spring and the geometry, alone."""
+    springs = [vehicle.front.spring, vehicle.rear.spring]
     if _is_point(vehicle.coupling_stiffness) and all(
-            _is_point(p) for axle in (front, rear) for p in _spring_numbers(axle.spring)):
-        front = replace(front, spring=cast("Spring", _Remembered(front.spring)))
-        rear = replace(rear, spring=cast("Spring", _Remembered(rear.spring)))
-    return front, rear, without_geometry(front), without_geometry(rear)
+            _is_point(p) for spring in springs for p in _spring_numbers(spring)):
+        springs = [cast("Spring", _Remembered(spring)) for spring in springs]
+    front, rear = (Axle(spring, axle.geometry)
+                   for spring, axle in zip(springs, (vehicle.front, vehicle.rear)))
+    return front, rear, Axle(springs[0], _NO_GEOMETRY), Axle(springs[1], _NO_GEOMETRY)
 
 
 def _spring_numbers(spring: Any) -> list[Any]:
