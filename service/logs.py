@@ -14,17 +14,30 @@ import time
 
 import orjson
 
-__all__ = ["JsonFormatter", "configure_logging", "flush_logs", "log_access", "ACCESS_LOGGER"]
+__all__ = ["JsonFormatter", "access_line", "configure_logging", "flush_logs", "log_access",
+           "ACCESS_LOGGER"]
 
 ACCESS_LOGGER = "service.access"
+
+
+def _stamp(created: float, msecs: float) -> str:
+    """The UTC time of a log line, to the millisecond: ``2026-01-31T12:00:00.123Z``."""
+    return time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime(created)) + f".{int(msecs):03d}Z"
+
+
+def access_line(created: float, fields: dict) -> str:
+    """An access-log line, as :class:`JsonFormatter` writes the record of
+    :func:`log_access` (made straight from the entry: no record to build)."""
+    return orjson.dumps({"time": _stamp(created, (created % 1) * 1000), "level": "info",
+                         "logger": ACCESS_LOGGER, "message": "request", **fields},
+                        default=str).decode()
 
 
 class JsonFormatter(logging.Formatter):
     """``{"time", "level", "logger", "message", ...extra fields}`` as one JSON line."""
 
     def format(self, record: logging.LogRecord) -> str:
-        entry = {"time": time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime(record.created))
-                 + f".{int(record.msecs):03d}Z",
+        entry = {"time": _stamp(record.created, record.msecs),
                  "level": record.levelname.lower(), "logger": record.name,
                  "message": record.getMessage()}
         fields = getattr(record, "fields", None)
@@ -47,7 +60,7 @@ class _Writer(threading.Thread):
     """Writes the queued records every :data:`WRITE_PERIOD` seconds, all that came in
     one write: waking once per period rather than once per record keeps it from
     contending with the event loop. An access-log entry, queued as (time, fields),
-    becomes a record here."""
+    becomes its line here (:func:`access_line`)."""
 
     def __init__(self, stream) -> None:
         super().__init__(name="log-writer", daemon=True)
@@ -62,15 +75,6 @@ class _Writer(threading.Thread):
             self.drain()
         self.drain()
 
-    def _record(self, entry) -> logging.LogRecord:
-        if isinstance(entry, tuple):
-            created, fields = entry
-            entry = logging.LogRecord(ACCESS_LOGGER, logging.INFO, __file__, 0, "request",
-                                      None, None)
-            entry.created, entry.msecs = created, (created % 1) * 1000
-            entry.fields = fields
-        return entry
-
     def drain(self) -> None:
         """Write what is queued (from any thread)."""
         with self.lock:
@@ -81,7 +85,8 @@ class _Writer(threading.Thread):
                 except queue.Empty:
                     break
                 try:
-                    lines.append(self.formatter.format(self._record(entry)))
+                    lines.append(access_line(*entry) if isinstance(entry, tuple)
+                                 else self.formatter.format(entry))
                 except Exception:           # a record that cannot be formatted is dropped
                     continue
             if lines:
