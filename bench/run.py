@@ -65,7 +65,7 @@ def serve(app: str | None, port: int, env: dict | None = None) -> subprocess.Pop
     """One uvicorn worker (uvloop, httptools) serving ``app`` on loopback.
 
     ``app=None`` runs the service's own start command, ``python -m service``, whose
-    JSON access log is on (written to /dev/null here).
+    JSON access log is on (written to /dev/null here) unless ``env`` turns it off.
     """
     if app is None:
         command = [sys.executable, "-m", "service"]
@@ -248,11 +248,13 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     route = f"http://{LOCALHOST}:{ports['route']}/floor"
     service = f"http://{LOCALHOST}:{ports['service']}/v1/steady-state"
     logged = f"http://{LOCALHOST}:{ports['logged']}/v1/steady-state"
+    unlogged = f"http://{LOCALHOST}:{ports['unlogged']}/v1/steady-state"
     urls = {"service": service, "bare route": f"{route}/raw/steady-state",
             "FastAPI floor": f"{floor}/fastapi/steady-state",
             "typed floor": f"{floor}/typed/steady-state",
             "raw floor": f"{floor}/raw/steady-state", "bare typed": f"{bare}/typed/steady-state",
-            "service, JSON access log on": logged}
+            "service, JSON access log on": logged,
+            "service, JSON access log off": unlogged}
     rps = {name: [] for name in urls}
     for _ in range(args.runs):
         for name, url in urls.items():
@@ -274,7 +276,8 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     report.ratio("single request: service/bare FastAPI typed req/s", ratios("bare typed"),
                  None, higher=True)
     report.ratio("single request: access log on/off req/s",
-                 [a / b for a, b in zip(rps["service, JSON access log on"], rps["service"])],
+                 [a / b for a, b in zip(rps["service, JSON access log on"],
+                                        rps["service, JSON access log off"])],
                  0.95, higher=True)
 
     load = wrk(service, single, args.seconds * 2, 64)
@@ -773,7 +776,8 @@ def main(argv: list[str]) -> int:
     print(f"machine: {os.cpu_count()} cores, python {sys.version.split()[0]}; "
           f"{'tiny mode' if args.tiny else 'full run'}", flush=True)
     objects, columns = batch_bodies(args.batch)
-    ports = {name: free_port() for name in ("service", "floor", "bare", "route", "logged")}
+    ports = {name: free_port()
+             for name in ("service", "floor", "bare", "route", "logged", "unlogged")}
     service = serve("service.main:app", ports["service"])
     idle_rss = rss_mib(service.pid)
     others = []
@@ -791,7 +795,8 @@ def main(argv: list[str]) -> int:
         others = [serve("bench.floor:app", ports["floor"], floor_env),
                   serve("bench.floor:bare", ports["bare"], floor_env),
                   serve("bench.floor:starlette", ports["route"], floor_env),
-                  serve(None, ports["logged"])]
+                  serve(None, ports["logged"]),
+                  serve(None, ports["unlogged"], {"ATTITUDE_ACCESS_LOG": "false"})]
         if "requests" in parts:
             with tempfile.TemporaryDirectory() as tmp:
                 bench_requests(report, args, ports, Path(tmp))
