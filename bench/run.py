@@ -256,14 +256,18 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
             "service, JSON access log on": logged,
             "service, JSON access log off": unlogged}
     rps = {name: [] for name in urls}
+    with httpx.Client(timeout=120) as client:       # each server up and warm before wrk
+        for url in urls.values():
+            client.post(url, content=single.read_bytes(),
+                        headers={"content-type": "application/json"})
     for _ in range(args.runs):
         for name, url in urls.items():
             rps[name].append(wrk(url, single, args.seconds, 16)["rps"])
     for name, values in rps.items():
         report.value(f"single request: {name} [req/s]", spread(values))
 
-    def ratios(name):
-        return [s / f for s, f in zip(rps["service"], rps[name])]
+    def ratios(name, of="service"):
+        return [s / f if f else float("nan") for s, f in zip(rps[of], rps[name])]
 
     report.ratio("single request: service/bare route req/s", ratios("bare route"), 0.75,
                  higher=True)
@@ -276,8 +280,7 @@ def bench_requests(report: Report, args, ports: dict, tmp: Path) -> None:
     report.ratio("single request: service/bare FastAPI typed req/s", ratios("bare typed"),
                  None, higher=True)
     report.ratio("single request: access log on/off req/s",
-                 [a / b for a, b in zip(rps["service, JSON access log on"],
-                                        rps["service, JSON access log off"])],
+                 ratios("service, JSON access log off", of="service, JSON access log on"),
                  0.95, higher=True)
 
     load = wrk(service, single, args.seconds * 2, 64)
