@@ -8,6 +8,7 @@ from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
+from fastapi.telemetry import TelemetryConfig
 
 from service import __version__
 from service.api import (
@@ -74,7 +75,7 @@ TAGS = [
 ]
 
 #: FastAPI's OpenTelemetry instrumentation switched off (``ATTITUDE_OPENTELEMETRY``).
-_NO_OPENTELEMETRY = {"tracing": False, "metrics": False, "logs": False}
+_NO_OPENTELEMETRY: TelemetryConfig = {"tracing": False, "metrics": False, "logs": False}
 
 #: Relative, so that the document fits wherever the service is mounted.
 SERVERS = [{"url": "/", "description": "The server this document is served by"}]
