@@ -6,6 +6,14 @@ samples, sensitivity evaluations, designs and jobs stay quick (a generated sensi
 of modes outputs may evaluate 10^6 points at the default limit, one modal solve each).
 The schemas are loaded by fixtures, when the tests run: collecting this module builds
 nothing (each operation is a subtest of its test).
+
+The in-process test also runs schemathesis's coverage cases (its explicit phase: for
+every operation some 1 300 to 2 000 deterministic cases from the schema's bounds, types,
+required fields and enums, most of them invalid on purpose), once per request body
+schema: the other answer forms of a request (CSV, npz, Parquet, a plot of the same body)
+and the live test run generated cases only. Their coverage cases would be the same
+requests again (the committed document is the served one, tests/test_openapi.py), about
+20 minutes of a run for nothing the first form's run does not check.
 """
 
 from __future__ import annotations
@@ -67,17 +75,44 @@ def _node_id_for_schemathesis(request):
         request.node._nodeid = request.node.nodeid
 
 
+def _answer_forms() -> list[str]:
+    """The paths that answer another path's request in another form (``/csv``, ``/npz``,
+    ``/parquet``, ``/plot``): the same request body schema as a shorter path's."""
+    document = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    first: dict[str, str] = {}
+    forms = []
+    for path in sorted(document["paths"], key=len):
+        body = document["paths"][path].get("post", {}).get("requestBody", {})
+        ref = body.get("content", {}).get("application/json", {}).get("schema", {}).get("$ref")
+        if ref is None:
+            continue
+        if ref in first:
+            forms.append(path)
+        first.setdefault(ref, path)
+    return forms
+
+
+#: Their coverage cases are the first form's (the same bodies, the same validation, the
+#: same 422s): they run generated cases only.
+ANSWER_FORMS = "^(" + "|".join(_answer_forms()) + ")$"
+
 in_process = schemathesis.pytest.from_fixture("in_process_schema")
 committed = schemathesis.pytest.from_fixture("committed_schema")
 
 
-@in_process.parametrize()
+@in_process.exclude(path_regex=ANSWER_FORMS).parametrize()
 @FUZZ
 def test_every_operation_in_process(case):
     case.call_and_validate(checks=CHECKS)
 
 
+@in_process.include(path_regex=ANSWER_FORMS).parametrize()
+@settings(FUZZ, phases=(Phase.generate,))
+def test_every_answer_form_in_process(case):
+    case.call_and_validate(checks=CHECKS)
+
+
 @committed.parametrize()
-@settings(FUZZ, max_examples=max(1, FUZZ.max_examples // 3))
+@settings(FUZZ, max_examples=max(1, FUZZ.max_examples // 3), phases=(Phase.generate,))
 def test_every_operation_live(case, small_live_server):
     case.call_and_validate(base_url=small_live_server, checks=CHECKS)

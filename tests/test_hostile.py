@@ -141,7 +141,9 @@ def test_the_head_cap_is_64_kib_even_when_the_head_arrives_at_once(server, size,
     sock = _connect(server)
     with contextlib.suppress(BrokenPipeError, ConnectionResetError):
         sock.sendall(head)
-    sock.shutdown(socket.SHUT_WR)
+    # the server may have answered and closed already (ENOTCONN): its answer is still read
+    with contextlib.suppress(OSError):
+        sock.shutdown(socket.SHUT_WR)
     answer = _read_all(sock)
     sock.close()
     assert answer.startswith(b"HTTP/1.1 %d " % status), answer[:200]

@@ -38,6 +38,8 @@ from .params import Axle
 from .pitchplane import load_changes_of
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
     from .params import FloatArray, Load, Value, Vehicle
     from .springs import Spring
 
@@ -354,21 +356,19 @@ class _Remembered:
         return getattr(self.spring, name)
 
     def force(self, deflection: Value) -> Value:
-        if type(deflection) is not float or deflection == 0.0:
-            value: Value = self.spring.force(deflection)
-            return value
-        found = self.forces.get(deflection)
-        if found is None:
-            found = self.forces[deflection] = self.spring.force(deflection)
-        return found
+        return self._remembered(self.forces, self.spring.force, deflection)
 
     def rate(self, deflection: Value) -> Value:
+        return self._remembered(self.rates, self.spring.rate, deflection)
+
+    @staticmethod
+    def _remembered(memo: dict[float, Value], of: Callable[[Value], Value],
+                    deflection: Value) -> Value:
         if type(deflection) is not float or deflection == 0.0:
-            value: Value = self.spring.rate(deflection)
-            return value
-        found = self.rates.get(deflection)
+            return of(deflection)
+        found = memo.get(deflection)
         if found is None:
-            found = self.rates[deflection] = self.spring.rate(deflection)
+            found = memo[deflection] = of(deflection)
         return found
 
 
