@@ -4,7 +4,9 @@
   10^6-point synchronous sweeps (``.npz`` over HTTP), in points per second;
 - job overhead: creation to the first chunk's start (the record's ``created`` to
   ``started``), and to the first chunk written, against a whole 10^6-point job;
-- a sweep job on a Dask cluster of two workers against one (speedup).
+- a ride-samples job (ISO 2631-1 comfort of sampled designs) on a Dask cluster of two
+  workers against one (speedup): each chunk is computed on a worker and is small to
+  send back, so the workers' cores are what the job waits for.
 
     python bench/jobs.py            # the full run (a few minutes)
     python bench/jobs.py --tiny     # seconds: keeps the script working, checks nothing
@@ -28,7 +30,7 @@ sys.path.insert(0, str(ROOT))
 
 import httpx  # noqa: E402
 
-from service.api.presets import preset_request  # noqa: E402
+from service.api.presets import preset_bodies, preset_request  # noqa: E402
 from tests.jobs.live import dask_cluster, service  # noqa: E402
 
 #: Points per chunk of the local jobs.
@@ -46,15 +48,31 @@ def sweep(points: int, offset: float = 0.0) -> dict:
                       "stop": 0.5, "num": points // 1000}]}
 
 
+def ride_samples(count: int) -> dict:
+    """Comfort of ``count`` designs sampled over the dampers and the c.g. height (the
+    paper's conventional car with wheels on a class C road, as its preset's ride body)."""
+    ride = preset_bodies("paper-conventional")["ride"]
+    base = {**preset_request("paper-conventional"), "suspension": ride["suspension"],
+            "ride": {"road": ride["road"], "seats": ride["seats"]}}
+    return {"base": base, "outputs": ["ride.comfort.total"],
+            "sampling": {"method": "sobol", "count": count, "seed": 1},
+            "parameters": [{"parameter": "suspension.front.damping", "min": 4000.0,
+                            "max": 12000.0},
+                           {"parameter": "suspension.rear.damping", "min": 3000.0,
+                            "max": 10000.0},
+                           {"parameter": "vehicle.cg_height", "min": 0.5, "max": 0.7}]}
+
+
 def _stamp(text: str) -> float:
     return datetime.datetime.fromisoformat(text.replace("Z", "+00:00")).timestamp()
 
 
-def run_job(client: httpx.Client, body: dict) -> tuple[float, float, float]:
+def run_job(client: httpx.Client, body: dict, path: str = "/v1/sweeps"
+            ) -> tuple[float, float, float]:
     """Seconds from creation to the first chunk written, to successful, and from the
     record's creation to its start (the runner taking it)."""
     start = time.perf_counter()
-    response = client.post("/v1/sweeps", json=body, headers={"Prefer": "respond-async"})
+    response = client.post(path, json=body, headers={"Prefer": "respond-async"})
     assert response.status_code == 201, response.text
     location = response.headers["location"]
     first = None
@@ -117,19 +135,22 @@ def main() -> int:
               f"{spread(overheads)}  (includes computing that chunk: "
               f"{min(1.0, CHUNK / small):.2f} of the job)")
     if not options.no_dask:
-        points = 4_000_000 if not options.tiny else 20_000
+        designs, chunk = (4096, 128) if not options.tiny else (128, 16)
         seconds: dict[int, list[float]] = {1: [], 2: []}
         for workers in (1, 2):
             with dask_cluster(workers) as cluster, tempfile.TemporaryDirectory() as data, \
                     service(data_dir=data, dask_scheduler=cluster.address,
-                            job_chunk_points=100_000, job_chunks_in_flight=4) as live, \
+                            job_chunk_points=chunk, job_chunks_in_flight=4) as live, \
                     httpx.Client(base_url=live.url, timeout=300) as client:
-                run_job(client, sweep(points // 4))                          # warm up
+                # warm up: chunks on each worker (its first imports the model)
+                run_job(client, ride_samples(designs // 4), "/v1/samples")
                 for _ in range(runs):
-                    seconds[workers].append(run_job(client, sweep(points))[1])
+                    seconds[workers].append(
+                        run_job(client, ride_samples(designs), "/v1/samples")[1])
         speedups = [one / two for one, two in zip(seconds[1], seconds[2])]
-        print(f"sweep job of {points:.0e} points on Dask, 2 workers / 1 (time): "
-              f"{spread(speedups)}  (target >= 1.6)")
+        print(f"ride-samples job of {designs} designs ({chunk} a chunk) on Dask, "
+              f"2 workers / 1 (time): {spread(speedups)}  (target >= 1.6; "
+              f"1 worker {spread(seconds[1])} s)")
     return 0
 
 

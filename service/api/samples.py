@@ -31,10 +31,10 @@ from .media import (
 from .openapi import examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
-from .problems import invalid
+from .problems import ProblemError, invalid
 
 __all__ = ["samples_columns", "field_bounds", "samples_spec", "samples_cut",
-           "samples_chunk"]
+           "samples_chunk", "samples_finish"]
 
 router = APIRouter(prefix="/v1", tags=["studies"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -122,36 +122,64 @@ def _check(request: SamplesRequest, max_points: int, base: dict) -> list[str]:
 
 
 def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict, int]:
-    """A job of a samples request, checked as the route checks it: one piece (its
-    summary needs every point) of ``sampling.count`` points."""
+    """A job of a samples request, checked as the route checks it, of ``sampling.count``
+    points: its chunks evaluate slices of the sample, :func:`samples_finish` makes the
+    route's answer of them."""
     _check(request, max_points, request.base.model_dump())
     return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
             "limit": max_points}, request.sampling.count
 
 
 def samples_cut(spec: dict, start: int, stop: int) -> dict:
-    """A sample is one piece."""
-    return spec
+    """The sample's points ``[start, stop)``."""
+    return {**spec, "start": start, "stop": stop}
 
 
 def samples_chunk(piece: dict) -> dict:
-    """The JSON answer of a samples job: the route's own."""
+    """The kept points of a slice of the sample: their parameter and output columns (in
+    the route's order) and how many the slice holds. A point the model refuses (with
+    ``on_invalid: error``) is the route's 422, which names the point by its index in
+    the whole sample."""
     request = SamplesRequest.model_validate(piece["request"])
-    size, columns, summary = samples_columns(request, piece["limit"])
+    count = request.sampling.count
+    start, stop = piece.get("start", 0), piece.get("stop", count)
+    try:
+        size, columns, _ = samples_columns(request, piece["limit"], False, (start, stop))
+    except ProblemError:
+        if start == 0:
+            raise
+        # the points before ``start`` are answered (their chunks were): the route's
+        # problem, naming the point by its index in the whole sample
+        samples_columns(request, piece["limit"], False, (0, stop))
+        raise
+    return {"size": size, "count": stop - start, "columns": columns}
+
+
+def samples_finish(spec: dict, answers: list[dict]) -> dict:
+    """The route's JSON answer from its chunks' answers, in order."""
+    request = SamplesRequest.model_validate(spec["request"])
+    names = list(request.outputs) if request.outputs is not None else list(OUTPUTS)
+    columns = {path: np.concatenate([np.asarray(a["columns"][path], dtype=float)
+                                     for a in answers]) for path in answers[0]["columns"]}
+    size = sum(a["size"] for a in answers)
+    summary: dict = {name: summarize(columns[name]) for name in names}
+    summary["invalid"] = int(sum(a["count"] for a in answers) - size)
     return {"size": size, "columns": columns, "summary": summary}
 
 
-def samples_columns(request: SamplesRequest, max_points: int,
-                    with_summary: bool = True) -> tuple[int, dict, dict]:
+def samples_columns(request: SamplesRequest, max_points: int, with_summary: bool = True,
+                    points: tuple[int, int] | None = None) -> tuple[int, dict, dict]:
     """``(size, columns, summary)`` of a validated samples request: the kept points'
     parameter and output columns, and per output its statistics (only ``with_summary``:
     sorting every column for its percentiles costs more than a steady state) plus
-    ``invalid``."""
-    count = request.sampling.count
+    ``invalid``; of the sample's points ``[start, stop)`` alone with ``points``."""
     base = request.base.model_dump()
     names = _check(request, max_points, base)
     plan = plan_outputs(base, names, lambda i: ["outputs", i])
     columns = _points(request, base)
+    if points is not None:
+        columns = {path: values[points[0]:points[1]] for path, values in columns.items()}
+    count = request.sampling.count if points is None else points[1] - points[0]
     if request.on_invalid == "skip":
         outputs, keep = evaluate_valid(base, columns, plan, count, ("base",), "sample point")
         columns = {path: values[keep] for path, values in columns.items()}

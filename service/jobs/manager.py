@@ -272,6 +272,7 @@ class Manager:
                   else chunk_ranges(job.points_total, self.settings.job_chunk_points))
         window = max(1, self.settings.job_chunks_in_flight)
         writer = self.results.writer(job_id) if proc.kind == "columns" else None
+        answers: list = []                   # a document study's chunks, for its finish
         pending: collections.deque = collections.deque()
         submitted = done_points = done_chunks = 0
         try:
@@ -294,6 +295,8 @@ class Manager:
                     raise _Failed(JobProblem(answer.status, answer.detail, answer.errors))
                 if writer is not None:
                     writer.write(answer)
+                elif proc.finish is not None:
+                    answers.append(answer)
                 else:
                     self.results.write_document(
                         job_id, orjson.dumps(answer, option=orjson.OPT_SERIALIZE_NUMPY))
@@ -308,6 +311,11 @@ class Manager:
                     raise _Dismissed
             if writer is not None:
                 writer.close()
+            if proc.finish is not None:
+                document = proc.finish_document(spec, answers)
+                del answers[:]
+                self.results.write_document(
+                    job_id, orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY))
             self.store.change(job_id, only_if=("running",), holder=self.runner,
                               status="successful", finished=time.time(),
                               message="successful: results ready")

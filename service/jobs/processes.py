@@ -11,7 +11,9 @@ registry imports no route), three functions of its synchronous route's module:
   request's rows, the grid's bounds of a sweep): it is what a worker is sent;
 - ``chunk(piece)``: the chunk's answer, the very function the synchronous route runs
   on the whole (``cut(spec, 0, points)``): a dict of columns for a column study,
-  the response document for a one-piece study.
+  the response document for a one-piece study;
+- for a document study cut into chunks (a sample), ``finish(spec, answers)``: the
+  response document from the chunks' answers, in order.
 
 A study route added later is one :func:`register` line below.
 """
@@ -43,6 +45,8 @@ class Process:
     one_piece: bool = False
     #: The setting passed to ``prepare``; None: the settings.
     limit: str | None = "job_max_points"
+    #: A document study in chunks: the function making its document of their answers.
+    finish: str | None = None
 
     def prepare_spec(self, body, settings) -> tuple[dict, int]:
         return _resolve(self.prepare)(
@@ -51,14 +55,20 @@ class Process:
     def cut_spec(self, spec: dict, start: int, stop: int) -> dict:
         return _resolve(self.cut)(spec, start, stop)
 
+    def finish_document(self, spec: dict, answers: list) -> dict:
+        assert self.finish is not None, f"{self.id} is answered by its one chunk"
+        return _resolve(self.finish)(spec, answers)
+
 
 PROCESSES: dict[str, Process] = {}
 
 
 def register(process_id: str, kind: str, module: str, prepare: str, cut: str, chunk: str,
-             one_piece: bool = False, limit: str | None = "job_max_points") -> None:
+             one_piece: bool = False, limit: str | None = "job_max_points",
+             finish: str | None = None) -> None:
     PROCESSES[process_id] = Process(process_id, kind, f"{module}:{prepare}", f"{module}:{cut}",
-                                    f"{module}:{chunk}", one_piece, limit)
+                                    f"{module}:{chunk}", one_piece, limit,
+                                    None if finish is None else f"{module}:{finish}")
 
 
 def process(process_id: str) -> Process:
@@ -71,7 +81,7 @@ register("columns", "columns", "service.api.steady_state", "columns_spec", "colu
 register("design", "document", "service.api.design", "design_spec", "design_cut",
          "design_chunk", one_piece=True, limit=None)
 register("samples", "document", "service.api.samples", "samples_spec", "samples_cut",
-         "samples_chunk", one_piece=True, limit="samples_max_points")
+         "samples_chunk", limit="samples_max_points", finish="samples_finish")
 register("sensitivity", "document", "service.api.sensitivity", "sensitivity_spec",
          "sensitivity_cut", "sensitivity_chunk", one_piece=True,
          limit="sensitivity_max_evaluations")

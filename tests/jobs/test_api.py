@@ -268,6 +268,46 @@ async def test_samples_and_sensitivity_jobs_answer_as_the_synchronous_routes(job
             assert job.content == sync.content, path
 
 
+def _coupled_samples(**changes) -> dict:
+    # [[K1, Kc], [Kc, K2]] is positive definite only while Kc^2 < K1 K2: the sampled
+    # coupling stiffnesses past that are points the model refuses
+    base = preset_request("paper-coupled")
+    limit = (base["suspension"]["front"]["stiffness"]
+             * base["suspension"]["rear"]["stiffness"]) ** 0.5
+    return {"base": base, "outputs": ["pitch", "bounce"],
+            "parameters": [{"parameter": "suspension.coupling_stiffness",
+                            "min": -1.05 * limit, "max": -0.2 * limit},
+                           {"parameter": "vehicle.cg_height", "min": 0.5, "max": 0.7}],
+            "sampling": {"method": "sobol", "count": 64, "seed": 2}, **changes}
+
+
+async def test_a_samples_job_in_chunks_answers_as_the_route(jobs_client):
+    """Chunks of 7 points (64 points: ten chunks, the last of 1): the job's document
+    (columns, summary, invalid) is the route's, byte for byte, with and without
+    refused points skipped; with them not skipped the job fails with the route's
+    problem, which names the point by its index in the whole sample."""
+    async with jobs_client(job_chunk_points=7) as client:
+        for body in (_samples_body(), _coupled_samples(on_invalid="skip")):
+            location, created = await _job(client, "/v1/samples", body)
+            assert created["points"]["total"] == 64
+            status = await wait_final(client, location)
+            assert status["status"] == "successful", status
+            assert status["points"] == {"done": 64, "total": 64}
+            sync = await client.post("/v1/samples", json=body)
+            assert sync.status_code == 200, sync.text
+            job = await client.get(location + "/results")
+            assert job.content == sync.content
+        assert 0 < sync.json()["summary"]["invalid"] < 64   # the last body refused some
+        refused = _coupled_samples()
+        sync_problem = problem(await client.post("/v1/samples", json=refused), 422)
+        index = int(sync_problem["detail"].split("sample point ")[1].split()[0])
+        assert index >= 7 and index % 7   # inside a later chunk: the index is the sample's
+        location, _ = await _job(client, "/v1/samples", refused)
+        status = await wait_final(client, location)
+        assert status["status"] == "failed"
+        assert status["problem"] == sync_problem
+
+
 async def test_study_jobs_keep_the_fields_named_by_their_aliases(jobs_client):
     """A job's request is stored as its JSON (``road.class``, not the field's Python
     name): a samples and a sensitivity job with ride outputs answer as the routes do."""
