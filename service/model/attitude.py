@@ -115,10 +115,9 @@ def _percent(numerator: Value, denominator: Value) -> Value:
 def _divide(numerator: Value, denominator: Value) -> Value:
     """``numerator / denominator``, NaN where the denominator is 0."""
     if isinstance(denominator, np.ndarray) or isinstance(numerator, np.ndarray):
-        numerator, denominator = np.broadcast_arrays(
-            np.asarray(numerator, float), np.asarray(denominator, float)
-        )
-        out = np.full(numerator.shape, np.nan)
+        numerator, denominator = np.asarray(numerator, float), np.asarray(denominator, float)
+        out = np.empty(np.broadcast_shapes(numerator.shape, denominator.shape))
+        out.fill(np.nan)
         np.divide(numerator, denominator, out=out, where=denominator != 0)
         return out
     return math.nan if denominator == 0 else numerator / denominator
@@ -447,10 +446,12 @@ def _check_finite(result: dict[str, Any]) -> None:
         if type(value) is float:            # one point: plain floats, no numpy
             index = 0 if (math.isinf(value) if name in UNDEFINED_WHEN_ZERO
                           else not math.isfinite(value)) else None
-        elif name in UNDEFINED_WHEN_ZERO:
-            index = first_true_index(np.isinf(value))
+        elif name in UNDEFINED_WHEN_ZERO:      # arrays: located only when one is bad
+            infinite = np.isinf(value)
+            index = first_true_index(infinite) if infinite.any() else None
         else:
-            index = first_false_index(np.isfinite(value))
+            finite = np.isfinite(value)
+            index = None if finite.all() else first_false_index(finite)
         if index is not None:
             raise ModelInputError(
                 f"the inputs are of a magnitude that makes {name} overflow to a "
