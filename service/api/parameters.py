@@ -7,6 +7,7 @@ bounds; each failure is a 422 whose ``loc`` the caller gives.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from typing import Annotated
 
@@ -35,6 +36,18 @@ def _values_adapter(field: FieldInfo) -> TypeAdapter:
     return known[1]
 
 
+@functools.lru_cache(maxsize=256)
+def _point_field(path: str) -> tuple[FieldInfo | None, bool]:
+    """The design point's field at ``path`` (None if there is none) and whether it
+    holds a number: looked up once per path (the walk through the schema's unions
+    costs more than a linear design's solve)."""
+    try:
+        field = field_at(DesignPoint, path)
+    except KeyError:
+        return None, False
+    return field, is_number_field(field)
+
+
 def numeric_field(base: dict, path: str, loc: Sequence, verb: str) -> FieldInfo:
     """The field at ``path`` of the design point (the steady-state request and the other
     analyses' inputs), a number that ``base`` sets.
@@ -42,12 +55,11 @@ def numeric_field(base: dict, path: str, loc: Sequence, verb: str) -> FieldInfo:
     Raises a 422 at ``loc`` otherwise; ``verb`` ("sweep it", "free it") ends the
     message for a field the base leaves out.
     """
-    try:
-        field = field_at(DesignPoint, path)
-    except KeyError:
+    field, number = _point_field(path)
+    if field is None:
         raise invalid(loc, f"'{path}' is not a field of the steady-state request or of "
-                           "the design point's analyses") from None
-    if not is_number_field(field):
+                           "the design point's analyses")
+    if not number:
         raise invalid(loc, f"'{path}' is not a numeric field")
     if get_in(base, path) is None:
         raise invalid(loc, f"'{path}' is not set in the base request; set it there to {verb}")
