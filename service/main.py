@@ -168,8 +168,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.draining = False
     app.state.metrics = Metrics()
     app.state.admission = Admission(settings.memory_in_flight_mib * MiB,
-                                    settings.admission_wait_seconds,
-                                    registry=app.state.metrics.registry)
+                                    settings.admission_wait_seconds)
+    app.state.metrics.on_registry(app.state.admission.register)
     problems.install(app)
     jobs.install(app)
     # From the outside in: the edge (telemetry, security headers, the admission's

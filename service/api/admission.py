@@ -32,16 +32,19 @@ import math
 import threading
 from collections import deque
 from contextlib import asynccontextmanager
+from typing import TYPE_CHECKING, Any
 
 from anyio import to_thread
 from fastapi import Request
-from prometheus_client import CollectorRegistry, Counter, Gauge
 
 from service.model import work
 
 from .columns import chunk_points
 from .media import CSV, NPZ
 from .problems import ProblemError
+
+if TYPE_CHECKING:
+    from prometheus_client import CollectorRegistry
 
 __all__ = ["Admission", "admit", "compute", "run_bounded", "defer_releases", "column_cost",
            "batch_cost", "response_cost", "ride_cost", "design_cost", "plot_cost",
@@ -176,10 +179,20 @@ class Admission:
         self.wait_seconds = wait_seconds
         self.in_use = 0
         self._waiters: deque[tuple[int, asyncio.Future]] = deque()
+        self._gauge: Any = None
+        self._refusals: Any = None
+        if registry is not None:
+            self.register(registry)
+
+    def register(self, registry: CollectorRegistry) -> None:
+        """Its metrics in ``registry``: bytes in flight and budget, refusals."""
+        from prometheus_client import Counter, Gauge
+
         self._gauge = Gauge("admission_bytes_in_flight", "Estimated bytes of the requests "
                             "being computed or sent", registry=registry)
+        self._gauge.set(self.in_use)
         Gauge("admission_bytes_budget", "Estimated bytes allowed in flight in this process",
-              registry=registry).set(budget)
+              registry=registry).set(self.budget)
         self._refusals = Counter("admission_refusals", "Requests refused (503) after "
                                  "waiting for the budget", registry=registry)
 
@@ -188,11 +201,13 @@ class Admission:
 
     def _take(self, cost: int) -> None:
         self.in_use += cost
-        self._gauge.set(self.in_use)
+        if self._gauge is not None:
+            self._gauge.set(self.in_use)
 
     def _release(self, cost: int) -> None:
         self.in_use -= cost
-        self._gauge.set(self.in_use)
+        if self._gauge is not None:
+            self._gauge.set(self.in_use)
         while self._waiters and self._fits(self._waiters[0][0]):
             waiting, future = self._waiters.popleft()
             if not future.done():
@@ -230,7 +245,8 @@ class Admission:
             future.cancel()
             self._waiters.remove(entry)
             self._release(0)            # those behind it may fit now
-            self._refusals.inc()
+            if self._refusals is not None:
+                self._refusals.inc()
             retry = max(1, math.ceil(self.wait_seconds))
             raise ProblemError(
                 503, f"the service is busy: this request needs about {_mib(cost)} of "

@@ -13,7 +13,6 @@ from typing import Any
 import orjson
 from anyio import to_thread
 from fastapi import APIRouter, FastAPI, Request
-from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
 from starlette.responses import Response, StreamingResponse
 
 from schemas.jobs import JobList, JobStatus
@@ -96,7 +95,7 @@ def install(app: FastAPI) -> None:
     """The app's jobs: made on start-up or on first use; their figures on /metrics."""
     app.state.jobs = None
     app.state.jobs_lock = asyncio.Lock()
-    app.state.metrics.registry.register(_Collector(app))
+    app.state.metrics.on_registry(lambda registry: registry.register(_Collector(app)))
 
 
 async def _manager(app: FastAPI):
@@ -139,6 +138,8 @@ class _Collector:
         return []
 
     def collect(self):
+        from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
+
         manager = self.app.state.jobs
         jobs = GaugeMetricFamily("jobs", "Jobs by status, in the database shared by the "
                                          "service's processes", labels=["status"])

@@ -11,7 +11,7 @@ from typing import Any
 
 import orjson
 from fastapi import APIRouter, Request
-from pydantic import RootModel
+from pydantic import ConfigDict, RootModel
 from starlette.responses import Response
 
 from schemas import Preset
@@ -120,8 +120,13 @@ router = APIRouter(prefix="/v1/presets", tags=["presets"],
                    generate_unique_id_function=operation_id)
 
 
-class PresetList(RootModel[list[Preset]]):
+class PresetList(RootModel):
     """All presets."""
+
+    # built when the document asks for it: not at start-up
+    model_config = ConfigDict(defer_build=True)
+
+    root: list[Preset]
 
 
 #: Models the routes' documentation refers to (see openapi.py).

@@ -15,11 +15,13 @@ closure and a wrapped ``send`` apiece.
 
 from __future__ import annotations
 
+import functools
 import logging
 import os
 import time
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
-from prometheus_client import CollectorRegistry, Counter, Histogram
 from starlette.routing import Match
 
 from service.api.admission import defer_releases
@@ -27,6 +29,9 @@ from service.api.media import WRITE_TIMED_OUT
 from service.api.problems import CLIENT_CLOSED
 from service.api.security import with_security_headers
 from service.logs import ACCESS_LOGGER, log_access
+
+if TYPE_CHECKING:
+    from prometheus_client import CollectorRegistry
 
 __all__ = ["Telemetry", "Metrics"]
 
@@ -36,25 +41,45 @@ _BUCKETS = (0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0
 
 
 class Metrics:
-    """The service's Prometheus metrics, in a registry of their own."""
+    """The service's Prometheus metrics, in a registry of their own, made on first use
+    (the first request, scrape or closed connection): start-up does not import the
+    Prometheus client."""
 
     def __init__(self) -> None:
-        self.registry = CollectorRegistry()
+        self._children: dict[tuple, tuple] = {}
+        self._hooks: list[Callable[[CollectorRegistry], None]] = []
+
+    def on_registry(self, hook: Callable[[CollectorRegistry], None]) -> None:
+        """Call ``hook(registry)`` once the registry is made (at once if it is), so that
+        other owners' metrics (admission, jobs) register in a fixed order."""
+        if "registry" in self.__dict__:
+            hook(self.registry)
+        else:
+            self._hooks.append(hook)
+
+    @functools.cached_property
+    def registry(self) -> CollectorRegistry:
+        """The registry, with the request and connection metrics and then each hook's."""
+        from prometheus_client import CollectorRegistry, Counter, Histogram
+
+        registry = CollectorRegistry()
         self.requests = Counter("http_requests_total", "HTTP requests answered",
-                                ("method", "route", "status"), registry=self.registry)
+                                ("method", "route", "status"), registry=registry)
         self.duration = Histogram("http_request_duration_seconds",
                                   "Time from request to the end of the response [s]",
-                                  ("method", "route"), buckets=_BUCKETS,
-                                  registry=self.registry)
+                                  ("method", "route"), buckets=_BUCKETS, registry=registry)
         self.connections_closed = Counter(
             "http_connections_closed_total",
             "Connections closed by the service's limits (service/connections.py)",
-            ("reason",), registry=self.registry)
-        self._children: dict[tuple, tuple] = {}
+            ("reason",), registry=registry)
+        for hook in self._hooks:
+            hook(registry)
+        return registry
 
     def connection_closed(self, reason: str) -> None:
         """Count one connection closed by a limit: ``head_too_large``, ``head_timeout``,
         ``body_timeout``."""
+        self.registry  # noqa: B018 -- made on first use
         self.connections_closed.labels(reason).inc()
 
     def record(self, method: str, route: str, status: int, seconds: float) -> None:
@@ -62,6 +87,7 @@ class Metrics:
         key = (method, route, status)
         children = self._children.get(key)
         if children is None:
+            self.registry  # noqa: B018 -- made on first use
             children = (self.requests.labels(method, route, str(status)),
                         self.duration.labels(method, route))
             self._children[key] = children
