@@ -660,6 +660,12 @@ def import_time(code: str) -> float:
 
 
 def bench_startup(report: Report, args) -> None:
+    """``import service.main`` over a bare FastAPI app's start-up, both from bytecode:
+    the image's install compiles the project's modules as it does FastAPI's, where a
+    checkout run with PYTHONDONTWRITEBYTECODE=1 would compile every module's source at
+    every start (about 0.3 of the ratio on the 2-core machine)."""
+    subprocess.run([sys.executable, "-m", "compileall", "-q", "service", "schemas"],
+                   cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
     ratios = []
     for _ in range(max(3, args.runs)):
         bare = import_time("import fastapi; fastapi.FastAPI()")
