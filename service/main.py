@@ -132,6 +132,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         # before it reports ready: Python 3.11's lazy loading is not thread-safe, and
         # the first request should not pay for it.
         np.ndarray  # noqa: B018
+        # so is the metrics' registry (the Prometheus client), made on first use
+        app.state.metrics.registry  # noqa: B018
         gc.freeze()
         gc.set_threshold(*GC_THRESHOLDS)
         await jobs.start(app)     # takes over the jobs of a process that died
