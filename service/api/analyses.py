@@ -151,26 +151,19 @@ def _ride_body(data: dict) -> dict:
 def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
           what: str) -> dict:
     """The ride outputs of every point in one vectorised evaluation
-    (:func:`service.model.ride_batch.ride_many`), each point's system and inputs built
-    as the ``/v1/ride`` route builds them."""
+    (:func:`service.model.ride_batch.ride_many`): the points' systems stacked from the
+    columns' arrays, built and checked as the ``/v1/ride`` route builds them."""
     from service.model.ride_batch import ride_many
     from service.model.systems import ride_system_of
 
     from .adapters import ride_params
 
-    count = size if columns else 1          # no columns: one design for every row
-    systems, inputs = [], []
-    for i in range(count):
-        data = with_values(base, point_values(columns, i)) if columns else base
-        try:
-            vehicle, given = ride_params(_ride_body(data))
-            systems.append(ride_system_of(vehicle))
-        except ModelInputError as exc:
-            raise _point_problem(exc, prefix, columns, i, what, "ride") from None
-        given.pop("frequency")
-        inputs.append(given)
+    data = with_values(base, columns) if columns else base
     try:
-        answer = ride_many(systems, inputs)
+        vehicle, given = ride_params(_ride_body(data))
+        system = ride_system_of(vehicle)
+        given.pop("frequency")
+        answer = ride_many(system, given)
     except ModelInputError as exc:
         raise _point_problem(exc, prefix, columns, exc.index or 0, what, "ride") from None
     out = {}
@@ -178,8 +171,8 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
         node: Any = answer
         for part in _key(name).split("."):
             node = node.get(part) if isinstance(node, dict) else None
-        values = np.full(count, np.nan) if node is None else np.asarray(node, dtype=float)
-        out[name] = values if count == size else np.full(size, values[0])
+        values = np.full(size, np.nan) if node is None else np.asarray(node, dtype=float)
+        out[name] = values if values.shape == (size,) else np.full(size, values[0])
     return out
 
 

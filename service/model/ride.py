@@ -23,8 +23,7 @@ from .comfort import (
     vibration_total_value,
     weighting_response,
 )
-from .errors import ModelInputError
-from .modes import damped_poles
+from .errors import ModelInputError, first_false_index
 from .params import STANDARD_GRAVITY
 from .quantities import MAX_BAND_FREQUENCY
 from .road import check_speed, temporal_psd
@@ -34,25 +33,36 @@ if TYPE_CHECKING:
 
     from .params import FloatArray
 
-__all__ = ["frequency_response", "rms_grid", "ride", "check_band", "checked_grid",
-           "static_loads", "MAX_BAND_FREQUENCY"]
+__all__ = ["frequency_response", "rms_grid", "rms_grids", "grid_sizes", "ride", "check_band",
+           "check_ride", "checked_grid", "static_loads", "MAX_BAND_FREQUENCY"]
 
 TWO_PI = 2.0 * math.pi
 
 
 
-def check_band(low: float, high: float) -> None:
-    """Raise :class:`ModelInputError` unless ``0 < low < high <= 200`` [Hz]."""
-    if not (math.isfinite(low) and 0 < low <= MAX_BAND_FREQUENCY):
-        raise ModelInputError(f"the band's low frequency must be in (0, "
-                              f"{MAX_BAND_FREQUENCY:g}] Hz", parameter="band.low")
-    if not (math.isfinite(high) and low < high <= MAX_BAND_FREQUENCY):
-        raise ModelInputError(f"the band's high frequency must be above low and at most "
-                              f"{MAX_BAND_FREQUENCY:g} Hz", parameter="band.high")
+def _require(ok: Any, message: str, parameter: str) -> None:
+    """:class:`ModelInputError` unless ``ok`` holds (for arrays, everywhere: the error
+    carries the first refused design's ``index``)."""
+    index = first_false_index(ok)
+    if index is not None:
+        raise ModelInputError(message, parameter=parameter,
+                              index=index if np.ndim(ok) else None)
 
 
-def _check_damped(system: LinearSystem) -> Any:
-    """The damped poles [rad/s], after checking that the ride is damped.
+def check_band(low: Any, high: Any) -> None:
+    """Raise :class:`ModelInputError` unless ``0 < low < high <= 200`` [Hz] (floats or
+    arrays over designs)."""
+    low, high = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
+    _require(np.isfinite(low) & (low > 0) & (low <= MAX_BAND_FREQUENCY),
+             f"the band's low frequency must be in (0, {MAX_BAND_FREQUENCY:g}] Hz", "band.low")
+    _require(np.isfinite(high) & (low < high) & (high <= MAX_BAND_FREQUENCY),
+             f"the band's high frequency must be above low and at most "
+             f"{MAX_BAND_FREQUENCY:g} Hz", "band.high")
+
+
+def _check_damped(system: LinearSystem, poles: Any = None) -> Any:
+    """The damped poles [rad/s] (each design's, for a stack), after checking that the
+    ride is damped.
 
     Both suspensions need damping (the body modes take theirs from it), and every pole
     must lie left of the imaginary axis: an undamped mode's response to the road is
@@ -61,14 +71,13 @@ def _check_damped(system: LinearSystem) -> Any:
     suspension = system.element(SUSPENSION)
     assert suspension is not None
     for i, side in enumerate(("front", "rear")):
-        if not suspension.damping[i, i] > 0:
-            raise ModelInputError("the ride on a rough road needs suspension damping > 0 "
-                                  "on both axles", parameter=f"{side}.damping")
-    poles, _ = damped_poles(system)
-    if not np.all(poles.real < -1e-9 * np.abs(poles)):
-        raise ModelInputError("the ride on a rough road needs damping: a mode of the car is "
-                              "undamped, so its response to the road is unbounded",
-                              parameter="")
+        _require(suspension.damping[..., i, i] > 0, "the ride on a rough road needs "
+                 "suspension damping > 0 on both axles", f"{side}.damping")
+    if poles is None:
+        poles = np.linalg.eigvals(system.state_matrix())
+    _require(np.all(poles.real < -1e-9 * np.abs(poles), axis=-1),
+             "the ride on a rough road needs damping: a mode of the car is undamped, so its "
+             "response to the road is unbounded", "")
     return poles
 
 
@@ -136,6 +145,13 @@ def frequency_response(system: LinearSystem, *, frequency: Any, speed: float,
     return _response(system, frequency, speed, seats)
 
 
+#: Points of the grid about each lightly damped pole, and their spread (sinh of it).
+_POLE_STEPS = np.sinh(np.linspace(-math.asinh(200.0), math.asinh(200.0), 121))
+
+#: The most points of the uniform part of one design's grid.
+MAX_UNIFORM_POINTS = 400_000
+
+
 def rms_grid(system: LinearSystem, speed: float, band: tuple[float, float],
              poles: Any = None) -> FloatArray:
     """The internal frequency grid [Hz] on which :func:`ride` integrates its rms values.
@@ -145,28 +161,73 @@ def rms_grid(system: LinearSystem, speed: float, band: tuple[float, float],
     half-widths with steps of 0.1 of one at the peak, and, where the wheelbase filter
     ``exp(-i w L/V)`` turns faster than the log grid follows, a uniform grid of 24
     points per period ``V/L``. The trapezoidal rule on it is within 0.5 % of the
-    exact integral (tests compare it with adaptive quadrature).
+    exact integral (tests compare it with adaptive quadrature). One design's row of
+    :func:`rms_grids`.
     """
-    low, high = band
-    parts = [np.geomspace(low, high, int(math.ceil(math.log(high / low) / math.log(1.01))) + 1)]
-    if poles is None:
-        poles = damped_poles(system)[0]
-    u = np.sinh(np.linspace(-math.asinh(200.0), math.asinh(200.0), 121))
-    for s in poles[poles.imag > 0]:
-        parts.append(s.imag / TWO_PI + (-s.real / TWO_PI) * u)
     a, b = axle_positions(system)
-    step = speed / (24.0 * (a + b))
-    start = max(low, 100.0 * step)                   # where 1 % of f exceeds the step
-    if start < high:
-        count = int(math.ceil((high - start) / step)) + 1
-        if count > 400_000:
-            raise ModelInputError("the speed is too low for the band: the wheelbase delay "
-                                  "makes the response too fine to integrate",
-                                  parameter="road.speed")
-        parts.append(np.linspace(start, high, count))
-    grid = np.unique(np.concatenate(parts))
-    result: FloatArray = grid[(grid >= low) & (grid <= high)]
+    if poles is None:
+        poles = np.linalg.eigvals(system.state_matrix())
+    grids, sizes = rms_grids(np.array([a + b]), np.array([float(speed)]),
+                             np.array([float(band[0])]), np.array([float(band[1])]),
+                             np.asarray(poles)[None])
+    result: FloatArray = grids[0, :sizes[0]]
     return result
+
+
+def _uniform_counts(wheelbase: Any, speed: Any, low: Any, high: Any) -> tuple[Any, Any, Any]:
+    """``(start, step, count)`` of the uniform part of each design's grid (count 0
+    without one); :class:`ModelInputError` where it would pass
+    :data:`MAX_UNIFORM_POINTS`."""
+    step = speed / (24.0 * wheelbase)
+    start = np.maximum(low, 100.0 * step)            # where 1 % of f exceeds the step
+    with np.errstate(invalid="ignore", over="ignore"):
+        count = np.where(start < high, np.ceil((high - start) / step) + 1, 0.0)
+    _require(count <= MAX_UNIFORM_POINTS, "the speed is too low for the band: the wheelbase "
+             "delay makes the response too fine to integrate", "road.speed")
+    return start, step, count.astype(np.int64)
+
+
+def grid_sizes(wheelbase: Any, speed: Any, low: Any, high: Any, poles: int) -> Any:
+    """An upper bound of each design's :func:`rms_grids` length, ``poles`` its count
+    of poles."""
+    logs = np.ceil(np.log(high / low) / math.log(1.01)) + 1
+    return logs.astype(np.int64) + 121 * poles // 2 + _uniform_counts(wheelbase, speed,
+                                                                       low, high)[2]
+
+
+def rms_grids(wheelbase: Any, speed: Any, low: Any, high: Any, poles: Any
+              ) -> tuple[FloatArray, Any]:
+    """The rms grids of :func:`rms_grid` of many designs at once: ``(grids, sizes)``,
+    each row one design's grid (wheelbase ``a + b`` [m], speed [m/s], band ``low`` to
+    ``high`` [Hz], ``poles`` [rad/s] one row per design) padded to one length by
+    repeating its last frequency (a zero-width trapezoid adds nothing), and its size."""
+    count = wheelbase.shape[0]
+    rows = np.arange(count)
+    logs = np.ceil(np.log(high / low) / math.log(1.01)).astype(np.int64) + 1
+    log_part = np.empty((count, int(logs.max())))
+    bands, which = np.unique(np.stack([low, high, logs], axis=1), axis=0, return_inverse=True)
+    for j, (lo, hi, num) in enumerate(bands):
+        part = np.geomspace(lo, hi, int(num))
+        log_part[which.ravel() == j] = np.concatenate([part, np.full(log_part.shape[1]
+                                                                     - part.size, hi)])
+    light = poles.imag > 0
+    pole_part = (poles.imag / TWO_PI)[..., None] + (-poles.real / TWO_PI)[..., None] * _POLE_STEPS
+    pole_part = np.where(light[..., None], pole_part, high[:, None, None]).reshape(count, -1)
+    start, step, uniform = _uniform_counts(wheelbase, speed, low, high)
+    steps = np.arange(int(uniform.max()) if uniform.size else 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        spacing = (high - start) / (uniform - 1)
+    uniform_part = np.where(steps < uniform[:, None] - 1,
+                            start[:, None] + steps * spacing[:, None], high[:, None])
+    grid = np.sort(np.clip(np.concatenate([log_part, pole_part, uniform_part], axis=1),
+                           low[:, None], high[:, None]), axis=1)
+    keep = np.ones(grid.shape, dtype=bool)
+    keep[:, 1:] = grid[:, 1:] != grid[:, :-1]
+    sizes = keep.sum(axis=1)
+    out = np.repeat(high[:, None], int(sizes.max()), axis=1)
+    out[np.broadcast_to(rows[:, None], grid.shape)[keep], (np.cumsum(keep, axis=1) - 1)[keep]] \
+        = grid[keep]
+    return out, sizes
 
 
 def checked_grid(system: LinearSystem, *, speed: float, roughness: float,
@@ -175,25 +236,40 @@ def checked_grid(system: LinearSystem, *, speed: float, roughness: float,
     """The rms grid of :func:`ride` (:func:`rms_grid`) after checking its inputs: the
     speed, the band, the road, the seats' positions and that the ride is damped.
     :class:`ModelInputError` naming the parameter otherwise."""
-    check_speed(speed)
+    return rms_grid(system, speed, band, check_ride(system, speed=speed, roughness=roughness,
+                                                    waviness=waviness, band=band, seats=seats))
+
+
+def check_ride(system: LinearSystem, *, speed: Any, roughness: Any, waviness: Any,
+               band: tuple[Any, Any], seats: dict[str, Any] | None = None,
+               poles: Any = None) -> Any:
+    """Check the inputs of :func:`ride` (floats, or arrays over a stack of designs): the
+    speed, the band, the road, the seats' positions and that the ride is damped; the
+    damped poles [rad/s]. :class:`ModelInputError` naming the parameter (and the first
+    refused design) otherwise. ``poles``: the eigenvalues of the state matrix, when
+    already known."""
+    speed = np.asarray(speed, dtype=float)
+    _require(np.isfinite(speed) & (speed > 0), "the road speed must be a finite number > 0 "
+             "[m/s]", "road.speed")
     check_band(*band)
-    if not (math.isfinite(roughness) and roughness > 0):
-        raise ModelInputError("the road roughness Gd(n0) must be > 0 [m^3]",
-                              parameter="road.roughness")
-    if not math.isfinite(waviness):
-        raise ModelInputError("the road waviness must be finite", parameter="road.waviness")
+    roughness, waviness = np.asarray(roughness, dtype=float), np.asarray(waviness, dtype=float)
+    _require(np.isfinite(roughness) & (roughness > 0), "the road roughness Gd(n0) must be > 0 "
+             "[m^3]", "road.roughness")
+    _require(np.isfinite(waviness), "the road waviness must be finite", "road.waviness")
     for name, x in (seats or {}).items():
-        if not math.isfinite(x):
-            raise ModelInputError(f"seat {name!r}: x must be finite [m]", parameter="seats")
-    return rms_grid(system, speed, band, _check_damped(system))
+        _require(np.isfinite(np.asarray(x, dtype=float)), f"seat {name!r}: x must be finite "
+                 "[m]", "seats")
+    return _check_damped(system, poles)
 
 
-def static_loads(system: LinearSystem) -> tuple[float, float]:
+def static_loads(system: LinearSystem) -> tuple[Any, Any]:
     """Static axle loads ``M g b/L``, ``M g a/L`` [N], ``M`` the whole mass (body and
-    wheels)."""
+    wheels); arrays over the designs of a stack."""
     a, b = axle_positions(system)
-    m = np.diag(system.mass)
-    weight = float(m[0] + np.sum(m[2:])) * STANDARD_GRAVITY
+    m = np.diagonal(system.mass, axis1=-2, axis2=-1)
+    weight = (m[..., 0] + np.sum(m[..., 2:], axis=-1)) * STANDARD_GRAVITY
+    if system.designs is None:
+        weight = float(weight)
     return weight * b / (a + b), weight * a / (a + b)
 
 

@@ -20,15 +20,15 @@ from service.lazy import numpy as np
 
 from .comfort import PITCH_FACTOR, weighting_response
 from .errors import ModelInputError
-from .ride import checked_grid, static_loads
+from .ride import check_ride, grid_sizes, rms_grids, static_loads
 from .road import temporal_psd
-from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions
+from .systems import SUSPENSION, TYRES, Element, LinearSystem, axle_positions
 
 if TYPE_CHECKING:
 
     from .params import FloatArray
 
-__all__ = ["ride_many", "RMS_NAMES", "MAX_CHUNK_POINTS"]
+__all__ = ["ride_many", "stack", "RMS_NAMES", "MAX_CHUNK_POINTS"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -38,22 +38,84 @@ RMS_NAMES = ("bounce_acceleration", "pitch_acceleration", "front_suspension_trav
 
 #: Frequency points (designs times grid points) solved in one stacked call: bounds the
 #: memory of one chunk to some tens of MB for the 4-DOF car.
-MAX_CHUNK_POINTS = 100_000
+MAX_CHUNK_POINTS = 20_000
 
 
-def ride_many(systems: Sequence[LinearSystem], inputs: Sequence[dict[str, Any]]
-              ) -> dict[str, Any]:
+def stack(systems: Sequence[LinearSystem]) -> LinearSystem:
+    """One system whose matrices stack those of ``systems`` (all of one model)."""
+    models = {s.model for s in systems}
+    if len(models) != 1:
+        raise ModelInputError("the designs of one ride batch must be one model (unsprung "
+                              "masses on both axles for all, or for none)",
+                              parameter="front.unsprung_mass")
+    first = systems[0]
+    elements = tuple(
+        Element(e.name, *(np.stack([getattr(s.elements[i], name) for s in systems])
+                          for name in ("travel", "travel_input", "stiffness", "damping")))
+        for i, e in enumerate(first.elements))
+    return LinearSystem(first.model, first.coordinates, first.inputs,
+                        np.stack([s.mass for s in systems]), elements)
+
+
+def _broadcast(system: LinearSystem, size: int) -> LinearSystem:
+    """``system`` as a stack of ``size`` designs (one system repeated, or a stack)."""
+    if system.designs is not None:
+        if system.designs != size:
+            raise ValueError("the inputs of a ride batch are one per design")
+        return system
+
+    def many(matrix: Any) -> Any:
+        return np.broadcast_to(matrix, (size, *matrix.shape))
+
+    return LinearSystem(system.model, system.coordinates, system.inputs, many(system.mass),
+                        tuple(Element(e.name, many(e.travel), many(e.travel_input),
+                                      many(e.stiffness), many(e.damping))
+                              for e in system.elements))
+
+
+def _given(inputs: Sequence[dict[str, Any]] | dict[str, Any], size: int | None
+           ) -> tuple[dict[str, Any], int]:
+    """The inputs as arrays over the designs, and the number of designs."""
+    if not isinstance(inputs, dict):
+        if len(inputs) == 0:
+            raise ValueError("ride_many needs at least one design")
+        seats = tuple(inputs[0].get("seats") or {})
+        if any(tuple(g.get("seats") or {}) != seats for g in inputs):
+            raise ValueError("every design of a ride batch has the same seats")
+        inputs = {"speed": [g["speed"] for g in inputs],
+                  "roughness": [g["roughness"] for g in inputs],
+                  "waviness": [g["waviness"] for g in inputs],
+                  "band": ([g["band"][0] for g in inputs], [g["band"][1] for g in inputs]),
+                  "seats": {name: [g["seats"][name] for g in inputs] for name in seats}}
+    values = {"speed": inputs["speed"], "roughness": inputs["roughness"],
+              "waviness": inputs["waviness"], "low": inputs["band"][0],
+              "high": inputs["band"][1],
+              **{f"seat:{name}": x for name, x in (inputs.get("seats") or {}).items()}}
+    arrays = {name: np.asarray(value, dtype=float) for name, value in values.items()}
+    shape = np.broadcast_shapes(*(a.shape for a in arrays.values()),
+                                () if size is None else (size,))
+    if len(shape) > 1:
+        raise ValueError("the inputs of a ride batch are one per design")
+    count = shape[0] if shape else 1
+    return {name: np.broadcast_to(a, (count,)) for name, a in arrays.items()}, count
+
+
+def ride_many(systems: LinearSystem | Sequence[LinearSystem],
+              inputs: Sequence[dict[str, Any]] | dict[str, Any]) -> dict[str, Any]:
     """Rms values and comfort of each design, as :func:`service.model.ride.ride` gives
     them for one.
 
     Parameters
     ----------
-    systems : sequence of LinearSystem
-        One system per design, all of one model (the 2-DOF body or the 4-DOF half car).
-    inputs : sequence of dict
-        Per design, the keyword inputs of :func:`~service.model.ride.ride` other than
-        ``frequency``: ``speed``, ``roughness``, ``waviness``, ``band``, ``seats``
-        (the same seat names for every design).
+    systems : LinearSystem or sequence of LinearSystem
+        A stack of designs (:func:`service.model.systems.ride_system` of arrays), one
+        system for every design, or one system per design; all of one model (the 2-DOF
+        body or the 4-DOF half car).
+    inputs : dict or sequence of dict
+        The keyword inputs of :func:`~service.model.ride.ride` other than ``frequency``:
+        ``speed``, ``roughness``, ``waviness``, ``band`` (``(low, high)``), ``seats``
+        (name -> x), each a float or an array over the designs; or one such dict of
+        floats per design (the same seat names for every design).
 
     Returns
     -------
@@ -68,41 +130,38 @@ def ride_many(systems: Sequence[LinearSystem], inputs: Sequence[dict[str, Any]]
         As :func:`~service.model.ride.ride` for the first design it refuses, with
         ``index`` that design's position.
     """
-    size = len(systems)
-    if size == 0 or len(inputs) != size:
-        raise ValueError("ride_many needs one set of inputs per system, at least one")
-    models = {s.model for s in systems}
-    if len(models) != 1:
-        raise ModelInputError("the designs of one ride batch must be one model (unsprung "
-                              "masses on both axles for all, or for none)",
-                              parameter="front.unsprung_mass")
-    seat_names = tuple(inputs[0].get("seats") or {})
-    grids = []
-    for index, (system, given) in enumerate(zip(systems, inputs, strict=True)):
-        if tuple(given.get("seats") or {}) != seat_names:
-            raise ValueError("every design of a ride batch has the same seats")
-        try:
-            grids.append(checked_grid(system, speed=given["speed"],
-                                      roughness=given["roughness"],
-                                      waviness=given["waviness"], band=given["band"],
-                                      seats=given.get("seats")))
-        except ModelInputError as exc:
-            exc.index = index
-            raise
-    four = systems[0].element(TYRES) is not None
+    if not isinstance(systems, LinearSystem):
+        if len(systems) == 0 or len(inputs) != len(systems):
+            raise ValueError("ride_many needs one set of inputs per system, at least one")
+        systems = stack(systems)
+    given, size = _given(inputs, systems.designs)
+    system = _broadcast(systems, size)
+    seat_names = tuple(name[5:] for name in given if name.startswith("seat:"))
+    a, b = axle_positions(system)
+    wheelbase = np.asarray(a + b)
+    poles, vectors = np.linalg.eig(system.state_matrix())
+    check_ride(system, speed=given["speed"], roughness=given["roughness"],
+               waviness=given["waviness"], band=(given["low"], given["high"]),
+               seats={name: given[f"seat:{name}"] for name in seat_names}, poles=poles)
+    sizes = grid_sizes(wheelbase, given["speed"], given["low"], given["high"],
+                       poles.shape[-1]).tolist()
+    four = system.element(TYRES) is not None
     out: dict[str, Any] = {name: np.empty(size) for name in _names(four, seat_names)}
     start = 0
     while start < size:
         stop, longest = start, 0
         while stop < size:
-            longest_next = max(longest, grids[stop].size)
+            longest_next = max(longest, sizes[stop])
             if stop > start and longest_next * (stop + 1 - start) > MAX_CHUNK_POINTS:
                 break
             longest, stop = longest_next, stop + 1
-        part = _chunk(systems[start:stop], inputs[start:stop], grids[start:stop], longest,
-                      four, seat_names)
-        for name, values in part.items():
-            out[name][start:stop] = values
+        part = slice(start, stop)
+        grids, _ = rms_grids(wheelbase[part], given["speed"][part], given["low"][part],
+                             given["high"][part], poles[part])
+        values = _chunk(system, part, grids, {k: v[part] for k, v in given.items()}, four,
+                        seat_names, (poles[part], vectors[part]))
+        for name, column in values.items():
+            out[name][start:stop] = column
         start = stop
     for values in out.values():
         if not np.all(np.isfinite(values)):
@@ -132,65 +191,125 @@ def _tree(out: dict[str, Any], four: bool, seats: tuple[str, ...]) -> dict[str, 
                   for s in seats}}}
 
 
-def _stack(systems: Sequence[LinearSystem], what: str) -> FloatArray:
-    stacked: FloatArray = np.stack([getattr(s, what) for s in systems])
-    return stacked
+#: The largest condition number (1-norm) of a design's eigenvectors for which its
+#: responses are summed over its poles; a design above it (near a defective pole, such
+#: as a mode damped exactly critically) is solved frequency by frequency instead.
+MAX_MODAL_CONDITION = 1e5
 
 
-def _chunk(systems: Sequence[LinearSystem], inputs: Sequence[dict[str, Any]],
-           grids: Sequence[FloatArray], length: int, four: bool,
-           seats: tuple[str, ...]) -> dict[str, Any]:
-    """The outputs of some designs, their grids padded to ``length``."""
-    f = np.stack([np.concatenate([g, np.full(length - g.size, g[-1])]) for g in grids])
+def _responses(system: LinearSystem, part: slice, w: Any, road: Any, outputs: Any,
+               direct: Any, eigen: tuple[Any, Any]) -> Any:
+    """``y = P q + D r`` at ``s = i w`` (``w`` ``(N, F)`` [rad/s]) for the road ``r``
+    (``(N, F, 2)``), ``q`` the response of ``(K + s C + s^2 M) q = (Kr + s Cr) r``,
+    ``P`` the ``outputs`` (``(N, O, n)``) and ``D`` the ``direct`` road terms
+    (``(N, O, 2)``): ``(N, O, F)``.
+
+    With ``A = V diag(lambda) V^-1`` the state matrix, ``(K + s C + s^2 M)^-1 =
+    V_q diag(1/(s - lambda)) W``, ``V_q`` the position rows of ``V`` and ``W`` the
+    velocity columns of ``V^-1`` times ``M^-1``. With ``alpha = W Kr``, ``beta = W Cr``
+    and ``S = P V_q``, the partial fractions ``(alpha + s beta)/(s - lambda) = beta +
+    (alpha + lambda beta)/(s - lambda)`` give ``y = sum_j r_j (S beta_j + D_j +
+    S diag(alpha_j + lambda beta_j) R)``, ``R_k = 1/(s - lambda_k)``: one
+    eigen-decomposition per design in place of a solve per frequency. Designs whose
+    ``V`` is ill-conditioned (:data:`MAX_MODAL_CONDITION`) are solved at each frequency.
+    """
+    n = system.size
+    poles, vectors = eigen
+    inverse = np.linalg.inv(vectors)
+    condition = (np.abs(vectors).sum(axis=-2).max(axis=-1)
+                 * np.abs(inverse).sum(axis=-2).max(axis=-1))
+    modal = np.isfinite(condition) & (condition <= MAX_MODAL_CONDITION)
+    gain = inverse[..., n:] @ np.linalg.inv(system.mass[part])         # W, (N, 2n, n)
+    alpha = gain @ system.input_stiffness[part]                        # (N, 2n, 2)
+    beta = gain @ system.input_damping[part]
+    gamma = alpha + poles[..., None] * beta                            # (N, 2n, 2)
+    shapes = outputs @ vectors[:, :n, :]                               # S, (N, O, 2n)
+    # R = 1/(i w - lambda) = (a - i b)/(a^2 + b^2), a = -Re(lambda), b = w - Im(lambda)
+    real = -poles.real[..., None]                                      # (N, 2n, 1)
+    imag = w[:, None, :] - poles.imag[..., None]                       # (N, 2n, F)
+    size = imag * imag
+    size += real * real
+    modes = np.empty(imag.shape, dtype=complex)                        # u = (gamma r) R
+    np.divide(real, size, out=modes.real)
+    np.divide(imag, size, out=modes.imag)
+    np.negative(modes.imag, out=modes.imag)
+    modes *= (gamma[..., 0, None] * road[:, None, :, 0]
+              + gamma[..., 1, None] * road[:, None, :, 1])
+    constant = shapes @ beta + direct                                  # (N, O, 2)
+    y = constant[..., 0, None] * road[:, None, :, 0]                   # (N, O, F)
+    y += constant[..., 1, None] * road[:, None, :, 1]
+    term = np.empty_like(y)
+    for k in range(modes.shape[1]):          # y += S u, a sum over the poles
+        np.multiply(shapes[..., k, None], modes[:, None, k], out=term)
+        y += term
+    for row in np.flatnonzero(~modal):       # rare: each such design solved on its own
+        picked = slice(part.start + int(row), part.start + int(row) + 1)
+        m, k, c = (getattr(system, name)[picked] for name in ("mass", "stiffness", "damping"))
+        kr, cr = system.input_stiffness[picked], system.input_damping[picked]
+        z = 1j * w[row][:, None, None]
+        forcing = (kr + z * cr) @ road[row][..., None]
+        q = np.linalg.solve(k + z * c + z**2 * m, forcing)[..., 0]        # (F, n)
+        y[row] = (q @ outputs[row].T + road[row] @ direct[row].T).T
+    return y
+
+
+def _chunk(system: LinearSystem, part: slice, f: FloatArray, given: dict[str, Any],
+           four: bool, seats: tuple[str, ...], eigen: tuple[Any, Any]) -> dict[str, Any]:
+    """The outputs of the designs ``part`` of ``system``, on their grids ``f``."""
     w = TWO_PI * f                                                     # (N, F)
     iw = 1j * w
-    speed = np.array([float(g["speed"]) for g in inputs])
-    positions = np.array([axle_positions(s) for s in systems])         # (N, 2)
-    delay = positions.sum(axis=1) / speed
+    speed = given["speed"]
+    a, b = axle_positions(system)
+    delay = (a + b)[part] / speed
     road = -np.stack([np.ones_like(iw), np.exp(-iw * delay[:, None])], axis=-1)  # (N, F, 2)
-    m, k, c = (_stack(systems, name)[:, None] for name in ("mass", "stiffness", "damping"))
-    kr, cr = (_stack(systems, name)[:, None] for name in ("input_stiffness", "input_damping"))
-    dynamic = k - (w**2)[..., None, None] * m + iw[..., None, None] * c
-    forcing = (kr + iw[..., None, None] * cr) @ road[..., None]
-    q = np.linalg.solve(dynamic, forcing)[..., 0]                     # (N, F, n)
-    acceleration = -(w**2)[..., None] * q[..., :2]
-    psd = temporal_psd(f, speed[:, None],
-                       np.array([float(g["roughness"]) for g in inputs])[:, None],
-                       np.array([float(g["waviness"]) for g in inputs])[:, None])
+    count, n = f.shape[0], system.size
+    suspension = system.element(SUSPENSION)
+    tyres = system.element(TYRES)
+    assert suspension is not None
+    elements = [suspension] if tyres is None else [suspension, tyres]
+    body = np.zeros((count, 2, n))
+    body[:, 0, 0] = body[:, 1, 1] = 1.0
+    outputs = np.concatenate([body, *(e.travel[part] for e in elements)], axis=1)
+    direct = np.concatenate([np.zeros((count, 2, 2)),
+                             *(e.travel_input[part] for e in elements)], axis=1)
+    y = _responses(system, part, w, road, outputs, direct, eigen)      # (N, O, F)
+    acceleration = -(w**2)[:, None] * y[:, :2]
+    travel = y[:, 2:4]                                                 # e = G q + H r
+    psd = temporal_psd(f, speed[:, None], given["roughness"][:, None],
+                       given["waviness"][:, None])
+    # the trapezoidal rule as weights: sum_i y_i (f_{i+1} - f_{i-1})/2, the ends halved
+    spacing = np.diff(f, axis=-1) / 2.0
+    trapezoid = np.zeros_like(f)
+    trapezoid[:, 1:] += spacing
+    trapezoid[:, :-1] += spacing
+    plain = trapezoid * psd
+    weighted = {name: plain * np.abs(weighting_response(name, f)) ** 2 for name in ("Wk", "We")}
 
-    def rms(values: Any, weight: Any = None) -> Any:
-        power = np.abs(values) ** 2 * psd
-        if weight is not None:
-            power = power * np.abs(weight) ** 2
-        return np.sqrt(np.trapezoid(power, f, axis=-1))
+    def rms(values: Any, weight: str | None = None) -> Any:
+        power = values.real**2 + values.imag**2
+        return np.sqrt(np.einsum("ij,ij->i", power, plain if weight is None
+                                 else weighted[weight]))
 
-    suspensions = [s.element(SUSPENSION) for s in systems]
-    g = np.stack([e.travel for e in suspensions if e is not None])      # (N, 2, n)
-    h = np.stack([e.travel_input for e in suspensions if e is not None])
-    travel = q @ g.transpose(0, 2, 1) + road @ h.transpose(0, 2, 1)       # e = G q + H r
-    out: dict[str, Any] = {"bounce_acceleration": rms(acceleration[..., 0]),
-                           "pitch_acceleration": rms(acceleration[..., 1]),
-                           "front_suspension_travel": rms(travel[..., 0]),
-                           "rear_suspension_travel": rms(travel[..., 1])}
+    out: dict[str, Any] = {"bounce_acceleration": rms(acceleration[:, 0]),
+                           "pitch_acceleration": rms(acceleration[:, 1]),
+                           "front_suspension_travel": rms(travel[:, 0]),
+                           "rear_suspension_travel": rms(travel[:, 1])}
     if four:
-        tyres = [s.element(TYRES) for s in systems]
-        gt = np.stack([e.travel for e in tyres if e is not None])
-        ht = np.stack([e.travel_input for e in tyres if e is not None])
-        kt = np.stack([np.diag(e.stiffness) for e in tyres if e is not None])   # (N, 2)
-        ct = np.stack([np.diag(e.damping) for e in tyres if e is not None])
-        tyre = q @ gt.transpose(0, 2, 1) + road @ ht.transpose(0, 2, 1)
-        static = np.array([static_loads(s) for s in systems])              # (N, 2)
+        assert tyres is not None
+        tyre = y[:, 4:6]
+        kt = np.diagonal(tyres.stiffness[part], axis1=-2, axis2=-1)          # (N, 2)
+        ct = np.diagonal(tyres.damping[part], axis1=-2, axis2=-1)
+        static = np.stack(static_loads(system), axis=-1)[part]              # (N, 2)
         for i, side in enumerate(("front", "rear")):
-            load = rms((kt[:, i, None] + iw * ct[:, i, None]) * tyre[..., i])
+            load = rms((kt[:, i, None] + iw * ct[:, i, None]) * tyre[:, i])
             out[f"{side}_tyre_load"] = load
             out[f"{side}_load_ratio"] = load / static[:, i]
-    wk, we = weighting_response("Wk", f), weighting_response("We", f)
-    vertical, pitch = rms(acceleration[..., 0], wk), rms(acceleration[..., 1], we)
+    vertical, pitch = rms(acceleration[:, 0], "Wk"), rms(acceleration[:, 1], "We")
     out.update(vertical=vertical, pitch=pitch,
                total=np.sqrt(vertical**2 + (PITCH_FACTOR * pitch) ** 2))
     for name in seats:
-        x = np.array([float(g["seats"][name]) for g in inputs])[:, None]
-        seat = rms(acceleration[..., 0] - x * acceleration[..., 1], wk)
+        x = given[f"seat:{name}"][:, None]
+        seat = rms(acceleration[:, 0] - x * acceleration[:, 1], "Wk")
         out[f"seat:{name}:vertical"] = seat
         out[f"seat:{name}:total"] = np.sqrt(seat**2 + (PITCH_FACTOR * pitch) ** 2)
     return out

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING
 
 from service.lazy import numpy as np
 
-from .errors import ModelInputError
+from .errors import ModelInputError, first_false_index
 from .params import Load, Vehicle, check_suspension
 
 if TYPE_CHECKING:
@@ -121,22 +121,22 @@ class LinearSystem:
     @cached_property
     def stiffness(self) -> FloatArray:
         """K = sum G^T K_e G [N/m ...]."""
-        return self._sum(lambda e: e.travel.T @ e.stiffness @ e.travel)
+        return self._sum(lambda e: _t(e.travel) @ e.stiffness @ e.travel)
 
     @cached_property
     def damping(self) -> FloatArray:
         """C = sum G^T C_e G [N s/m ...]."""
-        return self._sum(lambda e: e.travel.T @ e.damping @ e.travel)
+        return self._sum(lambda e: _t(e.travel) @ e.damping @ e.travel)
 
     @cached_property
     def input_stiffness(self) -> FloatArray:
         """Kr = -sum G^T K_e H: generalized force per metre of each input [N/m ...]."""
-        return self._sum(lambda e: -(e.travel.T @ e.stiffness @ e.travel_input))
+        return self._sum(lambda e: -(_t(e.travel) @ e.stiffness @ e.travel_input))
 
     @cached_property
     def input_damping(self) -> FloatArray:
         """Cr = -sum G^T C_e H: generalized force per input rate [N s/m ...]."""
-        return self._sum(lambda e: -(e.travel.T @ e.damping @ e.travel_input))
+        return self._sum(lambda e: -(_t(e.travel) @ e.damping @ e.travel_input))
 
     def _sum(self, term: Callable[[Element], FloatArray]) -> FloatArray:
         terms = [term(e) for e in self.elements]
@@ -149,6 +149,11 @@ class LinearSystem:
     def size(self) -> int:
         """Number of coordinates n."""
         return len(self.coordinates)
+
+    @property
+    def designs(self) -> int | None:
+        """How many designs the matrices stack (a leading axis), None for one system."""
+        return None if self.mass.ndim == 2 else int(self.mass.shape[0])
 
     @property
     def undamped(self) -> bool:
@@ -167,11 +172,29 @@ class LinearSystem:
         return result
 
     def state_matrix(self) -> FloatArray:
-        """``A`` of ``x' = A x`` for ``x = (q, q')`` without inputs."""
+        """``A`` of ``x' = A x`` for ``x = (q, q')`` without inputs (stacked as the
+        matrices are)."""
         n = self.size
         m_inv = np.linalg.inv(self.mass)
-        return finite(np.block([[np.zeros((n, n)), np.eye(n)],
-                                [-m_inv @ self.stiffness, -m_inv @ self.damping]]))
+        zero, eye = np.zeros_like(self.mass), np.broadcast_to(np.eye(n), self.mass.shape)
+        return finite(np.concatenate(
+            [np.concatenate([zero, eye], axis=-1),
+             np.concatenate([-m_inv @ self.stiffness, -m_inv @ self.damping], axis=-1)],
+            axis=-2))
+
+
+def _t(matrix: FloatArray) -> FloatArray:
+    """The transpose of a matrix, or of each of a stack of them."""
+    return np.swapaxes(matrix, -1, -2)
+
+
+def _matrix(rows: list[list[Value]], shape: tuple[int, ...]) -> FloatArray:
+    """A matrix of numbers, or a stack of matrices (leading ``shape``) where entries are
+    arrays of that shape."""
+    entries = np.array([[np.broadcast_to(np.asarray(x, dtype=float), shape) for x in row]
+                        for row in rows], dtype=float)
+    result: FloatArray = np.moveaxis(entries, (0, 1), (-2, -1)) if shape else entries
+    return np.ascontiguousarray(result)
 
 
 def axle_positions(system: LinearSystem) -> tuple[float, float]:
@@ -179,6 +202,8 @@ def axle_positions(system: LinearSystem) -> tuple[float, float]:
     suspension = system.element(SUSPENSION)
     if suspension is None:
         raise ModelInputError("the system has no suspension")
+    if system.designs is not None:                  # a stack: arrays over the designs
+        return -suspension.travel[:, 0, 1], suspension.travel[:, 1, 1]
     return -float(suspension.travel[0, 1]), float(suspension.travel[1, 1])
 
 
@@ -198,9 +223,14 @@ def with_load(system: LinearSystem, *, cg_height: float, front_force: float,
     return replace(system, forces=q)
 
 
-def _positive(value: float | None, parameter: str, what: str) -> None:
-    if not (value is not None and math.isfinite(value) and value > 0):
+def _positive(value: Value | None, parameter: str, what: str) -> None:
+    if value is None:
         raise ModelInputError(f"{what} must be a finite number > 0", parameter=parameter)
+    given = np.asarray(value, dtype=float)
+    index = first_false_index(np.isfinite(given) & (given > 0))
+    if index is not None:
+        raise ModelInputError(f"{what} must be a finite number > 0", parameter=parameter,
+                              index=index)
 
 
 def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
@@ -232,8 +262,10 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
     front_unsprung_mass, rear_unsprung_mass : float, optional
         Unsprung mass of each axle's wheels m1, m2 [kg]; both or neither.
 
+    Every parameter may instead be an array over designs (one axis, broadcast): the
+    system's matrices are then stacks, ``(designs, rows, columns)``, of each design's.
     Errors name the parameters as :mod:`service.model.params` does (``"front.damping"``,
-    ``"vehicle.mass"``).
+    ``"vehicle.mass"``), and for arrays the first refused design (``index``).
     """
     _positive(mass, "vehicle.mass", "the vehicle mass")
     _positive(pitch_inertia, "vehicle.pitch_inertia", "pitch_inertia")
@@ -241,25 +273,36 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
     for parameter, value in (("front.damping", front_damping), ("rear.damping", rear_damping),
                              ("front.tyre_damping", front_tyre_damping),
                              ("rear.tyre_damping", rear_tyre_damping)):
-        if not (math.isfinite(value) and value >= 0):
-            raise ModelInputError("damping must be a finite number >= 0", parameter=parameter)
-    ks = np.array([[front_stiffness, coupling_stiffness],
-                   [coupling_stiffness, rear_stiffness]], dtype=float)
-    cs = np.diag([float(front_damping), float(rear_damping)])
+        given = np.asarray(value, dtype=float)
+        index = first_false_index(np.isfinite(given) & (given >= 0))
+        if index is not None:
+            raise ModelInputError("damping must be a finite number >= 0", parameter=parameter,
+                                  index=index)
     if (front_unsprung_mass is None) != (rear_unsprung_mass is None):
         missing = "front" if front_unsprung_mass is None else "rear"
         raise ModelInputError("unsprung_mass must be given on both axles or on neither",
                               parameter=f"{missing}.unsprung_mass")
+    given_values = [mass, pitch_inertia, a, b, front_stiffness, rear_stiffness,
+                    coupling_stiffness, front_damping, rear_damping, front_tyre_stiffness,
+                    rear_tyre_stiffness, front_tyre_damping, rear_tyre_damping,
+                    front_unsprung_mass, rear_unsprung_mass]
+    shape = np.broadcast_shapes(*(np.shape(v) for v in given_values if v is not None))
+    if len(shape) > 1:
+        raise ValueError("ride_system stacks designs along one axis")
+    ks = _matrix([[front_stiffness, coupling_stiffness],
+                  [coupling_stiffness, rear_stiffness]], shape)
+    cs = _matrix([[front_damping, 0.0], [0.0, rear_damping]], shape)
     if front_unsprung_mass is None or rear_unsprung_mass is None:
         for side, tyre in (("front", front_tyre_stiffness), ("rear", rear_tyre_stiffness)):
             if tyre is not None:
                 raise ModelInputError("tyre_stiffness in dynamics needs unsprung_mass on "
                                       "both axles (the 4-DOF half car)",
                                       parameter=f"{side}.tyre_stiffness")
-        t2 = np.array([[1.0, -a], [1.0, b]], dtype=float)
-        suspension = Element(SUSPENSION, t2, -np.eye(2), ks, cs)
+        t2 = _matrix([[1.0, -a], [1.0, b]], shape)       # type: ignore[operator]
+        suspension = Element(SUSPENSION, t2, _matrix([[-1.0, 0.0], [0.0, -1.0]], shape),
+                             ks, cs)
         return LinearSystem("2-dof", ("bounce", "pitch"), ROAD,
-                            np.diag([float(mass), float(pitch_inertia)]), (suspension,))
+                            _matrix([[mass, 0.0], [0.0, pitch_inertia]], shape), (suspension,))
     for parameter, given, what in (
             ("front.unsprung_mass", front_unsprung_mass, "unsprung_mass"),
             ("rear.unsprung_mass", rear_unsprung_mass, "unsprung_mass"),
@@ -267,19 +310,24 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
             ("rear.tyre_stiffness", rear_tyre_stiffness, "tyre_stiffness")):
         _positive(given, parameter, what)
     assert front_tyre_stiffness is not None and rear_tyre_stiffness is not None
-    sprung = mass - front_unsprung_mass - rear_unsprung_mass
-    if not sprung > 0:
+    sprung = np.asarray(mass - front_unsprung_mass - rear_unsprung_mass, dtype=float)
+    index = first_false_index(sprung > 0)
+    if index is not None:
         raise ModelInputError("the unsprung masses must be less than the vehicle mass",
-                              parameter="front.unsprung_mass")
-    t = np.array([[1.0, -a, -1.0, 0.0], [1.0, b, 0.0, -1.0]], dtype=float)
-    wheels = np.array([[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
-    kt = np.diag([float(front_tyre_stiffness), float(rear_tyre_stiffness)])
-    ct = np.diag([float(front_tyre_damping), float(rear_tyre_damping)])
-    m = np.diag([float(sprung), float(pitch_inertia), float(front_unsprung_mass),
-                 float(rear_unsprung_mass)])
+                              parameter="front.unsprung_mass", index=index)
+    zero, one = 0.0, 1.0
+    t = _matrix([[one, -a, -one, zero], [one, b, zero, -one]], shape)  # type: ignore[operator]
+    wheels = _matrix([[zero, zero, one, zero], [zero, zero, zero, one]], shape)
+    kt = _matrix([[front_tyre_stiffness, zero], [zero, rear_tyre_stiffness]], shape)
+    ct = _matrix([[front_tyre_damping, zero], [zero, rear_tyre_damping]], shape)
+    m = _matrix([[sprung, zero, zero, zero], [zero, pitch_inertia, zero, zero],
+                 [zero, zero, front_unsprung_mass, zero],
+                 [zero, zero, zero, rear_unsprung_mass]], shape)
     return LinearSystem("4-dof", ("bounce", "pitch", "front_wheel", "rear_wheel"), ROAD, m,
-                        (Element(SUSPENSION, t, np.zeros((2, 2)), ks, cs),
-                         Element(TYRES, wheels, -np.eye(2), kt, ct)))
+                        (Element(SUSPENSION, t, _matrix([[zero, zero], [zero, zero]], shape),
+                                 ks, cs),
+                         Element(TYRES, wheels, _matrix([[-one, zero], [zero, -one]], shape),
+                                 kt, ct)))
 
 
 def ride_parameters(vehicle: Vehicle) -> dict[str, Value | None]:
