@@ -44,6 +44,20 @@ class SobolIndices:
     evaluations: int
 
 
+@dataclass(frozen=True)
+class _Uniform:
+    """The uniform distribution on ``[loc, loc + scale]`` as
+    :func:`scipy.stats.sobol_indices` uses it (its ``ppf``, ``q scale + loc`` as
+    :data:`scipy.stats.uniform` has it), without a frozen scipy distribution's set-up
+    (a few ms each, more than the steady states of thousands of points)."""
+
+    loc: float
+    scale: float
+
+    def ppf(self, q):
+        return q * self.scale + self.loc
+
+
 def sobol_sensitivity(function: Callable, lows, highs, samples: int,
                       seed: int) -> SobolIndices:
     """Sobol' indices of ``function`` over independent uniform parameters.
@@ -60,10 +74,10 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
     seed : int
         Seed of the scrambled Sobol' matrices.
     """
-    from scipy.stats import sobol_indices, uniform
+    from scipy.stats import sobol_indices
 
     lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
-    dists = [uniform(loc=lo, scale=hi - lo) for lo, hi in zip(lows, highs)]
+    dists = [_Uniform(float(lo), float(hi - lo)) for lo, hi in zip(lows, highs)]
     calls: list = []
 
     def recorded(x):
