@@ -5,9 +5,10 @@ design points (the base with some fields set to arrays). :func:`evaluate_outputs
 only the analyses those outputs need: the steady state in one vectorised call; the
 braking outputs from the brake-balance closed forms over all points at once
 (:func:`service.model.braking_columns.braking_columns`); the ride over all points at
-once (:func:`service.model.ride_batch.ride_many`, each point's system built as the
-``/v1/ride`` route builds it); the modes per point through the function the
-``/v1/modes`` route calls. Every value
+once (:func:`service.model.ride_batch.ride_many`, the points' systems stacked as the
+``/v1/ride`` route builds each); the modes of all points by batched eigen-solves
+(:func:`service.model.modes.modes_many`), named as the ``/v1/modes`` route names
+them. Every value
 equals the endpoint's answer for that point.
 """
 
@@ -23,6 +24,7 @@ from service.model import work
 from service.model.attitude import steady_state
 from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
+from service.model.modes import MODE_FIELDS
 from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 
 from .adapters import loc_of, steady_state_params
@@ -126,20 +128,44 @@ def _get(tree: dict, key: str) -> float:
     return float("nan") if node is None else float(node)
 
 
-def _mode_answer(data: dict) -> dict:
-    """The ``/v1/modes`` answer of a design point, modes by name."""
-    from .dynamics import _modes
+def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
+           what: str) -> dict:
+    """The modes outputs of every point: the points' systems stacked from the columns'
+    arrays and their eigen-problems solved in one batched call each
+    (:func:`service.model.modes.modes_many`), each point's modes and ride indices as the
+    ``/v1/modes`` route gives them."""
+    from service.model.modes import modes_many, ride_indices, ride_rates
+    from service.model.systems import ride_system_of
 
-    answer = _modes(data)
-    model = (data.get("modes") or {}).get("model")
-    if model is not None and model != answer["model"]:
-        raise ModelInputError(f"modes.model is {model!r} but the suspension makes the "
-                              f"{answer['model']} car (unsprung masses on both axles or "
-                              "neither)", parameter="modes.model")
-    return {**{mode["name"]: mode for mode in answer["modes"]}, "ride": answer["ride"]}
+    from .adapters import dynamics_params
 
-
-_PER_POINT = {"modes": _mode_answer}
+    data = with_values(base, columns) if columns else base
+    keys = [_key(name) for name in names]
+    try:
+        system = ride_system_of(dynamics_params(data, geometry=False))
+        model = (data.get("modes") or {}).get("model")
+        if model is not None and model != system.model:
+            raise ModelInputError(f"modes.model is {model!r} but the suspension makes the "
+                                  f"{system.model} car (unsprung masses on both axles or "
+                                  "neither)", parameter="modes.model")
+        designs = modes_many(system)
+    except ModelInputError as exc:
+        raise _point_problem(exc, prefix, columns, exc.index or 0, what, "modes") from None
+    indices = ride_indices if system.model == "2-dof" else ride_rates
+    out = {name: np.full(len(designs), np.nan) for name in names}
+    for i, modal in enumerate(designs):
+        try:
+            ride = indices(system if system.designs is None else system.design(i), modal)
+        except ModelInputError as exc:
+            raise _point_problem(exc, prefix, columns, i, what, "modes") from None
+        answer = {**{mode.name: {field: getattr(mode, field) for field in MODE_FIELDS}
+                     for mode in modal}, "ride": ride}
+        for name, key in zip(names, keys):
+            out[name][i] = _get(answer, key)
+        if i % 1024 == 1023:
+            work.check()                  # deadline, cancellation
+    return {name: values if values.shape == (size,) else np.full(size, values[0])
+            for name, values in out.items()}
 
 
 def _ride_body(data: dict) -> dict:
@@ -173,30 +199,6 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
             node = node.get(part) if isinstance(node, dict) else None
         values = np.full(size, np.nan) if node is None else np.asarray(node, dtype=float)
         out[name] = values if values.shape == (size,) else np.full(size, values[0])
-    return out
-
-
-def _per_point(analysis: str, base: dict, columns: dict, size: int, names: list[str],
-               prefix: tuple, what: str, keep) -> dict:
-    answer_of = _PER_POINT[analysis]
-    keys = [_key(name) for name in names]
-    out = {name: np.full(size, np.nan) for name in names}
-    for i in range(size):
-        if keep is not None and not keep[i]:
-            continue
-        data = with_values(base, point_values(columns, i)) if columns else base
-        try:
-            answer = answer_of(data)
-        except ModelInputError as exc:
-            raise _point_problem(exc, prefix, columns, i, what, analysis) from None
-        work.check()                      # one solve per point: deadline, cancellation
-        for name, key in zip(names, keys):
-            out[name][i] = _get(answer, key)
-        if size == 1 and not columns:
-            break
-    if size > 1 and not columns:          # one design for every row
-        for name in names:
-            out[name][:] = out[name][0]
     return out
 
 
@@ -243,8 +245,7 @@ def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
             raise _point_problem(exc, prefix, columns, exc.index or 0, what,
                                  "braking") from None
     if "modes" in plan.by_analysis:
-        out.update(_per_point("modes", base, columns, size, plan.by_analysis["modes"],
-                              prefix, what, None))
+        out.update(_modes(base, columns, size, plan.by_analysis["modes"], prefix, what))
     if "ride" in plan.by_analysis:
         out.update(_ride(base, columns, size, plan.by_analysis["ride"], prefix, what))
     return {name: out[name] for name in plan.names}

@@ -30,7 +30,8 @@ if TYPE_CHECKING:
     from .params import FloatArray
     ComplexArray = npt.NDArray[np.complex128]
 
-__all__ = ["Mode", "MODE_FIELDS", "modes", "damped_poles", "ride_indices", "ride_rates"]
+__all__ = ["Mode", "MODE_FIELDS", "modes", "modes_many", "damped_poles", "ride_indices",
+           "ride_rates"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -55,10 +56,11 @@ MODE_FIELDS = ("name", "natural_frequency", "damping_ratio", "damped_frequency",
 
 
 def _undamped(m: FloatArray, k: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Undamped angular frequencies [rad/s] and M-orthonormal shapes (columns)."""
-    scale = 1.0 / np.sqrt(np.diag(m))
-    omega2, vectors = np.linalg.eigh(finite(k * scale[:, None] * scale[None, :]))
-    return np.sqrt(np.clip(omega2, 0.0, None)), vectors * scale[:, None]
+    """Undamped angular frequencies [rad/s] and M-orthonormal shapes (columns); of each
+    design of a stack (one batched eigen-solve)."""
+    scale = 1.0 / np.sqrt(np.diagonal(m, axis1=-2, axis2=-1))
+    omega2, vectors = np.linalg.eigh(finite(k * scale[..., :, None] * scale[..., None, :]))
+    return np.sqrt(np.clip(omega2, 0.0, None)), vectors * scale[..., :, None]
 
 
 def damped_poles(system: LinearSystem) -> tuple[ComplexArray, ComplexArray]:
@@ -146,12 +148,47 @@ def modes(system: LinearSystem) -> list[Mode]:
     return result
 
 
+def modes_many(system: LinearSystem) -> list[list[Mode]]:
+    """:func:`modes` of each design of a stack (:func:`service.model.systems.ride_system`
+    of arrays): the undamped and the damped eigen-problems of all designs solved in one
+    batched call each, each design's modes then named and scaled as :func:`modes` does.
+    A refused design raises :class:`ModelInputError` with its ``index``."""
+    if system.designs is None:
+        return [modes(system)]
+    with np.errstate(all="ignore"):
+        omega, shapes = _undamped(system.mass, system.stiffness)
+        damped = np.any(system.damping != 0, axis=(-2, -1))
+        poles = vectors = None
+        if np.any(damped):
+            poles, vectors = np.linalg.eig(system.state_matrix())
+            vectors = vectors[:, :system.size, :]
+    result = []
+    for i in range(system.designs):
+        with np.errstate(all="ignore"):
+            modal = _named(system, system.mass[i], omega[i], shapes[i],
+                           (poles[i], vectors[i]) if damped[i] else None)
+        try:
+            _check_finite(modal)
+        except ModelInputError as exc:
+            exc.index = i
+            raise
+        result.append(modal)
+    return result
+
+
 def _modes(system: LinearSystem) -> list[Mode]:
-    m = system.mass
+    omega, shapes = _undamped(system.mass, system.stiffness)
+    return _named(system, system.mass, omega, shapes,
+                  None if system.undamped else damped_poles(system))
+
+
+def _named(system: LinearSystem, m: FloatArray, omega: FloatArray, shapes: FloatArray,
+           damped: tuple[ComplexArray, ComplexArray] | None) -> list[Mode]:
+    """The modes of one design (``m`` its mass matrix) from its undamped frequencies and
+    shapes and, when damped, its poles and their eigenvectors' position part."""
     n = system.size
-    omega, shapes = _undamped(m, system.stiffness)
-    if not system.undamped:
-        poles, vectors = damped_poles(system)
+    if damped is not None:
+        poles, vectors = damped
         owner = _owners(m, shapes, vectors, poles)
     energy = np.diag(m)[:, None] * shapes**2
     body_share = (energy[0] + energy[1]) / energy.sum(axis=0)
@@ -167,7 +204,7 @@ def _modes(system: LinearSystem) -> list[Mode]:
         else:
             scale = phi[0] if abs(phi[0]) >= 1e-12 * abs(phi[1]) else phi[1]
         phi, node = phi / scale, nodes[i]
-        if system.undamped:
+        if damped is None:
             wn, zeta, wd = float(omega[i]), 0.0, float(omega[i])
         else:
             wn, zeta, wd = _pair_modal(poles[owner == i])

@@ -160,6 +160,14 @@ class LinearSystem:
         """Whether C is zero."""
         return not bool(np.any(self.damping))
 
+    def design(self, index: int) -> LinearSystem:
+        """Design ``index`` of a stack, as a system of its own."""
+        return LinearSystem(self.model, self.coordinates, self.inputs, self.mass[index],
+                            tuple(Element(e.name, e.travel[index], e.travel_input[index],
+                                          e.stiffness[index], e.damping[index])
+                                  for e in self.elements),
+                            None if self.forces is None else self.forces[index])
+
     def element(self, name: str) -> Element | None:
         """The element called ``name``, or None."""
         return next((e for e in self.elements if e.name == name), None)

@@ -99,3 +99,84 @@ def test_one_model_per_batch():
     four, _ = _designs(True, 1, seed=1)
     with pytest.raises(ModelInputError):
         ride_many([two[0], four[0]], inputs * 2)
+
+
+def _arrays(four_dof: bool, count: int, seed: int) -> dict:
+    """The parameters of ``count`` sampled designs as arrays (ride_system's keywords)."""
+    rng = np.random.default_rng(seed)
+    given = {"mass": rng.uniform(1000, 2000, count),
+             "pitch_inertia": rng.uniform(1500, 3500, count),
+             "a": rng.uniform(1.0, 1.5, count), "b": rng.uniform(1.2, 1.7, count),
+             "front_stiffness": rng.uniform(2e4, 5e4, count),
+             "rear_stiffness": rng.uniform(2e4, 5e4, count),
+             "coupling_stiffness": rng.uniform(-3e3, 3e3, count),
+             "front_damping": rng.uniform(1e3, 6e3, count),
+             "rear_damping": rng.uniform(1e3, 6e3, count)}
+    if four_dof:
+        given.update(front_unsprung_mass=rng.uniform(40, 90, count),
+                     rear_unsprung_mass=rng.uniform(40, 90, count),
+                     front_tyre_stiffness=rng.uniform(1.5e5, 3e5, count),
+                     rear_tyre_stiffness=rng.uniform(1.5e5, 3e5, count),
+                     front_tyre_damping=rng.uniform(0, 300, count),
+                     rear_tyre_damping=rng.uniform(0, 300, count))
+    return given
+
+
+@pytest.mark.parametrize("four_dof", [False, True])
+def test_a_stack_of_arrays_is_each_design(four_dof):
+    given = _arrays(four_dof, 6, seed=21)
+    stacked = ride_system(**given)
+    assert stacked.designs == 6
+    for i in range(6):
+        one = ride_system(**{name: float(values[i]) for name, values in given.items()})
+        for name in ("mass", "stiffness", "damping", "input_stiffness", "input_damping"):
+            np.testing.assert_array_equal(getattr(stacked, name)[i], getattr(one, name))
+        np.testing.assert_allclose(stacked.state_matrix()[i], one.state_matrix(),
+                                   rtol=1e-15, atol=0)
+
+
+def test_a_stack_locates_its_first_refused_design():
+    given = _arrays(True, 5, seed=2)
+    given["rear_damping"][3] = -1.0
+    with pytest.raises(ModelInputError) as raised:
+        ride_system(**given)
+    assert raised.value.index == 3 and raised.value.parameter == "rear.damping"
+
+
+@pytest.mark.parametrize("four_dof", [False, True])
+def test_sums_over_the_poles_equal_the_solve(four_dof, monkeypatch):
+    """The partial fractions against a complex solve at every frequency (the designs
+    all sent to the solve by a nil bound on the eigenvectors' condition)."""
+    system = ride_system(**_arrays(four_dof, 9, seed=8))
+    inputs = {"speed": 22.0, "roughness": 6.4e-5, "waviness": 2.0, "band": (0.5, 80.0),
+              "seats": {"driver": 0.3}}
+    modal = _flat(ride_many(system, inputs))
+    monkeypatch.setattr(ride_batch, "MAX_MODAL_CONDITION", -1.0)
+    solved = _flat(ride_many(system, inputs))
+    for name, values in modal.items():
+        if values is None:
+            assert solved[name] is None
+        else:
+            np.testing.assert_allclose(values, solved[name], rtol=1e-10, atol=0,
+                                       err_msg=name)
+
+
+def test_a_critically_damped_mode_is_solved():
+    """A body whose bounce is decoupled (a K1 = b K2, a C1 = b C2) and damped exactly
+    critically, ``C1 + C2 = 2 sqrt((K1 + K2) M)``: a double pole, eigenvectors nearly
+    parallel; its ride is that of :func:`ride`'s solve."""
+    a, b, mass, k1 = 1.2, 1.5, 1400.0, 30000.0
+    k2 = k1 * a / b
+    total = 2.0 * np.sqrt((k1 + k2) * mass)
+    c1 = total * b / (a + b)
+    c2 = total - c1
+    system = ride_system(mass=mass, pitch_inertia=2200.0, a=a, b=b, front_stiffness=k1,
+                         rear_stiffness=k2, front_damping=c1, rear_damping=c2)
+    _, vectors = np.linalg.eig(system.state_matrix())
+    assert np.linalg.cond(vectors, 1) > ride_batch.MAX_MODAL_CONDITION
+    given = {"speed": 20.0, "roughness": 6.4e-5, "waviness": 2.0, "band": (0.5, 80.0),
+             "seats": {"driver": 0.3}}
+    batch = _flat(ride_many([system, system], [given, given]), 1)
+    for name, want in _flat(ride(system, **given)).items():
+        if want is not None:
+            assert batch[name] == pytest.approx(want, rel=1e-9, abs=0), name
