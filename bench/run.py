@@ -671,7 +671,8 @@ def bench_startup(report: Report, args) -> None:
 def bench_studies(report: Report, args) -> None:
     """Populations of designs, in process through the whole app, A and B alternating:
     comfort of many designs in one sweep against one ``/v1/ride`` request each (designs
-    per second); a sample of steady-state points against a sweep of as many (time);
+    per second); the modes of as many in one sweep against one ``/v1/modes`` request
+    each (designs per second); a sample of steady-state points against a sweep of as many (time);
     a sensitivity request against the evaluation of its N (D + 2) points alone (time)."""
     from schemas.points import DesignPoint
     from service.api.analyses import evaluate_outputs, plan_outputs
@@ -712,6 +713,28 @@ def bench_studies(report: Report, args) -> None:
                  ratios, 10.0, higher=True)
     report.value("  (target 20x)", f"/v1/ride {per_request * 1000:.2f} ms per design, sweep "
                                   f"{per_design * 1000:.2f} ms per design (last run)")
+
+    modes_point = {"vehicle": ride_request["vehicle"], "suspension": ride_request["suspension"]}
+    modes_sweep = orjson.dumps({"base": {**point, **modes_point}, "outputs": [
+        "modes.bounce.natural_frequency", "modes.pitch.damping_ratio",
+        "modes.front_wheel_hop.natural_frequency"], "axes": [
+        {"parameter": "suspension.front.damping", "start": 4000.0, "stop": 12000.0,
+         "num": designs}]})
+    modes_bodies = []
+    for damping in np.linspace(4000.0, 12000.0, singles):
+        one = orjson.loads(orjson.dumps(modes_point))
+        one["suspension"]["front"]["damping"] = float(damping)
+        modes_bodies.append(orjson.dumps(one))
+    asyncio.run(seconds("/v1/modes", modes_bodies[:1]))
+    ratios = []
+    for _ in range(args.runs):
+        per_request = asyncio.run(seconds("/v1/modes", modes_bodies)) / singles
+        per_design = asyncio.run(seconds("/v1/sweeps", [modes_sweep])) / designs
+        ratios.append(per_request / per_design)
+    report.ratio(f"modes of {designs} designs: one sweep / one /v1/modes each, designs/s",
+                 ratios, 10.0, higher=True)
+    report.value("  (modes)", f"/v1/modes {per_request * 1000:.2f} ms per design, sweep "
+                              f"{per_design * 1000:.2f} ms per design (last run)")
 
     count = 1000 if args.tiny else 100_000
     npz = "application/x-npz"

@@ -84,16 +84,20 @@ def _pair_modal(poles: ComplexArray) -> tuple[float, float, float]:
 def _owners(m: FloatArray, shapes: FloatArray, vectors: ComplexArray,
             poles: ComplexArray) -> npt.NDArray[np.intp]:
     """The undamped mode each pole belongs to: the one its eigenvector most resembles
-    (M-weighted cosine), two poles per mode; by closeness of ``|s|`` if ambiguous."""
-    n = m.shape[0]
-    weights = np.abs(shapes.T @ m @ vectors)
-    weights /= np.sqrt(np.real(np.einsum("ij,ik,kj->j", vectors.conj(), m, vectors)))
-    owner: npt.NDArray[np.intp] = np.argmax(weights, axis=0)
-    if any(np.count_nonzero(owner == i) != 2 for i in range(n)):
-        order = np.argsort(np.abs(poles))
-        owner = np.empty(2 * n, int)
-        for i in range(n):
-            owner[order[2 * i:2 * i + 2]] = i
+    (M-weighted cosine), two poles per mode; by closeness of ``|s|`` if ambiguous.
+    Of each design of a stack, along the leading axis."""
+    n = m.shape[-1]
+    weights = np.abs(np.swapaxes(shapes, -1, -2) @ m @ vectors)
+    weights /= np.sqrt(np.real(np.einsum("...ij,...ik,...kj->...j", vectors.conj(), m,
+                                         vectors)))[..., None, :]
+    owner: npt.NDArray[np.intp] = np.argmax(weights, axis=-2)
+    counts = np.count_nonzero(owner[..., None, :] == np.arange(n)[:, None], axis=-1)
+    ambiguous = np.any(counts != 2, axis=-1)
+    if np.any(ambiguous):
+        by_size = np.argsort(np.abs(poles), axis=-1)
+        paired = np.empty_like(owner)
+        np.put_along_axis(paired, by_size, np.repeat(np.arange(n), 2), axis=-1)
+        owner = np.where(ambiguous[..., None], paired, owner)
     return owner
 
 
@@ -158,15 +162,16 @@ def modes_many(system: LinearSystem) -> list[list[Mode]]:
     with np.errstate(all="ignore"):
         omega, shapes = _undamped(system.mass, system.stiffness)
         damped = np.any(system.damping != 0, axis=(-2, -1))
-        poles = vectors = None
+        poles = vectors = owners = None
         if np.any(damped):
             poles, vectors = np.linalg.eig(system.state_matrix())
             vectors = vectors[:, :system.size, :]
+            owners = _owners(system.mass, shapes, vectors, poles)
     result = []
     for i in range(system.designs):
         with np.errstate(all="ignore"):
             modal = _named(system, system.mass[i], omega[i], shapes[i],
-                           (poles[i], vectors[i]) if damped[i] else None)
+                           (poles[i], owners[i]) if damped[i] else None)
         try:
             _check_finite(modal)
         except ModelInputError as exc:
@@ -178,18 +183,20 @@ def modes_many(system: LinearSystem) -> list[list[Mode]]:
 
 def _modes(system: LinearSystem) -> list[Mode]:
     omega, shapes = _undamped(system.mass, system.stiffness)
-    return _named(system, system.mass, omega, shapes,
-                  None if system.undamped else damped_poles(system))
+    damped = None
+    if not system.undamped:
+        poles, vectors = damped_poles(system)
+        damped = poles, _owners(system.mass, shapes, vectors, poles)
+    return _named(system, system.mass, omega, shapes, damped)
 
 
 def _named(system: LinearSystem, m: FloatArray, omega: FloatArray, shapes: FloatArray,
-           damped: tuple[ComplexArray, ComplexArray] | None) -> list[Mode]:
+           damped: tuple[ComplexArray, npt.NDArray[np.intp]] | None) -> list[Mode]:
     """The modes of one design (``m`` its mass matrix) from its undamped frequencies and
-    shapes and, when damped, its poles and their eigenvectors' position part."""
+    shapes and, when damped, its poles and the mode each belongs to (:func:`_owners`)."""
     n = system.size
     if damped is not None:
-        poles, vectors = damped
-        owner = _owners(m, shapes, vectors, poles)
+        poles, owner = damped
     energy = np.diag(m)[:, None] * shapes**2
     body_share = (energy[0] + energy[1]) / energy.sum(axis=0)
     body = sorted(int(i) for i in np.argsort(-body_share)[:2])
