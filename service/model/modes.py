@@ -171,7 +171,8 @@ def modes_many(system: LinearSystem) -> list[list[Mode]]:
     for i in range(system.designs):
         with np.errstate(all="ignore"):
             modal = _named(system, system.mass[i], omega[i], shapes[i],
-                           (poles[i], owners[i]) if damped[i] else None)
+                           (poles[i], owners[i]) if damped[i] and poles is not None
+                           and owners is not None else None)
         try:
             _check_finite(modal)
         except ModelInputError as exc:

@@ -28,11 +28,10 @@ Springs enter with their static rate: these are the equations linearised about s
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import cached_property
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
@@ -205,8 +204,9 @@ def _matrix(rows: list[list[Value]], shape: tuple[int, ...]) -> FloatArray:
     return np.ascontiguousarray(result)
 
 
-def axle_positions(system: LinearSystem) -> tuple[float, float]:
-    """``(a, b)`` [m]: the suspension's travel per pitch is ``(-a, b)``."""
+def axle_positions(system: LinearSystem) -> tuple[Any, Any]:
+    """``(a, b)`` [m]: the suspension's travel per pitch is ``(-a, b)``; floats, or
+    arrays over the designs of a stack."""
     suspension = system.element(SUSPENSION)
     if suspension is None:
         raise ModelInputError("the system has no suspension")
@@ -281,8 +281,8 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
     for parameter, value in (("front.damping", front_damping), ("rear.damping", rear_damping),
                              ("front.tyre_damping", front_tyre_damping),
                              ("rear.tyre_damping", rear_tyre_damping)):
-        given = np.asarray(value, dtype=float)
-        index = first_false_index(np.isfinite(given) & (given >= 0))
+        damping = np.asarray(value, dtype=float)
+        index = first_false_index(np.isfinite(damping) & (damping >= 0))
         if index is not None:
             raise ModelInputError("damping must be a finite number >= 0", parameter=parameter,
                                   index=index)
@@ -306,7 +306,7 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
                 raise ModelInputError("tyre_stiffness in dynamics needs unsprung_mass on "
                                       "both axles (the 4-DOF half car)",
                                       parameter=f"{side}.tyre_stiffness")
-        t2 = _matrix([[1.0, -a], [1.0, b]], shape)       # type: ignore[operator]
+        t2 = _matrix([[1.0, -a], [1.0, b]], shape)
         suspension = Element(SUSPENSION, t2, _matrix([[-1.0, 0.0], [0.0, -1.0]], shape),
                              ks, cs)
         return LinearSystem("2-dof", ("bounce", "pitch"), ROAD,
@@ -324,7 +324,7 @@ def ride_system(*, mass: float, pitch_inertia: float, a: float, b: float,
         raise ModelInputError("the unsprung masses must be less than the vehicle mass",
                               parameter="front.unsprung_mass", index=index)
     zero, one = 0.0, 1.0
-    t = _matrix([[one, -a, -one, zero], [one, b, zero, -one]], shape)  # type: ignore[operator]
+    t = _matrix([[one, -a, -one, zero], [one, b, zero, -one]], shape)
     wheels = _matrix([[zero, zero, one, zero], [zero, zero, zero, one]], shape)
     kt = _matrix([[front_tyre_stiffness, zero], [zero, rear_tyre_stiffness]], shape)
     ct = _matrix([[front_tyre_damping, zero], [zero, rear_tyre_damping]], shape)
