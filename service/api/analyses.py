@@ -128,6 +128,28 @@ def _get(tree: dict, key: str) -> float:
     return float("nan") if node is None else float(node)
 
 
+#: Points evaluated together by the batched analyses (modes, ride): bounds their memory
+#: and lets a deadline or a cancellation stop them between blocks.
+BLOCK_POINTS = 4096
+
+
+def _blocks(run: Callable[[dict, int, int], dict], columns: dict, size: int,
+            names: list[str]) -> dict:
+    """``run(columns of a block, its size, its first point)`` over blocks of
+    :data:`BLOCK_POINTS` points (one call without columns), as full columns;
+    :func:`service.model.work.check` after each block, counting its points."""
+    if not columns:
+        return {name: np.full(size, values[0]) for name, values in run({}, 1, 0).items()}
+    out = {name: np.empty(size) for name in names}
+    for start in range(0, size, BLOCK_POINTS):
+        stop = min(size, start + BLOCK_POINTS)
+        block = {path: np.asarray(values)[start:stop] for path, values in columns.items()}
+        for name, values in run(block, stop - start, start).items():
+            out[name][start:stop] = values
+        work.check(stop - start)          # deadline, cancellation
+    return out
+
+
 def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
            what: str) -> dict:
     """The modes outputs of every point: the points' systems stacked from the columns'
@@ -139,33 +161,36 @@ def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple
 
     from .adapters import dynamics_params
 
-    data = with_values(base, columns) if columns else base
     keys = [_key(name) for name in names]
-    try:
-        system = ride_system_of(dynamics_params(data, geometry=False))
-        model = (data.get("modes") or {}).get("model")
-        if model is not None and model != system.model:
-            raise ModelInputError(f"modes.model is {model!r} but the suspension makes the "
-                                  f"{system.model} car (unsprung masses on both axles or "
-                                  "neither)", parameter="modes.model")
-        designs = modes_many(system)
-    except ModelInputError as exc:
-        raise _point_problem(exc, prefix, columns, exc.index or 0, what, "modes") from None
-    indices = ride_indices if system.model == "2-dof" else ride_rates
-    out = {name: np.full(len(designs), np.nan) for name in names}
-    for i, modal in enumerate(designs):
+
+    def run(block: dict, count: int, first: int) -> dict:
+        data = with_values(base, block) if block else base
         try:
-            ride = indices(system if system.designs is None else system.design(i), modal)
+            system = ride_system_of(dynamics_params(data, geometry=False))
+            model = (data.get("modes") or {}).get("model")
+            if model is not None and model != system.model:
+                raise ModelInputError(f"modes.model is {model!r} but the suspension makes "
+                                      f"the {system.model} car (unsprung masses on both "
+                                      "axles or neither)", parameter="modes.model")
+            designs = modes_many(system)
         except ModelInputError as exc:
-            raise _point_problem(exc, prefix, columns, i, what, "modes") from None
-        answer = {**{mode.name: {field: getattr(mode, field) for field in MODE_FIELDS}
-                     for mode in modal}, "ride": ride}
-        for name, key in zip(names, keys):
-            out[name][i] = _get(answer, key)
-        if i % 1024 == 1023:
-            work.check()                  # deadline, cancellation
-    return {name: values if values.shape == (size,) else np.full(size, values[0])
-            for name, values in out.items()}
+            raise _point_problem(exc, prefix, columns, first + (exc.index or 0), what,
+                                 "modes") from None
+        indices = ride_indices if system.model == "2-dof" else ride_rates
+        out = {name: np.full(len(designs), np.nan) for name in names}
+        for i, modal in enumerate(designs):
+            try:
+                ride = indices(system if system.designs is None else system.design(i), modal)
+            except ModelInputError as exc:
+                raise _point_problem(exc, prefix, columns, first + i, what, "modes") from None
+            answer = {**{mode.name: {field: getattr(mode, field) for field in MODE_FIELDS}
+                         for mode in modal}, "ride": ride}
+            for name, key in zip(names, keys):
+                out[name][i] = _get(answer, key)
+        return {name: values if values.shape == (count,) else np.full(count, values[0])
+                for name, values in out.items()}
+
+    return _blocks(run, columns, size, names)
 
 
 def _ride_body(data: dict) -> dict:
@@ -176,7 +201,7 @@ def _ride_body(data: dict) -> dict:
 
 def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
           what: str) -> dict:
-    """The ride outputs of every point in one vectorised evaluation
+    """The ride outputs of every point in one vectorised evaluation per block
     (:func:`service.model.ride_batch.ride_many`): the points' systems stacked from the
     columns' arrays, built and checked as the ``/v1/ride`` route builds them."""
     from service.model.ride_batch import ride_many
@@ -184,22 +209,26 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
 
     from .adapters import ride_params
 
-    data = with_values(base, columns) if columns else base
-    try:
-        vehicle, given = ride_params(_ride_body(data))
-        system = ride_system_of(vehicle)
-        given.pop("frequency")
-        answer = ride_many(system, given)
-    except ModelInputError as exc:
-        raise _point_problem(exc, prefix, columns, exc.index or 0, what, "ride") from None
-    out = {}
-    for name in names:
-        node: Any = answer
-        for part in _key(name).split("."):
-            node = node.get(part) if isinstance(node, dict) else None
-        values = np.full(size, np.nan) if node is None else np.asarray(node, dtype=float)
-        out[name] = values if values.shape == (size,) else np.full(size, values[0])
-    return out
+    def run(block: dict, count: int, first: int) -> dict:
+        data = with_values(base, block) if block else base
+        try:
+            vehicle, given = ride_params(_ride_body(data))
+            system = ride_system_of(vehicle)
+            given.pop("frequency")
+            answer = ride_many(system, given)
+        except ModelInputError as exc:
+            raise _point_problem(exc, prefix, columns, first + (exc.index or 0), what,
+                                 "ride") from None
+        out = {}
+        for name in names:
+            node: Any = answer
+            for part in _key(name).split("."):
+                node = node.get(part) if isinstance(node, dict) else None
+            values = np.full(count, np.nan) if node is None else np.asarray(node, dtype=float)
+            out[name] = values if values.shape == (count,) else np.full(count, values[0])
+        return out
+
+    return _blocks(run, columns, size, names)
 
 
 def _braking(base: dict, vehicle, load, names: list[str], size: int) -> dict:
