@@ -67,10 +67,12 @@ def _stamp(text: str) -> float:
     return datetime.datetime.fromisoformat(text.replace("Z", "+00:00")).timestamp()
 
 
-def run_job(client: httpx.Client, body: dict, path: str = "/v1/sweeps"
+def run_job(client: httpx.Client, body: dict, path: str = "/v1/sweeps", poll: float = 0.005
             ) -> tuple[float, float, float]:
     """Seconds from creation to the first chunk written, to successful, and from the
-    record's creation to its start (the runner taking it)."""
+    record's creation to its start (the runner taking it); the status is asked every
+    ``poll`` seconds (each answer costs the service some CPU: a job of seconds on a
+    machine whose cores the workers fill is polled less often)."""
     start = time.perf_counter()
     response = client.post(path, json=body, headers={"Prefer": "respond-async"})
     assert response.status_code == 201, response.text
@@ -86,7 +88,7 @@ def run_job(client: httpx.Client, body: dict, path: str = "/v1/sweeps"
             client.delete(location)                  # its results are not kept
             waited = _stamp(status["started"]) - _stamp(status["created"])
             return (first if first is not None else elapsed), elapsed, waited
-        time.sleep(0.005)
+        time.sleep(poll)
 
 
 def synchronous(client: httpx.Client, points: int, count: int) -> float:
@@ -140,13 +142,13 @@ def main() -> int:
         for workers in (1, 2):
             with dask_cluster(workers) as cluster, tempfile.TemporaryDirectory() as data, \
                     service(data_dir=data, dask_scheduler=cluster.address,
-                            job_chunk_points=chunk, job_chunks_in_flight=4) as live, \
+                            job_chunk_points=chunk, job_chunks_in_flight=8) as live, \
                     httpx.Client(base_url=live.url, timeout=300) as client:
                 # warm up: chunks on each worker (its first imports the model)
-                run_job(client, ride_samples(designs // 4), "/v1/samples")
+                run_job(client, ride_samples(designs // 4), "/v1/samples", 0.1)
                 for _ in range(runs):
                     seconds[workers].append(
-                        run_job(client, ride_samples(designs), "/v1/samples")[1])
+                        run_job(client, ride_samples(designs), "/v1/samples", 0.1)[1])
         speedups = [one / two for one, two in zip(seconds[1], seconds[2])]
         print(f"ride-samples job of {designs} designs ({chunk} a chunk) on Dask, "
               f"2 workers / 1 (time): {spread(speedups)}  (target >= 1.6; "

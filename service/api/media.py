@@ -204,6 +204,12 @@ def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
     return buffer.getvalue()
 
 
+#: How every Parquet answer is written (a job's results too): snappy, and no dictionary
+#: pages, which float columns of distinct values never fill and which cost eight times
+#: the writing (358 against 45 ms for 7 columns of 200 000 numbers).
+PARQUET_OPTIONS = {"compression": "snappy", "use_dictionary": False}
+
+
 def parquet_bytes(columns: dict[str, np.ndarray]) -> bytes:
     """Columns as an Apache Parquet file (pyarrow), one float64 column each, NaN as null."""
     import pyarrow as pa
@@ -212,7 +218,7 @@ def parquet_bytes(columns: dict[str, np.ndarray]) -> bytes:
     table = pa.table({name: pa.array(np.asarray(v, dtype=float), from_pandas=True)
                       for name, v in columns.items()})
     sink = pa.BufferOutputStream()
-    pq.write_table(table, sink)
+    pq.write_table(table, sink, **PARQUET_OPTIONS)
     return sink.getvalue().to_pybytes()
 
 

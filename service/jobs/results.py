@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any
 import fsspec
 import orjson
 
+from service.api.media import PARQUET_OPTIONS
 from service.lazy import numpy as np
 
 if TYPE_CHECKING:
@@ -62,7 +63,7 @@ class ColumnWriter:
                           for name, values in columns.items()})
         if self._writer is None:
             self._file = self.fs.open(self.partial, "wb")
-            self._writer = pq.ParquetWriter(self._file, table.schema, compression="snappy")
+            self._writer = pq.ParquetWriter(self._file, table.schema, **PARQUET_OPTIONS)
         self._writer.write_table(table, row_group_size=max(1, table.num_rows))
         self.rows += table.num_rows
 
