@@ -22,6 +22,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -66,7 +67,12 @@ class Weighting:
     q6: float | None = None
 
     def coefficients(self) -> tuple[Any, Any]:
-        """Numerator and denominator of ``H(s)``, highest power first (numpy.poly1d)."""
+        """Numerator and denominator of ``H(s)``, highest power first (numpy.poly1d),
+        read-only arrays made once per weighting (the polynomials' products cost a
+        ride answer about a third of its time when made at every call)."""
+        return _coefficients(self)
+
+    def _products(self) -> tuple[Any, Any]:
         w1, w2, w3, w4 = (TWO_PI * f for f in (self.f1, self.f2, self.f3, self.f4))
         root2 = math.sqrt(2.0)
         # Hh = s^2/(s^2 + sqrt2 w1 s + w1^2); Hl = w2^2/(s^2 + sqrt2 w2 s + w2^2)
@@ -82,6 +88,14 @@ class Weighting:
             num = num * np.poly1d([1.0, w5 / self.q5, w5 * w5])
             den = den * np.poly1d([1.0, w6 / self.q6, w6 * w6])
         return num.coeffs, den.coeffs
+
+
+@functools.cache
+def _coefficients(weighting: Weighting) -> tuple[Any, Any]:
+    num, den = weighting._products()
+    num.setflags(write=False)
+    den.setflags(write=False)
+    return num, den
 
 
 #: The weightings of Table A.1 of [1] used here: Wk (vertical, seated), Wd (horizontal),
