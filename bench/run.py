@@ -710,15 +710,21 @@ def bench_studies(report: Report, args) -> None:
     asyncio.run(seconds("/v1/ride", ride_bodies[:1]))
     asyncio.run(seconds("/v1/sweeps", [orjson.dumps({**orjson.loads(sweep_body), "axes": [
         {"parameter": "suspension.front.damping", "values": [5000.0, 6000.0]}]})]))
-    ratios = []
-    for _ in range(args.runs):
-        per_request = asyncio.run(seconds("/v1/ride", ride_bodies)) / singles
-        per_design = asyncio.run(seconds("/v1/sweeps", [sweep_body])) / designs
-        ratios.append(per_request / per_design)
+    def per_design(path, bodies, sweep) -> tuple[list, float, float]:
+        """Designs per second of one sweep over those of one request each, per run; and
+        the last run's seconds per design of each."""
+        ratios = []
+        for _ in range(args.runs):
+            per_request = asyncio.run(seconds(path, bodies)) / len(bodies)
+            per_point = asyncio.run(seconds("/v1/sweeps", [sweep])) / designs
+            ratios.append(per_request / per_point)
+        return ratios, per_request, per_point
+
+    ratios, per_request, per_design_s = per_design("/v1/ride", ride_bodies, sweep_body)
     report.ratio(f"comfort of {designs} designs: one sweep / one /v1/ride each, designs/s",
                  ratios, 10.0, higher=True)
     report.value("  (target 20x)", f"/v1/ride {per_request * 1000:.2f} ms per design, sweep "
-                                  f"{per_design * 1000:.2f} ms per design (last run)")
+                                  f"{per_design_s * 1000:.2f} ms per design (last run)")
 
     modes_point = {"vehicle": ride_request["vehicle"], "suspension": ride_request["suspension"]}
     modes_sweep = orjson.dumps({"base": {**point, **modes_point}, "outputs": [
@@ -732,15 +738,11 @@ def bench_studies(report: Report, args) -> None:
         one["suspension"]["front"]["damping"] = float(damping)
         modes_bodies.append(orjson.dumps(one))
     asyncio.run(seconds("/v1/modes", modes_bodies[:1]))
-    ratios = []
-    for _ in range(args.runs):
-        per_request = asyncio.run(seconds("/v1/modes", modes_bodies)) / singles
-        per_design = asyncio.run(seconds("/v1/sweeps", [modes_sweep])) / designs
-        ratios.append(per_request / per_design)
+    ratios, per_request, per_design_s = per_design("/v1/modes", modes_bodies, modes_sweep)
     report.ratio(f"modes of {designs} designs: one sweep / one /v1/modes each, designs/s",
                  ratios, 10.0, higher=True)
     report.value("  (modes)", f"/v1/modes {per_request * 1000:.2f} ms per design, sweep "
-                              f"{per_design * 1000:.2f} ms per design (last run)")
+                              f"{per_design_s * 1000:.2f} ms per design (last run)")
 
     count = 1000 if args.tiny else 100_000
     npz = "application/x-npz"

@@ -107,6 +107,11 @@ def _points(request: SamplesRequest, base: dict) -> dict[str, np.ndarray]:
     return columns
 
 
+def _names(request: SamplesRequest) -> list[str]:
+    """The asked outputs: every steady-state output when none are named."""
+    return list(request.outputs) if request.outputs is not None else list(OUTPUTS)
+
+
 def _check(request: SamplesRequest, max_points: int, base: dict) -> list[str]:
     """The request's own 422s (its size, outputs and distributions), before any point is
     sampled or evaluated; the output names."""
@@ -114,7 +119,7 @@ def _check(request: SamplesRequest, max_points: int, base: dict) -> list[str]:
     if count > max_points:
         raise invalid(["sampling", "count"], f"{count} points is over the limit of "
                                              f"{max_points} points per sample")
-    names = list(request.outputs) if request.outputs is not None else list(OUTPUTS)
+    names = _names(request)
     plan_outputs(base, names, lambda i: ["outputs", i])
     for index, parameter in enumerate(request.parameters):
         _distribution(base, index, parameter)
@@ -157,8 +162,7 @@ def samples_chunk(piece: dict) -> dict:
 
 def samples_finish(spec: dict, answers: list[dict]) -> dict:
     """The route's JSON answer from its chunks' answers, in order."""
-    request = SamplesRequest.model_validate(spec["request"])
-    names = list(request.outputs) if request.outputs is not None else list(OUTPUTS)
+    names = _names(SamplesRequest.model_validate(spec["request"]))
     columns = {path: np.concatenate([np.asarray(a["columns"][path], dtype=float)
                                      for a in answers]) for path in answers[0]["columns"]}
     size = sum(a["size"] for a in answers)
@@ -242,7 +246,6 @@ async def _samples(request: Request, body: SamplesRequest, media_type: str) -> R
         return job
     limit = request.app.state.settings.samples_max_points
     size = min(body.sampling.count, limit)
-    outputs = len(body.outputs) if body.outputs is not None else len(OUTPUTS)
-    cost = column_cost(size, len(body.parameters) + outputs,
+    cost = column_cost(size, len(body.parameters) + len(_names(body)),
                        await off_loop_if_large(request, base_elements, body), media_type)
     return await compute(request, cost, _answer, body, limit, media_type)

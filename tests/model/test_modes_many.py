@@ -2,31 +2,20 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from service.model.errors import ModelInputError
 from service.model.modes import modes, modes_many
 from service.model.systems import ride_system
+from tests.model.designs import design_arrays
 
 
 def _designs(four_dof: bool, count: int, seed: int) -> dict:
-    rng = np.random.default_rng(seed)
-    given = {"mass": rng.uniform(1000, 2000, count),
-             "pitch_inertia": rng.uniform(1500, 3500, count),
-             "a": rng.uniform(1.0, 1.5, count), "b": rng.uniform(1.2, 1.7, count),
-             "front_stiffness": rng.uniform(2e4, 5e4, count),
-             "rear_stiffness": rng.uniform(2e4, 5e4, count),
-             "coupling_stiffness": rng.uniform(-3e3, 3e3, count),
-             "front_damping": rng.uniform(0, 6e3, count),
-             "rear_damping": rng.uniform(0, 6e3, count)}
-    given["front_damping"][1] = given["rear_damping"][1] = 0.0     # one undamped design
+    given = design_arrays(four_dof, count, seed, least_damping=0.0)
+    for name in ("front_damping", "rear_damping", "front_tyre_damping", "rear_tyre_damping"):
+        if name in given:
+            given[name][1] = 0.0                                 # one undamped design
     given["front_damping"][2] = 4e4                              # an overdamped one
-    if four_dof:
-        given.update(front_unsprung_mass=rng.uniform(40, 90, count),
-                     rear_unsprung_mass=rng.uniform(40, 90, count),
-                     front_tyre_stiffness=rng.uniform(1.5e5, 3e5, count),
-                     rear_tyre_stiffness=rng.uniform(1.5e5, 3e5, count))
     return given
 
 

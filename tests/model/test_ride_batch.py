@@ -10,32 +10,21 @@ from service.model.errors import ModelInputError
 from service.model.ride import ride
 from service.model.ride_batch import ride_many
 from service.model.systems import ride_system
+from tests.model.designs import design_arrays
 
 
 def _designs(four_dof: bool, count: int, seed: int):
-    """Sampled designs about a mid-size car: each parameter drawn independently."""
-    rng = np.random.default_rng(seed)
-    systems, inputs = [], []
-    for _ in range(count):
-        wheels = {}
-        if four_dof:
-            wheels = {"front_unsprung_mass": rng.uniform(40, 90),
-                      "rear_unsprung_mass": rng.uniform(40, 90),
-                      "front_tyre_stiffness": rng.uniform(1.5e5, 3e5),
-                      "rear_tyre_stiffness": rng.uniform(1.5e5, 3e5),
-                      "front_tyre_damping": rng.uniform(0, 300),
-                      "rear_tyre_damping": rng.uniform(0, 300)}
-        systems.append(ride_system(
-            mass=rng.uniform(1000, 2000), pitch_inertia=rng.uniform(1500, 3500),
-            a=rng.uniform(1.0, 1.5), b=rng.uniform(1.2, 1.7),
-            front_stiffness=rng.uniform(2e4, 5e4), rear_stiffness=rng.uniform(2e4, 5e4),
-            coupling_stiffness=rng.uniform(-3e3, 3e3), front_damping=rng.uniform(1e3, 6e3),
-            rear_damping=rng.uniform(1e3, 6e3), **wheels))
-        inputs.append({"speed": rng.uniform(5, 40), "roughness": rng.uniform(1e-6, 3e-4),
-                       "waviness": rng.uniform(1.8, 2.5),
-                       "band": (rng.uniform(0.3, 1.0), rng.uniform(40, 120)),
-                       "seats": {"driver": rng.uniform(-0.5, 0.8),
-                                 "rear": rng.uniform(-1.2, 0.0)}})
+    """Sampled designs about a mid-size car, each parameter drawn independently, as one
+    system per design, and each design's road, band and seats."""
+    given = design_arrays(four_dof, count, seed)
+    systems = [ride_system(**{name: float(values[i]) for name, values in given.items()})
+               for i in range(count)]
+    rng = np.random.default_rng(seed + 1)
+    inputs = [{"speed": rng.uniform(5, 40), "roughness": rng.uniform(1e-6, 3e-4),
+               "waviness": rng.uniform(1.8, 2.5),
+               "band": (rng.uniform(0.3, 1.0), rng.uniform(40, 120)),
+               "seats": {"driver": rng.uniform(-0.5, 0.8), "rear": rng.uniform(-1.2, 0.0)}}
+              for _ in range(count)]
     return systems, inputs
 
 
@@ -101,30 +90,9 @@ def test_one_model_per_batch():
         ride_many([two[0], four[0]], inputs * 2)
 
 
-def _arrays(four_dof: bool, count: int, seed: int) -> dict:
-    """The parameters of ``count`` sampled designs as arrays (ride_system's keywords)."""
-    rng = np.random.default_rng(seed)
-    given = {"mass": rng.uniform(1000, 2000, count),
-             "pitch_inertia": rng.uniform(1500, 3500, count),
-             "a": rng.uniform(1.0, 1.5, count), "b": rng.uniform(1.2, 1.7, count),
-             "front_stiffness": rng.uniform(2e4, 5e4, count),
-             "rear_stiffness": rng.uniform(2e4, 5e4, count),
-             "coupling_stiffness": rng.uniform(-3e3, 3e3, count),
-             "front_damping": rng.uniform(1e3, 6e3, count),
-             "rear_damping": rng.uniform(1e3, 6e3, count)}
-    if four_dof:
-        given.update(front_unsprung_mass=rng.uniform(40, 90, count),
-                     rear_unsprung_mass=rng.uniform(40, 90, count),
-                     front_tyre_stiffness=rng.uniform(1.5e5, 3e5, count),
-                     rear_tyre_stiffness=rng.uniform(1.5e5, 3e5, count),
-                     front_tyre_damping=rng.uniform(0, 300, count),
-                     rear_tyre_damping=rng.uniform(0, 300, count))
-    return given
-
-
 @pytest.mark.parametrize("four_dof", [False, True])
 def test_a_stack_of_arrays_is_each_design(four_dof):
-    given = _arrays(four_dof, 6, seed=21)
+    given = design_arrays(four_dof, 6, seed=21)
     stacked = ride_system(**given)
     assert stacked.designs == 6
     for i in range(6):
@@ -136,7 +104,7 @@ def test_a_stack_of_arrays_is_each_design(four_dof):
 
 
 def test_a_stack_locates_its_first_refused_design():
-    given = _arrays(True, 5, seed=2)
+    given = design_arrays(True, 5, seed=2)
     given["rear_damping"][3] = -1.0
     with pytest.raises(ModelInputError) as raised:
         ride_system(**given)
@@ -147,7 +115,7 @@ def test_a_stack_locates_its_first_refused_design():
 def test_sums_over_the_poles_equal_the_solve(four_dof, monkeypatch):
     """The partial fractions against a complex solve at every frequency (the designs
     all sent to the solve by a nil bound on the eigenvectors' condition)."""
-    system = ride_system(**_arrays(four_dof, 9, seed=8))
+    system = ride_system(**design_arrays(four_dof, 9, seed=8))
     inputs = {"speed": 22.0, "roughness": 6.4e-5, "waviness": 2.0, "band": (0.5, 80.0),
               "seats": {"driver": 0.3}}
     modal = _flat(ride_many(system, inputs))
