@@ -81,17 +81,18 @@ def test_three_concurrent_million_point_npz_sweeps_stay_under_the_bound(service)
 
 def test_a_sweep_over_a_long_curve_leaves_the_probe_alone(service):
     """Before: 6 000 ratios with a 5 050-point curve ran on the event loop: /healthz
-    stalled 7.6 s, 1.77 GB. Here 200 ratios and a 1 000-point curve (the model's
-    equilibrium costs a time quadratic in the curve's length per call)."""
+    stalled 7.6 s, 1.77 GB. Here 1 000 ratios and a 3 000-point curve, about a second of
+    work on an idle machine, so the probe polls /healthz many times while it runs (200
+    ratios and 1 000 breakpoints took 0.25 s, and a CI run saw only two probes)."""
     url, process = service
-    body = with_curve(SWEEP, 1000)
+    body = with_curve(SWEEP, 3000)
     body["axes"] = [{"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0,
-                     "num": 200}]
+                     "num": 1000}]
     baseline = baseline_latency(url)
     with Probe(url) as probe:
         response = httpx.post(url + "/v1/sweeps", json=body, timeout=300)
     assert response.status_code == 200, response.text[:300]
-    assert response.json()["size"] == 200
+    assert response.json()["size"] == 1000
     assert probe.count >= 3 and probe.worst < baseline + MARGIN, (probe.worst, baseline)
     assert tree_memory(process)["peak"] / 1024 < TREE_LIMIT_MIB
 

@@ -304,11 +304,13 @@ def test_aborted_uploads_are_counted_as_client_closed_not_500(server):
 
 class Probe:
     """/healthz polled every 20 ms in a thread while something else runs; the worst
-    latency seen [s]."""
+    latency seen [s]. Entering waits for the first answer, so the probe is polling before
+    the load starts."""
 
     def __init__(self, url: str) -> None:
         self.url, self.worst, self.stop = url, 0.0, threading.Event()
         self.count = 0
+        self.started = threading.Event()
         self.thread = threading.Thread(target=self.run)
 
     def run(self) -> None:
@@ -318,10 +320,12 @@ class Probe:
                 client.get(self.url + "/healthz")
                 self.worst = max(self.worst, time.perf_counter() - start)
                 self.count += 1
+                self.started.set()
                 time.sleep(0.02)
 
     def __enter__(self):
         self.thread.start()
+        self.started.wait(timeout=30)
         return self
 
     def __exit__(self, *exc) -> None:
