@@ -14,7 +14,7 @@ from starlette.responses import Response, StreamingResponse
 from service.lazy import numpy as np
 
 __all__ = ["negotiate", "acceptable", "image_format", "json_response", "json_blocks",
-           "TimedStreamingResponse", "csv_blocks", "npz_bytes", "parquet_bytes",
+           "TimedStreamingResponse", "csv_blocks", "npz_bytes", "parquet_bytes", "arrow_table",
            "columns_response", "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PARQUET",
            "PNG", "SVG", "JSON"]
 
@@ -210,13 +210,21 @@ def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
 PARQUET_OPTIONS = {"compression": "snappy", "use_dictionary": False}
 
 
+def arrow_table(columns: dict[str, np.ndarray]):
+    """Columns as a pyarrow table, one float64 column each, NaN (JSON's null) as null: what
+    every Parquet answer holds, a job's results too."""
+    import pyarrow as pa
+
+    return pa.table({name: pa.array(np.asarray(v, dtype=float), from_pandas=True)
+                     for name, v in columns.items()})
+
+
 def parquet_bytes(columns: dict[str, np.ndarray]) -> bytes:
     """Columns as an Apache Parquet file (pyarrow), one float64 column each, NaN as null."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pa.table({name: pa.array(np.asarray(v, dtype=float), from_pandas=True)
-                      for name, v in columns.items()})
+    table = arrow_table(columns)
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink, **PARQUET_OPTIONS)
     return sink.getvalue().to_pybytes()

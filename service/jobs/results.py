@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 import fsspec
 import orjson
 
-from service.api.media import PARQUET_OPTIONS
+from service.api.media import PARQUET_OPTIONS, arrow_table
 from service.lazy import numpy as np
 
 if TYPE_CHECKING:
@@ -58,9 +58,8 @@ class ColumnWriter:
         self.rows = 0
 
     def write(self, columns: dict[str, np.ndarray]) -> None:
-        pa, pq = _arrow()
-        table = pa.table({name: pa.array(np.asarray(values, dtype=float))
-                          for name, values in columns.items()})
+        pq = _arrow()[1]
+        table = arrow_table(columns)
         if self._writer is None:
             self._file = self.fs.open(self.partial, "wb")
             self._writer = pq.ParquetWriter(self._file, table.schema, **PARQUET_OPTIONS)

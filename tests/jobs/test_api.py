@@ -60,6 +60,38 @@ async def test_sweep_job_answers_as_the_synchronous_route(jobs_client):
             np.testing.assert_array_equal(table.column(name).to_numpy(), sync[name])
 
 
+async def test_undefined_values_are_null_in_a_job_parquet_as_in_the_route(jobs_client):
+    # at no acceleration the effectiveness, anti % and gradients are undefined (null in
+    # JSON): both Parquet files hold them as nulls, not as NaN numbers
+    body = {"base": preset_request("paper-conventional"), "axes": [
+        {"parameter": "longitudinal.acceleration_g", "values": [0.0, -0.5, 0.0, 0.3]}]}
+    parquet = {"Accept": "application/vnd.apache.parquet"}
+    async with jobs_client(job_chunk_points=3) as client:
+        sync = pq.read_table(pa.BufferReader((await client.post(
+            "/v1/sweeps", json=body, headers=parquet)).content))
+        location, _ = await _job(client, "/v1/sweeps", body)
+        assert (await wait_final(client, location))["status"] == "successful"
+        job = pq.read_table(pa.BufferReader((await client.get(
+            location + "/results", headers=parquet)).content))
+        columns = (await client.post("/v1/sweeps", json=body)).json()["columns"]
+        for accept in ("application/json", "text/csv"):      # read back from the nulls
+            answer = await client.post("/v1/sweeps", json=body, headers={"Accept": accept})
+            results = await client.get(location + "/results", headers={"Accept": accept})
+            assert results.content == answer.content, accept
+        npz = np.load(io.BytesIO((await client.get(
+            location + "/results", headers={"Accept": "application/x-npz"})).content))
+        assert np.isnan(npz["effectiveness.front_percent"]).tolist() == [True, False] * 2
+    assert job.column_names == sync.column_names == list(columns)
+    nulls = [name for name, values in columns.items() if None in values]
+    assert "effectiveness.front_percent" in nulls
+    for name, values in columns.items():
+        expected = [value is None for value in values]
+        for table in (sync, job):
+            column = table.column(name)
+            assert column.is_null().to_pylist() == expected, name
+            assert not any(column.is_nan().to_pylist()), name     # null is not NaN
+
+
 async def test_a_large_json_answer_is_byte_equal(jobs_client):
     # 300 x 300 = 90 000 points: the synchronous JSON is streamed in blocks of 65 536
     # numbers, the job's in row groups of 40 000: both give the same bytes
