@@ -26,8 +26,14 @@ $(STAMP): pyproject.toml
 run: $(STAMP)
 	ATTITUDE_HOST=$(HOST) ATTITUDE_PORT=$(PORT) $(BIN)/python -m service
 
+# Two processes run the tests but those marked serial, which then run alone: they judge
+# a live service's latency, memory or CPU under load, and other tests beside them would
+# be load. (pytest-xdist; its -n 0 runs in one process.)
+TEST_PROCESSES ?= 2
+
 test: $(STAMP)
-	$(BIN)/python -m pytest $(PYTEST_ARGS)
+	$(BIN)/python -m pytest -n $(TEST_PROCESSES) -m "not serial" $(PYTEST_ARGS)
+	$(BIN)/python -m pytest -m serial $(PYTEST_ARGS)
 
 # The physics and API tests alone, in process: seconds, for the edit-test loop.
 test-fast: $(STAMP)

@@ -120,6 +120,7 @@ def live_server():
 
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+TESTS = ROOT / "tests"
 #: No telemetry and no update check from the npm tools: tests make no network calls.
 NODE_ENV = {**os.environ, "REDOCLY_TELEMETRY": "off", "REDOCLY_SUPPRESS_UPDATE_NOTICE": "true",
             "NO_UPDATE_NOTIFIER": "1"}
@@ -150,11 +151,24 @@ def node_tools() -> pathlib.Path:
 @pytest.fixture(scope="session")
 def project_wheel(tmp_path_factory) -> pathlib.Path:
     """The project's wheel, built once per run as the container's first stage builds it
-    (``pip wheel``, build isolation, no dependencies)."""
-    wheels = tmp_path_factory.mktemp("wheels")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--wheel-dir", str(wheels), str(ROOT)], check=True, timeout=600)
-    return next(wheels.glob("suspension_attitude-*.whl"))
+    (``pip wheel``, build isolation, no dependencies). The build writes into the source
+    tree (``build/``, the egg-info), so the processes of a parallel run build it once, one
+    at a time, in the folder they share (the parent of each one's temporary folder)."""
+    import fcntl
+
+    shared = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        shared = shared.parent
+    wheels = shared / "project-wheel"
+    wheels.mkdir(exist_ok=True)
+    with open(shared / "project-wheel.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        built = list(wheels.glob("suspension_attitude-*.whl"))
+        if not built:
+            subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
+                            "--wheel-dir", str(wheels), str(ROOT)], check=True, timeout=600)
+            built = list(wheels.glob("suspension_attitude-*.whl"))
+    return built[0]
 
 
 @pytest.fixture(scope="session")
@@ -185,10 +199,20 @@ def pytest_ignore_collect(collection_path, config):
     return None
 
 
+#: Test modules whose tests judge a live service's latency, memory or CPU under load, or
+#: its workers' signals and restarts: ``make test`` runs them after the others, alone on
+#: the machine (``serial``), since tests running beside them would be the load they see.
+SERIAL_MODULES = {"test_heavy.py", "test_hostile.py", "test_serving.py",
+                  "jobs/test_live.py"}
+
+
 def pytest_collection_modifyitems(config, items):
     """Mark every test outside tests/model and tests/api as ``slow``; tests inside them
-    that start processes, draw figures or derive symbolically carry the mark themselves."""
+    that start processes, draw figures or derive symbolically carry the mark themselves.
+    Mark the tests of :data:`SERIAL_MODULES` ``serial``."""
     for item in items:
         folder = item.path.parent.name
         if folder not in _FAST_FOLDERS:
             item.add_marker(pytest.mark.slow)
+        if item.path.relative_to(TESTS).as_posix() in SERIAL_MODULES:
+            item.add_marker(pytest.mark.serial)

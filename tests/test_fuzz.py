@@ -13,7 +13,10 @@ required fields and enums, most of them invalid on purpose), once per request bo
 schema: the other answer forms of a request (CSV, npz, Parquet, a plot of the same body)
 and the live test run generated cases only. Their coverage cases would be the same
 requests again (the committed document is the served one, tests/test_openapi.py), about
-20 minutes of a run for nothing the first form's run does not check.
+20 minutes of a run for nothing the first form's run does not check. A sweep's plot
+takes the sweep's body and three fields of what to draw (``x``, ``y``, ``series``): its
+coverage cases were the sweep's again, each drawn (1 700 drawings, 2 minutes); those
+three fields' refusals are tests/api/test_sweeps.py's.
 """
 
 from __future__ import annotations
@@ -77,8 +80,18 @@ def _node_id_for_schemathesis(request):
 
 def _answer_forms() -> list[str]:
     """The paths that answer another path's request in another form (``/csv``, ``/npz``,
-    ``/parquet``, ``/plot``): the same request body schema as a shorter path's."""
+    ``/parquet``, ``/plot``): the same request body schema as a shorter path's, or, below
+    that path (``/v1/sweeps/plot`` below ``/v1/sweeps``), its schema with properties added
+    (what to draw), each of the shorter schema's properties the same."""
     document = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    schemas = document["components"]["schemas"]
+
+    def extends(longer: str, shorter: str) -> bool:
+        wide, narrow = schemas[longer.rsplit("/", 1)[1]], schemas[shorter.rsplit("/", 1)[1]]
+        properties = wide.get("properties", {})
+        return all(properties.get(name) == value
+                   for name, value in narrow.get("properties", {}).items())
+
     first: dict[str, str] = {}
     forms = []
     for path in sorted(document["paths"], key=len):
@@ -86,7 +99,8 @@ def _answer_forms() -> list[str]:
         ref = body.get("content", {}).get("application/json", {}).get("schema", {}).get("$ref")
         if ref is None:
             continue
-        if ref in first:
+        if ref in first or any(path.startswith(other + "/") and extends(ref, other_ref)
+                               for other_ref, other in first.items()):
             forms.append(path)
         first.setdefault(ref, path)
     return forms

@@ -106,7 +106,14 @@ async def test_plot(client, accept, media):
             assert words in text, words
 
 
-DELETE = object()
+class _Delete:
+    """The field removed (its test id reads ``<deleted>``, the same in every process)."""
+
+    def __repr__(self) -> str:
+        return "<deleted>"
+
+
+DELETE = _Delete()
 
 # (path, new value, expected loc after "body", words expected in the message)
 INVALID = [
