@@ -7,7 +7,7 @@ braking outputs from the brake-balance closed forms over all points at once
 (:func:`service.model.braking_columns.braking_columns`); the ride over all points at
 once (:func:`service.model.ride_batch.ride_many`, the points' systems stacked as the
 ``/v1/ride`` route builds each); the modes of all points by batched eigen-solves
-(:func:`service.model.modes.modes_many`), named as the ``/v1/modes`` route names
+(:func:`service.model.modes.mode_columns`), named as the ``/v1/modes`` route names
 them. Every value
 equals the endpoint's answer for that point.
 """
@@ -24,7 +24,6 @@ from service.model import work
 from service.model.attitude import steady_state
 from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
-from service.model.modes import MODE_FIELDS
 from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 
 from .adapters import loc_of, steady_state_params
@@ -119,15 +118,6 @@ def _key(name: str) -> str:
     return quantity.key
 
 
-def _get(tree: dict, key: str) -> float:
-    """The number at ``key`` of an answer; NaN where it is null or absent (a wheel-hop
-    mode of the 2-DOF body)."""
-    node: Any = tree
-    for part in key.split("."):
-        node = node.get(part) if isinstance(node, dict) else None
-    return float("nan") if node is None else float(node)
-
-
 #: Points evaluated together by the batched analyses (modes, ride): bounds their memory
 #: and lets a deadline or a cancellation stop them between blocks.
 BLOCK_POINTS = 4096
@@ -153,10 +143,10 @@ def _blocks(run: Callable[[dict, int, int], dict], columns: dict, size: int,
 def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
            what: str) -> dict:
     """The modes outputs of every point: the points' systems stacked from the columns'
-    arrays and their eigen-problems solved in one batched call each
-    (:func:`service.model.modes.modes_many`), each point's modes and ride indices as the
-    ``/v1/modes`` route gives them."""
-    from service.model.modes import modes_many, ride_indices, ride_rates
+    arrays, their eigen-problems solved in one batched call each and their modes named,
+    scaled and indexed over all points at once
+    (:func:`service.model.modes.mode_columns`), as the ``/v1/modes`` route gives them."""
+    from service.model.modes import mode_columns
     from service.model.systems import ride_system_of
 
     from .adapters import dynamics_params
@@ -172,23 +162,13 @@ def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple
                 raise ModelInputError(f"modes.model is {model!r} but the suspension makes "
                                       f"the {system.model} car (unsprung masses on both "
                                       "axles or neither)", parameter="modes.model")
-            designs = modes_many(system)
+            answer = mode_columns(system)
         except ModelInputError as exc:
             raise _point_problem(exc, prefix, columns, first + (exc.index or 0), what,
                                  "modes") from None
-        indices = ride_indices if system.model == "2-dof" else ride_rates
-        out = {name: np.full(len(designs), np.nan) for name in names}
-        for i, modal in enumerate(designs):
-            try:
-                ride = indices(system if system.designs is None else system.design(i), modal)
-            except ModelInputError as exc:
-                raise _point_problem(exc, prefix, columns, first + i, what, "modes") from None
-            answer = {**{mode.name: {field: getattr(mode, field) for field in MODE_FIELDS}
-                         for mode in modal}, "ride": ride}
-            for name, key in zip(names, keys):
-                out[name][i] = _get(answer, key)
-        return {name: values if values.shape == (count,) else np.full(count, values[0])
-                for name, values in out.items()}
+        # an output the answer lacks (a wheel-hop mode of the 2-DOF body) is NaN
+        return {name: _column(answer[key], count) if key in answer
+                else np.full(count, np.nan) for name, key in zip(names, keys)}
 
     return _blocks(run, columns, size, names)
 

@@ -30,8 +30,8 @@ if TYPE_CHECKING:
     from .params import FloatArray
     ComplexArray = npt.NDArray[np.complex128]
 
-__all__ = ["Mode", "MODE_FIELDS", "modes", "modes_many", "damped_poles", "ride_indices",
-           "ride_rates"]
+__all__ = ["Mode", "MODE_FIELDS", "modes", "modes_many", "mode_columns", "damped_poles",
+           "ride_indices", "ride_rates"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -66,19 +66,7 @@ def _undamped(m: FloatArray, k: FloatArray) -> tuple[FloatArray, FloatArray]:
 def damped_poles(system: LinearSystem) -> tuple[ComplexArray, ComplexArray]:
     """Poles [rad/s] of the damped system and the position part of their eigenvectors."""
     poles, vectors = np.linalg.eig(system.state_matrix())
-    return poles, vectors[:system.size, :]
-
-
-def _pair_modal(poles: ComplexArray) -> tuple[float, float, float]:
-    """``(wn, zeta, wd)`` of the two poles of one mode (a complex pair or two reals)."""
-    s1, s2 = poles
-    if abs(s1.imag) > 0 or abs(s2.imag) > 0:
-        s = s1 if s1.imag > 0 else s2
-        wn = abs(s)
-        return wn, -s.real / wn, abs(s.imag)
-    product = (s1 * s2).real                  # overdamped: (s - s1)(s - s2) = s^2 + 2 z wn s + wn^2
-    wn = math.sqrt(max(product, 0.0))
-    return wn, -(s1 + s2).real / (2.0 * wn), 0.0
+    return poles, vectors[..., :system.size, :]
 
 
 def _owners(m: FloatArray, shapes: FloatArray, vectors: ComplexArray,
@@ -101,40 +89,124 @@ def _owners(m: FloatArray, shapes: FloatArray, vectors: ComplexArray,
     return owner
 
 
-def _names(energy: FloatArray, nodes: list[float | None], coordinates: tuple[str, ...],
-           body: list[int]) -> list[str]:
-    """Names of the modes (module notes): ``body`` are the body modes' indices."""
-    names = [""] * energy.shape[1]
-    far = [math.inf if nodes[i] is None else abs(nodes[i] or 0.0) for i in body]
-    bounce = body[0] if far[0] >= far[1] else body[1]
-    for i in body:
-        names[i] = "bounce" if i == bounce else "pitch"
-    free = [i for i in range(len(names)) if i not in body]
-    for row, coordinate in enumerate(coordinates[2:], start=2):
-        if free:
-            mode = max(free, key=lambda i: energy[row, i])
-            names[mode] = f"{coordinate}_hop"
-            free.remove(mode)
-    return names
+def _pair_modal(poles: ComplexArray, owner: npt.NDArray[np.intp]
+                ) -> tuple[FloatArray, FloatArray]:
+    """``(zeta, wd)`` of each mode (last axis) from its two poles (a complex pair or two
+    reals), ``owner`` the mode of each pole (:func:`_owners`). A pair: ``zeta =
+    -Re(s)/|s|``, ``wd = |Im(s)|`` of its pole with ``Im(s) > 0``; two reals:
+    ``(s - s1)(s - s2) = s^2 + 2 zeta wn s + wn^2``, ``wd = 0``."""
+    designs, count = owner.shape
+    order = np.argsort(owner, axis=-1, kind="stable")            # each mode's two, in order
+    pair = np.take_along_axis(poles, order, axis=-1).reshape(designs, count // 2, 2)
+    s1, s2 = pair[..., 0], pair[..., 1]
+    s = np.where(s1.imag > 0, s1, s2)
+    wn = np.sqrt(np.maximum((s1 * s2).real, 0.0))
+    complex_pair = (np.abs(s1.imag) > 0) | (np.abs(s2.imag) > 0)
+    zeta = np.where(complex_pair, -s.real / np.hypot(s.real, s.imag), -(s1 + s2).real / (2.0 * wn))
+    return zeta, np.where(complex_pair, np.abs(s.imag), 0.0)
 
 
-def _node(phi: FloatArray, length: float) -> float | None:
-    """``bounce/pitch`` of a shape [m]: 0 for a pure pitch, None for a pure bounce
-    (``length`` [m] sets what counts as nil)."""
-    if not abs(phi[0]) >= 1e-12 * abs(phi[1]):
-        return 0.0
-    if abs(phi[1]) * length <= 1e-12 * abs(phi[0]):
-        return None
-    return float(phi[0] / phi[1])
+@dataclass(frozen=True)
+class _Modal:
+    """The modes of each design of a stack (leading axis), by rising undamped frequency
+    (last axis). ``code`` names each mode: 0 ``bounce``, 1 ``pitch``, ``r >= 2`` the hop
+    of coordinate ``r``; ``node`` is NaN where ``pure_bounce`` (None in a :class:`Mode`)."""
 
+    coordinates: tuple[str, ...]
+    code: npt.NDArray[np.intp]            #: (designs, modes)
+    frequency: FloatArray                 #: natural frequency [Hz]
+    damping_ratio: FloatArray             #: [-]
+    damped_frequency: FloatArray          #: [Hz]
+    shape: FloatArray                     #: (designs, coordinates, modes), scaled [-]
+    node: FloatArray                      #: [m]
+    pure_bounce: npt.NDArray[np.bool_]
+    body_share: FloatArray                #: [-]
 
-def _check_finite(modal: list[Mode]) -> None:
-    for mode in modal:
-        numbers = [mode.natural_frequency, mode.damping_ratio, mode.damped_frequency,
-                   *mode.shape.values(), 0.0 if mode.node is None else mode.node]
-        if not (all(math.isfinite(x) for x in numbers) and mode.natural_frequency > 0):
+    def name(self, code: int) -> str:
+        return ("bounce", "pitch")[code] if code < 2 else f"{self.coordinates[code]}_hop"
+
+    def bad(self) -> npt.NDArray[np.bool_]:
+        """Designs whose modes are not finite with positive frequencies (inputs of
+        extreme magnitude)."""
+        ok = (np.isfinite(self.frequency) & (self.frequency > 0)
+              & np.isfinite(self.damping_ratio) & np.isfinite(self.damped_frequency)
+              & np.all(np.isfinite(self.shape), axis=-2)
+              & (self.pure_bounce | np.isfinite(self.node)))
+        bad: npt.NDArray[np.bool_] = ~np.all(ok, axis=-1)
+        return bad
+
+    def check(self, stacked: bool) -> None:
+        """:class:`ModelInputError` naming the first bad design (its ``index`` when
+        ``stacked``)."""
+        bad = np.flatnonzero(self.bad())
+        if bad.size:
             raise ModelInputError("the inputs are of a magnitude that makes the modes "
-                                  "overflow to non-finite numbers; use physical values")
+                                  "overflow to non-finite numbers; use physical values",
+                                  index=int(bad[0]) if stacked else None)
+
+    def of(self, code: int) -> npt.NDArray[np.intp]:
+        """The index of the mode named by ``code`` in each design."""
+        index: npt.NDArray[np.intp] = np.argmax(self.code == code, axis=-1)
+        return index
+
+    def modes(self, design: int) -> list[Mode]:
+        """The :class:`Mode` list of one design."""
+        result = []
+        for i in range(self.code.shape[-1]):
+            result.append(Mode(
+                self.name(int(self.code[design, i])), float(self.frequency[design, i]),
+                float(self.damping_ratio[design, i]), float(self.damped_frequency[design, i]),
+                {name: float(value) for name, value in zip(self.coordinates,
+                                                           self.shape[design, :, i])},
+                None if self.pure_bounce[design, i] else float(self.node[design, i]),
+                float(self.body_share[design, i])))
+        return result
+
+
+def _modal(system: LinearSystem) -> _Modal:
+    """The modes of each design of ``system`` (one system is a stack of one): one batched
+    undamped (``eigh``) and, where any design is damped, one damped (``eig``) solve;
+    naming (module notes), scaling, nodes and modal numbers over all designs at once."""
+    stack = system.designs is not None
+    m = system.mass if stack else system.mass[None]
+    n = system.size
+    designs = m.shape[0]
+    omega, shapes = _undamped(m, system.stiffness if stack else system.stiffness[None])
+    damping = system.damping if stack else system.damping[None]
+    damped = np.any(damping != 0, axis=(-2, -1))
+    zeta, wd = np.zeros_like(omega), omega
+    if np.any(damped):
+        state = system.state_matrix()
+        poles, vectors = np.linalg.eig(state if stack else state[None])
+        owner = _owners(m, shapes, vectors[..., :n, :], poles)
+        pole_zeta, pole_wd = _pair_modal(poles, owner)
+        zeta = np.where(damped[:, None], pole_zeta, zeta)
+        wd = np.where(damped[:, None], pole_wd, wd)
+    diagonal = np.diagonal(m, axis1=-2, axis2=-1)
+    energy = diagonal[:, :, None] * shapes**2                       # (designs, rows, modes)
+    body_share = (energy[:, 0] + energy[:, 1]) / energy.sum(axis=-2)
+    body = np.sort(np.argsort(-body_share, axis=-1)[:, :2], axis=-1)  # (designs, 2)
+    length = np.sqrt(m[:, 1, 1] / m[:, 0, 0])[:, None]    # radius of gyration of the body [m]
+    phi0, phi1 = shapes[:, 0], shapes[:, 1]
+    some_bounce = np.abs(phi0) >= 1e-12 * np.abs(phi1)
+    pure_bounce = some_bounce & (np.abs(phi1) * length <= 1e-12 * np.abs(phi0))
+    node = np.where(some_bounce, phi0 / np.where(some_bounce, phi1, 1.0), 0.0)
+    far = np.take_along_axis(np.where(pure_bounce, np.inf, np.abs(node)), body, axis=-1)
+    rows = np.arange(designs)
+    bounce = np.where(far[:, 0] >= far[:, 1], body[:, 0], body[:, 1])
+    code = np.empty((designs, n), dtype=np.intp)
+    code[rows[:, None], body] = 1
+    code[rows, bounce] = 0
+    taken = np.zeros((designs, n), dtype=bool)
+    taken[rows[:, None], body] = True
+    for row in range(2, n):                              # each wheel, its most energetic
+        mode = np.argmax(np.where(taken, -np.inf, energy[:, row]), axis=-1)
+        code[rows, mode] = row
+        taken[rows, mode] = True
+    hop_row = np.take_along_axis(shapes, np.minimum(code, n - 1)[:, None, :], axis=-2)[:, 0]
+    scale = np.where(code >= 2, hop_row, np.where(some_bounce, phi0, phi1))
+    return _Modal(system.coordinates, code, omega / TWO_PI, zeta, wd / TWO_PI,
+                  shapes / scale[:, None, :], node, pure_bounce, body_share)
 
 
 def modes(system: LinearSystem) -> list[Mode]:
@@ -147,79 +219,50 @@ def modes(system: LinearSystem) -> list[Mode]:
     positive (inputs of extreme magnitude).
     """
     with np.errstate(all="ignore"):
-        result = _modes(system)
-    _check_finite(result)
-    return result
+        modal = _modal(system)
+    modal.check(stacked=False)
+    return modal.modes(0)
 
 
 def modes_many(system: LinearSystem) -> list[list[Mode]]:
     """:func:`modes` of each design of a stack (:func:`service.model.systems.ride_system`
-    of arrays): the undamped and the damped eigen-problems of all designs solved in one
-    batched call each, each design's modes then named and scaled as :func:`modes` does.
-    A refused design raises :class:`ModelInputError` with its ``index``."""
+    of arrays), by the same batched solves. A refused design raises
+    :class:`ModelInputError` with its ``index``."""
     if system.designs is None:
         return [modes(system)]
     with np.errstate(all="ignore"):
-        omega, shapes = _undamped(system.mass, system.stiffness)
-        damped = np.any(system.damping != 0, axis=(-2, -1))
-        poles = vectors = owners = None
-        if np.any(damped):
-            poles, vectors = np.linalg.eig(system.state_matrix())
-            vectors = vectors[:, :system.size, :]
-            owners = _owners(system.mass, shapes, vectors, poles)
-    result = []
-    for i in range(system.designs):
-        with np.errstate(all="ignore"):
-            modal = _named(system, system.mass[i], omega[i], shapes[i],
-                           (poles[i], owners[i]) if damped[i] and poles is not None
-                           and owners is not None else None)
-        try:
-            _check_finite(modal)
-        except ModelInputError as exc:
-            exc.index = i
-            raise
-        result.append(modal)
-    return result
+        modal = _modal(system)
+    modal.check(stacked=True)
+    return [modal.modes(i) for i in range(system.designs)]
 
 
-def _modes(system: LinearSystem) -> list[Mode]:
-    omega, shapes = _undamped(system.mass, system.stiffness)
-    damped = None
-    if not system.undamped:
-        poles, vectors = damped_poles(system)
-        damped = poles, _owners(system.mass, shapes, vectors, poles)
-    return _named(system, system.mass, omega, shapes, damped)
-
-
-def _named(system: LinearSystem, m: FloatArray, omega: FloatArray, shapes: FloatArray,
-           damped: tuple[ComplexArray, npt.NDArray[np.intp]] | None) -> list[Mode]:
-    """The modes of one design (``m`` its mass matrix) from its undamped frequencies and
-    shapes and, when damped, its poles and the mode each belongs to (:func:`_owners`)."""
-    n = system.size
-    if damped is not None:
-        poles, owner = damped
-    energy = np.diag(m)[:, None] * shapes**2
-    body_share = (energy[0] + energy[1]) / energy.sum(axis=0)
-    body = sorted(int(i) for i in np.argsort(-body_share)[:2])
-    length = math.sqrt(m[1, 1] / m[0, 0])      # radius of gyration of the body [m]
-    nodes = [_node(shapes[:, i], length) for i in range(n)]
-    names = _names(energy, nodes, system.coordinates, body)
-    result = []
-    for i in range(n):
-        phi = shapes[:, i]
-        if names[i].endswith("_hop"):
-            scale = phi[system.coordinates.index(names[i][:-4])]
-        else:
-            scale = phi[0] if abs(phi[0]) >= 1e-12 * abs(phi[1]) else phi[1]
-        phi, node = phi / scale, nodes[i]
-        if damped is None:
-            wn, zeta, wd = float(omega[i]), 0.0, float(omega[i])
-        else:
-            wn, zeta, wd = _pair_modal(poles[owner == i])
-        result.append(Mode(names[i], float(omega[i] / TWO_PI), float(zeta), float(wd / TWO_PI),
-                           {name: float(value) for name, value in zip(system.coordinates, phi)},
-                           node, float(body_share[i])))
-    return result
+def mode_columns(system: LinearSystem) -> dict[str, FloatArray]:
+    """The modes' numbers and the ride indices of each design of a stack (or of one
+    system, arrays of one), as columns keyed as ``/v1/modes`` answers them:
+    ``<mode>.natural_frequency``, ``.damping_ratio``, ``.damped_frequency``, ``.node``
+    (NaN for a pure bounce) of each named mode, and ``ride.<field>`` of
+    :func:`ride_indices` (2-DOF) or :func:`ride_rates` (4-DOF). A refused design raises
+    :class:`ModelInputError` with its ``index`` (the modes of all designs are checked
+    before their ride indices, as one answer's are)."""
+    stacked = system.designs is not None
+    with np.errstate(all="ignore"):
+        modal = _modal(system)
+    modal.check(stacked)
+    rows = np.arange(modal.code.shape[0])
+    out: dict[str, FloatArray] = {}
+    for code in range(system.size):
+        index = modal.of(code)
+        name = modal.name(code)
+        out[f"{name}.natural_frequency"] = modal.frequency[rows, index]
+        out[f"{name}.damping_ratio"] = modal.damping_ratio[rows, index]
+        out[f"{name}.damped_frequency"] = modal.damped_frequency[rows, index]
+        out[f"{name}.node"] = np.where(modal.pure_bounce[rows, index], np.nan,
+                                       modal.node[rows, index])
+    ride = _ride_columns(system, out["pitch.natural_frequency"],
+                         out["bounce.natural_frequency"], stacked)
+    out.update({f"ride.{key}": np.broadcast_to(value, rows.shape)
+                for key, value in ride.items()})
+    return out
 
 
 def _axle_geometry(system: LinearSystem) -> tuple[float, float, FloatArray]:
@@ -230,21 +273,70 @@ def _axle_geometry(system: LinearSystem) -> tuple[float, float, FloatArray]:
     return (*axle_positions(system), suspension.stiffness)
 
 
-def _indices(mass: float, inertia: float, a: float, b: float, front_rate: float,
-             rear_rate: float, modal: list[Mode]) -> dict[str, float]:
+def _indices(mass, inertia, a, b, front_rate, rear_rate, pitch, bounce
+             ) -> tuple[dict[str, FloatArray], npt.NDArray[np.bool_]]:
+    """Olley's indices (:func:`ride_indices`) from the axles' rates [N/m] and the pitch
+    and bounce frequencies [Hz], floats or arrays over designs; and where they are not
+    finite."""
     wheelbase = a + b
-    by_name = {mode.name: np.float64(mode.natural_frequency) for mode in modal}
-    m = np.float64(mass)
+    m = np.asarray(mass, dtype=float)
+    front = np.sqrt(front_rate / (m * b / wheelbase))
+    rear = np.sqrt(rear_rate / (m * a / wheelbase))
+    result = {"front_frequency": front / TWO_PI, "rear_frequency": rear / TWO_PI,
+              "pitch_to_bounce_ratio": np.asarray(pitch) / bounce,
+              "dynamic_index": inertia / (m * a * b)}
+    return result, _not_finite(result)
+
+
+def _not_finite(values: dict[str, FloatArray]) -> npt.NDArray[np.bool_]:
+    """Where any of ``values`` (broadcast together) is not finite."""
+    bad = np.zeros((), dtype=bool)
+    for value in values.values():
+        bad = bad | ~np.isfinite(value)
+    return bad
+
+
+def _ride_columns(system: LinearSystem, pitch, bounce, stacked: bool
+                  ) -> dict[str, FloatArray]:
+    """:func:`ride_indices` (2-DOF) or :func:`ride_rates` (4-DOF) of each design of a
+    stack (or of one system), ``pitch`` and ``bounce`` its modes' frequencies [Hz]; the
+    first refused design raises :class:`ModelInputError` (with its ``index`` when
+    ``stacked``): its indices checked before its rates."""
+    a, b, ks = _axle_geometry(system)
+    tyres = system.element(TYRES)
+    if system.model != "2-dof" and tyres is None:
+        raise ModelInputError("ride rates need unsprung_mass and tyre_stiffness on both "
+                              "axles", parameter="front.unsprung_mass")
+    m, kc = system.mass, ks[..., 0, 1]
+    rates: dict[str, FloatArray] = {}
     with np.errstate(all="ignore"):
-        front = np.sqrt(front_rate / (m * b / wheelbase))
-        rear = np.sqrt(rear_rate / (m * a / wheelbase))
-        result = {"front_frequency": float(front / TWO_PI), "rear_frequency": float(rear / TWO_PI),
-                  "pitch_to_bounce_ratio": float(by_name["pitch"] / by_name["bounce"]),
-                  "dynamic_index": float(inertia / (m * a * b))}
-    if not all(math.isfinite(v) for v in result.values()):
-        raise ModelInputError("the inputs are of a magnitude that makes the ride indices "
-                              "overflow to non-finite numbers; use physical values")
-    return result
+        k1, k2 = ks[..., 0, 0] + kc, ks[..., 1, 1] + kc
+        bad_rates = np.zeros(np.shape(kc), dtype=bool)
+        if tyres is not None and system.model != "2-dof":
+            kt1, kt2 = tyres.stiffness[..., 0, 0], tyres.stiffness[..., 1, 1]
+            k1, k2 = k1 * kt1 / (k1 + kt1), k2 * kt2 / (k2 + kt2)      # the ride rates
+            rates = {"front_ride_rate": k1, "rear_ride_rate": k2,
+                     "front_hop_frequency": np.sqrt((ks[..., 0, 0] + kt1) / m[..., 2, 2])
+                     / TWO_PI,
+                     "rear_hop_frequency": np.sqrt((ks[..., 1, 1] + kt2) / m[..., 3, 3])
+                     / TWO_PI}
+            bad_rates = _not_finite(rates)
+        indices, bad_indices = _indices(m[..., 0, 0], m[..., 1, 1], a, b, k1, k2, pitch,
+                                        bounce)
+    bad = np.flatnonzero(np.atleast_1d(bad_indices | bad_rates))
+    if bad.size:
+        first = int(bad[0])
+        what = "ride indices" if np.atleast_1d(bad_indices)[first] else "ride rates"
+        raise ModelInputError(f"the inputs are of a magnitude that makes the {what} "
+                              "overflow to non-finite numbers; use physical values",
+                              index=first if stacked else None)
+    return {**rates, **indices}
+
+
+def _single(system: LinearSystem, modal: list[Mode]) -> dict[str, float]:
+    by_name = {mode.name: mode.natural_frequency for mode in modal}
+    columns = _ride_columns(system, by_name["pitch"], by_name["bounce"], stacked=False)
+    return {key: float(value) for key, value in columns.items()}
 
 
 def ride_indices(system: LinearSystem, modal: list[Mode]) -> dict[str, float]:
@@ -259,10 +351,7 @@ def ride_indices(system: LinearSystem, modal: list[Mode]) -> dict[str, float]:
         ``K2 + Kc`` when coupled); ``pitch_to_bounce_ratio``, pitch over bounce mode
         frequency [-]; ``dynamic_index`` ``I_y/(M a b)`` [-].
     """
-    a, b, ks = _axle_geometry(system)
-    kc = ks[0, 1]
-    return _indices(float(system.mass[0, 0]), float(system.mass[1, 1]), a, b,
-                    float(ks[0, 0] + kc), float(ks[1, 1] + kc), modal)
+    return _single(system, modal)
 
 
 def ride_rates(system: LinearSystem, modal: list[Mode] | None = None) -> dict[str, float]:
@@ -280,22 +369,7 @@ def ride_rates(system: LinearSystem, modal: list[Mode] | None = None) -> dict[st
         (``front_frequency``, ``rear_frequency`` [Hz], ``pitch_to_bounce_ratio`` of the
         4-DOF modes, ``dynamic_index`` ``I_y/(Ms a b)``).
     """
-    tyres = system.element(TYRES)
-    if tyres is None:
+    if system.element(TYRES) is None:
         raise ModelInputError("ride rates need unsprung_mass and tyre_stiffness on both axles",
                               parameter="front.unsprung_mass")
-    a, b, ks = _axle_geometry(system)
-    kc = float(ks[0, 1])
-    kt1, kt2 = float(tyres.stiffness[0, 0]), float(tyres.stiffness[1, 1])
-    k1, k2 = float(ks[0, 0]) + kc, float(ks[1, 1]) + kc
-    rate1, rate2 = k1 * kt1 / (k1 + kt1), k2 * kt2 / (k2 + kt2)
-    m = system.mass
-    hop1 = math.sqrt((float(ks[0, 0]) + kt1) / float(m[2, 2])) / TWO_PI
-    hop2 = math.sqrt((float(ks[1, 1]) + kt2) / float(m[3, 3])) / TWO_PI
-    indices = _indices(float(m[0, 0]), float(m[1, 1]), a, b, rate1, rate2,
-                       modes(system) if modal is None else modal)
-    if not all(math.isfinite(x) for x in (rate1, rate2, hop1, hop2)):
-        raise ModelInputError("the inputs are of a magnitude that makes the ride rates "
-                              "overflow to non-finite numbers; use physical values")
-    return {"front_ride_rate": rate1, "rear_ride_rate": rate2,
-            "front_hop_frequency": hop1, "rear_hop_frequency": hop2, **indices}
+    return _single(system, modes(system) if modal is None else modal)
