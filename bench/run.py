@@ -686,7 +686,7 @@ def bench_studies(report: Report, args) -> None:
     from service.main import create_app
     from service.settings import Settings
 
-    app = create_app(Settings(points_in_flight=10_000_000))
+    app = create_app(Settings(points_in_flight=10_000_000, request_deadline_seconds=300.0))
     ride_request = _EXAMPLES["four-dof"]["value"]
     point = {**preset_request("paper-conventional"), "suspension": ride_request["suspension"],
              "ride": {"road": ride_request["road"], "seats": ride_request["seats"]}}
@@ -764,34 +764,45 @@ def bench_studies(report: Report, args) -> None:
     report.ratio(f"samples of {count} steady states / a sweep of as many, time", ratios, 1.2,
                  higher=False)
 
+    rng = np.random.default_rng(0)
+
+    def sensitivity_ratios(request: dict, parameters: list, outputs: list, n: int) -> list:
+        """A sensitivity request's time over its N (D + 2) evaluations alone, per run."""
+        body = orjson.dumps({"base": request, "parameters": parameters, "outputs": outputs,
+                             "samples": n, "seed": 1})
+        base = DesignPoint.model_validate(request).model_dump()
+        plan = plan_outputs(base, outputs, lambda i: [i])
+
+        def evaluations_alone() -> float:
+            start = time.perf_counter()
+            for size in (n, n, n * len(parameters)):        # A, B and the D matrices A_B
+                columns = {p["parameter"]: rng.uniform(p["min"], p["max"], size)
+                           for p in parameters}
+                evaluate_outputs(base, columns, plan, size)
+            return time.perf_counter() - start
+
+        asyncio.run(seconds("/v1/sensitivity", [body]))
+        ratios = []
+        for _ in range(args.runs):
+            alone = evaluations_alone()
+            whole = asyncio.run(seconds("/v1/sensitivity", [body]))
+            ratios.append(whole / alone)
+        return ratios
+
     n = 256 if args.tiny else 8192
     parameters = [{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},
                   {"parameter": "suspension.rear.derivative", "min": -0.5, "max": 0.5},
                   {"parameter": "vehicle.cg_height", "min": 0.5, "max": 0.7}]
-    outputs = ["pitch_deg", "bounce"]
-    sensitivity_body = orjson.dumps({"base": steady, "parameters": parameters,
-                                     "outputs": outputs, "samples": n, "seed": 1})
-    base = DesignPoint.model_validate(steady).model_dump()
-    plan = plan_outputs(base, outputs, lambda i: [i])
-    rng = np.random.default_rng(0)
-    total = n * (len(parameters) + 2)
+    ratios = sensitivity_ratios(steady, parameters, ["pitch_deg", "bounce"], n)
+    report.ratio(f"sensitivity, {n * (len(parameters) + 2)} evaluations: request / "
+                 "evaluations alone", ratios, 1.10, higher=False)
 
-    def evaluations_alone() -> float:
-        start = time.perf_counter()
-        for size in (n, n, n * len(parameters)):        # A, B and the D matrices A_B
-            columns = {p["parameter"]: rng.uniform(p["min"], p["max"], size)
-                       for p in parameters}
-            evaluate_outputs(base, columns, plan, size)
-        return time.perf_counter() - start
-
-    asyncio.run(seconds("/v1/sensitivity", [sensitivity_body]))
-    ratios = []
-    for _ in range(args.runs):
-        alone = evaluations_alone()
-        whole = asyncio.run(seconds("/v1/sensitivity", [sensitivity_body]))
-        ratios.append(whole / alone)
-    report.ratio(f"sensitivity, {total} evaluations: request / evaluations alone", ratios,
-                 1.10, higher=False)
+    n = 16 if args.tiny else 256
+    parameters = [{"parameter": "suspension.front.damping", "min": 4000.0, "max": 12000.0},
+                  {"parameter": "suspension.rear.damping", "min": 4000.0, "max": 12000.0}]
+    ratios = sensitivity_ratios(point, parameters, ["ride.comfort.total"], n)
+    report.ratio(f"ride sensitivity (comfort, 4-DOF), {n * (len(parameters) + 2)} evaluations: "
+                 "request / evaluations alone", ratios, 1.10, higher=False)
 
 
 def main(argv: list[str]) -> int:

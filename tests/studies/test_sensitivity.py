@@ -30,3 +30,46 @@ def test_an_interaction_shows_in_the_total_order_only():
                                 samples=4096, seed=1)
     assert indices.first_order[0] == pytest.approx([0.0, 0.0], abs=0.03)
     assert indices.total[0] == pytest.approx([1.0, 1.0], abs=0.03)
+
+
+@pytest.mark.parametrize("outputs", [1, 2])
+def test_the_points_and_indices_are_scipys(outputs):
+    # scipy.stats.sobol_indices with scipy's uniform distributions and its own method
+    # (Saltelli 2010 first order, Jansen total) on the same seed
+    from scipy.stats import sobol_indices, uniform
+
+    lows, highs = np.array([-np.pi, -np.pi, -np.pi]), np.array([np.pi, np.pi, 2.0])
+
+    def ishigami(x):
+        y = np.sin(x[0]) + 7 * np.sin(x[1]) ** 2 + 0.1 * x[2] ** 4 * np.sin(x[0])
+        return np.vstack([y, x[0] * x[2] + x[1]][:outputs])
+
+    seen: dict[str, list] = {"ours": [], "scipy": []}
+
+    def recorded(key):
+        def function(x):
+            seen[key].append(np.array(x))
+            return ishigami(x)
+        return function
+
+    ours = sobol_sensitivity(recorded("ours"), lows, highs, samples=512, seed=7)
+    theirs = sobol_indices(func=recorded("scipy"), n=512, rng=np.random.default_rng(7),
+                           dists=[uniform(lo, hi - lo) for lo, hi in zip(lows, highs)])
+    for got, want in zip(seen["ours"], seen["scipy"]):
+        np.testing.assert_allclose(got, want, rtol=1e-15, atol=0)
+    assert len(seen["ours"]) == len(seen["scipy"]) == 3
+    np.testing.assert_allclose(ours.first_order, np.atleast_2d(theirs.first_order),
+                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(ours.total, np.atleast_2d(theirs.total_order), rtol=0,
+                               atol=1e-12)
+    assert ours.first_order.shape == ours.first_order_confidence.shape == (outputs, 3)
+    assert np.all(ours.first_order_confidence > 0) and np.all(ours.total_confidence > 0)
+
+
+def test_a_constant_output_has_null_indices_and_widths():
+    indices = sobol_sensitivity(lambda x: np.vstack([np.full(x.shape[1], 2.5), x[0]]),
+                                [0.0, 0.0], [1.0, 1.0], samples=256, seed=2)
+    for values in (indices.first_order, indices.total, indices.first_order_confidence,
+                   indices.total_confidence):
+        assert np.all(values[0] == 0.0)
+    assert indices.total[1] == pytest.approx([1.0, 0.0], abs=0.02)
