@@ -95,7 +95,8 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
         result = sobol_indices(func={"f_A": f_a, "f_B": f_b, "f_AB": f_ab}, n=n,
                                method=saltelli)
     first, total = np.atleast_2d(result.first_order), np.atleast_2d(result.total_order)
-    return SobolIndices(first, total, *widths, n * (d + 2))
+    first_half, total_half = widths
+    return SobolIndices(first, total, first_half, total_half, n * (d + 2))
 
 
 def _half_widths(first, total, variance):
