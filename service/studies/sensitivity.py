@@ -74,7 +74,8 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
     lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
     d, n = lows.size, samples
     points = qmc.Sobol(d=2 * d, rng=np.random.default_rng(seed), bits=64).random(n).T
-    a_b = points.reshape(2, d, n) * (highs - lows)[:, None] + lows[:, None]   # the ppf
+    a_b = points.reshape(2, d, n) * (highs - lows)[:, None]    # the ppf, q scale + loc
+    a_b += lows[:, None]
     a, b = a_b
     ab = np.repeat(a, d, axis=1)            # point j of A_B^(i) at column j d + i
     for i in range(d):
