@@ -38,7 +38,6 @@ from .params import Axle
 from .pitchplane import load_changes_of
 
 if TYPE_CHECKING:
-    from collections.abc import Callable
 
     from .params import FloatArray, Load, Value, Vehicle
     from .springs import Spring
@@ -63,9 +62,15 @@ _SHORT_TABLE = 12
 
 def axle_residual(axle: Axle, force: Value, load_change: Value, deflection: Value) -> Value:
     """``spring(d) - Fx_i D(d) - dW_i`` [N] of one axle without the coupling."""
-    residual: Value = (axle.spring.force(deflection)
-                       - force * axle.geometry.derivative(deflection) - load_change)
+    spring, geometry = _terms(axle, force, deflection)
+    residual: Value = spring - geometry - load_change
     return residual
+
+
+def _terms(axle: Axle, force: Value, deflection: Value) -> tuple[Value, Value]:
+    """The spring's force ``spring(d)`` and the geometry's ``Fx_i D(d)`` [N] of one
+    axle, of which its residual and its tolerance's scale are made."""
+    return axle.spring.force(deflection), force * axle.geometry.derivative(deflection)
 
 
 def _net_rate(axle: Axle, force: Value, deflection: Value) -> Value:
@@ -142,8 +147,12 @@ def _root(points: FloatArray, residuals: FloatArray) -> FloatArray:
 def _scale(axle: Axle, force: Value, load_change: Value, deflection: Value,
            coupling: Value = 0.0) -> Value:
     """Size of the terms of an axle's equilibrium [N], for the relative tolerance."""
-    scale: Value = (abs(axle.spring.force(deflection)) + abs(coupling)
-                    + abs(force * axle.geometry.derivative(deflection)) + abs(load_change))
+    return _scale_of(*_terms(axle, force, deflection), load_change, coupling)
+
+
+def _scale_of(spring: Any, geometry: Any, load_change: Any, coupling: Any) -> Value:
+    """:func:`_scale` from the axle's :func:`_terms`."""
+    scale: Value = abs(spring) + abs(coupling) + abs(geometry) + abs(load_change)
     return scale
 
 
@@ -241,14 +250,17 @@ def _point_segments(axle: Axle, force: Value, load_change: Value) -> PointTable 
     points, linear in the curve's length where one call per point would be quadratic.
     The residuals are the same numbers either way (the same arithmetic, elementwise)."""
     points = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
-    if not all(_is_point(p) for p in points):      # a swept clearance: an array among them
-        return None
-    if not _is_point(axle_residual(axle, force, load_change, 0.0)):
+    for p in points:
+        if type(p) is not float and not _is_point(p):   # a swept clearance: an array
+            return None
+    at_zero = axle_residual(axle, force, load_change, 0.0)
+    if not _is_point(at_zero):
         return None                                # a swept force, stiffness or derivative
-    at = sorted(float(p) for p in points)
+    at = sorted([float(p) for p in points])
     at = [at[0] - 1.0, *at, at[-1] + 1.0]
-    if len(at) <= _SHORT_TABLE:
-        return at, [float(axle_residual(axle, force, load_change, d)) for d in at]
+    if len(at) <= _SHORT_TABLE:                    # the residual at +0.0 is the one above
+        return at, [float(at_zero) if d == 0.0 and math.copysign(1.0, d) > 0.0
+                    else float(axle_residual(axle, force, load_change, d)) for d in at]
     residuals = np.asarray(axle_residual(axle, force, load_change, np.asarray(at)),
                            dtype=float)
     return at, residuals.tolist()
@@ -263,18 +275,29 @@ def _point_min_rate(axle: Axle, force: Value, points: list[float], name: str) ->
     else:
         slopes = (np.asarray(_net_rate(axle, force, np.asarray(middle)), dtype=float)
                   + np.zeros(len(middle))).tolist()
-    if not all(slope > 0 for slope in slopes):      # as np.min: a NaN is not positive
-        raise ModelInputError(
-            f"the {name} equilibrium is not unique: its net rate dS/dd - Fx*dD/dd is not "
-            "positive everywhere (a falling spring curve or a derivative that rises too "
-            "fast with travel)", parameter=name, index=0)
-    return min(slopes) if slopes else math.inf
+    smallest = math.inf
+    for slope in slopes:            # the first smallest, as min(); a loop costs less
+        if not slope > 0:           # as np.min: a NaN is not positive
+            raise ModelInputError(
+                f"the {name} equilibrium is not unique: its net rate dS/dd - Fx*dD/dd is "
+                "not positive everywhere (a falling spring curve or a derivative that "
+                "rises too fast with travel)", parameter=name, index=0)
+        if slope < smallest:
+            smallest = slope
+    return smallest
 
 
 def _point_root(points: list[float], residuals: list[float]) -> float:
     """The zero of a piecewise-linear increasing function given at ``points`` [m], as
     :func:`_root` for one point."""
-    upper = min(max(sum(r < 0 for r in residuals), 1), len(points) - 1)
+    upper = 0
+    for r in residuals:             # the negative ones: min(max(count, 1), k - 1) below
+        if r < 0:
+            upper += 1
+    if upper < 1:
+        upper = 1
+    elif upper > len(points) - 1:
+        upper = len(points) - 1
     lo_d, hi_d = points[upper - 1], points[upper]
     lo_r, hi_r = residuals[upper - 1], residuals[upper]
     rise = (hi_d - lo_d) / (hi_r - lo_r)
@@ -291,8 +314,9 @@ def _solve_point(axles: tuple[AxleCase, AxleCase], tables: list[PointTable],
     if kc == 0:
         d1, d2 = (_point_root(points, residuals) for points, residuals in tables)
         for (name, axle, force, change), d in zip(axles, (d1, d2)):
-            if not (abs(float(axle_residual(axle, force, change, d)))
-                    <= TOLERANCE * float(_scale(axle, force, change, d))):
+            spring, geometry = _terms(axle, force, d)
+            if not (abs(float(spring - geometry - change))
+                    <= TOLERANCE * float(_scale_of(spring, geometry, change, 0.0))):
                 raise ModelInputError(f"the {name} equilibrium could not be solved to a "
                                       f"relative {TOLERANCE:g}", parameter=name, index=0)
         return d1, d2
@@ -319,9 +343,13 @@ def _point_newton(axles: tuple[AxleCase, AxleCase], kc: float) -> tuple[float, f
     d1 = -(k2 * r1 - kc * r2) / det
     d2 = -(k1 * r2 - kc * r1) / det
     for _ in range(MAX_ITERATIONS):
-        r1, r2 = residual(d1, d2)
-        if (abs(r1) <= TOLERANCE * _scale(front, fx1, w1, d1, kc * d2)
-                and abs(r2) <= TOLERANCE * _scale(rear, fx2, w2, d2, kc * d1)):
+        # the residuals and their scales from the same terms (each evaluated once)
+        spring1, geometry1 = _terms(front, fx1, d1)
+        spring2, geometry2 = _terms(rear, fx2, d2)
+        r1 = float(spring1 - geometry1 - w1) + kc * d2
+        r2 = float(spring2 - geometry2 - w2) + kc * d1
+        if (abs(r1) <= TOLERANCE * _scale_of(spring1, geometry1, w1, kc * d2)
+                and abs(r2) <= TOLERANCE * _scale_of(spring2, geometry2, w2, kc * d1)):
             return d1, d2
         j1 = float(_net_rate(front, fx1, d1))
         j2 = float(_net_rate(rear, fx2, d2))
@@ -356,19 +384,19 @@ class _Remembered:
         return getattr(self.spring, name)
 
     def force(self, deflection: Value) -> Value:
-        return self._remembered(self.forces, self.spring.force, deflection)
+        if type(deflection) is not float or deflection == 0.0:
+            return self.spring.force(deflection)
+        found = self.forces.get(deflection)
+        if found is None:
+            found = self.forces[deflection] = self.spring.force(deflection)
+        return found
 
     def rate(self, deflection: Value) -> Value:
-        return self._remembered(self.rates, self.spring.rate, deflection)
-
-    @staticmethod
-    def _remembered(memo: dict[float, Value], of: Callable[[Value], Value],
-                    deflection: Value) -> Value:
         if type(deflection) is not float or deflection == 0.0:
-            return of(deflection)
-        found = memo.get(deflection)
+            return self.spring.rate(deflection)
+        found = self.rates.get(deflection)
         if found is None:
-            found = memo[deflection] = of(deflection)
+            found = self.rates[deflection] = self.spring.rate(deflection)
         return found
 
 

@@ -57,16 +57,19 @@ class Linear:
 
 
 def _above(x: Any) -> Any:
-    """``max(x, 0)`` [unit of x], elementwise; plain Python for one float point."""
+    """``max(x, 0)`` [unit of x], elementwise; plain Python for one float point (a
+    comparison: the builtin ``max`` costs several times more; the same float, ``x``
+    itself unless ``x < 0``)."""
     if type(x) is float:
-        return max(x, 0.0)
+        return 0.0 if x < 0.0 else x
     return np.maximum(x, 0.0)
 
 
 def _below(x: Any) -> Any:
-    """``min(x, 0)`` [unit of x], elementwise; plain Python for one float point."""
+    """``min(x, 0)`` [unit of x], elementwise; plain Python for one float point (as
+    the builtin ``min``: ``x`` itself unless ``x > 0``)."""
     if type(x) is float:
-        return min(x, 0.0)
+        return 0.0 if x > 0.0 else x
     return np.minimum(x, 0.0)
 
 
