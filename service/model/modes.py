@@ -273,7 +273,9 @@ def _axle_geometry(system: LinearSystem) -> tuple[float, float, FloatArray]:
     return (*axle_positions(system), suspension.stiffness)
 
 
-def _indices(mass, inertia, a, b, front_rate, rear_rate, pitch, bounce
+def _indices(mass: float | FloatArray, inertia: float | FloatArray, a: float, b: float,
+             front_rate: float | FloatArray, rear_rate: float | FloatArray,
+             pitch: float | FloatArray, bounce: float | FloatArray
              ) -> tuple[dict[str, FloatArray], npt.NDArray[np.bool_]]:
     """Olley's indices (:func:`ride_indices`) from the axles' rates [N/m] and the pitch
     and bounce frequencies [Hz], floats or arrays over designs; and where they are not
@@ -282,9 +284,10 @@ def _indices(mass, inertia, a, b, front_rate, rear_rate, pitch, bounce
     m = np.asarray(mass, dtype=float)
     front = np.sqrt(front_rate / (m * b / wheelbase))
     rear = np.sqrt(rear_rate / (m * a / wheelbase))
-    result = {"front_frequency": front / TWO_PI, "rear_frequency": rear / TWO_PI,
-              "pitch_to_bounce_ratio": np.asarray(pitch) / bounce,
-              "dynamic_index": inertia / (m * a * b)}
+    result: dict[str, FloatArray] = {
+        "front_frequency": front / TWO_PI, "rear_frequency": rear / TWO_PI,
+        "pitch_to_bounce_ratio": np.asarray(pitch) / bounce,
+        "dynamic_index": inertia / (m * a * b)}
     return result, _not_finite(result)
 
 
@@ -296,8 +299,8 @@ def _not_finite(values: dict[str, FloatArray]) -> npt.NDArray[np.bool_]:
     return bad
 
 
-def _ride_columns(system: LinearSystem, pitch, bounce, stacked: bool
-                  ) -> dict[str, FloatArray]:
+def _ride_columns(system: LinearSystem, pitch: float | FloatArray,
+                  bounce: float | FloatArray, stacked: bool) -> dict[str, FloatArray]:
     """:func:`ride_indices` (2-DOF) or :func:`ride_rates` (4-DOF) of each design of a
     stack (or of one system), ``pitch`` and ``bounce`` its modes' frequencies [Hz]; the
     first refused design raises :class:`ModelInputError` (with its ``index`` when
