@@ -385,7 +385,8 @@ class _Remembered:
 
     def force(self, deflection: Value) -> Value:
         if type(deflection) is not float or deflection == 0.0:
-            return self.spring.force(deflection)
+            value: Value = self.spring.force(deflection)
+            return value
         found = self.forces.get(deflection)
         if found is None:
             found = self.forces[deflection] = self.spring.force(deflection)
@@ -393,7 +394,8 @@ class _Remembered:
 
     def rate(self, deflection: Value) -> Value:
         if type(deflection) is not float or deflection == 0.0:
-            return self.spring.rate(deflection)
+            value: Value = self.spring.rate(deflection)
+            return value
         found = self.rates.get(deflection)
         if found is None:
             found = self.rates[deflection] = self.spring.rate(deflection)
