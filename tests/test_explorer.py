@@ -820,15 +820,19 @@ def test_export_then_import_gives_the_same_page(visit, live_server, tmp_path):
     body = preset(live_server, "paper-conventional")
     body["vehicle"]["cg_height"] = 0.55
     assert exported == body
+    # the page shows the exported design's answer (the edit's request may still be on its
+    # way when the fragment has changed): what the service answers for that body
+    shows_the_design = ("([want]) => document.getElementById('bounce').dataset.value "
+                        "=== want")
+    want = json.dumps(steady(live_server, body).json()["bounce"])
+    page.wait_for_function(shows_the_design, arg=[want])
     shown = v.shown()
-    before = shown["bounce"]
     page.locator("#preset").select_option("paper-coupled")
-    v.wait_for_result(previous=repr(before))
+    v.wait_for_result(previous=want)
     with page.expect_request("**/v1/steady-state") as sent:
         page.locator("#import").set_input_files(str(download.value.path()))
     assert sent.value.post_data_json == exported
-    page.wait_for_function("([want]) => document.getElementById('bounce').dataset.value === want",
-                           arg=[json.dumps(before)])
+    page.wait_for_function(shows_the_design, arg=[want])
     assert v.shown() == shown
 
 
