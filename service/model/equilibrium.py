@@ -38,7 +38,6 @@ from .params import Axle
 from .pitchplane import load_changes_of
 
 if TYPE_CHECKING:
-
     from .params import FloatArray, Load, Value, Vehicle
     from .springs import Spring
 
@@ -147,13 +146,17 @@ def _root(points: FloatArray, residuals: FloatArray) -> FloatArray:
 def _scale(axle: Axle, force: Value, load_change: Value, deflection: Value,
            coupling: Value = 0.0) -> Value:
     """Size of the terms of an axle's equilibrium [N], for the relative tolerance."""
-    return _scale_of(*_terms(axle, force, deflection), load_change, coupling)
+    return _residual_and_scale(axle, force, load_change, deflection, coupling)[1]
 
 
-def _scale_of(spring: Any, geometry: Any, load_change: Any, coupling: Any) -> Value:
-    """:func:`_scale` from the axle's :func:`_terms`."""
+def _residual_and_scale(axle: Axle, force: Value, load_change: Value, deflection: Value,
+                        coupling: Value = 0.0) -> tuple[Value, Value]:
+    """:func:`axle_residual` (without the coupling) and :func:`_scale`, from one
+    evaluation of the axle's :func:`_terms`."""
+    terms: tuple[Any, Any] = _terms(axle, force, deflection)
+    spring, geometry = terms
     scale: Value = abs(spring) + abs(coupling) + abs(geometry) + abs(load_change)
-    return scale
+    return spring - geometry - load_change, scale
 
 
 def _check_residual(residual: Value, scale: Value, name: str) -> None:
@@ -314,9 +317,8 @@ def _solve_point(axles: tuple[AxleCase, AxleCase], tables: list[PointTable],
     if kc == 0:
         d1, d2 = (_point_root(points, residuals) for points, residuals in tables)
         for (name, axle, force, change), d in zip(axles, (d1, d2)):
-            spring, geometry = _terms(axle, force, d)
-            if not (abs(float(spring - geometry - change))
-                    <= TOLERANCE * float(_scale_of(spring, geometry, change, 0.0))):
+            residual, scale = _residual_and_scale(axle, force, change, d)
+            if not abs(float(residual)) <= TOLERANCE * float(scale):
                 raise ModelInputError(f"the {name} equilibrium could not be solved to a "
                                       f"relative {TOLERANCE:g}", parameter=name, index=0)
         return d1, d2
@@ -344,12 +346,10 @@ def _point_newton(axles: tuple[AxleCase, AxleCase], kc: float) -> tuple[float, f
     d2 = -(k1 * r2 - kc * r1) / det
     for _ in range(MAX_ITERATIONS):
         # the residuals and their scales from the same terms (each evaluated once)
-        spring1, geometry1 = _terms(front, fx1, d1)
-        spring2, geometry2 = _terms(rear, fx2, d2)
-        r1 = float(spring1 - geometry1 - w1) + kc * d2
-        r2 = float(spring2 - geometry2 - w2) + kc * d1
-        if (abs(r1) <= TOLERANCE * _scale_of(spring1, geometry1, w1, kc * d2)
-                and abs(r2) <= TOLERANCE * _scale_of(spring2, geometry2, w2, kc * d1)):
+        own1, scale1 = _residual_and_scale(front, fx1, w1, d1, kc * d2)
+        own2, scale2 = _residual_and_scale(rear, fx2, w2, d2, kc * d1)
+        r1, r2 = float(own1) + kc * d2, float(own2) + kc * d1
+        if abs(r1) <= TOLERANCE * float(scale1) and abs(r2) <= TOLERANCE * float(scale2):
             return d1, d2
         j1 = float(_net_rate(front, fx1, d1))
         j2 = float(_net_rate(rear, fx2, d2))
