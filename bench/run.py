@@ -695,11 +695,17 @@ def bench_studies(report: Report, args) -> None:
     sweep_body = orjson.dumps({"base": point, "outputs": ["ride.comfort.total"], "axes": [
         {"parameter": "suspension.front.damping", "start": 4000.0, "stop": 12000.0,
          "num": designs}]})
-    ride_bodies = []
-    for damping in np.linspace(4000.0, 12000.0, singles):
-        one = orjson.loads(orjson.dumps(ride_request))
-        one["suspension"]["front"]["damping"] = float(damping)
-        ride_bodies.append(orjson.dumps(one))
+
+    def one_per_damping(request: dict) -> list[bytes]:
+        """``singles`` bodies of ``request``, its front damping over the sweep's range."""
+        bodies = []
+        for damping in np.linspace(4000.0, 12000.0, singles):
+            one = orjson.loads(orjson.dumps(request))
+            one["suspension"]["front"]["damping"] = float(damping)
+            bodies.append(orjson.dumps(one))
+        return bodies
+
+    ride_bodies = one_per_damping(ride_request)
 
     async def seconds(path, bodies, accept="application/json"):
         start = time.perf_counter()
@@ -732,11 +738,7 @@ def bench_studies(report: Report, args) -> None:
         "modes.front_wheel_hop.natural_frequency"], "axes": [
         {"parameter": "suspension.front.damping", "start": 4000.0, "stop": 12000.0,
          "num": designs}]})
-    modes_bodies = []
-    for damping in np.linspace(4000.0, 12000.0, singles):
-        one = orjson.loads(orjson.dumps(modes_point))
-        one["suspension"]["front"]["damping"] = float(damping)
-        modes_bodies.append(orjson.dumps(one))
+    modes_bodies = one_per_damping(modes_point)
     asyncio.run(seconds("/v1/modes", modes_bodies[:1]))
     ratios, per_request, per_design_s = per_design("/v1/modes", modes_bodies, modes_sweep)
     report.ratio(f"modes of {designs} designs: one sweep / one /v1/modes each, designs/s",

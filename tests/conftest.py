@@ -159,16 +159,14 @@ def project_wheel(tmp_path_factory) -> pathlib.Path:
     shared = tmp_path_factory.getbasetemp()
     if os.environ.get("PYTEST_XDIST_WORKER"):
         shared = shared.parent
-    wheels = shared / "project-wheel"
+    wheels, pattern = shared / "project-wheel", "suspension_attitude-*.whl"
     wheels.mkdir(exist_ok=True)
     with open(shared / "project-wheel.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        built = list(wheels.glob("suspension_attitude-*.whl"))
-        if not built:
+        if not any(wheels.glob(pattern)):
             subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
                             "--wheel-dir", str(wheels), str(ROOT)], check=True, timeout=600)
-            built = list(wheels.glob("suspension_attitude-*.whl"))
-    return built[0]
+    return next(wheels.glob(pattern))
 
 
 @pytest.fixture(scope="session")

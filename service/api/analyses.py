@@ -204,8 +204,7 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
             node: Any = answer
             for part in _key(name).split("."):
                 node = node.get(part) if isinstance(node, dict) else None
-            values = np.full(count, np.nan) if node is None else np.asarray(node, dtype=float)
-            out[name] = values if values.shape == (count,) else np.full(count, values[0])
+            out[name] = np.full(count, np.nan) if node is None else _column(node, count)
         return out
 
     return _blocks(run, columns, size, names)

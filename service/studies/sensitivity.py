@@ -60,8 +60,8 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
     ----------
     function : callable
         ``function(x)`` with ``x`` of shape ``(D, n)`` (one column per design point)
-        returns the outputs, shape ``(S, n)``; called on A, B and the ``D`` matrices
-        ``A_B^(i)`` together.
+        returns the outputs, shape ``(S, n)``; called three times: on A, on B, and on
+        the ``D`` matrices ``A_B^(i)`` together.
     lows, highs : sequence of float
         Each parameter's range [as the parameter].
     samples : int
@@ -97,7 +97,7 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
                                method=saltelli)
     first, total = np.atleast_2d(result.first_order), np.atleast_2d(result.total_order)
     first_half, total_half = widths
-    return SobolIndices(first, total, first_half, total_half, n * (d + 2))
+    return SobolIndices(first, total, first_half, total_half, evaluations(n, d))
 
 
 def _half_widths(first, total, variance):
