@@ -20,7 +20,7 @@ from service.model.quantities import by_path
 from service.studies.pareto import epsilon_front
 
 from .adapters import steady_state_params
-from .admission import INLINE_BYTES, admit, base_elements, design_cost, run_bounded
+from .admission import INLINE_BYTES, admit, design_cost, run_bounded, table_elements
 from .analyses import Plan, evaluate_outputs, plan_outputs
 from .body import JsonRoute, off_loop_if_large
 from .columns import evaluate_located
@@ -84,14 +84,15 @@ class _Outputs:
     """``f(X)``: the outputs ``names`` at the points ``X`` (one row per point), from one
     vectorized steady state; a model error names the first bad design point.
 
-    A single point is evaluated on floats and kept, so that the answer's full
-    steady state (the solver's last single point, as a rule) is not computed again.
+    A single point is evaluated on floats and kept, with its design point (the base
+    with the point's values), so that the answer's full steady state (the solver's
+    last single point, as a rule) is not computed again.
     """
 
     def __init__(self, base: dict, paths: list[str], names: list[str],
                  plan: Plan | None = None) -> None:
         self.base, self.paths, self.names = base, paths, names
-        self.last: tuple[bytes, tuple] | None = None
+        self.last: tuple[bytes, tuple, dict] | None = None
         self.plan = plan if plan is not None and set(plan.analyses) != {"steady"} else None
 
     def __call__(self, points: np.ndarray) -> np.ndarray:
@@ -113,19 +114,27 @@ class _Outputs:
 
     def state(self, x: np.ndarray) -> tuple:
         """``(vehicle, load, result)`` at one point, on floats."""
+        return self._point(x)[1]
+
+    def design_point(self, x: np.ndarray) -> dict:
+        """The base with the free fields set to the point ``x`` (as floats)."""
+        return self._point(x)[2]
+
+    def _point(self, x: np.ndarray) -> tuple[bytes, tuple, dict]:
         key = np.asarray(x, dtype=float).tobytes()
         if self.last is None or self.last[0] != key:
             values = {path: float(v) for path, v in zip(self.paths, x)}
+            data = with_values(self.base, values)
             try:
-                vehicle, load = steady_state_params(with_values(self.base, values))
+                vehicle, load = steady_state_params(data)
                 state = (vehicle, load, steady_state(vehicle, load))
             except ModelInputError as exc:
                 problem = model_error(exc, prefix=("base",))
                 point = ", ".join(f"{p}={v:g}" for p, v in values.items())
                 problem.detail = f"design point ({point}): {exc}"
                 raise problem from None
-            self.last = (key, state)
-        return self.last[1]
+            self.last = (key, state, data)
+        return self.last
 
 
 def _finite(value: float) -> float | None:
@@ -145,14 +154,17 @@ def _epsilon_targets(column: int, sense: str, eps: float) -> list[Target]:
     return [Target(column, high=eps)]
 
 
-def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: float) -> dict:
+def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
+                  base: dict | None = None) -> dict:
     """The response of a validated design request with ``objectives``: the
     epsilon-constraint sweep of the design optimiser
     (:func:`service.studies.pareto.epsilon_front`), the targets as constraints; the
-    caps bound the whole sweep."""
+    caps bound the whole sweep. ``base``: the request's base as :func:`dumped_base`
+    gives it, if already made."""
     import time
 
-    base = request.base.model_dump(exclude_none=True)
+    if base is None:
+        base = dumped_base(request)
     paths, x_base, lower, upper = _free(base, request)
     objectives = request.objectives or []
     names = list(dict.fromkeys([o.output for o in objectives]
@@ -201,13 +213,21 @@ def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
                    field_warnings(base, DesignPoint, _BASE_LOC))
 
 
+def dumped_base(request: DesignRequest) -> dict:
+    """The base of a design request as plain data (the fields it sets)."""
+    return request.base.model_dump(exclude_none=True)
+
+
 def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
-                  exact_only: bool = False) -> dict | None:
+                  exact_only: bool = False, base: dict | None = None) -> dict | None:
     """The response of a validated design request; with ``exact_only``, None unless it
-    is linear equalities (see :func:`service.model.design.solve`)."""
+    is linear equalities (see :func:`service.model.design.solve`). ``base``: the
+    request's base as :func:`dumped_base` gives it, if already made."""
+    if base is None:
+        base = dumped_base(request)
     if request.objectives is not None:
-        return None if exact_only else pareto_answer(request, max_evaluations, max_seconds)
-    base = request.base.model_dump(exclude_none=True)
+        return None if exact_only else pareto_answer(request, max_evaluations, max_seconds,
+                                                     base)
     paths, x_base, lower, upper = _free(base, request)
     names = list(dict.fromkeys([t.output for t in request.targets]
                                + ([request.objective.output] if request.objective else [])))
@@ -228,8 +248,8 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
         return None
     values = {path: float(x) for path, x in zip(paths, solution.x)}
     vehicle, load, result = outputs.state(solution.x)
-    met = met_each(targets, solution.violations)
-    answered = with_values(base, values)
+    met = solution.targets_met
+    answered = outputs.design_point(solution.x)
     warnings = (field_warnings(answered, DesignPoint, _BASE_LOC)
                 + steady_warnings(steady_values(vehicle, load, result), answered, _BASE_LOC,
                                   ("response", "result")))
@@ -292,15 +312,23 @@ async def design(body: DesignRequest,
         return job
     settings = request.app.state.settings
     limits = (settings.design_max_evaluations, settings.design_max_seconds)
-    cost = design_cost(BATCH_POINTS, await off_loop_if_large(request, base_elements, body))
+    base, elements = await off_loop_if_large(request, _base_elements, body)
+    cost = design_cost(BATCH_POINTS, elements)
     async with admit(request, cost):
         # linear equalities of short curves take about a millisecond: answered at
         # once; others, whose search may run to the time cap, off the event loop
-        answer = await run_bounded(request, design_answer, body, *limits, True,
+        answer = await run_bounded(request, design_answer, body, *limits, True, base,
                                    inline=cost <= INLINE_BYTES)
         if answer is None:
-            answer = await run_bounded(request, design_answer, body, *limits)
+            answer = await run_bounded(request, design_answer, body, *limits, False, base)
     return json_response(answer)
+
+
+def _base_elements(body: DesignRequest) -> tuple[dict, int]:
+    """The base as :func:`dumped_base` gives it, and its table elements
+    (:func:`service.api.admission.table_elements`: the fields it leaves out hold none)."""
+    base = dumped_base(body)
+    return base, table_elements(base)
 
 
 #: The most design points one evaluation of the search asks for at once (a point and

@@ -114,12 +114,19 @@ def _percent(numerator: Value, denominator: Value) -> Value:
 
 def _divide(numerator: Value, denominator: Value) -> Value:
     """``numerator / denominator``, NaN where the denominator is 0."""
-    if isinstance(denominator, np.ndarray) or isinstance(numerator, np.ndarray):
+    if isinstance(denominator, np.ndarray):
         numerator, denominator = np.asarray(numerator, float), np.asarray(denominator, float)
-        out = np.empty(np.broadcast_shapes(numerator.shape, denominator.shape))
+        out = np.empty(np.broadcast(numerator, denominator).shape)
         out.fill(np.nan)
         np.divide(numerator, denominator, out=out, where=denominator != 0)
         return out
+    if isinstance(numerator, np.ndarray):       # arrays over one number
+        numerator = np.asarray(numerator, float)
+        if denominator == 0:
+            out = np.empty(numerator.shape)
+            out.fill(np.nan)
+            return out
+        return numerator / float(denominator)
     return math.nan if denominator == 0 else numerator / denominator
 
 
@@ -431,6 +438,22 @@ UNDEFINED_WHEN_ZERO = frozenset(
 )
 
 
+def _arrays_finite(result: dict[str, Any]) -> bool:
+    """Whether every result is finite (the ratios of :data:`UNDEFINED_WHEN_ZERO` not
+    infinite), arrays checked in two numpy calls rather than two per result."""
+    strict, ratios = [], []
+    for name, value in result.items():
+        undefined = name in UNDEFINED_WHEN_ZERO
+        if type(value) is float:
+            if math.isinf(value) if undefined else not math.isfinite(value):
+                return False
+        else:
+            flat = value.ravel() if type(value) is np.ndarray else np.ravel(value)
+            (ratios if undefined else strict).append(flat)
+    return bool((not strict or np.isfinite(np.concatenate(strict)).all())
+                and (not ratios or not np.isinf(np.concatenate(ratios)).any()))
+
+
 def _check_finite(result: dict[str, Any]) -> None:
     """Raise :class:`ModelInputError` if inputs of extreme magnitude overflowed.
 
@@ -440,8 +463,9 @@ def _check_finite(result: dict[str, Any]) -> None:
     try:                                   # one point, all finite: the usual case
         if all(map(math.isfinite, result.values())):
             return
-    except TypeError:                      # arrays among the results: checked below
-        pass
+    except TypeError:                      # arrays among the results: all at once
+        if _arrays_finite(result):
+            return
     for name, value in result.items():
         if type(value) is float:            # one point: plain floats, no numpy
             index = 0 if (math.isinf(value) if name in UNDEFINED_WHEN_ZERO

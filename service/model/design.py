@@ -112,6 +112,8 @@ class Solution:
         Each target's violation (:func:`violations`) [output unit].
     met : bool
         Whether every target is met (:func:`met_each`) and no cap stopped the search.
+    targets_met : numpy.ndarray
+        Whether each target is met (:func:`met_each` of ``violations``) [bool].
     evaluations : int
         Points evaluated (rows of all calls of ``f``) [-].
     linear : bool
@@ -127,6 +129,7 @@ class Solution:
     evaluations: int
     linear: bool
     stopped_by: str | None = None
+    targets_met: np.ndarray | None = None
 
 
 class _Capped(Exception):
@@ -165,10 +168,6 @@ def met_each(targets: list[Target], v: np.ndarray) -> np.ndarray:
     slack = [MET_RTOL * max(1.0, abs(t.low if t.low is not None else 0.0),
                             abs(t.high if t.high is not None else 0.0)) for t in targets]
     return np.asarray(v) <= np.asarray(slack)
-
-
-def _met(targets: list[Target], v: np.ndarray) -> bool:
-    return bool(np.all(met_each(targets, v)))
 
 
 class _Counted:
@@ -268,8 +267,6 @@ def _linear_equalities(problem: _Problem, y0: np.ndarray, slope: np.ndarray,
                        start: np.ndarray) -> np.ndarray:
     """The minimum-norm ``u`` of the equalities of a linear problem within bounds, or
     the least squared violation: ``u``."""
-    from scipy.optimize import lsq_linear
-
     rows = [t.column for t in problem.targets]
     a = slope[rows]
     c = np.array([t.equals for t in problem.targets]) - y0[rows] + a @ start
@@ -281,6 +278,8 @@ def _linear_equalities(problem: _Problem, y0: np.ndarray, slope: np.ndarray,
         u_qp = _quadratic_program(a, c, problem.lower, problem.upper)
         if u_qp is not None:
             return u_qp
+    from scipy.optimize import lsq_linear
+
     fit = lsq_linear(a, c, bounds=(problem.lower, problem.upper), method="bvls",
                      tol=1e-14, lsmr_tol=None)
     u_fit: np.ndarray = np.clip(fit.x, problem.lower, problem.upper)
@@ -480,10 +479,11 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
         u = np.clip(u, problem.lower, problem.upper)
         y = counted.at(u)
         v = violations(targets, y)
-        rank = (0, _objective_value(problem, u, y)) if _met(targets, v) else (
+        each = met_each(targets, v)
+        rank = (0, _objective_value(problem, u, y)) if each.all() else (
             1, float(np.sum(v ** 2)))
         if best["y"] is None or rank < best["rank"]:
-            best.update(u=u, y=y, rank=rank)
+            best.update(u=u, y=y, rank=rank, v=v, each=each)
         return rank
 
     equalities = objective is None and all(t.equals is not None for t in targets)
@@ -511,11 +511,12 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
         # capped before any point was evaluated: answer the base, clipped to the bounds
         best["y"] = np.asarray(f((base + start * scale)[None]), dtype=float)[0]
         counted.evaluations += 1
-    v = violations(targets, best["y"])
-    return Solution(x=base + best["u"] * scale, outputs=best["y"], violations=v,
-                    met=stopped_by is None and _met(targets, v),
+        best["v"] = violations(targets, best["y"])
+        best["each"] = met_each(targets, best["v"])
+    return Solution(x=base + best["u"] * scale, outputs=best["y"], violations=best["v"],
+                    met=stopped_by is None and bool(best["each"].all()),
                     evaluations=counted.evaluations, linear=best["linear"],
-                    stopped_by=stopped_by)
+                    stopped_by=stopped_by, targets_met=best["each"])
 
 
 def _scale(problem: _Problem, y0: np.ndarray) -> float:
