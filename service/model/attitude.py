@@ -441,7 +441,8 @@ UNDEFINED_WHEN_ZERO = frozenset(
 def _arrays_finite(result: dict[str, Any]) -> bool:
     """Whether every result is finite (the ratios of :data:`UNDEFINED_WHEN_ZERO` not
     infinite), arrays checked in two numpy calls rather than two per result."""
-    strict, ratios = [], []
+    strict: list[FloatArray] = []
+    ratios: list[FloatArray] = []
     for name, value in result.items():
         undefined = name in UNDEFINED_WHEN_ZERO
         if type(value) is float:

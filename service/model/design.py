@@ -113,7 +113,7 @@ class Solution:
     met : bool
         Whether every target is met (:func:`met_each`) and no cap stopped the search.
     targets_met : numpy.ndarray
-        Whether each target is met (:func:`met_each` of ``violations``) [bool].
+        Whether each target is met: :func:`met_each` of ``violations``.
     evaluations : int
         Points evaluated (rows of all calls of ``f``) [-].
     linear : bool
@@ -126,10 +126,10 @@ class Solution:
     outputs: np.ndarray
     violations: np.ndarray
     met: bool
+    targets_met: np.ndarray
     evaluations: int
     linear: bool
     stopped_by: str | None = None
-    targets_met: np.ndarray | None = None
 
 
 class _Capped(Exception):
@@ -509,10 +509,10 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
         stopped_by = exc.which
     if best["y"] is None:
         # capped before any point was evaluated: answer the base, clipped to the bounds
-        best["y"] = np.asarray(f((base + start * scale)[None]), dtype=float)[0]
+        y = np.asarray(f((base + start * scale)[None]), dtype=float)[0]
         counted.evaluations += 1
-        best["v"] = violations(targets, best["y"])
-        best["each"] = met_each(targets, best["v"])
+        v = violations(targets, y)
+        best.update(y=y, v=v, each=met_each(targets, v))
     return Solution(x=base + best["u"] * scale, outputs=best["y"], violations=best["v"],
                     met=stopped_by is None and bool(best["each"].all()),
                     evaluations=counted.evaluations, linear=best["linear"],
