@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import functools
 import itertools
+import math
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
@@ -148,6 +149,9 @@ def violations(targets: list[Target], outputs: np.ndarray) -> np.ndarray:
     ``outputs`` holds the columns of ``f`` along its last axis.
     """
     y = np.asarray(outputs, dtype=float)
+    if y.ndim == 1:                 # one point: the same numbers on floats
+        values = y.tolist()
+        return np.array([_violation(t, values[t.column]) for t in targets], dtype=float)
     out = np.zeros((*y.shape[:-1], len(targets)))
     for j, t in enumerate(targets):
         value = y[..., t.column]
@@ -160,6 +164,39 @@ def violations(targets: list[Target], outputs: np.ndarray) -> np.ndarray:
             v = np.maximum(v, value - t.high)
         out[..., j] = np.where(np.isfinite(value), v, np.inf)
     return out
+
+
+def _violation(t: Target, value: float) -> float:
+    """:func:`violations` of one output value on floats: the same operations, and
+    numpy's ``maximum`` (:func:`_maximum`)."""
+    v = 0.0
+    if t.equals is not None:
+        v = _maximum(v, abs(value - t.equals) - t.tolerance)
+    if t.low is not None:
+        v = _maximum(v, t.low - value)
+    if t.high is not None:
+        v = _maximum(v, value - t.high)
+    return v if math.isfinite(value) else math.inf
+
+
+def _maximum(a: float, b: float) -> float:
+    """``numpy.maximum`` of two floats: NaN if either is, ``b`` where they are equal
+    (so the sign of a zero is numpy's)."""
+    return a if (a > b or a != a) else b
+
+
+def _clip(x: float, low: float, high: float) -> float:
+    """``numpy.clip`` of a float: ``min(max(x, low), high)`` with numpy's ties (a
+    bound where ``x`` equals it) and NaN kept."""
+    if x != x:
+        return x
+    m = x if x > low else low
+    return m if m < high else high
+
+
+def _clipped(u: np.ndarray, low: list[float], high: list[float]) -> np.ndarray:
+    """``numpy.clip(u, low, high)`` of a short vector, on floats."""
+    return np.array([_clip(x, lo, hi) for x, lo, hi in zip(u.tolist(), low, high)])
 
 
 def met_each(targets: list[Target], v: np.ndarray) -> np.ndarray:
@@ -183,7 +220,9 @@ class _Counted:
 
     def points(self, u: np.ndarray) -> np.ndarray:
         """Outputs at the normalised points ``u`` of shape ``(m, n)``: ``(m, k)``."""
-        u = np.atleast_2d(np.asarray(u, dtype=float))
+        u = np.asarray(u, dtype=float)
+        if u.ndim == 1:
+            u = u[None]
         if self.evaluations + len(u) > self.max_evaluations:
             raise _Capped("evaluations")
         if time.monotonic() > self.deadline:
@@ -219,12 +258,15 @@ class _Problem:
     lower: np.ndarray            # normalised bounds
     upper: np.ndarray
     columns: list[int] = field(default_factory=list)
+    low: list[float] = field(default_factory=list)     # the bounds as floats
+    high: list[float] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         used = {t.column for t in self.targets}
         if self.objective is not None:
             used.add(self.objective.column)
         self.columns = sorted(used)
+        self.low, self.high = self.lower.tolist(), self.upper.tolist()
 
 
 @functools.cache
@@ -245,15 +287,17 @@ def _affine(counted: _Counted, problem: _Problem,
     from any start inside; the combinations take 0.2 to 0.8 of each step.
     """
     n = len(start)
-    step = np.where(problem.upper - start >= 0.5, 0.5, -0.5)
+    at = start.tolist()
+    steps = [0.5 if high - x >= 0.5 else -0.5 for x, high in zip(at, problem.high)]
     # the weights are made on first use: no numpy at import
-    combinations = _weights(_COMBINATIONS, 9)[:, :n] * step
-    probes = np.empty((n + 1 + _COMBINATIONS, n))
-    probes[:] = start
-    probes[1:n + 1] += np.diag(step)
-    probes[n + 1:] += combinations
-    y = counted.points(probes)
+    combinations = _weights(_COMBINATIONS, 9)[:, :n] * steps
+    # the base, a step along each parameter, the combinations (on floats: the same sums)
+    probes = [at, *([x + (d if i == j else 0.0) for j, x in enumerate(at)]
+                    for i, d in enumerate(steps)),
+              *([x + c for x, c in zip(at, row)] for row in combinations.tolist())]
+    y = counted.points(np.array(probes))
     y0 = y[0]
+    step = np.array(steps)
     slope = (y[1:n + 1] - y0).T / step
     used = y[:, problem.columns]
     error = (y0 + combinations @ slope.T - y[n + 1:])[:, problem.columns]
@@ -272,7 +316,8 @@ def _linear_equalities(problem: _Problem, y0: np.ndarray, slope: np.ndarray,
     c = np.array([t.equals for t in problem.targets]) - y0[rows] + a @ start
     u: np.ndarray = np.linalg.lstsq(a, c, rcond=None)[0]
     consistent = (np.abs(a @ u - c) <= 1e-12 * (1.0 + np.abs(c) + np.abs(a).sum(axis=1))).all()
-    if consistent and (u >= problem.lower).all() and (u <= problem.upper).all():
+    if consistent and all(lo <= x <= hi for x, lo, hi in zip(u.tolist(), problem.low,
+                                                              problem.high)):
         return u
     if consistent:
         u_qp = _quadratic_program(a, c, problem.lower, problem.upper)
@@ -469,14 +514,14 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
     scale = upper - lower
     counted = _Counted(f, base, scale, max_evaluations, max_seconds)
     problem = _Problem(targets, objective, (lower - base) / scale, (upper - base) / scale)
-    start = np.clip(np.zeros_like(base), problem.lower, problem.upper)
+    start = np.array([_clip(0.0, lo, hi) for lo, hi in zip(problem.low, problem.high)])
     best: dict[str, Any] = {"u": start, "y": None, "linear": False}
     stopped_by = None
 
     def consider(u: np.ndarray) -> tuple[int, float]:
         """Evaluate ``u`` and keep it when it is the best so far: met first, then by
         objective; else by the sum of squared violations."""
-        u = np.clip(u, problem.lower, problem.upper)
+        u = _clipped(np.asarray(u, dtype=float), problem.low, problem.high)
         y = counted.at(u)
         v = violations(targets, y)
         each = met_each(targets, v)
