@@ -449,10 +449,13 @@ def _arrays_finite(result: dict[str, Any]) -> bool:
             if math.isinf(value) if undefined else not math.isfinite(value):
                 return False
         else:
-            flat = value.ravel() if type(value) is np.ndarray else np.ravel(value)
-            (ratios if undefined else strict).append(flat)
-    return bool((not strict or np.isfinite(np.concatenate(strict)).all())
-                and (not ratios or not np.isinf(np.concatenate(ratios)).any()))
+            (ratios if undefined else strict).append(value)
+    try:                    # arrays of one shape (the usual case): stacked in one call
+        stacked = np.array(strict, dtype=float), np.array(ratios, dtype=float)
+    except ValueError:      # of several shapes: flattened
+        stacked = (np.concatenate([np.ravel(v) for v in strict] or [np.empty(0)]),
+                   np.concatenate([np.ravel(v) for v in ratios] or [np.empty(0)]))
+    return bool(np.isfinite(stacked[0]).all() and not np.isinf(stacked[1]).any())
 
 
 def _check_finite(result: dict[str, Any]) -> None:
