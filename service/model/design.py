@@ -299,8 +299,11 @@ def _affine(counted: _Counted, problem: _Problem,
     y0 = y[0]
     step = np.array(steps)
     slope = (y[1:n + 1] - y0).T / step
-    used = y[:, problem.columns]
-    error = (y0 + combinations @ slope.T - y[n + 1:])[:, problem.columns]
+    every = problem.columns == list(range(y.shape[1]))     # the usual case: no copies
+    used = y if every else y[:, problem.columns]
+    error = y0 + combinations @ slope.T - y[n + 1:]
+    if not every:
+        error = error[:, problem.columns]
     size = np.abs(used).max(axis=0) + np.abs(slope[problem.columns]).sum(axis=1) * 0.5
     if np.isfinite(used).all() and (np.abs(error) <= AFFINE_RTOL * size).all():
         return y0, slope
