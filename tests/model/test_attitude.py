@@ -240,3 +240,45 @@ def test_bounce_is_independent_of_the_distribution_only_without_geometry(system)
             assert bounces[0] == pytest.approx(bounces[1], rel=1e-12)
         else:
             assert abs(bounces[0] - bounces[1]) > 1e-3
+
+
+def test_the_finite_check_of_arrays_of_several_shapes():
+    # theta1 follows the front derivative (3 x 1), theta2 the rear one (1 x 4), the
+    # pitch both (3 x 4): the check flattens them; every result is finite here
+    p = paper_case("conventional", 1.5, -0.5, 0.5)
+    p.update(front_derivative=np.linspace(-1, 1, 3)[:, None],
+             rear_derivative=np.linspace(-1, 1, 4)[None, :])
+    result = steady_state(**p)
+    shapes = {np.shape(v) for v in result.values()}
+    assert {(3, 1), (1, 4), (3, 4)} <= shapes
+    # a non-finite strict result is located (first flat index), a NaN ratio is not an
+    # error, an infinite ratio is
+    from service.model.attitude import _check_finite
+    bad = dict(result, front_deflection=np.where(np.arange(3)[:, None] == 2, np.inf,
+                                                 result["front_deflection"]))
+    with pytest.raises(ModelInputError) as info:
+        _check_finite(bad)
+    assert info.value.index == 8 and "front_deflection" in str(info.value)   # row 2
+    _check_finite(dict(result, front_effectiveness=np.full((3, 4), np.nan)))
+    with pytest.raises(ModelInputError) as info:
+        _check_finite(dict(result, rear_effectiveness=np.array([[0.0, -np.inf, 0.0, 0.0]])))
+    assert info.value.index == 1 and "rear_effectiveness" in str(info.value)
+    # arrays of one shape, stacked: the same verdicts
+    one = {name: np.broadcast_to(np.asarray(v, float), (3, 4)) for name, v in result.items()}
+    _check_finite(one)
+    with pytest.raises(ModelInputError) as info:
+        _check_finite(dict(one, bounce=np.where(np.arange(12).reshape(3, 4) == 5, np.nan, 0.0)))
+    assert info.value.index == 5 and "bounce" in str(info.value)
+
+
+def test_a_ratio_over_one_number_is_numpys_division():
+    from service.model.attitude import _divide
+    numerator = np.array([1.0, -0.0, 0.0, 3.0, np.inf])
+    for denominator in (2.0, -0.0, 0.0, np.float64(-3.0), np.nan, np.array(2.0)):
+        reference = np.full(5, np.nan)
+        np.divide(numerator, np.asarray(denominator, float), out=reference,
+                  where=np.asarray(denominator) != 0)
+        got = _divide(numerator, denominator)
+        assert got.shape == (5,)
+        assert np.array_equal(got, reference, equal_nan=True)
+        assert np.array_equal(np.signbit(got), np.signbit(reference))

@@ -3,10 +3,13 @@ minimum-norm and KKT solutions worked by hand, nonlinear ones against grid searc
 
 from __future__ import annotations
 
+import itertools
+import math
+
 import numpy as np
 import pytest
 
-from service.model.design import Objective, Target, solve, violations
+from service.model.design import Objective, Target, _clipped, _weights, solve, violations
 
 
 def affine(y0, slopes):
@@ -143,3 +146,92 @@ def test_a_slightly_curved_output_is_not_taken_for_linear(step):
               [0.0], [-1.0], [1.0], [Target(0, equals=0.5)])
     assert not s.linear and s.met
     np.testing.assert_allclose(s.x, [(-1 + np.sqrt(1 + 2 * step)) / (2 * step)], atol=1e-9)
+
+
+# --- one point's bookkeeping on floats is numpy's, to the last bit --------------------
+
+SIGNED = [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1e-300, -1e-300, math.inf, -math.inf, math.nan]
+
+
+def same_bits(a, b) -> bool:
+    """Equal floats, zeros of the same sign, NaN where NaN."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return a.shape == b.shape and bool(np.all(
+        (a == b) & (np.signbit(a) == np.signbit(b)) | (np.isnan(a) & np.isnan(b))))
+
+
+def test_one_points_violations_are_those_of_the_rows_of_many():
+    # the many-point path (numpy's maximum, abs and where on arrays) is the reference
+    targets = [Target(0, equals=0.0), Target(0, equals=0.5, tolerance=0.5),
+               Target(0, equals=-0.0, tolerance=0.0), Target(0, low=-0.0),
+               Target(0, high=0.0), Target(0, low=-0.5, high=0.5), Target(0, low=0.0)]
+    for value in SIGNED:
+        one = violations(targets, np.array([value]))
+        many = violations(targets, np.array([[value], [value]]))
+        assert same_bits(one, many[1]), (value, one, many[1])
+
+
+def test_the_clip_of_a_point_is_numpys():
+    rows = list(itertools.product(SIGNED[:8] + [math.nan], SIGNED[:8], SIGNED[:8]))
+    rows = [(x, lo, hi) for x, lo, hi in rows if lo <= hi]
+    x, lo, hi = (np.array(c) for c in zip(*rows))
+    for start in range(0, len(rows), 7):           # short vectors, as the solver clips
+        part = slice(start, start + 7)
+        assert same_bits(_clipped(x[part], lo[part].tolist(), hi[part].tolist()),
+                         np.clip(x[part], lo[part], hi[part]))
+
+
+def reference_linear_equalities(f, base, lower, upper, equals):
+    """The linear equalities' answer as numpy arrays compute it: the start clipped to
+    the normalised bounds, the probe (the start, a step of 0.5 along each parameter,
+    towards the inside, and the solver's two combinations of the steps), the slopes,
+    and numpy's least squares of the equalities."""
+    base, lower, upper = (np.asarray(v, float) for v in (base, lower, upper))
+    scale = upper - lower
+    low, high = (lower - base) / scale, (upper - base) / scale
+    start = np.clip(np.zeros_like(base), low, high)
+    n = len(base)
+    step = np.where(high - start >= 0.5, 0.5, -0.5)
+    combinations = _weights(2, 9)[:, :n] * step
+    probes = np.empty((n + 3, n))
+    probes[:] = start
+    probes[1:n + 1] += np.diag(step)
+    probes[n + 1:] += combinations
+    y = np.asarray(f(base + probes * scale))
+    slope = (y[1:n + 1] - y[0]).T / step
+    rows = list(range(len(equals)))
+    a = slope[rows]
+    c = np.array(equals) - y[0][rows] + a @ start
+    u = np.linalg.lstsq(a, c, rcond=None)[0]
+    if not ((u >= low).all() and (u <= high).all()):
+        return None                            # the bounds bind: another path
+    return base + np.clip(u, low, high) * scale
+
+
+def test_linear_equalities_are_numpys_to_the_last_bit():
+    compared = 0
+    for seed in range(40):
+        rng = np.random.default_rng(seed)
+        n, k = int(rng.integers(1, 9)), int(rng.integers(1, 3))
+        k = min(k, n)
+        slopes, y0 = rng.normal(size=(k, n)), rng.normal(size=k)
+        base = rng.choice([0.0, -0.0, 0.3, -1.7], size=n)
+        lower = base - rng.uniform(0.5, 3.0, size=n)
+        upper = base + rng.uniform(0.5, 3.0, size=n)
+        if seed % 4 == 0:                          # the base on a bound: a start of zero
+            lower[0] = base[0]
+        if seed % 4 == 1:                          # near the top: the probe steps down
+            upper[-1] = base[-1] + 0.2
+        f = affine(y0, slopes)
+        # outputs of a point near the base: the least change to them is short
+        near = np.clip(base + rng.uniform(-0.1, 0.1, size=n), lower, upper)
+        equals = list(y0 + slopes @ near)
+        s = solve(f, base, lower, upper, [Target(j, equals=e) for j, e in enumerate(equals)])
+        assert s.linear and s.met and s.evaluations == n + 4
+        reference = reference_linear_equalities(f, base, lower, upper, equals)
+        if reference is None:                      # the bounds bind: inside them
+            assert np.all(s.x >= lower) and np.all(s.x <= upper)
+        else:
+            assert same_bits(s.x, reference), seed
+            compared += 1
+    assert compared >= 25
