@@ -464,12 +464,16 @@ def _check_finite(result: dict[str, Any]) -> None:
     Every result must be finite, except the ratios of :data:`UNDEFINED_WHEN_ZERO`,
     which are NaN (not infinite) where their denominator vanishes.
     """
-    try:                                   # one point, all finite: the usual case
-        if all(map(math.isfinite, result.values())):
-            return
-    except TypeError:                      # arrays among the results: all at once
+    if type(result.get("pitch")) is np.ndarray:    # arrays: all at once
         if _arrays_finite(result):
             return
+    else:
+        try:                               # one point, all finite: the usual case
+            if all(map(math.isfinite, result.values())):
+                return
+        except TypeError:                  # arrays among the results
+            if _arrays_finite(result):
+                return
     for name, value in result.items():
         if type(value) is float:            # one point: plain floats, no numpy
             index = 0 if (math.isinf(value) if name in UNDEFINED_WHEN_ZERO

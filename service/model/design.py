@@ -278,6 +278,13 @@ def _weights(rows: int, n: int) -> np.ndarray:
 
 
 
+@functools.cache
+def _weight_rows(rows: int, n: int) -> tuple[tuple[float, ...], ...]:
+    """The first ``n`` weights of each combination (:func:`_weights`) as floats."""
+    # the weights are made on first use: no numpy at import
+    return tuple(tuple(row[:n]) for row in _weights(rows, 9).tolist())
+
+
 def _affine(counted: _Counted, problem: _Problem,
             start: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     """``(y0, A)`` with ``y(u) = y0 + A (u - start)`` when the outputs the problem uses
@@ -289,13 +296,15 @@ def _affine(counted: _Counted, problem: _Problem,
     n = len(start)
     at = start.tolist()
     steps = [0.5 if high - x >= 0.5 else -0.5 for x, high in zip(at, problem.high)]
-    # the weights are made on first use: no numpy at import
-    combinations = _weights(_COMBINATIONS, 9)[:, :n] * steps
-    # the base, a step along each parameter, the combinations (on floats: the same sums)
+    # the base, a step along each parameter, the combinations (on floats: the same
+    # products and sums as numpy's)
+    weights = _weight_rows(_COMBINATIONS, n)
+    combined = [[w * d for w, d in zip(row, steps)] for row in weights]
     probes = [at, *([x + (d if i == j else 0.0) for j, x in enumerate(at)]
                     for i, d in enumerate(steps)),
-              *([x + c for x, c in zip(at, row)] for row in combinations.tolist())]
+              *([x + c for x, c in zip(at, row)] for row in combined)]
     y = counted.points(np.array(probes))
+    combinations = np.array(combined)
     y0 = y[0]
     step = np.array(steps)
     slope = (y[1:n + 1] - y0).T / step
