@@ -1,11 +1,11 @@
 """Reading JSON request bodies, once, with the work of a bad body bounded.
 
-Routes declare their body as a typed FastAPI parameter (a pydantic model), so that
-FastAPI documents it; :class:`JsonRoute` reads and validates it: a JSON content type
-(415 otherwise), a non-empty body, then :func:`validate_json` on the raw bytes
-(pydantic's JSON parser reads ``NaN``, ``Infinity`` and ``1e400`` as numbers, so that
-the schema's finiteness rule reports them with their location). FastAPI receives the
-validated model instance and takes it as it is: every body is validated once.
+Routes declare their body as a typed parameter (a pydantic model) of their endpoint;
+:class:`JsonRoute` documents it, reads and validates it: a JSON content type (415
+otherwise), a non-empty body, then :func:`validate_json` on the raw bytes (pydantic's
+JSON parser reads ``NaN``, ``Infinity`` and ``1e400`` as numbers, so that the schema's
+finiteness rule reports them with their location), and calls the endpoint with the
+validated model: every body is validated once.
 
 Pydantic reports every error of a body: ``{"items": [0, 0, ...]}`` of 8 MB holds
 4 M of them, which take seconds and gigabytes to build. :func:`validate_json`
@@ -33,20 +33,22 @@ from __future__ import annotations
 import inspect
 import json
 import typing
-import warnings
 from collections.abc import Callable, Coroutine
 from typing import Any, TypeVar
 
 import orjson
 from anyio import to_thread
 from fastapi import Request
+from fastapi.datastructures import DefaultPlaceholder
 from fastapi.exceptions import RequestValidationError
 from fastapi.routing import APIRoute
+from fastapi.utils import deep_dict_update
 from pydantic import BaseModel, ValidationError
 from starlette.responses import Response
 
 from schemas.columns import UNION_TAGS
 
+from .openapi import json_body, model_returns
 from .problems import MAX_ERRORS, ProblemError, invalid
 
 __all__ = ["validate_json", "JsonRoute", "off_loop_if_large", "MAX_KEYS", "KEEP", "SMALL_BODY"]
@@ -264,21 +266,13 @@ def validate_json(raw: bytes, model: type[M]) -> M:
         raise error from None
 
 
-# A typed body parameter trips a pydantic notice about FastAPI's own alias on it; it
-# is FastAPI's business and changes nothing.
-warnings.filterwarnings("ignore", message="The 'alias' attribute with value 'body'")
-
 _NOT_JSON = "the body must be JSON, sent as 'Content-Type: application/json'"
 
 
 class _ValidatedRequest(Request):
-    """A request whose ``json()`` is its body already validated as the route's model:
-    FastAPI takes a model instance as it is, so that the body is validated once."""
+    """A request with its body validated as the route's model."""
 
     validated: BaseModel
-
-    async def json(self) -> Any:
-        return self.validated
 
 
 async def off_loop_if_large(request: Request, function: Callable[..., T], *args: Any) -> T:
@@ -295,17 +289,35 @@ class JsonRoute(APIRoute):
     """A FastAPI route whose typed body (a pydantic model) is read and validated once,
     from its bytes, by :func:`validate_json`: a JSON content type (415 otherwise), a
     non-empty body (400), malformed JSON a 400, the work on a bad body bounded (see the
-    module's description), a large body validated off the event loop. FastAPI then
-    receives the model instance, which it takes as it is."""
+    module's description), a large body validated off the event loop.
+
+    The endpoint is an async function of its body (one parameter typed with a pydantic
+    model) and perhaps of the request, that returns a Response; the route calls it with
+    the validated model. FastAPI is shown the endpoint as a function of the request
+    alone, and the body's model and the ``response_model`` as documentation
+    (:func:`service.api.openapi.json_body`, :func:`service.api.openapi.model_returns`):
+    FastAPI's analysis of a typed parameter or response model builds a field for it and
+    imports pydantic's v1 compatibility layer, a tenth of the service's start-up.
+    """
+
+    def __init__(self, path: str, endpoint: Callable[..., Any], *,
+                 response_model: Any = None, responses: dict | None = None,
+                 openapi_extra: dict | None = None, **kwargs: Any) -> None:
+        self.body_model, self._call = _typed_body(path, endpoint)
+        self.documented: tuple[type[BaseModel], ...] = (self.body_model,)
+        responses = dict(responses or {})
+        if not isinstance(response_model, DefaultPlaceholder) and response_model is not None:
+            models = typing.get_args(response_model) or (response_model,)
+            self.documented += models
+            name = kwargs.get("name") or endpoint.__name__
+            responses[200] = model_returns(models, name, responses.get(200))
+        documentation = json_body(self.body_model)
+        deep_dict_update(documentation, openapi_extra or {})
+        super().__init__(path, _request_only(endpoint), response_model=None,
+                         responses=responses, openapi_extra=documentation, **kwargs)
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
-        handler = super().get_route_handler()
-        if self.body_field is None:
-            return handler
-        model = self.body_field.field_info.annotation
-        if not (isinstance(model, type) and issubclass(model, BaseModel)):
-            raise TypeError(f"{self.path}: a JsonRoute's body is a pydantic model")
-        direct = self._direct_call()
+        model, call = self.body_model, self._call
 
         async def route_handler(request: Request) -> Response:
             if not _is_json(request.scope["headers"]):
@@ -319,35 +331,42 @@ class JsonRoute(APIRoute):
                 request.validated = await to_thread.run_sync(validate_json, raw, model)
             else:
                 request.validated = validate_json(raw, model)
-            if direct is not None:
-                return await direct(request)
-            return await handler(request)
+            return await call(request)
 
         return route_handler
 
-    def _direct_call(self):
-        """For an async endpoint that takes only its body (and perhaps the request) and
-        returns a Response: a call of it with the validated body, without FastAPI's
-        request handler around it (which would read the content type again and pass
-        the model through its own validation). None for any other endpoint."""
-        dependant = self.dependant
-        if (dependant.path_params or dependant.query_params or dependant.header_params
-                or dependant.cookie_params or dependant.dependencies
-                or len(dependant.body_params) != 1 or dependant.websocket_param_name
-                or dependant.http_connection_param_name or dependant.response_param_name
-                or dependant.background_tasks_param_name
-                or dependant.security_scopes_param_name
-                or not inspect.iscoroutinefunction(self.endpoint)):
-            return None
-        returns = typing.get_type_hints(self.endpoint).get("return")
-        if not (isinstance(returns, type) and issubclass(returns, Response)):
-            return None
-        endpoint, name = self.endpoint, dependant.body_params[0].name
-        request_name = dependant.request_param_name
 
-        async def call(request: _ValidatedRequest) -> Response:
-            if request_name is None:
-                return await endpoint(**{name: request.validated})
-            return await endpoint(**{name: request.validated, request_name: request})
+def _typed_body(path: str, endpoint: Callable[..., Any]):
+    """The body's model of a JsonRoute's endpoint, and a call of the endpoint with a
+    validated request."""
+    hints = typing.get_type_hints(endpoint)
+    parameters = list(inspect.signature(endpoint).parameters)
+    bodies = [name for name in parameters
+              if isinstance(hints.get(name), type) and issubclass(hints[name], BaseModel)]
+    requests = [name for name in parameters if hints.get(name) is Request]
+    returns = hints.get("return")
+    if (len(bodies) != 1 or len(bodies) + len(requests) != len(parameters)
+            or not inspect.iscoroutinefunction(endpoint)
+            or not (isinstance(returns, type) and issubclass(returns, Response))):
+        raise TypeError(f"{path}: a JsonRoute's endpoint is an async function of one body "
+                        "(a pydantic model) and perhaps the request, returning a Response")
+    name = bodies[0]
 
-        return call
+    async def call(request: _ValidatedRequest) -> Response:
+        if requests:
+            return await endpoint(**{name: request.validated, requests[0]: request})
+        return await endpoint(**{name: request.validated})
+
+    return hints[name], call
+
+
+def _request_only(endpoint: Callable[..., Any]) -> Callable[..., Any]:
+    """What FastAPI is shown of ``endpoint``: its name and description, and a signature
+    of the request alone (the route calls the endpoint itself)."""
+
+    async def shown(request: Request) -> Response:
+        raise NotImplementedError        # never called: JsonRoute.get_route_handler
+
+    shown.__name__, shown.__qualname__ = endpoint.__name__, endpoint.__qualname__
+    shown.__doc__, shown.__module__ = endpoint.__doc__, endpoint.__module__
+    return shown

@@ -19,7 +19,7 @@ from .adapters import body_params
 from .admission import column_cost, compute, plot_cost, table_elements
 from .body import JsonRoute, off_loop_if_large
 from .columns import evaluate_located
-from .media import JSON, PNG, SVG, image_format
+from .media import JSON, PNG, SVG, image_format, json_response
 from .openapi import described_examples, operation_id, problems
 from .presets import PRESETS
 from .problems import ProblemError, invalid, model_error
@@ -136,8 +136,7 @@ def _lists(tree):
     responses=problems(400, 413, 415, 422),
     openapi_extra=described_examples(_EXAMPLES),
 )
-async def braking(body: BrakingRequest,
-                  request: Request):
+async def braking(body: BrakingRequest, request: Request) -> Response:
     """Axle loads, each axle's adhesion utilisation, the ideal distribution, the
     critical rate z*, which axle locks first, the efficiency, the largest rate on
     each road, and the regulation's failing ranges; with a suspension, bounce and
@@ -169,7 +168,7 @@ def _answer(data: dict, image: str | None):
         from service.plots.braking import plot_braking
 
         return Response(plot_braking(result, image), media_type=PNG if image == "png" else SVG)
-    return in_json(_lists(result), _warnings(data, result))
+    return json_response(in_json(_lists(result), _warnings(data, result)))
 
 
 def _warnings(data: dict, result: dict) -> list[dict]:

@@ -12,12 +12,14 @@ pair, and a field that may be absent from an answer is optional.
 
 from __future__ import annotations
 
+import copy
 import json
 from collections.abc import Iterable
 from typing import Any
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
+from fastapi.utils import deep_dict_update
 from pydantic import BaseModel
 from pydantic.json_schema import models_json_schema
 
@@ -25,9 +27,9 @@ from schemas import Problem
 
 from .media import PNG, SVG
 
-__all__ = ["ref", "json_body", "examples", "described_examples", "returns", "problems",
-           "build_openapi", "operation_id", "path_parameter", "status_returns", "binary", "IMAGES",
-           "PROBLEM_MEDIA_TYPE", "SECURITY_SCHEME"]
+__all__ = ["ref", "json_body", "examples", "described_examples", "returns", "model_returns",
+           "problems", "build_openapi", "operation_id", "path_parameter", "status_returns",
+           "binary", "IMAGES", "PROBLEM_MEDIA_TYPE", "SECURITY_SCHEME"]
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
@@ -98,6 +100,20 @@ def json_body(model: type[BaseModel], values: dict[str, Any] | None = None) -> d
     if values:
         content["examples"] = _examples(values)
     return {"requestBody": {"required": True, "content": {"application/json": content}}}
+
+
+def model_returns(models: tuple[type[BaseModel], ...], name: str,
+                  also: dict | None = None) -> dict:
+    """The 200 entry of a route's ``responses`` for a response model (``models``: the
+    members of a union, or the one model) of the route called ``name``, as FastAPI
+    documents a ``response_model``; ``also`` (the route's own 200 entry) merged in."""
+    schema = (ref(models[0]) if len(models) == 1 else
+              {"anyOf": [ref(model) for model in models],
+               "title": f"Response_{name}".title().replace("_", " ")})
+    response = {"description": "Successful Response",
+                "content": {"application/json": {"schema": schema}}}
+    deep_dict_update(response, copy.deepcopy(also or {}))
+    return response
 
 
 def returns(model: type[BaseModel] | None = None, description: str = "Success",
@@ -219,14 +235,16 @@ def _defaults_in_descriptions(components: dict) -> None:
 
 
 def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> dict:
-    """The app's OpenAPI document with the ``documented`` models as components, sorted."""
+    """The app's OpenAPI document with the ``documented`` models and each route's
+    (a JsonRoute's body and response models) as components, sorted."""
     doc = get_openapi(title=app.title, version=app.version, description=app.description,
                       routes=app.routes, tags=app.openapi_tags, servers=app.servers,
                       contact=app.contact, license_info=app.license_info,
                       separate_input_output_schemas=False)
     _problems_for_validation(doc)
     _edge_responses(doc)
-    models: list[type[BaseModel]] = list(dict.fromkeys([Problem, *documented]))
+    routes = [model for route in app.routes for model in getattr(route, "documented", ())]
+    models: list[type[BaseModel]] = list(dict.fromkeys([Problem, *documented, *routes]))
     _, defs = models_json_schema([(model, "validation") for model in models], ref_template=_REF)
     components = doc.setdefault("components", {}).setdefault("schemas", {})
     for name, schema in defs.get("$defs", {}).items():

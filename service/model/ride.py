@@ -11,6 +11,7 @@ element's deflection ``e = G q + H r`` (the suspension travel) and force
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import TYPE_CHECKING, Any
 
@@ -145,8 +146,11 @@ def frequency_response(system: LinearSystem, *, frequency: Any, speed: float,
     return _response(system, frequency, speed, seats)
 
 
-#: Points of the grid about each lightly damped pole, and their spread (sinh of it).
-_POLE_STEPS = np.sinh(np.linspace(-math.asinh(200.0), math.asinh(200.0), 121))
+@functools.cache
+def _pole_steps() -> np.ndarray:
+    """Points of the grid about each lightly damped pole, and their spread (sinh of it);
+    made on first use, so that importing the module loads no numpy."""
+    return np.sinh(np.linspace(-math.asinh(200.0), math.asinh(200.0), 121))
 
 #: The most points of the uniform part of one design's grid.
 MAX_UNIFORM_POINTS = 400_000
@@ -211,7 +215,7 @@ def rms_grids(wheelbase: Any, speed: Any, low: Any, high: Any, poles: Any
         log_part[which.ravel() == j] = np.concatenate([part, np.full(log_part.shape[1]
                                                                      - part.size, hi)])
     light = poles.imag > 0
-    pole_part = (poles.imag / TWO_PI)[..., None] + (-poles.real / TWO_PI)[..., None] * _POLE_STEPS
+    pole_part = (poles.imag / TWO_PI)[..., None] + (-poles.real / TWO_PI)[..., None] * _pole_steps()
     pole_part = np.where(light[..., None], pole_part, high[:, None, None]).reshape(count, -1)
     start, step, uniform = _uniform_counts(wheelbase, speed, low, high)
     steps = np.arange(int(uniform.max()) if uniform.size else 0)

@@ -22,7 +22,9 @@ pytestmark = pytest.mark.slow  # fresh interpreters
     ("schemas", ("fastapi", "starlette", "numpy", "service.lazy", "service.model.attitude",
                  "service.model.params", "service.api")),
     # start-up loads neither plotting nor scipy nor sympy, nor numpy before its first use
-    ("service.main", ("matplotlib", "scipy", "sympy")),
+    # (service.lazy registers the module "numpy" unexecuted: its core is the sign of a
+    # use), nor pydantic's v1 layer (FastAPI loads it to analyse a typed parameter)
+    ("service.main", ("matplotlib", "scipy", "sympy", "numpy._core", "pydantic.v1")),
 ])
 def test_imports_stay_within_their_layer(modules, forbidden):
     code = (f"import sys, {modules}; "
