@@ -93,22 +93,26 @@ def _loc(analysis: str, parameter: str) -> tuple:
 
 
 def _point_problem(exc: ModelInputError, prefix: tuple, columns: dict, index: int,
-                   what: str, analysis: str = "steady") -> ProblemError:
-    """A 422 at the field of a model error, naming the point ``index``; the problem
-    carries the index (``problem.index``)."""
+                   what: str, analysis: str = "steady", offset: int = 0) -> ProblemError:
+    """A 422 at the field of a model error, naming the point ``index`` of ``columns`` by
+    its index in the whole, ``offset + index``; the problem carries the index in
+    ``columns`` (``problem.index``)."""
     loc = (*prefix, *_loc(analysis, exc.parameter))
     point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())
-    problem = invalid(loc, f"{what} {index} ({point}): {exc}" if columns else str(exc))
+    problem = invalid(loc, f"{what} {offset + index} ({point}): {exc}" if columns
+                      else str(exc))
     problem.index = index  # type: ignore[attr-defined]
     return problem
 
 
-def _steady(base: dict, columns: dict, prefix: tuple, what: str, split: bool = True):
+def _steady(base: dict, columns: dict, prefix: tuple, what: str, split: bool = True,
+            offset: int = 0):
     try:
         vehicle, load = steady_state_params(with_values(base, columns))
         return vehicle, load, steady_state(vehicle, load, split=split)
     except ModelInputError as exc:
-        raise _point_problem(exc, prefix, columns, exc.index or 0, what) from None
+        raise _point_problem(exc, prefix, columns, exc.index or 0, what,
+                             offset=offset) from None
 
 
 def _key(name: str) -> str:
@@ -141,7 +145,7 @@ def _blocks(run: Callable[[dict, int, int], dict], columns: dict, size: int,
 
 
 def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
-           what: str) -> dict:
+           what: str, offset: int) -> dict:
     """The modes outputs of every point: the points' systems stacked from the columns'
     arrays, their eigen-problems solved in one batched call each and their modes named,
     scaled and indexed over all points at once
@@ -165,7 +169,7 @@ def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple
             answer = mode_columns(system)
         except ModelInputError as exc:
             raise _point_problem(exc, prefix, columns, first + (exc.index or 0), what,
-                                 "modes") from None
+                                 "modes", offset) from None
         # an output the answer lacks (a wheel-hop mode of the 2-DOF body) is NaN
         return {name: _column(answer[key], count) if key in answer
                 else np.full(count, np.nan) for name, key in zip(names, keys)}
@@ -180,7 +184,7 @@ def _ride_body(data: dict) -> dict:
 
 
 def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
-          what: str) -> dict:
+          what: str, offset: int) -> dict:
     """The ride outputs of every point in one vectorised evaluation per block
     (:func:`service.model.ride_batch.ride_many`): the points' systems stacked from the
     columns' arrays, built and checked as the ``/v1/ride`` route builds them."""
@@ -198,7 +202,7 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
             answer = ride_many(system, given)
         except ModelInputError as exc:
             raise _point_problem(exc, prefix, columns, first + (exc.index or 0), what,
-                                 "ride") from None
+                                 "ride", offset) from None
         out = {}
         for name in names:
             node: Any = answer
@@ -231,18 +235,22 @@ def _column(value, size: int):
 
 
 def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
-                     prefix: tuple = ("base",), what: str = "grid point") -> dict:
+                     prefix: tuple = ("base",), what: str = "grid point",
+                     offset: int = 0) -> dict:
     """The outputs of ``plan`` at the design points ``base`` with ``columns`` set (each an
     array of ``size``), as float arrays (NaN where undefined), by name.
 
     A model error is a 422 naming the first bad point (``what`` and its index and
-    column values); the problem carries that index as ``index``.
+    column values); the problem carries that index in ``columns`` as ``index``.
+    ``offset`` is the index of the columns' first point in the whole (a chunk of a job
+    names the point as the whole request would).
     """
     out: dict = {}
     steady = plan.by_analysis.get("steady", [])
     vehicle = load = None
     if steady or "braking" in plan.by_analysis:
-        vehicle, load, result = _steady(base, columns, prefix, what, needs_split(steady))
+        vehicle, load, result = _steady(base, columns, prefix, what, needs_split(steady),
+                                        offset)
         if steady:
             out.update(output_columns(vehicle, load, result, steady, size=size))
     if "braking" in plan.by_analysis:
@@ -251,11 +259,13 @@ def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
             out.update(_braking(base, vehicle, load, names, size))
         except ModelInputError as exc:
             raise _point_problem(exc, prefix, columns, exc.index or 0, what,
-                                 "braking") from None
+                                 "braking", offset) from None
     if "modes" in plan.by_analysis:
-        out.update(_modes(base, columns, size, plan.by_analysis["modes"], prefix, what))
+        out.update(_modes(base, columns, size, plan.by_analysis["modes"], prefix, what,
+                          offset))
     if "ride" in plan.by_analysis:
-        out.update(_ride(base, columns, size, plan.by_analysis["ride"], prefix, what))
+        out.update(_ride(base, columns, size, plan.by_analysis["ride"], prefix, what,
+                         offset))
     return {name: out[name] for name in plan.names}
 
 

@@ -31,7 +31,7 @@ from .media import (
 from .openapi import examples, operation_id, problems, returns
 from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
-from .problems import ProblemError, invalid
+from .problems import invalid
 
 __all__ = ["samples_columns", "field_bounds", "samples_spec", "samples_cut",
            "samples_chunk", "samples_finish"]
@@ -88,12 +88,15 @@ def _distribution(base: dict, index: int, parameter) -> tuple[FieldInfo, Distrib
     return field, Distribution("normal", low, high, parameter.mean, parameter.std)
 
 
-def _points(request: SamplesRequest, base: dict) -> dict[str, np.ndarray]:
-    """The sampled columns, by parameter path, each checked within its field's bounds."""
+def _points(request: SamplesRequest, base: dict,
+            rows: tuple[int, int] | None = None) -> dict[str, np.ndarray]:
+    """The sampled columns, by parameter path, each checked within its field's bounds;
+    with ``rows = (start, stop)``, the sample's points ``[start, stop)`` alone."""
     fields, distributions = zip(*(_distribution(base, i, p)
                                   for i, p in enumerate(request.parameters)))
     sampling = request.sampling
-    unit = unit_points(sampling.method, sampling.count, len(distributions), sampling.seed)
+    unit = unit_points(sampling.method, sampling.count, len(distributions), sampling.seed,
+                       rows)
     columns = {}
     for index, (parameter, field, values) in enumerate(
             zip(request.parameters, fields, map_points(unit, list(distributions)))):
@@ -148,15 +151,7 @@ def samples_chunk(piece: dict) -> dict:
     request = SamplesRequest.model_validate(piece["request"])
     count = request.sampling.count
     start, stop = piece.get("start", 0), piece.get("stop", count)
-    try:
-        size, columns, _ = samples_columns(request, piece["limit"], False, (start, stop))
-    except ProblemError:
-        if start == 0:
-            raise
-        # the points before ``start`` are answered (their chunks were): the route's
-        # problem, naming the point by its index in the whole sample
-        samples_columns(request, piece["limit"], False, (0, stop))
-        raise
+    size, columns, _ = samples_columns(request, piece["limit"], False, (start, stop))
     return {"size": size, "count": stop - start, "columns": columns}
 
 
@@ -180,15 +175,15 @@ def samples_columns(request: SamplesRequest, max_points: int, with_summary: bool
     base = request.base.model_dump()
     names = _check(request, max_points, base)
     plan = plan_outputs(base, names, lambda i: ["outputs", i])
-    columns = _points(request, base)
-    if points is not None:
-        columns = {path: values[points[0]:points[1]] for path, values in columns.items()}
-    count = request.sampling.count if points is None else points[1] - points[0]
+    columns = _points(request, base, points)
+    start, stop = points if points is not None else (0, request.sampling.count)
+    count = stop - start
     if request.on_invalid == "skip":
         outputs, keep = evaluate_valid(base, columns, plan, count, ("base",), "sample point")
         columns = {path: values[keep] for path, values in columns.items()}
     else:
-        outputs = evaluate_outputs(base, columns, plan, count, ("base",), "sample point")
+        outputs = evaluate_outputs(base, columns, plan, count, ("base",), "sample point",
+                                   offset=start)
         keep = np.ones(count, dtype=bool)
     size = int(keep.sum())
     summary: dict = ({name: summarize(values) for name, values in outputs.items()}

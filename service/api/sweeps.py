@@ -131,7 +131,7 @@ def sweep_chunk(piece: dict) -> dict[str, np.ndarray]:
     if names is not None and any(analysis_of(name) is not None for name in names):
         plan = plan_outputs(piece["base"], names, lambda i: ["outputs", i])
         return {**columns, **evaluate_outputs(piece["base"], columns, plan, stop - start,
-                                              ("base",), "grid point")}
+                                              ("base",), "grid point", offset=start)}
     outputs = evaluate_columns(piece["base"], columns, ("base",), "grid point", stop - start,
                                names=piece["outputs"], offset=start,
                                breakpoints=table_elements(piece["base"]))

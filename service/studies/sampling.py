@@ -23,8 +23,11 @@ __all__ = ["METHODS", "Distribution", "unit_points", "map_points"]
 METHODS = ("sobol", "halton", "lhs", "random")
 
 
-def unit_points(method: str, count: int, dimensions: int, seed: int):
-    """``(count, dimensions)`` points in the unit cube [-].
+def unit_points(method: str, count: int, dimensions: int, seed: int,
+                rows: tuple[int, int] | None = None):
+    """``(count, dimensions)`` points in the unit cube [-]; with ``rows = (start, stop)``
+    those rows alone, the same numbers, drawn without the rows before them where the
+    method allows (a chunk of a job draws its own points, not the whole sample's).
 
     Parameters
     ----------
@@ -36,9 +39,17 @@ def unit_points(method: str, count: int, dimensions: int, seed: int):
         Number of points and of parameters, > 0.
     seed : int
         The scrambling or drawing seed.
+    rows : (int, int), optional
+        ``0 <= start <= stop <= count``. Sobol' and Halton skip to ``start``
+        (``fast_forward``); ``random`` advances its generator by the draws before it
+        (one 64-bit draw per number); a Latin hypercube, a whole of ``count`` points,
+        is drawn whole and cut.
     """
+    start, stop = rows if rows is not None else (0, count)
     if method == "random":
-        return np.random.default_rng(seed).random((count, dimensions))
+        generator = np.random.default_rng(seed)
+        generator.bit_generator.advance(start * dimensions)
+        return generator.random((stop - start, dimensions))
     from scipy.stats import qmc
 
     engines = {"sobol": qmc.Sobol, "halton": qmc.Halton, "lhs": qmc.LatinHypercube}
@@ -47,7 +58,11 @@ def unit_points(method: str, count: int, dimensions: int, seed: int):
     engine = engines[method](d=dimensions, seed=seed)
     with warnings.catch_warnings():          # Sobol' balance with a count not 2^m
         warnings.simplefilter("ignore", UserWarning)
-        return engine.random(count)
+        if method == "lhs":
+            return engine.random(count)[start:stop]
+        if start:                            # scipy's Sobol' cannot skip 0 points
+            engine.fast_forward(start)
+        return engine.random(stop - start)
 
 
 @dataclass(frozen=True)

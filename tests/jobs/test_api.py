@@ -8,6 +8,7 @@ import io
 import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
+import pytest
 
 from service.api.presets import preset_request
 from tests.conftest import problem
@@ -164,21 +165,25 @@ async def test_a_bad_body_is_the_synchronous_422_and_makes_no_job(jobs_client):
         assert (await client.get("/v1/jobs")).json()["jobs"] == []
 
 
+@pytest.mark.parametrize("outputs", [None, ["modes.bounce.natural_frequency"]])
 async def test_a_point_the_model_refuses_fails_the_job_with_the_synchronous_problem(
-        jobs_client):
+        jobs_client, outputs):
     # the coupled preset with a coupling stiffness that leaves the suspension matrix
     # not positive definite past some value: the synchronous route answers a 422
     # naming the first bad grid point; the job, in chunks of 3 points, fails with the
-    # same problem (the same index, counted over the whole grid)
+    # same problem (the same index, counted over the whole grid), for the steady
+    # state's outputs and for another analysis' (the modes')
     body = {"base": preset_request("paper-coupled"),
             "axes": [{"parameter": "longitudinal.force_ratio", "values": [1.0, 1.5, 2.0]},
                      {"parameter": "suspension.coupling_stiffness",
                       "values": [0.0, 5000.0, 10000.0, 15000.0, 20000.0, 25000.0, 30000.0,
                                  35000.0, 40000.0, 45000.0]}]}
+    if outputs is not None:
+        body["outputs"] = outputs
     async with jobs_client(job_chunk_points=3) as client:
         sync_problem = problem(await client.post("/v1/sweeps", json=body), 422)
-        assert sync_problem["detail"].startswith("grid point ")
-        index = int(sync_problem["detail"].split()[2])
+        assert "grid point " in sync_problem["detail"]
+        index = int(sync_problem["detail"].split("grid point ")[1].split()[0])
         assert index % 3 != 0          # not the first point of a chunk: offsets matter
         location, _ = await _job(client, "/v1/sweeps", body)
         status = await wait_final(client, location)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from service.studies.sampling import Distribution, map_points, unit_points
+from service.studies.sampling import METHODS, Distribution, map_points, unit_points
 from service.studies.summary import summarize
 
 
@@ -65,3 +65,14 @@ def test_summary_is_numpys_statistics_of_the_defined_values():
         assert summary[key] == pytest.approx(np.percentile(defined, q))
     assert summarize([np.nan]) == dict.fromkeys(summary)
 
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_rows_of_a_sample_are_those_rows_of_the_whole(method):
+    # a chunk of a job draws its rows alone: the same numbers as the whole sample's
+    for count, dimensions in ((1000, 3), (1024, 5), (7, 1)):
+        whole = unit_points(method, count, dimensions, 42)
+        for start, stop in ((0, count), (0, 1), (100 % count, min(count, 333)),
+                            (count - 1, count), (3, 3)):
+            part = unit_points(method, count, dimensions, 42, (start, stop))
+            assert np.array_equal(part, whole[start:stop]), (count, start, stop)
