@@ -34,6 +34,7 @@ spec:
           image: suspension-attitude:1.0.0
           imagePullPolicy: IfNotPresent
           command: ["dask", "worker", "tcp://suspension-attitude-dask-scheduler:8786",
+                    "--preload", "service.jobs.preload",
                     "--nthreads", "1", "--nworkers", "1", "--memory-limit", "1536MiB",
                     "--worker-port", "8788", "--nanny-port", "8789",
                     "--dashboard-address", ":8790", "--local-directory", "/tmp/dask"]

@@ -47,9 +47,9 @@ def unit_points(method: str, count: int, dimensions: int, seed: int,
     """
     start, stop = rows if rows is not None else (0, count)
     if method == "random":
-        generator = np.random.default_rng(seed)
-        generator.bit_generator.advance(start * dimensions)
-        return generator.random((stop - start, dimensions))
+        bits = np.random.PCG64(seed)           # default_rng(seed)'s generator
+        bits.advance(start * dimensions)
+        return np.random.Generator(bits).random((stop - start, dimensions))
     from scipy.stats import qmc
 
     engines = {"sobol": qmc.Sobol, "halton": qmc.Halton, "lhs": qmc.LatinHypercube}

@@ -134,7 +134,7 @@ def postgres():
 
 class Dask:
     """A `dask scheduler` and ``workers`` `dask worker` processes (one thread each, no
-    nanny: a worker killed stays dead)."""
+    nanny: a worker killed stays dead), each with the service's preload, as deployed."""
 
     def __init__(self, workers: int = 2) -> None:
         dask = str(pathlib.Path(sys.executable).parent / "dask")
@@ -147,7 +147,8 @@ class Dask:
             [dask, "scheduler", "--host", "127.0.0.1", "--port", str(self.port),
              "--no-dashboard"], **quiet)
         self.workers = [subprocess.Popen(
-            [dask, "worker", self.address, "--nthreads", "1", "--no-nanny", "--no-dashboard",
+            [dask, "worker", self.address, "--preload", "service.jobs.preload",
+             "--nthreads", "1", "--no-nanny", "--no-dashboard",
              "--host", "127.0.0.1", "--memory-limit", "0", "--name", f"w{i}"], **quiet)
             for i in range(workers)]
         self._wait(workers)

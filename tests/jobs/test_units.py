@@ -137,3 +137,18 @@ def test_every_process_names_functions_that_exist():
             module, attribute = name.split(":")
             assert callable(getattr(importlib.import_module(module), attribute)), name
     assert {"sweeps", "columns", "design"} <= set(PROCESSES)
+
+
+def test_a_workers_preload_loads_every_process_module_and_numpy():
+    # in a fresh interpreter, as `dask worker --preload service.jobs.preload` imports it
+    import subprocess
+    import sys
+
+    code = ("import sys, service.jobs.preload as p; "
+            "from service.jobs.processes import PROCESSES; "
+            "need = {n.split(':')[0] for q in PROCESSES.values() for n in (q.prepare, q.cut, "
+            "q.chunk)} | {'numpy._core', 'scipy.stats'}; "
+            "missing = sorted(need - set(sys.modules)); print(missing); "
+            "raise SystemExit(1 if missing else 0)")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr

@@ -68,10 +68,19 @@ def test_summary_is_numpys_statistics_of_the_defined_values():
 
 
 @pytest.mark.parametrize("method", METHODS)
+@pytest.mark.filterwarnings("ignore:The balance properties of Sobol:UserWarning")
 def test_rows_of_a_sample_are_those_rows_of_the_whole(method):
-    # a chunk of a job draws its rows alone: the same numbers as the whole sample's
+    # a chunk of a job draws its rows alone: the same numbers as the whole sample's,
+    # which are scipy's and numpy's own draws
+    from scipy.stats import qmc
+
+    engines = {"sobol": qmc.Sobol, "halton": qmc.Halton, "lhs": qmc.LatinHypercube}
     for count, dimensions in ((1000, 3), (1024, 5), (7, 1)):
         whole = unit_points(method, count, dimensions, 42)
+        reference = (np.random.default_rng(42).random((count, dimensions))
+                     if method == "random" else
+                     engines[method](d=dimensions, seed=42).random(count))
+        assert np.array_equal(whole, reference)
         for start, stop in ((0, count), (0, 1), (100 % count, min(count, 333)),
                             (count - 1, count), (3, 3)):
             part = unit_points(method, count, dimensions, 42, (start, stop))
