@@ -48,6 +48,22 @@ async def client(make_app):
         yield c
 
 
+def samples_body(count: int = 256, **changes) -> dict:
+    """A ``/v1/samples`` request of ``count`` Sobol' points: the front spring's stiffness
+    uniform and the c.g. height normal, pitch and bounce out; ``changes`` replace fields."""
+    from service.api.presets import preset_request
+
+    body = {"base": preset_request("paper-conventional"),
+            "parameters": [{"parameter": "suspension.front.stiffness", "min": 38000.0,
+                            "max": 46000.0},
+                           {"parameter": "vehicle.cg_height", "distribution": "normal",
+                            "mean": 0.6, "std": 0.02}],
+            "sampling": {"method": "sobol", "count": count, "seed": 1},
+            "outputs": ["pitch_deg", "bounce"]}
+    body.update(changes)
+    return body
+
+
 def problem(response, status: int) -> dict:
     """The problem+json body of ``response``, checked: its status, media type and schema."""
     assert response.status_code == status, response.text

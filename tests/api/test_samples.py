@@ -8,23 +8,11 @@ import numpy as np
 import pytest
 
 from service.api.presets import preset_request
-from tests.conftest import problem
-
-
-def _body(**changes) -> dict:
-    body = {"base": preset_request("paper-conventional"),
-            "parameters": [{"parameter": "suspension.front.stiffness", "min": 38000.0,
-                            "max": 46000.0},
-                           {"parameter": "vehicle.cg_height", "distribution": "normal",
-                            "mean": 0.6, "std": 0.02}],
-            "sampling": {"method": "sobol", "count": 256, "seed": 1},
-            "outputs": ["pitch_deg", "bounce"]}
-    body.update(changes)
-    return body
+from tests.conftest import problem, samples_body
 
 
 async def test_samples_are_seeded_stratified_and_equal_the_steady_state(client):
-    response = await client.post("/v1/samples", json=_body())
+    response = await client.post("/v1/samples", json=samples_body())
     assert response.status_code == 200, response.text
     found = response.json()
     columns = found["columns"]
@@ -32,7 +20,7 @@ async def test_samples_are_seeded_stratified_and_equal_the_steady_state(client):
     stiffness = np.array(columns["suspension.front.stiffness"])
     bins = np.floor((stiffness - 38000.0) / 8000.0 * 256).astype(int)
     assert sorted(bins) == list(range(256))            # one point per bin of 1/256
-    again = (await client.post("/v1/samples", json=_body())).json()
+    again = (await client.post("/v1/samples", json=samples_body())).json()
     assert again["columns"] == columns
     for i in (0, 17, 255):
         point = preset_request("paper-conventional")
@@ -57,7 +45,7 @@ async def test_samples_are_seeded_stratified_and_equal_the_steady_state(client):
      lambda content: len(np.load(io.BytesIO(content))["pitch_deg"]) == 256),
 ])
 async def test_columns_in_other_media(client, accept, check):
-    response = await client.post("/v1/samples", json=_body(), headers={"Accept": accept})
+    response = await client.post("/v1/samples", json=samples_body(), headers={"Accept": accept})
     assert response.status_code == 200
     assert response.headers["content-type"].startswith(accept)
     assert check(response.content)
@@ -66,12 +54,12 @@ async def test_columns_in_other_media(client, accept, check):
 async def test_parquet_columns_equal_the_json_columns(client):
     import pyarrow.parquet as pq
 
-    response = await client.post("/v1/samples", json=_body(),
+    response = await client.post("/v1/samples", json=samples_body(),
                                  headers={"Accept": "application/vnd.apache.parquet"})
     assert response.status_code == 200
     assert response.headers["content-type"] == "application/vnd.apache.parquet"
     table = pq.read_table(io.BytesIO(response.content))
-    columns = (await client.post("/v1/samples", json=_body())).json()["columns"]
+    columns = (await client.post("/v1/samples", json=samples_body())).json()["columns"]
     assert table.column_names == list(columns)
     assert table.column("pitch_deg").to_pylist() == columns["pitch_deg"]
 
@@ -110,20 +98,20 @@ async def test_indefinite_designs_in_a_sample(client):
 
 
 BAD = [
-    (_body(outputs=["wobble"]), ["outputs", 0], "not an output"),
-    (_body(outputs=["ride.comfort.total"]), ["outputs", 0], "base.ride.road"),
-    (_body(parameters=[{"parameter": "vehicle.cg_height", "distribution": "normal",
+    (samples_body(outputs=["wobble"]), ["outputs", 0], "not an output"),
+    (samples_body(outputs=["ride.comfort.total"]), ["outputs", 0], "base.ride.road"),
+    (samples_body(parameters=[{"parameter": "vehicle.cg_height", "distribution": "normal",
                         "mean": 0.6}]), ["parameters", 0], "needs mean and std"),
-    (_body(parameters=[{"parameter": "vehicle.cg_height", "distribution": "lognormal",
+    (samples_body(parameters=[{"parameter": "vehicle.cg_height", "distribution": "lognormal",
                         "mean": 0.6, "std": 0.1}]), ["parameters", 0, "distribution"], ""),
-    (_body(parameters=[{"parameter": "vehicle.cg_height", "min": 0.7, "max": 0.5}]),
+    (samples_body(parameters=[{"parameter": "vehicle.cg_height", "min": 0.7, "max": 0.5}]),
      ["parameters", 0], "above min"),
-    (_body(parameters=[{"parameter": "vehicle.cg_height", "min": -0.1, "max": 0.5}]),
+    (samples_body(parameters=[{"parameter": "vehicle.cg_height", "min": -0.1, "max": 0.5}]),
      ["parameters", 0, "min"], "greater than 0"),
-    (_body(parameters=[{"parameter": "vehicle.colour", "min": 0.1, "max": 0.5}]),
+    (samples_body(parameters=[{"parameter": "vehicle.colour", "min": 0.1, "max": 0.5}]),
      ["parameters", 0, "parameter"], "not a field"),
-    (_body(sampling={"method": "grid", "count": 4}), ["sampling", "method"], ""),
-    (_body(sampling={"method": "sobol", "count": 0}), ["sampling", "count"], ""),
+    (samples_body(sampling={"method": "grid", "count": 4}), ["sampling", "method"], ""),
+    (samples_body(sampling={"method": "sobol", "count": 0}), ["sampling", "count"], ""),
 ]
 
 
@@ -136,6 +124,6 @@ async def test_bad_samples_are_422_at_the_field(client, body, loc, words):
 
 async def test_too_many_points_is_a_422(client_with):
     async with client_with(samples_max_points=100) as small:
-        found = problem(await small.post("/v1/samples", json=_body()), 422)
+        found = problem(await small.post("/v1/samples", json=samples_body()), 422)
     assert found["errors"][0]["loc"] == ["body", "sampling", "count"]
     assert "over the limit of 100" in found["detail"]

@@ -11,7 +11,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from service.api.presets import preset_request
-from tests.conftest import problem
+from tests.conftest import problem, samples_body
 
 from .conftest import ASYNC, sweep_body, wait_final
 
@@ -273,13 +273,7 @@ async def test_metrics_show_jobs(jobs_client):
 
 
 def _samples_body() -> dict:
-    return {"base": preset_request("paper-conventional"),
-            "parameters": [{"parameter": "suspension.front.stiffness", "min": 38000.0,
-                            "max": 46000.0},
-                           {"parameter": "vehicle.cg_height", "distribution": "normal",
-                            "mean": 0.6, "std": 0.02}],
-            "sampling": {"method": "sobol", "count": 64, "seed": 1},
-            "outputs": ["pitch_deg", "bounce"]}
+    return samples_body(64)
 
 
 def _sensitivity_body() -> dict:
