@@ -16,7 +16,7 @@ from service.model import work
 from service.model.attitude import steady_state
 from service.model.design import Objective, Target, met_each, solve
 from service.model.errors import ModelInputError
-from service.model.quantities import by_path
+from service.model.quantities import by_path, needs_split
 from service.studies.pareto import epsilon_front
 
 from .adapters import steady_state_params
@@ -93,6 +93,7 @@ class _Outputs:
                  plan: Plan | None = None) -> None:
         self.base, self.paths, self.names = base, paths, names
         self.last: tuple[bytes, tuple, dict] | None = None
+        self.split = needs_split(names)
         self.plan = plan if plan is not None and set(plan.analyses) != {"steady"} else None
 
     def __call__(self, points: np.ndarray) -> np.ndarray:
@@ -107,8 +108,10 @@ class _Outputs:
             return np.array([[float(by_path(name).get(vehicle, load, result))
                               for name in self.names]])
         columns = {path: points[:, i] for i, path in enumerate(self.paths)}
+        # the pitch's split of a nonlinear car only where an output asks for it (the
+        # answer's own steady state, on floats, has it)
         vehicle, load, result = evaluate_located(self.base, columns, ("base",),
-                                                 "design point")
+                                                 "design point", split=self.split)
         values = output_columns(vehicle, load, result, self.names, size=len(points))
         return np.column_stack([values[name] for name in self.names])
 

@@ -277,7 +277,6 @@ def _weights(rows: int, n: int) -> np.ndarray:
     return 0.2 + 0.6 * np.mod(np.outer(np.arange(1, rows + 1), steps), 1.0)
 
 
-
 @functools.cache
 def _weight_rows(rows: int, n: int) -> tuple[tuple[float, ...], ...]:
     """The first ``n`` weights of each combination (:func:`_weights`) as floats."""

@@ -338,3 +338,26 @@ async def test_a_coupled_suspension_against_its_closed_form(client):
     assert answer["method"] == "linear" and answer["met"] is True
     np.testing.assert_allclose([answer["values"][FRONT], answer["values"][REAR]], expected,
                                rtol=1e-9)
+
+
+async def test_the_search_on_a_nonlinear_car_leaves_out_the_split_it_does_not_need(
+        client, monkeypatch):
+    # a coupled car whose front bump stop engages: its pitch's symmetric split costs
+    # solves of their own. The search's evaluations ask for the pitch alone and leave the
+    # split out; the answer is the same, byte for byte, as with the split at every
+    # evaluation (and the answer's own steady state carries the split)
+    base = preset_request("paper-coupled")
+    base["longitudinal"]["acceleration_g"] = -0.8
+    base["suspension"]["front"]["bump_stop"] = {"clearance": 0.01, "stiffness": 4e5}
+    request = body(base, [(FRONT, -1.0, 1.0), (REAR, -1.0, 1.0)],
+                   [{"output": "pitch_deg", "equals": 0.0}])
+    first = await client.post("/v1/design", json=request)
+    assert first.status_code == 200, first.text
+    answer = first.json()
+    assert answer["met"] is True and answer["result"]["front"]["stop_force"] > 0
+    components = answer["result"]["pitch_components"]
+    assert all(value is not None for value in components.values()), components
+    import service.api.design as design
+    monkeypatch.setattr(design, "needs_split", lambda names: True)
+    second = await client.post("/v1/design", json=request)
+    assert second.content == first.content
