@@ -10,7 +10,7 @@ from service.lazy import numpy as np
 from service.studies.sensitivity import evaluations, sobol_sensitivity
 
 from .admission import base_elements, column_cost, compute
-from .analyses import evaluate_outputs, plan_outputs
+from .analyses import Plan, evaluate_outputs, plan_outputs
 from .body import JsonRoute, off_loop_if_large
 from .jobs import respond_async
 from .media import json_response
@@ -46,9 +46,9 @@ def _ranges(base: dict, request: SensitivityRequest) -> None:
                           f"'{parameter.parameter}': {bad[1]}")
 
 
-def _check(request: SensitivityRequest, max_evaluations: int, base: dict) -> int:
+def _check(request: SensitivityRequest, max_evaluations: int, base: dict) -> Plan:
     """The request's own 422s (samples, size, ranges, outputs) before any evaluation;
-    its number of evaluations."""
+    the plan of its outputs."""
     samples, dimensions = request.samples, len(request.parameters)
     if samples & (samples - 1):
         raise invalid(["samples"], "samples must be a power of 2 (the balance of Sobol' "
@@ -58,16 +58,15 @@ def _check(request: SensitivityRequest, max_evaluations: int, base: dict) -> int
         raise invalid(["samples"], f"{samples} samples of {dimensions} parameters is "
                                    f"{count} evaluations, over the limit of {max_evaluations}")
     _ranges(base, request)
-    plan_outputs(base, list(request.outputs), lambda i: ["outputs", i])
-    return count
+    return plan_outputs(base, list(request.outputs), lambda i: ["outputs", i])
 
 
 def sensitivity_spec(request: SensitivityRequest, max_evaluations: int) -> tuple[dict, int]:
     """A job of a sensitivity request, checked as the route checks it: one piece of its
     N (D + 2) evaluations."""
-    count = _check(request, max_evaluations, request.base.model_dump())
+    _check(request, max_evaluations, request.base.model_dump())
     return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
-            "limit": max_evaluations}, count
+            "limit": max_evaluations}, evaluations(request.samples, len(request.parameters))
 
 
 def sensitivity_cut(spec: dict, start: int, stop: int) -> dict:
@@ -83,11 +82,9 @@ def sensitivity_chunk(piece: dict) -> dict:
 
 def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dict:
     """The response of a validated sensitivity request."""
-    samples = request.samples
     base = request.base.model_dump()
-    _check(request, max_evaluations, base)
-    names = list(request.outputs)
-    plan = plan_outputs(base, names, lambda i: ["outputs", i])
+    plan = _check(request, max_evaluations, base)
+    names = list(plan.names)
     paths = [p.parameter for p in request.parameters]
 
     def function(x):
@@ -103,7 +100,8 @@ def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dic
         return table
 
     indices = sobol_sensitivity(function, [p.min for p in request.parameters],
-                                [p.max for p in request.parameters], samples, request.seed)
+                                [p.max for p in request.parameters], request.samples,
+                                request.seed)
 
     def by_parameter(row) -> dict:
         return {path: float(value) for path, value in zip(paths, row)}

@@ -1,10 +1,17 @@
 """Global sensitivity: Sobol' indices by Saltelli's scheme.
 
-:func:`scipy.stats.sobol_indices`' scheme: the two scrambled Sobol' matrices A and B of
-``N`` points, the function evaluated at A, B and the ``D`` matrices ``A_B^(i)`` (A with
-column i from B): ``N (D + 2)`` evaluations, the ``A_B`` population in one call. Its
-estimators are Saltelli et al. (2010) for the first order and Jansen's for the total
-order. The confidence intervals are asymptotic (:func:`_half_widths`).
+:func:`scipy.stats.sobol_indices`' scheme: two scrambled Sobol' matrices A and B of
+``N`` points and the ``D`` matrices ``A_B^(i)`` (A with row i from B), ``N (D + 2)``
+evaluations. Its estimators are Saltelli et al. (2010) for the first order and Jansen's
+for the total order, on the outputs less the mean of their A and B values (scipy's
+normalisation); a null variance gives null indices. The confidence intervals are
+asymptotic (:func:`_half_widths`).
+
+The work is laid out for a few passes over preallocated arrays: each matrix is
+evaluated as it is built (``A_B^(i)`` in one buffer, a row changed between them), its
+outputs written into one array, and the estimators' terms formed and reduced in place.
+Large temporaries are what a request pays for beyond its evaluations: freed, they go
+back to the system, and the next request's first touch of each page is a page fault.
 
 References
 ----------
@@ -22,10 +29,16 @@ from functools import cache
 
 from service.lazy import numpy as np
 
-__all__ = ["SobolIndices", "sobol_sensitivity", "evaluations"]
+__all__ = ["SobolIndices", "sobol_sensitivity", "sobol_matrices", "evaluations",
+           "SOBOL_BITS"]
 
 #: The confidence level of the intervals [-].
 CONFIDENCE_LEVEL = 0.95
+#: Bits of the scrambled Sobol' engine [-]: scipy's default, for up to 2^30 points (far
+#: above the service's cap on a sensitivity's evaluations), each coordinate resolved to
+#: 2^-30 of its range. 64 bits, as ``scipy.stats.sobol_indices`` draws, scrambles a
+#: 64 x 64 bit matrix per dimension: five times the set-up, for digits below 2^-30.
+SOBOL_BITS = 30
 
 
 def evaluations(samples: int, dimensions: int) -> int:
@@ -45,23 +58,43 @@ class SobolIndices:
     evaluations: int
 
 
+def sobol_matrices(lows, highs, samples: int, seed: int) -> np.ndarray:
+    """Saltelli's A and B, shape ``(2, D, N)`` (one column per point).
+
+    The first and the last ``D`` columns of one scrambled Sobol' set of ``2 D``
+    dimensions and ``N`` points (``scipy.stats.qmc.Sobol`` with :data:`SOBOL_BITS`
+    bits, seeded by ``numpy.random.default_rng(seed)``), each scaled to its parameter's
+    range by the uniform distribution's quantile function, ``q (high - low) + low``.
+    """
+    from scipy.stats import qmc
+
+    lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
+    d, n = lows.size, samples
+    unit = qmc.Sobol(d=2 * d, rng=np.random.default_rng(seed), bits=SOBOL_BITS).random(n).T
+    a_b = np.empty((2, d, n))
+    for k, matrix in enumerate(a_b):
+        for j, row in enumerate(matrix):
+            np.multiply(unit[k * d + j], highs[j] - lows[j], out=row)
+            row += lows[j]
+    return a_b
+
+
 def sobol_sensitivity(function: Callable, lows, highs, samples: int,
                       seed: int) -> SobolIndices:
     """Sobol' indices of ``function`` over independent uniform parameters.
 
-    The points are scipy's (``sample_A_B``: one scrambled Sobol' set of ``2 D``
-    dimensions seeded by ``numpy.random.default_rng(seed)``, its first ``D`` columns A
-    and its last B, scaled to the ranges; ``A_B`` as ``sobol_indices`` lays it out); the
-    indices are :func:`scipy.stats.sobol_indices`' of those evaluations (its mean
-    normalisation and null variance), by a method computing Saltelli's terms once and
-    the half-widths of their confidence intervals from the same terms.
+    The points are A, B (:func:`sobol_matrices`) and the ``A_B^(i)``; the indices are
+    those of :func:`scipy.stats.sobol_indices` given the evaluations at them (its mean
+    normalisation, its estimators and null variance), with the half-widths of their
+    confidence intervals from the same terms.
 
     Parameters
     ----------
     function : callable
-        ``function(x)`` with ``x`` of shape ``(D, n)`` (one column per design point)
-        returns the outputs, shape ``(S, n)``; called three times: on A, on B, and on
-        the ``D`` matrices ``A_B^(i)`` together.
+        ``function(x)`` with ``x`` of shape ``(D, N)`` (one column per design point)
+        returns the outputs, shape ``(S, N)``; called ``D + 2`` times: on A, on B, then
+        on each ``A_B^(i)``. ``x`` is valid during the call only (the ``A_B^(i)`` share
+        one buffer).
     lows, highs : sequence of float
         Each parameter's range [as the parameter].
     samples : int
@@ -69,41 +102,48 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
     seed : int
         Seed of the scrambled Sobol' matrices.
     """
-    from scipy.stats import qmc, sobol_indices
-
-    lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
-    d, n = lows.size, samples
-    points = qmc.Sobol(d=2 * d, rng=np.random.default_rng(seed), bits=64).random(n).T
-    a_b = points.reshape(2, d, n) * (highs - lows)[:, None]    # the ppf, q scale + loc
-    a_b += lows[:, None]
-    a, b = a_b
-    ab = np.repeat(a, d, axis=1)            # point j of A_B^(i) at column j d + i
+    a, b = sobol_matrices(lows, highs, samples, seed)
+    d, n = a.shape
+    first_values = np.atleast_2d(function(a))
+    # every output: block 0 at A, 1 at B, 2 + i at A_B^(i), (S, D + 2, N)
+    values = np.empty((first_values.shape[0], d + 2, n))
+    values[:, 0] = first_values
+    values[:, 1] = np.atleast_2d(function(b))
+    page = a.copy()
     for i in range(d):
-        ab[i, i::d] = b[i]
-    f_a, f_b = np.atleast_2d(function(a)), np.atleast_2d(function(b))
-    f_ab = np.moveaxis(np.atleast_2d(function(ab)).reshape((-1, n, d)), -1, 0)  # (D, S, N)
-    widths: list = []
-
-    def saltelli(f_A, f_B, f_AB):
-        """Saltelli et al. (2010), Table 2 (b) and (f), as scipy's ``saltelli_2010``."""
-        variance = np.var([f_A, f_B], axis=(0, -1))
-        first, total = f_B * (f_AB - f_A), (f_A - f_AB) ** 2
-        widths.extend(_half_widths(first, total, variance))
-        return ((np.mean(first, axis=-1) / variance).T,
-                (0.5 * np.mean(total, axis=-1) / variance).T)
-
+        page[i] = b[i]
+        values[:, 2 + i] = np.atleast_2d(function(page))
+        page[i] = a[i]
+    values -= np.mean(values[:, :2], axis=(1, 2))[:, None, None]
+    variance = np.var(values[:, :2], axis=(1, 2))[:, None]
+    f_a, f_b, change = values[:, :1], values[:, 1:2], values[:, 2:]
+    change -= f_a                                     # f_AB^(i) - f_A, (S, D, N)
+    first = np.multiply(f_b, change)                  # Saltelli et al. 2010, Table 2 (b)
+    total = change
+    total *= change
+    total *= 0.5                                      # Table 2 (f), Jansen
+    (first_mean, first_std), (total_mean, total_std) = _moments(first), _moments(total)
     with np.errstate(divide="ignore", invalid="ignore"):
-        result = sobol_indices(func={"f_A": f_a, "f_B": f_b, "f_AB": f_ab}, n=n,
-                               method=saltelli)
-    first, total = np.atleast_2d(result.first_order), np.atleast_2d(result.total_order)
-    first_half, total_half = widths
-    return SobolIndices(first, total, first_half, total_half, evaluations(n, d))
+        indices = (first_mean / variance, total_mean / variance)
+    # null variance means null indices
+    first_order, total_order = (np.where(np.isfinite(v), v, 0.0) for v in indices)
+    first_half, total_half = _half_widths(first_std, total_std, variance, n)
+    return SobolIndices(first_order, total_order, first_half, total_half, evaluations(n, d))
 
 
-def _half_widths(first, total, variance):
+def _moments(terms):
+    """The mean and the standard deviation of ``terms`` over the last axis, as
+    ``numpy.mean`` and ``numpy.std`` compute them; ``terms`` is overwritten."""
+    mean = np.mean(terms, axis=-1, keepdims=True)
+    terms -= mean
+    terms *= terms
+    return mean[..., 0], np.sqrt(np.mean(terms, axis=-1))
+
+
+def _half_widths(first_std, total_std, variance, samples: int):
     """Half-widths of the asymptotic confidence intervals of the indices, ``(S, D)``,
-    from the estimators' terms ``(D, S, N)`` (of outputs less their mean) and the
-    outputs' variance V ``(S,)``.
+    from the standard deviations of the estimators' terms over the N rows (of outputs
+    less their mean) and the outputs' variance V ``(S, 1)``.
 
     Both estimators are a mean over the N rows divided by V:
     ``S_i = mean(f_B (f_ABi - f_A))/V`` and ``ST_i = mean((f_A - f_ABi)^2 / 2)/V``
@@ -113,12 +153,11 @@ def _half_widths(first, total, variance):
     :data:`CONFIDENCE_LEVEL` (V taken as known). One pass over the evaluations: a
     bootstrap would recompute the indices hundreds of times.
     """
-    z, root = _quantile(), math.sqrt(first.shape[-1])
-    first = z * np.std(first, axis=-1) / (root * variance)
-    total = z * np.std(0.5 * total, axis=-1) / (root * variance)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = _quantile() / (math.sqrt(samples) * variance)
+        first, total = first_std * scale, total_std * scale
     # a constant output has null indices, known exactly
-    return (np.where(np.isfinite(first), first, 0.0).T,
-            np.where(np.isfinite(total), total, 0.0).T)
+    return np.where(np.isfinite(first), first, 0.0), np.where(np.isfinite(total), total, 0.0)
 
 
 @cache

@@ -34,30 +34,35 @@ def test_an_interaction_shows_in_the_total_order_only():
 
 @pytest.mark.parametrize("outputs", [1, 2])
 def test_the_points_and_indices_are_scipys(outputs):
-    # scipy.stats.sobol_indices with scipy's uniform distributions and its own method
-    # (Saltelli 2010 first order, Jansen total) on the same seed
-    from scipy.stats import sobol_indices, uniform
+    # the points: scipy's 30-bit scrambled Sobol' set of 2 D dimensions on the same seed,
+    # its first D columns A and its last B through scipy's uniform quantile function,
+    # A_B^(i) A with row i from B; the indices: scipy.stats.sobol_indices (Saltelli 2010
+    # first order, Jansen total) given the same evaluations
+    from scipy.stats import qmc, sobol_indices, uniform
 
     lows, highs = np.array([-np.pi, -np.pi, -np.pi]), np.array([np.pi, np.pi, 2.0])
+    d, n = lows.size, 512
 
     def ishigami(x):
         y = np.sin(x[0]) + 7 * np.sin(x[1]) ** 2 + 0.1 * x[2] ** 4 * np.sin(x[0])
         return np.vstack([y, x[0] * x[2] + x[1]][:outputs])
 
-    seen: dict[str, list] = {"ours": [], "scipy": []}
+    seen: list = []
 
-    def recorded(key):
-        def function(x):
-            seen[key].append(np.array(x))
-            return ishigami(x)
-        return function
+    def recorded(x):
+        seen.append(np.array(x))
+        return ishigami(x)
 
-    ours = sobol_sensitivity(recorded("ours"), lows, highs, samples=512, seed=7)
-    theirs = sobol_indices(func=recorded("scipy"), n=512, rng=np.random.default_rng(7),
-                           dists=[uniform(lo, hi - lo) for lo, hi in zip(lows, highs)])
-    for got, want in zip(seen["ours"], seen["scipy"]):
+    ours = sobol_sensitivity(recorded, lows, highs, samples=n, seed=7)
+    unit = qmc.Sobol(d=2 * d, bits=30, rng=np.random.default_rng(7)).random(n)
+    a, b = (np.array([uniform(lo, hi - lo).ppf(unit[:, k + j])
+                      for j, (lo, hi) in enumerate(zip(lows, highs))]) for k in (0, d))
+    pages = [np.where((np.arange(d) == i)[:, None], b, a) for i in range(d)]
+    assert len(seen) == d + 2
+    for got, want in zip(seen, [a, b, *pages]):
         np.testing.assert_allclose(got, want, rtol=1e-15, atol=0)
-    assert len(seen["ours"]) == len(seen["scipy"]) == 3
+    theirs = sobol_indices(func={"f_A": ishigami(a), "f_B": ishigami(b),
+                                 "f_AB": np.array([ishigami(page) for page in pages])}, n=n)
     np.testing.assert_allclose(ours.first_order, np.atleast_2d(theirs.first_order),
                                rtol=0, atol=1e-12)
     np.testing.assert_allclose(ours.total, np.atleast_2d(theirs.total_order), rtol=0,
