@@ -87,9 +87,15 @@ def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dic
     names = list(plan.names)
     paths = [p.parameter for p in request.parameters]
 
+    evaluated = 0       # points before this call's: a refused point is named by its index
+                        # in the whole (A, B, then each A_B^(i))
+
     def function(x):
+        nonlocal evaluated
         columns = {path: np.ascontiguousarray(x[j]) for j, path in enumerate(paths)}
-        values = evaluate_outputs(base, columns, plan, x.shape[1], ("base",), "point")
+        values = evaluate_outputs(base, columns, plan, x.shape[1], ("base",), "point",
+                                  evaluated)
+        evaluated += x.shape[1]
         table = np.vstack([values[name] for name in names])
         undefined = np.flatnonzero(~np.all(np.isfinite(table), axis=1))
         if undefined.size:

@@ -57,6 +57,26 @@ async def test_sensitivity_of_a_cross_analysis_output(client):
     assert indices["total"]["suspension.front.stiffness"] > 0.9
 
 
+async def test_a_refused_point_is_named_by_its_index_in_the_whole(client):
+    # the points in order: A, then B, then each A_B^(i), scipy's 30-bit scrambled Sobol'
+    # set; the rear wheels of the paper car at 0.6 g lift off where the load transfer
+    # 0.6 W h / L exceeds the static rear load W a / L, at h > a / 0.6 = 2 m
+    import numpy as np
+    from scipy.stats import qmc
+
+    low, high, samples = 0.5, 2.02, 64
+    unit = qmc.Sobol(d=4, bits=30, rng=np.random.default_rng(0)).random(samples)
+    heights = low + (high - low) * np.concatenate([unit[:, 1], unit[:, 3]])  # A, B
+    first = int(np.flatnonzero(heights > 1.2 / 0.6)[0])
+    assert first >= samples                             # in B: after the A call's points
+    found = problem(await client.post("/v1/sensitivity", json=_body(
+        outputs=["pitch_deg"], samples=samples, seed=0,
+        parameters=[{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},
+                    {"parameter": "vehicle.cg_height", "min": low, "max": high}])), 422)
+    assert found["errors"][0]["loc"] == ["body", "base", "suspension", "rear"]
+    assert f"point {first} (" in found["detail"], found["detail"]
+
+
 BAD = [
     (_body(samples=1000), ["samples"], "power of 2"),
     (_body(parameters=[{"parameter": "vehicle.a", "min": 1.0, "max": 1.3}]), ["parameters"],
