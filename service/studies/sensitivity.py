@@ -7,11 +7,10 @@ for the total order, on the outputs less the mean of their A and B values (scipy
 normalisation); a null variance gives null indices. The confidence intervals are
 asymptotic (:func:`_half_widths`).
 
-The work is laid out for a few passes over preallocated arrays: each matrix is
-evaluated as it is built (``A_B^(i)`` in one buffer, a row changed between them), its
-outputs written into one array, and the estimators' terms formed and reduced in place.
-Large temporaries are what a request pays for beyond its evaluations: freed, they go
-back to the system, and the next request's first touch of each page is a page fault.
+The work is a few passes over preallocated arrays: A and B drawn and scaled into one
+array, the matrices laid out in one buffer and evaluated whole, at most
+:data:`CALL_POINTS` points a call, their outputs written into one array, and the
+estimators' terms formed and reduced in place.
 
 References
 ----------
@@ -30,7 +29,7 @@ from functools import cache
 from service.lazy import numpy as np
 
 __all__ = ["SobolIndices", "sobol_sensitivity", "sobol_matrices", "evaluations",
-           "SOBOL_BITS"]
+           "SOBOL_BITS", "CALL_POINTS"]
 
 #: The confidence level of the intervals [-].
 CONFIDENCE_LEVEL = 0.95
@@ -39,6 +38,14 @@ CONFIDENCE_LEVEL = 0.95
 #: 2^-30 of its range. 64 bits, as ``scipy.stats.sobol_indices`` draws, scrambles a
 #: 64 x 64 bit matrix per dimension: five times the set-up, for digits below 2^-30.
 SOBOL_BITS = 30
+#: Points of one call of the evaluated function at most, made of whole matrices of
+#: Saltelli's scheme (a matrix of more points is one call): a call's working arrays of
+#: 128 KiB or less come from memory the allocator keeps between calls. Measured on the
+#: steady state in a request's worker thread (8 192 samples of 3 parameters): calls of
+#: 24 576 or 40 960 points page-faulted 1 250 to 1 600 times each request (about 5 ms,
+#: half the evaluations' time) as their freed arrays went back to the system; calls of
+#: 16 384 points or fewer, none. Fewer calls save each call's fixed cost.
+CALL_POINTS = 2**14
 
 
 def evaluations(samples: int, dimensions: int) -> int:
@@ -83,18 +90,19 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
                       seed: int) -> SobolIndices:
     """Sobol' indices of ``function`` over independent uniform parameters.
 
-    The points are A, B (:func:`sobol_matrices`) and the ``A_B^(i)``; the indices are
-    those of :func:`scipy.stats.sobol_indices` given the evaluations at them (its mean
-    normalisation, its estimators and null variance), with the half-widths of their
-    confidence intervals from the same terms.
+    The points are A and B (:func:`sobol_matrices`) and the ``A_B^(i)``, A with row i
+    from B; the indices are those of :func:`scipy.stats.sobol_indices` given the
+    evaluations at them (its mean normalisation, its estimators and null variance),
+    with the half-widths of their confidence intervals from the same terms.
 
     Parameters
     ----------
     function : callable
-        ``function(x)`` with ``x`` of shape ``(D, N)`` (one column per design point)
-        returns the outputs, shape ``(S, N)``; called ``D + 2`` times: on A, on B, then
-        on each ``A_B^(i)``. ``x`` is valid during the call only (the ``A_B^(i)`` share
-        one buffer).
+        ``function(x)`` with ``x`` of shape ``(D, M)`` (one column per design point)
+        returns the outputs, shape ``(S, M)``; called on the matrices A, B, ``A_B^(1)``,
+        ..., ``A_B^(D)`` in that order, whole matrices side by side (``M`` a multiple
+        of N, at most :data:`CALL_POINTS` where N is no more). ``x`` is valid during
+        the call only (the calls share one buffer).
     lows, highs : sequence of float
         Each parameter's range [as the parameter].
     samples : int
@@ -104,16 +112,21 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
     """
     a, b = sobol_matrices(lows, highs, samples, seed)
     d, n = a.shape
-    first_values = np.atleast_2d(function(a))
-    # every output: block 0 at A, 1 at B, 2 + i at A_B^(i), (S, D + 2, N)
-    values = np.empty((first_values.shape[0], d + 2, n))
-    values[:, 0] = first_values
-    values[:, 1] = np.atleast_2d(function(b))
-    page = a.copy()
-    for i in range(d):
-        page[i] = b[i]
-        values[:, 2 + i] = np.atleast_2d(function(page))
-        page[i] = a[i]
+    group = min(d + 2, max(1, CALL_POINTS // n))      # matrices a call
+    call = np.empty((d, group, n))
+    values = np.empty(0)
+    for start in range(0, d + 2, group):
+        count = min(group, d + 2 - start)
+        for k, matrix in enumerate(range(start, start + count)):
+            if matrix < 2:                            # A, B
+                call[:, k] = (a, b)[matrix]
+            else:                                     # A_B^(i)
+                call[:, k] = a
+                call[matrix - 2, k] = b[matrix - 2]
+        found = np.atleast_2d(function(call[:, :count].reshape(d, -1)))
+        if not start:     # every output: matrix 0 at A, 1 at B, 2 + i at A_B^(i)
+            values = np.empty((found.shape[0], d + 2, n))
+        values[:, start:start + count] = found.reshape(-1, count, n)
     values -= np.mean(values[:, :2], axis=(1, 2))[:, None, None]
     variance = np.var(values[:, :2], axis=(1, 2))[:, None]
     f_a, f_b, change = values[:, :1], values[:, 1:2], values[:, 2:]

@@ -57,7 +57,9 @@ async def test_sensitivity_of_a_cross_analysis_output(client):
     assert indices["total"]["suspension.front.stiffness"] > 0.9
 
 
-async def test_a_refused_point_is_named_by_its_index_in_the_whole(client):
+@pytest.mark.parametrize("call_points", [None, 64])
+async def test_a_refused_point_is_named_by_its_index_in_the_whole(client, call_points,
+                                                                   monkeypatch):
     # the points in order: A, then B, then each A_B^(i), scipy's 30-bit scrambled Sobol'
     # set; the rear wheels of the paper car at 0.6 g lift off where the load transfer
     # 0.6 W h / L exceeds the static rear load W a / L, at h > a / 0.6 = 2 m
@@ -69,6 +71,8 @@ async def test_a_refused_point_is_named_by_its_index_in_the_whole(client):
     heights = low + (high - low) * np.concatenate([unit[:, 1], unit[:, 3]])  # A, B
     first = int(np.flatnonzero(heights > 1.2 / 0.6)[0])
     assert first >= samples                             # in B: after the A call's points
+    if call_points is not None:                         # A and B in calls of their own
+        monkeypatch.setattr("service.studies.sensitivity.CALL_POINTS", call_points)
     found = problem(await client.post("/v1/sensitivity", json=_body(
         outputs=["pitch_deg"], samples=samples, seed=0,
         parameters=[{"parameter": "suspension.front.derivative", "min": -0.5, "max": 0.5},

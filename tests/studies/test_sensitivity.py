@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from service.studies import sensitivity
 from service.studies.sensitivity import evaluations, sobol_sensitivity
 
 
@@ -33,7 +34,8 @@ def test_an_interaction_shows_in_the_total_order_only():
 
 
 @pytest.mark.parametrize("outputs", [1, 2])
-def test_the_points_and_indices_are_scipys(outputs):
+@pytest.mark.parametrize("call_points", [None, 1024, 256])
+def test_the_points_and_indices_are_scipys(outputs, call_points, monkeypatch):
     # the points: scipy's 30-bit scrambled Sobol' set of 2 D dimensions on the same seed,
     # its first D columns A and its last B through scipy's uniform quantile function,
     # A_B^(i) A with row i from B; the indices: scipy.stats.sobol_indices (Saltelli 2010
@@ -53,14 +55,19 @@ def test_the_points_and_indices_are_scipys(outputs):
         seen.append(np.array(x))
         return ishigami(x)
 
+    if call_points is not None:       # two matrices a call; one (of more points) a call
+        monkeypatch.setattr(sensitivity, "CALL_POINTS", call_points)
     ours = sobol_sensitivity(recorded, lows, highs, samples=n, seed=7)
     unit = qmc.Sobol(d=2 * d, bits=30, rng=np.random.default_rng(7)).random(n)
     a, b = (np.array([uniform(lo, hi - lo).ppf(unit[:, k + j])
                       for j, (lo, hi) in enumerate(zip(lows, highs))]) for k in (0, d))
     pages = [np.where((np.arange(d) == i)[:, None], b, a) for i in range(d)]
-    assert len(seen) == d + 2
-    for got, want in zip(seen, [a, b, *pages]):
-        np.testing.assert_allclose(got, want, rtol=1e-15, atol=0)
+    # whole matrices a call, in the order A, B, A_B^(1), ..., A_B^(D)
+    assert all(x.shape[1] % n == 0 and x.shape[1] <= max(n, sensitivity.CALL_POINTS)
+               for x in seen)
+    assert len(seen) == -(-(d + 2) // max(1, sensitivity.CALL_POINTS // n))
+    np.testing.assert_allclose(np.hstack(seen), np.hstack([a, b, *pages]), rtol=1e-15,
+                               atol=0)
     theirs = sobol_indices(func={"f_A": ishigami(a), "f_B": ishigami(b),
                                  "f_AB": np.array([ishigami(page) for page in pages])}, n=n)
     np.testing.assert_allclose(ours.first_order, np.atleast_2d(theirs.first_order),
