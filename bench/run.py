@@ -679,12 +679,14 @@ def bench_studies(report: Report, args) -> None:
     comfort of many designs in one sweep against one ``/v1/ride`` request each (designs
     per second); the modes of as many in one sweep against one ``/v1/modes`` request
     each (designs per second); a sample of steady-state points against a sweep of as many (time);
-    a sensitivity request against the evaluation of its N (D + 2) points alone (time)."""
+    a sensitivity request against the evaluation of its N (D + 2) points alone, in calls of
+    the request's sizes (time)."""
     from schemas.points import DesignPoint
     from service.api.analyses import evaluate_outputs, plan_outputs
     from service.api.ride import _EXAMPLES
     from service.main import create_app
     from service.settings import Settings
+    from service.studies.sensitivity import CALL_POINTS
 
     app = create_app(Settings(points_in_flight=10_000_000, request_deadline_seconds=300.0))
     ride_request = _EXAMPLES["four-dof"]["value"]
@@ -775,9 +777,15 @@ def bench_studies(report: Report, args) -> None:
         base = DesignPoint.model_validate(request).model_dump()
         plan = plan_outputs(base, outputs, lambda i: [i])
 
+        # the N (D + 2) points in calls of the request's size: its matrices (A, B, the
+        # D matrices A_B) side by side, at most CALL_POINTS points a call
+        matrices = len(parameters) + 2
+        group = min(matrices, max(1, CALL_POINTS // n))
+        sizes = [min(group, matrices - first) * n for first in range(0, matrices, group)]
+
         def evaluations_alone() -> float:
             start = time.perf_counter()
-            for size in (n, n, n * len(parameters)):        # A, B and the D matrices A_B
+            for size in sizes:
                 columns = {p["parameter"]: rng.uniform(p["min"], p["max"], size)
                            for p in parameters}
                 evaluate_outputs(base, columns, plan, size)
