@@ -17,10 +17,9 @@ from service.lazy import numpy as np
 
 __all__ = ["MODULES"]
 
-#: The modules loaded: each process's, then scipy's that chunks import on first use.
-MODULES = sorted({name.split(":")[0] for process in PROCESSES.values()
-                  for name in (process.prepare, process.cut, process.chunk,
-                               process.finish or process.chunk)}) + [
+#: The modules loaded: each process's (its functions live in one module, see
+#: ``processes.register``), then scipy's that chunks import on first use.
+MODULES = sorted({process.chunk.split(":")[0] for process in PROCESSES.values()}) + [
     "scipy.stats", "scipy.optimize", "scipy.signal"]
 
 for _module in MODULES:
