@@ -675,7 +675,9 @@ def bench_startup(report: Report, args) -> None:
 
 
 def bench_studies(report: Report, args) -> None:
-    """Populations of designs, in process through the whole app, A and B alternating:
+    """Populations of designs, in process through the whole app, A and B alternating,
+    every request on one event loop (as a server's worker serves them: a new loop per
+    request would start a new worker thread for each):
     comfort of many designs in one sweep against one ``/v1/ride`` request each (designs
     per second); the modes of as many in one sweep against one ``/v1/modes`` request
     each (designs per second); a sample of steady-state points against a sweep of as many (time);
@@ -688,6 +690,7 @@ def bench_studies(report: Report, args) -> None:
     from service.settings import Settings
     from service.studies.sensitivity import CALL_POINTS
 
+    runner = asyncio.Runner()
     app = create_app(Settings(points_in_flight=10_000_000, request_deadline_seconds=300.0))
     ride_request = _EXAMPLES["four-dof"]["value"]
     point = {**preset_request("paper-conventional"), "suspension": ride_request["suspension"],
@@ -709,22 +712,25 @@ def bench_studies(report: Report, args) -> None:
 
     ride_bodies = one_per_damping(ride_request)
 
-    async def seconds(path, bodies, accept="application/json"):
+    async def timed(path, bodies, accept):
         start = time.perf_counter()
         for body in bodies:
             await asgi_post_size(app, path, body, accept)
         return time.perf_counter() - start
 
-    asyncio.run(seconds("/v1/ride", ride_bodies[:1]))
-    asyncio.run(seconds("/v1/sweeps", [orjson.dumps({**orjson.loads(sweep_body), "axes": [
-        {"parameter": "suspension.front.damping", "values": [5000.0, 6000.0]}]})]))
+    def seconds(path, bodies, accept="application/json") -> float:
+        return runner.run(timed(path, bodies, accept))
+
+    seconds("/v1/ride", ride_bodies[:1])
+    seconds("/v1/sweeps", [orjson.dumps({**orjson.loads(sweep_body), "axes": [
+        {"parameter": "suspension.front.damping", "values": [5000.0, 6000.0]}]})])
     def per_design(path, bodies, sweep) -> tuple[list, float, float]:
         """Designs per second of one sweep over those of one request each, per run; and
         the last run's seconds per design of each."""
         ratios = []
         for _ in range(args.runs):
-            per_request = asyncio.run(seconds(path, bodies)) / len(bodies)
-            per_point = asyncio.run(seconds("/v1/sweeps", [sweep])) / designs
+            per_request = seconds(path, bodies) / len(bodies)
+            per_point = seconds("/v1/sweeps", [sweep]) / designs
             ratios.append(per_request / per_point)
         return ratios, per_request, per_point
 
@@ -741,7 +747,7 @@ def bench_studies(report: Report, args) -> None:
         {"parameter": "suspension.front.damping", "start": 4000.0, "stop": 12000.0,
          "num": designs}]})
     modes_bodies = one_per_damping(modes_point)
-    asyncio.run(seconds("/v1/modes", modes_bodies[:1]))
+    seconds("/v1/modes", modes_bodies[:1])
     ratios, per_request, per_design_s = per_design("/v1/modes", modes_bodies, modes_sweep)
     report.ratio(f"modes of {designs} designs: one sweep / one /v1/modes each, designs/s",
                  ratios, 10.0, higher=True)
@@ -758,12 +764,12 @@ def bench_studies(report: Report, args) -> None:
     grid_body = orjson.dumps({"base": steady, "axes": [
         {"parameter": "suspension.front.stiffness", "start": 38000.0, "stop": 46000.0,
          "num": count}]})
-    asyncio.run(seconds("/v1/samples", [samples_body], npz))
-    asyncio.run(seconds("/v1/sweeps", [grid_body], npz))
+    seconds("/v1/samples", [samples_body], npz)
+    seconds("/v1/sweeps", [grid_body], npz)
     ratios = []
     for _ in range(args.runs):
-        grid = asyncio.run(seconds("/v1/sweeps", [grid_body], npz))
-        sampled = asyncio.run(seconds("/v1/samples", [samples_body], npz))
+        grid = seconds("/v1/sweeps", [grid_body], npz)
+        sampled = seconds("/v1/samples", [samples_body], npz)
         ratios.append(sampled / grid)
     report.ratio(f"samples of {count} steady states / a sweep of as many, time", ratios, 1.2,
                  higher=False)
@@ -791,12 +797,14 @@ def bench_studies(report: Report, args) -> None:
                 evaluate_outputs(base, columns, plan, size)
             return time.perf_counter() - start
 
-        asyncio.run(seconds("/v1/sensitivity", [body]))
+        seconds("/v1/sensitivity", [body])
         ratios = []
         for _ in range(args.runs):
             alone = evaluations_alone()
-            whole = asyncio.run(seconds("/v1/sensitivity", [body]))
+            whole = seconds("/v1/sensitivity", [body])
             ratios.append(whole / alone)
+        report.value("  (sensitivity)", f"request {whole * 1000:.1f} ms, evaluations alone "
+                                        f"{alone * 1000:.1f} ms (last run)")
         return ratios
 
     n = 256 if args.tiny else 8192
@@ -813,6 +821,7 @@ def bench_studies(report: Report, args) -> None:
     ratios = sensitivity_ratios(point, parameters, ["ride.comfort.total"], n)
     report.ratio(f"ride sensitivity (comfort, 4-DOF), {n * (len(parameters) + 2)} evaluations: "
                  "request / evaluations alone", ratios, 1.10, higher=False)
+    runner.close()
 
 
 def main(argv: list[str]) -> int:
