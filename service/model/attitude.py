@@ -438,9 +438,17 @@ UNDEFINED_WHEN_ZERO = frozenset(
 )
 
 
+#: Elements of a result array above which :func:`_arrays_finite` checks each array on
+#: its own: stacking copies every result (at 50 000 points, a sweep's chunk, the copy
+#: was about a third of the steady state's time), while below this the two calls on
+#: the stack cost less than two per result.
+_STACK_ELEMENTS = 4096
+
+
 def _arrays_finite(result: dict[str, Any]) -> bool:
     """Whether every result is finite (the ratios of :data:`UNDEFINED_WHEN_ZERO` not
-    infinite), arrays checked in two numpy calls rather than two per result."""
+    infinite): short arrays stacked and checked in two numpy calls rather than two
+    per result, long ones each on its own (no copy)."""
     strict: list[FloatArray] = []
     ratios: list[FloatArray] = []
     for name, value in result.items():
@@ -450,6 +458,9 @@ def _arrays_finite(result: dict[str, Any]) -> bool:
                 return False
         else:
             (ratios if undefined else strict).append(value)
+    if max(map(np.size, strict + ratios), default=0) > _STACK_ELEMENTS:
+        return (all(np.isfinite(v).all() for v in strict)
+                and not any(np.isinf(v).any() for v in ratios))
     try:                    # arrays of one shape (the usual case): stacked in one call
         stacked = np.array(strict, dtype=float), np.array(ratios, dtype=float)
     except ValueError:      # of several shapes: flattened

@@ -269,6 +269,20 @@ def test_the_finite_check_of_arrays_of_several_shapes():
     with pytest.raises(ModelInputError) as info:
         _check_finite(dict(one, bounce=np.where(np.arange(12).reshape(3, 4) == 5, np.nan, 0.0)))
     assert info.value.index == 5 and "bounce" in str(info.value)
+    # arrays longer than the stacking threshold, each checked on its own: the same
+    # verdicts, against numpy's isfinite and isinf on each result
+    from service.model.attitude import _STACK_ELEMENTS
+    size = 2 * _STACK_ELEMENTS + 1
+    long = {name: np.full(size, float(np.ravel(v)[0])) for name, v in result.items()}
+    _check_finite(long)
+    _check_finite(dict(long, front_effectiveness=np.full(size, np.nan)))
+    for name, bad, at in (("pitch", np.nan, size - 1), ("bounce", -np.inf, 7),
+                          ("rear_anti_percent", np.inf, _STACK_ELEMENTS)):
+        value = long[name].copy()
+        value[at] = bad
+        with pytest.raises(ModelInputError) as info:
+            _check_finite(dict(long, **{name: value}))
+        assert info.value.index == at and name in str(info.value)
 
 
 def test_a_ratio_over_one_number_is_numpys_division():
