@@ -688,7 +688,7 @@ def bench_studies(report: Report, args) -> None:
     from service.api.ride import _EXAMPLES
     from service.main import create_app
     from service.settings import Settings
-    from service.studies.sensitivity import CALL_POINTS
+    from service.studies.sensitivity import matrices_per_call
 
     runner = asyncio.Runner()
     app = create_app(Settings(points_in_flight=10_000_000, request_deadline_seconds=300.0))
@@ -783,10 +783,10 @@ def bench_studies(report: Report, args) -> None:
         base = DesignPoint.model_validate(request).model_dump()
         plan = plan_outputs(base, outputs, lambda i: [i])
 
-        # the N (D + 2) points in calls of the request's size: its matrices (A, B, the
-        # D matrices A_B) side by side, at most CALL_POINTS points a call
+        # the N (D + 2) points in calls of the request's sizes: its matrices (A, B, the
+        # D matrices A_B) side by side, as many a call as the request evaluates
         matrices = len(parameters) + 2
-        group = min(matrices, max(1, CALL_POINTS // n))
+        group = matrices_per_call(n, len(parameters))
         sizes = [min(group, matrices - first) * n for first in range(0, matrices, group)]
 
         def evaluations_alone() -> float:
@@ -803,8 +803,9 @@ def bench_studies(report: Report, args) -> None:
             alone = evaluations_alone()
             whole = seconds("/v1/sensitivity", [body])
             ratios.append(whole / alone)
-        report.value("  (sensitivity)", f"request {whole * 1000:.1f} ms, evaluations alone "
-                                        f"{alone * 1000:.1f} ms (last run)")
+        report.value(f"  ({', '.join(outputs)})", f"request {whole * 1000:.1f} ms, "
+                                                  f"evaluations alone {alone * 1000:.1f} ms "
+                                                  "(last run)")
         return ratios
 
     n = 256 if args.tiny else 8192

@@ -29,7 +29,7 @@ from functools import cache
 from service.lazy import numpy as np
 
 __all__ = ["SobolIndices", "sobol_sensitivity", "sobol_matrices", "evaluations",
-           "SOBOL_BITS", "CALL_POINTS"]
+           "matrices_per_call", "SOBOL_BITS", "CALL_POINTS"]
 
 #: The confidence level of the intervals [-].
 CONFIDENCE_LEVEL = 0.95
@@ -50,6 +50,13 @@ CALL_POINTS = 2**14
 def evaluations(samples: int, dimensions: int) -> int:
     """Points that :func:`sobol_sensitivity` evaluates, ``N (D + 2)`` [-]."""
     return samples * (dimensions + 2)
+
+
+def matrices_per_call(samples: int, dimensions: int) -> int:
+    """Matrices of Saltelli's scheme (A, B, then the ``A_B^(i)``, ``N`` points each)
+    that :func:`sobol_sensitivity` evaluates in one call: as many as
+    :data:`CALL_POINTS` holds, at least one [-]."""
+    return min(dimensions + 2, max(1, CALL_POINTS // samples))
 
 
 @dataclass(frozen=True)
@@ -111,7 +118,7 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
     """
     a, b = sobol_matrices(lows, highs, samples, seed)
     d, n = a.shape
-    group = min(d + 2, max(1, CALL_POINTS // n))      # matrices a call
+    group = matrices_per_call(n, d)
     call = np.empty((d, group, n))
     values = np.empty(0)
     for start in range(0, d + 2, group):
