@@ -525,7 +525,7 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
     scale = upper - lower
     counted = _Counted(f, base, scale, max_evaluations, max_seconds)
     problem = _Problem(targets, objective, (lower - base) / scale, (upper - base) / scale)
-    start = np.array([_clip(0.0, lo, hi) for lo, hi in zip(problem.low, problem.high)])
+    start = _clipped(np.zeros(len(base)), problem.low, problem.high)
     best: dict[str, Any] = {"u": start, "y": None, "linear": False}
     stopped_by = None
 
