@@ -36,6 +36,7 @@ from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
 from .params import Axle
 from .pitchplane import load_changes_of
+from .springs import Linear, WithStops
 
 if TYPE_CHECKING:
     from .params import FloatArray, Load, Value, Vehicle
@@ -307,14 +308,48 @@ def _point_root(points: list[float], residuals: list[float]) -> float:
     return lo_d - lo_r * rise if -lo_r <= hi_r else hi_d - hi_r * rise
 
 
+def _rising(axle: Axle, force: Value, points: list[float]) -> bool:
+    """Whether the net rate of ``axle`` is positive on every segment of ``points`` by
+    its parameters alone, for one point: a constant geometry (its slope 0), a linear
+    spring of a finite positive stiffness with no stops or stops of finite positive
+    stiffness (its rate at least the spring's), a finite force ``Fx_i`` and finite
+    breakpoints. :func:`_point_min_rate` would then compute, at each segment's
+    midpoint, ``rate - Fx_i * 0 >= K > 0``: its check could refuse nothing.
+    (Comparisons in a loop: this runs on every solve of a single request.)"""
+    if type(axle.geometry) is not Constant or type(force) is not float \
+            or not -_INF < force < _INF:
+        return False
+    spring: Any = axle.spring
+    if type(spring) is _Remembered:
+        spring = spring.spring
+    if type(spring) is WithStops:
+        for stop in (spring.bump, spring.rebound):
+            if stop is not None and not (type(stop.stiffness) is float
+                                         and 0.0 < stop.stiffness < _INF):
+                return False
+        spring = spring.spring
+    if type(spring) is not Linear or type(spring.stiffness) is not float \
+            or not 0.0 < spring.stiffness < _INF:
+        return False
+    # finite breakpoints: a NaN or an infinity makes the sum one (as may an overflow,
+    # which only keeps the check)
+    return math.isfinite(sum(points))
+
+
+_INF = math.inf
+
+
 def _solve_point(axles: tuple[AxleCase, AxleCase], tables: list[PointTable],
                  kc: Value) -> tuple[float, float]:
     """:func:`solve` for one point, given the tables of :func:`_point_segments`: the
-    same steps on plain floats."""
+    same steps on plain floats, except that uncoupled axles whose net rate is positive
+    by their parameters (:func:`_rising`) skip the check of the rates, which could
+    refuse nothing (a fifth of the time of a car with tyres and stops)."""
     kc = float(kc)
-    rates = [_point_min_rate(axle, force, points, name)
-             for (name, axle, force, _), (points, _) in zip(axles, tables)]
     if kc == 0:
+        for (name, axle, force, _), (points, _) in zip(axles, tables):
+            if not _rising(axle, force, points):
+                _point_min_rate(axle, force, points, name)
         d1, d2 = (_point_root(points, residuals) for points, residuals in tables)
         for (name, axle, force, change), d in zip(axles, (d1, d2)):
             residual, scale = _residual_and_scale(axle, force, change, d)
@@ -322,6 +357,8 @@ def _solve_point(axles: tuple[AxleCase, AxleCase], tables: list[PointTable],
                 raise ModelInputError(f"the {name} equilibrium could not be solved to a "
                                       f"relative {TOLERANCE:g}", parameter=name, index=0)
         return d1, d2
+    rates = [_point_min_rate(axle, force, points, name)
+             for (name, axle, force, _), (points, _) in zip(axles, tables)]
     if not rates[0] * rates[1] > kc * kc:
         raise ModelInputError(
             "the coupled equilibrium is not unique: the Jacobian [[r1', Kc], [Kc, r2']] is "

@@ -109,3 +109,54 @@ def test_one_point_of_a_sweep_is_not_taken_for_a_point():
     k = np.array([1e5, 2e5])
     assert np.allclose(d2, (-transfer - 0.02 * k) / (4e4 + k), rtol=1e-12)
 
+
+
+any_rates = st.one_of(rates, st.floats(-1e6, 0.0), st.sampled_from([math.inf, math.nan]))
+
+
+@st.composite
+def any_axles(draw):
+    """Axles whose rates may be anything: negative, zero, infinite or NaN stiffness,
+    falling curves, derivative curves, or the linear springs with stops of the rule."""
+    spring = draw(st.one_of(any_rates.map(Linear), spring_curves()))
+    bump = draw(st.none() | st.builds(Stop, clearances, any_rates))
+    rebound = draw(st.none() | st.builds(Stop, clearances, any_rates))
+    spring = spring if bump is None and rebound is None else WithStops(spring, bump, rebound)
+    return Axle(spring, draw(geometries()))
+
+
+@settings(max_examples=500, deadline=None)
+@given(axle=any_axles(), force=st.one_of(st.floats(-3e4, 3e4), st.just(math.inf)),
+       change=st.floats(-5e3, 5e3))
+def test_an_axle_rising_by_its_parameters_passes_the_rate_check(axle, force, change):
+    # what lets an uncoupled point skip the check: whenever the rule says the net rate
+    # is positive, the check itself finds it positive on every segment
+    table = equilibrium._point_segments(axle, force, change)
+    assert table is not None
+    points = table[0]
+    if equilibrium._rising(axle, force, points):
+        assert equilibrium._point_min_rate(axle, force, points, "front") > 0
+
+
+def test_the_rule_takes_stops_and_leaves_what_may_fall():
+    stops = WithStops(Linear(4e4), Stop(0.06, 2.5e5), Stop(0.04, 2.5e5))
+    rising = Axle(stops, Constant(0.3))
+    points = equilibrium._point_segments(rising, -5e3, 1.7e3)[0]
+    assert equilibrium._rising(rising, -5e3, points)
+    # a negative stiffness, a derivative curve and an infinite force: the check runs
+    falling = Axle(WithStops(Linear(-4e4), Stop(0.06, 2.5e5)), Constant(0.3))
+    with pytest.raises(ModelInputError, match="not unique"):
+        equilibrium._solve_point(
+            (("front", falling, -5e3, 1.7e3), ("rear", rising, -5e3, -1.7e3)),
+            [equilibrium._point_segments(falling, -5e3, 1.7e3),
+             equilibrium._point_segments(rising, -5e3, -1.7e3)], 0.0)
+    curve = Axle(stops, geometry.Curve([-0.1, 0.1], [0.0, 0.6]))
+    assert not equilibrium._rising(curve, -5e3, points)
+    assert not equilibrium._rising(rising, math.inf, points)
+    for bad in (math.inf, math.nan):                     # a breakpoint not finite
+        assert not equilibrium._rising(rising, -5e3, [*points, bad])
+    for bad in (-2.5e5, 0.0, math.inf, math.nan):        # a stop that may not rise
+        for stop in (WithStops(Linear(4e4), Stop(0.06, bad), Stop(0.04, 2.5e5)),
+                     WithStops(Linear(4e4), Stop(0.06, 2.5e5), Stop(0.04, bad))):
+            assert not equilibrium._rising(Axle(stop, Constant(0.3)), -5e3, points)
+        assert not equilibrium._rising(Axle(Linear(bad), Constant(0.3)), -5e3, points)
