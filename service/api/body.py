@@ -315,6 +315,24 @@ class JsonRoute(APIRoute):
         deep_dict_update(documentation, openapi_extra or {})
         super().__init__(path, _request_only(endpoint), response_model=None,
                          responses=responses, openapi_extra=documentation, **kwargs)
+        self.app = self._served()
+
+    def _served(self) -> Callable[[Any, Any, Any], Coroutine[Any, Any, None]]:
+        """The route's ASGI app: the request to the handler, its response sent.
+
+        FastAPI's own (``request_response``) opens two exit stacks for dependencies
+        with ``yield`` and wraps the exception handlers once more around each call; a
+        JsonRoute's endpoint has no dependencies (see :func:`_typed_body`), and an
+        exception it raises reaches the same handlers through the application's
+        exception middleware. (bench/: a tenth of a small request's time in process.)
+        """
+        handler = self.get_route_handler()
+
+        async def app(scope, receive, send) -> None:
+            response = await handler(_ValidatedRequest(scope, receive, send))
+            await response(scope, receive, send)
+
+        return app
 
     def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
         model, call = self.body_model, self._call
@@ -322,7 +340,8 @@ class JsonRoute(APIRoute):
         async def route_handler(request: Request) -> Response:
             if not _is_json(request.scope["headers"]):
                 raise ProblemError(415, _NOT_JSON)
-            request = _ValidatedRequest(request.scope, request.receive)
+            if not isinstance(request, _ValidatedRequest):
+                request = _ValidatedRequest(request.scope, request.receive)
             raw = await request.body()
             if not raw:
                 raise ProblemError(400, "the body is not valid JSON: it is empty")
