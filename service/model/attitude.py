@@ -29,8 +29,7 @@ from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
-from .equilibrium import solve as solve_equilibrium
-from .equilibrium import split_axles
+from .equilibrium import solve_axles, split_axles
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
 from .params import STANDARD_GRAVITY, Load, Vehicle
@@ -200,9 +199,8 @@ def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, 
     axles = split_axles(vehicle)
 
     def pitch(front_on: bool, rear_on: bool) -> tuple[Value, Value, Value]:
-        switched = Vehicle(body, axles[0 if front_on else 2], axles[1 if rear_on else 3],
-                           vehicle.coupling_stiffness)
-        d1, d2 = solve_equilibrium(switched, load)
+        d1, d2 = solve_axles(body, axles[0 if front_on else 2], axles[1 if rear_on else 3],
+                             vehicle.coupling_stiffness, load)
         return (d2 - d1) / wheelbase, d1, d2
 
     th11, d1, d2 = pitch(True, True)

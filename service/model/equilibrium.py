@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from typing import TYPE_CHECKING, Any, TypeAlias, cast
+from typing import TYPE_CHECKING, Any, Protocol, TypeAlias
 
 from service.lazy import numpy as np
 
@@ -39,17 +39,18 @@ from .pitchplane import load_changes_of
 from .springs import Linear, WithStops
 
 if TYPE_CHECKING:
-    from .params import FloatArray, Load, Value, Vehicle
+    from .geometry import Geometry
+    from .params import Body, FloatArray, Load, Value, Vehicle
     from .springs import Spring
 
     #: One axle's equilibrium: its name, the axle, its tyre force Fx_i and dW_i.
-    AxleCase: TypeAlias = tuple[str, Axle, Value, Value]
+    AxleCase: TypeAlias = tuple[str, "Sprung", Value, Value]
     #: An axle's breakpoints and its residuals there, on axis 0.
     Table: TypeAlias = tuple[FloatArray, FloatArray]
     #: An axle's breakpoints and its residuals there, for one point.
     PointTable: TypeAlias = tuple[list[float], list[float]]
 
-__all__ = ["TOLERANCE", "axle_residual", "solve"]
+__all__ = ["TOLERANCE", "Sprung", "axle_residual", "solve", "solve_axles", "split_axles"]
 
 #: Relative tolerance of each axle's equilibrium [-].
 TOLERANCE = 1e-9
@@ -60,26 +61,37 @@ MAX_ITERATIONS = 100
 _SHORT_TABLE = 12
 
 
-def axle_residual(axle: Axle, force: Value, load_change: Value, deflection: Value) -> Value:
+class Sprung(Protocol):
+    """What an axle's equilibrium reads of it: its spring and its geometry (an
+    :class:`Axle` has both)."""
+
+    @property
+    def spring(self) -> Spring: ...
+
+    @property
+    def geometry(self) -> Geometry: ...
+
+
+def axle_residual(axle: Sprung, force: Value, load_change: Value, deflection: Value) -> Value:
     """``spring(d) - Fx_i D(d) - dW_i`` [N] of one axle without the coupling."""
     spring, geometry = _terms(axle, force, deflection)
     residual: Value = spring - geometry - load_change
     return residual
 
 
-def _terms(axle: Axle, force: Value, deflection: Value) -> tuple[Value, Value]:
+def _terms(axle: Sprung, force: Value, deflection: Value) -> tuple[Value, Value]:
     """The spring's force ``spring(d)`` and the geometry's ``Fx_i D(d)`` [N] of one
     axle, of which its residual and its tolerance's scale are made."""
     return axle.spring.force(deflection), force * axle.geometry.derivative(deflection)
 
 
-def _net_rate(axle: Axle, force: Value, deflection: Value) -> Value:
+def _net_rate(axle: Sprung, force: Value, deflection: Value) -> Value:
     """``dS/dd - Fx_i dD/dd`` [N/m] of one axle without the coupling (right-hand)."""
     rate: Value = axle.spring.rate(deflection) - force * axle.geometry.slope(deflection)
     return rate
 
 
-def _segments(axle: Axle, force: Value, load_change: Value) -> Table:
+def _segments(axle: Sprung, force: Value, load_change: Value) -> Table:
     """Breakpoints (axis 0, sorted, extended by 1 m at each end) and the residual there.
 
     When the breakpoints are the same for every point (no swept clearance), they are
@@ -100,7 +112,7 @@ def _segments(axle: Axle, force: Value, load_change: Value) -> Table:
     return points, np.broadcast_to(residuals, (points.shape[0], *shape))
 
 
-def _min_rate(axle: Axle, force: Value, table: Table, name: str) -> FloatArray:
+def _min_rate(axle: Sprung, force: Value, table: Table, name: str) -> FloatArray:
     """Smallest net rate of the segments [N/m] (each from the rates at its midpoint, so
     that a short segment is not lost to rounding), one per point; ModelInputError
     where one is not positive."""
@@ -144,13 +156,13 @@ def _root(points: FloatArray, residuals: FloatArray) -> FloatArray:
     return root.reshape(shape)
 
 
-def _scale(axle: Axle, force: Value, load_change: Value, deflection: Value,
+def _scale(axle: Sprung, force: Value, load_change: Value, deflection: Value,
            coupling: Value = 0.0) -> Value:
     """Size of the terms of an axle's equilibrium [N], for the relative tolerance."""
     return _residual_and_scale(axle, force, load_change, deflection, coupling)[1]
 
 
-def _residual_and_scale(axle: Axle, force: Value, load_change: Value, deflection: Value,
+def _residual_and_scale(axle: Sprung, force: Value, load_change: Value, deflection: Value,
                         coupling: Value = 0.0) -> tuple[Value, Value]:
     """:func:`axle_residual` (without the coupling) and :func:`_scale`, from one
     evaluation of the axle's :func:`_terms`."""
@@ -170,18 +182,25 @@ def _check_residual(residual: Value, scale: Value, name: str) -> None:
 def solve(vehicle: Vehicle, load: Load) -> tuple[Value, Value]:
     """Deflections ``(d1, d2)`` [m] of the axle equilibria, checked unique and solved
     to a relative :data:`TOLERANCE`."""
-    front_change, rear_change = load_changes_of(vehicle.body, load)
-    axles = (("front", vehicle.front, load.front_force, front_change),
-             ("rear", vehicle.rear, load.rear_force, rear_change))
-    if _is_point(vehicle.coupling_stiffness):
+    return solve_axles(vehicle.body, vehicle.front, vehicle.rear,
+                       vehicle.coupling_stiffness, load)
+
+
+def solve_axles(body: Body, front: Sprung, rear: Sprung, kc: Value,
+                load: Load) -> tuple[Value, Value]:
+    """:func:`solve` for a body on two axles given by what the equilibrium reads (a
+    symmetric split's, :func:`split_axles`), coupled by ``kc`` [N/m]."""
+    front_change, rear_change = load_changes_of(body, load)
+    axles = (("front", front, load.front_force, front_change),
+             ("rear", rear, load.rear_force, rear_change))
+    if _is_point(kc):
         points = [_point_segments(axle, force, change) for _, axle, force, change in axles]
         found = [table for table in points if table is not None]
         if len(found) == len(points):
-            return _solve_point(axles, found, vehicle.coupling_stiffness)
+            return _solve_point(axles, found, kc)
     tables = [_segments(axle, force, change) for _, axle, force, change in axles]
     rates = [_min_rate(axle, force, table, name)
              for (name, axle, force, _), table in zip(axles, tables)]
-    kc = vehicle.coupling_stiffness
     if np.all(np.asarray(kc) == 0):
         d1, d2 = (_root(points, residuals) for points, residuals in tables)
         for (name, axle, force, change), d in zip(axles, (d1, d2)):
@@ -245,7 +264,7 @@ def _is_point(value: Value) -> bool:
     return type(value) is float or np.ndim(value) == 0
 
 
-def _point_segments(axle: Axle, force: Value, load_change: Value) -> PointTable | None:
+def _point_segments(axle: Sprung, force: Value, load_change: Value) -> PointTable | None:
     """Sorted breakpoints [m], extended by 1 m at each end, and the residual [N] there,
     as :func:`_segments` for one point; None when a parameter is an array (a sweep).
 
@@ -270,7 +289,7 @@ def _point_segments(axle: Axle, force: Value, load_change: Value) -> PointTable 
     return at, residuals.tolist()
 
 
-def _point_min_rate(axle: Axle, force: Value, points: list[float], name: str) -> float:
+def _point_min_rate(axle: Sprung, force: Value, points: list[float], name: str) -> float:
     """Smallest net rate of the segments [N/m], as :func:`_min_rate` for one point (a
     short table point by point, a long one in one call on all the midpoints)."""
     middle = [lo + (hi - lo) / 2.0 for lo, hi in zip(points, points[1:]) if hi - lo > 0]
@@ -308,7 +327,7 @@ def _point_root(points: list[float], residuals: list[float]) -> float:
     return lo_d - lo_r * rise if -lo_r <= hi_r else hi_d - hi_r * rise
 
 
-def _rising(axle: Axle, force: Value, points: list[float]) -> bool:
+def _rising(axle: Sprung, force: Value, points: list[float]) -> bool:
     """Whether the net rate of ``axle`` is positive on every segment of ``points`` by
     its parameters alone, for one point: a constant geometry (its slope 0), a linear
     spring of a finite positive stiffness with no stops or stops of finite positive
@@ -416,8 +435,14 @@ class _Remembered:
         self.spring = spring
         self.forces: dict[float, Value] = {}
         self.rates: dict[float, Value] = {}
+        # what the solves read, taken once (a spring is frozen): an attribute looked up
+        # through __getattr__ costs a failed lookup first, and a spring's breakpoints
+        # are a property that builds its tuple anew
+        self.breakpoints = spring.breakpoints
+        self.stop_force = spring.stop_force
+        self.linear = spring.linear
 
-    def __getattr__(self, name: str) -> Any:       # breakpoints, linear, stop_force, ...
+    def __getattr__(self, name: str) -> Any:       # static_rate, ...
         return getattr(self.spring, name)
 
     def force(self, deflection: Value) -> Value:
@@ -439,18 +464,29 @@ class _Remembered:
         return found
 
 
-def split_axles(vehicle: Vehicle) -> tuple[Axle, Axle, Axle, Axle]:
+class _Sprung:
+    """A spring and a geometry: what an axle's equilibrium reads (:class:`Sprung`),
+    made for each solve of a split at less cost than an :class:`Axle`."""
+
+    __slots__ = ("spring", "geometry")
+
+    def __init__(self, spring: Any, geometry: Geometry) -> None:
+        self.spring, self.geometry = spring, geometry
+
+
+def split_axles(vehicle: Vehicle) -> tuple[Sprung, Sprung, Sprung, Sprung]:
     """The axles of a symmetric split: ``(front, rear, front without geometry, rear
-    without geometry)``. For one point (every spring parameter a float), each axle's
-    pair shares a spring that remembers its answers (the same numbers, asked once).
-    They carry what the equilibrium reads, the spring and the geometry, alone."""
-    springs = [vehicle.front.spring, vehicle.rear.spring]
+    without geometry)``, for :func:`solve_axles`. For one point (every spring parameter
+    a float), each axle's pair shares a spring that remembers its answers (the same
+    numbers, asked once). They carry what the equilibrium reads, the spring and the
+    geometry, alone."""
+    springs: list[Any] = [vehicle.front.spring, vehicle.rear.spring]
     if _is_point(vehicle.coupling_stiffness) and all(
             _is_point(p) for spring in springs for p in _spring_numbers(spring)):
-        springs = [cast("Spring", _Remembered(spring)) for spring in springs]
-    front, rear = (Axle(spring, axle.geometry)
-                   for spring, axle in zip(springs, (vehicle.front, vehicle.rear)))
-    return front, rear, Axle(springs[0], _NO_GEOMETRY), Axle(springs[1], _NO_GEOMETRY)
+        springs = [_Remembered(spring) for spring in springs]
+    return (_Sprung(springs[0], vehicle.front.geometry),
+            _Sprung(springs[1], vehicle.rear.geometry),
+            _Sprung(springs[0], _NO_GEOMETRY), _Sprung(springs[1], _NO_GEOMETRY))
 
 
 def _spring_numbers(spring: Any) -> list[Any]:

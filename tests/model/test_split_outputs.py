@@ -32,13 +32,13 @@ def vehicle(kc: float, rear_geometry=None) -> Vehicle:
 @pytest.fixture
 def solves(monkeypatch):
     calls = []
-    original = attitude.solve_equilibrium
+    original = attitude.solve_axles
 
-    def counted(vehicle, load):
+    def counted(*args):
         calls.append(1)
-        return original(vehicle, load)
+        return original(*args)
 
-    monkeypatch.setattr(attitude, "solve_equilibrium", counted)
+    monkeypatch.setattr(attitude, "solve_axles", counted)
     return calls
 
 
