@@ -203,8 +203,10 @@ def _columns_cost(data: dict, columns: dict, size: int, media_type: str) -> int:
 
 
 def _breakpoints(data: dict, columns: dict) -> int:
-    """Table elements of a column request other than its row columns."""
-    return max(0, table_elements(data) - sum(len(values) for values in columns.values()))
+    """Table elements of a column request other than its row columns: those of its
+    data with the columns (flat lists of numbers) left out, so that the rows are not
+    walked number by number (a tenth of a 10 000-row request, twice)."""
+    return table_elements(with_values(data, dict.fromkeys(columns, ())))
 
 
 def columns_spec(body: BaseModel, limit: int) -> tuple[dict, int]:

@@ -10,6 +10,7 @@ import threading
 import numpy as np
 import pytest
 
+from schemas.fields import get_in
 from service.api import admission, columns
 from service.api.admission import column_cost, table_elements
 from service.api.columns import CHUNK_ELEMENTS, chunk_points, evaluate_columns
@@ -40,6 +41,27 @@ def test_table_elements_counts_every_number_of_every_list():
     # 3 + 3 (the curve), 2 (a list inside a list of objects), 3 (lists of lists)
     assert table_elements(data) == 11
     assert table_elements(None) == 0 and table_elements({"k": 2.0}) == 0
+
+
+def test_a_column_request_counts_its_tables_and_not_its_rows():
+    from schemas.columns import ColumnsRequest
+    from schemas.fields import array_leaves
+    from service.api.steady_state import _breakpoints
+
+    body = preset_request("paper-conventional")
+    body["longitudinal"]["force_ratio"] = [1.0, 1.5, 2.0, 2.5]          # a column of 4
+    front = body["suspension"]["front"]
+    front["stiffness"] = [3.0e4, 3.5e4, 4.0e4, 4.5e4]                     # another
+    rear = body["suspension"]["rear"]
+    del rear["stiffness"]
+    rear["spring_curve"] = {"deflection": [-0.1, 0.0, 0.05, 0.2],         # a table: 8
+                            "force": [-4000.0, 0.0, 2200.0, 9800.0]}
+    data = ColumnsRequest.model_validate(body).model_dump()
+    columns = array_leaves(data, ColumnsRequest)
+    assert sorted(columns) == ["longitudinal.force_ratio", "suspension.front.stiffness"]
+    assert _breakpoints(data, columns) == 8
+    assert table_elements(data) == 8 + 4 + 4          # the rows, walked, are the rest
+    assert get_in(data, "longitudinal.force_ratio") == [1.0, 1.5, 2.0, 2.5]  # untouched
 
 
 def test_the_model_arrays_of_a_chunk_are_bounded_whatever_the_curve_length():
