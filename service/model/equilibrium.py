@@ -16,7 +16,9 @@ safeguard, started from the linear solution at the static rates.
 
 One point given in Python floats (a single request) takes a scalar path: the same
 residuals, rates, segments and Newton steps, computed point by point in plain floats
-instead of on arrays, since numpy's overhead dominates on a handful of numbers.
+instead of on arrays, since numpy's overhead dominates on a handful of numbers; an
+uncoupled axle whose net rate is positive by its parameters alone (:func:`_rising`)
+skips the check of its rates there, which could refuse nothing.
 
 The equilibrium is unique when every segment of each ``r_i`` has a positive slope
 (the axle's net rate ``dS/dd - Fx_i dD/dd``) and, coupled, when the smallest net
