@@ -324,7 +324,7 @@ class JsonRoute(APIRoute):
         with ``yield`` and wraps the exception handlers once more around each call; a
         JsonRoute's endpoint has no dependencies (see :func:`_typed_body`), and an
         exception it raises reaches the same handlers through the application's
-        exception middleware. (bench/: a tenth of a small request's time in process.)
+        exception middleware (about 5 % of a small request's time in process).
         """
         handler = self.get_route_handler()
 

@@ -175,7 +175,7 @@ def steady_state(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[st
 def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, Any]:
     """Steady state of a car with stops, spring curves or derivative curves, rigid tyres.
 
-    The deflections solve the axle equilibria (:func:`equilibrium.solve`); the
+    The deflections solve the axle equilibria (:func:`equilibrium.solve_axles`); the
     results are those of :func:`closed_form`, with the forces, derivatives and
     anti percentages at the solution, and ``stop_force`` per axle [N]. The pitch
     components are the symmetric (Shapley) split of docs/NONLINEAR.md: with
