@@ -61,6 +61,8 @@ MAX_ITERATIONS = 100
 #: Breakpoints of an axle's table up to which one point's residuals are evaluated
 #: point by point in floats (numpy's per-call overhead dominates on a few numbers).
 _SHORT_TABLE = 12
+#: Infinity, for the comparisons of :func:`_rising`.
+_INF = math.inf
 
 
 class Sprung(Protocol):
@@ -336,7 +338,8 @@ def _rising(axle: Sprung, force: Value, points: list[float]) -> bool:
     stiffness (its rate at least the spring's), a finite force ``Fx_i`` and finite
     breakpoints. :func:`_point_min_rate` would then compute, at each segment's
     midpoint, ``rate - Fx_i * 0 >= K > 0``: its check could refuse nothing.
-    (Comparisons in a loop: this runs on every solve of a single request.)"""
+    (The tests are written out, not called: this runs on every solve of a single
+    request.)"""
     if type(axle.geometry) is not Constant or type(force) is not float \
             or not -_INF < force < _INF:
         return False
@@ -355,9 +358,6 @@ def _rising(axle: Sprung, force: Value, points: list[float]) -> bool:
     # finite breakpoints: a NaN or an infinity makes the sum one (as may an overflow,
     # which only keeps the check)
     return math.isfinite(sum(points))
-
-
-_INF = math.inf
 
 
 def _solve_point(axles: tuple[AxleCase, AxleCase], tables: list[PointTable],
