@@ -9,7 +9,7 @@ baseline. ``--root`` serves another checkout (e.g. main, for a before/after tabl
 
     python scripts/measure_costs.py [--root DIR] [--only NAME ...]
 
-These figures size the budget: README, "Sizing the budget".
+These figures size the budget: docs/operations.md, "Sizing the budget".
 """
 
 from __future__ import annotations

@@ -1,11 +1,11 @@
-"""The README's worked trade-off study: ride comfort on a class C road against pitch at
-0.8 g, over the front spring, its damper and the anti-dive, with the c.g. height's
-scatter.
+"""The worked trade-off study of docs/studies.md: ride comfort on a class C road
+against pitch at 0.8 g, over the front spring, its damper and the anti-dive, with the
+c.g. height's scatter.
 
 Asks the service itself (in process, the public endpoints): ``POST /v1/design`` with two
 objectives for the Pareto front, then ``POST /v1/samples`` at each front design with
 the c.g. height normal (0.60 m, sd 20 mm) for the scatter of its pitch. Writes
-docs/figures/trade-off.svg and prints the table of the README.
+docs/figures/trade-off.svg and prints the table of docs/studies.md.
 
     python scripts/trade_off_study.py
 """

@@ -60,10 +60,10 @@ def mebibytes(quantity: str) -> float:
 
 
 def test_the_memory_budget_fits_the_memory_limit():
-    """README's sizing rule, with the costs measured there (scripts/measure_costs.py):
-    the process tree under 0.8 of the limit with every worker's budget full, a worker
-    idle at 65 MiB, gunicorn's master at 40 MiB, 100 MiB per worker for what admission
-    does not hold."""
+    """The sizing rule of docs/operations.md, with the costs measured there
+    (scripts/measure_costs.py): the process tree under 0.8 of the limit with every
+    worker's budget full, a worker idle at 65 MiB, gunicorn's master at 40 MiB, 100 MiB
+    per worker for what admission does not hold."""
     from service.settings import Settings
 
     container = load()["Deployment"]["spec"]["template"]["spec"]["containers"][0]

@@ -146,6 +146,6 @@ def test_the_explorer_screenshot_shows_the_current_page(service_url):
 def test_the_image_tag_the_documents_and_the_deployment_give_is_the_version():
     from service import __version__
 
-    for path in ("README.md", "deploy/deployment.yaml"):
+    for path in ("docs/operations.md", "deploy/deployment.yaml"):
         tags = re.findall(r"suspension-attitude:([\w.-]+)", (ROOT / path).read_text())
         assert tags and set(tags) == {__version__}, (path, tags)

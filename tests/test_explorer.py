@@ -957,11 +957,11 @@ def test_a_presets_bodies_fill_the_panels_and_its_warnings_stand_by_their_fields
     assert page.locator('#ride-warnings [data-code="units"]').inner_text() == "a note with no field"
 
 
-def test_every_section_screenshot_is_committed_and_shown_in_the_readme():
+def test_every_section_screenshot_is_committed_and_shown_in_the_explorers_page():
     from scripts.explorer_screenshots import SECTIONS
 
-    readme = (ROOT / "README.md").read_text()
-    shown = set(re.findall(r"\]\((docs/explorer-[\w-]+\.png)\)", readme))
+    page = (ROOT / "docs" / "explorer.md").read_text()
+    shown = {f"docs/{name}" for name in re.findall(r"\]\((explorer-[\w-]+\.png)\)", page)}
     committed = {p.relative_to(ROOT).as_posix() for p in (ROOT / "docs").glob("explorer-*.png")}
     assert shown == committed == {f"docs/explorer-{name}.png" for name in SECTIONS}
     for path in committed:

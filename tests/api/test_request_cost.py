@@ -233,9 +233,9 @@ async def test_a_sample_count_over_the_cap_is_printed_as_an_integer(client):
     assert "e+" not in detail
 
 
-def test_the_readme_states_the_measured_costs():
-    # the README's sizing section and the estimators give the same constants
-    text = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
+def test_the_operations_page_states_the_measured_costs():
+    # the sizing section of docs/operations.md and the estimators give the same constants
+    text = (pathlib.Path(__file__).resolve().parents[2] / "docs" / "operations.md").read_text()
     section = text.split("### Sizing the budget", 1)[1].split("\n## ", 1)[0]
     for name in ("PER_BREAKPOINT", "PER_CHUNK_POINT", "PER_ITEM", "PER_SAMPLE_SERIES",
                  "PER_RIDE_POINT_SERIES"):
