@@ -401,7 +401,7 @@ def bench_sweep(report: Report, args) -> None:
 
 def bench_live_sweep(report: Report, body: bytes, points: int) -> None:
     """The streamed JSON sweep through `python -m service`: time and the worker's peak
-    memory (VmHWM). Before streaming (v1.0): 5.8 s and 620 MB for a million points."""
+    memory (VmHWM): streaming keeps that peak well below the size of the whole answer."""
     port = free_port()
     process = serve(None, port)
     try:
@@ -629,8 +629,8 @@ def bench_body(report: Report, args) -> None:
     """The single request with its typed body, read and validated once by JsonRoute
     (the model instance handed to FastAPI as it is), against a route that validates
     the raw bytes itself and computes the same, in process, alternating: the time
-    ratio. (The single request once kept a raw-body path of its own for this reason: a
-    body validated by FastAPI from decoded Python objects cost about 90 us more.) That
+    ratio: it shows what a typed body costs over validating the bytes by hand (validating
+    from bytes is why JsonRoute hands FastAPI a model rather than decoded objects). That
     a large body is validated once is counted by tests/api/test_body_bounds.py."""
     from schemas import SteadyStateRequest
     from service.api.adapters import steady_state_params

@@ -86,7 +86,7 @@ def test_wheel_in_a_fresh_venv_serves_with_the_container_command(tmp_path, proje
     # building the wheel leaves) as the same version installed, and skip the wheel.
     clean = {name: value for name, value in os.environ.items() if name != "PYTHONPATH"}
     # --no-compile: bytecode is not what this test checks, and compiling every
-    # dependency's modules was most of its time
+    # dependency's modules is most of an install's time
     subprocess.run([str(python), "-m", "pip", "install", "--quiet", "--no-compile",
                     "--disable-pip-version-check", "--constraint", str(ROOT / "requirements.lock"),
                     str(wheel)], check=True, timeout=900, cwd=tmp_path, env=clean)

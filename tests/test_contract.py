@@ -219,7 +219,7 @@ def test_info_version_is_the_package_version():
 @pytest.mark.parametrize("path", ["/v1/ride", "/v1/braking", "/v1/response"])
 def test_the_v1_image_forms_are_named_in_the_changelog(path):
     # the operations still answer Accept: image/* (tests/api/test_negotiation.py); the
-    # changelog says where their images are documented now
+    # changelog says where their images are documented
     bullets = changelog_bullets((ROOT / "CHANGELOG.md").read_text())
     assert any(_names(bullet, f"POST {path}", "image/png") and f"{path}/plot" in bullet
                for bullet in bullets), path

@@ -132,8 +132,9 @@ def test_a_figure_that_drifts_is_caught():
 
 @pytest.mark.skipif(shutil.which("chromium") is None, reason="chromium missing")
 def test_the_explorer_screenshot_shows_the_current_page(service_url):
-    """The committed screenshot was taken of a page with the same outline (its headings
-    and labels in the first screen; scripts/render_figures.py --explorer retakes both)."""
+    """The committed screenshot shows a page with the same outline as the current one
+    (its headings and labels in the first screen; scripts/render_figures.py --explorer
+    retakes both)."""
     committed = (ROOT / "docs" / "explorer.outline").read_text().splitlines()
     assert render_figures.explorer(service_url) == committed
     png = (ROOT / "docs" / "explorer.png").read_bytes()

@@ -42,7 +42,7 @@ LIMITS = {"sweep_max_points": 2000, "response_max_samples": 2000, "batch_max_ite
           "design_max_evaluations": 500, "design_max_seconds": 1.0, "job_max_points": 2000}
 CHECKS = (not_a_server_error, response_schema_conformance, content_type_conformance)
 #: No shrink phase: a failure is reported as found (with its curl line), not first
-#: reduced to a smallest example, which took minutes per failing operation.
+#: reduced to a smallest example, which can take minutes per failing operation.
 FUZZ = settings(max_examples=int(os.environ.get("FUZZ_EXAMPLES", "25")), deadline=None,
                 suppress_health_check=list(HealthCheck), derandomize=True,
                 phases=(Phase.explicit, Phase.generate))

@@ -54,8 +54,9 @@ def service():
 
 
 def test_three_concurrent_million_point_npz_sweeps_stay_under_the_bound(service):
-    """Before: four plain 1 M-point npz sweeps, the old default budget, peaked at
-    1.83 GB (each counted 1 M of 4 M points, though one costs 493 MiB as npz)."""
+    """Admission charges an npz sweep what it costs in bytes (the format's per-column
+    cost), so three 1 M-point npz sweeps at once either fit the budget or wait and get a
+    503 with Retry-After: the process tree stays under the bound."""
     url, process = service
     results = []
 
@@ -80,10 +81,10 @@ def test_three_concurrent_million_point_npz_sweeps_stay_under_the_bound(service)
 
 
 def test_a_sweep_over_a_long_curve_leaves_the_probe_alone(service):
-    """Before: 6 000 ratios with a 5 050-point curve ran on the event loop: /healthz
-    stalled 7.6 s, 1.77 GB. Here 1 000 ratios and a 3 000-point curve, about a second of
-    work on an idle machine, so the probe polls /healthz many times while it runs (200
-    ratios and 1 000 breakpoints took 0.25 s, and a CI run saw only two probes)."""
+    """A sweep over a long spring curve is heavy work, so it runs off the event loop:
+    /healthz keeps answering within the margin while it computes. The sweep (1 000
+    ratios, a 3 000-point curve) is large enough that the probe polls /healthz several
+    times while it runs, which a smaller one would not guarantee."""
     url, process = service
     body = with_curve(SWEEP, 3000)
     body["axes"] = [{"parameter": "longitudinal.force_ratio", "start": 0.5, "stop": 2.0,
@@ -98,8 +99,8 @@ def test_a_sweep_over_a_long_curve_leaves_the_probe_alone(service):
 
 
 def test_a_sweep_whose_client_left_stops_computing(service):
-    """Before: a sweep whose client left 1 s in kept computing 8 s (and peaked at
-    1.88 GB). Now the work stops at its next chunk: the worker's CPU returns to idle."""
+    """Work whose client has left stops at its next chunk: the worker's CPU returns to
+    idle within a second, the request is counted as 499 and its memory released."""
     url, process = service
     body = with_curve(SWEEP, 21)
     port = int(url.rsplit(":", 1)[1])
@@ -124,8 +125,8 @@ def test_a_sweep_whose_client_left_stops_computing(service):
 
 
 def test_eight_concurrent_plots_all_answer(service):
-    """Before: 2 of 4 concurrent ride plots answered 500 (matplotlib's mathtext parser
-    is not thread-safe)."""
+    """Concurrent plots are drawn one at a time, because matplotlib's mathtext parser is
+    not thread-safe: eight at once all answer 200 with their figure."""
     url, _ = service
     car = preset_request("paper-conventional")
     body = {"vehicle": car["vehicle"], "suspension": car["suspension"],
@@ -154,8 +155,9 @@ def test_eight_concurrent_plots_all_answer(service):
 
 
 def test_clients_that_never_read_are_cut_off_by_the_write_timeout(service):
-    """Before: three clients that never read a 1 M-point answer pinned 1.4 GB for as
-    long as they stayed connected."""
+    """A client that never reads its answer is cut off at the write timeout and its
+    memory released, so three of them with 1 M-point answers cannot pin the worker's
+    memory for as long as they stay connected."""
     url, process = service
     port = int(url.rsplit(":", 1)[1])
     body = orjson.dumps(SWEEP)
@@ -194,8 +196,8 @@ def _count(metrics: str) -> float:
 
 
 def test_a_million_row_column_request_does_not_block_the_probe(service):
-    """Before: /v1/steady-state/columns with 1 M rows ran on the event loop (/healthz
-    waited 1.5 s). Here 500 000 rows."""
+    """A column request of many rows is computed off the event loop, so /healthz keeps
+    answering within the margin while it runs. Here 500 000 rows."""
     url, _ = service
     body = preset_request("paper-conventional")
     body["longitudinal"]["force_ratio"] = [1.5] * (POINTS // 2)

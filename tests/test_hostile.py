@@ -135,8 +135,9 @@ def healthz_seconds(url: str, tries: int = 3) -> float:
 @pytest.mark.parametrize("size,status", [(60 * 1024, 200), (100 * 1000, 431),
                                          (200 * 1000, 431)])
 def test_the_head_cap_is_64_kib_even_when_the_head_arrives_at_once(server, size, status):
-    """Before: a 100 KB header sent in one write was answered 200 (431 only from about
-    200 KB): the parser read the whole write before the cap was checked."""
+    """The cap holds for a head that arrives in one write: httptools parses a whole
+    write before the cap can be checked, so the check must count what that write
+    brought, not only what earlier reads did."""
     head = b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * size + b"\r\n\r\n"
     sock = _connect(server)
     with contextlib.suppress(BrokenPipeError, ConnectionResetError):
@@ -150,7 +151,8 @@ def test_the_head_cap_is_64_kib_even_when_the_head_arrives_at_once(server, size,
 
 
 def test_an_oversized_head_gets_a_431_after_reading_little_of_it(server):
-    """Before: a 100 MB header was read to its end (11.8 s, +190 MB)."""
+    """A 100 MB header is refused once past the cap: the server stops reading it,
+    answers 431 and keeps answering the probe, rather than reading (and holding) it all."""
     baseline = baseline_latency(server)
     sock = _connect(server)
     sent, block = 0, b"a" * 65536
@@ -172,7 +174,8 @@ def test_an_oversized_head_gets_a_431_after_reading_little_of_it(server):
 
 
 def test_three_oversized_heads_at_once_do_not_stall_the_probe(server):
-    """Before: three 100 MB headers at once stalled /healthz for 7.9 s."""
+    """Three 100 MB headers at once leave /healthz within the margin of its baseline:
+    each is cut off at the cap, so the event loop is not kept busy reading them."""
     def flood():
         sock = _connect(server)
         sock.sendall(b"GET / HTTP/1.1\r\nX: ")
@@ -220,8 +223,9 @@ def _trickle(url: str, first: bytes, byte: bytes, period: float, limit: float):
 
 
 def test_heads_sent_a_byte_at_a_time_are_closed_at_the_deadline(server):
-    """Before: 500 sockets sending headers a byte every few seconds stayed open past
-    130 s. Here 20 of them, a byte every 0.5 s, against a 2 s deadline."""
+    """Slow-loris heads: a head that trickles in is closed with a 408 at the head
+    deadline however often its bytes come, so such sockets cannot pile up. Here 20 of
+    them, a byte every 0.5 s, against a 2 s deadline."""
     results = [None] * 20
 
     def one(i):
@@ -247,7 +251,8 @@ def test_a_connection_that_never_sends_is_closed_at_the_head_deadline(server):
 
 
 def test_bodies_sent_at_ten_bytes_a_second_are_closed_at_the_deadline(server):
-    """Before: bodies at 10 B/s stayed open past 130 s."""
+    """Bodies that trickle in at 10 B/s are closed at the body deadline, so a slow
+    upload cannot hold a connection (and its worker's memory) indefinitely."""
     results = [None] * 10
     head = (b"POST /v1/steady-state HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
             b"Content-Length: 5000\r\n\r\n{")
@@ -289,7 +294,8 @@ def test_over_the_connection_cap_a_request_gets_a_clear_503(server):
 
 
 def test_aborted_uploads_are_counted_as_client_closed_not_500(server):
-    """Before: 1 000 aborted uploads gave 999 status="500" and two tracebacks each."""
+    """Uploads the client aborts are counted as 499 (client closed), not as server
+    errors: the client went away; the server did not fail."""
     head = (b"POST /v1/sweeps HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
             b"Content-Length: 100000\r\n\r\n" + b"{" + b" " * 5000)
     for _ in range(50):
@@ -337,8 +343,9 @@ def _numbers(count: int) -> bytes:
     return b",".join([b"0"] * count)
 
 
-#: (route, body) of issue 16's three bodies. Before (main, one worker): 40 s and 5.1 GB;
-#: 9.6 s, 1.7 GB with /healthz stalled 9.3 s; 5 s, 1.4 GB.
+#: (route, body) of issue 16's three bodies, each with millions of errors: validated whole,
+#: each would take seconds and gigabytes, so each must get a bounded 422 (at most 100
+#: errors, a few copies of the body in memory) with the probe answered meanwhile.
 BAD_BODIES = {
     "4 M zeros as items (8 MB)": ("/v1/steady-state/batch",
                                   b'{"items":[' + _numbers(4 * 2**20 - 8) + b"]}"),

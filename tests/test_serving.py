@@ -166,8 +166,9 @@ def test_a_worker_is_restarted_after_max_requests_and_nothing_is_lost():
 
 
 def test_sigint_drains_as_sigterm_does():
-    """Before: SIGINT (Ctrl-C) made gunicorn send its workers SIGQUIT, which uvicorn's
-    worker ignores: it was killed at the graceful timeout (27 s), never drained."""
+    """SIGINT (Ctrl-C) drains and shuts down gracefully as SIGTERM does: gunicorn's own
+    answer to SIGINT is SIGQUIT to its workers, which uvicorn's worker ignores, so an
+    undrained worker would be killed only at the graceful timeout."""
     port = free_port()
     process = start_service(port, capture=True, drain_seconds=2, log_level="info")
     url = f"http://127.0.0.1:{port}"
