@@ -244,6 +244,9 @@ def test_info_version_is_the_package_version_and_the_changelog_release():
     assert "version" not in project["project"] and "version" in project["project"]["dynamic"]
     assert project["tool"]["setuptools"]["dynamic"]["version"] == {
         "attr": "service.__version__"}
-    releases = re.findall(r"^## (\S+)", (ROOT / "CHANGELOG.md").read_text(), re.M)
+    headings = re.findall(r"^## (\S+)", (ROOT / "CHANGELOG.md").read_text(), re.M)
+    # an "Unreleased" section, if any, sits above the releases: the changes since the last
+    releases = headings[1:] if headings[:1] == ["Unreleased"] else headings
+    assert "Unreleased" not in releases, headings
     assert releases[0] == __version__, releases[:2]
     assert re.fullmatch(r"\d+\.\d+\.\d+", __version__)
