@@ -38,7 +38,7 @@ from .pitchplane import traction as traction_answer
 from .springs import Linear
 
 if TYPE_CHECKING:
-    from .params import FloatArray, Value
+    from .values import FloatArray, Value
 
 __all__ = [
     "ModelInputError",

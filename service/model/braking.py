@@ -32,7 +32,7 @@ from .errors import ModelInputError, first_false_index
 if TYPE_CHECKING:
     import numpy.typing as npt
 
-    from .params import FloatArray, Value
+    from .values import FloatArray, Value
 
 __all__ = [
     "REGULATION_STEP", "K_LINE", "FRONT_ABOVE_REAR", "axle_loads", "adhesion_utilisation",

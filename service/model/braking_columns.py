@@ -22,7 +22,7 @@ from service.model.braking import (
 from service.model.errors import ModelInputError, first_false_index
 
 if TYPE_CHECKING:
-    from service.model.params import Value
+    from service.model.values import Value
 
 __all__ = ["BRAKING_COLUMNS", "braking_columns"]
 

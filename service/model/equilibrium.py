@@ -42,8 +42,9 @@ from .springs import Linear, WithStops
 
 if TYPE_CHECKING:
     from .geometry import Geometry
-    from .params import Body, FloatArray, Load, Value, Vehicle
+    from .params import Body, Load, Vehicle
     from .springs import Spring
+    from .values import FloatArray, Value
 
     #: One axle's equilibrium: its name, the axle, its tyre force Fx_i and dW_i.
     AxleCase: TypeAlias = tuple[str, "Sprung", Value, Value]

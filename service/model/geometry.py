@@ -29,7 +29,7 @@ from service.lazy import numpy as np
 from service.model.errors import ModelInputError, first_true_index
 
 if TYPE_CHECKING:
-    from service.model.params import Value
+    from service.model.values import Value
 
 __all__ = ["OUTBOARD", "INBOARD", "svic_slope", "derivative_from_svic", "derivative_from_anti",
            "Constant", "Curve", "Geometry"]

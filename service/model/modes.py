@@ -27,7 +27,7 @@ from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions, finite
 if TYPE_CHECKING:
     import numpy.typing as npt
 
-    from .params import FloatArray
+    from .values import FloatArray
     ComplexArray = npt.NDArray[np.complex128]
 
 __all__ = ["Mode", "MODE_FIELDS", "modes", "modes_many", "mode_columns", "damped_poles",

@@ -41,7 +41,7 @@ from .systems import SUSPENSION, LinearSystem, ride_system_of
 
 if TYPE_CHECKING:
 
-    from .params import FloatArray
+    from .values import FloatArray
 
 __all__ = ["nonlinear_time_response", "NONLINEAR_RTOL", "NONLINEAR_ATOL", "MAX_SEGMENTS",
            "STIFF_STEPS"]

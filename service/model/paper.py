@@ -27,7 +27,7 @@ from .springs import Linear
 from .sweep import grid
 
 if TYPE_CHECKING:
-    from .params import Value
+    from .values import Value
 
 __all__ = [
     "WEIGHT", "PITCH_INERTIA", "TABLE1", "TABLE2_FORCE_RATIOS", "STUDY_DERIVATIVES",

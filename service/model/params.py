@@ -11,22 +11,15 @@ The service builds them from a validated request in one place
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, TypeAlias
+from typing import TYPE_CHECKING, Any
 
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
 
 if TYPE_CHECKING:
-    import numpy as np
-    import numpy.typing as npt
-
     from .geometry import Geometry
     from .springs import Spring
-
-    #: A numpy array of floats (a sweep's values, a time series, a matrix).
-    FloatArray: TypeAlias = npt.NDArray[np.floating[Any]]
-    #: A model parameter: one number, or one per point of a sweep, a batch or a column.
-    Value: TypeAlias = float | FloatArray
+    from .values import Value
 
 __all__ = ["STANDARD_GRAVITY", "WHEELBASE_TOLERANCE", "Body", "Axle", "Vehicle", "Load",
            "check_suspension"]

@@ -30,7 +30,8 @@ from .errors import ModelInputError, first_true_index
 from .params import Load
 
 if TYPE_CHECKING:
-    from .params import Body, Value, Vehicle
+    from .params import Body, Vehicle
+    from .values import Value
 
 __all__ = ["AIR_DENSITY", "DRIVES", "LIMITED_BY", "RoadLoad", "grade_angle", "aero_forces",
            "load_changes", "road_load", "load_changes_of", "traction_limit", "traction",

@@ -25,7 +25,7 @@ from .systems import SUSPENSION, TYRES, LinearSystem, finite, ride_system, with_
 
 if TYPE_CHECKING:
 
-    from .params import FloatArray
+    from .values import FloatArray
 
 __all__ = ["sample_count", "forced_response", "ramp_response", "system_response",
            "time_response", "half_car_series", "step_rates", "response_summary",

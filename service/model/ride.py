@@ -32,7 +32,7 @@ from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions
 
 if TYPE_CHECKING:
 
-    from .params import FloatArray
+    from .values import FloatArray
 
 __all__ = ["frequency_response", "rms_grid", "rms_grids", "grid_sizes", "ride", "check_band",
            "check_ride", "checked_grid", "static_loads", "MAX_BAND_FREQUENCY"]

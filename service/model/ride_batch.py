@@ -26,7 +26,7 @@ from .systems import SUSPENSION, TYRES, Element, LinearSystem, axle_positions
 
 if TYPE_CHECKING:
 
-    from .params import FloatArray
+    from .values import FloatArray
 
 __all__ = ["ride_many", "stack", "RMS_NAMES", "MAX_CHUNK_POINTS"]
 

@@ -41,7 +41,7 @@ from .params import Load, Vehicle, check_suspension
 if TYPE_CHECKING:
 
     from .geometry import Geometry
-    from .params import FloatArray, Value
+    from .values import FloatArray, Value
 
 __all__ = ["Element", "LinearSystem", "ride_system", "ride_parameters", "ride_system_of",
            "body_system", "with_load", "axle_positions",
