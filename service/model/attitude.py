@@ -13,8 +13,8 @@ force is negative when braking.
 
 Every function here is plain arithmetic, so that it takes Python floats (fast for
 one request) or numpy arrays of any broadcastable shapes (fast for a million grid
-points) alike. :func:`solve_stiffness_system` is the general matrix formulation
-that the closed forms are checked against.
+points) alike. :func:`service.model.reference.solve_stiffness_system` is the general
+matrix formulation that the closed forms are checked against.
 
 References
 ----------
@@ -29,16 +29,18 @@ from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
-from .equilibrium import solve_axles, split_axles
-from .errors import ModelInputError, first_false_index, first_true_index
+from .checks import check_finite, check_wheel_loads
+from .equilibrium import solve_axles
+from .errors import ModelInputError
 from .geometry import Constant
 from .params import STANDARD_GRAVITY, Load, Vehicle
 from .pitchplane import RoadLoad, load_changes_of
 from .pitchplane import traction as traction_answer
 from .springs import Linear
+from .symmetric_split import split_axles
 
 if TYPE_CHECKING:
-    from .values import FloatArray, Value
+    from .values import Value
 
 __all__ = [
     "ModelInputError",
@@ -48,62 +50,8 @@ __all__ = [
     "add_tyres",
     "nonlinear",
     "wheel_loads",
-    "solve_stiffness_system",
-    "stiffness_matrix",
-    "generalized_forces",
     "longitudinal_force",
 ]
-
-
-def stiffness_matrix(a: float, b: float, front_stiffness: float, rear_stiffness: float,
-                     coupling_stiffness: float = 0.0) -> FloatArray:
-    """Body stiffness matrix ``K = T^T Ks T`` for ``q = (Z, theta)`` [N/m, N, N m/rad].
-
-    ``T = [[1, -a], [1, b]]`` maps ``q`` to the wheel deflections (eq. (1)) and
-    ``Ks = [[K1, Kc], [Kc, K2]]`` the deflections to the suspension forces
-    (eq. (16)). With ``Kc = 0`` this is the stiffness part of eq. (9); with the
-    coupling it is the corrected stiffness part of eq. (19) (erratum 6).
-    Scalars only: this is the reference formulation.
-    """
-    t = np.array([[1.0, -a], [1.0, b]])
-    ks = np.array(
-        [[front_stiffness, coupling_stiffness], [coupling_stiffness, rear_stiffness]]
-    )
-    k: FloatArray = t.T @ ks @ t
-    return k
-
-
-def generalized_forces(a: float, b: float, cg_height: float, front_force: float,
-                       rear_force: float, front_derivative: float,
-                       rear_derivative: float) -> FloatArray:
-    """Generalized forces ``Q = (Q_z, Q_theta)`` from virtual work [N, N m].
-
-    From eqs. (4)-(6) of [1]: ``dW = Fx1 dX/dZ|1 dZ1 + Fx2 dX/dZ|2 dZ2 + Fx h dtheta``
-    with ``dZ1 = dZ - a dtheta`` and ``dZ2 = dZ + b dtheta``, so
-    ``Q_z = Fx1 dX/dZ|1 + Fx2 dX/dZ|2`` (eq. (7)) and
-    ``Q_theta = -a Fx1 dX/dZ|1 + b Fx2 dX/dZ|2 + Fx h`` (eq. (8), corrected sign of
-    the front term: erratum 2). Scalars only: this is the reference formulation.
-    """
-    g1 = front_force * front_derivative
-    g2 = rear_force * rear_derivative
-    return np.array([g1 + g2, -a * g1 + b * g2 + (front_force + rear_force) * cg_height])
-
-
-def solve_stiffness_system(a: float, b: float, cg_height: float, front_stiffness: float,
-                           rear_stiffness: float, coupling_stiffness: float,
-                           front_force: float, rear_force: float,
-                           front_derivative: float, rear_derivative: float) -> FloatArray:
-    """Reference steady state: solve ``K q = Q`` (eq. (10), and eq. (19) at rest).
-
-    Returns
-    -------
-    numpy.ndarray
-        ``(Z, theta)``: bounce [m] (down positive) and pitch [rad] (nose-up positive).
-    """
-    k = stiffness_matrix(a, b, front_stiffness, rear_stiffness, coupling_stiffness)
-    q = generalized_forces(a, b, cg_height, front_force, rear_force, front_derivative,
-                           rear_derivative)
-    return np.linalg.solve(k, q)
 
 
 def _percent(numerator: Value, denominator: Value) -> Value:
@@ -167,8 +115,8 @@ def steady_state(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[st
     if isinstance(load, RoadLoad) and load.adhesion is not None:
         result.update(traction_answer(vehicle, load, result["front_wheel_load"],
                                       result["rear_wheel_load"]))
-    _check_finite(result)
-    _check_wheel_loads(result)
+    check_finite(result)
+    check_wheel_loads(result)
     return result
 
 
@@ -320,16 +268,6 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[st
     return out
 
 
-def _check_wheel_loads(result: dict[str, Any]) -> None:
-    """Raise :class:`ModelInputError` naming the axle where a wheel lifts off."""
-    for axle in ("front", "rear"):
-        index = first_true_index(result[f"{axle}_wheel_load"] < 0.0)   # NaN (unknown): no
-        if index is not None:
-            raise ModelInputError(
-                f"the {axle} wheels would lift off (negative wheel load): the load "
-                "transfer exceeds the static axle load", parameter=axle, index=index)
-
-
 def closed_form(*, a: Value, b: Value, cg_height: Value, front_stiffness: Value,
                 rear_stiffness: Value, coupling_stiffness: Value = 0.0, front_force: Value,
                 rear_force: Value, front_derivative: Value = 0.0,
@@ -425,80 +363,6 @@ def closed_form(*, a: Value, b: Value, cg_height: Value, front_stiffness: Value,
         "front_anti_percent": _percent(g1 * anti_scale, fx),
         "rear_anti_percent": _percent(-g2 * anti_scale, fx),
     }
-
-
-#: Results that are NaN by definition where their denominator is zero (theta0 or Fx) or
-#: where the weight is unknown (wheel loads, gradients).
-UNDEFINED_WHEN_ZERO = frozenset(
-    {"front_effectiveness", "rear_effectiveness", "front_anti_percent", "rear_anti_percent",
-     "front_wheel_load", "rear_wheel_load", "pitch_gradient", "bounce_gradient",
-     "front_utilisation", "rear_utilisation"}
-)
-
-
-#: Elements of a result array above which :func:`_arrays_finite` checks each array on
-#: its own: stacking copies every result (at 50 000 points, a sweep's chunk, the copy
-#: was about a third of the steady state's time), while below this the two calls on
-#: the stack cost less than two per result.
-_STACK_ELEMENTS = 4096
-
-
-def _arrays_finite(result: dict[str, Any]) -> bool:
-    """Whether every result is finite (the ratios of :data:`UNDEFINED_WHEN_ZERO` not
-    infinite): short arrays stacked and checked in two numpy calls rather than two
-    per result, long ones each on its own (no copy)."""
-    strict: list[FloatArray] = []
-    ratios: list[FloatArray] = []
-    for name, value in result.items():
-        undefined = name in UNDEFINED_WHEN_ZERO
-        if type(value) is float:
-            if math.isinf(value) if undefined else not math.isfinite(value):
-                return False
-        else:
-            (ratios if undefined else strict).append(value)
-    if max(map(np.size, strict + ratios), default=0) > _STACK_ELEMENTS:
-        return (all(np.isfinite(v).all() for v in strict)
-                and not any(np.isinf(v).any() for v in ratios))
-    try:                    # arrays of one shape (the usual case): stacked in one call
-        stacked = np.array(strict, dtype=float), np.array(ratios, dtype=float)
-    except ValueError:      # of several shapes: flattened
-        stacked = (np.concatenate([np.ravel(v) for v in strict] or [np.empty(0)]),
-                   np.concatenate([np.ravel(v) for v in ratios] or [np.empty(0)]))
-    return bool(np.isfinite(stacked[0]).all() and not np.isinf(stacked[1]).any())
-
-
-def _check_finite(result: dict[str, Any]) -> None:
-    """Raise :class:`ModelInputError` if inputs of extreme magnitude overflowed.
-
-    Every result must be finite, except the ratios of :data:`UNDEFINED_WHEN_ZERO`,
-    which are NaN (not infinite) where their denominator vanishes.
-    """
-    if type(result.get("pitch")) is np.ndarray:    # arrays: all at once
-        if _arrays_finite(result):
-            return
-    else:
-        try:                               # one point, all finite: the usual case
-            if all(map(math.isfinite, result.values())):
-                return
-        except TypeError:                  # arrays among the results
-            if _arrays_finite(result):
-                return
-    for name, value in result.items():
-        if type(value) is float:            # one point: plain floats, no numpy
-            index = 0 if (math.isinf(value) if name in UNDEFINED_WHEN_ZERO
-                          else not math.isfinite(value)) else None
-        elif name in UNDEFINED_WHEN_ZERO:      # arrays: located only when one is bad
-            infinite = np.isinf(value)
-            index = first_true_index(infinite) if infinite.any() else None
-        else:
-            finite = np.isfinite(value)
-            index = None if finite.all() else first_false_index(finite)
-        if index is not None:
-            raise ModelInputError(
-                f"the inputs are of a magnitude that makes {name} overflow to a "
-                "non-finite number; use physical values",
-                index=index,
-            )
 
 
 def longitudinal_force(acceleration_g: Value, *, weight: Value | None = None,

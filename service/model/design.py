@@ -36,36 +36,25 @@ wall-time cap stops the search (the evaluation cap is deterministic).
 
 from __future__ import annotations
 
-import functools
-import itertools
 import math
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, TypeAlias
+from typing import Any
 
 from service.lazy import numpy as np
 
-#: An objective in ``(u, y)`` and its gradient in ``(u, y, jacobian)``.
-_Fun: TypeAlias = "Callable[[np.ndarray, np.ndarray], Any]"
-_Grad: TypeAlias = "Callable[[np.ndarray, np.ndarray, np.ndarray], Any]"
+from .design_linear import affine, linear_equalities
+from .design_search import Model, objective_scale, objective_value, search
 
-__all__ = ["Target", "Objective", "Solution", "solve", "violations", "met_each", "AFFINE_RTOL",
-           "MET_RTOL"]
+__all__ = ["Target", "Objective", "Solution", "Counted", "Problem", "solve", "violations",
+           "met_each", "MET_RTOL"]
 
-#: Relative agreement of the affine prediction with the outputs at the probes for
-#: a problem to count as linear [-].
-AFFINE_RTOL = 1e-11
 #: How far an inequality may be exceeded and still count as met, relative to
 #: ``max(1, |limit|)`` [-] (optimizers stop on their own tolerances).
 MET_RTOL = 1e-9
-#: Random combinations of the probe steps that test the affine prediction.
-_COMBINATIONS = 2
 #: Finite-difference step in the normalised variables [-].
 _STEP = 1e-7
-#: Corners tried as starts beyond the base and the midpoint (the first in a fixed
-#: order: 2^n grows too fast to try all for 8 free parameters).
-_MAX_CORNERS = 16
 
 
 @dataclass(frozen=True)
@@ -207,7 +196,7 @@ def met_each(targets: list[Target], v: np.ndarray) -> np.ndarray:
     return np.asarray(v) <= np.asarray(slack)
 
 
-class _Counted:
+class Counted:
     """``f`` in the normalised variables, counted and capped, the last call cached."""
 
     def __init__(self, f: Callable[[np.ndarray], np.ndarray], base: np.ndarray,
@@ -252,7 +241,10 @@ class _Counted:
 
 
 @dataclass
-class _Problem:
+class Problem:
+    """A problem in the normalised variables: its targets, objective and bounds, and
+    the output columns it uses."""
+
     targets: list[Target]
     objective: Objective | None
     lower: np.ndarray            # normalised bounds
@@ -267,220 +259,6 @@ class _Problem:
             used.add(self.objective.column)
         self.columns = sorted(used)
         self.low, self.high = self.lower.tolist(), self.upper.tolist()
-
-
-@functools.cache
-def _weights(rows: int, n: int) -> np.ndarray:
-    """Fixed, irregular weights in [0.2, 0.8] of the steps in each combination (an
-    additive recurrence of irrational steps: no two parameters alike, no random state)."""
-    steps = np.sqrt(np.array([2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0])[:n])
-    return 0.2 + 0.6 * np.mod(np.outer(np.arange(1, rows + 1), steps), 1.0)
-
-
-@functools.cache
-def _weight_rows(rows: int, n: int) -> tuple[tuple[float, ...], ...]:
-    """The first ``n`` weights of each combination (:func:`_weights`) as floats."""
-    # the weights are made on first use: no numpy at import
-    return tuple(tuple(row[:n]) for row in _weights(rows, 9).tolist())
-
-
-def _affine(counted: _Counted, problem: _Problem,
-            start: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """``(y0, A)`` with ``y(u) = y0 + A (u - start)`` when the outputs the problem uses
-    are affine in ``u`` at the probes (to :data:`AFFINE_RTOL` of their size), else None.
-
-    The normalised bounds are 1 wide, so a step of 0.5 up or down stays inside them
-    from any start inside; the combinations take 0.2 to 0.8 of each step.
-    """
-    n = len(start)
-    at = start.tolist()
-    steps = [0.5 if high - x >= 0.5 else -0.5 for x, high in zip(at, problem.high)]
-    # the base, a step along each parameter, the combinations (on floats: the same
-    # products and sums as numpy's)
-    weights = _weight_rows(_COMBINATIONS, n)
-    combined = [[w * d for w, d in zip(row, steps)] for row in weights]
-    probes = [at, *([x + (d if i == j else 0.0) for j, x in enumerate(at)]
-                    for i, d in enumerate(steps)),
-              *([x + c for x, c in zip(at, row)] for row in combined)]
-    y = counted.points(np.array(probes))
-    combinations = np.array(combined)
-    y0 = y[0]
-    step = np.array(steps)
-    slope = (y[1:n + 1] - y0).T / step
-    every = problem.columns == list(range(y.shape[1]))     # the usual case: no copies
-    used = y if every else y[:, problem.columns]
-    error = y0 + combinations @ slope.T - y[n + 1:]
-    if not every:
-        error = error[:, problem.columns]
-    size = np.abs(used).max(axis=0) + np.abs(slope[problem.columns]).sum(axis=1) * 0.5
-    if np.isfinite(used).all() and (np.abs(error) <= AFFINE_RTOL * size).all():
-        return y0, slope
-    return None
-
-
-def _linear_equalities(problem: _Problem, y0: np.ndarray, slope: np.ndarray,
-                       start: np.ndarray) -> np.ndarray:
-    """The minimum-norm ``u`` of the equalities of a linear problem within bounds, or
-    the least squared violation: ``u``."""
-    rows = [t.column for t in problem.targets]
-    a = slope[rows]
-    c = np.array([t.equals for t in problem.targets]) - y0[rows] + a @ start
-    u: np.ndarray = np.linalg.lstsq(a, c, rcond=None)[0]
-    consistent = (np.abs(a @ u - c) <= 1e-12 * (1.0 + np.abs(c) + np.abs(a).sum(axis=1))).all()
-    if consistent and all(lo <= x <= hi for x, lo, hi in zip(u.tolist(), problem.low,
-                                                              problem.high)):
-        return u
-    if consistent:
-        u_qp = _quadratic_program(a, c, problem.lower, problem.upper)
-        if u_qp is not None:
-            return u_qp
-    from scipy.optimize import lsq_linear
-
-    fit = lsq_linear(a, c, bounds=(problem.lower, problem.upper), method="bvls",
-                     tol=1e-14, lsmr_tol=None)
-    u_fit: np.ndarray = np.clip(fit.x, problem.lower, problem.upper)
-    return u_fit
-
-
-def _quadratic_program(a: np.ndarray, c: np.ndarray, lower: np.ndarray,
-                       upper: np.ndarray) -> np.ndarray | None:
-    """``min |u|^2`` subject to ``a u = c`` and the bounds, by SLSQP; None if it fails
-    to meet the equalities to 1e-10 of their scale."""
-    from scipy.optimize import minimize
-
-    x0 = np.clip(np.linalg.lstsq(a, c, rcond=None)[0], lower, upper)
-    result = minimize(lambda u: u @ u, x0, jac=lambda u: 2.0 * u, method="SLSQP",
-                      bounds=list(zip(lower, upper)),
-                      constraints=[{"type": "eq", "fun": lambda u: a @ u - c,
-                                    "jac": lambda u: a}],
-                      options={"ftol": 1e-15, "maxiter": 500})
-    u = np.clip(result.x, lower, upper)
-    scale = 1.0 + np.abs(c) + np.abs(a).sum(axis=1)
-    return u if np.all(np.abs(a @ u - c) <= 1e-10 * scale) else None
-
-
-def _residuals(problem: _Problem, y: np.ndarray) -> np.ndarray:
-    """Signed violations whose squares sum to the squared violations: smooth where
-    an equality is off its value (the tolerance is for 'met', not for the solve)."""
-    out = []
-    for t in problem.targets:
-        value = y[t.column]
-        if t.equals is not None:
-            out.append(value - t.equals)
-        else:
-            low = 0.0 if t.low is None else min(0.0, value - t.low)
-            high = 0.0 if t.high is None else max(0.0, value - t.high)
-            out.append(low + high)
-    r = np.asarray(out, dtype=float)
-    return np.where(np.isfinite(r), r, 1e10)
-
-
-def _residual_jacobian(problem: _Problem, y: np.ndarray, jac: np.ndarray) -> np.ndarray:
-    rows = []
-    for t in problem.targets:
-        value, grad = y[t.column], jac[t.column]
-        if t.equals is not None:
-            rows.append(grad)
-        else:
-            active = ((t.low is not None and value < t.low)
-                      or (t.high is not None and value > t.high))
-            rows.append(grad if active else np.zeros_like(grad))
-    jacobian: np.ndarray = np.nan_to_num(np.asarray(rows), nan=0.0, posinf=0.0, neginf=0.0)
-    return jacobian
-
-
-class _Model:
-    """Outputs and Jacobians at normalised points: from ``f`` (counted), or from the
-    exact linear model of a linear problem (free)."""
-
-    def __init__(self, counted: _Counted, problem: _Problem,
-                 linear: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> None:
-        self.counted, self.problem, self.linear = counted, problem, linear
-
-    def value(self, u: np.ndarray) -> np.ndarray:
-        if self.linear is not None:
-            y0, slope, start = self.linear
-            value: np.ndarray = y0 + slope @ (u - start)
-            return value
-        return self.counted.at(u)
-
-    def value_and_jacobian(self, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        if self.linear is not None:
-            return self.value(u), self.linear[1]
-        return self.counted.jacobian(u, self.problem.lower, self.problem.upper)
-
-
-def _feasible(model: _Model, u0: np.ndarray) -> np.ndarray:
-    """The point of least squared violation that least_squares reaches from ``u0``."""
-    from scipy.optimize import least_squares
-
-    p = model.problem
-    if not p.targets:
-        return u0
-    result = least_squares(
-        lambda u: _residuals(p, model.value(u)),
-        u0, jac=lambda u: _residual_jacobian(p, *model.value_and_jacobian(u)),
-        bounds=(p.lower, p.upper), method="trf", xtol=1e-15, ftol=1e-15, gtol=1e-15,
-        max_nfev=200)
-    u_least: np.ndarray = np.clip(result.x, p.lower, p.upper)
-    return u_least
-
-
-def _objective(problem: _Problem, scale: float) -> tuple[_Fun, _Grad]:
-    """The objective and its gradient in ``(u, y, jacobian)``."""
-    o = problem.objective
-    if o is None:
-        return (lambda u, y: u @ u), (lambda u, y, jac: 2.0 * u)
-    if o.sense == "minimize":
-        return (lambda u, y: y[o.column] / scale), (lambda u, y, jac: jac[o.column] / scale)
-    if o.sense == "maximize":
-        return (lambda u, y: -y[o.column] / scale), (lambda u, y, jac: -jac[o.column] / scale)
-    return ((lambda u, y: (y[o.column] / scale) ** 2),
-            (lambda u, y, jac: 2.0 * y[o.column] * jac[o.column] / scale ** 2))
-
-
-def _optimal(model: _Model, u0: np.ndarray, scale: float) -> np.ndarray:
-    """SLSQP on the objective subject to the targets, from the feasible ``u0``."""
-    from scipy.optimize import minimize
-
-    p = model.problem
-    fun, grad = _objective(p, scale)
-    constraints = []
-    for t in p.targets:
-        c = t.column
-        if t.equals is not None:
-            constraints.append({"type": "eq", "fun": lambda u, c=c, e=t.equals:
-                                model.value(u)[c] - e,
-                                "jac": lambda u, c=c: model.value_and_jacobian(u)[1][c]})
-        if t.low is not None:
-            constraints.append({"type": "ineq", "fun": lambda u, c=c, lo=t.low:
-                                model.value(u)[c] - lo,
-                                "jac": lambda u, c=c: model.value_and_jacobian(u)[1][c]})
-        if t.high is not None:
-            constraints.append({"type": "ineq", "fun": lambda u, c=c, hi=t.high:
-                                hi - model.value(u)[c],
-                                "jac": lambda u, c=c: -model.value_and_jacobian(u)[1][c]})
-
-    def f(u: np.ndarray) -> Any:
-        return fun(u, model.value(u))
-
-    def g(u: np.ndarray) -> Any:
-        y, jac = model.value_and_jacobian(u)
-        return grad(u, y, jac)
-
-    result = minimize(f, u0, jac=g, method="SLSQP", bounds=list(zip(p.lower, p.upper)),
-                      constraints=constraints, options={"ftol": 1e-14, "maxiter": 200})
-    u_best: np.ndarray = np.clip(result.x, p.lower, p.upper)
-    return u_best
-
-
-def _starts(problem: _Problem, base: np.ndarray) -> Iterator[np.ndarray]:
-    """Starts in a fixed order: the base, the bounds' midpoint, then corners."""
-    yield base
-    yield (problem.lower + problem.upper) / 2
-    corners = itertools.product(*zip(problem.lower, problem.upper))
-    for corner in itertools.islice(corners, _MAX_CORNERS):
-        yield np.array(corner)
 
 
 def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.ndarray,
@@ -523,8 +301,8 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
     base = np.asarray(base, dtype=float)
     lower, upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
     scale = upper - lower
-    counted = _Counted(f, base, scale, max_evaluations, max_seconds)
-    problem = _Problem(targets, objective, (lower - base) / scale, (upper - base) / scale)
+    counted = Counted(f, base, scale, max_evaluations, max_seconds)
+    problem = Problem(targets, objective, (lower - base) / scale, (upper - base) / scale)
     start = _clipped(np.zeros(len(base)), problem.low, problem.high)
     best: dict[str, Any] = {"u": start, "y": None, "linear": False}
     stopped_by = None
@@ -536,7 +314,7 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
         y = counted.at(u)
         v = violations(targets, y)
         each = met_each(targets, v)
-        rank = (0, _objective_value(problem, u, y)) if each.all() else (
+        rank = (0, objective_value(problem, u, y)) if each.all() else (
             1, float(np.sum(v ** 2)))
         if best["y"] is None or rank < best["rank"]:
             best.update(u=u, y=y, rank=rank, v=v, each=each)
@@ -546,21 +324,21 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
     if exact_only and not equalities:
         return None
     try:
-        probed = _affine(counted, problem, start)
+        probed = affine(counted, problem, start)
         if probed is None and exact_only:
             return None
         if probed is not None:
             best["linear"] = True
             y0, slope = probed
-            model = _Model(counted, problem, (y0, slope, start))
+            model = Model(counted, problem, (y0, slope, start))
             if equalities:
-                consider(_linear_equalities(problem, y0, slope, start))
+                consider(linear_equalities(problem, y0, slope, start))
             else:
-                _search(model, problem, start, consider, scale=_scale(problem, y0))
+                search(model, problem, start, consider, scale=objective_scale(problem, y0))
         else:
-            model = _Model(counted, problem)
+            model = Model(counted, problem)
             y0 = counted.at(start)
-            _search(model, problem, start, consider, scale=_scale(problem, y0))
+            search(model, problem, start, consider, scale=objective_scale(problem, y0))
     except _Capped as exc:
         stopped_by = exc.which
     if best["y"] is None:
@@ -575,29 +353,3 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
                     stopped_by=stopped_by, targets_met=best["each"])
 
 
-def _scale(problem: _Problem, y0: np.ndarray) -> float:
-    """Magnitude of the objective's output at the start, for a well-scaled SLSQP."""
-    if problem.objective is None:
-        return 1.0
-    value = abs(float(y0[problem.objective.column]))
-    return value if np.isfinite(value) and value > 0 else 1.0
-
-
-def _objective_value(problem: _Problem, u: np.ndarray, y: np.ndarray) -> float:
-    o = problem.objective
-    if o is None:
-        return float(u @ u)
-    value = float(y[o.column])
-    return {"minimize": value, "maximize": -value, "minimize_abs": abs(value)}[o.sense]
-
-
-def _search(model: _Model, problem: _Problem, base_start: np.ndarray,
-            consider: Callable[[np.ndarray], tuple[int, float]], scale: float) -> None:
-    """Feasibility from each start in turn until one is met, then optimality."""
-    for u0 in _starts(problem, base_start):
-        u = _feasible(model, u0)
-        if consider(u)[0] == 0:
-            if problem.objective is None and not problem.targets:
-                return
-            consider(_optimal(model, u, scale))
-            return

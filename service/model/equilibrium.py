@@ -29,16 +29,15 @@ everywhere); otherwise :class:`ModelInputError`, never one root of several.
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from typing import TYPE_CHECKING, Any, Protocol, TypeAlias
 
 from service.lazy import numpy as np
 
 from .errors import ModelInputError, first_false_index, first_true_index
 from .geometry import Constant
-from .params import Axle
 from .pitchplane import load_changes_of
 from .springs import Linear, WithStops
+from .symmetric_split import Remembered, is_point
 
 if TYPE_CHECKING:
     from .geometry import Geometry
@@ -53,7 +52,7 @@ if TYPE_CHECKING:
     #: An axle's breakpoints and its residuals there, for one point.
     PointTable: TypeAlias = tuple[list[float], list[float]]
 
-__all__ = ["TOLERANCE", "Sprung", "axle_residual", "solve", "solve_axles", "split_axles"]
+__all__ = ["TOLERANCE", "Sprung", "axle_residual", "solve", "solve_axles"]
 
 #: Relative tolerance of each axle's equilibrium [-].
 TOLERANCE = 1e-9
@@ -198,7 +197,7 @@ def solve_axles(body: Body, front: Sprung, rear: Sprung, kc: Value,
     front_change, rear_change = load_changes_of(body, load)
     axles = (("front", front, load.front_force, front_change),
              ("rear", rear, load.rear_force, rear_change))
-    if _is_point(kc):
+    if is_point(kc):
         points = [_point_segments(axle, force, change) for _, axle, force, change in axles]
         found = [table for table in points if table is not None]
         if len(found) == len(points):
@@ -264,10 +263,6 @@ def _newton(axles: tuple[AxleCase, AxleCase], kc: Value) -> tuple[Value, Value]:
 
 # --- one point in plain floats: the steps of the array path above, point by point ---
 
-def _is_point(value: Value) -> bool:
-    """Whether ``value`` is one number (a float or a 0-d array), not a sweep's array."""
-    return type(value) is float or np.ndim(value) == 0
-
 
 def _point_segments(axle: Sprung, force: Value, load_change: Value) -> PointTable | None:
     """Sorted breakpoints [m], extended by 1 m at each end, and the residual [N] there,
@@ -279,10 +274,10 @@ def _point_segments(axle: Sprung, force: Value, load_change: Value) -> PointTabl
     The residuals are the same numbers either way (the same arithmetic, elementwise)."""
     points = [0.0, *axle.spring.breakpoints, *axle.geometry.breakpoints]
     for p in points:
-        if type(p) is not float and not _is_point(p):   # a swept clearance: an array
+        if type(p) is not float and not is_point(p):   # a swept clearance: an array
             return None
     at_zero = axle_residual(axle, force, load_change, 0.0)
-    if not _is_point(at_zero):
+    if not is_point(at_zero):
         return None                                # a swept force, stiffness or derivative
     at = sorted([float(p) for p in points])
     at = [at[0] - 1.0, *at, at[-1] + 1.0]
@@ -345,7 +340,7 @@ def _rising(axle: Sprung, force: Value, points: list[float]) -> bool:
             or not -_INF < force < _INF:
         return False
     spring: Any = axle.spring
-    if type(spring) is _Remembered:
+    if type(spring) is Remembered:
         spring = spring.spring
     if type(spring) is WithStops:
         for stop in (spring.bump, spring.rebound):
@@ -425,89 +420,3 @@ def _point_newton(axles: tuple[AxleCase, AxleCase], kc: float) -> tuple[float, f
         d1, d2 = d1 + step * s1, d2 + step * s2
     raise ModelInputError("the coupled equilibrium did not converge",
                           parameter="coupling_stiffness", index=0)
-
-
-class _Remembered:
-    """One point's spring (its parameters floats) that remembers its force and rate at
-    the deflections it was asked: the solves of a symmetric split ask the same spring
-    at the same breakpoints, with the geometry on and off. The numbers are the
-    spring's own; a deflection of 0 (whose sign the spring may keep) is not
-    remembered."""
-
-    def __init__(self, spring: Spring) -> None:
-        self.spring = spring
-        self.forces: dict[float, Value] = {}
-        self.rates: dict[float, Value] = {}
-        # what the solves read, taken once (a spring is frozen): an attribute looked up
-        # through __getattr__ costs a failed lookup first, and a spring's breakpoints
-        # are a property that builds its tuple anew
-        self.breakpoints = spring.breakpoints
-        self.stop_force = spring.stop_force
-        self.linear = spring.linear
-
-    def __getattr__(self, name: str) -> Any:       # static_rate, ...
-        return getattr(self.spring, name)
-
-    def force(self, deflection: Value) -> Value:
-        if type(deflection) is not float or deflection == 0.0:
-            value: Value = self.spring.force(deflection)
-            return value
-        found = self.forces.get(deflection)
-        if found is None:
-            found = self.forces[deflection] = self.spring.force(deflection)
-        return found
-
-    def rate(self, deflection: Value) -> Value:
-        if type(deflection) is not float or deflection == 0.0:
-            value: Value = self.spring.rate(deflection)
-            return value
-        found = self.rates.get(deflection)
-        if found is None:
-            found = self.rates[deflection] = self.spring.rate(deflection)
-        return found
-
-
-class _Sprung:
-    """A spring and a geometry: what an axle's equilibrium reads (:class:`Sprung`),
-    made for each solve of a split at less cost than an :class:`Axle`."""
-
-    __slots__ = ("spring", "geometry")
-
-    def __init__(self, spring: Any, geometry: Geometry) -> None:
-        self.spring, self.geometry = spring, geometry
-
-
-def split_axles(vehicle: Vehicle) -> tuple[Sprung, Sprung, Sprung, Sprung]:
-    """The axles of a symmetric split: ``(front, rear, front without geometry, rear
-    without geometry)``, for :func:`solve_axles`. For one point (every spring parameter
-    a float), each axle's pair shares a spring that remembers its answers (the same
-    numbers, asked once). They carry what the equilibrium reads, the spring and the
-    geometry, alone."""
-    springs: list[Any] = [vehicle.front.spring, vehicle.rear.spring]
-    if _is_point(vehicle.coupling_stiffness) and all(
-            _is_point(p) for spring in springs for p in _spring_numbers(spring)):
-        springs = [_Remembered(spring) for spring in springs]
-    return (_Sprung(springs[0], vehicle.front.geometry),
-            _Sprung(springs[1], vehicle.rear.geometry),
-            _Sprung(springs[0], _NO_GEOMETRY), _Sprung(springs[1], _NO_GEOMETRY))
-
-
-def _spring_numbers(spring: Any) -> list[Any]:
-    """A spring's parameters that may be swept (stiffness, stops) [N/m, m]."""
-    numbers = [getattr(spring, "stiffness", 0.0)]
-    inner = getattr(spring, "spring", None)
-    if inner is not None:
-        numbers += _spring_numbers(inner)
-    for stop in (getattr(spring, "bump", None), getattr(spring, "rebound", None)):
-        if stop is not None:
-            numbers += [stop.clearance, stop.stiffness]
-    return numbers
-
-
-#: No geometry: a derivative of 0.
-_NO_GEOMETRY = Constant(0.0)
-
-
-def without_geometry(axle: Axle) -> Axle:
-    """The axle with its derivative switched off (0), for the symmetric split."""
-    return replace(axle, geometry=_NO_GEOMETRY)

@@ -11,13 +11,17 @@ the steady state can be solved exactly segment by segment, and its ``stop_force(
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields, is_dataclass
 from functools import cached_property
 from typing import Any
 
 from service.lazy import numpy as np
 
-__all__ = ["Linear", "Curve", "Stop", "WithStops", "Spring"]
+__all__ = ["Linear", "Curve", "Stop", "WithStops", "Spring", "TABLE", "spring_parameters"]
+
+#: Field metadata of a table (a curve's points): one array whatever the points, never
+#: one value per point of a sweep.
+TABLE = {"table": True}
 
 
 @dataclass(frozen=True)
@@ -99,8 +103,8 @@ class Curve:
         Force changes at the wheel [N], strictly increasing, 0 at deflection 0.
     """
 
-    deflections: Any
-    forces: Any
+    deflections: Any = field(metadata=TABLE)
+    forces: Any = field(metadata=TABLE)
 
     linear = False
 
@@ -222,3 +226,19 @@ class WithStops:
 
 #: Any spring of the model.
 Spring = Linear | Curve | WithStops
+
+
+def spring_parameters(spring: Any) -> list[Any]:
+    """The parameters of a spring that may be swept [N/m, m]: every field of its
+    dataclass and of the springs and stops it holds, but tables (:data:`TABLE`) and the
+    stops it has not (None)."""
+    numbers: list[Any] = []
+    for f in fields(spring):
+        value = getattr(spring, f.name)
+        if f.metadata.get("table") or value is None:
+            continue
+        if is_dataclass(value):
+            numbers += spring_parameters(value)
+        else:
+            numbers.append(value)
+    return numbers

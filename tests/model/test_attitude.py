@@ -12,12 +12,13 @@ from numpy.testing import assert_allclose
 
 from service.api.adapters import steady_state_params
 from service.api.presets import preset_request
-from service.model.attitude import longitudinal_force, solve_stiffness_system
+from service.model.attitude import longitudinal_force
 from service.model.attitude import steady_state as solve
 from service.model.errors import ModelInputError
 from service.model.geometry import Constant
 from service.model.paper import TABLE1, study_grid
 from service.model.params import Axle, Body, Load, Vehicle, check_suspension
+from service.model.reference import solve_stiffness_system
 from service.model.springs import Linear
 
 FX = -9000.0  # 0.6 g of 15 000 N
@@ -253,35 +254,35 @@ def test_the_finite_check_of_arrays_of_several_shapes():
     assert {(3, 1), (1, 4), (3, 4)} <= shapes
     # a non-finite strict result is located (first flat index), a NaN ratio is not an
     # error, an infinite ratio is
-    from service.model.attitude import _check_finite
+    from service.model.checks import check_finite
     bad = dict(result, front_deflection=np.where(np.arange(3)[:, None] == 2, np.inf,
                                                  result["front_deflection"]))
     with pytest.raises(ModelInputError) as info:
-        _check_finite(bad)
+        check_finite(bad)
     assert info.value.index == 8 and "front_deflection" in str(info.value)   # row 2
-    _check_finite(dict(result, front_effectiveness=np.full((3, 4), np.nan)))
+    check_finite(dict(result, front_effectiveness=np.full((3, 4), np.nan)))
     with pytest.raises(ModelInputError) as info:
-        _check_finite(dict(result, rear_effectiveness=np.array([[0.0, -np.inf, 0.0, 0.0]])))
+        check_finite(dict(result, rear_effectiveness=np.array([[0.0, -np.inf, 0.0, 0.0]])))
     assert info.value.index == 1 and "rear_effectiveness" in str(info.value)
     # arrays of one shape, stacked: the same verdicts
     one = {name: np.broadcast_to(np.asarray(v, float), (3, 4)) for name, v in result.items()}
-    _check_finite(one)
+    check_finite(one)
     with pytest.raises(ModelInputError) as info:
-        _check_finite(dict(one, bounce=np.where(np.arange(12).reshape(3, 4) == 5, np.nan, 0.0)))
+        check_finite(dict(one, bounce=np.where(np.arange(12).reshape(3, 4) == 5, np.nan, 0.0)))
     assert info.value.index == 5 and "bounce" in str(info.value)
     # arrays longer than the stacking threshold, each checked on its own: the same
     # verdicts, against numpy's isfinite and isinf on each result
-    from service.model.attitude import _STACK_ELEMENTS
+    from service.model.checks import _STACK_ELEMENTS
     size = 2 * _STACK_ELEMENTS + 1
     long = {name: np.full(size, float(np.ravel(v)[0])) for name, v in result.items()}
-    _check_finite(long)
-    _check_finite(dict(long, front_effectiveness=np.full(size, np.nan)))
+    check_finite(long)
+    check_finite(dict(long, front_effectiveness=np.full(size, np.nan)))
     for name, bad, at in (("pitch", np.nan, size - 1), ("bounce", -np.inf, 7),
                           ("rear_anti_percent", np.inf, _STACK_ELEMENTS)):
         value = long[name].copy()
         value[at] = bad
         with pytest.raises(ModelInputError) as info:
-            _check_finite(dict(long, **{name: value}))
+            check_finite(dict(long, **{name: value}))
         assert info.value.index == at and name in str(info.value)
 
 

@@ -9,7 +9,8 @@ import math
 import numpy as np
 import pytest
 
-from service.model.design import Objective, Target, _clipped, _weights, solve, violations
+from service.model.design import Objective, Target, _clipped, solve, violations
+from service.model.design_linear import _weights
 
 
 def affine(y0, slopes):

@@ -8,6 +8,8 @@ tests/model/test_equilibrium.py checks against independent solves).
 
 from __future__ import annotations
 
+from dataclasses import dataclass, fields
+
 import numpy as np
 import pytest
 
@@ -15,7 +17,9 @@ from service.model import attitude
 from service.model.geometry import Constant, Curve
 from service.model.params import Axle, Body, Load, Vehicle
 from service.model.quantities import OUTPUTS, needs_split
-from service.model.springs import Linear, Stop, WithStops
+from service.model.springs import Curve as SpringCurve
+from service.model.springs import Linear, Stop, WithStops, spring_parameters
+from service.model.symmetric_split import Remembered, split_axles
 
 BODY = Body(1.2, 1.4, 0.6)
 FORCES = np.linspace(-12000.0, 4000.0, 7)
@@ -71,3 +75,40 @@ def test_which_outputs_need_the_split():
                  "effectiveness.rear_percent"):
         assert needs_split(["pitch", path]), path
     assert sum(needs_split([path]) for path in OUTPUTS) == 5
+
+
+# --- which springs the split remembers: every parameter a float, found by the fields ---
+
+def _sentinels(cls):
+    """An instance of a spring or stop dataclass whose every field holds its own object."""
+    return cls(*(object() for _ in fields(cls)))
+
+
+@pytest.mark.parametrize("cls", [Linear, Stop])
+def test_every_field_of_a_spring_or_stop_is_a_parameter(cls):
+    spring = _sentinels(cls)
+    assert spring_parameters(spring) == [getattr(spring, f.name) for f in fields(cls)]
+
+
+def test_the_parameters_reach_into_the_springs_and_stops_held():
+    inner, bump, rebound = _sentinels(Linear), _sentinels(Stop), _sentinels(Stop)
+    found = spring_parameters(WithStops(inner, bump, rebound))
+    assert found == [*spring_parameters(inner), *spring_parameters(bump),
+                     *spring_parameters(rebound)]
+    assert spring_parameters(WithStops(inner)) == spring_parameters(inner)   # no stops
+    # a curve's points are a table, one array for every point: no parameter of a sweep
+    assert spring_parameters(SpringCurve([-0.05, 0.0, 0.05], [-2000.0, 0.0, 2500.0])) == []
+
+
+def test_a_new_spring_field_swept_is_not_taken_for_a_point():
+    @dataclass(frozen=True)
+    class Preloaded(Linear):
+        preload: object = 0.0
+
+    def remembered(spring):
+        car = Vehicle(BODY, Axle(WithStops(spring, bump=Stop(0.03, 1e5)), Constant(0.3)),
+                      Axle(Linear(30000.0), Constant(-0.2)))
+        return [type(axle.spring) is Remembered for axle in split_axles(car)]
+
+    assert remembered(Preloaded(40000.0, 150.0)) == [True, True, True, True]
+    assert remembered(Preloaded(40000.0, np.array([0.0, 150.0]))) == [False] * 4
