@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
-from .requests import Grade, StrictModel, Suspension, Vehicle, _exactly_one
+from .requests import Grade, StrictModel, Suspension, Vehicle, exactly_one
 from .warnings import Warnings
 
 __all__ = ["Distribution", "Decelerations", "BrakingRequest", "AxlePair",
@@ -30,7 +30,7 @@ class Distribution(StrictModel):
 
     @model_validator(mode="after")
     def _one_form(self):
-        _exactly_one(self, ("front_fraction", "force_ratio"), "the brake distribution")
+        exactly_one(self, ("front_fraction", "force_ratio"), "the brake distribution")
         return self
 
 

@@ -21,7 +21,7 @@ __all__ = [
     "Suspension", "ConventionalSuspension", "CoupledSuspension", "Longitudinal",
     "SteadyStateRequest", "BatchRequest", "ModesRequest", "SteadyStateOnly", "Car",
     "MAX_CURVE_POINTS",
-    "Grade", "LiftArea", "Aero", "Traction", "SteadyLongitudinal",
+    "Grade", "LiftArea", "Aero", "Traction", "SteadyLongitudinal", "exactly_one",
 ]
 
 
@@ -39,7 +39,8 @@ def _given(model: BaseModel, *names: str) -> list[str]:
     return [name for name in names if getattr(model, name) is not None]
 
 
-def _exactly_one(model: BaseModel, names: tuple[str, ...], what: str) -> None:
+def exactly_one(model: BaseModel, names: tuple[str, ...], what: str) -> None:
+    """Raise ValueError unless exactly one of the fields ``names`` of ``model`` is given."""
     given = _given(model, *names)
     if len(given) != 1:
         listed = ", ".join(f"'{n}'" for n in names)
@@ -195,7 +196,7 @@ class Axle(StrictModel):
 
     @model_validator(mode="after")
     def _geometry(self):
-        _exactly_one(self, ("stiffness", "spring_curve"), "the spring")
+        exactly_one(self, ("stiffness", "spring_curve"), "the spring")
         if self.anti_percent is not None and (self.derivative is not None
                                               or self.instant_centre is not None
                                               or self.derivative_curve is not None):
@@ -292,9 +293,9 @@ def _longitudinal_forms(model: BaseModel, *, distribution: bool) -> None:
             raise ValueError(
                 f"front_force and rear_force replace {', '.join(extra)}: give one form")
         return
-    _exactly_one(model, ("force", "acceleration_g"), "the longitudinal force")
+    exactly_one(model, ("force", "acceleration_g"), "the longitudinal force")
     if distribution or _given(model, "force_ratio", "front_fraction"):
-        _exactly_one(model, ("force_ratio", "front_fraction"), "the force distribution "
+        exactly_one(model, ("force_ratio", "front_fraction"), "the force distribution "
                      "(or give front_force and rear_force)")
 
 

@@ -68,11 +68,13 @@ class Weighting:
 
     def coefficients(self) -> tuple[Any, Any]:
         """Numerator and denominator of ``H(s)``, highest power first (numpy.poly1d),
-        read-only arrays made once per weighting (the polynomials' products cost a
-        ride answer about a third of its time when made at every call)."""
+        read-only arrays made once per weighting: every ride answer asks for them, and
+        the polynomials' products are not to be redone at each call."""
         return _coefficients(self)
 
-    def _products(self) -> tuple[Any, Any]:
+    def products(self) -> tuple[Any, Any]:
+        """Numerator and denominator of ``H(s)`` multiplied out, new arrays at each call
+        (:meth:`coefficients` keeps one read-only pair)."""
         w1, w2, w3, w4 = (TWO_PI * f for f in (self.f1, self.f2, self.f3, self.f4))
         root2 = math.sqrt(2.0)
         # Hh = s^2/(s^2 + sqrt2 w1 s + w1^2); Hl = w2^2/(s^2 + sqrt2 w2 s + w2^2)
@@ -92,7 +94,7 @@ class Weighting:
 
 @functools.cache
 def _coefficients(weighting: Weighting) -> tuple[Any, Any]:
-    num, den = weighting._products()
+    num, den = weighting.products()
     num.setflags(write=False)
     den.setflags(write=False)
     return num, den

@@ -139,7 +139,7 @@ def _root(points: FloatArray, residuals: FloatArray) -> FloatArray:
     (axis 0; ``points`` may be one column for every point)."""
     k, shape = residuals.shape[0], residuals.shape[1:]
     negative = (residuals < 0).reshape(k, -1)
-    if k < 128:                 # row by row in bytes: far faster than a sum along axis 0
+    if k < 128:                 # row by row in bytes: cheaper than a sum along axis 0
         count = sum(negative[i].view(np.int8) for i in range(1, k)) + negative[0].view(np.int8)
     else:
         count = np.sum(negative, axis=0)
@@ -361,7 +361,7 @@ def _solve_point(axles: tuple[AxleCase, AxleCase], tables: list[PointTable],
     """:func:`solve` for one point, given the tables of :func:`_point_segments`: the
     same steps on plain floats, except that uncoupled axles whose net rate is positive
     by their parameters (:func:`_rising`) skip the check of the rates, which could
-    refuse nothing (a fifth of the time of a car with tyres and stops)."""
+    refuse nothing."""
     kc = float(kc)
     if kc == 0:
         for (name, axle, force, _), (points, _) in zip(axles, tables):

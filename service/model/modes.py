@@ -30,8 +30,8 @@ if TYPE_CHECKING:
     from .values import FloatArray
     ComplexArray = npt.NDArray[np.complex128]
 
-__all__ = ["Mode", "MODE_FIELDS", "modes", "modes_many", "mode_columns", "damped_poles",
-           "ride_indices", "ride_rates"]
+__all__ = ["Mode", "MODE_FIELDS", "modes", "modes_many", "mode_columns", "ride_indices",
+           "ride_rates"]
 
 TWO_PI = 2.0 * math.pi
 
@@ -61,12 +61,6 @@ def _undamped(m: FloatArray, k: FloatArray) -> tuple[FloatArray, FloatArray]:
     scale = 1.0 / np.sqrt(np.diagonal(m, axis1=-2, axis2=-1))
     omega2, vectors = np.linalg.eigh(finite(k * scale[..., :, None] * scale[..., None, :]))
     return np.sqrt(np.clip(omega2, 0.0, None)), vectors * scale[..., :, None]
-
-
-def damped_poles(system: LinearSystem) -> tuple[ComplexArray, ComplexArray]:
-    """Poles [rad/s] of the damped system and the position part of their eigenvectors."""
-    poles, vectors = np.linalg.eig(system.state_matrix())
-    return poles, vectors[..., :system.size, :]
 
 
 def _owners(m: FloatArray, shapes: FloatArray, vectors: ComplexArray,

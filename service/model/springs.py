@@ -62,7 +62,7 @@ class Linear:
 
 def _above(x: Any) -> Any:
     """``max(x, 0)`` [unit of x], elementwise; plain Python for one float point (a
-    comparison: the builtin ``max`` costs several times more; the same float, ``x``
+    comparison, cheaper than a call of the builtin ``max``; the same float, ``x``
     itself unless ``x < 0``)."""
     if type(x) is float:
         return 0.0 if x < 0.0 else x

@@ -154,11 +154,6 @@ class LinearSystem:
         """How many designs the matrices stack (a leading axis), None for one system."""
         return None if self.mass.ndim == 2 else int(self.mass.shape[0])
 
-    @property
-    def undamped(self) -> bool:
-        """Whether C is zero."""
-        return not bool(np.any(self.damping))
-
     def design(self, index: int) -> LinearSystem:
         """Design ``index`` of a stack, as a system of its own."""
         return LinearSystem(self.model, self.coordinates, self.inputs, self.mass[index],
