@@ -40,6 +40,7 @@ from .springs import Linear
 from .symmetric_split import split_axles
 
 if TYPE_CHECKING:
+    from .results import SteadyState
     from .values import Value
 
 __all__ = [
@@ -96,7 +97,7 @@ def linear_parameters(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     return parameters
 
 
-def steady_state(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, Any]:
+def steady_state(vehicle: Vehicle, load: Load, *, split: bool = True) -> SteadyState:
     """Steady-state attitude of ``vehicle`` under ``load``, checked finite.
 
     Returns the results of :func:`closed_form`, with the tyres in series
@@ -120,7 +121,7 @@ def steady_state(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[st
     return result
 
 
-def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, Any]:
+def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> SteadyState:
     """Steady state of a car with stops, spring curves or derivative curves, rigid tyres.
 
     The deflections solve the axle equilibria (:func:`equilibrium.solve_axles`); the
@@ -155,7 +156,7 @@ def nonlinear(vehicle: Vehicle, load: Load, *, split: bool = True) -> dict[str, 
     x1, x2 = front.geometry.derivative(d1), rear.geometry.derivative(d2)
     g1, g2 = load.front_force * x1, load.rear_force * x2
     anti_scale = wheelbase / body.cg_height
-    result = {
+    result: SteadyState = {
         "bounce": (body.b * d1 + body.a * d2) / wheelbase,
         "pitch": th11,
         "front_vertical_force": g1 + front_change,
@@ -195,7 +196,7 @@ def _tyre_deflection(load_change: Value, tyre_stiffness: Value | None) -> Value:
     return 0.0 if tyre_stiffness is None else load_change / tyre_stiffness
 
 
-def add_tyres(result: dict[str, Any], vehicle: Vehicle, load: Load) -> None:
+def add_tyres(result: SteadyState, vehicle: Vehicle, load: Load) -> None:
     """Add the deflections of tyres in series to a suspension solution, in place.
 
     The tyre load changes ``dW1 = -T``, ``dW2 = +T`` (``T = Fx h/L``; on a grade or
@@ -228,7 +229,7 @@ def add_tyres(result: dict[str, Any], vehicle: Vehicle, load: Load) -> None:
         })
 
 
-def wheel_loads(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[str, Any]:
+def wheel_loads(vehicle: Vehicle, load: Load, result: SteadyState) -> SteadyState:
     """Tyre load changes, wheel loads and the gradients of a steady state.
 
     Returns
@@ -250,21 +251,21 @@ def wheel_loads(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[st
     front_change, rear_change = load_changes_of(body, load)
     weight = body.weight
     zero = 0.0 * result["pitch"]            # of the results' shape, as every result is
-    out = {"front_tyre_deflection": result.get("front_tyre_deflection", 0.0) + zero,
+    out: SteadyState = {"front_tyre_deflection": result.get("front_tyre_deflection", 0.0) + zero,
            "rear_tyre_deflection": result.get("rear_tyre_deflection", 0.0) + zero,
            "front_load_change": zero + front_change, "rear_load_change": zero + rear_change,
            "front_stop_force": result.get("front_stop_force", 0.0) + zero,
            "rear_stop_force": result.get("rear_stop_force", 0.0) + zero}
     if weight is None:
         unknown = zero + math.nan
-        out.update(front_wheel_load=unknown, rear_wheel_load=unknown,
-                   pitch_gradient=unknown, bounce_gradient=unknown)
+        out.update({"front_wheel_load": unknown, "rear_wheel_load": unknown,
+                    "pitch_gradient": unknown, "bounce_gradient": unknown})
         return out
     acceleration_g = fx / weight
-    out.update(front_wheel_load=weight * body.b / wheelbase + front_change,
-               rear_wheel_load=weight * body.a / wheelbase + rear_change,
-               pitch_gradient=_divide(result["pitch"], acceleration_g),
-               bounce_gradient=_divide(result["bounce"], acceleration_g))
+    out.update({"front_wheel_load": weight * body.b / wheelbase + front_change,
+                "rear_wheel_load": weight * body.a / wheelbase + rear_change,
+                "pitch_gradient": _divide(result["pitch"], acceleration_g),
+                "bounce_gradient": _divide(result["bounce"], acceleration_g)})
     return out
 
 
@@ -272,7 +273,7 @@ def closed_form(*, a: Value, b: Value, cg_height: Value, front_stiffness: Value,
                 rear_stiffness: Value, coupling_stiffness: Value = 0.0, front_force: Value,
                 rear_force: Value, front_derivative: Value = 0.0,
                 rear_derivative: Value = 0.0, front_load_change: Value | None = None,
-                rear_load_change: Value | None = None) -> dict[str, Any]:
+                rear_load_change: Value | None = None) -> SteadyState:
     """Steady-state attitude under constant longitudinal axle forces.
 
     Each axle carries the vertical force of its geometry and its share of the load

@@ -7,6 +7,7 @@ answers, so that an overflow or a lifted wheel is refused with the point it happ
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
@@ -34,7 +35,7 @@ UNDEFINED_WHEN_ZERO = frozenset(
 _STACK_ELEMENTS = 4096
 
 
-def _arrays_finite(result: dict[str, Any]) -> bool:
+def _arrays_finite(result: Mapping[str, Any]) -> bool:
     """Whether every result is finite (the ratios of :data:`UNDEFINED_WHEN_ZERO` not
     infinite): short arrays stacked and checked in two numpy calls rather than two
     per result, long ones each on its own (no copy)."""
@@ -58,7 +59,7 @@ def _arrays_finite(result: dict[str, Any]) -> bool:
     return bool(np.isfinite(stacked[0]).all() and not np.isinf(stacked[1]).any())
 
 
-def check_finite(result: dict[str, Any]) -> None:
+def check_finite(result: Mapping[str, Any]) -> None:
     """Raise :class:`ModelInputError` if inputs of extreme magnitude overflowed.
 
     Every result must be finite, except the ratios of :data:`UNDEFINED_WHEN_ZERO`,
@@ -92,7 +93,7 @@ def check_finite(result: dict[str, Any]) -> None:
             )
 
 
-def check_wheel_loads(result: dict[str, Any]) -> None:
+def check_wheel_loads(result: Mapping[str, Any]) -> None:
     """Raise :class:`ModelInputError` naming the axle where a wheel lifts off."""
     for axle in ("front", "rear"):
         index = first_true_index(result[f"{axle}_wheel_load"] < 0.0)   # NaN (unknown): no

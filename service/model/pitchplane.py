@@ -31,6 +31,7 @@ from .params import Load
 
 if TYPE_CHECKING:
     from .params import Body, Vehicle
+    from .results import SteadyState
     from .values import Value
 
 __all__ = ["AIR_DENSITY", "DRIVES", "LIMITED_BY", "RoadLoad", "grade_angle", "aero_forces",
@@ -277,7 +278,7 @@ def traction_limit(*, a: Value, b: Value, cg_height: Value, weight: Value, adhes
 
 
 def traction(vehicle: Vehicle, load: RoadLoad, front_wheel_load: Value,
-             rear_wheel_load: Value) -> dict[str, Any]:
+             rear_wheel_load: Value) -> SteadyState:
     """The traction answer of a steady state on adhesion ``load.adhesion``.
 
     Returns
@@ -315,12 +316,12 @@ def traction(vehicle: Vehicle, load: RoadLoad, front_wheel_load: Value,
                       / np.where(rear_wheel_load > 0, rear_wheel_load, 1.0), np.nan)
     threshold = load.adhesion * (1.0 + EQUAL_TOLERANCE)
     spin = np.where((f1 > threshold) | (f2 > threshold), 1.0, 0.0)
-    answer: dict[str, Any] = {"traction_max_acceleration_g": limit,
-                              "traction_limited_by": code, "front_utilisation": f1,
-                              "rear_utilisation": f2, "traction_wheelspin": spin}
     if np.ndim(f1) == 0 and np.ndim(limit) == 0:           # one point: plain floats
-        answer = {key: float(value) for key, value in answer.items()}
-    return answer
+        return {"traction_max_acceleration_g": float(limit),
+                "traction_limited_by": float(code), "front_utilisation": float(f1),
+                "rear_utilisation": float(f2), "traction_wheelspin": float(spin)}
+    return {"traction_max_acceleration_g": limit, "traction_limited_by": code,
+            "front_utilisation": f1, "rear_utilisation": f2, "traction_wheelspin": spin}
 
 
 def graded_braking(*, a: float, b: float, cg_height: float, front_fraction: float,

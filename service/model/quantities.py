@@ -18,7 +18,7 @@ that the schemas can read it without loading the physics.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, TypeAlias
 
@@ -26,9 +26,9 @@ if TYPE_CHECKING:
     from .params import Load, Vehicle
 
 #: A quantity's getter: ``get(vehicle, load, result)``, result the model's dict.
-Getter: TypeAlias = "Callable[[Vehicle, Load, dict[str, Any]], Any]"
+Getter: TypeAlias = "Callable[[Vehicle, Load, Mapping[str, Any]], Any]"
 #: A per-axle getter: ``get(vehicle, load, result, axle)``.
-AxleGetter: TypeAlias = "Callable[[Vehicle, Load, dict[str, Any], str], Any]"
+AxleGetter: TypeAlias = "Callable[[Vehicle, Load, Mapping[str, Any], str], Any]"
 
 __all__ = ["Quantity", "Group", "AXLES", "STEADY_STATE", "GROUPS", "OUTPUTS", "NULLABLE",
            "TRACTION", "TRACTION_OUTPUTS", "by_path", "needs_split", "label", "MAX_BAND_FREQUENCY",
@@ -94,15 +94,15 @@ def _per_axle(*quantities: tuple[Quantity, ...]) -> tuple[Quantity, ...]:
     return tuple(q for index in range(len(AXLES)) for pair in quantities for q in (pair[index],))
 
 
-def _axle_force(v: Vehicle, l: Load, r: dict[str, Any], axle: str) -> Any:
+def _axle_force(v: Vehicle, l: Load, r: Mapping[str, Any], axle: str) -> Any:
     return l.front_force if axle == "front" else l.rear_force
 
 
-def _aero_load(v: Vehicle, l: Load, r: dict[str, Any], axle: str) -> Any:
+def _aero_load(v: Vehicle, l: Load, r: Mapping[str, Any], axle: str) -> Any:
     return getattr(l, f"{axle}_aero_load", 0.0)
 
 
-def _derivative(v: Vehicle, l: Load, r: dict[str, Any], axle: str) -> Any:
+def _derivative(v: Vehicle, l: Load, r: Mapping[str, Any], axle: str) -> Any:
     key = f"{axle}_derivative"           # at the solution, when it varies with travel
     return r[key] if key in r else getattr(v, axle).geometry.value
 
