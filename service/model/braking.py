@@ -23,7 +23,7 @@ References
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 from service.lazy import numpy as np
 
@@ -36,7 +36,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "REGULATION_STEP", "K_LINE", "FRONT_ABOVE_REAR", "axle_loads", "adhesion_utilisation",
-    "ideal_front_fraction", "critical_deceleration", "locks_first", "efficiency",
+    "ideal_front_fraction", "critical_deceleration", "critical_rate", "locks_first", "efficiency",
     "max_deceleration", "regulation_grid", "regulation_failures", "check_rates",
     "brake_balance",
 ]
@@ -151,8 +151,14 @@ def critical_deceleration(a: float, b: float, cg_height: float,
         z* [g]; None when it is not positive (then the rear locks first at every
         rate: ``f1 > f2`` exactly where ``z h < phi L - b``).
     """
-    rate = (front_fraction * (a + b) - b) / cg_height
+    rate = cast(float, critical_rate(a, b, cg_height, front_fraction))   # floats in
     return rate if rate > 0 else None
+
+
+def critical_rate(a: Value, b: Value, cg_height: Value, front_fraction: Value) -> Value:
+    """``(phi L - b)/h`` [g]: the rate z* of :func:`critical_deceleration` where it is
+    positive; of one design or, broadcast, of many."""
+    return (front_fraction * (a + b) - b) / cg_height
 
 
 def _which(front: Value, rear: Value) -> npt.NDArray[np.str_]:

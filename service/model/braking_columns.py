@@ -15,6 +15,7 @@ from service.lazy import numpy as np
 from service.model.braking import (
     adhesion_utilisation,
     check_rates,
+    critical_rate,
     efficiency,
     max_deceleration,
     regulation_failures,
@@ -79,7 +80,7 @@ def braking_columns(*, a: Value, b: Value, cg_height: Value, front_fraction: Val
         out.update({"adhesion_utilisation.front": f1, "adhesion_utilisation.rear": f2,
                     "efficiency": efficiency(z, f1, f2)})
     if "critical_deceleration" in wanted:
-        rate = (front_fraction * (a + b) - b) / cg_height
+        rate = critical_rate(a, b, cg_height, front_fraction)
         out["critical_deceleration"] = np.where(rate > 0, rate, np.nan)
     if "max_deceleration" in wanted:
         out["max_deceleration"] = max_deceleration(a, b, cg_height, front_fraction,

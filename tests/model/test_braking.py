@@ -8,6 +8,8 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 from service.model.braking import (
@@ -23,6 +25,7 @@ from service.model.braking import (
     regulation_failures,
     regulation_grid,
 )
+from service.model.braking_columns import braking_columns
 from service.model.errors import ModelInputError
 
 # The worked example: W = 15000 N, a = 1.2 m, b = 1.4 m, h = 0.6 m (L = 2.6 m),
@@ -287,3 +290,36 @@ def test_overflow_is_a_model_error_not_inf():
     with pytest.raises(ModelInputError):
         brake_balance(a=1e308, b=1e308, cg_height=1.0, front_fraction=0.5,
                       decelerations=[0.5], adhesion=[0.5], weight=1e308)
+
+
+# --- the columns of many designs against the brake balance of each -------------------
+
+designs = st.tuples(st.floats(0.8, 2.0), st.floats(0.8, 2.0), st.floats(0.2, 1.0),
+                    st.floats(0.3, 0.95), st.floats(0.05, 0.95), st.floats(0.2, 1.3))
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(st.lists(designs, min_size=1, max_size=6), st.sampled_from(["M1", "N1"]))
+def test_the_columns_of_many_designs_are_each_designs_brake_balance(rows, category):
+    # one implementation of the closed forms, two shapes: every column of each design
+    # equals its own brake balance at its rate (relative 1e-12, NaN for no z*)
+    rows = [(a, b, h, phi, z * a / h, mu) for a, b, h, phi, z, mu in rows]  # z < a/h
+    a, b, h, phi, z, mu = (np.array(column) for column in zip(*rows))
+    columns = braking_columns(a=a, b=b, cg_height=h, front_fraction=phi, deceleration=z,
+                              adhesion=mu, category=category)
+    for i, (ai, bi, hi, phii, zi, mui) in enumerate(rows):
+        one = brake_balance(a=ai, b=bi, cg_height=hi, front_fraction=phii,
+                            decelerations=[zi], adhesion=[mui], category=category)
+        expected = {
+            "critical_deceleration": one["critical_deceleration"],
+            "efficiency": float(one["efficiency"][0]),
+            "adhesion_utilisation.front": float(one["adhesion_utilisation"]["front"][0]),
+            "adhesion_utilisation.rear": float(one["adhesion_utilisation"]["rear"][0]),
+            "max_deceleration": one["max_deceleration"][0]["deceleration"],
+            "regulation.passes": 1.0 if one["regulation"]["passes"] else 0.0}
+        for name, want in expected.items():
+            got = float(columns[name][i])
+            if want is None:
+                assert math.isnan(got), (name, i)
+            else:
+                assert got == pytest.approx(want, rel=1e-12, abs=0), (name, i)

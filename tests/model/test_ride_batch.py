@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import hypothesis
 import numpy as np
 import pytest
+from hypothesis import strategies as st
 
 from service.model import ride_batch
 from service.model.errors import ModelInputError
@@ -148,3 +150,50 @@ def test_a_critically_damped_mode_is_solved():
     for name, want in _flat(ride(system, **given)).items():
         if want is not None:
             assert batch[name] == pytest.approx(want, rel=1e-9, abs=0), name
+
+
+# --- random designs: the batch (sums over the poles) against the single ride's solve ---
+
+def _ranges(four_dof: bool) -> dict:
+    """The ranges of :func:`tests.model.designs.design_arrays` (dampers from 1 kN s/m)."""
+    ranges = {"mass": (1000, 2000), "pitch_inertia": (1500, 3500), "a": (1.0, 1.5),
+              "b": (1.2, 1.7), "front_stiffness": (2e4, 5e4), "rear_stiffness": (2e4, 5e4),
+              "coupling_stiffness": (-3e3, 3e3), "front_damping": (1e3, 6e3),
+              "rear_damping": (1e3, 6e3)}
+    if four_dof:
+        ranges.update(front_unsprung_mass=(40, 90), rear_unsprung_mass=(40, 90),
+                      front_tyre_stiffness=(1.5e5, 3e5), rear_tyre_stiffness=(1.5e5, 3e5),
+                      front_tyre_damping=(0, 300), rear_tyre_damping=(0, 300))
+    return ranges
+
+
+@st.composite
+def ride_designs(draw, four_dof: bool):
+    design = {name: draw(st.floats(lo, hi)) for name, (lo, hi) in _ranges(four_dof).items()}
+    road = {"speed": draw(st.floats(5, 40)), "roughness": draw(st.floats(1e-6, 3e-4)),
+            "waviness": draw(st.floats(1.8, 2.5)),
+            "band": (draw(st.floats(0.3, 1.0)), draw(st.floats(40, 120))),
+            "seats": {"driver": draw(st.floats(-0.5, 0.8))}}
+    return ride_system(**design), road
+
+
+@pytest.mark.parametrize("four_dof", [False, True])
+def test_random_designs_ride_the_same_alone_and_in_a_batch(four_dof):
+    # two implementations kept for speed (the batch sums over each design's poles, the
+    # single ride solves at each frequency): every number agrees to a relative 1e-12
+    @hypothesis.settings(max_examples=15, deadline=None, derandomize=True)
+    @hypothesis.given(st.lists(ride_designs(four_dof), min_size=1, max_size=3))
+    def agree(designs):
+        systems, inputs = zip(*designs)
+        batch = ride_many(list(systems), list(inputs))
+        for i, (system, given_) in enumerate(designs):
+            single = _flat(ride(system, **given_))
+            assert set(single) == set(_flat(batch))
+            for name, want in single.items():
+                got = _flat(batch, i)[name]
+                if want is None:
+                    assert got is None, name
+                else:
+                    assert got == pytest.approx(want, rel=1e-12, abs=0), (name, i)
+
+    agree()
