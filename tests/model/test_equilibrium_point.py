@@ -81,6 +81,19 @@ def same(x, y):
 @settings(max_examples=300, deadline=None)
 @given(vehicle=cars(), fx=st.floats(-3e4, 1.5e4), share=st.floats(0.0, 1.0))
 def test_one_point_equals_the_array_path(vehicle, fx, share):
+    check_one_point_equals_the_array_path(vehicle, fx, share)
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(vehicle=cars(), fx=st.floats(-3e4, 1.5e4), share=st.floats(0.0, 1.0))
+def test_one_point_equals_the_array_path_on_fixed_draws(vehicle, fx, share):
+    # the same property on a fixed set of draws, in the fast suite: the two solvers
+    # stay two (floats for one request, arrays for a sweep) and must agree
+    check_one_point_equals_the_array_path(vehicle, fx, share)
+
+
+def check_one_point_equals_the_array_path(vehicle, fx, share):
+    """Results equal to a relative 1e-12 (:func:`same`), or the same refusal."""
     point = outcome(vehicle, Load(share * fx, (1.0 - share) * fx))
     array = outcome(vehicle, Load(np.array([share * fx]), np.array([(1.0 - share) * fx])))
     if isinstance(array, tuple):
