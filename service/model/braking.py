@@ -32,6 +32,7 @@ from .errors import ModelInputError, first_false_index
 if TYPE_CHECKING:
     import numpy.typing as npt
 
+    from .results import BrakeBalance
     from .values import FloatArray, Value
 
 __all__ = [
@@ -358,7 +359,7 @@ def _check_finite(values: dict[str, Any]) -> None:
 
 def brake_balance(*, a: float, b: float, cg_height: float, front_fraction: float,
                   decelerations: Value, adhesion: Value, category: str = "M1",
-                  weight: float | None = None, grade: float = 0.0) -> dict[str, Any]:
+                  weight: float | None = None, grade: float = 0.0) -> BrakeBalance:
     """Everything about one fixed brake distribution: loads, utilisation, locking,
     efficiency, limits on given roads and the regulation's verdict.
 
@@ -437,7 +438,7 @@ def brake_balance(*, a: float, b: float, cg_height: float, front_fraction: float
 
 def _graded_balance(*, a: float, b: float, cg_height: float, front_fraction: float,
                     decelerations: Value, adhesion: Value, category: str,
-                    weight: float | None, grade: float) -> dict[str, Any]:
+                    weight: float | None, grade: float) -> BrakeBalance:
     """:func:`brake_balance` on a grade (:func:`service.model.pitchplane.graded_braking`)."""
     from .pitchplane import graded_braking
 
@@ -459,7 +460,12 @@ def _graded_balance(*, a: float, b: float, cg_height: float, front_fraction: flo
     failures = regulation_failures(a, b, cg_height, front_fraction, category)
     mu = np.asarray(adhesion, dtype=float)
     return {
-        **result,
+        "critical_deceleration": critical,
+        "deceleration": result["deceleration"],
+        "axle_load": loads,
+        "ideal_front_fraction": result["ideal_front_fraction"],
+        "adhesion_utilisation": result["adhesion_utilisation"],
+        "efficiency": result["efficiency"],
         "locks_first": locks_first(f1, f2).tolist(),
         "max_deceleration": [{"adhesion": float(m), "deceleration": float(r), "locks": str(k)}
                              for m, r, k in zip(mu, limit, _which(rear, front))],

@@ -40,7 +40,7 @@ from .response import Profile, half_car_series, sample_count, step_rates
 from .systems import SUSPENSION, LinearSystem, ride_system_of
 
 if TYPE_CHECKING:
-
+    from .results import HalfCarSeries
     from .values import FloatArray
 
 __all__ = ["nonlinear_time_response", "NONLINEAR_RTOL", "NONLINEAR_ATOL", "MAX_SEGMENTS",
@@ -169,7 +169,7 @@ def _segment(x: FloatArray, s: float, ds: float) -> tuple[float, float] | None:
 def nonlinear_time_response(vehicle: Vehicle, *, duration: float, time_step: float,
                             road: Any = None, force_profile: Profile | None = None,
                             front_force: float = 0.0, rear_force: float = 0.0
-                            ) -> dict[str, Any]:
+                            ) -> HalfCarSeries:
     """Response of the half car with spring curves, stops or derivative curves.
 
     The module's equations, integrated by :func:`scipy.integrate.solve_ivp` (DOP853, or
@@ -303,7 +303,7 @@ def nonlinear_time_response(vehicle: Vehicle, *, duration: float, time_step: flo
     ddq, travel = _accelerations(car, q, dq, r, rates, scale)
     result = half_car_series(system, time, {"q": q, "dq": dq, "ddq": ddq, "road": r,
                                             "road_rate": rates})
-    for i, side in enumerate(("front", "rear")):
-        result[side]["stop_force"] = (np.asarray(car.springs[i].stop_force(travel[:, i]),
-                                                 dtype=float) + np.zeros(count))
+    for i, series in enumerate((result["front"], result["rear"])):
+        series["stop_force"] = (np.asarray(car.springs[i].stop_force(travel[:, i]),
+                                         dtype=float) + np.zeros(count))
     return result

@@ -24,7 +24,7 @@ from .errors import ModelInputError
 from .systems import SUSPENSION, TYRES, LinearSystem, finite, ride_system, with_load
 
 if TYPE_CHECKING:
-
+    from .results import AxleSeries, HalfCarSeries
     from .values import FloatArray
 
 __all__ = ["sample_count", "forced_response", "ramp_response", "system_response",
@@ -194,7 +194,7 @@ def ramp_response(system: LinearSystem, *, duration: float, time_step: float,
 
 def half_car_series(system: LinearSystem, time: FloatArray, run: dict[str, FloatArray],
                     suspension: Callable[[FloatArray, FloatArray], FloatArray] | None = None
-                    ) -> dict[str, Any]:
+                    ) -> HalfCarSeries:
     """The outputs of a half-car run (:func:`forced_response` or the nonlinear one).
 
     Returns
@@ -213,21 +213,20 @@ def half_car_series(system: LinearSystem, time: FloatArray, run: dict[str, Float
     tyres = system.element(TYRES)
     tyre_load = None if tyres is None else tyres.force(tyres.deflection(q, r),
                                                        tyres.deflection(dq, rates))
-    result: dict[str, Any] = {"model": system.model, "time": time, "bounce": q[:, 0],
-                              "pitch": q[:, 1], "bounce_acceleration": ddq[:, 0],
-                              "pitch_acceleration": ddq[:, 1]}
-    for i, side in enumerate(("front", "rear")):
-        result[side] = {"suspension_deflection": travel[:, i],
-                        "wheel": None if tyre_load is None else q[:, 2 + i],
-                        "tyre_load_change": None if tyre_load is None else tyre_load[:, i]}
-    return result
+    axles: list[AxleSeries] = [
+        {"suspension_deflection": travel[:, i],
+         "wheel": None if tyre_load is None else q[:, 2 + i],
+         "tyre_load_change": None if tyre_load is None else tyre_load[:, i]} for i in (0, 1)]
+    return {"model": system.model, "time": time, "bounce": q[:, 0], "pitch": q[:, 1],
+            "bounce_acceleration": ddq[:, 0], "pitch_acceleration": ddq[:, 1],
+            "front": axles[0], "rear": axles[1]}
 
 
 def time_response(*, duration: float, time_step: float, road: Any = None,
                   force_scale: Any = None, force_profile: Profile | None = None,
                   cg_height: float = 0.0, front_force: float = 0.0, rear_force: float = 0.0,
                   front_derivative: float = 0.0, rear_derivative: float = 0.0,
-                  **parameters: Any) -> dict[str, Any]:
+                  **parameters: Any) -> HalfCarSeries:
     """Response of the linear half car from rest to a road and a longitudinal force.
 
     The system of :func:`service.model.systems.ride_system` (``parameters``) with the
@@ -262,7 +261,7 @@ def time_response(*, duration: float, time_step: float, road: Any = None,
 
 def system_response(system: LinearSystem, *, duration: float, time_step: float,
                     road: Any = None, force_scale: Any = None,
-                    force_profile: Profile | None = None) -> dict[str, Any]:
+                    force_profile: Profile | None = None) -> HalfCarSeries:
     """:func:`half_car_series` of :func:`forced_response` over ``0, h, ... <= duration``
     (the arguments as for :func:`time_response`)."""
     time = _grid(duration, time_step)

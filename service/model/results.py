@@ -1,17 +1,20 @@
-"""The typed result of the steady state: which keys an answer may hold.
+"""The typed results of the model's analyses: which keys an answer holds.
 
-It is a plain dict at run time (a :class:`typing.TypedDict` adds nothing to it), so
-that the answers' encoders and the output getters of :mod:`service.model.quantities`
-read it as any dict, while the type checker knows each key. Each value is a float
-for one point and an array of the points' shape for a sweep, as the caller's inputs
-were: :data:`Number`, which leaves that to the caller, who knows which it gave.
+They are plain dicts at run time (a :class:`typing.TypedDict` adds nothing to them),
+so that the answers' encoders and the output getters of
+:mod:`service.model.quantities` read them as any dict, while the type checker knows
+each key. A number is a float for one point and an array of the points' shape for a
+sweep, as the caller's inputs were: :data:`Number`, which leaves that to the caller,
+who knows which it gave.
 """
 
 from __future__ import annotations
 
-from typing import Any, TypeAlias, TypedDict
+from typing import Any, NotRequired, TypeAlias, TypedDict
 
-__all__ = ["Number", "SteadyState"]
+__all__ = ["Number", "SteadyState", "AxlePair", "Locking", "Regulation", "BrakeBalance",
+           "SeatComfort", "Comfort", "Ride", "BatchComfort", "RideBatch",
+           "AxleSeries", "HalfCarSeries"]
 
 #: One result: a float for one point, an array over the points of a sweep.
 Number: TypeAlias = Any
@@ -62,3 +65,111 @@ class SteadyState(TypedDict, total=False):
     front_utilisation: Number
     rear_utilisation: Number
     traction_wheelspin: Number
+
+
+class AxlePair(TypedDict):
+    """One number per axle."""
+
+    front: Number
+    rear: Number
+
+
+class Locking(TypedDict):
+    """The most a road of adhesion ``adhesion`` allows, and the axle that locks there."""
+
+    adhesion: float
+    deceleration: float
+    locks: str
+
+
+class Regulation(TypedDict):
+    """The verdict of UN ECE R13 on a distribution
+    (:func:`service.model.braking.regulation_failures`)."""
+
+    category: str
+    passes: bool
+    failures: list[dict[str, Any]]
+
+
+class BrakeBalance(TypedDict):
+    """The answer of :func:`service.model.braking.brake_balance` (units there)."""
+
+    critical_deceleration: float | None
+    deceleration: Number
+    axle_load: AxlePair | None
+    ideal_front_fraction: Number
+    adhesion_utilisation: AxlePair
+    locks_first: list[str]
+    efficiency: Number
+    max_deceleration: list[Locking]
+    regulation: Regulation
+
+
+class SeatComfort(TypedDict):
+    """The comfort of one seat: its Wk-weighted rms, the total value, its reactions."""
+
+    vertical: float
+    total: float
+    reaction: list[str]
+
+
+class Comfort(TypedDict):
+    """The comfort of a ride (:func:`service.model.ride.ride`)."""
+
+    vertical: float
+    pitch: float
+    total: float
+    reaction: list[str]
+    seats: dict[str, SeatComfort]
+
+
+class Ride(TypedDict):
+    """The answer of :func:`service.model.ride.ride` (units there); the frequencies and
+    transmissibilities when they were asked for."""
+
+    model: str
+    rms: dict[str, float | None]
+    comfort: Comfort
+    frequency: NotRequired[Number]
+    transmissibility: NotRequired[dict[str, Any]]
+
+
+class BatchComfort(TypedDict):
+    """:class:`Comfort` of many designs, one array entry per design, no reactions."""
+
+    vertical: Number
+    pitch: Number
+    total: Number
+    seats: dict[str, dict[str, Number]]
+
+
+class RideBatch(TypedDict):
+    """The answer of :func:`service.model.ride_batch.ride_many`: the rms values and
+    comfort of :class:`Ride`, each an array over the designs (None: not of the model)."""
+
+    rms: dict[str, Number]
+    comfort: BatchComfort
+
+
+class AxleSeries(TypedDict):
+    """One axle's series of a time response (:func:`service.model.response.half_car_series`):
+    None where the model has no wheel; the stop force of the nonlinear run alone."""
+
+    suspension_deflection: Number
+    wheel: Number | None
+    tyre_load_change: Number | None
+    stop_force: NotRequired[Number]
+
+
+class HalfCarSeries(TypedDict):
+    """The answer of a time response (:func:`service.model.response.half_car_series`,
+    units there)."""
+
+    model: str
+    time: Number
+    bounce: Number
+    pitch: Number
+    bounce_acceleration: Number
+    pitch_acceleration: Number
+    front: AxleSeries
+    rear: AxleSeries

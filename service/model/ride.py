@@ -31,7 +31,7 @@ from .road import check_speed, temporal_psd
 from .systems import SUSPENSION, TYRES, LinearSystem, axle_positions
 
 if TYPE_CHECKING:
-
+    from .results import Ride, SeatComfort
     from .values import FloatArray
 
 __all__ = ["frequency_response", "rms_grid", "rms_grids", "grid_sizes", "ride", "check_band",
@@ -279,7 +279,7 @@ def static_loads(system: LinearSystem) -> tuple[Any, Any]:
 
 def ride(system: LinearSystem, *, speed: float, roughness: float, waviness: float = 2.0,
          band: tuple[float, float] = ISO_2631_BAND, seats: dict[str, float] | None = None,
-         frequency: Any = None) -> dict[str, Any]:
+         frequency: Any = None) -> Ride:
     """Ride of ``system`` on an ISO 8608 road: transmissibilities, rms, comfort.
 
     Every rms is ``sqrt(integral |H(f)|^2 G(f) df)`` over ``band``, with
@@ -342,7 +342,7 @@ def ride(system: LinearSystem, *, speed: float, roughness: float, waviness: floa
     pitch = rms(h["pitch_acceleration"], we)
     factors = (1.0, PITCH_FACTOR)
     total = vibration_total_value((vertical, pitch), factors)
-    seat_comfort: dict[str, dict[str, Any]] = {}
+    seat_comfort: dict[str, SeatComfort] = {}
     for name, response in h["seats"].items():
         seat_vertical = rms(response, wk)
         seat_total = vibration_total_value((seat_vertical, pitch), factors)
@@ -353,7 +353,7 @@ def ride(system: LinearSystem, *, speed: float, roughness: float, waviness: floa
     if not all(math.isfinite(x) for x in numbers):
         raise ModelInputError("the inputs are of a magnitude that makes the ride overflow to "
                               "non-finite numbers; use physical values")
-    result: dict[str, Any] = {
+    result: Ride = {
         "model": system.model, "rms": values,
         "comfort": {"vertical": vertical, "pitch": pitch, "total": total,
                     "reaction": comfort_reactions(total), "seats": seat_comfort}}

@@ -25,7 +25,7 @@ from .road import temporal_psd
 from .systems import SUSPENSION, TYRES, Element, LinearSystem, axle_positions
 
 if TYPE_CHECKING:
-
+    from .results import RideBatch
     from .values import FloatArray
 
 __all__ = ["ride_many", "stack", "RMS_NAMES", "MAX_CHUNK_POINTS"]
@@ -101,7 +101,7 @@ def _given(inputs: Sequence[dict[str, Any]] | dict[str, Any], size: int | None
 
 
 def ride_many(systems: LinearSystem | Sequence[LinearSystem],
-              inputs: Sequence[dict[str, Any]] | dict[str, Any]) -> dict[str, Any]:
+              inputs: Sequence[dict[str, Any]] | dict[str, Any]) -> RideBatch:
     """Rms values and comfort of each design, as :func:`service.model.ride.ride` gives
     them for one.
 
@@ -181,7 +181,7 @@ def _names(four: bool, seats: tuple[str, ...]) -> list[str]:
     return names
 
 
-def _tree(out: dict[str, Any], four: bool, seats: tuple[str, ...]) -> dict[str, Any]:
+def _tree(out: dict[str, Any], four: bool, seats: tuple[str, ...]) -> RideBatch:
     rms: dict[str, Any] = {n: out.get(n) for n in RMS_NAMES}
     for side in ("front", "rear"):
         rms[f"{side}_load_ratio"] = out.get(f"{side}_load_ratio")
