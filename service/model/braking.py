@@ -23,7 +23,7 @@ References
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 from service.lazy import numpy as np
 
@@ -32,11 +32,12 @@ from .errors import ModelInputError, first_false_index
 if TYPE_CHECKING:
     import numpy.typing as npt
 
-    from .params import FloatArray, Value
+    from .results import BrakeBalance
+    from .values import FloatArray, Value
 
 __all__ = [
     "REGULATION_STEP", "K_LINE", "FRONT_ABOVE_REAR", "axle_loads", "adhesion_utilisation",
-    "ideal_front_fraction", "critical_deceleration", "locks_first", "efficiency",
+    "ideal_front_fraction", "critical_deceleration", "critical_rate", "locks_first", "efficiency",
     "max_deceleration", "regulation_grid", "regulation_failures", "check_rates",
     "brake_balance",
 ]
@@ -151,8 +152,14 @@ def critical_deceleration(a: float, b: float, cg_height: float,
         z* [g]; None when it is not positive (then the rear locks first at every
         rate: ``f1 > f2`` exactly where ``z h < phi L - b``).
     """
-    rate = (front_fraction * (a + b) - b) / cg_height
+    rate = cast(float, critical_rate(a, b, cg_height, front_fraction))   # floats in
     return rate if rate > 0 else None
+
+
+def critical_rate(a: Value, b: Value, cg_height: Value, front_fraction: Value) -> Value:
+    """``(phi L - b)/h`` [g]: the rate z* of :func:`critical_deceleration` where it is
+    positive; of one design or, broadcast, of many."""
+    return (front_fraction * (a + b) - b) / cg_height
 
 
 def _which(front: Value, rear: Value) -> npt.NDArray[np.str_]:
@@ -352,7 +359,7 @@ def _check_finite(values: dict[str, Any]) -> None:
 
 def brake_balance(*, a: float, b: float, cg_height: float, front_fraction: float,
                   decelerations: Value, adhesion: Value, category: str = "M1",
-                  weight: float | None = None, grade: float = 0.0) -> dict[str, Any]:
+                  weight: float | None = None, grade: float = 0.0) -> BrakeBalance:
     """Everything about one fixed brake distribution: loads, utilisation, locking,
     efficiency, limits on given roads and the regulation's verdict.
 
@@ -431,7 +438,7 @@ def brake_balance(*, a: float, b: float, cg_height: float, front_fraction: float
 
 def _graded_balance(*, a: float, b: float, cg_height: float, front_fraction: float,
                     decelerations: Value, adhesion: Value, category: str,
-                    weight: float | None, grade: float) -> dict[str, Any]:
+                    weight: float | None, grade: float) -> BrakeBalance:
     """:func:`brake_balance` on a grade (:func:`service.model.pitchplane.graded_braking`)."""
     from .pitchplane import graded_braking
 
@@ -453,7 +460,12 @@ def _graded_balance(*, a: float, b: float, cg_height: float, front_fraction: flo
     failures = regulation_failures(a, b, cg_height, front_fraction, category)
     mu = np.asarray(adhesion, dtype=float)
     return {
-        **result,
+        "critical_deceleration": critical,
+        "deceleration": result["deceleration"],
+        "axle_load": loads,
+        "ideal_front_fraction": result["ideal_front_fraction"],
+        "adhesion_utilisation": result["adhesion_utilisation"],
+        "efficiency": result["efficiency"],
         "locks_first": locks_first(f1, f2).tolist(),
         "max_deceleration": [{"adhesion": float(m), "deceleration": float(r), "locks": str(k)}
                              for m, r, k in zip(mu, limit, _which(rear, front))],

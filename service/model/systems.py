@@ -41,7 +41,7 @@ from .params import Load, Vehicle, check_suspension
 if TYPE_CHECKING:
 
     from .geometry import Geometry
-    from .params import FloatArray, Value
+    from .values import FloatArray, Value
 
 __all__ = ["Element", "LinearSystem", "ride_system", "ride_parameters", "ride_system_of",
            "body_system", "with_load", "axle_positions",
@@ -153,11 +153,6 @@ class LinearSystem:
     def designs(self) -> int | None:
         """How many designs the matrices stack (a leading axis), None for one system."""
         return None if self.mass.ndim == 2 else int(self.mass.shape[0])
-
-    @property
-    def undamped(self) -> bool:
-        """Whether C is zero."""
-        return not bool(np.any(self.damping))
 
     def design(self, index: int) -> LinearSystem:
         """Design ``index`` of a stack, as a system of its own."""
