@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Literal, Self
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 from pydantic_core import PydanticCustomError
@@ -29,7 +29,7 @@ class Distribution(StrictModel):
                                 "paper's Table 2 definition) [-]")
 
     @model_validator(mode="after")
-    def _one_form(self):
+    def _one_form(self) -> Self:
         _exactly_one(self, ("front_fraction", "force_ratio"), "the brake distribution")
         return self
 
@@ -42,7 +42,7 @@ class Decelerations(StrictModel):
     num: int = Field(20, ge=1, le=1000, description="Number of rates [-]")
 
     @model_validator(mode="after")
-    def _rising(self):
+    def _rising(self) -> Self:
         if self.stop < self.start:
             raise ValueError("stop must not be below start")
         if self.num == 1 and self.stop != self.start:
@@ -90,7 +90,8 @@ class BrakingRequest(StrictModel):
 
     @field_validator("vehicle")
     @classmethod
-    def _vehicle_or_states(cls, vehicle: Vehicle | None, info: ValidationInfo):
+    def _vehicle_or_states(cls, vehicle: Vehicle | None,
+                           info: ValidationInfo) -> Vehicle | None:
         if "states" not in info.data:           # the states are invalid: reported there
             return vehicle
         states = info.data["states"]
@@ -102,7 +103,7 @@ class BrakingRequest(StrictModel):
 
     @field_validator("states")
     @classmethod
-    def _distinct_names(cls, states: list[LoadState] | None):
+    def _distinct_names(cls, states: list[LoadState] | None) -> list[LoadState] | None:
         if states is not None:
             names = [state.name for state in states]
             repeated = sorted({n for n in names if names.count(n) > 1})

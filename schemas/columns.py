@@ -25,11 +25,11 @@ __all__ = ["columnar", "ColumnsRequest", "ColumnsResponse", "UNION_TAGS"]
 UNION_TAGS = frozenset({"<number>", "<array>", "conventional", "coupled"})
 
 
-def _kind(value) -> str:
+def _kind(value: object) -> str:
     return "<array>" if isinstance(value, list) else "<number>"
 
 
-def _column_field(field: FieldInfo):
+def _column_field(field: FieldInfo) -> tuple[Any, FieldInfo]:
     # Annotations built at run time from a field's bounds: not static types.
     element: Any = Annotated[(float, *field.metadata)] if field.metadata else float
     column: Any = Annotated[list[element], Field(min_length=1)]
@@ -48,7 +48,9 @@ def _column_field(field: FieldInfo):
 def columnar(model: type[BaseModel]) -> type[BaseModel]:
     """The column form of ``model`` (cached: one class per model); ``model`` itself when
     it has no number to make a column of (a table such as a spring curve)."""
-    fields = {}
+    # Values Any: create_model checks a ** mapping against its own keywords (__base__,
+    # __doc__, ...) as well, which no field spec matches.
+    fields: dict[str, Any] = {}
     for name, field in model.model_fields.items():
         nested = nested_models(field)
         if nested:
@@ -63,7 +65,7 @@ def columnar(model: type[BaseModel]) -> type[BaseModel]:
         return model
     return create_model(f"Columns{model.__name__}", __base__=model, __doc__=(
         f"{model.__doc__ or model.__name__} Column form: numbers may be arrays."),
-        **fields)  # type: ignore[call-overload]
+        **fields)
 
 
 ColumnsRequest = columnar(SteadyStateRequest)

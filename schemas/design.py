@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, Self
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
@@ -47,7 +47,7 @@ class DesignTarget(StrictModel):
         None, description="Highest allowed value; instead of equals [output unit]")
 
     @model_validator(mode="after")
-    def _one_kind(self):
+    def _one_kind(self) -> Self:
         limits = self.min is not None or self.max is not None
         if self.equals is None and not limits:
             raise ValueError("give equals, or min and/or max")
@@ -69,7 +69,7 @@ class DesignObjective(StrictModel):
         None, description="An output to bring as close to zero as possible")
 
     @model_validator(mode="after")
-    def _one(self):
+    def _one(self) -> Self:
         given = [n for n in ("minimize", "maximize", "minimize_abs") if getattr(self, n)]
         if len(given) != 1:
             raise ValueError("give exactly one of 'minimize', 'maximize', 'minimize_abs'")
@@ -83,7 +83,8 @@ class DesignObjective(StrictModel):
     @property
     def output(self) -> str:
         """The output of the one given."""
-        return getattr(self, self.sense)
+        output: str = getattr(self, self.sense)
+        return output
 
 
 class DesignRequest(StrictModel):
@@ -118,7 +119,7 @@ class DesignRequest(StrictModel):
                                          "deterministic whatever it is) [-]")
 
     @model_validator(mode="after")
-    def _objectives(self):
+    def _objectives(self) -> Self:
         if self.objectives is not None and self.objective is not None:
             raise ValueError("give objective or objectives, not both")
         if not self.targets and self.objective is None and self.objectives is None:

@@ -21,18 +21,30 @@ import re
 import types
 import typing
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 
+if TYPE_CHECKING:                 # the schemas import no numpy: only its types
+    import numpy as np
+    import numpy.typing as npt
+
 __all__ = ["annotation_args", "is_optional", "nested_models", "is_number_field", "field_at",
            "split_unit", "Travel", "TRAVEL", "UnitRule", "UNIT_RULES", "unit_rule",
            "unit_checks", "rule_at", "implausible",
-           "get_in", "with_values", "array_leaves"]
+           "get_in", "with_values", "array_leaves", "Data", "Loc", "CheckTree"]
+
+#: A request's data as ``model_dump`` gives it: nested dicts of JSON values.
+Data: TypeAlias = dict[str, Any]
+#: Where a value is in a request: its keys, and an index into a list.
+Loc: TypeAlias = tuple[str | int, ...]
+#: The unit rules of a model's fields by the data's keys (:func:`unit_checks`): each key
+#: with its loc key and the rule, or the subtree of a nested model.
+CheckTree: TypeAlias = "dict[str, tuple[str, UnitRule | CheckTree]]"
 
 
-def annotation_args(annotation) -> tuple:
+def annotation_args(annotation: object) -> tuple[object, ...]:
     """The members of a union annotation, through ``Annotated`` and nested unions
     (``X | None`` -> ``(X, None)``), else ``(X,)``."""
     origin = typing.get_origin(annotation)
@@ -85,7 +97,7 @@ def field_at(model: type[BaseModel], path: str) -> FieldInfo:
     return found
 
 
-def get_in(data: dict, path: str) -> Any:
+def get_in(data: Data, path: str) -> Any:
     """The value at dotted ``path`` of nested dicts, None where any key is missing."""
     node: Any = data
     for key in path.split("."):
@@ -95,12 +107,12 @@ def get_in(data: dict, path: str) -> Any:
     return node
 
 
-def with_values(data: dict, values: dict[str, Any]) -> dict:
+def with_values(data: Data, values: dict[str, Any]) -> Data:
     """A copy of nested dicts ``data`` with each dotted path of ``values`` set.
 
     Only the dicts are copied; leaves (arrays, lists) are shared.
     """
-    def copy(tree):
+    def copy(tree: Data) -> Data:
         return {k: copy(v) if isinstance(v, dict) else v for k, v in tree.items()}
 
     result = copy(data)
@@ -113,11 +125,12 @@ def with_values(data: dict, values: dict[str, Any]) -> dict:
     return result
 
 
-def array_leaves(data: dict, model: type[BaseModel], prefix: str = "") -> dict[str, list]:
+def array_leaves(data: Data, model: type[BaseModel],
+                 prefix: str = "") -> dict[str, list[Any]]:
     """Every column (a list of numbers given for a number field of ``model``) in
     nested ``data``, by dotted path. Tables (a spring curve's points, fields that are
     lists in ``model`` itself) are never columns."""
-    leaves: dict[str, list] = {}
+    leaves: dict[str, list[Any]] = {}
     for key, value in data.items():
         field = model.model_fields.get(key)
         if field is None:
@@ -131,7 +144,7 @@ def array_leaves(data: dict, model: type[BaseModel], prefix: str = "") -> dict[s
     return leaves
 
 
-def _member_for(field: FieldInfo, value: dict) -> type[BaseModel] | None:
+def _member_for(field: FieldInfo, value: Data) -> type[BaseModel] | None:
     """The model of a union field that ``value`` (validated data) is an instance of: the
     one its discriminator names, else the only one."""
     members = nested_models(field)
@@ -190,7 +203,7 @@ class UnitRule:
         return ((self.low is not None and 0 < size < self.low)
                 or (self.high is not None and size > self.high))
 
-    def breaks_each(self, values):
+    def breaks_each(self, values: npt.NDArray[np.float64]) -> npt.NDArray[np.bool_]:
         """:meth:`breaks` of each element of a numpy array (the schemas import no numpy:
         the caller's array does the arithmetic)."""
         size = abs(values)
@@ -228,16 +241,16 @@ def unit_rule(field: FieldInfo) -> UnitRule | None:
     return rule
 
 
-_CHECKS: dict[type[BaseModel], dict] = {}
+_CHECKS: dict[type[BaseModel], CheckTree] = {}
 
 
-def unit_checks(model: type[BaseModel]) -> dict:
+def unit_checks(model: type[BaseModel]) -> CheckTree:
     """The fields of ``model`` (through nested models and every member of a union) that
     a unit rule covers, as a tree of the data's keys: ``{key: (loc key, rule or
     subtree)}``; built once per model."""
     checks = _CHECKS.get(model)
     if checks is None:
-        def walk(inner: type[BaseModel], tree: dict) -> dict:
+        def walk(inner: type[BaseModel], tree: CheckTree) -> CheckTree:
             for name, field in inner.model_fields.items():
                 rule = unit_rule(field)
                 if rule is not None:
@@ -248,8 +261,8 @@ def unit_checks(model: type[BaseModel]) -> dict:
                         walk(member, subtree)
             return tree
 
-        def prune(tree: dict) -> dict:
-            pruned = {}
+        def prune(tree: CheckTree) -> CheckTree:
+            pruned: CheckTree = {}
             for key, (loc, sub) in tree.items():
                 if isinstance(sub, dict):
                     sub = prune(sub)
@@ -262,35 +275,36 @@ def unit_checks(model: type[BaseModel]) -> dict:
     return checks
 
 
-def rule_at(model: type[BaseModel], keys: tuple[str, ...]) -> tuple[tuple, UnitRule] | None:
+def rule_at(model: type[BaseModel], keys: tuple[str, ...]) -> tuple[Loc, UnitRule] | None:
     """The loc and unit rule of the field at the data's ``keys`` in ``model``, if a rule
     covers it."""
-    tree: Any = unit_checks(model)
-    loc: tuple = ()
+    tree: UnitRule | CheckTree = unit_checks(model)
+    loc: Loc = ()
     for key in keys:
         if type(tree) is not dict or key not in tree:
             return None
         name, tree = tree[key]
         loc = (*loc, name)
-    return None if type(tree) is dict else (loc, tree)
+    return (loc, tree) if isinstance(tree, UnitRule) else None
 
 
-def implausible(data: dict, model: type[BaseModel]) -> list[tuple[tuple, UnitRule, float]]:
+def implausible(data: Data, model: type[BaseModel]) -> list[tuple[Loc, UnitRule, float]]:
     """``(loc, rule, value)`` of each number of validated ``data`` (``model_dump`` of a
     ``model``) outside its unit's plausible range; for a list (a table), its first
     element outside."""
-    found: list[tuple[tuple, UnitRule, float]] = []
+    found: list[tuple[Loc, UnitRule, float]] = []
     _check(data, unit_checks(model), (), found)
     return found
 
 
-def _check(node: dict, tree: dict, loc: tuple, found: list) -> None:
+def _check(node: Data, tree: CheckTree, loc: Loc,
+           found: list[tuple[Loc, UnitRule, float]]) -> None:
     for key, value in node.items():        # the data's keys: fewer than the tree's
         entry = tree.get(key)
         if entry is None or value is None:
             continue
         name, sub = entry
-        if type(sub) is dict:
+        if not isinstance(sub, UnitRule):
             if isinstance(value, dict):
                 _check(value, sub, (*loc, name), found)
         elif isinstance(value, list):

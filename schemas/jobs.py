@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -45,7 +45,7 @@ class JobStatus(BaseModel):
     finished: str | None = Field(None, description="When it ended (RFC 3339)")
     updated: str = Field(description="When its record last changed (RFC 3339)")
     links: list[JobLink] = Field(description="Itself, its events and its results")
-    problem: dict | None = Field(
+    problem: dict[str, Any] | None = Field(
         None, description="A failed job's problem+json: what the synchronous request would "
                           "have answered")
 

@@ -10,7 +10,7 @@ physics, so that they hold for every point of a sweep as well.
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Literal, Self
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
@@ -68,7 +68,7 @@ class Vehicle(StrictModel):
     cg_height: float = Field(gt=0, description="Height h of the c.g. above the ground [m]")
 
     @model_validator(mode="after")
-    def _weight_or_mass(self):
+    def _weight_or_mass(self) -> Self:
         if self.weight is not None and self.mass is not None:
             raise ValueError("give weight or mass, not both")
         return self
@@ -104,7 +104,7 @@ class SpringCurve(StrictModel):
                     "deflection), strictly increasing, 0 at deflection 0 [N]")
 
     @model_validator(mode="after")
-    def _rules(self):
+    def _rules(self) -> Self:
         if len(self.deflection) != len(self.force):
             raise ValueError("deflection and force must have the same length")
         if not (_strictly_increasing(self.deflection) and _strictly_increasing(self.force)):
@@ -135,7 +135,7 @@ class DerivativeCurve(StrictModel):
                     "[-]")
 
     @model_validator(mode="after")
-    def _rules(self):
+    def _rules(self) -> Self:
         if len(self.deflection) != len(self.derivative):
             raise ValueError("deflection and derivative must have the same length")
         if not _strictly_increasing(self.deflection):
@@ -194,7 +194,7 @@ class Axle(StrictModel):
                                 "by the steady state [kg]")
 
     @model_validator(mode="after")
-    def _geometry(self):
+    def _geometry(self) -> Self:
         _exactly_one(self, ("stiffness", "spring_curve"), "the spring")
         if self.anti_percent is not None and (self.derivative is not None
                                               or self.instant_centre is not None
@@ -232,7 +232,7 @@ class ConventionalSuspension(_Axles):
 
     @model_validator(mode="before")
     @classmethod
-    def _null_coupling_is_absent(cls, data):
+    def _null_coupling_is_absent(cls, data: object) -> object:
         if isinstance(data, dict) and "coupling_stiffness" in data \
                 and data["coupling_stiffness"] is None:
             return {key: value for key, value in data.items() if key != "coupling_stiffness"}
@@ -274,7 +274,7 @@ class Longitudinal(StrictModel):
         None, description="Rear axle force Fx2, with front_force [N]")
 
     @model_validator(mode="after")
-    def _one_form(self):
+    def _one_form(self) -> Self:
         _longitudinal_forms(self, distribution=True)
         return self
 
@@ -344,7 +344,7 @@ class SteadyLongitudinal(Longitudinal):
     rear-drive ``traction`` the distribution is the drive's, and none is given."""
 
     @model_validator(mode="after")
-    def _one_form(self):        # replaces Longitudinal's: the distribution optional here
+    def _one_form(self) -> Self:        # replaces Longitudinal's: the distribution optional here
         _longitudinal_forms(self, distribution=False)
         return self
 
@@ -369,7 +369,8 @@ class SteadyStateRequest(StrictModel):
 
     @field_validator("longitudinal")
     @classmethod
-    def _distribution_of_the_drive(cls, value: Longitudinal, info: ValidationInfo):
+    def _distribution_of_the_drive(cls, value: Longitudinal,
+                                   info: ValidationInfo) -> Longitudinal:
         if "traction" not in info.data:        # traction itself invalid: reported there
             return value
         traction = info.data["traction"]
@@ -391,7 +392,7 @@ class SteadyStateRequest(StrictModel):
         return value
 
     @model_validator(mode="after")
-    def _acceleration_needs_weight(self):
+    def _acceleration_needs_weight(self) -> Self:
         if (self.longitudinal.acceleration_g is not None
                 and self.vehicle.weight is None and self.vehicle.mass is None):
             raise ValueError("longitudinal.acceleration_g needs vehicle.weight or vehicle.mass")

@@ -7,7 +7,7 @@ headers at once; the other responses are written out here.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model
 
@@ -35,8 +35,10 @@ def _registry_models() -> dict[str, type[ResultModel]]:
     """The steady-state response and its nested objects, from the quantity registry
     (:mod:`service.model.quantities`): one field per registered output."""
     models: dict[str, type[ResultModel]] = {}
-    groups: dict[str, dict] = {}
-    top: dict = {}
+    # Values Any: create_model checks a ** mapping against its own keywords (__base__,
+    # __doc__, ...) as well, which no field spec matches.
+    groups: dict[str, dict[str, Any]] = {}
+    top: dict[str, Any] = {}
     for q in quantities.STEADY_STATE:
         annotation = float | None if q.nullable else float
         spec = (annotation, Field(description=q.field_description))
@@ -241,5 +243,5 @@ class StudyCase(ResultModel):
 class Study(ResultModel):
     """The paper's whole study with its stated assumptions."""
 
-    assumptions: dict = Field(description="Force, lambda definition, Table 1 values")
+    assumptions: dict[str, Any] = Field(description="Force, lambda definition, Table 1 values")
     cases: list[StudyCase]

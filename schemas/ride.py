@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, Self
 
 from pydantic import Field, model_validator
 
@@ -38,7 +38,7 @@ class FrequencyGrid(StrictModel):
     num: int = Field(200, ge=2, le=2000, description="Number of frequencies [-]")
 
     @model_validator(mode="after")
-    def _rising(self):
+    def _rising(self) -> Self:
         if not self.start < self.stop:
             raise ValueError("start must be below stop")
         return self
@@ -53,7 +53,7 @@ class Band(StrictModel):
                         description="Upper limit, in (low, 200] (ISO 2631-1: 80) [Hz]")
 
     @model_validator(mode="after")
-    def _rising(self):
+    def _rising(self) -> Self:
         if not self.low < self.high:
             raise ValueError("low must be below high")
         return self
@@ -69,7 +69,7 @@ class RideInputs(StrictModel):
     band: Band = Field(default_factory=Band, description="The rms band")
 
     @model_validator(mode="after")
-    def _unique_seats(self):
+    def _unique_seats(self) -> Self:
         names = [seat.name for seat in self.seats]
         if len(set(names)) != len(names):
             raise ValueError("seat names must be unique")

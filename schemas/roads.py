@@ -5,7 +5,7 @@ Heights are up positive, along the track [m]; ISO 8608 classes by letter.
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Literal, Self
 
 from pydantic import Field, field_validator, model_validator
 
@@ -39,7 +39,7 @@ class RoughRoad(StrictModel):
                                       "roughness; absent: 2 [-]")
 
     @model_validator(mode="after")
-    def _class_or_roughness(self):
+    def _class_or_roughness(self) -> Self:
         if (self.road_class is None) == (self.roughness is None):
             raise ValueError("give exactly one of 'class' and 'roughness' for the road")
         if self.road_class is not None and self.waviness is not None:
@@ -66,7 +66,7 @@ class ProfileTable(StrictModel):
         return value
 
     @model_validator(mode="after")
-    def _same_length(self):
+    def _same_length(self) -> Self:
         if len(self.height) != len(self.distance):
             raise ValueError("a profile needs one height per distance")
         return self
@@ -98,7 +98,7 @@ class ResponseRoad(StrictModel):
                                               "absent: 0 [-]")
 
     @model_validator(mode="after")
-    def _one_road(self):
+    def _one_road(self) -> Self:
         given = [self.profile, self.bump, self.road_class]
         if sum(value is not None for value in given) != 1:
             raise ValueError("give exactly one of 'profile', 'bump' and 'class' for the road")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Self
+
 from pydantic import Field, field_validator, model_validator
 
 from .requests import Longitudinal, StrictModel, Suspension, Vehicle
@@ -28,7 +30,7 @@ class ForceProfile(StrictModel):
         return value
 
     @model_validator(mode="after")
-    def _same_length(self):
+    def _same_length(self) -> Self:
         if len(self.scale) != len(self.time):
             raise ValueError("a force profile needs one scale per time")
         return self
@@ -46,7 +48,7 @@ class Simulation(StrictModel):
         None, description="The force's history, instead of rise_time")
 
     @model_validator(mode="after")
-    def _step_within_run(self):
+    def _step_within_run(self) -> Self:
         if self.time_step > self.duration:
             raise ValueError("time_step must not exceed duration")
         if self.force_profile is not None and "rise_time" in self.model_fields_set:
@@ -67,7 +69,7 @@ class TimeResponseRequest(StrictModel):
                                                         "level")
 
     @model_validator(mode="after")
-    def _force_or_road(self):
+    def _force_or_road(self) -> Self:
         if self.longitudinal is None:
             if self.road is None:
                 raise ValueError("give longitudinal, a road, or both")

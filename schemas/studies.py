@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, Self
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
@@ -39,7 +39,7 @@ class SampledParameter(StrictModel):
                                                       "parameter [as the field]")
 
     @model_validator(mode="after")
-    def _rules(self):
+    def _rules(self) -> Self:
         if self.distribution == "uniform":
             if self.min is None or self.max is None:
                 raise ValueError("a uniform parameter needs min and max")
@@ -80,7 +80,7 @@ class SamplesRequest(StrictModel):
                              "'skip' drops it and counts it in summary.invalid")
 
     @model_validator(mode="after")
-    def _distinct_parameters(self):
+    def _distinct_parameters(self) -> Self:
         _distinct([p.parameter for p in self.parameters])
         return self
 
@@ -119,7 +119,7 @@ class RangeParameter(StrictModel):
     max: float = Field(description="Highest value, above min [as the field]")
 
     @model_validator(mode="after")
-    def _rising(self):
+    def _rising(self) -> Self:
         if not self.min < self.max:
             raise ValueError("max must be above min")
         return self
@@ -139,7 +139,7 @@ class SensitivityRequest(StrictModel):
     seed: int = Field(0, ge=0, le=2**32 - 1, description="Seed of the Sobol' points [-]")
 
     @model_validator(mode="after")
-    def _distinct_parameters(self):
+    def _distinct_parameters(self) -> Self:
         _distinct([p.parameter for p in self.parameters])
         return self
 

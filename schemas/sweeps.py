@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Self
+
 from pydantic import Field, model_validator
 
 from .points import AnyOutput, DesignPoint
@@ -30,7 +32,7 @@ class Axis(StrictModel):
     num: int | None = Field(None, ge=1, description="Number of evenly spaced values [-]")
 
     @model_validator(mode="after")
-    def _one_form(self):
+    def _one_form(self) -> Self:
         linspace = [self.start, self.stop, self.num]
         if self.values is not None:
             if any(v is not None for v in linspace):
@@ -53,7 +55,7 @@ class SweepRequest(StrictModel):
         description="Output columns to return, by dotted response path; default all")
 
     @model_validator(mode="after")
-    def _distinct(self):
+    def _distinct(self) -> Self:
         names = [axis.parameter for axis in self.axes]
         repeated = sorted({n for n in names if names.count(n) > 1})
         if repeated:
