@@ -13,14 +13,23 @@ caller-given function (the design's optimiser, with the targets as constraints).
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, TypeAlias
 
 from service.lazy import numpy as np
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
+    FloatArray: TypeAlias = npt.NDArray[np.float64]
+    #: ``solve_one(objective, eps)``: ``(x, values, met)`` (see :func:`epsilon_front`).
+    SolveOne: TypeAlias = Callable[[int, FloatArray | None],
+                                   tuple[FloatArray, npt.ArrayLike, bool]]
 
 __all__ = ["minimised", "nondominated", "epsilon_grid", "epsilon_front"]
 
 
-def minimised(values, senses):
+def minimised(values: npt.ArrayLike, senses: Sequence[str]) -> FloatArray:
     """The objective values as quantities to minimise, ``(m, k)``."""
     values = np.atleast_2d(np.asarray(values, dtype=float))
     columns = []
@@ -36,7 +45,7 @@ def minimised(values, senses):
 EQUAL_RELATIVE = 1e-9
 
 
-def nondominated(objectives) -> np.ndarray:
+def nondominated(objectives: npt.ArrayLike) -> npt.NDArray[np.bool_]:
     """Mask of the rows of ``objectives`` ``(m, k)`` (to minimise) that no other row
     dominates; of equal rows the first is kept. Values within :data:`EQUAL_RELATIVE` of
     the column's largest magnitude count as equal."""
@@ -54,7 +63,7 @@ def nondominated(objectives) -> np.ndarray:
     return keep
 
 
-def epsilon_grid(anchors, steps: int):
+def epsilon_grid(anchors: npt.ArrayLike, steps: int) -> list[FloatArray]:
     """The eps vectors: for each constrained objective ``j`` (columns 1..k-1 of the
     anchors' objective values ``(k, k)``, row j the design best in objective j), ``steps``
     values from its best (``anchors[j, j]``) to its value at the best first objective
@@ -64,7 +73,8 @@ def epsilon_grid(anchors, steps: int):
     return [np.array(point) for point in itertools.product(*axes)]
 
 
-def epsilon_front(solve_one: Callable, senses, steps: int):
+def epsilon_front(solve_one: SolveOne, senses: Sequence[str],
+                  steps: int) -> list[tuple[FloatArray, npt.ArrayLike]]:
     """The designs of an epsilon-constraint sweep, non-dominated, by the first objective.
 
     Parameters

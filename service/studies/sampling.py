@@ -14,8 +14,12 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from service.lazy import numpy as np
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 __all__ = ["METHODS", "Distribution", "unit_points", "map_points"]
 
@@ -24,7 +28,7 @@ METHODS = ("sobol", "halton", "lhs", "random")
 
 
 def unit_points(method: str, count: int, dimensions: int, seed: int,
-                rows: tuple[int, int] | None = None):
+                rows: tuple[int, int] | None = None) -> npt.NDArray[np.float64]:
     """``(count, dimensions)`` points in the unit cube [-]; with ``rows = (start, stop)``
     those rows alone, the same numbers, drawn without the rows before them where the
     method allows (a chunk of a job draws its own points, not the whole sample's).
@@ -56,13 +60,16 @@ def unit_points(method: str, count: int, dimensions: int, seed: int,
     if method not in engines:
         raise ValueError(f"unknown sampling method {method!r}")
     engine = engines[method](d=dimensions, seed=seed)
+    points: npt.NDArray[np.float64]          # scipy ships no types: its arrays are Any
     with warnings.catch_warnings():          # Sobol' balance with a count not 2^m
         warnings.simplefilter("ignore", UserWarning)
         if method == "lhs":
-            return engine.random(count)[start:stop]
+            points = engine.random(count)[start:stop]
+            return points
         if start:                            # scipy's Sobol' cannot skip 0 points
             engine.fast_forward(start)
-        return engine.random(stop - start)
+        points = engine.random(stop - start)
+        return points
 
 
 @dataclass(frozen=True)
@@ -76,16 +83,18 @@ class Distribution:
     mean: float = math.nan
     std: float = math.nan
 
-    def ppf(self, u):
+    def ppf(self, u: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
         """The values at the unit points ``u`` (the inverse CDF) [as the parameter]."""
         if self.kind == "uniform":
             return self.low + u * (self.high - self.low)
         from scipy.stats import truncnorm
 
         a, b = (self.low - self.mean) / self.std, (self.high - self.mean) / self.std
-        return truncnorm.ppf(u, a, b, loc=self.mean, scale=self.std)
+        values: npt.NDArray[np.float64] = truncnorm.ppf(u, a, b, loc=self.mean, scale=self.std)
+        return values                        # scipy ships no types: its arrays are Any
 
 
-def map_points(unit, distributions: list[Distribution]):
+def map_points(unit: npt.NDArray[np.float64],
+               distributions: list[Distribution]) -> list[npt.NDArray[np.float64]]:
     """Each column of the unit points through its parameter's distribution."""
     return [distribution.ppf(unit[:, j]) for j, distribution in enumerate(distributions)]

@@ -25,8 +25,14 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
+from typing import TYPE_CHECKING, TypeAlias
 
 from service.lazy import numpy as np
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
+    FloatArray: TypeAlias = npt.NDArray[np.float64]
 
 __all__ = ["SobolIndices", "sobol_sensitivity", "sobol_matrices", "evaluations",
            "matrices_per_call", "SOBOL_BITS", "CALL_POINTS"]
@@ -64,14 +70,15 @@ class SobolIndices:
     """Indices of each output (rows) for each parameter (columns) [-], and the
     half-widths of their confidence intervals."""
 
-    first_order: np.ndarray
-    total: np.ndarray
-    first_order_confidence: np.ndarray
-    total_confidence: np.ndarray
+    first_order: FloatArray
+    total: FloatArray
+    first_order_confidence: FloatArray
+    total_confidence: FloatArray
     evaluations: int
 
 
-def sobol_matrices(lows, highs, samples: int, seed: int) -> np.ndarray:
+def sobol_matrices(lows: npt.ArrayLike, highs: npt.ArrayLike, samples: int,
+                   seed: int) -> FloatArray:
     """Saltelli's A and B, shape ``(2, D, N)`` (one column per point).
 
     The first and the last ``D`` columns of one scrambled Sobol' set of ``2 D``
@@ -92,8 +99,8 @@ def sobol_matrices(lows, highs, samples: int, seed: int) -> np.ndarray:
     return a_b
 
 
-def sobol_sensitivity(function: Callable, lows, highs, samples: int,
-                      seed: int) -> SobolIndices:
+def sobol_sensitivity(function: Callable[[FloatArray], npt.ArrayLike], lows: npt.ArrayLike,
+                      highs: npt.ArrayLike, samples: int, seed: int) -> SobolIndices:
     """Sobol' indices of ``function`` over independent uniform parameters.
 
     The points are A and B (:func:`sobol_matrices`) and the ``A_B^(i)``, A with row i
@@ -150,7 +157,7 @@ def sobol_sensitivity(function: Callable, lows, highs, samples: int,
     return SobolIndices(first_order, total_order, first_half, total_half, evaluations(n, d))
 
 
-def _moments(terms):
+def _moments(terms: FloatArray) -> tuple[FloatArray, FloatArray]:
     """The mean and the standard deviation of ``terms`` over the last axis, as
     ``numpy.mean`` and ``numpy.std`` compute them; ``terms`` is overwritten."""
     mean = np.mean(terms, axis=-1, keepdims=True)
@@ -159,7 +166,8 @@ def _moments(terms):
     return mean[..., 0], np.sqrt(np.mean(terms, axis=-1))
 
 
-def _half_widths(first_std, total_std, variance, samples: int):
+def _half_widths(first_std: FloatArray, total_std: FloatArray, variance: FloatArray,
+                 samples: int) -> tuple[FloatArray, FloatArray]:
     """Half-widths of the asymptotic confidence intervals of the indices, ``(S, D)``,
     from the standard deviations of the estimators' terms over the N rows (of outputs
     less their mean) and the outputs' variance V ``(S, 1)``.

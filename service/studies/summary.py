@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from service.lazy import numpy as np
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 __all__ = ["STATISTICS", "summarize"]
 
@@ -12,7 +16,7 @@ __all__ = ["STATISTICS", "summarize"]
 STATISTICS = ("mean", "std", "min", "max", "p05", "p50", "p95")
 
 
-def summarize(values) -> dict:
+def summarize(values: npt.ArrayLike) -> dict[str, float | None]:
     """Mean, standard deviation (population, ``ddof = 0``), min, max and the 5th, 50th
     and 95th percentiles (numpy's linear interpolation) of the defined (not NaN)
     values; each None when none is defined."""
