@@ -3,6 +3,9 @@ line k = z and the bounds of UN ECE R13 Annex 10."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
 from service.model.braking import FRONT_ABOVE_REAR, K_LINE
@@ -11,7 +14,7 @@ from .draw import drawing, new_figure, save
 
 
 @drawing
-def plot_braking(result: dict, fmt: str) -> bytes:
+def plot_braking(result: Mapping[str, Any], fmt: str) -> bytes:
     """Draw f1 and f2 against z, k = z, the k-line bound and the category's band.
 
     Parameters

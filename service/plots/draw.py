@@ -12,7 +12,7 @@ import functools
 import io
 import threading
 from collections.abc import Callable
-from typing import ParamSpec, TypeVar
+from typing import TYPE_CHECKING, NamedTuple, ParamSpec, TypeVar
 
 import matplotlib
 
@@ -22,6 +22,10 @@ matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text: searchable and 
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+    from matplotlib.axes import Axes
 
 __all__ = ["Curve", "DRAWING", "draw", "drawing", "new_figure", "save", "WIDTH_IN",
            "HEIGHT_IN", "DPI"]
@@ -47,11 +51,12 @@ def drawing(function: Callable[_P, _R]) -> Callable[_P, _R]:
     return locked
 
 
-class Curve(tuple):
+class Curve(NamedTuple):
     """``(x, y, label)``: arrays and a legend label (or None)."""
 
-    def __new__(cls, x, y, label=None):
-        return super().__new__(cls, (x, y, label))
+    x: npt.ArrayLike
+    y: npt.ArrayLike
+    label: str | None = None
 
 
 @drawing
@@ -73,7 +78,7 @@ def draw(curves: list[Curve], *, xlabel: str, ylabel: str, title: str, fmt: str 
     return save(figure, fmt)
 
 
-def new_figure(rows: int = 1) -> tuple[Figure, list]:
+def new_figure(rows: int = 1) -> tuple[Figure, list[Axes]]:
     """A figure of the standard size with ``rows`` stacked axes sharing x."""
     figure = Figure(figsize=(WIDTH_IN, HEIGHT_IN * (1 if rows == 1 else 1.4)), dpi=DPI)
     FigureCanvasAgg(figure)

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 from .draw import Curve, draw, drawing
 
 __all__ = ["FIGURES", "paper_figure"]
@@ -10,8 +13,8 @@ _QUANTITY = {"bounce": ("bounce", "steady-state bounce Z [mm]", 1000.0),
              "pitch": ("pitch_deg", "steady-state pitch theta [deg]", 1.0)}
 
 
-def _spec():
-    figures = {}
+def _spec() -> dict[int, tuple[str, str, float | None]]:
+    figures: dict[int, tuple[str, str, float | None]] = {}
     for system, offset in (("conventional", 3), ("coupled", 10)):
         for k, quantity in enumerate(("bounce", "pitch")):
             for j, front in enumerate((-0.5, 0.0, 0.5)):
@@ -25,7 +28,7 @@ FIGURES = _spec()
 
 
 @drawing
-def paper_figure(number: int, cases: list[dict], fmt: str = "svg") -> bytes:
+def paper_figure(number: int, cases: list[Mapping[str, Any]], fmt: str = "svg") -> bytes:
     """Draw Figure ``number`` (3-16) from the study's ``cases``."""
     system, quantity, front = FIGURES[number]
     rows = [c for c in cases if c["system"] == system]

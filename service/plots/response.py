@@ -3,14 +3,20 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 from .draw import drawing, new_figure, save
 
 
 @drawing
-def plot_response(time, bounce, pitch, steady: dict, fmt: str) -> bytes:
+def plot_response(time: npt.ArrayLike, bounce: npt.ArrayLike, pitch: npt.ArrayLike,
+                  steady: Mapping[str, float], fmt: str) -> bytes:
     """Two panels: bounce [mm] and pitch [deg] against time [s]; steady states dashed."""
     figure, (top, bottom) = new_figure(rows=2)
     for axes, values, scale, name, unit, key in (

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 from .draw import drawing, new_figure, save
 
 
 @drawing
-def plot_ride(result: dict, fmt: str) -> bytes:
+def plot_ride(result: Mapping[str, Any], fmt: str) -> bytes:
     """Panels of |output| per metre of road height against frequency [Hz]: body and seat
     accelerations, suspension travel, and (4-DOF) dynamic tyre loads."""
     curves = result["transmissibility"]

@@ -2,13 +2,20 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 from .draw import Curve, draw, drawing
 from .labels import label, unit
 
 
-def _fixed(base: dict, parameters: dict, x: str, series: str | None) -> str:
+def _fixed(base: Mapping[str, Any], parameters: Mapping[str, npt.NDArray[np.float64]], x: str,
+           series: str | None) -> str:
     """The fixed parameters of the plot, for its subtitle."""
     suspension, longitudinal = base["suspension"], base["longitudinal"]
     parts = {"suspension.type": suspension["type"]}
@@ -29,8 +36,9 @@ def _fixed(base: dict, parameters: dict, x: str, series: str | None) -> str:
 
 
 @drawing
-def plot_sweep(parameters: dict[str, np.ndarray], values: np.ndarray, *, x: str, y: str,
-               series: str | None, base: dict, fmt: str) -> bytes:
+def plot_sweep(parameters: Mapping[str, npt.NDArray[np.float64]],
+               values: npt.NDArray[np.float64], *, x: str, y: str, series: str | None,
+               base: Mapping[str, Any], fmt: str) -> bytes:
     """Draw the sweep; ``parameters`` are the grid columns, ``values`` the output ``y``."""
     xs = parameters[x]
     if series is None:
