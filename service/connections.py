@@ -23,12 +23,18 @@ from __future__ import annotations
 
 import asyncio
 import logging
+from collections.abc import Callable
 from http import HTTPStatus
+from typing import TYPE_CHECKING, Any
 
 import orjson
 from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol
 
 from service.scope import OVER_CAPACITY
+
+if TYPE_CHECKING:
+    from uvicorn.config import Config
+    from uvicorn.server import ServerState
 
 __all__ = ["GuardedHttpToolsProtocol", "OVER_CAPACITY", "LIMITS"]
 
@@ -63,15 +69,16 @@ def _problem(status: int, detail: str) -> bytes:
 class GuardedHttpToolsProtocol(HttpToolsProtocol):
     """:class:`HttpToolsProtocol` with the limits of :data:`LIMITS`."""
 
-    def __init__(self, *args, **kwargs) -> None:
-        super().__init__(*args, **kwargs)
+    def __init__(self, config: Config, server_state: ServerState, app_state: dict[str, Any],
+                 _loop: asyncio.AbstractEventLoop | None = None) -> None:
+        super().__init__(config, server_state, app_state, _loop)
         self._in_head = True       # between requests, or within a request's head
         self._head_bytes = 0
         self._heads = 0            # request heads parsed on this connection
         self._timer: asyncio.TimerHandle | None = None
 
     # the timers --------------------------------------------------------------------
-    def _arm(self, seconds: float, callback) -> None:
+    def _arm(self, seconds: float, callback: Callable[[], object]) -> None:
         self._disarm()
         self._timer = self.loop.call_later(seconds, callback)
 
@@ -111,11 +118,13 @@ class GuardedHttpToolsProtocol(HttpToolsProtocol):
                      f"the request body did not arrive within {LIMITS.body_timeout:g} s")
 
     # the protocol ------------------------------------------------------------------
-    def connection_made(self, transport) -> None:
+    # asyncio.Protocol takes any BaseTransport; uvicorn's protocol, and so this one, a
+    # Transport (the same ignore as uvicorn's own)
+    def connection_made(self, transport: asyncio.Transport) -> None:  # type: ignore[override]
         super().connection_made(transport)
         self._arm(LIMITS.head_timeout, self._head_timeout)
 
-    def connection_lost(self, exc) -> None:
+    def connection_lost(self, exc: Exception | None) -> None:
         self._disarm()
         super().connection_lost(exc)
 

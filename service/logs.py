@@ -11,6 +11,8 @@ import queue
 import sys
 import threading
 import time
+from collections.abc import Mapping
+from typing import TextIO, TypeAlias
 
 import orjson
 
@@ -19,13 +21,16 @@ __all__ = ["JsonFormatter", "access_line", "configure_logging", "flush_logs", "l
 
 ACCESS_LOGGER = "service.access"
 
+#: What the writer thread is given: a record, or an access-log entry (time, fields).
+_Entry: TypeAlias = "logging.LogRecord | tuple[float, Mapping[str, object]]"
+
 
 def _stamp(created: float, msecs: float) -> str:
     """The UTC time of a log line, to the millisecond: ``2026-01-31T12:00:00.123Z``."""
     return time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime(created)) + f".{int(msecs):03d}Z"
 
 
-def access_line(created: float, fields: dict) -> str:
+def access_line(created: float, fields: Mapping[str, object]) -> str:
     """An access-log line, as :class:`JsonFormatter` writes the record of
     :func:`log_access` (made straight from the entry: no record to build)."""
     return orjson.dumps({"time": _stamp(created, (created % 1) * 1000), "level": "info",
@@ -62,9 +67,9 @@ class _Writer(threading.Thread):
     contending with the event loop. An access-log entry, queued as (time, fields),
     becomes its line here (:func:`access_line`)."""
 
-    def __init__(self, stream) -> None:
+    def __init__(self, stream: TextIO) -> None:
         super().__init__(name="log-writer", daemon=True)
-        self.records: queue.SimpleQueue = queue.SimpleQueue()
+        self.records: queue.SimpleQueue[_Entry] = queue.SimpleQueue()
         self.stream = stream
         self.formatter = JsonFormatter()
         self.stopping = threading.Event()
@@ -106,7 +111,7 @@ WRITE_PERIOD = 0.05
 _writer: _Writer | None = None
 
 
-def log_access(fields: dict) -> None:
+def log_access(fields: Mapping[str, object]) -> None:
     """One access-log line, queued as it is for the writing thread, which makes the
     record, formats and writes it: no logging machinery on the request's path."""
     if _writer is not None:

@@ -7,12 +7,45 @@ scheduler computes them again elsewhere), never the job.
 
 from __future__ import annotations
 
+import functools
 import threading
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
+from typing import Protocol, TypeVar, TypeVarTuple
 
 from service.model import work
 
-__all__ = ["LocalExecutor", "DaskExecutor", "make_executor"]
+__all__ = ["ChunkFuture", "Executor", "LocalExecutor", "DaskExecutor", "make_executor"]
+
+_R = TypeVar("_R")
+_R_co = TypeVar("_R_co", covariant=True)
+_Ts = TypeVarTuple("_Ts")
+
+
+class ChunkFuture(Protocol[_R_co]):
+    """What both executors hand back: a :class:`concurrent.futures.Future` or a
+    ``distributed.Future``."""
+
+    def done(self) -> bool: ...
+
+    def result(self) -> _R_co: ...
+
+    def cancel(self) -> bool: ...
+
+
+class Executor(Protocol):
+    """Where a job's chunks run (:class:`LocalExecutor`, :class:`DaskExecutor`)."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def workers(self) -> int: ...
+
+    def submit(self, function: Callable[[*_Ts], _R], *args: *_Ts,
+               cancelled: threading.Event | None = None) -> ChunkFuture[_R]: ...
+
+    def close(self) -> None: ...
 
 
 class LocalExecutor:
@@ -24,11 +57,12 @@ class LocalExecutor:
         self.workers = workers
         self.pool = ThreadPoolExecutor(workers, thread_name_prefix="job-chunk")
 
-    def submit(self, function, *args, cancelled: threading.Event | None = None):
+    def submit(self, function: Callable[[*_Ts], _R], *args: *_Ts,
+               cancelled: threading.Event | None = None) -> ChunkFuture[_R]:
         """``function(*args)`` on a pool thread, under ``cancelled``: a dismissed job's
         running chunk stops at its next :func:`service.model.work.check` and frees its
         thread for the next job's chunks."""
-        return self.pool.submit(_bounded, cancelled, function, *args)
+        return self.pool.submit(functools.partial(_bounded, cancelled, function, *args))
 
     def close(self) -> None:
         self.pool.shutdown(wait=False, cancel_futures=True)
@@ -42,29 +76,35 @@ class DaskExecutor:
     def __init__(self, address: str, retries: int) -> None:
         from distributed import Client
 
-        self.client = Client(address, timeout=30, set_as_default=False)
+        # distributed's Client and its methods carry no annotations
+        self.client = Client(address, timeout=30,  # type: ignore[no-untyped-call]
+                             set_as_default=False)
         self.retries = retries
 
     @property
     def workers(self) -> int:
-        threads = self.client.nthreads()
+        threads: dict[str, int] = self.client.nthreads()  # type: ignore[no-untyped-call]
         return max(1, sum(threads.values()))
 
-    def submit(self, function, *args, cancelled: threading.Event | None = None):
+    def submit(self, function: Callable[[*_Ts], _R], *args: *_Ts,
+               cancelled: threading.Event | None = None) -> ChunkFuture[_R]:
         """``function(*args)`` on a worker; ``cancelled`` does not reach it (the event
         lives in this process): a dismissed job's chunk runs to its end there."""
-        return self.client.submit(function, *args, retries=self.retries, pure=False)
+        future: ChunkFuture[_R] = self.client.submit(function, *args, retries=self.retries,
+                                                     pure=False)
+        return future
 
     def close(self) -> None:
-        self.client.close()
+        self.client.close()  # type: ignore[no-untyped-call]
 
 
-def _bounded(cancelled: threading.Event | None, function, *args):
+def _bounded(cancelled: threading.Event | None, function: Callable[[*_Ts], _R],
+             *args: *_Ts) -> _R:
     with work.bounded(cancelled=cancelled):
         return function(*args)
 
 
-def make_executor(scheduler: str | None, workers: int, retries: int):
+def make_executor(scheduler: str | None, workers: int, retries: int) -> Executor:
     if scheduler:
         return DaskExecutor(scheduler, retries)
     return LocalExecutor(workers)

@@ -25,7 +25,9 @@ import socket
 import threading
 import time
 import uuid
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import orjson
 
@@ -34,6 +36,11 @@ from .executors import make_executor
 from .processes import ChunkFailure, process, run_chunk
 from .records import ACTIVE, Store, View, database_url
 from .results import Results
+
+if TYPE_CHECKING:
+    from service.settings import Settings
+
+    from .executors import ChunkFuture
 
 __all__ = ["Manager", "JobProblem", "BEAT", "MAX_ATTEMPTS"]
 
@@ -57,12 +64,12 @@ class JobProblem:
 
     status: int
     detail: str
-    errors: list | None = None
+    errors: list[dict[str, Any]] | None = None
 
-    def body(self, instance: str | None) -> dict:
+    def body(self, instance: str | None) -> dict[str, Any]:
         from http import HTTPStatus
 
-        body: dict = {"type": "about:blank", "title": HTTPStatus(self.status).phrase,
+        body: dict[str, Any] = {"type": "about:blank", "title": HTTPStatus(self.status).phrase,
                       "status": self.status, "detail": self.detail}
         if instance is not None:
             body["instance"] = instance
@@ -85,7 +92,7 @@ def _alive(pid: int) -> bool:
 class Manager:
     """The jobs of one service process: records, results, executor, runner threads."""
 
-    def __init__(self, settings) -> None:
+    def __init__(self, settings: Settings) -> None:
         self.settings = settings
         data_dir = os.path.abspath(settings.data_dir)
         os.makedirs(data_dir, exist_ok=True)
@@ -116,7 +123,7 @@ class Manager:
             self._thread(self._run_loop, f"job-runner-{index}")
         self._thread(self._watch_loop, "job-watch")
 
-    def _thread(self, target, name: str) -> None:
+    def _thread(self, target: Callable[[], None], name: str) -> None:
         thread = threading.Thread(target=target, name=name, daemon=True)
         thread.start()
         self.threads.append(thread)
@@ -140,7 +147,7 @@ class Manager:
 
     # --- jobs ------------------------------------------------------------------------
 
-    def create(self, process_id: str, owner: str, spec: dict, points: int,
+    def create(self, process_id: str, owner: str, spec: dict[str, Any], points: int,
                instance: str) -> View:
         proc = process(process_id)
         chunks = 1 if proc.one_piece else len(chunk_ranges(points, self.settings.job_chunk_points))
@@ -161,7 +168,8 @@ class Manager:
         self.results.delete(job_id)
 
     def instance(self, job: View) -> str:
-        return orjson.loads(job.request)["instance"]
+        instance: str = orjson.loads(job.request)["instance"]
+        return instance
 
     def _enqueue(self, job_id: str) -> None:
         with self.wake:
@@ -272,8 +280,9 @@ class Manager:
                   else chunk_ranges(job.points_total, self.settings.job_chunk_points))
         window = max(1, self.settings.job_chunks_in_flight)
         writer = self.results.writer(job_id) if proc.kind == "columns" else None
-        answers: list = []                   # a document study's chunks, for its finish
-        pending: collections.deque = collections.deque()
+        answers: list[Any] = []              # a document study's chunks, for its finish
+        # a chunk's answer: its columns, its document, or a ChunkFailure
+        pending: collections.deque[tuple[int, int, ChunkFuture[Any]]] = collections.deque()
         submitted = done_points = done_chunks = 0
         try:
             while pending or submitted < len(ranges):

@@ -11,6 +11,7 @@ from __future__ import annotations
 import datetime as dt
 import time
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, TypedDict, Unpack
 
 from sqlalchemy import (
     Float,
@@ -27,7 +28,11 @@ from sqlalchemy import (
 from sqlalchemy.engine import Engine
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
 
-__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "Store", "database_url"]
+if TYPE_CHECKING:
+    from sqlalchemy.engine.interfaces import DBAPIConnection
+    from sqlalchemy.pool import ConnectionPoolEntry
+
+__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Store", "database_url"]
 
 #: The statuses of OGC API - Processes' statusInfo.
 STATUSES = ("accepted", "running", "successful", "failed", "dismissed")
@@ -93,6 +98,30 @@ class View:
 _FIELDS = tuple(View.__dataclass_fields__)
 
 
+class JobFields(TypedDict, total=False):
+    """Columns of a job to set (:meth:`Store.add`, :meth:`Store.change`)."""
+
+    id: str
+    process_id: str
+    owner: str
+    status: str
+    message: str
+    request: str
+    problem: str | None
+    points_total: int
+    points_done: int
+    chunks_total: int
+    chunks_done: int
+    kind: str
+    created: float
+    started: float | None
+    finished: float | None
+    updated: float
+    runner: str
+    heartbeat: float
+    attempts: int
+
+
 def _view(job: Job) -> View:
     return View(**{name: getattr(job, name) for name in _FIELDS})
 
@@ -122,7 +151,7 @@ class Store:
     def __init__(self, url: str) -> None:
         self.url = url
         sqlite = url.startswith("sqlite")
-        options: dict = ({"connect_args": {"check_same_thread": False, "timeout": 30}}
+        options: dict[str, Any] = ({"connect_args": {"check_same_thread": False, "timeout": 30}}
                          if sqlite else {"pool_pre_ping": True})
         self.engine: Engine = create_engine(url, **options)
         if sqlite:
@@ -132,7 +161,7 @@ class Store:
     def close(self) -> None:
         self.engine.dispose()
 
-    def add(self, **fields) -> View:
+    def add(self, **fields: Unpack[JobFields]) -> View:
         now = time.time()
         job = Job(**{"status": "accepted", "message": "", "points_done": 0, "chunks_done": 0,
                      "created": now, "updated": now, "heartbeat": now, "attempts": 0,
@@ -159,7 +188,7 @@ class Store:
             return [_view(job) for job in session.scalars(query)]
 
     def change(self, job_id: str, only_if: tuple[str, ...] | None = None,
-               holder: str | None = None, **fields) -> bool:
+               holder: str | None = None, **fields: Unpack[JobFields]) -> bool:
         """Set ``fields`` of a job (``updated`` too); with ``only_if``, only while its
         status is one of those, with ``holder`` only while that runner holds it.
         Whether the record was changed."""
@@ -204,7 +233,7 @@ class Store:
             session.execute(delete(Job).where(Job.id == job_id))
 
 
-def _sqlite_pragmas(connection, _record) -> None:
+def _sqlite_pragmas(connection: DBAPIConnection, _record: ConnectionPoolEntry) -> None:
     cursor = connection.cursor()
     cursor.execute("PRAGMA journal_mode=WAL")
     cursor.execute("PRAGMA synchronous=NORMAL")
