@@ -15,7 +15,7 @@ from __future__ import annotations
 import copy
 import json
 from collections.abc import Iterable
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
@@ -27,6 +27,9 @@ from schemas import Problem
 
 from .media import PNG, SVG
 
+if TYPE_CHECKING:
+    from fastapi.routing import APIRoute
+
 __all__ = ["ref", "json_body", "examples", "described_examples", "returns", "model_returns",
            "problems", "build_openapi", "operation_id", "path_parameter", "status_returns",
            "binary", "IMAGES", "PROBLEM_MEDIA_TYPE", "SECURITY_SCHEME"]
@@ -34,8 +37,13 @@ __all__ = ["ref", "json_body", "examples", "described_examples", "returns", "mod
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 _REF = "#/components/schemas/{model}"
 
+#: A route's ``responses``, by status, as FastAPI takes them.
+Responses: TypeAlias = dict[int | str, dict[str, Any]]
+#: A JSON value, as a schema's parts are.
+Json: TypeAlias = "dict[str, Json] | list[Json] | str | int | float | bool | None"
 
-def binary(media_type: str) -> dict:
+
+def binary(media_type: str) -> dict[str, Any]:
     """The content of a ``media_type`` answer read as bytes: ``format: binary``, which
     every generator maps to a Blob or a file, with the OpenAPI 3.1 ``contentMediaType``."""
     return {"schema": {"type": "string", "format": "binary", "contentMediaType": media_type}}
@@ -57,17 +65,17 @@ _SECURITY_SCHEMES = {SECURITY_SCHEME: {
 _GUARDED = "/v1/"
 
 
-def operation_id(route) -> str:
+def operation_id(route: APIRoute) -> str:
     """A route's stable operation id: its function's name."""
     return route.name
 
 
-def ref(model: type[BaseModel]) -> dict:
+def ref(model: type[BaseModel]) -> dict[str, Any]:
     """A reference to ``model``'s component (list the model in ``DOCUMENTED``)."""
     return {"$ref": _REF.format(model=model.__name__)}
 
 
-def path_parameter(name: str, schema: dict, description: str) -> dict:
+def path_parameter(name: str, schema: dict[str, Any], description: str) -> dict[str, Any]:
     """``openapi_extra`` documenting a path parameter the route reads itself.
 
     Routes take path parameters from ``request.path_params`` rather than as typed
@@ -78,23 +86,23 @@ def path_parameter(name: str, schema: dict, description: str) -> dict:
                             "schema": schema, "description": description}]}
 
 
-def _examples(values: dict[str, Any]) -> dict:
+def _examples(values: dict[str, Any]) -> dict[str, Any]:
     return {name: {"summary": name, "value": value} for name, value in values.items()}
 
 
-def examples(values: dict[str, Any]) -> dict:
+def examples(values: dict[str, Any]) -> dict[str, Any]:
     """``openapi_extra`` adding named examples to a typed JSON body."""
     return described_examples(_examples(values))
 
 
-def described_examples(values: dict[str, dict]) -> dict:
+def described_examples(values: dict[str, dict[str, Any]]) -> dict[str, Any]:
     """``openapi_extra`` adding examples ``{name: {"summary", "value"}}`` to a typed JSON
     body (the way FastAPI's ``Body(openapi_examples=...)`` would, without the start-up
     cost of FastAPI's analysis of a ``Body`` parameter)."""
     return {"requestBody": {"content": {"application/json": {"examples": values}}}}
 
 
-def json_body(model: type[BaseModel], values: dict[str, Any] | None = None) -> dict:
+def json_body(model: type[BaseModel], values: dict[str, Any] | None = None) -> dict[str, Any]:
     """``openapi_extra`` of a route that reads its JSON body ``model`` itself."""
     content: dict[str, Any] = {"schema": ref(model)}
     if values:
@@ -103,7 +111,7 @@ def json_body(model: type[BaseModel], values: dict[str, Any] | None = None) -> d
 
 
 def model_returns(models: tuple[type[BaseModel], ...], name: str,
-                  also: dict | None = None) -> dict:
+                  also: dict[str, Any] | None = None) -> dict[str, Any]:
     """The 200 entry of a route's ``responses`` for a response model (``models``: the
     members of a union, or the one model) of the route called ``name``, as FastAPI
     documents a ``response_model``; ``also`` (the route's own 200 entry) merged in."""
@@ -117,7 +125,7 @@ def model_returns(models: tuple[type[BaseModel], ...], name: str,
 
 
 def returns(model: type[BaseModel] | None = None, description: str = "Success",
-            media_types: dict[str, dict] | None = None) -> dict:
+            media_types: dict[str, dict[str, Any]] | None = None) -> Responses:
     """The 200 entry of a route's ``responses``: JSON of ``model`` and/or other media."""
     content = dict(media_types or {})
     if model is not None:
@@ -148,11 +156,11 @@ _HEADERS = {
 
 
 
-def problems(*statuses: int) -> dict:
+def problems(*statuses: int) -> Responses:
     """``responses`` entries of the problem+json errors a route can return."""
-    responses: dict = {}
+    responses: Responses = {}
     for status in statuses:
-        response = {"description": _TITLES[status],
+        response: dict[str, Any] = {"description": _TITLES[status],
                     "content": {PROBLEM_MEDIA_TYPE: {"schema": ref(Problem)}}}
         if status in _HEADERS:
             response["headers"] = _HEADERS[status]
@@ -160,14 +168,14 @@ def problems(*statuses: int) -> dict:
     return responses
 
 
-def status_returns(*values: str, description: str = "Status") -> dict:
+def status_returns(*values: str, description: str = "Status") -> dict[str, Any]:
     """The JSON ``{"status": ...}`` of a probe, one of ``values``."""
     schema = {"type": "object", "required": ["status"], "additionalProperties": False,
               "properties": {"status": {"type": "string", "enum": list(values)}}}
     return {"description": description, "content": {"application/json": {"schema": schema}}}
 
 
-def _problems_for_validation(doc: dict) -> None:
+def _problems_for_validation(doc: dict[str, Any]) -> None:
     """Document FastAPI's automatic 422 as the problem+json the service really sends."""
     problem_422 = problems(422)[422]
     for operations in doc.get("paths", {}).values():
@@ -178,7 +186,7 @@ def _problems_for_validation(doc: dict) -> None:
         doc.get("components", {}).get("schemas", {}).pop(name, None)
 
 
-def _edge_responses(doc: dict) -> None:
+def _edge_responses(doc: dict[str, Any]) -> None:
     """Document what the service's edge adds to every operation, and who may call it.
 
     Any request may get a 408 or a 431 (the connection limits, see connections.py), a
@@ -205,7 +213,7 @@ def _edge_responses(doc: dict) -> None:
     doc["security"] = [{SECURITY_SCHEME: []}, {}]
 
 
-def _without_null_defaults(schema):
+def _without_null_defaults(schema: Json) -> Json:
     """``schema`` with no ``"default": null``: generators read one as "required"."""
     if isinstance(schema, dict):
         return {key: _without_null_defaults(value) for key, value in schema.items()
@@ -215,7 +223,7 @@ def _without_null_defaults(schema):
     return schema
 
 
-def _defaults_in_descriptions(components: dict) -> None:
+def _defaults_in_descriptions(components: dict[str, Any]) -> None:
     """Move each property's ``default`` into its description.
 
     Generators read a property with a default as one always present (openapi-typescript
@@ -234,7 +242,7 @@ def _defaults_in_descriptions(components: dict) -> None:
                                    else f"{text}; {note}" if text else note.capitalize())
 
 
-def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> dict:
+def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> dict[str, Any]:
     """The app's OpenAPI document with the ``documented`` models and each route's
     (a JsonRoute's body and response models) as components, sorted."""
     doc = get_openapi(title=app.title, version=app.version, description=app.description,
@@ -250,4 +258,5 @@ def build_openapi(app: FastAPI, documented: Iterable[type[BaseModel]] = ()) -> d
     for name, schema in defs.get("$defs", {}).items():
         components.setdefault(name, _without_null_defaults(schema))
     _defaults_in_descriptions(components)
-    return json.loads(json.dumps(doc, sort_keys=True))
+    document: dict[str, Any] = json.loads(json.dumps(doc, sort_keys=True))
+    return document

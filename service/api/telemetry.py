@@ -19,10 +19,10 @@ import functools
 import logging
 import os
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING
 
-from starlette.routing import Match
+from starlette.routing import Match, Route
 
 from service.api.admission import defer_releases
 from service.api.media import WRITE_TIMED_OUT
@@ -31,7 +31,12 @@ from service.api.security import with_security_headers
 from service.logs import ACCESS_LOGGER, log_access
 
 if TYPE_CHECKING:
-    from prometheus_client import CollectorRegistry
+    from prometheus_client import CollectorRegistry, Counter, Histogram
+    from starlette.routing import BaseRoute
+    from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+#: A request's or a response's headers, as ASGI gives them.
+_Headers = Iterable[tuple[bytes, bytes]]
 
 __all__ = ["Telemetry", "Metrics"]
 
@@ -46,7 +51,7 @@ class Metrics:
     Prometheus client."""
 
     def __init__(self) -> None:
-        self._children: dict[tuple, tuple] = {}
+        self._children: dict[tuple[str, str, int], tuple[Counter, Histogram]] = {}
         self._hooks: list[Callable[[CollectorRegistry], None]] = []
 
     def on_registry(self, hook: Callable[[CollectorRegistry], None]) -> None:
@@ -95,7 +100,7 @@ class Metrics:
         children[1].observe(seconds)
 
 
-def _request_id(headers) -> bytes:
+def _request_id(headers: _Headers) -> bytes:
     for name, value in headers:
         if name == _HEADER:
             if 0 < len(value) <= 128 and value.isascii() and all(33 <= c < 127 for c in value):
@@ -104,7 +109,7 @@ def _request_id(headers) -> bytes:
     return os.urandom(8).hex().encode()
 
 
-def _user_agent(headers) -> str | None:
+def _user_agent(headers: _Headers) -> str | None:
     """The User-Agent, at most 256 characters of it (undecodable bytes replaced)."""
     for name, value in headers:
         if name == b"user-agent":
@@ -117,9 +122,9 @@ class Telemetry:
     its security headers (``private``: answers are an API key's own) and its
     admission's releases once the response has been sent."""
 
-    def __init__(self, app, metrics: Metrics, access_log: bool = True,
+    def __init__(self, app: ASGIApp, metrics: Metrics, access_log: bool = True,
                  fixed: frozenset[str] = frozenset(), prefixes: dict[str, str] | None = None,
-                 routes: list | None = None, private: bool = False) -> None:
+                 routes: list[BaseRoute] | None = None, private: bool = False) -> None:
         self.app = app
         self.private = private
         self.routes = routes or []          # to label what was answered before routing
@@ -128,24 +133,25 @@ class Telemetry:
         self.fixed = fixed                  # paths served outside the API's routes
         self.prefixes = prefixes or {}      # path prefix: its label
 
-    def _label(self, scope) -> str:
+    def _label(self, scope: Scope) -> str:
         """The route template of ``scope``, or of a path served outside the routes."""
-        template = getattr(scope.get("route"), "path", None)
+        template: str | None = getattr(scope.get("route"), "path", None)
         if template:
             return template
-        path = scope["path"]
+        path: str = scope["path"]
         if path in self.fixed:
             return path
         # answered before routing (a 401 of the API key): the route the path is for
         for route in self.routes:
-            if getattr(route, "methods", None) and route.matches(scope)[0] != Match.NONE:
+            if isinstance(route, Route) and route.methods \
+                    and route.matches(scope)[0] != Match.NONE:
                 return route.path
         for prefix, label in self.prefixes.items():
             if path.startswith(prefix):
                 return label
         return "unmatched"
 
-    async def __call__(self, scope, receive, send) -> None:
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
@@ -154,7 +160,7 @@ class Telemetry:
         status = 500
         releases = defer_releases(scope)
 
-        async def send_with_id(message) -> None:
+        async def send_with_id(message: Message) -> None:
             nonlocal status
             if message["type"] == "http.response.start":
                 status = message["status"]
