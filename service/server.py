@@ -25,6 +25,7 @@ import resource
 import signal
 import sys
 import threading
+from typing import TYPE_CHECKING, Any
 
 import uvicorn
 from gunicorn.app.base import BaseApplication
@@ -34,6 +35,12 @@ from uvicorn_worker import UvicornWorker
 from service import connections
 from service.logs import configure_logging, flush_logs
 from service.settings import Settings
+
+if TYPE_CHECKING:
+    import socket
+    from types import FrameType
+
+    from fastapi import FastAPI
 
 __all__ = ["DrainingServer", "Worker", "gunicorn_options", "serve"]
 
@@ -57,7 +64,7 @@ class DrainingServer(uvicorn.Server):
         self.draining = False
         self._drain: threading.Timer | None = None
 
-    def handle_exit(self, sig, frame) -> None:
+    def handle_exit(self, sig: int, frame: FrameType | None) -> None:
         if sig == signal.SIGTERM and self.draining and self._drain is not None \
                 and self._drain.is_alive():
             # Ctrl-C reaches the whole process group: this worker drains on its SIGINT,
@@ -73,7 +80,7 @@ class DrainingServer(uvicorn.Server):
             return
         super().handle_exit(sig, frame)
 
-    async def _serve(self, sockets=None) -> None:
+    async def _serve(self, sockets: list[socket.socket] | None = None) -> None:
         try:
             await super()._serve(sockets)
         finally:
@@ -106,14 +113,15 @@ def configure_limits(settings: Settings) -> None:
     limits.body_timeout = settings.body_timeout_seconds
 
 
-class Worker(UvicornWorker):
+class Worker(UvicornWorker):  # type: ignore[misc]  # uvicorn-worker ships no types
     """uvicorn-worker's worker, serving with :class:`DrainingServer`, uvloop and the
     guarded protocol, logging JSON lines."""
 
     CONFIG_KWARGS = {"loop": "uvloop", "http": connections.GuardedHttpToolsProtocol,
                      "lifespan": "on", "access_log": False}
 
-    def __init__(self, *args, **kwargs) -> None:
+    # gunicorn's worker arguments, passed on as they come (gunicorn ships no types)
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.settings = Settings()
         self.config.timeout_graceful_shutdown = self.settings.graceful_shutdown_seconds
@@ -134,7 +142,7 @@ def _bind(host: str, port: int) -> str:
     return f"[{host}]:{port}" if ":" in host else f"{host}:{port}"
 
 
-def gunicorn_options(settings: Settings) -> dict:
+def gunicorn_options(settings: Settings) -> dict[str, object]:
     """gunicorn's settings for ``settings``."""
     return {
         "bind": [_bind(settings.host, settings.port)],
@@ -154,14 +162,14 @@ def gunicorn_options(settings: Settings) -> dict:
     }
 
 
-class DrainingArbiter(Arbiter):
+class DrainingArbiter(Arbiter):  # type: ignore[misc]  # gunicorn ships no types
     """gunicorn's arbiter with SIGINT handled as SIGTERM: the workers drain."""
 
     def handle_int(self) -> None:
         self.handle_term()
 
 
-class Application(BaseApplication):
+class Application(BaseApplication):  # type: ignore[misc]  # gunicorn ships no types
     """gunicorn, configured from :class:`Settings` rather than its command line."""
 
     def __init__(self, settings: Settings) -> None:
@@ -175,7 +183,7 @@ class Application(BaseApplication):
             # gunicorn >= 24's control socket lives in $HOME, which the container lacks
             self.cfg.set("control_socket_disable", True)
 
-    def load(self):
+    def load(self) -> FastAPI:
         from service.main import app
 
         return app
