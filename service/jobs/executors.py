@@ -30,7 +30,7 @@ class ChunkFuture(Protocol[_R_co]):
 
     def result(self) -> _R_co: ...
 
-    def cancel(self) -> bool: ...
+    def cancel(self) -> object: ...
 
 
 class Executor(Protocol):
@@ -76,14 +76,16 @@ class DaskExecutor:
     def __init__(self, address: str, retries: int) -> None:
         from distributed import Client
 
-        # distributed's Client and its methods carry no annotations
-        self.client = Client(address, timeout=30,  # type: ignore[no-untyped-call]
-                             set_as_default=False)
+        # distributed's Client and its methods carry no annotations: calls strict mypy
+        # flags (unused-ignore: the plain, not strict, run has no such check)
+        self.client = Client(  # type: ignore[no-untyped-call, unused-ignore]
+            address, timeout=30, set_as_default=False)
         self.retries = retries
 
     @property
     def workers(self) -> int:
-        threads: dict[str, int] = self.client.nthreads()  # type: ignore[no-untyped-call]
+        threads: dict[str, int]
+        threads = self.client.nthreads()  # type: ignore[no-untyped-call, unused-ignore]
         return max(1, sum(threads.values()))
 
     def submit(self, function: Callable[[*_Ts], _R], *args: *_Ts,
@@ -95,7 +97,7 @@ class DaskExecutor:
         return future
 
     def close(self) -> None:
-        self.client.close()  # type: ignore[no-untyped-call]
+        self.client.close()  # type: ignore[no-untyped-call, unused-ignore]
 
 
 def _bounded(cancelled: threading.Event | None, function: Callable[[*_Ts], _R],
