@@ -27,7 +27,7 @@ import time
 import uuid
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NotRequired, TypedDict
 
 import orjson
 
@@ -58,6 +58,18 @@ class _Dismissed(Exception):
     pass
 
 
+class ProblemBody(TypedDict):
+    """A failed job's problem+json (RFC 9457), as the synchronous request answers it."""
+
+    type: str
+    title: str
+    status: int
+    detail: str
+    instance: NotRequired[str]
+    errors: NotRequired[list[dict[str, Any]]]
+    error_count: NotRequired[int]
+
+
 @dataclass
 class JobProblem:
     """The problem+json a failed job carries."""
@@ -66,10 +78,10 @@ class JobProblem:
     detail: str
     errors: list[dict[str, Any]] | None = None
 
-    def body(self, instance: str | None) -> dict[str, Any]:
+    def body(self, instance: str | None) -> ProblemBody:
         from http import HTTPStatus
 
-        body: dict[str, Any] = {"type": "about:blank", "title": HTTPStatus(self.status).phrase,
+        body: ProblemBody = {"type": "about:blank", "title": HTTPStatus(self.status).phrase,
                       "status": self.status, "detail": self.detail}
         if instance is not None:
             body["instance"] = instance
