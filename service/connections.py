@@ -3,7 +3,7 @@ protocol with a header size cap, header and body read deadlines and a connection
 
 uvicorn bounds neither the size of a request's head nor the time it may take to
 arrive, nor the time a body may take: a client sending a byte every few seconds
-holds its connection (and a 100 MB header is read to its end). This protocol adds:
+holds its connection, and a header of any size is read to its end. This protocol adds:
 
 - a cap on the bytes of a request head (request line and headers): a head that
   has not ended within the cap's bytes gets a 431 problem+json and the connection

@@ -1,7 +1,7 @@
 """numpy, loaded on first use rather than at import (stdlib ``importlib.util.LazyLoader``).
 
 Importing the service's modules (for a tool, a test, a generated document) then
-costs no numpy, about a sixth of the import time (see bench/). ``from service.lazy
+loads no numpy, the largest part of the import (bench/ measures it). ``from service.lazy
 import numpy as np`` gives a module that loads itself the first time one of its
 attributes is used. The server loads it in its start-up, before it reports ready
 (Python 3.11's lazy loading is not safe against two threads using the module first

@@ -14,7 +14,8 @@ that a load balancer stops sending new ones; then uvicorn's graceful shutdown le
 in-flight requests finish (at most ``graceful_shutdown_seconds``) and the worker
 exits; gunicorn waits for them (``graceful_timeout`` covers both) and exits 0.
 SIGINT (Ctrl-C) does the same: gunicorn's own SIGINT is a quick shutdown by SIGQUIT,
-which uvicorn's worker does not act on (it was killed at the graceful timeout).
+which uvicorn's worker does not act on, so the worker would be killed at the
+graceful timeout instead of draining.
 """
 
 from __future__ import annotations
