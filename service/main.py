@@ -32,6 +32,7 @@ from service.api.admission import Admission, MiB
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.telemetry import Metrics, Telemetry
+from service.evaluate.errors import too_large
 from service.lazy import numpy as np
 from service.scope import OVER_CAPACITY
 from service.settings import Settings
@@ -110,7 +111,7 @@ class AttitudeApp(FastAPI):
                 if name == b"content-length":
                     if value.isdigit() and int(value) > self.max_body_size:
                         response = problems.problem_response(
-                            413, problems.too_large(self.max_body_size),
+                            413, too_large(self.max_body_size),
                             instance=scope.get("path"))
                         await response(scope, receive, send)
                         return

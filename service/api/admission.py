@@ -37,11 +37,11 @@ from typing import TYPE_CHECKING, Any
 from anyio import to_thread
 from fastapi import Request
 
+from service.evaluate.columns import chunk_points, table_elements
+from service.evaluate.errors import ProblemError
 from service.model import work
 
-from .columns import chunk_points
 from .media import CSV, NPZ
-from .problems import ProblemError
 
 if TYPE_CHECKING:
     from prometheus_client import CollectorRegistry
@@ -93,21 +93,6 @@ PER_RIDE_POINT_SERIES = 1_024
 PLOT_BYTES = 48 * MiB
 #: The bytes every heavy request is charged at least (its body, parsed).
 FLOOR = 256 * 1024
-
-
-_CONTAINERS = (dict, list, tuple)
-
-
-def table_elements(tree) -> int:
-    """Numbers in the lists of a request's data (curve breakpoints, profile points,
-    tabulated forces), however deeply nested."""
-    if isinstance(tree, dict):
-        return sum(table_elements(value) for value in tree.values())
-    if isinstance(tree, list | tuple):
-        # a class tuple, not a union: isinstance is several times faster with it
-        nested = [value for value in tree if isinstance(value, _CONTAINERS)]
-        return len(tree) - len(nested) + sum(table_elements(value) for value in nested)
-    return 0
 
 
 def base_elements(body) -> int:

@@ -47,9 +47,10 @@ from pydantic import BaseModel, ValidationError
 from starlette.responses import Response
 
 from schemas.columns import UNION_TAGS
+from service.evaluate.errors import ProblemError, invalid
 
 from .openapi import json_body, model_returns
-from .problems import MAX_ERRORS, ProblemError, invalid
+from .problems import MAX_ERRORS
 
 __all__ = ["validate_json", "JsonRoute", "off_loop_if_large", "MAX_KEYS", "KEEP", "SMALL_BODY"]
 

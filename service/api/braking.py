@@ -2,33 +2,22 @@
 
 from __future__ import annotations
 
-import math
-
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.braking import BrakingRequest, BrakingResponse, StatesBrakingResponse
-from service.model.braking import brake_balance
-from service.model.errors import ModelInputError
-from service.model.params import Load
-from service.model.pitchplane import grade_angle
-from service.model.sweep import axis_values
-from service.model.warnings import braking_findings
+from service.evaluate.braking import braking_document, braking_result
+from service.evaluate.errors import invalid
 
-from .adapters import body_params
 from .admission import column_cost, compute, plot_cost, table_elements
 from .body import JsonRoute, off_loop_if_large
-from .columns import evaluate_located
 from .media import JSON, PNG, SVG, image_format, json_response
 from .openapi import described_examples, operation_id, problems
 from .presets import PRESETS
-from .problems import ProblemError, invalid, model_error
-from .warnings import field_warnings, in_json
 
 router = APIRouter(prefix="/v1", tags=["braking"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
-_DEG = 180.0 / math.pi
 _VEHICLE = {"weight": 15000.0, "a": 1.2, "b": 1.4, "cg_height": 0.6}
 _EXAMPLES = {
     "car": {"summary": "A car with 70 % of the braking on the front axle",
@@ -49,83 +38,10 @@ _EXAMPLES = {
 }
 
 
-def attitude(request: dict, front_fraction: float, z) -> dict:
-    """Steady-state bounce [m] and pitch [deg] at each braking rate ``z`` [g].
-
-    The one call of the steady-state model: a steady-state request (``vehicle``,
-    ``suspension``, ``longitudinal = {acceleration_g: -z, front_fraction}``)
-    evaluated with ``z`` as a column, as sweeps are.
-    """
-    if body_params(request["vehicle"]).weight is None:
-        raise invalid(("vehicle",), "the attitude (with a suspension) needs vehicle.weight "
-                                    "or vehicle.mass")
-    steady = {"vehicle": request["vehicle"], "suspension": request["suspension"],
-              "longitudinal": {"acceleration_g": 0.0, "front_fraction": front_fraction}}
-    if request.get("road") is not None:
-        steady["road"] = request["road"]
-    _, _, result = evaluate_located(steady, {"longitudinal.acceleration_g": -z}, (),
-                                 "deceleration")
-    return {"bounce": result["bounce"].tolist(), "pitch_deg": (result["pitch"] * _DEG).tolist()}
-
-
-def _braking(request: dict) -> dict:
-    """The brake balance of a validated request (plain data), as the model returns it;
-    with ``states``, each state's and the regulation over all."""
-    if request.get("states") is not None:
-        return _states(request)
-    body = body_params(request["vehicle"])
-    front_fraction = float(Load.split(1.0, **request["distribution"]).front_force)
-    rates = request["decelerations"]
-    z = axis_values(start=rates["start"], stop=rates["stop"], num=rates["num"])
-    road = request.get("road")
-    result = brake_balance(a=float(body.a), b=float(body.b), cg_height=float(body.cg_height),
-                           front_fraction=front_fraction, decelerations=z,
-                           adhesion=request["adhesion"], category=request["category"],
-                           weight=None if body.weight is None else float(body.weight),
-                           grade=0.0 if road is None
-                           else float(grade_angle(road["grade_percent"])))
-    result["attitude"] = (attitude(request, front_fraction, z)
-                          if request.get("suspension") is not None else None)
-    return result
-
-
-def _states(request: dict) -> dict:
-    """Each load state answered as the one-vehicle request of its vehicle, and the
-    regulation over all: it passes only when every state passes."""
-    states, failures = [], []
-    for index, state in enumerate(request["states"]):
-        one = {key: value for key, value in request.items() if key != "states"}
-        try:
-            try:
-                result = _braking({**one, "vehicle": state["vehicle"]})
-            except ModelInputError as exc:
-                raise model_error(exc) from None
-        except ProblemError as problem:           # located in the state
-            for error in problem.errors or ():
-                loc = list(error["loc"])
-                if loc[1:2] == ["vehicle"]:
-                    error["loc"] = [loc[0], "states", index, *loc[1:]]
-            problem.detail = f"state '{state['name']}': {problem.detail}"
-            raise
-        states.append({"name": state["name"], **result})
-        failures += [{"state": state["name"], **failure}
-                     for failure in result["regulation"]["failures"]]
-    return {"states": states,
-            "regulation": {"category": request["category"], "passes": not failures,
-                           "failures": failures}}
-
-
 def plottable(body: BrakingRequest) -> None:
     """Refuse a plot of a request the plot cannot draw (one vehicle, not states)."""
     if body.states is not None:
         raise invalid(("states",), "a plot draws one vehicle: give vehicle, not states")
-
-
-def _lists(tree):
-    """The result with its arrays as lists, for the response model."""
-    if isinstance(tree, dict):
-        return {key: _lists(value) for key, value in tree.items()}
-    return tree.tolist() if hasattr(tree, "tolist") else tree
 
 
 @router.post(
@@ -163,26 +79,9 @@ def _cost(data: dict, image: str | None) -> int:
 
 
 def _answer(data: dict, image: str | None):
-    result = _braking(data)
+    result = braking_result(data)
     if image is not None:
         from service.plots.braking import plot_braking
 
         return Response(plot_braking(result, image), media_type=PNG if image == "png" else SVG)
-    return json_response(in_json(_lists(result), _warnings(data, result)))
-
-
-def _warnings(data: dict, result: dict) -> list[dict]:
-    """Numbers outside their unit's range, and axles near lift-off at a braking rate
-    (located at the rates, or at the state's vehicle)."""
-    warnings = field_warnings(data, BrakingRequest)
-    answers = ([(("body", "decelerations"), data["vehicle"], result)]
-               if data.get("states") is None else
-               [(("body", "states", index, "vehicle"), state["vehicle"], answer)
-                for index, (state, answer) in enumerate(zip(data["states"], result["states"]))])
-    for loc, vehicle, answer in answers:
-        body = body_params(vehicle)
-        findings = braking_findings(
-            answer["deceleration"], answer["axle_load"],
-            None if body.weight is None else float(body.weight), float(body.a), float(body.b))
-        warnings += [{"code": f.code, "message": f.message, "loc": list(loc)} for f in findings]
-    return warnings
+    return json_response(braking_document(data, result))

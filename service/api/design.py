@@ -2,43 +2,23 @@
 
 from __future__ import annotations
 
-import math
-from typing import Any
-
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.design import DesignRequest, DesignResponse, ParetoResponse
-from schemas.fields import get_in, with_values
-from schemas.points import DesignPoint
-from service.lazy import numpy as np
-from service.model import work
-from service.model.attitude import steady_state
-from service.model.design import Objective, Target, met_each, solve
-from service.model.errors import ModelInputError
-from service.model.quantities import by_path, needs_split
-from service.studies.pareto import epsilon_front
+from service.evaluate.design import design_answer, dumped_base
 
-from .adapters import steady_state_params
 from .admission import INLINE_BYTES, admit, design_cost, run_bounded, table_elements
-from .analyses import Plan, evaluate_outputs, plan_outputs
 from .body import JsonRoute, off_loop_if_large
-from .columns import evaluate_located
 from .jobs import respond_async
 from .media import json_response
 from .openapi import described_examples, operation_id, problems
-from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
-from .problems import invalid, model_error
-from .results import output_columns, steady_state_response
-from .warnings import field_warnings, in_json, steady_values, steady_warnings
 
 router = APIRouter(prefix="/v1", tags=["design"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 _BASE = PRESETS["paper-conventional"]["request"]
-#: Where the base's fields are in a design request.
-_BASE_LOC = ("body", "base")
 _EXAMPLES = {
     "zero-pitch": {
         "summary": "Zero pitch at 0.8 g with the least change of both derivatives",
@@ -56,244 +36,6 @@ _EXAMPLES = {
                               {"output": "front.anti_percent", "max": 60}],
                   "objective": {"minimize_abs": "bounce"}}},
 }
-
-
-def _free(base: dict, request: DesignRequest) -> tuple[list[str], np.ndarray, np.ndarray,
-                                                          np.ndarray]:
-    """The free paths, their base values and bounds, each checked (422s naming it)."""
-    paths = []
-    for index, free in enumerate(request.free):
-        field = numeric_field(base, free.parameter, ["free", index, "parameter"], "free it")
-        bad = out_of_range(field, [free.min, free.max])
-        if bad is not None:
-            position, reason = bad
-            name = ("min", "max")[position]
-            raise invalid(["free", index, name],
-                          f"{name} {(free.min, free.max)[position]:g} is out of range for "
-                          f"'{free.parameter}': {reason}")
-        if free.min >= free.max:
-            raise invalid(["free", index, "max"], "max must be above min")
-        paths.append(free.parameter)
-    x_base = np.array([float(get_in(base, p)) for p in paths])
-    lower = np.array([f.min for f in request.free])
-    upper = np.array([f.max for f in request.free])
-    return paths, x_base, lower, upper
-
-
-class _Outputs:
-    """``f(X)``: the outputs ``names`` at the points ``X`` (one row per point), from one
-    vectorized steady state; a model error names the first bad design point.
-
-    A single point is evaluated on floats and kept, with its design point (the base
-    with the point's values), so that the answer's full steady state (the solver's
-    last single point, as a rule) is not computed again.
-    """
-
-    def __init__(self, base: dict, paths: list[str], names: list[str],
-                 plan: Plan | None = None) -> None:
-        self.base, self.paths, self.names = base, paths, names
-        self.last: tuple[bytes, tuple, dict] | None = None
-        self.split = needs_split(names)
-        self.plan = plan if plan is not None and set(plan.analyses) != {"steady"} else None
-
-    def __call__(self, points: np.ndarray) -> np.ndarray:
-        work.check(len(points))
-        if self.plan is not None:         # outputs of other analyses than the steady state
-            columns = {path: points[:, i] for i, path in enumerate(self.paths)}
-            values = evaluate_outputs(self.base, columns, self.plan, len(points), ("base",),
-                                      "design point")
-            return np.column_stack([values[name] for name in self.names])
-        if len(points) == 1:
-            vehicle, load, result = self.state(points[0])
-            return np.array([[float(by_path(name).get(vehicle, load, result))
-                              for name in self.names]])
-        columns = {path: points[:, i] for i, path in enumerate(self.paths)}
-        # the pitch's split of a nonlinear car only where an output asks for it (the
-        # answer's own steady state, on floats, has it)
-        vehicle, load, result = evaluate_located(self.base, columns, ("base",),
-                                                 "design point", split=self.split)
-        values = output_columns(vehicle, load, result, self.names, size=len(points))
-        return np.column_stack([values[name] for name in self.names])
-
-    def state(self, x: np.ndarray) -> tuple:
-        """``(vehicle, load, result)`` at one point, on floats."""
-        return self._point(x)[1]
-
-    def design_point(self, x: np.ndarray) -> dict:
-        """The base with the free fields set to the point ``x`` (as floats)."""
-        return self._point(x)[2]
-
-    def _point(self, x: np.ndarray) -> tuple[bytes, tuple, dict]:
-        key = np.asarray(x, dtype=float).tobytes()
-        if self.last is None or self.last[0] != key:
-            values = {path: float(v) for path, v in zip(self.paths, x)}
-            data = with_values(self.base, values)
-            try:
-                vehicle, load = steady_state_params(data)
-                state = (vehicle, load, steady_state(vehicle, load))
-            except ModelInputError as exc:
-                problem = model_error(exc, prefix=("base",))
-                point = ", ".join(f"{p}={v:g}" for p, v in values.items())
-                problem.detail = f"design point ({point}): {exc}"
-                raise problem from None
-            self.last = (key, state, data)
-        return self.last
-
-
-def _finite(value: float) -> float | None:
-    return value if math.isfinite(value) else None
-
-
-#: Epsilon steps per constrained objective, by the number of objectives.
-_STEPS = {2: 12, 3: 5}
-
-
-def _epsilon_targets(column: int, sense: str, eps: float) -> list[Target]:
-    """``g <= eps`` on the objective output ``column`` as a target on the output."""
-    if sense == "maximize":
-        return [Target(column, low=-eps)]
-    if sense == "minimize_abs":
-        return [Target(column, low=-eps, high=eps)]
-    return [Target(column, high=eps)]
-
-
-def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
-                  base: dict | None = None) -> dict:
-    """The response of a validated design request with ``objectives``: the
-    epsilon-constraint sweep of the design optimiser
-    (:func:`service.studies.pareto.epsilon_front`), the targets as constraints; the
-    caps bound the whole sweep. ``base``: the request's base as :func:`dumped_base`
-    gives it, if already made."""
-    import time
-
-    if base is None:
-        base = dumped_base(request)
-    paths, x_base, lower, upper = _free(base, request)
-    objectives = request.objectives or []
-    names = list(dict.fromkeys([o.output for o in objectives]
-                               + [t.output for t in request.targets]))
-    column = {name: i for i, name in enumerate(names)}
-    where = {o.output: ["objectives", i, o.sense] for i, o in enumerate(objectives)}
-    for i, t in enumerate(request.targets):
-        where.setdefault(t.output, ["targets", i, "output"])
-    plan = plan_outputs(base, names, lambda i: where[names[i]])
-    outputs = _Outputs(base, paths, names, plan)
-    targets = [Target(column[t.output], equals=t.equals, tolerance=t.tolerance,
-                      low=t.min, high=t.max) for t in request.targets]
-    senses = [o.sense for o in objectives]
-    used: dict[str, Any] = {"evaluations": 0, "stopped_by": None}
-    deadline = time.monotonic() + max_seconds
-
-    def solve_one(index: int, eps):
-        extra = [] if eps is None else [
-            t for j, e in enumerate(eps, start=1)
-            for t in _epsilon_targets(column[objectives[j].output], senses[j], float(e))]
-        left = max_evaluations - used["evaluations"]
-        seconds = deadline - time.monotonic()
-        if left < 1 or seconds <= 0:
-            used["stopped_by"] = "evaluations" if left < 1 else "seconds"
-            return x_base, np.full(len(objectives), np.nan), False
-        solution = solve(outputs, x_base, lower, upper, targets + extra,
-                         Objective(column[objectives[index].output], senses[index]),
-                         max_evaluations=left, max_seconds=seconds)
-        assert solution is not None, "solve answers None only when exact_only"
-        used["evaluations"] += solution.evaluations
-        if solution.stopped_by is not None:
-            used["stopped_by"] = solution.stopped_by
-        values = np.array([solution.outputs[column[o.output]] for o in objectives])
-        met = bool(np.all(met_each(targets, solution.violations[:len(targets)])))
-        return solution.x, values, met and bool(np.all(np.isfinite(values)))
-
-    steps = request.population or _STEPS[len(objectives)]
-    front = epsilon_front(solve_one, senses, steps)
-    pareto = []
-    for x, _ in front:
-        at = outputs(np.atleast_2d(x))[0]
-        pareto.append({"values": {path: float(v) for path, v in zip(paths, x)},
-                       "outputs": {name: _finite(float(at[column[name]])) for name in names}})
-    return in_json({"pareto": pareto, "evaluations": used["evaluations"],
-                    "method": "epsilon-constraint", "stopped_by": used["stopped_by"]},
-                   field_warnings(base, DesignPoint, _BASE_LOC))
-
-
-def dumped_base(request: DesignRequest) -> dict:
-    """The base of a design request as plain data (the fields it sets)."""
-    return request.base.model_dump(exclude_none=True)
-
-
-def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
-                  exact_only: bool = False, base: dict | None = None) -> dict | None:
-    """The response of a validated design request; with ``exact_only``, None unless it
-    is linear equalities (see :func:`service.model.design.solve`). ``base``: the
-    request's base as :func:`dumped_base` gives it, if already made."""
-    if base is None:
-        base = dumped_base(request)
-    if request.objectives is not None:
-        return None if exact_only else pareto_answer(request, max_evaluations, max_seconds,
-                                                     base)
-    paths, x_base, lower, upper = _free(base, request)
-    names = list(dict.fromkeys([t.output for t in request.targets]
-                               + ([request.objective.output] if request.objective else [])))
-    column = {name: i for i, name in enumerate(names)}
-    targets = [Target(column[t.output], equals=t.equals, tolerance=t.tolerance,
-                      low=t.min, high=t.max) for t in request.targets]
-    objective = (Objective(column[request.objective.output], request.objective.sense)
-                 if request.objective else None)
-    where = {t.output: ["targets", i, "output"] for i, t in enumerate(request.targets)}
-    if request.objective:
-        where.setdefault(request.objective.output, ["objective", request.objective.sense])
-    plan = plan_outputs(base, names, lambda i: where[names[i]])
-    outputs = _Outputs(base, paths, names, plan)
-    solution = solve(outputs, x_base, lower, upper, targets, objective,
-                     max_evaluations=max_evaluations, max_seconds=max_seconds,
-                     exact_only=exact_only)
-    if solution is None:
-        return None
-    values = {path: float(x) for path, x in zip(paths, solution.x)}
-    vehicle, load, result = outputs.state(solution.x)
-    met = solution.targets_met
-    answered = outputs.design_point(solution.x)
-    warnings = (field_warnings(answered, DesignPoint, _BASE_LOC)
-                + steady_warnings(steady_values(vehicle, load, result), answered, _BASE_LOC,
-                                  ("response", "result")))
-    return in_json({
-        "met": solution.met,
-        "values": values,
-        "result": steady_state_response(vehicle, load, result),
-        "targets": [{"output": t.output,
-                     "value": _finite(float(solution.outputs[column[t.output]])),
-                     "met": bool(met[j]),
-                     "violation": _finite(float(solution.violations[j]))}
-                    for j, t in enumerate(request.targets)],
-        "evaluations": solution.evaluations,
-        "method": "linear" if solution.linear else "optimizer",
-        "stopped_by": solution.stopped_by,
-    }, warnings)
-
-
-def design_spec(request: DesignRequest, settings) -> tuple[dict, int]:
-    """A validated design request with its free fields checked (the route's 422s) and
-    the service's search limits, as plain data: one point of work."""
-    _free(request.base.model_dump(exclude_none=True), request)
-    limits = [settings.design_max_evaluations, settings.design_max_seconds]
-    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
-            "limits": limits}, 1
-
-
-def design_cut(spec: dict, start: int, stop: int) -> dict:
-    """A design is one piece."""
-    return spec
-
-
-def design_chunk(piece: dict) -> dict:
-    """The answer of a design spec: linear equalities at once, else the search."""
-    request = DesignRequest.model_validate(piece["request"])
-    evaluations, seconds = piece["limits"]
-    answer = design_answer(request, evaluations, seconds, exact_only=True)
-    if answer is None:
-        answer = design_answer(request, evaluations, seconds)
-    assert answer is not None      # without exact_only there is always an answer
-    return answer
 
 
 @router.post(

@@ -12,7 +12,7 @@ from pathlib import Path
 from fastapi import APIRouter, Request
 from starlette.responses import RedirectResponse, Response
 
-from .problems import ProblemError
+from service.evaluate.errors import ProblemError
 
 router = APIRouter(include_in_schema=False)
 

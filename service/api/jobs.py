@@ -16,6 +16,7 @@ from fastapi import APIRouter, FastAPI, Request
 from starlette.responses import Response, StreamingResponse
 
 from schemas.jobs import JobList, JobStatus
+from service.evaluate.errors import ProblemError, invalid
 
 from .auth import OWNER
 from .media import (
@@ -28,7 +29,6 @@ from .media import (
     negotiate,
 )
 from .openapi import binary, operation_id, path_parameter, problems, ref
-from .problems import ProblemError, invalid
 
 __all__ = ["router", "respond_async", "prefers_async", "install", "start", "stop",
            "PARQUET", "EVENT_SECONDS"]

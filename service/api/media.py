@@ -1,22 +1,31 @@
-"""Content negotiation and encoders for JSON, CSV and images."""
+"""Content negotiation, and the responses of JSON documents and of column tables (the
+tables' encoders are :mod:`service.evaluate.tables`)."""
 
 from __future__ import annotations
 
 import asyncio
-import io
 import logging
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import orjson
 from fastapi import Request
 from starlette.responses import Response, StreamingResponse
 
-from service.lazy import numpy as np
+from service.evaluate.tables import (
+    JSON_BLOCK_VALUES,
+    csv_blocks,
+    json_blocks,
+    npz_bytes,
+    parquet_bytes,
+)
 
-__all__ = ["negotiate", "acceptable", "image_format", "json_response", "json_blocks",
-           "TimedStreamingResponse", "csv_blocks", "npz_bytes", "parquet_bytes", "arrow_table",
-           "columns_response", "column_media_type", "COLUMN_MEDIA", "CSV", "NPZ", "PARQUET",
-           "PNG", "SVG", "JSON"]
+if TYPE_CHECKING:
+    from service.evaluate.tables import Columns
+
+__all__ = ["negotiate", "acceptable", "image_format", "json_response",
+           "TimedStreamingResponse", "columns_response", "column_media_type", "COLUMN_MEDIA",
+           "CSV", "NPZ", "PARQUET", "PNG", "SVG", "JSON"]
 
 log = logging.getLogger("service.media")
 
@@ -107,50 +116,6 @@ def json_response(body, status_code: int = 200) -> Response:
                     status_code=status_code, media_type="application/json")
 
 
-#: Numbers written per CSV block (as many rows as hold them): large blocks cost more
-#: in fresh memory than they save, and each is written holding the GIL, which the
-#: event loop then waits for.
-CSV_BLOCK_VALUES = 65_536
-
-
-def _csv_rows(table: np.ndarray) -> bytes:
-    """The rows of a 2-D float array as CSV lines, empty where NaN.
-
-    orjson writes the rows as one 2-D JSON array, ``[[..],[..]]``; numpy then turns
-    each ``],[`` into a line break on the bytes: no Python loop per row.
-    """
-    text = orjson.dumps(np.ascontiguousarray(table), option=orjson.OPT_SERIALIZE_NUMPY)
-    data = np.frombuffer(text, dtype=np.uint8)[2:-1].copy()   # 'a,b],[c,d]'
-    ends = np.flatnonzero(data == ord("]"))                   # one per row
-    data[ends] = ord("\n")
-    keep = np.ones(data.size, dtype=bool)
-    keep[ends[:-1, None] + (1, 2)] = False                    # the ',[' after each row
-    rows = data[keep].tobytes()
-    if np.isnan(table).any():
-        rows = rows.replace(b"null", b"")
-    return rows
-
-
-#: Numbers written per block of a streamed JSON array.
-JSON_BLOCK_VALUES = 65_536
-
-
-def json_blocks(size: int, columns: dict[str, np.ndarray]) -> Iterator[bytes]:
-    """``{"size", "columns"}`` as JSON, block by block: the same bytes as
-    :func:`json_response` writes at once, never more than JSON_BLOCK_VALUES numbers
-    of text at a time (NaN as null)."""
-    yield b'{"size":' + orjson.dumps(size) + b',"columns":{'
-    for index, (name, values) in enumerate(columns.items()):
-        array = np.ascontiguousarray(values)
-        yield (b"," if index else b"") + orjson.dumps(name) + b":["
-        for start in range(0, array.size, JSON_BLOCK_VALUES):
-            text = orjson.dumps(array[start:start + JSON_BLOCK_VALUES],
-                                option=orjson.OPT_SERIALIZE_NUMPY)
-            yield (b"," if start else b"") + text[1:-1]
-        yield b"]"
-    yield b"}}"
-
-
 #: Scope key set when a streamed answer was cut short by the write timeout.
 WRITE_TIMED_OUT = "attitude.write_timed_out"
 
@@ -185,51 +150,6 @@ class TimedStreamingResponse(StreamingResponse):
             await self.body_iterator.aclose()  # type: ignore[attr-defined]  # a generator
 
 
-def csv_blocks(columns: dict[str, np.ndarray]) -> Iterator[bytes]:
-    """Columns as CSV, block by block: the header row, then the rows that hold up to
-    CSV_BLOCK_VALUES numbers at a time. Shortest round-trip floats, empty where NaN."""
-    yield ",".join(columns).encode() + b"\n"
-    size = len(next(iter(columns.values()))) if columns else 0
-    arrays = [np.asarray(v, dtype=float) for v in columns.values()]
-    rows = max(1, CSV_BLOCK_VALUES // max(len(arrays), 1))
-    for start in range(0, size, rows):
-        yield _csv_rows(np.column_stack([a[start:start + rows] for a in arrays]))
-
-
-def npz_bytes(columns: dict[str, np.ndarray]) -> bytes:
-    """Columns as an uncompressed numpy ``.npz`` archive, one float64 array each."""
-    buffer = io.BytesIO()
-    arrays: dict = {name: np.asarray(v, dtype=float) for name, v in columns.items()}
-    np.savez(buffer, **arrays)
-    return buffer.getvalue()
-
-
-#: How every Parquet answer is written (a job's results too): snappy, and no dictionary
-#: pages, which float columns of distinct values never fill and which cost eight times
-#: the writing (358 against 45 ms for 7 columns of 200 000 numbers).
-PARQUET_OPTIONS = {"compression": "snappy", "use_dictionary": False}
-
-
-def arrow_table(columns: dict[str, np.ndarray]):
-    """Columns as a pyarrow table, one float64 column each, NaN (JSON's null) as null: what
-    every Parquet answer holds, a job's results too."""
-    import pyarrow as pa
-
-    return pa.table({name: pa.array(np.asarray(v, dtype=float), from_pandas=True)
-                     for name, v in columns.items()})
-
-
-def parquet_bytes(columns: dict[str, np.ndarray]) -> bytes:
-    """Columns as an Apache Parquet file (pyarrow), one float64 column each, NaN as null."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    table = arrow_table(columns)
-    sink = pa.BufferOutputStream()
-    pq.write_table(table, sink, **PARQUET_OPTIONS)
-    return sink.getvalue().to_pybytes()
-
-
 #: OpenAPI content of a column answer other than JSON.
 COLUMN_MEDIA = {CSV: {"schema": {"type": "string"}},
                 NPZ: {"schema": {"type": "string", "format": "binary", "contentMediaType": NPZ}},
@@ -242,7 +162,7 @@ def column_media_type(request: Request) -> str:
     return negotiate(request, (JSON, CSV, NPZ, PARQUET))
 
 
-def columns_response(size: int, columns: dict[str, np.ndarray], media_type: str) -> Response:
+def columns_response(size: int, columns: Columns, media_type: str) -> Response:
     """``{"size", "columns"}`` as JSON, or the columns as CSV or NPZ."""
     # CSV and large JSON are streamed: a big grid's text is never whole in memory
     if media_type == CSV:

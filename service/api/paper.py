@@ -9,11 +9,11 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import Study
+from service.evaluate.errors import ProblemError, invalid
 from service.model.paper import STUDY_ASSUMPTIONS, study
 
 from .media import PNG, SVG, json_response, negotiate
 from .openapi import IMAGES, operation_id, path_parameter, problems, returns
-from .problems import ProblemError, invalid
 
 router = APIRouter(prefix="/v1/paper", tags=["paper"],
                    generate_unique_id_function=operation_id)

@@ -15,10 +15,10 @@ from pydantic import ConfigDict, RootModel
 from starlette.responses import Response
 
 from schemas import Preset
+from service.evaluate.errors import ProblemError
 from service.model.paper import PITCH_INERTIA, STUDY_ACCELERATION_G, TABLE1, WEIGHT
 
 from .openapi import operation_id, path_parameter, problems, returns
-from .problems import ProblemError
 
 
 def _request(system: str) -> dict[str, Any]:

@@ -8,7 +8,6 @@ would not even encode as JSON).
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterable
 from http import HTTPStatus
 from typing import Any
 
@@ -21,35 +20,19 @@ from starlette.responses import Response
 from starlette.routing import Match
 
 from schemas.columns import UNION_TAGS
+from service.evaluate.errors import ProblemError, located, model_error, summary, too_large
 from service.model.errors import ModelInputError
 from service.model.work import WorkCancelled, WorkLimitExceeded
 
-from .adapters import loc_of
 from .openapi import PROBLEM_MEDIA_TYPE
 
-__all__ = ["CLIENT_CLOSED", "MAX_ERRORS", "ProblemError", "too_large", "problem_response",
-           "install", "invalid", "model_error"]
+__all__ = ["CLIENT_CLOSED", "MAX_ERRORS", "problem_response", "install", "error_loc",
+           "allowed_methods"]
 
 log = logging.getLogger("service.errors")
 
 #: Most validation errors one problem reports (``error_count`` tells how many there are).
 MAX_ERRORS = 100
-
-def too_large(limit: int | None) -> str:
-    """Detail of a 413 for a body over ``limit`` bytes."""
-    return f"the request body is larger than the service accepts ({limit} bytes)"
-
-
-class ProblemError(Exception):
-    """An error response to send: status, detail and optional validation errors."""
-
-    def __init__(self, status: int, detail: str, errors: list[dict] | None = None,
-                 headers: dict[str, str] | None = None) -> None:
-        super().__init__(detail)
-        self.status = status
-        self.detail = detail
-        self.errors = errors
-        self.headers = headers
 
 
 def problem_response(status: int, detail: str, *, instance: str | None = None,
@@ -64,31 +47,6 @@ def problem_response(status: int, detail: str, *, instance: str | None = None,
         body["error_count"] = len(errors) if error_count is None else error_count
     return Response(orjson.dumps(body), status_code=status, media_type=PROBLEM_MEDIA_TYPE,
                     headers=headers)
-
-
-def _loc(loc: Iterable) -> list:
-    return [part if isinstance(part, int) else str(part) for part in loc]
-
-
-def _summary(errors: list[dict], count: int | None = None, complete: bool = True) -> str:
-    first = errors[0]
-    where = ".".join(str(p) for p in first["loc"][1:]) or first["loc"][0]
-    count = len(errors) if count is None else count
-    more = "" if count <= 1 else (f" (and {count - 1} more)" if complete
-                                  else f" (and at least {count - 1} more)")
-    return f"{where}: {first['msg']}{more}"
-
-
-def invalid(loc: Iterable, msg: str, type: str = "value_error", where: str = "body",
-            detail: str | None = None) -> ProblemError:
-    """A 422 for one invalid input at ``loc`` within ``where`` ("body", "path")."""
-    errors = [{"loc": _loc((where, *loc)), "msg": msg, "type": type}]
-    return ProblemError(422, detail or _summary(errors), errors)
-
-
-def model_error(exc: ModelInputError, prefix: tuple = ()) -> ProblemError:
-    """The 422 of a physics-domain error, located in the request body."""
-    return invalid((*prefix, *loc_of(exc.parameter, exc.index)), str(exc))
 
 
 #: Errors of a discriminated union's tag: pydantic locates them at the union; they are
@@ -125,10 +83,10 @@ async def _on_validation(request: Request, exc: RequestValidationError) -> Respo
     # FastAPI's own body validation hands over every error; render MAX_ERRORS of them
     count = getattr(exc, "error_count", len(raw))
     complete = getattr(exc, "complete", True)
-    errors = [{"loc": _loc(error_loc(e)),
+    errors = [{"loc": located(error_loc(e)),
                "msg": _message(e),
                "type": str(e.get("type", ""))} for e in raw[:MAX_ERRORS]]
-    return problem_response(422, _summary(errors, count, complete) if errors else "invalid input",
+    return problem_response(422, summary(errors, count, complete) if errors else "invalid input",
                             instance=request.url.path, errors=errors, error_count=count)
 
 

@@ -7,18 +7,13 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas.ride import RideRequest, RideResponse
-from service.lazy import numpy as np
-from service.model.ride import check_band, ride, rms_grid
-from service.model.systems import ride_system_of
-from service.model.warnings import rigid_tyres
+from service.evaluate.ride import ride_document, ride_grid_points, ride_result
 
-from .adapters import ride_params, rough_road
 from .admission import compute, plot_cost, ride_cost
 from .body import JsonRoute
 from .media import PNG, SVG, image_format, json_response
 from .openapi import described_examples, operation_id, problems
 from .presets import PRESETS
-from .warnings import field_warnings, finding_warnings, in_json
 
 router = APIRouter(prefix="/v1", tags=["ride"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -42,25 +37,13 @@ _EXAMPLES = {
 }
 
 
-def _ride(body: dict) -> dict:
-    """The ride of a validated request (plain data), as the response has it."""
-    vehicle, inputs = ride_params(body)
-    result = ride(ride_system_of(vehicle), **inputs)
-    road = rough_road(body["road"])
-    result["road"] = {"speed": road["speed"], "class": road["road_class"],
-                      "roughness": road["roughness"], "waviness": road["waviness"]}
-    result["band"] = {"low": inputs["band"][0], "high": inputs["band"][1]}
-    return result
-
-
 def _answer(body: dict, image: str | None) -> Response:
-    result = _ride(body)
+    result = ride_result(body)
     if image is not None:
         from service.plots.ride import plot_ride
 
         return Response(plot_ride(result, image), media_type=PNG if image == "png" else SVG)
-    return json_response(in_json(result, field_warnings(body, RideRequest)
-                                 + finding_warnings(rigid_tyres(result["model"]), body)))
+    return json_response(ride_document(body, result))
 
 
 @router.post(
@@ -97,9 +80,6 @@ _POLE_POINTS = 4 * 121
 def _cost(data: dict, image: str | None) -> int:
     """The memory a ride holds: its rms grid (that of :func:`rms_grid` without the
     points about the poles, counted at most), its answered frequencies and seats."""
-    vehicle, inputs = ride_params(data)
-    check_band(*inputs["band"])
-    grid = rms_grid(ride_system_of(vehicle), inputs["speed"], inputs["band"],
-                    poles=np.empty(0)).size + _POLE_POINTS
+    grid = ride_grid_points(data) + _POLE_POINTS
     cost = ride_cost(grid, data["frequencies"]["num"], len(data["seats"]))
     return cost + (plot_cost(data["frequencies"]["num"], 0) if image is not None else 0)

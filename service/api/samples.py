@@ -2,20 +2,13 @@
 
 from __future__ import annotations
 
-import math
-
 from fastapi import APIRouter, Request
-from pydantic.fields import FieldInfo
 from starlette.responses import Response
 
 from schemas.studies import SamplesRequest, SamplesResponse
-from service.lazy import numpy as np
-from service.model.quantities import OUTPUTS
-from service.studies.sampling import Distribution, map_points, unit_points
-from service.studies.summary import summarize
+from service.evaluate.samples import output_names, samples_columns
 
 from .admission import base_elements, column_cost, compute
-from .analyses import evaluate_outputs, evaluate_valid, plan_outputs
 from .body import JsonRoute, off_loop_if_large
 from .jobs import respond_async
 from .media import (
@@ -29,12 +22,7 @@ from .media import (
     json_response,
 )
 from .openapi import examples, operation_id, problems, returns
-from .parameters import numeric_field, out_of_range
 from .presets import PRESETS
-from .problems import invalid
-
-__all__ = ["samples_columns", "field_bounds", "samples_spec", "samples_cut",
-           "samples_chunk", "samples_finish"]
 
 router = APIRouter(prefix="/v1", tags=["studies"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -50,146 +38,6 @@ _EXAMPLE = {
         "sampling": {"method": "sobol", "count": 1024, "seed": 1},
         "outputs": ["pitch_deg", "bounce"]},
 }
-
-
-def field_bounds(field: FieldInfo) -> tuple[float, float]:
-    """The closed hull ``(low, high)`` of a numeric field's own bounds (``gt``, ``ge``,
-    ``lt``, ``le``), infinite where it has none."""
-    low, high = -math.inf, math.inf
-    for item in field.metadata:
-        for name in ("gt", "ge"):
-            if getattr(item, name, None) is not None:
-                low = max(low, float(getattr(item, name)))
-        for name in ("lt", "le"):
-            if getattr(item, name, None) is not None:
-                high = min(high, float(getattr(item, name)))
-    return low, high
-
-
-def _distribution(base: dict, index: int, parameter) -> tuple[FieldInfo, Distribution]:
-    loc = ["parameters", index]
-    field = numeric_field(base, parameter.parameter, [*loc, "parameter"], "sample it")
-    for name in ("min", "max", "mean"):
-        value = getattr(parameter, name)
-        if value is not None:
-            bad = out_of_range(field, [value])
-            if bad is not None:
-                raise invalid([*loc, name], f"{name} {value:g} is out of range for "
-                                            f"'{parameter.parameter}': {bad[1]}")
-    low, high = field_bounds(field)
-    if parameter.min is not None:
-        low = max(low, parameter.min)
-    if parameter.max is not None:
-        high = min(high, parameter.max)
-    if parameter.distribution == "uniform":
-        return field, Distribution("uniform", low, high)
-    if not low < high:
-        raise invalid(loc, "the truncation leaves no interval")
-    return field, Distribution("normal", low, high, parameter.mean, parameter.std)
-
-
-def _points(request: SamplesRequest, base: dict,
-            rows: tuple[int, int] | None = None) -> dict[str, np.ndarray]:
-    """The sampled columns, by parameter path, each checked within its field's bounds;
-    with ``rows = (start, stop)``, the sample's points ``[start, stop)`` alone."""
-    fields, distributions = zip(*(_distribution(base, i, p)
-                                  for i, p in enumerate(request.parameters)))
-    sampling = request.sampling
-    unit = unit_points(sampling.method, sampling.count, len(distributions), sampling.seed,
-                       rows)
-    columns = {}
-    for index, (parameter, field, values) in enumerate(
-            zip(request.parameters, fields, map_points(unit, list(distributions)))):
-        bad = ((0, "not a finite number") if not np.all(np.isfinite(values))
-               else out_of_range(field, [float(values.min()), float(values.max())]))
-        if bad is not None:
-            raise invalid(["parameters", index], f"a sampled value of '{parameter.parameter}' "
-                                                 f"is out of the field's range: {bad[1]}; "
-                                                 "truncate it with min and max")
-        columns[parameter.parameter] = np.ascontiguousarray(values, dtype=float)
-    return columns
-
-
-def _names(request: SamplesRequest) -> list[str]:
-    """The asked outputs: every steady-state output when none are named."""
-    return list(request.outputs) if request.outputs is not None else list(OUTPUTS)
-
-
-def _check(request: SamplesRequest, max_points: int, base: dict) -> list[str]:
-    """The request's own 422s (its size, outputs and distributions), before any point is
-    sampled or evaluated; the output names."""
-    count = request.sampling.count
-    if count > max_points:
-        raise invalid(["sampling", "count"], f"{count} points is over the limit of "
-                                             f"{max_points} points per sample")
-    names = _names(request)
-    plan_outputs(base, names, lambda i: ["outputs", i])
-    for index, parameter in enumerate(request.parameters):
-        _distribution(base, index, parameter)
-    return names
-
-
-def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict, int]:
-    """A job of a samples request, checked as the route checks it, of ``sampling.count``
-    points: its chunks evaluate slices of the sample, :func:`samples_finish` makes the
-    route's answer of them."""
-    _check(request, max_points, request.base.model_dump())
-    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
-            "limit": max_points}, request.sampling.count
-
-
-def samples_cut(spec: dict, start: int, stop: int) -> dict:
-    """The sample's points ``[start, stop)``."""
-    return {**spec, "start": start, "stop": stop}
-
-
-def samples_chunk(piece: dict) -> dict:
-    """The kept points of a slice of the sample: their parameter and output columns (in
-    the route's order) and how many the slice holds. A point the model refuses (with
-    ``on_invalid: error``) is the route's 422, which names the point by its index in
-    the whole sample."""
-    request = SamplesRequest.model_validate(piece["request"])
-    count = request.sampling.count
-    start, stop = piece.get("start", 0), piece.get("stop", count)
-    size, columns, _ = samples_columns(request, piece["limit"], False, (start, stop))
-    return {"size": size, "count": stop - start, "columns": columns}
-
-
-def samples_finish(spec: dict, answers: list[dict]) -> dict:
-    """The route's JSON answer from its chunks' answers, in order."""
-    names = _names(SamplesRequest.model_validate(spec["request"]))
-    columns = {path: np.concatenate([np.asarray(a["columns"][path], dtype=float)
-                                     for a in answers]) for path in answers[0]["columns"]}
-    size = sum(a["size"] for a in answers)
-    summary: dict = {name: summarize(columns[name]) for name in names}
-    summary["invalid"] = int(sum(a["count"] for a in answers) - size)
-    return {"size": size, "columns": columns, "summary": summary}
-
-
-def samples_columns(request: SamplesRequest, max_points: int, with_summary: bool = True,
-                    points: tuple[int, int] | None = None) -> tuple[int, dict, dict]:
-    """``(size, columns, summary)`` of a validated samples request: the kept points'
-    parameter and output columns, and per output its statistics (only ``with_summary``:
-    sorting every column for its percentiles costs more than a steady state) plus
-    ``invalid``; of the sample's points ``[start, stop)`` alone with ``points``."""
-    base = request.base.model_dump()
-    names = _check(request, max_points, base)
-    plan = plan_outputs(base, names, lambda i: ["outputs", i])
-    columns = _points(request, base, points)
-    start, stop = points if points is not None else (0, request.sampling.count)
-    count = stop - start
-    if request.on_invalid == "skip":
-        outputs, keep = evaluate_valid(base, columns, plan, count, ("base",), "sample point")
-        columns = {path: values[keep] for path, values in columns.items()}
-    else:
-        outputs = evaluate_outputs(base, columns, plan, count, ("base",), "sample point",
-                                   offset=start)
-        keep = np.ones(count, dtype=bool)
-    size = int(keep.sum())
-    summary: dict = ({name: summarize(values) for name, values in outputs.items()}
-                     if with_summary else {})
-    summary["invalid"] = int(count - size)
-    return size, {**columns, **outputs}, summary
 
 
 def _answer(request: SamplesRequest, max_points: int, media_type: str) -> Response:
@@ -241,6 +89,6 @@ async def _samples(request: Request, body: SamplesRequest, media_type: str) -> R
         return job
     limit = request.app.state.settings.samples_max_points
     size = min(body.sampling.count, limit)
-    cost = column_cost(size, len(body.parameters) + len(_names(body)),
+    cost = column_cost(size, len(body.parameters) + len(output_names(body)),
                        await off_loop_if_large(request, base_elements, body), media_type)
     return await compute(request, cost, _answer, body, limit, media_type)

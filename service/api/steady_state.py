@@ -9,29 +9,22 @@ from starlette.responses import Response
 
 from schemas import BatchRequest, BatchResponse, SteadyStateRequest, SteadyStateResponse
 from schemas.columns import ColumnsRequest, ColumnsResponse
-from schemas.fields import array_leaves, get_in, rule_at, with_values
-from service.lazy import numpy as np
-from service.model import work
-from service.model.attitude import steady_state
-from service.model.errors import ModelInputError
+from service.evaluate.errors import ProblemError
+from service.evaluate.results import OUTPUTS
+from service.evaluate.steady_state import (
+    batch_json,
+    column_breakpoints,
+    column_rows,
+    columns_table,
+    single_json,
+)
 
-from .adapters import steady_state_params
 from .admission import PER_LIST_NUMBER, batch_cost, column_cost, compute, table_elements
 from .body import JsonRoute, off_loop_if_large
-from .columns import evaluate_columns
 from .jobs import respond_async
 from .media import COLUMN_MEDIA, CSV, NPZ, column_media_type, columns_response, json_response
 from .openapi import examples, operation_id, problems, returns
 from .presets import PRESETS
-from .problems import ProblemError, invalid, model_error
-from .results import (
-    OUTPUTS,
-    TRACTION_OUTPUTS,
-    output_columns,
-    responses_json,
-    steady_state_json,
-)
-from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
 
 router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
@@ -53,72 +46,8 @@ async def steady_state_single(body: SteadyStateRequest) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results;
     ``warnings`` when a number looks like another unit, an axle has more than 100 %
     anti or a wheel is near lift-off."""
-    data = body.model_dump(exclude_none=True)
-    vehicle, load = steady_state_params(data)
-    result = steady_state(vehicle, load)
-    warnings = (field_warnings(data, SteadyStateRequest)
-                + steady_warnings(steady_values(vehicle, load, result), data))
-    return Response(with_warnings(steady_state_json(vehicle, load, result), warnings),
+    return Response(single_json(body.model_dump(exclude_none=True)),
                     media_type="application/json")
-
-
-def _leaves(node: dict, prefix: str, numbers: dict, form: list) -> None:
-    """The numbers of a request's data by dotted path, and everything else (strings,
-    tables) as its form."""
-    for key, value in node.items():
-        path = prefix + key
-        if isinstance(value, dict):
-            _leaves(value, path + ".", numbers, form)
-        elif type(value) is float or type(value) is int:
-            numbers[path] = value
-        else:
-            form.append((path, tuple(value) if isinstance(value, list) else value))
-
-
-def _batch_columns(items: list[dict], groups_out: list | None = None) -> dict[str, np.ndarray]:
-    """Every output of every item, in order, as columns.
-
-    Items of the same form (the same fields given, the same strings and tables: a
-    suspension type, a spring curve) are evaluated together as one column request;
-    each form once. A model error names the first item it concerns.
-    """
-    groups: dict[tuple, tuple[dict, list[int], dict[str, list]]] = {}
-    for index, item in enumerate(items):
-        numbers: dict = {}
-        form: list = []
-        _leaves(item, "", numbers, form)
-        key = (tuple(numbers), tuple(form))
-        group = groups.get(key)
-        if group is None:
-            group = groups[key] = (item, [], {path: [] for path in numbers})
-        group[1].append(index)
-        for path, value in numbers.items():
-            group[2][path].append(value)
-    size = len(items)
-    columns: dict[str, np.ndarray] = {}
-    failures = []
-    for template, indices, values in groups.values():
-        arrays = {path: np.asarray(column, dtype=float) for path, column in values.items()}
-        try:
-            vehicle, load = steady_state_params(with_values(template, arrays))
-            outputs = output_columns(vehicle, load, steady_state(vehicle, load),
-                                     size=len(indices))
-            if TRACTION_OUTPUTS[0] in outputs:    # the items without traction: NaN
-                for path in TRACTION_OUTPUTS:
-                    columns.setdefault(path, np.full(size, np.nan))
-        except ModelInputError as exc:
-            failures.append((indices[exc.index or 0], exc))
-            continue
-        where = np.asarray(indices)
-        for path, column in outputs.items():
-            columns.setdefault(path, np.empty(size))[where] = column
-        work.check(len(indices))
-    if failures:
-        first, error = min(failures, key=lambda failure: failure[0])
-        raise model_error(error, prefix=("items", first))
-    if groups_out is not None:
-        groups_out.extend(groups.values())
-    return columns
 
 
 @router.post(
@@ -147,95 +76,16 @@ def _batch_plan(body: BatchRequest) -> tuple[list[dict], int]:
 
 
 def _batch_answer(items: list[dict]) -> Response:
-    groups: list = []
-    columns = _batch_columns(items, groups)
-    return Response(responses_json(columns, _batch_warnings(items, columns, groups)),
-                    media_type="application/json")
-
-
-def _batch_warnings(items: list[dict], columns: dict, groups: list) -> dict[int, list[dict]]:
-    """Each item's warnings, as its single request has them but located in the batch
-    (``["body", "items", index, ...]``), by item index. The numbers of each group of
-    items of one form are checked as arrays; an item with a number outside its unit's
-    range (rare) is then checked whole, as a single request is."""
-    suspects: set[int] = set()
-    for template, indices, values in groups:
-        if field_warnings(template, SteadyStateRequest):       # its tables, or its numbers
-            suspects.update(indices)
-            continue
-        for path, numbers in values.items():
-            covered = rule_at(SteadyStateRequest, tuple(path.split(".")))
-            if covered is not None:
-                bad = covered[1].breaks_each(np.asarray(numbers, dtype=float))
-                suspects.update(np.asarray(indices)[bad].tolist())
-    warnings = {index: found for index in sorted(suspects)
-                if (found := field_warnings(items[index], SteadyStateRequest,
-                                            ("body", "items", index)))}
-    for index in flagged_rows(columns).tolist():
-        warnings.setdefault(index, []).extend(steady_warnings(
-            {path: values[index] for path, values in columns.items()}, items[index],
-            ("body", "items", index), ("response", "results", index)))
-    return warnings
-
-
-def _rows(columns: dict[str, list], limit: int) -> int:
-    sizes = {path: len(values) for path, values in columns.items()}
-    size = max(sizes.values(), default=1)
-    for path, length in sizes.items():
-        if length != size:
-            raise invalid(path.split("."), f"expected {size} values",
-                          detail=f"{path}: {length} values, but other columns have {size}; "
-                                 "every array must have one value per row")
-    if size > limit:
-        raise ProblemError(413, f"a column request holds at most {limit} rows; got {size}")
-    return size
-
-
-def _columns_plan(body: BaseModel, limit: int) -> tuple[dict, dict, int]:
-    data = body.model_dump()
-    columns = array_leaves(data, type(body))
-    return data, columns, _rows(columns, limit)
+    return Response(batch_json(items), media_type="application/json")
 
 
 def _columns_cost(data: dict, columns: dict, size: int, media_type: str) -> int:
-    return (column_cost(size, len(OUTPUTS), _breakpoints(data, columns), media_type)
+    return (column_cost(size, len(OUTPUTS), column_breakpoints(data, columns), media_type)
             + size * len(columns) * PER_LIST_NUMBER)
 
 
-def _breakpoints(data: dict, columns: dict) -> int:
-    """Table elements of a column request other than its row columns: those of its
-    data with the columns (flat lists of numbers) left out, so that the rows are not
-    walked number by number (a tenth of a 10 000-row request, twice)."""
-    return table_elements(with_values(data, dict.fromkeys(columns, ())))
-
-
-def columns_spec(body: BaseModel, limit: int) -> tuple[dict, int]:
-    """A validated column request, its rows counted and checked:
-    ``({"data", "paths"}, rows)``, ``paths`` its columns."""
-    data, columns, size = _columns_plan(body, limit)
-    return {"data": data, "paths": list(columns)}, size
-
-
-def columns_cut(spec: dict, start: int, stop: int) -> dict:
-    """Rows ``[start, stop)`` of a column request: each column cut, the rest kept."""
-    data = spec["data"]
-    rows = {path: get_in(data, path)[start:stop] for path in spec["paths"]}
-    return {"data": with_values(data, rows), "paths": spec["paths"], "offset": start,
-            "size": stop - start}
-
-
-def columns_chunk(piece: dict) -> dict[str, np.ndarray]:
-    """The output columns of rows of a column request: the one evaluation of the
-    route, run on every row by it and chunk by chunk by a job."""
-    data = piece["data"]
-    arrays = {path: np.asarray(get_in(data, path), dtype=float) for path in piece["paths"]}
-    return evaluate_columns(data, arrays, (), "row", piece["size"], offset=piece["offset"],
-                            breakpoints=_breakpoints(data, arrays))
-
-
 def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
-    outputs = columns_chunk(columns_cut({"data": data, "paths": list(columns)}, 0, size))
-    return columns_response(size, outputs, media_type)
+    return columns_response(size, columns_table(data, columns, size), media_type)
 
 
 _COLUMNS_EXAMPLE = {"two-force-ratios": {
@@ -297,6 +147,6 @@ async def _columns(body: BaseModel, request: Request, media_type: str) -> Respon
     if (job := await respond_async(request, "columns", body)) is not None:
         return job
     limit = request.app.state.settings.sweep_max_points
-    data, columns, size = await to_thread.run_sync(_columns_plan, body, limit)
+    data, columns, size = await to_thread.run_sync(column_rows, body, limit)
     cost = await off_loop_if_large(request, _columns_cost, data, columns, size, media_type)
     return await compute(request, cost, _columns_answer, data, columns, size, media_type)

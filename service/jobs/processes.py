@@ -1,7 +1,8 @@
 """What a job may run: the registry of processes, one line each.
 
-A process names, by dotted path (so that a Dask worker imports it by name, and the
-registry imports no route), three functions of its synchronous route's module:
+A process is three functions of the evaluation layer (:mod:`service.evaluate`), the
+very ones its synchronous route calls; a Dask worker is sent them by reference (their
+module and name), so that what runs there is the module the worker imports:
 
 - ``prepare(body, limit) -> (spec, points)``: the request validated exactly as the
   synchronous route validates it (the same 422s, raised before any job exists),
@@ -20,16 +21,14 @@ A study route added later is one :func:`register` line below.
 
 from __future__ import annotations
 
-import importlib
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from service.evaluate import design, samples, sensitivity, steady_state, sweeps
+from service.evaluate.errors import ProblemError
+
 __all__ = ["Process", "PROCESSES", "register", "process", "run_chunk", "ChunkFailure"]
-
-
-def _resolve(name: str) -> Any:
-    module, attribute = name.split(":")
-    return getattr(importlib.import_module(module), attribute)
 
 
 @dataclass(frozen=True)
@@ -38,52 +37,51 @@ class Process:
 
     id: str
     kind: str            # "columns": a {"size", "columns"} answer; "document": one JSON body
-    prepare: str
-    cut: str
-    chunk: str
+    prepare: Callable[[Any, Any], tuple[dict, int]]
+    cut: Callable[[dict, int, int], dict]
+    chunk: Callable[[dict], Any]
     #: A one-piece study is one chunk whatever its points.
     one_piece: bool = False
     #: The setting passed to ``prepare``; None: the settings.
     limit: str | None = "job_max_points"
     #: A document study in chunks: the function making its document of their answers.
-    finish: str | None = None
+    finish: Callable[[dict, list], dict] | None = None
 
     def prepare_spec(self, body, settings) -> tuple[dict, int]:
-        return _resolve(self.prepare)(
-            body, settings if self.limit is None else getattr(settings, self.limit))
+        return self.prepare(body, settings if self.limit is None
+                            else getattr(settings, self.limit))
 
     def cut_spec(self, spec: dict, start: int, stop: int) -> dict:
-        return _resolve(self.cut)(spec, start, stop)
+        return self.cut(spec, start, stop)
 
     def finish_document(self, spec: dict, answers: list) -> dict:
         assert self.finish is not None, f"{self.id} is answered by its one chunk"
-        return _resolve(self.finish)(spec, answers)
+        return self.finish(spec, answers)
 
 
 PROCESSES: dict[str, Process] = {}
 
 
-def register(process_id: str, kind: str, module: str, prepare: str, cut: str, chunk: str,
+def register(process_id: str, kind: str, prepare: Callable, cut: Callable, chunk: Callable,
              one_piece: bool = False, limit: str | None = "job_max_points",
-             finish: str | None = None) -> None:
-    PROCESSES[process_id] = Process(process_id, kind, f"{module}:{prepare}", f"{module}:{cut}",
-                                    f"{module}:{chunk}", one_piece, limit,
-                                    None if finish is None else f"{module}:{finish}")
+             finish: Callable | None = None) -> None:
+    PROCESSES[process_id] = Process(process_id, kind, prepare, cut, chunk, one_piece, limit,
+                                    finish)
 
 
 def process(process_id: str) -> Process:
     return PROCESSES[process_id]
 
 
-register("sweeps", "columns", "service.api.sweeps", "sweep_spec", "sweep_cut", "sweep_chunk")
-register("columns", "columns", "service.api.steady_state", "columns_spec", "columns_cut",
-         "columns_chunk")
-register("design", "document", "service.api.design", "design_spec", "design_cut",
-         "design_chunk", one_piece=True, limit=None)
-register("samples", "document", "service.api.samples", "samples_spec", "samples_cut",
-         "samples_chunk", limit="samples_max_points", finish="samples_finish")
-register("sensitivity", "document", "service.api.sensitivity", "sensitivity_spec",
-         "sensitivity_cut", "sensitivity_chunk", one_piece=True,
+register("sweeps", "columns", sweeps.sweep_spec, sweeps.sweep_cut, sweeps.sweep_chunk)
+register("columns", "columns", steady_state.columns_spec, steady_state.columns_cut,
+         steady_state.columns_chunk)
+register("design", "document", design.design_spec, design.design_cut, design.design_chunk,
+         one_piece=True, limit=None)
+register("samples", "document", samples.samples_spec, samples.samples_cut,
+         samples.samples_chunk, limit="samples_max_points", finish=samples.samples_finish)
+register("sensitivity", "document", sensitivity.sensitivity_spec,
+         sensitivity.sensitivity_cut, sensitivity.sensitivity_chunk, one_piece=True,
          limit="sensitivity_max_evaluations")
 
 
@@ -100,9 +98,7 @@ class ChunkFailure:
 def run_chunk(process_id: str, piece: dict):
     """One chunk of ``process_id``: its answer, or its :class:`ChunkFailure`. This is the
     function a Dask worker runs."""
-    from service.api.problems import ProblemError
-
     try:
-        return _resolve(PROCESSES[process_id].chunk)(piece)
+        return PROCESSES[process_id].chunk(piece)
     except ProblemError as exc:
         return ChunkFailure(exc.status, exc.detail, exc.errors)

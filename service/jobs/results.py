@@ -4,7 +4,7 @@ A column study's results are one Parquet file, one row group per chunk, written 
 the chunks come (pyarrow): no process ever holds the whole answer. Every other format
 is streamed from it, a row group (or one column of one) at a time, as the synchronous
 route writes it: JSON ``{"size", "columns"}`` and CSV byte for byte (the same encoders
-of :mod:`service.api.media`, whose blocks do not depend on where a block starts),
+of :mod:`service.evaluate.tables`, whose blocks do not depend on where a block starts),
 ``.npz`` through a temporary file. A study answered by one document (a design) is
 that document's JSON.
 
@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 import fsspec
 import orjson
 
-from service.api.media import PARQUET_OPTIONS, arrow_table
+from service.evaluate.tables import JSON_BLOCK_VALUES, PARQUET_OPTIONS, arrow_table, csv_blocks
 from service.lazy import numpy as np
 
 if TYPE_CHECKING:
@@ -132,8 +132,6 @@ class Results:
 
     def json_blocks(self, job_id: str) -> Iterator[bytes]:
         """``{"size", "columns"}``: one column at a time, one row group of it at a time."""
-        from service.api.media import JSON_BLOCK_VALUES
-
         with contextlib.closing(self._parquet(job_id)) as parquet:
             size = parquet.metadata.num_rows
             yield b'{"size":' + orjson.dumps(size) + b',"columns":{'
@@ -152,8 +150,6 @@ class Results:
 
     def csv_blocks(self, job_id: str) -> Iterator[bytes]:
         """The header, then each row group's rows (the synchronous CSV encoder)."""
-        from service.api.media import csv_blocks
-
         with contextlib.closing(self._parquet(job_id)) as parquet:
             names = parquet.schema_arrow.names
             yield ",".join(names).encode() + b"\n"

@@ -8,7 +8,7 @@ import pytest
 from prometheus_client import CollectorRegistry
 
 from service.api.admission import SMALL, Admission
-from service.api.problems import ProblemError
+from service.evaluate.errors import ProblemError
 
 BIG = SMALL + 1
 

@@ -14,7 +14,8 @@ from schemas.columns import UNION_TAGS, ColumnsRequest
 from schemas.sweeps import SweepPlotRequest, SweepRequest
 from service.api.body import KEEP, MAX_KEYS, SMALL_BODY, validate_json
 from service.api.presets import preset_request
-from service.api.problems import MAX_ERRORS, ProblemError
+from service.api.problems import MAX_ERRORS
+from service.evaluate.errors import ProblemError
 
 MODELS = (BatchRequest, SteadyStateRequest, ColumnsRequest, SweepRequest, SweepPlotRequest,
           ModesRequest, TimeResponseRequest)

@@ -11,11 +11,11 @@ from service.api.sweeps import PLOT_MAX_SERIES
 async def test_a_plot_of_thousands_of_curves_is_refused_before_any_drawing(client,
                                                                            monkeypatch):
     """Refused before a point is computed (so before any drawing): counted, not timed."""
-    import service.api.sweeps
+    import service.evaluate.sweeps
 
     computed = []
-    compute = service.api.sweeps._compute
-    monkeypatch.setattr(service.api.sweeps, "_compute",
+    compute = service.evaluate.sweeps.sweep_grid
+    monkeypatch.setattr(service.evaluate.sweeps, "sweep_grid",
                         lambda *args: computed.append(args) or compute(*args))
     body = {"base": preset_request("paper-conventional"), "x": "longitudinal.force_ratio",
             "y": "pitch", "series": "suspension.rear.derivative", "axes": [

@@ -357,7 +357,7 @@ async def test_the_search_on_a_nonlinear_car_leaves_out_the_split_it_does_not_ne
     assert answer["met"] is True and answer["result"]["front"]["stop_force"] > 0
     components = answer["result"]["pitch_components"]
     assert all(value is not None for value in components.values()), components
-    import service.api.design as design
+    import service.evaluate.design as design
     monkeypatch.setattr(design, "needs_split", lambda names: True)
     second = await client.post("/v1/design", json=request)
     assert second.content == first.content

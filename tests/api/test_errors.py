@@ -211,7 +211,7 @@ def _document_has(doc: dict, schema_name: str, loc: tuple) -> bool:
     ("weighting", ()),
 ])
 def test_model_parameters_map_to_request_fields_of_the_document(parameter, loc):
-    from service.api.adapters import loc_of
+    from service.evaluate.adapters import loc_of
 
     assert loc_of(parameter) == loc
     doc = json.loads(OPENAPI.read_text())

@@ -8,7 +8,7 @@ import io
 import numpy as np
 import pytest
 
-from service.api.media import CSV_BLOCK_VALUES, csv_blocks, npz_bytes
+from service.evaluate.tables import CSV_BLOCK_VALUES, csv_blocks, npz_bytes
 
 
 @pytest.mark.slow  # blocks of CSV_BLOCK_ROWS rows, several of them

@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 
 from schemas.fields import get_in
-from service.api import admission, columns
+from service.api import admission
 from service.api.admission import column_cost, table_elements
-from service.api.columns import CHUNK_ELEMENTS, chunk_points, evaluate_columns
 from service.api.presets import preset_request
-from service.api.results import OUTPUTS
+from service.evaluate import columns
+from service.evaluate.columns import CHUNK_ELEMENTS, chunk_points, evaluate_columns
+from service.evaluate.results import OUTPUTS
 from service.model import work
 
 from ..conftest import problem
@@ -46,7 +47,7 @@ def test_table_elements_counts_every_number_of_every_list():
 def test_a_column_request_counts_its_tables_and_not_its_rows():
     from schemas.columns import ColumnsRequest
     from schemas.fields import array_leaves
-    from service.api.steady_state import _breakpoints
+    from service.evaluate.steady_state import column_breakpoints as _breakpoints
 
     body = preset_request("paper-conventional")
     body["longitudinal"]["force_ratio"] = [1.0, 1.5, 2.0, 2.5]          # a column of 4

@@ -136,8 +136,8 @@ async def test_batch_names_the_bad_item(client):
 async def test_single_answer_is_the_json_of_the_response_tree(client):
     """The single answer is spliced from a template: it must be exactly the JSON of the
     nested response, null where an output is undefined (zero force: no ratios)."""
-    from service.api.adapters import steady_state_params
-    from service.api.results import steady_state_response
+    from service.evaluate.adapters import steady_state_params
+    from service.evaluate.results import steady_state_response
     from service.model.attitude import steady_state
 
     for longitudinal in ({"force": -9000.0, "force_ratio": 1.5},

@@ -9,8 +9,8 @@ import numpy as np
 import orjson
 import pytest
 
-from service.api.media import JSON_BLOCK_VALUES, json_blocks
 from service.api.presets import preset_request
+from service.evaluate.tables import JSON_BLOCK_VALUES, json_blocks
 
 
 @pytest.mark.parametrize("size", [0, 1, JSON_BLOCK_VALUES, JSON_BLOCK_VALUES + 1,

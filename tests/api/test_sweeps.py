@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from service.api.presets import preset_request
-from service.api.results import OUTPUTS
+from service.evaluate.results import OUTPUTS
 
 
 def flat(response: dict, prefix="") -> dict:

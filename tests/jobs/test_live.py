@@ -14,7 +14,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from service.api.sweeps import sweep_chunk, sweep_cut
+from service.evaluate.sweeps import sweep_chunk, sweep_cut
 from tests.conftest import problem
 
 from .conftest import ASYNC, sweep_body
@@ -40,7 +40,7 @@ def _table(client: httpx.Client, location: str) -> pa.Table:
 def _expected(body: dict) -> dict:
     """The grid's columns from one evaluation of the whole (no chunks)."""
     from schemas.sweeps import SweepRequest
-    from service.api.sweeps import sweep_spec
+    from service.evaluate.sweeps import sweep_spec
 
     spec, size = sweep_spec(SweepRequest.model_validate(body), 10**9)
     return sweep_chunk(sweep_cut(spec, 0, size))

@@ -9,7 +9,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from service.api.media import csv_blocks, json_blocks
+from service.evaluate.tables import csv_blocks, json_blocks
 from service.jobs.chunks import chunk_count, chunk_ranges
 from service.jobs.processes import PROCESSES
 from service.jobs.records import Store, database_url, rfc3339
@@ -35,7 +35,7 @@ def test_chunking_refuses_an_empty_chunk_size():
 def test_sweep_chunks_concatenate_to_the_whole_grid():
     # the flat index of a 3 x 4 x 5 grid, first axis slowest, by hand: i*20 + j*5 + k
     from service.api.presets import preset_request
-    from service.api.sweeps import sweep_chunk, sweep_cut
+    from service.evaluate.sweeps import sweep_chunk, sweep_cut
 
     axes = [[0.5, 1.0, 1.5], [-0.5, 0.0, 0.25, 0.5], [0.5, 0.55, 0.6, 0.65, 0.7]]
     spec = {"base": preset_request("paper-conventional"),
@@ -133,9 +133,10 @@ def test_every_process_names_functions_that_exist():
     import importlib
 
     for process in PROCESSES.values():
-        for name in (process.prepare, process.cut, process.chunk):
-            module, attribute = name.split(":")
-            assert callable(getattr(importlib.import_module(module), attribute)), name
+        for function in (process.prepare, process.cut, process.chunk):
+            # a Dask worker is sent a function by reference: its module and its name
+            module, attribute = function.__module__, function.__qualname__
+            assert getattr(importlib.import_module(module), attribute) is function, function
     assert {"sweeps", "columns", "design"} <= set(PROCESSES)
 
 
@@ -146,7 +147,7 @@ def test_a_workers_preload_loads_every_process_module_and_numpy():
 
     code = ("import sys, service.jobs.preload as p; "
             "from service.jobs.processes import PROCESSES; "
-            "need = {n.split(':')[0] for q in PROCESSES.values() for n in (q.prepare, q.cut, "
+            "need = {f.__module__ for q in PROCESSES.values() for f in (q.prepare, q.cut, "
             "q.chunk)} | {'numpy._core', 'scipy.stats'}; "
             "missing = sorted(need - set(sys.modules)); print(missing); "
             "raise SystemExit(1 if missing else 0)")

@@ -27,10 +27,10 @@ from service.model.errors import ModelInputError
 from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 
 from .adapters import loc_of, steady_state_params
-from .problems import ProblemError, invalid
+from .errors import ProblemError, invalid
 from .results import output_columns
 
-__all__ = ["Plan", "plan_outputs", "evaluate_outputs", "evaluate_valid", "point_values"]
+__all__ = ["Plan", "plan_outputs", "evaluate_outputs", "evaluate_valid"]
 
 #: What each analysis needs in the design point (its key), None when nothing.
 _NEEDS = {"modes": None, "ride": ("ride", "road"), "braking": ("braking",),
@@ -73,11 +73,6 @@ def plan_outputs(base: dict, names: Sequence[str], loc: Callable[[int], Sequence
                 raise invalid(loc(index), f"'{name}': no seat named {seat!r} in base.ride.seats")
         groups.setdefault(analysis, []).append(name)
     return Plan(tuple(names), groups)
-
-
-def point_values(columns: dict, index: int) -> dict:
-    """The column values of one point, as floats."""
-    return {path: float(values[index]) for path, values in columns.items()}
 
 
 def _loc(analysis: str, parameter: str) -> tuple:

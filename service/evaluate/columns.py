@@ -10,10 +10,11 @@ from service.model.errors import ModelInputError
 from service.model.quantities import needs_split
 
 from .adapters import steady_state_params
-from .problems import model_error
+from .errors import model_error
 from .results import output_columns
 
-__all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "CHUNK_POINTS"]
+__all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "table_elements",
+           "CHUNK_POINTS"]
 
 #: Points evaluated in one vectorized call: the model's working arrays are those of
 #: one chunk, and the bounds of the work (deadline, cancellation) are checked between
@@ -22,6 +23,21 @@ CHUNK_POINTS = 50_000
 #: Points times table elements (curve breakpoints) in one chunk: the vectorized
 #: equilibrium of a spring curve holds arrays of a point by a breakpoint.
 CHUNK_ELEMENTS = 1_000_000
+
+
+_CONTAINERS = (dict, list, tuple)
+
+
+def table_elements(tree: object) -> int:
+    """Numbers in the lists of a request's data (curve breakpoints, profile points,
+    tabulated forces), however deeply nested."""
+    if isinstance(tree, dict):
+        return sum(table_elements(value) for value in tree.values())
+    if isinstance(tree, list | tuple):
+        # a class tuple, not a union: isinstance is several times faster with it
+        nested = [value for value in tree if isinstance(value, _CONTAINERS)]
+        return len(tree) - len(nested) + sum(table_elements(value) for value in nested)
+    return 0
 
 
 def chunk_points(breakpoints: int) -> int:

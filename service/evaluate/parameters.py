@@ -17,7 +17,7 @@ from pydantic.fields import FieldInfo
 from schemas.fields import field_at, get_in, is_number_field
 from schemas.points import DesignPoint
 
-from .problems import invalid
+from .errors import invalid
 
 __all__ = ["numeric_field", "out_of_range"]
 
