@@ -32,7 +32,11 @@ def _axis(base: dict[str, Any], index: int, axis: Axis) -> np.ndarray:
     explicit = axis.values is not None
     values: np.ndarray = axis_values(axis.values, axis.start, axis.stop, axis.num)
     # the field's bounds are an interval: a linspace is inside when its ends are
-    checked = axis.values if explicit else [axis.start, axis.stop]
+    if axis.values is not None:
+        checked = axis.values
+    else:
+        assert axis.start is not None and axis.stop is not None     # the model's rule
+        checked = [axis.start, axis.stop]
     bad = out_of_range(field, checked)
     if bad is not None:
         position, reason = bad
@@ -58,7 +62,10 @@ class Sweep:
 
 def axis_length(axis: Axis) -> int:
     """Values of one axis of the grid."""
-    return len(axis.values) if axis.values is not None else int(axis.num)
+    if axis.values is not None:
+        return len(axis.values)
+    assert axis.num is not None                                      # the model's rule
+    return axis.num
 
 
 def grid_size(request: SweepRequest) -> int:
