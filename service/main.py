@@ -128,7 +128,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         # Everything loaded at start-up lives as long as the process: keep it out of
         # the garbage collector's scans, and collect less often than the default of
         # every 700 allocations: requests allocate much and make almost no cycles, so
-        # this costs little memory and saves 10-30 % of a large batch (see bench/).
+        # this costs little memory and spares a large batch most of the collector's
+        # scans of objects that are not garbage.
         # numpy is loaded on first use (service/lazy.py); a server loads it here, once,
         # before it reports ready: Python 3.11's lazy loading is not thread-safe, and
         # the first request should not pay for it.

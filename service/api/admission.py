@@ -10,7 +10,7 @@ run it with :func:`compute`::
 which holds ``cost`` bytes of the process's budget until the answer is sent, and
 runs ``function`` under the request's deadline, evaluation cap and cancellation
 (:mod:`service.model.work`): on the event loop when the estimate is at most
-:data:`INLINE_BYTES` (work of a millisecond or so), else in the threadpool, with
+:data:`INLINE_BYTES` (work shorter than a trip to the threadpool), else there, with
 the client's disconnect watched meanwhile so that work whose client left stops at
 its next :func:`service.model.work.check`.
 
@@ -55,7 +55,7 @@ MiB = 2**20
 #: small sweep).
 SMALL = 4 * MiB
 #: Work estimated at most this runs on the event loop: a 2 000-point linear sweep
-#: or a single steady state with short curves, about a millisecond.
+#: or a single steady state with short curves, work too short to hand to a thread.
 INLINE_BYTES = 512 * 1024
 
 # The measured costs (README, "Sizing the budget"; scripts/measure_costs.py): the

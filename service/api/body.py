@@ -279,8 +279,8 @@ class _ValidatedRequest(Request):
 async def off_loop_if_large(request: Request, function: Callable[..., T], *args: Any) -> T:
     """``function(*args)``, run off the event loop where the request's body was large
     (over THREAD_BODY, as its validation was): for work that walks the body, such as
-    an estimate of its cost, which on a body of 10^5 numbers takes a tenth of a second
-    the loop would otherwise wait."""
+    an estimate of its cost, whose time grows with the body's numbers and which the
+    loop would otherwise wait for."""
     if request.scope.get(BODY_BYTES, 0) > THREAD_BODY:
         return await to_thread.run_sync(function, *args)
     return function(*args)
@@ -298,7 +298,8 @@ class JsonRoute(APIRoute):
     alone, and the body's model and the ``response_model`` as documentation
     (:func:`service.api.openapi.json_body`, :func:`service.api.openapi.model_returns`):
     FastAPI's analysis of a typed parameter or response model builds a field for it and
-    imports pydantic's v1 compatibility layer, a tenth of the service's start-up.
+    imports pydantic's v1 compatibility layer, which the service's start-up then need
+    not load.
     """
 
     def __init__(self, path: str, endpoint: Callable[..., Any], *,
@@ -325,7 +326,8 @@ class JsonRoute(APIRoute):
         with ``yield`` and wraps the exception handlers once more around each call; a
         JsonRoute's endpoint has no dependencies (see :func:`_typed_body`), and an
         exception it raises reaches the same handlers through the application's
-        exception middleware (about 5 % of a small request's time in process).
+        exception middleware, so the extra stacks and wrapping would be work of every
+        request for nothing.
         """
         handler = self.get_route_handler()
 

@@ -60,8 +60,8 @@ async def design(body: DesignRequest,
     base, elements = await off_loop_if_large(request, _base_elements, body)
     cost = design_cost(BATCH_POINTS, elements)
     async with admit(request, cost):
-        # linear equalities of short curves take about a millisecond: answered at
-        # once; others, whose search may run to the time cap, off the event loop
+        # linear equalities of short curves are one linear solve: answered at once;
+        # others, whose search may run to the time cap, off the event loop
         answer = await run_bounded(request, design_answer, body, *limits, True, base,
                                    inline=cost <= INLINE_BYTES)
         if answer is None:

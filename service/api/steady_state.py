@@ -63,7 +63,7 @@ async def steady_state_batch(body: BatchRequest, request: Request) -> Response:
         raise ProblemError(413, f"a batch holds at most {limit} items; got {len(body.items)}")
     if not body.items:
         return json_response({"results": []})
-    # thousands of items take tens of milliseconds to dump: off the event loop
+    # dumping grows with the items (a batch may hold thousands): off the event loop
     items, breakpoints = await to_thread.run_sync(_batch_plan, body)
     return await compute(request, batch_cost(len(items), len(OUTPUTS), breakpoints),
                          _batch_answer, items)

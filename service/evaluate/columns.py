@@ -34,7 +34,8 @@ def table_elements(tree: object) -> int:
     if isinstance(tree, dict):
         return sum(table_elements(value) for value in tree.values())
     if isinstance(tree, list | tuple):
-        # a class tuple, not a union: isinstance is several times faster with it
+        # a class tuple, not a union: isinstance walks a tuple of classes itself,
+        # where a union is asked through its __instancecheck__
         nested = [value for value in tree if isinstance(value, _CONTAINERS)]
         return len(tree) - len(nested) + sum(table_elements(value) for value in nested)
     return 0

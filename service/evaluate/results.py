@@ -14,7 +14,15 @@ import orjson
 from service.lazy import numpy as np
 from service.model.params import Load, Vehicle
 from service.model.pitchplane import LIMITED_BY
-from service.model.quantities import OUTPUTS, STEADY_STATE, TRACTION, TRACTION_OUTPUTS, by_path
+from service.model.quantities import (
+    OUTPUTS,
+    STEADY_STATE,
+    TRACTION,
+    TRACTION_OUTPUTS,
+    Getter,
+    Quantity,
+    by_path,
+)
 
 __all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
            "responses_json"]
@@ -82,9 +90,15 @@ def _with_traction(response: bytes, values: dict) -> bytes:
     return response[:-1] + b',"traction":' + orjson.dumps(_traction_object(values)) + b"}"
 
 
+def _placed(quantity: Quantity) -> tuple[str | None, str, Getter, bool]:
+    if "." not in quantity.path:
+        return None, quantity.path, quantity.get, quantity.nullable
+    group, key = quantity.path.split(".", 1)
+    return group, key, quantity.get, quantity.nullable
+
+
 #: Each output as (its group or None, its key, getter, nullable), in response order.
-_LAYOUT = tuple((*(q.path.split(".", 1) if "." in q.path else (None, q.path)), q.get, q.nullable)
-                for q in STEADY_STATE)
+_LAYOUT = tuple(_placed(q) for q in STEADY_STATE)
 
 
 def steady_state_json(vehicle: Vehicle, load: Load, result: dict) -> bytes:

@@ -165,7 +165,7 @@ def column_rows(body: BaseModel, limit: int) -> tuple[dict[str, Any], dict[str, 
 def column_breakpoints(data: dict[str, Any], columns: dict[str, Any]) -> int:
     """Table elements of a column request other than its row columns: those of its
     data with the columns (flat lists of numbers) left out, so that the rows are not
-    walked number by number (a tenth of a 10 000-row request, twice)."""
+    walked number by number (twice: for the cost, and for the chunks' size)."""
     return table_elements(with_values(data, dict.fromkeys(columns, ())))
 
 
