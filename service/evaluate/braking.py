@@ -7,6 +7,7 @@ import math
 from typing import Any
 
 from schemas.braking import BrakingRequest
+from service.lazy import numpy as np
 from service.model.braking import brake_balance
 from service.model.errors import ModelInputError
 from service.model.params import Load
@@ -24,7 +25,7 @@ __all__ = ["attitude", "braking_result", "braking_document"]
 _DEG = 180.0 / math.pi
 
 
-def attitude(request: dict, front_fraction: float, z) -> dict:
+def attitude(request: dict[str, Any], front_fraction: float, z: np.ndarray) -> dict[str, Any]:
     """Steady-state bounce [m] and pitch [deg] at each braking rate ``z`` [g].
 
     The one call of the steady-state model: a steady-state request (``vehicle``,
@@ -43,7 +44,7 @@ def attitude(request: dict, front_fraction: float, z) -> dict:
     return {"bounce": result["bounce"].tolist(), "pitch_deg": (result["pitch"] * _DEG).tolist()}
 
 
-def braking_result(request: dict) -> dict:
+def braking_result(request: dict[str, Any]) -> dict[str, Any]:
     """The brake balance of a validated request (plain data), as the model returns it;
     with ``states``, each state's and the regulation over all."""
     if request.get("states") is not None:
@@ -64,7 +65,7 @@ def braking_result(request: dict) -> dict:
     return result
 
 
-def _states(request: dict) -> dict:
+def _states(request: dict[str, Any]) -> dict[str, Any]:
     """Each load state answered as the one-vehicle request of its vehicle, and the
     regulation over all: it passes only when every state passes."""
     states, failures = [], []
@@ -90,14 +91,14 @@ def _states(request: dict) -> dict:
                            "failures": failures}}
 
 
-def _lists(tree):
+def _lists(tree: Any) -> Any:
     """The result with its arrays as lists, for the response model."""
     if isinstance(tree, dict):
         return {key: _lists(value) for key, value in tree.items()}
     return tree.tolist() if hasattr(tree, "tolist") else tree
 
 
-def _warnings(data: dict, result: dict) -> list[dict]:
+def _warnings(data: dict[str, Any], result: dict[str, Any]) -> list[dict[str, Any]]:
     """Numbers outside their unit's range, and axles near lift-off at a braking rate
     (located at the rates, or at the state's vehicle)."""
     warnings = field_warnings(data, BrakingRequest)

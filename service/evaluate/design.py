@@ -7,7 +7,7 @@ solution, with its warnings.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol, TypeAlias
 
 from schemas.design import DesignRequest
 from schemas.fields import get_in, with_values
@@ -28,14 +28,27 @@ from .parameters import numeric_field, out_of_range
 from .results import output_columns, steady_state_response
 from .warnings import field_warnings, in_json, steady_values, steady_warnings
 
+if TYPE_CHECKING:
+    from service.model.params import Load, Vehicle
+
 __all__ = ["design_answer", "pareto_answer", "dumped_base", "design_spec", "design_cut",
            "design_chunk"]
+
+#: A point's steady state: the model's parameters and its result.
+State: TypeAlias = "tuple[Vehicle, Load, dict[str, Any]]"
+
+class SearchLimits(Protocol):
+    """The settings a design's search is bounded by."""
+
+    design_max_evaluations: int
+    design_max_seconds: float
+
 
 #: Where the base's fields are in a design request.
 _BASE_LOC = ("body", "base")
 
 
-def _free(base: dict, request: DesignRequest) -> tuple[list[str], np.ndarray, np.ndarray,
+def _free(base: dict[str, Any], request: DesignRequest) -> tuple[list[str], np.ndarray, np.ndarray,
                                                           np.ndarray]:
     """The free paths, their base values and bounds, each checked (422s naming it)."""
     paths = []
@@ -66,10 +79,10 @@ class _Outputs:
     last single point, as a rule) is not computed again.
     """
 
-    def __init__(self, base: dict, paths: list[str], names: list[str],
+    def __init__(self, base: dict[str, Any], paths: list[str], names: list[str],
                  plan: Plan | None = None) -> None:
         self.base, self.paths, self.names = base, paths, names
-        self.last: tuple[bytes, tuple, dict] | None = None
+        self.last: tuple[bytes, State, dict[str, Any]] | None = None
         self.split = needs_split(names)
         self.plan = plan if plan is not None and set(plan.analyses) != {"steady"} else None
 
@@ -92,15 +105,15 @@ class _Outputs:
         values = output_columns(vehicle, load, result, self.names, size=len(points))
         return np.column_stack([values[name] for name in self.names])
 
-    def state(self, x: np.ndarray) -> tuple:
+    def state(self, x: np.ndarray) -> State:
         """``(vehicle, load, result)`` at one point, on floats."""
         return self._point(x)[1]
 
-    def design_point(self, x: np.ndarray) -> dict:
+    def design_point(self, x: np.ndarray) -> dict[str, Any]:
         """The base with the free fields set to the point ``x`` (as floats)."""
         return self._point(x)[2]
 
-    def _point(self, x: np.ndarray) -> tuple[bytes, tuple, dict]:
+    def _point(self, x: np.ndarray) -> tuple[bytes, State, dict[str, Any]]:
         key = np.asarray(x, dtype=float).tobytes()
         if self.last is None or self.last[0] != key:
             values = {path: float(v) for path, v in zip(self.paths, x)}
@@ -135,7 +148,7 @@ def _epsilon_targets(column: int, sense: str, eps: float) -> list[Target]:
 
 
 def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
-                  base: dict | None = None) -> dict:
+                  base: dict[str, Any] | None = None) -> dict[str, Any]:
     """The response of a validated design request with ``objectives``: the
     epsilon-constraint sweep of the design optimiser
     (:func:`service.studies.pareto.epsilon_front`), the targets as constraints; the
@@ -161,7 +174,7 @@ def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     used: dict[str, Any] = {"evaluations": 0, "stopped_by": None}
     deadline = time.monotonic() + max_seconds
 
-    def solve_one(index: int, eps):
+    def solve_one(index: int, eps: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, bool]:
         extra = [] if eps is None else [
             t for j, e in enumerate(eps, start=1)
             for t in _epsilon_targets(column[objectives[j].output], senses[j], float(e))]
@@ -193,13 +206,14 @@ def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
                    field_warnings(base, DesignPoint, _BASE_LOC))
 
 
-def dumped_base(request: DesignRequest) -> dict:
+def dumped_base(request: DesignRequest) -> dict[str, Any]:
     """The base of a design request as plain data (the fields it sets)."""
     return request.base.model_dump(exclude_none=True)
 
 
 def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
-                  exact_only: bool = False, base: dict | None = None) -> dict | None:
+                  exact_only: bool = False,
+                  base: dict[str, Any] | None = None) -> dict[str, Any] | None:
     """The response of a validated design request; with ``exact_only``, None unless it
     is linear equalities (see :func:`service.model.design.solve`). ``base``: the
     request's base as :func:`dumped_base` gives it, if already made."""
@@ -248,7 +262,7 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     }, warnings)
 
 
-def design_spec(request: DesignRequest, settings) -> tuple[dict, int]:
+def design_spec(request: DesignRequest, settings: SearchLimits) -> tuple[dict[str, Any], int]:
     """A validated design request with its free fields checked (the route's 422s) and
     the service's search limits, as plain data: one point of work."""
     _free(request.base.model_dump(exclude_none=True), request)
@@ -257,12 +271,12 @@ def design_spec(request: DesignRequest, settings) -> tuple[dict, int]:
             "limits": limits}, 1
 
 
-def design_cut(spec: dict, start: int, stop: int) -> dict:
+def design_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
     """A design is one piece."""
     return spec
 
 
-def design_chunk(piece: dict) -> dict:
+def design_chunk(piece: dict[str, Any]) -> dict[str, Any]:
     """The answer of a design spec: linear equalities at once, else the search."""
     request = DesignRequest.model_validate(piece["request"])
     evaluations, seconds = piece["limits"]

@@ -6,10 +6,11 @@ seeded, with their statistics; sampled whole by the route, slice by slice by a j
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from pydantic.fields import FieldInfo
 
-from schemas.studies import SamplesRequest
+from schemas.studies import SampledParameter, SamplesRequest
 from service.lazy import numpy as np
 from service.model.quantities import OUTPUTS
 from service.studies.sampling import Distribution, map_points, unit_points
@@ -37,7 +38,8 @@ def field_bounds(field: FieldInfo) -> tuple[float, float]:
     return low, high
 
 
-def _distribution(base: dict, index: int, parameter) -> tuple[FieldInfo, Distribution]:
+def _distribution(base: dict[str, Any], index: int,
+                  parameter: SampledParameter) -> tuple[FieldInfo, Distribution]:
     loc = ["parameters", index]
     field = numeric_field(base, parameter.parameter, [*loc, "parameter"], "sample it")
     for name in ("min", "max", "mean"):
@@ -56,10 +58,11 @@ def _distribution(base: dict, index: int, parameter) -> tuple[FieldInfo, Distrib
         return field, Distribution("uniform", low, high)
     if not low < high:
         raise invalid(loc, "the truncation leaves no interval")
+    assert parameter.mean is not None and parameter.std is not None   # the model's rule
     return field, Distribution("normal", low, high, parameter.mean, parameter.std)
 
 
-def _points(request: SamplesRequest, base: dict,
+def _points(request: SamplesRequest, base: dict[str, Any],
             rows: tuple[int, int] | None = None) -> dict[str, np.ndarray]:
     """The sampled columns, by parameter path, each checked within its field's bounds;
     with ``rows = (start, stop)``, the sample's points ``[start, stop)`` alone."""
@@ -86,7 +89,7 @@ def output_names(request: SamplesRequest) -> list[str]:
     return list(request.outputs) if request.outputs is not None else list(OUTPUTS)
 
 
-def _check(request: SamplesRequest, max_points: int, base: dict) -> list[str]:
+def _check(request: SamplesRequest, max_points: int, base: dict[str, Any]) -> list[str]:
     """The request's own 422s (its size, outputs and distributions), before any point is
     sampled or evaluated; the output names."""
     count = request.sampling.count
@@ -100,7 +103,7 @@ def _check(request: SamplesRequest, max_points: int, base: dict) -> list[str]:
     return names
 
 
-def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict, int]:
+def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict[str, Any], int]:
     """A job of a samples request, checked as the route checks it, of ``sampling.count``
     points: its chunks evaluate slices of the sample, :func:`samples_finish` makes the
     route's answer of them."""
@@ -109,12 +112,12 @@ def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict, int]:
             "limit": max_points}, request.sampling.count
 
 
-def samples_cut(spec: dict, start: int, stop: int) -> dict:
+def samples_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
     """The sample's points ``[start, stop)``."""
     return {**spec, "start": start, "stop": stop}
 
 
-def samples_chunk(piece: dict) -> dict:
+def samples_chunk(piece: dict[str, Any]) -> dict[str, Any]:
     """The kept points of a slice of the sample: their parameter and output columns (in
     the route's order) and how many the slice holds. A point the model refuses (with
     ``on_invalid: error``) is the route's 422, which names the point by its index in
@@ -126,19 +129,20 @@ def samples_chunk(piece: dict) -> dict:
     return {"size": size, "count": stop - start, "columns": columns}
 
 
-def samples_finish(spec: dict, answers: list[dict]) -> dict:
+def samples_finish(spec: dict[str, Any], answers: list[dict[str, Any]]) -> dict[str, Any]:
     """The route's JSON answer from its chunks' answers, in order."""
     names = output_names(SamplesRequest.model_validate(spec["request"]))
     columns = {path: np.concatenate([np.asarray(a["columns"][path], dtype=float)
                                      for a in answers]) for path in answers[0]["columns"]}
     size = sum(a["size"] for a in answers)
-    summary: dict = {name: summarize(columns[name]) for name in names}
+    summary: dict[str, Any] = {name: summarize(columns[name]) for name in names}
     summary["invalid"] = int(sum(a["count"] for a in answers) - size)
     return {"size": size, "columns": columns, "summary": summary}
 
 
 def samples_columns(request: SamplesRequest, max_points: int, with_summary: bool = True,
-                    points: tuple[int, int] | None = None) -> tuple[int, dict, dict]:
+                    points: tuple[int, int] | None = None
+                    ) -> tuple[int, dict[str, Any], dict[str, Any]]:
     """``(size, columns, summary)`` of a validated samples request: the kept points'
     parameter and output columns, and per output its statistics (only ``with_summary``:
     sorting every column for its percentiles costs more than a steady state) plus
@@ -157,7 +161,7 @@ def samples_columns(request: SamplesRequest, max_points: int, with_summary: bool
                                    offset=start)
         keep = np.ones(count, dtype=bool)
     size = int(keep.sum())
-    summary: dict = ({name: summarize(values) for name, values in outputs.items()}
+    summary: dict[str, Any] = ({name: summarize(values) for name, values in outputs.items()}
                      if with_summary else {})
     summary["invalid"] = int(count - size)
     return size, {**columns, **outputs}, summary

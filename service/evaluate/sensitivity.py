@@ -5,6 +5,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from schemas.studies import SensitivityRequest
 from service.lazy import numpy as np
 from service.studies.sensitivity import evaluations, sobol_sensitivity
@@ -16,7 +18,7 @@ from .parameters import numeric_field, out_of_range
 __all__ = ["sensitivity_answer", "sensitivity_spec", "sensitivity_cut", "sensitivity_chunk"]
 
 
-def _ranges(base: dict, request: SensitivityRequest) -> None:
+def _ranges(base: dict[str, Any], request: SensitivityRequest) -> None:
     for index, parameter in enumerate(request.parameters):
         field = numeric_field(base, parameter.parameter, ["parameters", index, "parameter"],
                               "vary it")
@@ -28,7 +30,7 @@ def _ranges(base: dict, request: SensitivityRequest) -> None:
                           f"'{parameter.parameter}': {bad[1]}")
 
 
-def _check(request: SensitivityRequest, max_evaluations: int, base: dict) -> Plan:
+def _check(request: SensitivityRequest, max_evaluations: int, base: dict[str, Any]) -> Plan:
     """The request's own 422s (samples, size, ranges, outputs) before any evaluation;
     the plan of its outputs."""
     samples, dimensions = request.samples, len(request.parameters)
@@ -43,7 +45,8 @@ def _check(request: SensitivityRequest, max_evaluations: int, base: dict) -> Pla
     return plan_outputs(base, list(request.outputs), lambda i: ["outputs", i])
 
 
-def sensitivity_spec(request: SensitivityRequest, max_evaluations: int) -> tuple[dict, int]:
+def sensitivity_spec(request: SensitivityRequest,
+                     max_evaluations: int) -> tuple[dict[str, Any], int]:
     """A job of a sensitivity request, checked as the route checks it: one piece of its
     N (D + 2) evaluations."""
     _check(request, max_evaluations, request.base.model_dump())
@@ -51,18 +54,18 @@ def sensitivity_spec(request: SensitivityRequest, max_evaluations: int) -> tuple
             "limit": max_evaluations}, evaluations(request.samples, len(request.parameters))
 
 
-def sensitivity_cut(spec: dict, start: int, stop: int) -> dict:
+def sensitivity_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
     """A sensitivity study is one piece."""
     return spec
 
 
-def sensitivity_chunk(piece: dict) -> dict:
+def sensitivity_chunk(piece: dict[str, Any]) -> dict[str, Any]:
     """The answer of a sensitivity job: the route's own."""
     return sensitivity_answer(SensitivityRequest.model_validate(piece["request"]),
                               piece["limit"])
 
 
-def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dict:
+def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dict[str, Any]:
     """The response of a validated sensitivity request."""
     base = request.base.model_dump()
     plan = _check(request, max_evaluations, base)
@@ -72,7 +75,7 @@ def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dic
     evaluated = 0       # points before this call's: a refused point is named by its index
                         # in the whole (A, B, then each A_B^(i))
 
-    def function(x):
+    def function(x: np.ndarray) -> np.ndarray:
         nonlocal evaluated
         columns = {path: np.ascontiguousarray(x[j]) for j, path in enumerate(paths)}
         values = evaluate_outputs(base, columns, plan, x.shape[1], ("base",), "point",
@@ -91,7 +94,7 @@ def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dic
                                 [p.max for p in request.parameters], request.samples,
                                 request.seed)
 
-    def by_parameter(row) -> dict:
+    def by_parameter(row: np.ndarray) -> dict[str, float]:
         return {path: float(value) for path, value in zip(paths, row)}
 
     return {"outputs": {name: {"first_order": by_parameter(indices.first_order[k]),

@@ -18,11 +18,12 @@ from service.lazy import numpy as np
 from service.model import work
 from service.model.attitude import steady_state
 from service.model.errors import ModelInputError
+from service.model.quantities import TRACTION_OUTPUTS
 
 from .adapters import steady_state_params
 from .columns import evaluate_columns, table_elements
 from .errors import ProblemError, invalid, model_error
-from .results import TRACTION_OUTPUTS, output_columns, responses_json, steady_state_json
+from .results import output_columns, responses_json, steady_state_json
 from .tables import Columns
 from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
 
@@ -129,7 +130,8 @@ def _batch_warnings(items: list[dict[str, Any]], columns: Columns,
         for path, numbers in values.items():
             covered = rule_at(SteadyStateRequest, tuple(path.split(".")))
             if covered is not None:
-                bad = covered[1].breaks_each(np.asarray(numbers, dtype=float))
+                rule: Any = covered[1]          # a unit rule: numpy does its arithmetic
+                bad = rule.breaks_each(np.asarray(numbers, dtype=float))
                 suspects.update(np.asarray(indices)[bad].tolist())
     warnings = {index: found for index in sorted(suspects)
                 if (found := field_warnings(items[index], SteadyStateRequest,

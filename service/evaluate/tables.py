@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import io
 from collections.abc import Iterator
-from typing import TYPE_CHECKING, TypeAlias
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import orjson
 
@@ -85,7 +85,7 @@ def csv_blocks(columns: Columns) -> Iterator[bytes]:
 def npz_bytes(columns: Columns) -> bytes:
     """Columns as an uncompressed numpy ``.npz`` archive, one float64 array each."""
     buffer = io.BytesIO()
-    arrays: dict = {name: np.asarray(v, dtype=float) for name, v in columns.items()}
+    arrays: dict[str, Any] = {name: np.asarray(v, dtype=float) for name, v in columns.items()}
     np.savez(buffer, **arrays)
     return buffer.getvalue()
 
@@ -113,4 +113,5 @@ def parquet_bytes(columns: Columns) -> bytes:
     table = arrow_table(columns)
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink, **PARQUET_OPTIONS)
-    return sink.getvalue().to_pybytes()
+    data: bytes = sink.getvalue().to_pybytes()
+    return data
