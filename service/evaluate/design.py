@@ -7,7 +7,7 @@ solution, with its warnings.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any, Protocol, TypeAlias
+from typing import TYPE_CHECKING, Any, Protocol, TypeAlias, TypedDict
 
 from schemas.design import DesignRequest
 from schemas.fields import get_in, with_values
@@ -31,11 +31,19 @@ from .warnings import field_warnings, in_json, steady_values, steady_warnings
 if TYPE_CHECKING:
     from service.model.params import Load, Vehicle
 
-__all__ = ["design_answer", "pareto_answer", "dumped_base", "design_spec", "design_cut",
-           "design_chunk"]
+__all__ = ["DesignSpec", "SearchLimits", "design_answer", "pareto_answer", "dumped_base",
+           "design_spec", "design_cut", "design_chunk"]
 
 #: A point's steady state: the model's parameters and its result.
 State: TypeAlias = "tuple[Vehicle, Load, dict[str, Any]]"
+
+class DesignSpec(TypedDict):
+    """A checked design request as plain data (what a job stores), and the search's
+    limits: ``[evaluations, seconds]``."""
+
+    request: dict[str, Any]
+    limits: list[float]
+
 
 class SearchLimits(Protocol):
     """The settings a design's search is bounded by."""
@@ -262,24 +270,26 @@ def design_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     }, warnings)
 
 
-def design_spec(request: DesignRequest, settings: SearchLimits) -> tuple[dict[str, Any], int]:
+def design_spec(request: DesignRequest, settings: SearchLimits) -> tuple[DesignSpec, int]:
     """A validated design request with its free fields checked (the route's 422s) and
     the service's search limits, as plain data: one point of work."""
     _free(request.base.model_dump(exclude_none=True), request)
     limits = [settings.design_max_evaluations, settings.design_max_seconds]
-    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
-            "limits": limits}, 1
+    return DesignSpec(request=request.model_dump(mode="json", by_alias=True,
+                                                 exclude_unset=True),
+                      limits=limits), 1
 
 
-def design_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
+def design_cut(spec: DesignSpec, start: int, stop: int) -> DesignSpec:
     """A design is one piece."""
     return spec
 
 
-def design_chunk(piece: dict[str, Any]) -> dict[str, Any]:
+def design_chunk(piece: DesignSpec) -> dict[str, Any]:
     """The answer of a design spec: linear equalities at once, else the search."""
     request = DesignRequest.model_validate(piece["request"])
     evaluations, seconds = piece["limits"]
+    evaluations = int(evaluations)
     answer = design_answer(request, evaluations, seconds, exact_only=True)
     if answer is None:
         answer = design_answer(request, evaluations, seconds)

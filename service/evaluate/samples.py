@@ -6,7 +6,7 @@ seeded, with their statistics; sampled whole by the route, slice by slice by a j
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, TypedDict
 
 from pydantic.fields import FieldInfo
 
@@ -19,9 +19,41 @@ from service.studies.summary import summarize
 from .analyses import evaluate_outputs, evaluate_valid, plan_outputs
 from .errors import invalid
 from .parameters import numeric_field, out_of_range
+from .tables import Columns
 
-__all__ = ["samples_columns", "field_bounds", "output_names", "samples_spec", "samples_cut",
-           "samples_chunk", "samples_finish"]
+__all__ = ["SamplesSpec", "SamplesPiece", "SamplesChunk", "SamplesAnswer", "samples_columns",
+           "field_bounds", "output_names", "samples_spec", "samples_cut", "samples_chunk",
+           "samples_finish"]
+
+
+class SamplesSpec(TypedDict):
+    """A checked samples request as plain data (what a job stores), and its point limit."""
+
+    request: dict[str, Any]
+    limit: int
+
+
+class SamplesPiece(SamplesSpec, total=False):
+    """The sample's points ``[start, stop)`` (all of them without)."""
+
+    start: int
+    stop: int
+
+
+class SamplesChunk(TypedDict):
+    """A slice's kept points: ``size`` of its ``count``, and their columns."""
+
+    size: int
+    count: int
+    columns: Columns
+
+
+class SamplesAnswer(TypedDict):
+    """The answer of a samples request: the kept points' columns and their statistics."""
+
+    size: int
+    columns: Columns
+    summary: dict[str, Any]
 
 
 def field_bounds(field: FieldInfo) -> tuple[float, float]:
@@ -103,21 +135,22 @@ def _check(request: SamplesRequest, max_points: int, base: dict[str, Any]) -> li
     return names
 
 
-def samples_spec(request: SamplesRequest, max_points: int) -> tuple[dict[str, Any], int]:
+def samples_spec(request: SamplesRequest, max_points: int) -> tuple[SamplesSpec, int]:
     """A job of a samples request, checked as the route checks it, of ``sampling.count``
     points: its chunks evaluate slices of the sample, :func:`samples_finish` makes the
     route's answer of them."""
     _check(request, max_points, request.base.model_dump())
-    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
-            "limit": max_points}, request.sampling.count
+    return SamplesSpec(request=request.model_dump(mode="json", by_alias=True,
+                                                  exclude_unset=True),
+                       limit=max_points), request.sampling.count
 
 
-def samples_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
+def samples_cut(spec: SamplesSpec, start: int, stop: int) -> SamplesPiece:
     """The sample's points ``[start, stop)``."""
-    return {**spec, "start": start, "stop": stop}
+    return SamplesPiece(request=spec["request"], limit=spec["limit"], start=start, stop=stop)
 
 
-def samples_chunk(piece: dict[str, Any]) -> dict[str, Any]:
+def samples_chunk(piece: SamplesPiece) -> SamplesChunk:
     """The kept points of a slice of the sample: their parameter and output columns (in
     the route's order) and how many the slice holds. A point the model refuses (with
     ``on_invalid: error``) is the route's 422, which names the point by its index in
@@ -126,10 +159,10 @@ def samples_chunk(piece: dict[str, Any]) -> dict[str, Any]:
     count = request.sampling.count
     start, stop = piece.get("start", 0), piece.get("stop", count)
     size, columns, _ = samples_columns(request, piece["limit"], False, (start, stop))
-    return {"size": size, "count": stop - start, "columns": columns}
+    return SamplesChunk(size=size, count=stop - start, columns=columns)
 
 
-def samples_finish(spec: dict[str, Any], answers: list[dict[str, Any]]) -> dict[str, Any]:
+def samples_finish(spec: SamplesSpec, answers: list[SamplesChunk]) -> SamplesAnswer:
     """The route's JSON answer from its chunks' answers, in order."""
     names = output_names(SamplesRequest.model_validate(spec["request"]))
     columns = {path: np.concatenate([np.asarray(a["columns"][path], dtype=float)
@@ -137,7 +170,7 @@ def samples_finish(spec: dict[str, Any], answers: list[dict[str, Any]]) -> dict[
     size = sum(a["size"] for a in answers)
     summary: dict[str, Any] = {name: summarize(columns[name]) for name in names}
     summary["invalid"] = int(sum(a["count"] for a in answers) - size)
-    return {"size": size, "columns": columns, "summary": summary}
+    return SamplesAnswer(size=size, columns=columns, summary=summary)
 
 
 def samples_columns(request: SamplesRequest, max_points: int, with_summary: bool = True,

@@ -5,7 +5,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, TypedDict
 
 from schemas.studies import SensitivityRequest
 from service.lazy import numpy as np
@@ -15,7 +15,33 @@ from .analyses import Plan, evaluate_outputs, plan_outputs
 from .errors import invalid
 from .parameters import numeric_field, out_of_range
 
-__all__ = ["sensitivity_answer", "sensitivity_spec", "sensitivity_cut", "sensitivity_chunk"]
+__all__ = ["SensitivitySpec", "OutputIndices", "SensitivityAnswer", "sensitivity_answer",
+           "sensitivity_spec", "sensitivity_cut", "sensitivity_chunk"]
+
+
+class SensitivitySpec(TypedDict):
+    """A checked sensitivity request as plain data (what a job stores), and its limit of
+    evaluations."""
+
+    request: dict[str, Any]
+    limit: int
+
+
+#: One output's indices, by parameter path: first-order and total, and their 95 %
+#: confidence half-widths.
+class OutputIndices(TypedDict):
+    first_order: dict[str, float]
+    total: dict[str, float]
+    first_order_confidence: dict[str, float]
+    total_confidence: dict[str, float]
+
+
+class SensitivityAnswer(TypedDict):
+    """The answer of a sensitivity request: each output's indices."""
+
+    outputs: dict[str, OutputIndices]
+    evaluations: int
+    method: str
 
 
 def _ranges(base: dict[str, Any], request: SensitivityRequest) -> None:
@@ -46,26 +72,29 @@ def _check(request: SensitivityRequest, max_evaluations: int, base: dict[str, An
 
 
 def sensitivity_spec(request: SensitivityRequest,
-                     max_evaluations: int) -> tuple[dict[str, Any], int]:
+                     max_evaluations: int) -> tuple[SensitivitySpec, int]:
     """A job of a sensitivity request, checked as the route checks it: one piece of its
     N (D + 2) evaluations."""
     _check(request, max_evaluations, request.base.model_dump())
-    return {"request": request.model_dump(mode="json", by_alias=True, exclude_unset=True),
-            "limit": max_evaluations}, evaluations(request.samples, len(request.parameters))
+    return (SensitivitySpec(request=request.model_dump(mode="json", by_alias=True,
+                                                       exclude_unset=True),
+                            limit=max_evaluations),
+            evaluations(request.samples, len(request.parameters)))
 
 
-def sensitivity_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
+def sensitivity_cut(spec: SensitivitySpec, start: int, stop: int) -> SensitivitySpec:
     """A sensitivity study is one piece."""
     return spec
 
 
-def sensitivity_chunk(piece: dict[str, Any]) -> dict[str, Any]:
+def sensitivity_chunk(piece: SensitivitySpec) -> SensitivityAnswer:
     """The answer of a sensitivity job: the route's own."""
     return sensitivity_answer(SensitivityRequest.model_validate(piece["request"]),
                               piece["limit"])
 
 
-def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dict[str, Any]:
+def sensitivity_answer(request: SensitivityRequest,
+                       max_evaluations: int) -> SensitivityAnswer:
     """The response of a validated sensitivity request."""
     base = request.base.model_dump()
     plan = _check(request, max_evaluations, base)
@@ -97,10 +126,11 @@ def sensitivity_answer(request: SensitivityRequest, max_evaluations: int) -> dic
     def by_parameter(row: np.ndarray) -> dict[str, float]:
         return {path: float(value) for path, value in zip(paths, row)}
 
-    return {"outputs": {name: {"first_order": by_parameter(indices.first_order[k]),
-                               "total": by_parameter(indices.total[k]),
-                               "first_order_confidence":
-                                   by_parameter(indices.first_order_confidence[k]),
-                               "total_confidence": by_parameter(indices.total_confidence[k])}
-                        for k, name in enumerate(names)},
-            "evaluations": indices.evaluations, "method": "saltelli"}
+    return SensitivityAnswer(
+        outputs={name: OutputIndices(
+            first_order=by_parameter(indices.first_order[k]),
+            total=by_parameter(indices.total[k]),
+            first_order_confidence=by_parameter(indices.first_order_confidence[k]),
+            total_confidence=by_parameter(indices.total_confidence[k]))
+            for k, name in enumerate(names)},
+        evaluations=indices.evaluations, method="saltelli")

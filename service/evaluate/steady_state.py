@@ -8,7 +8,7 @@ them by a job.
 
 from __future__ import annotations
 
-from typing import Any, TypeAlias
+from typing import Any, TypeAlias, TypedDict
 
 from pydantic import BaseModel
 
@@ -27,12 +27,27 @@ from .results import output_columns, responses_json, steady_state_json
 from .tables import Columns
 from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
 
-__all__ = ["single_json", "batch_json", "column_rows", "column_breakpoints", "columns_spec",
-           "columns_cut", "columns_chunk", "columns_table"]
+__all__ = ["ColumnsSpec", "ColumnsPiece", "single_json", "batch_json", "column_rows",
+           "column_breakpoints", "columns_spec", "columns_cut", "columns_chunk", "columns_table"]
 
 #: Items of one form: the first of them (a template), their indices in the batch, and
 #: their numbers by dotted path.
 Group: TypeAlias = "tuple[dict[str, Any], list[int], dict[str, list[float]]]"
+
+
+class ColumnsSpec(TypedDict):
+    """A checked column request as plain data (what a job stores): its data and the
+    dotted paths of its row columns."""
+
+    data: dict[str, Any]
+    paths: list[str]
+
+
+class ColumnsPiece(ColumnsSpec):
+    """Rows of a column request: ``size`` of them from row ``offset``."""
+
+    offset: int
+    size: int
 
 
 def single_json(data: dict[str, Any]) -> bytes:
@@ -171,22 +186,22 @@ def column_breakpoints(data: dict[str, Any], columns: dict[str, Any]) -> int:
     return table_elements(with_values(data, dict.fromkeys(columns, ())))
 
 
-def columns_spec(body: BaseModel, limit: int) -> tuple[dict[str, Any], int]:
+def columns_spec(body: BaseModel, limit: int) -> tuple[ColumnsSpec, int]:
     """A validated column request, its rows counted and checked:
     ``({"data", "paths"}, rows)``, ``paths`` its columns."""
     data, columns, size = column_rows(body, limit)
-    return {"data": data, "paths": list(columns)}, size
+    return ColumnsSpec(data=data, paths=list(columns)), size
 
 
-def columns_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
+def columns_cut(spec: ColumnsSpec, start: int, stop: int) -> ColumnsPiece:
     """Rows ``[start, stop)`` of a column request: each column cut, the rest kept."""
     data = spec["data"]
     rows = {path: get_in(data, path)[start:stop] for path in spec["paths"]}
-    return {"data": with_values(data, rows), "paths": spec["paths"], "offset": start,
-            "size": stop - start}
+    return ColumnsPiece(data=with_values(data, rows), paths=spec["paths"], offset=start,
+                        size=stop - start)
 
 
-def columns_chunk(piece: dict[str, Any]) -> Columns:
+def columns_chunk(piece: ColumnsPiece) -> Columns:
     """The output columns of rows of a column request: the one evaluation of the
     route, run on every row by it and chunk by chunk by a job."""
     data = piece["data"]
@@ -199,4 +214,4 @@ def columns_chunk(piece: dict[str, Any]) -> Columns:
 
 def columns_table(data: dict[str, Any], columns: dict[str, Any], size: int) -> Columns:
     """The output columns of every row of a column request (:func:`column_rows`)."""
-    return columns_chunk(columns_cut({"data": data, "paths": list(columns)}, 0, size))
+    return columns_chunk(columns_cut(ColumnsSpec(data=data, paths=list(columns)), 0, size))

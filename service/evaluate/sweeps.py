@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypedDict
 
 from schemas.sweeps import Axis, SweepRequest
 from service.lazy import numpy as np
@@ -22,8 +22,24 @@ from .errors import invalid
 from .parameters import numeric_field, out_of_range
 from .tables import Columns
 
-__all__ = ["Sweep", "axis_length", "grid_size", "sweep_spec", "sweep_cut", "sweep_chunk",
-           "sweep_grid"]
+__all__ = ["Sweep", "SweepSpec", "SweepPiece", "axis_length", "grid_size", "sweep_spec",
+           "sweep_cut", "sweep_chunk", "sweep_grid"]
+
+
+class SweepSpec(TypedDict):
+    """A checked sweep as plain data (what a job stores)."""
+
+    base: dict[str, Any]
+    parameters: list[str]
+    axes: list[list[float]]
+    outputs: list[str] | None
+
+
+class SweepPiece(SweepSpec):
+    """The grid points ``[start, stop)`` of a sweep."""
+
+    start: int
+    stop: int
 
 
 def _axis(base: dict[str, Any], index: int, axis: Axis) -> np.ndarray:
@@ -73,7 +89,7 @@ def grid_size(request: SweepRequest) -> int:
     return math.prod(axis_length(axis) for axis in request.axes)
 
 
-def sweep_spec(request: SweepRequest, max_points: int) -> tuple[dict[str, Any], int]:
+def sweep_spec(request: SweepRequest, max_points: int) -> tuple[SweepSpec, int]:
     """The grid of a validated sweep request, checked (422s naming the axis), as plain
     data: ``({"base", "parameters", "axes", "outputs"}, points)``; the grid itself is
     expanded chunk by chunk (:func:`sweep_chunk`)."""
@@ -85,16 +101,17 @@ def sweep_spec(request: SweepRequest, max_points: int) -> tuple[dict[str, Any], 
     axes = [_axis(base, i, axis).tolist() for i, axis in enumerate(request.axes)]
     if request.outputs is not None:     # each output's analysis has its inputs: 422s now
         plan_outputs(base, request.outputs, lambda i: ["outputs", i])
-    return {"base": base, "parameters": [a.parameter for a in request.axes], "axes": axes,
-            "outputs": request.outputs}, size
+    return SweepSpec(base=base, parameters=[a.parameter for a in request.axes], axes=axes,
+                     outputs=request.outputs), size
 
 
-def sweep_cut(spec: dict[str, Any], start: int, stop: int) -> dict[str, Any]:
+def sweep_cut(spec: SweepSpec, start: int, stop: int) -> SweepPiece:
     """The grid points ``[start, stop)`` of a sweep (flat index, first axis slowest)."""
-    return {**spec, "start": start, "stop": stop}
+    return SweepPiece(base=spec["base"], parameters=spec["parameters"], axes=spec["axes"],
+                      outputs=spec["outputs"], start=start, stop=stop)
 
 
-def sweep_chunk(piece: dict[str, Any]) -> Columns:
+def sweep_chunk(piece: SweepPiece) -> Columns:
     """The swept columns and the output columns of a slice of the grid: the one
     evaluation of a sweep, run on the whole grid by the route and chunk by chunk by a
     job."""

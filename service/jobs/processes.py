@@ -37,15 +37,16 @@ class Process:
 
     id: str
     kind: str            # "columns": a {"size", "columns"} answer; "document": one JSON body
-    prepare: Callable[[Any, Any], tuple[dict, int]]
-    cut: Callable[[dict, int, int], dict]
-    chunk: Callable[[dict], Any]
+    # each study's spec and pieces are its own TypedDicts (plain dicts)
+    prepare: Callable[[Any, Any], tuple[Any, int]]
+    cut: Callable[[Any, int, int], Any]
+    chunk: Callable[[Any], Any]
     #: A one-piece study is one chunk whatever its points.
     one_piece: bool = False
     #: The setting passed to ``prepare``; None: the settings.
     limit: str | None = "job_max_points"
     #: A document study in chunks: the function making its document of their answers.
-    finish: Callable[[dict, list], dict] | None = None
+    finish: Callable[[Any, list[Any]], Any] | None = None
 
     def prepare_spec(self, body, settings) -> tuple[dict, int]:
         return self.prepare(body, settings if self.limit is None
