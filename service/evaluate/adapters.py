@@ -16,7 +16,13 @@ from typing import TYPE_CHECKING, Any
 from service.lazy import numpy as np
 from service.model.attitude import longitudinal_force
 from service.model.errors import ModelInputError
-from service.model.geometry import OUTBOARD, Constant, derivative_from_anti, derivative_from_svic
+from service.model.geometry import (
+    OUTBOARD,
+    Constant,
+    Geometry,
+    derivative_from_anti,
+    derivative_from_svic,
+)
 from service.model.geometry import Curve as GeometryCurve
 from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
 from service.model.pitchplane import (
@@ -36,7 +42,7 @@ from service.model.road import (
     random_profile,
     tabulated_profile,
 )
-from service.model.springs import Curve, Linear, Stop, WithStops
+from service.model.springs import Curve, Linear, Spring, Stop, WithStops
 
 if TYPE_CHECKING:
     from service.model.params import Value
@@ -45,7 +51,7 @@ __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params"
            "ride_params", "rough_road", "response_load", "force_profile", "road_displacement",
            "loc_of"]
 
-def _request_fields() -> dict[str, tuple]:
+def _request_fields() -> dict[str, tuple[Any, ...]]:
     """The location (``loc`` without ``"body"``) of every field of every request model
     that the adapters read, by its dotted name: derived from the schemas, so that a new
     field is found without a declaration here."""
@@ -54,9 +60,9 @@ def _request_fields() -> dict[str, tuple]:
     from schemas.fields import nested_models
     from schemas.ride import RideRequest
 
-    fields: dict[str, tuple] = {}
+    fields: dict[str, tuple[Any, ...]] = {}
 
-    def walk(model, prefix: tuple) -> None:
+    def walk(model: Any, prefix: tuple[Any, ...]) -> None:
         for name, field in model.model_fields.items():
             loc = (*prefix, field.alias or name)
             fields.setdefault(".".join(loc), loc)
@@ -91,7 +97,7 @@ _LOCS = {
 _LISTS = {"adhesion": ("adhesion",)}
 
 
-def loc_of(parameter: str, index: int | None = None) -> tuple:
+def loc_of(parameter: str, index: int | None = None) -> tuple[Any, ...]:
     """The request path (``loc`` without ``"body"``) of a model parameter; for a list,
     of its element ``index``: the request field of the same dotted name (after
     :data:`_RENAMED`), else its nearest enclosing field, else the body."""
@@ -112,12 +118,12 @@ def loc_of(parameter: str, index: int | None = None) -> tuple:
     return ()
 
 
-def _given(value, default):
+def _given(value: Any, default: Any) -> Any:
     """``value``, or ``default`` where the request leaves it out (None)."""
     return default if value is None else value
 
 
-def _geometry(axle: str, data: dict, request: dict):
+def _geometry(axle: str, data: dict[str, Any], request: dict[str, Any]) -> Geometry:
     anti = data.get("anti_percent")
     if anti is not None:
         if request.get("longitudinal") is None:
@@ -138,11 +144,11 @@ def _geometry(axle: str, data: dict, request: dict):
     return Constant(derivative)
 
 
-def _stop(data):
+def _stop(data: dict[str, Any] | None) -> Stop | None:
     return None if data is None else Stop(data["clearance"], data["stiffness"])
 
 
-def _spring(data: dict):
+def _spring(data: dict[str, Any]) -> Spring:
     curve = data.get("spring_curve")
     spring = Linear(data["stiffness"]) if curve is None else Curve(curve["deflection"],
                                                                    curve["force"])
@@ -157,7 +163,7 @@ _PLAIN_AXLE = tuple(f.name for f in dataclasses.fields(Axle)
                     if f.name not in ("spring", "geometry"))
 
 
-def _axle(axle: str, data: dict, geometry: bool, request: dict) -> Axle:
+def _axle(axle: str, data: dict[str, Any], geometry: bool, request: dict[str, Any]) -> Axle:
     get = data.get
     has_geometry = (get("derivative") is not None or get("instant_centre") is not None
                     or get("derivative_curve") is not None or get("anti_percent") is not None)
@@ -173,15 +179,16 @@ def _axle(axle: str, data: dict, geometry: bool, request: dict) -> Axle:
                 **plain)
 
 
-def _mass(vehicle: dict):
+def _mass(vehicle: dict[str, Any]) -> Value | None:
+    mass: Value | None = None
     if vehicle.get("mass") is not None:
-        return vehicle["mass"]
-    if vehicle.get("weight") is not None:
-        return vehicle["weight"] / STANDARD_GRAVITY
-    return None
+        mass = vehicle["mass"]
+    elif vehicle.get("weight") is not None:
+        mass = vehicle["weight"] / STANDARD_GRAVITY
+    return mass
 
 
-def body_params(vehicle: dict) -> Body:
+def body_params(vehicle: dict[str, Any]) -> Body:
     """The :class:`Body` of a request's ``vehicle``, its wheelbase checked."""
     body = Body(vehicle["a"], vehicle["b"], vehicle["cg_height"], _mass(vehicle),
                 vehicle.get("pitch_inertia"))
@@ -189,7 +196,7 @@ def body_params(vehicle: dict) -> Body:
     return body
 
 
-def vehicle_params(data: dict, geometry: bool = True) -> Vehicle:
+def vehicle_params(data: dict[str, Any], geometry: bool = True) -> Vehicle:
     """The :class:`Vehicle` of a request's ``vehicle`` and ``suspension``, checked
     (wheelbase, positive definite suspension matrix); each axle's geometry required
     unless ``geometry`` is False (the modes and the ride do not use it: then an axle
@@ -206,7 +213,7 @@ def vehicle_params(data: dict, geometry: bool = True) -> Vehicle:
     return result
 
 
-def load_params(data: dict) -> Load:
+def load_params(data: dict[str, Any]) -> Load:
     """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``); on a
     grade, with aero or with traction the :class:`RoadLoad` of :func:`road_load_params`."""
     if (_grade_percent(data) is not None or data.get("aero") is not None
@@ -223,13 +230,13 @@ def load_params(data: dict) -> Load:
                       front_fraction=longitudinal.get("front_fraction"))
 
 
-def _grade_percent(data: dict):
+def _grade_percent(data: dict[str, Any]) -> float | None:
     """The steady-state road's grade [%], or None (no road, or a time response's road)."""
     road = data.get("road")
     return None if not isinstance(road, dict) else road.get("grade_percent")
 
 
-def road_load_params(data: dict) -> RoadLoad:
+def road_load_params(data: dict[str, Any]) -> RoadLoad:
     """The :class:`RoadLoad` of a request with ``road``, ``aero`` or ``traction``.
 
     ``longitudinal.acceleration_g`` is the acceleration along the road:
@@ -271,12 +278,12 @@ def road_load_params(data: dict) -> RoadLoad:
                      drive_share=None if drive is None else DRIVES[drive], **forces)
 
 
-def steady_state_params(data: dict) -> tuple[Vehicle, Load]:
+def steady_state_params(data: dict[str, Any]) -> tuple[Vehicle, Load]:
     """Vehicle and load of a steady-state request."""
     return vehicle_params(data), load_params(data)
 
 
-def dynamics_params(data: dict, geometry: bool = True) -> Vehicle:
+def dynamics_params(data: dict[str, Any], geometry: bool = True) -> Vehicle:
     """The vehicle of a dynamics request: mass (or weight) and pitch inertia required,
     the geometry unless ``geometry`` is False (the modes, the ride). Tyres and unsprung
     masses are checked by the half car (:func:`service.model.systems.ride_system`):
@@ -288,7 +295,7 @@ def dynamics_params(data: dict, geometry: bool = True) -> Vehicle:
     return vehicle
 
 
-def rough_road(road: dict) -> dict:
+def rough_road(road: dict[str, Any]) -> dict[str, Any]:
     """``speed`` [m/s], ``road_class`` (or None), ``roughness`` Gd(n0) [m^3] and
     ``waviness`` [-] of a request's ISO 8608 ``road``."""
     name = road.get("road_class")
@@ -297,7 +304,7 @@ def rough_road(road: dict) -> dict:
             "waviness": _given(road.get("waviness"), DEFAULT_WAVINESS)}
 
 
-def ride_params(data: dict) -> tuple[Vehicle, dict]:
+def ride_params(data: dict[str, Any]) -> tuple[Vehicle, dict[str, Any]]:
     """The vehicle of a ride request and the keyword inputs of
     :func:`service.model.ride.ride` other than the vehicle's: ``speed``,
     ``roughness``, ``waviness``, ``band``, ``seats`` and the log-spaced ``frequency``."""
@@ -310,12 +317,12 @@ def ride_params(data: dict) -> tuple[Vehicle, dict]:
     }
 
 
-def response_load(data: dict) -> Load:
+def response_load(data: dict[str, Any]) -> Load:
     """The full :class:`Load` of a time-response request; none without ``longitudinal``."""
     return Load(0.0, 0.0) if data.get("longitudinal") is None else load_params(data)
 
 
-def force_profile(simulation: dict) -> tuple:
+def force_profile(simulation: dict[str, Any]) -> tuple[Any, ...]:
     """The longitudinal force's scale of a time-response request as ``(times [s],
     scales [-])`` (linear between, held beyond), and its final scale.
 
@@ -335,7 +342,8 @@ RANDOM_ROAD_SPACING = 0.05
 RANDOM_ROAD_POINTS = 2_000_000
 
 
-def road_displacement(road: dict | None, time, wheelbase: float):
+def road_displacement(road: dict[str, Any] | None, time: np.ndarray,
+                      wheelbase: float) -> np.ndarray | None:
     """``(samples, 2)`` road displacements under the front and rear wheels [m], down
     positive, of a time-response request's ``road``; None for a level road.
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 from schemas.fields import with_values
 from service.lazy import numpy as np
@@ -29,6 +29,12 @@ from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 from .adapters import loc_of, steady_state_params
 from .errors import ProblemError, invalid
 from .results import output_columns
+
+if TYPE_CHECKING:
+    from service.model.params import Load, Vehicle
+
+#: A steady state: the model's parameters and its result.
+State: TypeAlias = "tuple[Vehicle, Load, dict[str, Any]]"
 
 __all__ = ["Plan", "plan_outputs", "evaluate_outputs", "evaluate_valid"]
 
@@ -49,7 +55,8 @@ class Plan:
         return tuple(self.by_analysis)
 
 
-def plan_outputs(base: dict, names: Sequence[str], loc: Callable[[int], Sequence]) -> Plan:
+def plan_outputs(base: dict[str, Any], names: Sequence[str],
+                 loc: Callable[[int], Sequence[Any]]) -> Plan:
     """The analyses that ``names`` need, each output's inputs checked in ``base``: a 422
     at ``loc(i)`` for an output whose analysis lacks its inputs, or an unknown seat."""
     groups: dict[str, list[str]] = {}
@@ -75,7 +82,7 @@ def plan_outputs(base: dict, names: Sequence[str], loc: Callable[[int], Sequence
     return Plan(tuple(names), groups)
 
 
-def _loc(analysis: str, parameter: str) -> tuple:
+def _loc(analysis: str, parameter: str) -> tuple[Any, ...]:
     """Where in a design point a model error of ``analysis`` is."""
     head = parameter.split(".")[0]
     if analysis == "braking" and parameter == "adhesion":
@@ -87,8 +94,9 @@ def _loc(analysis: str, parameter: str) -> tuple:
     return loc_of(parameter)
 
 
-def _point_problem(exc: ModelInputError, prefix: tuple, columns: dict, index: int,
-                   what: str, analysis: str = "steady", offset: int = 0) -> ProblemError:
+def _point_problem(exc: ModelInputError, prefix: tuple[Any, ...], columns: dict[str, Any],
+                   index: int, what: str, analysis: str = "steady",
+                   offset: int = 0) -> ProblemError:
     """A 422 at the field of a model error, naming the point ``index`` of ``columns`` by
     its index in the whole, ``offset + index``; the problem carries the index in
     ``columns`` (``problem.index``)."""
@@ -100,8 +108,8 @@ def _point_problem(exc: ModelInputError, prefix: tuple, columns: dict, index: in
     return problem
 
 
-def _steady(base: dict, columns: dict, prefix: tuple, what: str, split: bool = True,
-            offset: int = 0):
+def _steady(base: dict[str, Any], columns: dict[str, Any], prefix: tuple[Any, ...], what: str,
+            split: bool = True, offset: int = 0) -> State:
     try:
         vehicle, load = steady_state_params(with_values(base, columns))
         return vehicle, load, steady_state(vehicle, load, split=split)
@@ -122,8 +130,8 @@ def _key(name: str) -> str:
 BLOCK_POINTS = 4096
 
 
-def _blocks(run: Callable[[dict, int, int], dict], columns: dict, size: int,
-            names: list[str]) -> dict:
+def _blocks(run: Callable[[dict[str, Any], int, int], dict[str, Any]],
+            columns: dict[str, Any], size: int, names: list[str]) -> dict[str, Any]:
     """``run(columns of a block, its size, its first point)`` over blocks of
     :data:`BLOCK_POINTS` points (one call without columns), as full columns;
     :func:`service.model.work.check` after each block, counting its points."""
@@ -139,8 +147,8 @@ def _blocks(run: Callable[[dict, int, int], dict], columns: dict, size: int,
     return out
 
 
-def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
-           what: str, offset: int) -> dict:
+def _modes(base: dict[str, Any], columns: dict[str, Any], size: int, names: list[str],
+           prefix: tuple[Any, ...], what: str, offset: int) -> dict[str, Any]:
     """The modes outputs of every point: the points' systems stacked from the columns'
     arrays, their eigen-problems solved in one batched call each and their modes named,
     scaled and indexed over all points at once
@@ -152,7 +160,7 @@ def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple
 
     keys = [_key(name) for name in names]
 
-    def run(block: dict, count: int, first: int) -> dict:
+    def run(block: dict[str, Any], count: int, first: int) -> dict[str, Any]:
         data = with_values(base, block) if block else base
         try:
             system = ride_system_of(dynamics_params(data, geometry=False))
@@ -172,14 +180,14 @@ def _modes(base: dict, columns: dict, size: int, names: list[str], prefix: tuple
     return _blocks(run, columns, size, names)
 
 
-def _ride_body(data: dict) -> dict:
+def _ride_body(data: dict[str, Any]) -> dict[str, Any]:
     """The ``/v1/ride`` request of a design point (its answered frequencies unused)."""
     return {"vehicle": data["vehicle"], "suspension": data["suspension"], **data["ride"],
             "frequencies": {"start": 1.0, "stop": 2.0, "num": 2}}
 
 
-def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
-          what: str, offset: int) -> dict:
+def _ride(base: dict[str, Any], columns: dict[str, Any], size: int, names: list[str],
+          prefix: tuple[Any, ...], what: str, offset: int) -> dict[str, Any]:
     """The ride outputs of every point in one vectorised evaluation per block
     (:func:`service.model.ride_batch.ride_many`): the points' systems stacked from the
     columns' arrays, built and checked as the ``/v1/ride`` route builds them."""
@@ -188,7 +196,7 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
 
     from .adapters import ride_params
 
-    def run(block: dict, count: int, first: int) -> dict:
+    def run(block: dict[str, Any], count: int, first: int) -> dict[str, Any]:
         data = with_values(base, block) if block else base
         try:
             vehicle, given = ride_params(_ride_body(data))
@@ -209,7 +217,8 @@ def _ride(base: dict, columns: dict, size: int, names: list[str], prefix: tuple,
     return _blocks(run, columns, size, names)
 
 
-def _braking(base: dict, vehicle, load, names: list[str], size: int) -> dict:
+def _braking(base: dict[str, Any], vehicle: Vehicle, load: Load, names: list[str],
+             size: int) -> dict[str, Any]:
     inputs = base["braking"]
     body = vehicle.body
     weight = body.weight
@@ -224,14 +233,14 @@ def _braking(base: dict, vehicle, load, names: list[str], size: int) -> dict:
     return {name: _column(values[_key(name)], size) for name in names}
 
 
-def _column(value, size: int):
+def _column(value: Any, size: int) -> np.ndarray:
     array = np.asarray(value, dtype=float)
     return np.ascontiguousarray(array) if array.shape == (size,) else np.full(size, array)
 
 
-def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
-                     prefix: tuple = ("base",), what: str = "grid point",
-                     offset: int = 0) -> dict:
+def evaluate_outputs(base: dict[str, Any], columns: dict[str, Any], plan: Plan, size: int,
+                     prefix: tuple[Any, ...] = ("base",), what: str = "grid point",
+                     offset: int = 0) -> dict[str, Any]:
     """The outputs of ``plan`` at the design points ``base`` with ``columns`` set (each an
     array of ``size``), as float arrays (NaN where undefined), by name.
 
@@ -240,7 +249,7 @@ def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
     ``offset`` is the index of the columns' first point in the whole (a chunk of a job
     names the point as the whole request would).
     """
-    out: dict = {}
+    out: dict[str, Any] = {}
     steady = plan.by_analysis.get("steady", [])
     vehicle = load = None
     if steady or "braking" in plan.by_analysis:
@@ -250,6 +259,7 @@ def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
             out.update(output_columns(vehicle, load, result, steady, size=size))
     if "braking" in plan.by_analysis:
         names = plan.by_analysis["braking"]
+        assert vehicle is not None and load is not None     # the steady state ran above
         try:
             out.update(_braking(base, vehicle, load, names, size))
         except ModelInputError as exc:
@@ -264,8 +274,9 @@ def evaluate_outputs(base: dict, columns: dict, plan: Plan, size: int,
     return {name: out[name] for name in plan.names}
 
 
-def evaluate_valid(base: dict, columns: dict, plan: Plan, size: int,
-                   prefix: tuple = ("base",), what: str = "point") -> tuple[dict, np.ndarray]:
+def evaluate_valid(base: dict[str, Any], columns: dict[str, Any], plan: Plan, size: int,
+                   prefix: tuple[Any, ...] = ("base",),
+                   what: str = "point") -> tuple[dict[str, Any], np.ndarray]:
     """As :func:`evaluate_outputs`, but points the model refuses are dropped: ``(outputs
     of the kept points, the kept mask)``. Each refused point is found by one evaluation."""
     keep = np.ones(size, dtype=bool)

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
 from schemas.fields import with_values
 from service.lazy import numpy as np
 from service.model import work
@@ -12,6 +15,9 @@ from service.model.quantities import needs_split
 from .adapters import steady_state_params
 from .errors import model_error
 from .results import output_columns
+
+if TYPE_CHECKING:
+    from service.model.params import Load, Vehicle
 
 __all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "table_elements",
            "CHUNK_POINTS"]
@@ -46,8 +52,9 @@ def chunk_points(breakpoints: int) -> int:
     return max(1, min(CHUNK_POINTS, CHUNK_ELEMENTS // max(breakpoints, 1)))
 
 
-def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
-                     offset: int = 0, split: bool = True):
+def evaluate_located(data: dict[str, Any], columns: dict[str, np.ndarray],
+                     prefix: tuple[Any, ...], what: str, offset: int = 0,
+                     split: bool = True) -> tuple[Vehicle, Load, dict[str, Any]]:
     """The steady state of request ``data`` with each dotted path of ``columns`` set to
     its array: ``(vehicle, load, result)``, in one vectorized call.
 
@@ -68,8 +75,9 @@ def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
         raise problem from None
 
 
-def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
-                     size: int, names=None, breakpoints: int = 0,
+def evaluate_columns(data: dict[str, Any], columns: dict[str, np.ndarray],
+                     prefix: tuple[Any, ...], what: str, size: int,
+                     names: Sequence[str] | None = None, breakpoints: int = 0,
                      offset: int = 0) -> dict[str, np.ndarray]:
     """The output columns ``names`` (default all) of ``size`` points, as
     :func:`evaluate_located` and :func:`service.api.results.output_columns` give them,

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
-from typing import Annotated
+from typing import Annotated, Any
 
 from pydantic import TypeAdapter, ValidationError
 from pydantic.fields import FieldInfo
@@ -22,10 +22,10 @@ from .errors import invalid
 __all__ = ["numeric_field", "out_of_range"]
 
 
-_ADAPTERS: dict[int, tuple[FieldInfo, TypeAdapter]] = {}
+_ADAPTERS: dict[int, tuple[FieldInfo, TypeAdapter[Any]]] = {}
 
 
-def _values_adapter(field: FieldInfo) -> TypeAdapter:
+def _values_adapter(field: FieldInfo) -> TypeAdapter[Any]:
     """Pydantic's own validator of a list of values of a request field (built once per
     field: building one costs far more than a small request's physics)."""
     known = _ADAPTERS.get(id(field))
@@ -48,7 +48,7 @@ def _point_field(path: str) -> tuple[FieldInfo | None, bool]:
     return field, is_number_field(field)
 
 
-def numeric_field(base: dict, path: str, loc: Sequence, verb: str) -> FieldInfo:
+def numeric_field(base: dict[str, Any], path: str, loc: Sequence[Any], verb: str) -> FieldInfo:
     """The field at ``path`` of the design point (the steady-state request and the other
     analyses' inputs), a number that ``base`` sets.
 

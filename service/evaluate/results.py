@@ -8,6 +8,8 @@ floats and a whole sweep's columns from arrays alike.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import Any
 
 import orjson
 
@@ -28,8 +30,8 @@ __all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_respo
            "responses_json"]
 
 
-def _nest(flat: dict) -> dict:
-    tree: dict = {}
+def _nest(flat: dict[str, Any]) -> dict[str, Any]:
+    tree: dict[str, Any] = {}
     for path, value in flat.items():
         *parents, last = path.split(".")
         node = tree
@@ -49,7 +51,7 @@ def _template() -> bytes:
 _TEMPLATE = _template()
 
 
-def _column(value, size: int) -> np.ndarray:
+def _column(value: Any, size: int) -> np.ndarray:
     """``value`` as a contiguous float array of ``size`` (a scalar is repeated)."""
     array = np.asarray(value, dtype=float)
     if array.shape == (size,):
@@ -57,8 +59,9 @@ def _column(value, size: int) -> np.ndarray:
     return np.full(size, array)
 
 
-def output_columns(vehicle: Vehicle, load: Load, result: dict, names=None,
-                   size: int = 1) -> dict:
+def output_columns(vehicle: Vehicle, load: Load, result: dict[str, Any],
+                   names: Sequence[str] | None = None,
+                   size: int = 1) -> dict[str, Any]:
     """The outputs ``names`` (default all, with the traction outputs where the request
     asks for traction) as float arrays of ``size`` (NaN: undefined)."""
     if names is None:
@@ -68,13 +71,13 @@ def output_columns(vehicle: Vehicle, load: Load, result: dict, names=None,
     return {q.path: _column(q.get(vehicle, load, result), size) for q in quantities}
 
 
-def _has_traction(result: dict) -> bool:
+def _has_traction(result: dict[str, Any]) -> bool:
     return "traction_max_acceleration_g" in result
 
 
-def _traction_object(values: dict) -> dict:
+def _traction_object(values: dict[str, Any]) -> dict[str, Any]:
     """The response's ``traction`` object from its numbers by path (one point)."""
-    def number(path):
+    def number(path: str) -> float | None:
         value = float(values[path])
         return None if math.isnan(value) else value
 
@@ -85,7 +88,7 @@ def _traction_object(values: dict) -> dict:
             "wheelspin": bool(values["traction.wheelspin"])}
 
 
-def _with_traction(response: bytes, values: dict) -> bytes:
+def _with_traction(response: bytes, values: dict[str, Any]) -> bytes:
     """A response's JSON with its ``traction`` object last."""
     return response[:-1] + b',"traction":' + orjson.dumps(_traction_object(values)) + b"}"
 
@@ -101,7 +104,7 @@ def _placed(quantity: Quantity) -> tuple[str | None, str, Getter, bool]:
 _LAYOUT = tuple(_placed(q) for q in STEADY_STATE)
 
 
-def steady_state_json(vehicle: Vehicle, load: Load, result: dict) -> bytes:
+def steady_state_json(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> bytes:
     """The ``/v1/steady-state`` response of one point (floats) as JSON bytes, undefined
     outputs null: the numbers written at once by orjson and spliced into the
     one-response template, as for a batch."""
@@ -117,9 +120,9 @@ def steady_state_json(vehicle: Vehicle, load: Load, result: dict) -> bytes:
     return response
 
 
-def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
+def steady_state_response(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[str, Any]:
     """The ``/v1/steady-state`` response of one point (floats), undefined ratios null."""
-    body: dict = {}
+    body: dict[str, Any] = {}
     for group, key, get, nullable in _LAYOUT:
         number = float(get(vehicle, load, result))
         value = None if nullable and math.isnan(number) else number
@@ -136,7 +139,7 @@ def steady_state_response(vehicle: Vehicle, load: Load, result: dict) -> dict:
     return body
 
 
-def responses_json(columns: dict, warnings: dict[int, list] | None = None) -> bytes:
+def responses_json(columns: dict[str, Any], warnings: dict[int, list[Any]] | None = None) -> bytes:
     """``{"results": [...]}`` of the output ``columns`` (every output, in OUTPUTS order,
     of one length > 0), as JSON bytes; ``warnings`` by item index, for the items that
     have any.

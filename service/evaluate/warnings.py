@@ -41,11 +41,12 @@ _READ = (*_LENGTH_OUTPUTS, *(by_path(path) for path in STEADY_STATE_INPUTS))
 _GEOMETRY = ("anti_percent", "derivative", "instant_centre", "derivative_curve")
 
 
-def _warning(code: str, message: str, loc: Iterable) -> dict:
+def _warning(code: str, message: str, loc: Iterable[Any]) -> dict[str, Any]:
     return {"code": code, "message": message, "loc": list(loc)}
 
 
-def field_warnings(data: dict, model: type[BaseModel], prefix: tuple = ("body",)) -> list[dict]:
+def field_warnings(data: dict[str, Any], model: type[BaseModel],
+                   prefix: tuple[Any, ...] = ("body",)) -> list[dict[str, Any]]:
     """A ``units`` warning per number of validated ``data`` (of ``model``) outside its
     unit's plausible range, located from ``prefix``."""
     return [_warning("units", f"{'.'.join(map(str, loc))}: {rule.message(value)}",
@@ -60,7 +61,8 @@ def _float(value: Any) -> float:
         return float(value.ravel()[0])
 
 
-def output_warnings(values: dict[str, Any], prefix: tuple = ("response",)) -> list[dict]:
+def output_warnings(values: dict[str, Any],
+                    prefix: tuple[Any, ...] = ("response",)) -> list[dict[str, Any]]:
     """A ``units`` warning per length of an answer (by its dotted path in ``values``)
     over the length rule's limit (never for an undefined one, NaN)."""
     limit = _LENGTH.high
@@ -75,7 +77,7 @@ def output_warnings(values: dict[str, Any], prefix: tuple = ("response",)) -> li
     return warnings
 
 
-def _loc(concerns: str, request: dict) -> tuple:
+def _loc(concerns: str, request: dict[str, Any]) -> tuple[Any, ...]:
     """The request field a finding concerns: an axle's geometry by the field given."""
     axle, _, what = concerns.partition(".")
     if what == "geometry":
@@ -87,21 +89,22 @@ def _loc(concerns: str, request: dict) -> tuple:
     return loc_of(concerns)
 
 
-def finding_warnings(findings: Iterable[Finding], request: dict,
-                     prefix: tuple = ("body",)) -> list[dict]:
+def finding_warnings(findings: Iterable[Finding], request: dict[str, Any],
+                     prefix: tuple[Any, ...] = ("body",)) -> list[dict[str, Any]]:
     """The model's findings as warnings located at the fields of ``request`` (its
     validated data) they concern, from ``prefix``."""
     return [_warning(f.code, f.message, (*prefix, *_loc(f.concerns, request)))
             for f in findings]
 
 
-def steady_values(vehicle: Vehicle, load: Load, result: dict) -> dict[str, Any]:
+def steady_values(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[str, Any]:
     """The outputs of one steady state that its warnings read, by response path."""
     return {q.path: q.get(vehicle, load, result) for q in _READ}
 
 
-def steady_warnings(values: dict[str, Any], request: dict, prefix: tuple = ("body",),
-                    answer: tuple = ("response",)) -> list[dict]:
+def steady_warnings(values: dict[str, Any], request: dict[str, Any],
+                    prefix: tuple[Any, ...] = ("body",),
+                    answer: tuple[Any, ...] = ("response",)) -> list[dict[str, Any]]:
     """The answer's warnings of one steady state, from its outputs by path
     (:func:`steady_values`, or one row of columns): its lengths over 0.3 m (located
     from ``answer``), anti over 100 % and wheels near lift off (at the request's fields,
@@ -126,14 +129,14 @@ def flagged_rows(columns: dict[str, Any]) -> Any:
     return np.flatnonzero(rows)
 
 
-def with_warnings(answer: bytes, warnings: list[dict]) -> bytes:
+def with_warnings(answer: bytes, warnings: list[dict[str, Any]]) -> bytes:
     """A JSON object's bytes with ``"warnings"`` last, when there are any."""
     if not warnings:
         return answer
     return answer[:-1] + b',"warnings":' + orjson.dumps(warnings) + b"}"
 
 
-def in_json(answer: dict, warnings: list[dict]) -> dict:
+def in_json(answer: dict[str, Any], warnings: list[dict[str, Any]]) -> dict[str, Any]:
     """An answer (a dict) with its ``warnings``, when there are any."""
     if warnings:
         answer["warnings"] = warnings
