@@ -80,7 +80,7 @@ def evaluate_columns(data: dict[str, Any], columns: dict[str, np.ndarray],
                      names: Sequence[str] | None = None, breakpoints: int = 0,
                      offset: int = 0) -> dict[str, np.ndarray]:
     """The output columns ``names`` (default all) of ``size`` points, as
-    :func:`evaluate_located` and :func:`service.api.results.output_columns` give them,
+    :func:`evaluate_located` and :func:`service.evaluate.results.output_columns` give them,
     evaluated :func:`chunk_points` at a time (for ``breakpoints`` table elements in
     ``data``) with :func:`service.model.work.check` (counting the points) after each:
     the same numbers as one call (the model is evaluated point by point, vectorized)."""

@@ -140,6 +140,27 @@ def test_every_process_names_functions_that_exist():
     assert {"sweeps", "columns", "design"} <= set(PROCESSES)
 
 
+def test_every_process_is_the_evaluation_layers():
+    # the jobs run what the routes run, from below HTTP (service.evaluate)
+    for process in PROCESSES.values():
+        functions = [process.prepare, process.cut, process.chunk]
+        functions += [process.finish] if process.finish is not None else []
+        for function in functions:
+            assert function.__module__.startswith("service.evaluate."), function
+
+
+def test_a_workers_preload_loads_no_http():
+    # in a fresh interpreter: a Dask worker runs chunks, never a route
+    import subprocess
+    import sys
+
+    code = ("import sys, service.jobs.preload; "
+            "bad = sorted(m for m in ('fastapi', 'starlette', 'service.api') "
+            "if m in sys.modules); print(bad); raise SystemExit(1 if bad else 0)")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr
+
+
 def test_a_workers_preload_loads_every_process_module_and_numpy():
     # in a fresh interpreter, as `dask worker --preload service.jobs.preload` imports it
     import subprocess
