@@ -9,8 +9,8 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from schemas import Study
+from service.evaluate import paper as evaluated
 from service.evaluate.errors import ProblemError, invalid
-from service.model.paper import STUDY_ASSUMPTIONS, study
 
 from .media import PNG, SVG, json_response, negotiate
 from .openapi import IMAGES, operation_id, path_parameter, problems, returns
@@ -24,22 +24,17 @@ FIRST, LAST = 3, 16
 DOCUMENTED = (Study,)
 
 
-@lru_cache(maxsize=1)
-def _study() -> dict:
-    return {"assumptions": STUDY_ASSUMPTIONS, "cases": study()}
-
-
 @router.get("/study", summary="The paper's 90 cases, recomputed", responses=returns(Study))
 async def paper_study() -> Response:
     """Both Table 1 systems at Fx = -9000 N, Table 2's ratios, derivatives -0.5, 0, 0.5."""
-    return json_response(_study())
+    return json_response(evaluated.paper_study())
 
 
 @lru_cache(maxsize=2 * (LAST - FIRST + 1))
 def _figure(number: int, fmt: str) -> bytes:
     from service.plots.figures import paper_figure
 
-    return paper_figure(number, _study()["cases"], fmt)
+    return paper_figure(number, evaluated.paper_study()["cases"], fmt)
 
 
 @router.get("/figures/{number}", summary="One of the paper's Figures 3-16, redrawn",
