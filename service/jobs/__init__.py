@@ -2,8 +2,8 @@
 
 - :mod:`.chunks`: a job's points cut into chunks (pure);
 - :mod:`.processes`: the registry of what a job may run (``sweeps``, ``columns``,
-  ``design``): each process validates a request as its synchronous route does and
-  names the chunk function that route itself uses;
+  ``design``, ``samples``, ``sensitivity``): each process is the functions of the
+  evaluation layer (:mod:`service.evaluate`) that its synchronous route itself uses;
 - :mod:`.records`: the job records (SQLAlchemy 2: SQLite by default, PostgreSQL);
 - :mod:`.results`: the Parquet file of a job's results (pyarrow on fsspec) and every
   other format streamed from it;

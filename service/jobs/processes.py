@@ -1,8 +1,9 @@
 """What a job may run: the registry of processes, one line each.
 
 A process is three functions of the evaluation layer (:mod:`service.evaluate`), the
-very ones its synchronous route calls; a Dask worker is sent them by reference (their
-module and name), so that what runs there is the module the worker imports:
+very ones its synchronous route calls. A chunk is sent to an executor as
+:func:`run_chunk` with the process's id and the piece: a Dask worker finds the chunk
+function in this registry, as loaded by its preload (:mod:`service.jobs.preload`):
 
 - ``prepare(body, limit) -> (spec, points)``: the request validated exactly as the
   synchronous route validates it (the same 422s, raised before any job exists),
