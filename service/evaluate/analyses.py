@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, TypeAlias
+from typing import TYPE_CHECKING, Any
 
 from schemas.fields import with_values
 from service.lazy import numpy as np
@@ -28,13 +28,10 @@ from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 
 from .adapters import loc_of, steady_state_params
 from .errors import ProblemError, invalid
-from .results import output_columns
+from .results import State, output_columns
 
 if TYPE_CHECKING:
     from service.model.params import Load, Vehicle
-
-#: A steady state: the model's parameters and its result.
-State: TypeAlias = "tuple[Vehicle, Load, dict[str, Any]]"
 
 __all__ = ["Plan", "plan_outputs", "evaluate_outputs", "evaluate_valid"]
 

@@ -60,9 +60,10 @@ def braking_result(request: dict[str, Any]) -> dict[str, Any]:
                            weight=None if body.weight is None else float(body.weight),
                            grade=0.0 if road is None
                            else float(grade_angle(road["grade_percent"])))
-    result["attitude"] = (attitude(request, front_fraction, z)
-                          if request.get("suspension") is not None else None)
-    return result
+    answer: dict[str, Any] = {**result, "attitude": (
+        attitude(request, front_fraction, z) if request.get("suspension") is not None
+        else None)}
+    return answer
 
 
 def _states(request: dict[str, Any]) -> dict[str, Any]:

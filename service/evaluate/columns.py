@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from schemas.fields import with_values
 from service.lazy import numpy as np
@@ -14,10 +14,7 @@ from service.model.quantities import needs_split
 
 from .adapters import steady_state_params
 from .errors import model_error
-from .results import output_columns
-
-if TYPE_CHECKING:
-    from service.model.params import Load, Vehicle
+from .results import State, output_columns
 
 __all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "table_elements",
            "CHUNK_POINTS"]
@@ -54,7 +51,7 @@ def chunk_points(breakpoints: int) -> int:
 
 def evaluate_located(data: dict[str, Any], columns: dict[str, np.ndarray],
                      prefix: tuple[Any, ...], what: str, offset: int = 0,
-                     split: bool = True) -> tuple[Vehicle, Load, dict[str, Any]]:
+                     split: bool = True) -> State:
     """The steady state of request ``data`` with each dotted path of ``columns`` set to
     its array: ``(vehicle, load, result)``, in one vectorized call.
 

@@ -7,7 +7,7 @@ solution, with its warnings.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any, Protocol, TypeAlias, TypedDict
+from typing import Any, Protocol, TypedDict
 
 from schemas.design import DesignRequest
 from schemas.fields import get_in, with_values
@@ -25,17 +25,11 @@ from .analyses import Plan, evaluate_outputs, plan_outputs
 from .columns import evaluate_located
 from .errors import invalid, model_error
 from .parameters import numeric_field, out_of_range
-from .results import output_columns, steady_state_response
+from .results import State, output_columns, steady_state_response
 from .warnings import field_warnings, in_json, steady_values, steady_warnings
-
-if TYPE_CHECKING:
-    from service.model.params import Load, Vehicle
 
 __all__ = ["DesignSpec", "SearchLimits", "design_answer", "pareto_answer", "dumped_base",
            "design_spec", "design_cut", "design_chunk"]
-
-#: A point's steady state: the model's parameters and its result.
-State: TypeAlias = "tuple[Vehicle, Load, dict[str, Any]]"
 
 class DesignSpec(TypedDict):
     """A checked design request as plain data (what a job stores), and the search's

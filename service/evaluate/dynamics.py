@@ -3,6 +3,7 @@ longitudinal force and a road (linear cars integrated exactly, others numericall
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -25,6 +26,7 @@ from .adapters import (
     response_load,
     road_displacement,
 )
+from .results import SteadyResult
 from .warnings import field_warnings, finding_warnings, in_json, output_warnings, steady_values
 
 __all__ = ["modes_document", "TimeRun", "time_run", "response_document", "road_samples"]
@@ -51,8 +53,8 @@ class TimeRun:
     body: dict[str, Any]
     vehicle: Vehicle
     final_load: Load
-    run: dict[str, Any]
-    steady: dict[str, Any]
+    run: Mapping[str, Any]
+    steady: SteadyResult
     settles: bool
     samples: int
 
@@ -108,7 +110,7 @@ def response_document(computed: TimeRun) -> dict[str, Any]:
 
 
 def _response_warnings(body: dict[str, Any], model: str, vehicle: Vehicle, load: Load,
-                       steady: dict[str, Any]) -> list[dict[str, Any]]:
+                       steady: SteadyResult) -> list[dict[str, Any]]:
     """Numbers outside their unit's range, the 2-DOF body on rigid tyres, and the steady
     state's bounce over 0.3 m, anti over 100 % or a wheel near lift-off."""
     warnings: list[dict[str, Any]] = (

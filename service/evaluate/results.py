@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, TypeAlias
 
 import orjson
 
@@ -26,8 +26,15 @@ from service.model.quantities import (
     by_path,
 )
 
-__all__ = ["OUTPUTS", "output_columns", "steady_state_json", "steady_state_response",
-           "responses_json"]
+__all__ = ["SteadyResult", "State", "OUTPUTS", "output_columns", "steady_state_json",
+           "steady_state_response", "responses_json"]
+
+
+#: A steady state's result as the model returns it: its quantities by name (floats for
+#: one point, arrays for many).
+SteadyResult: TypeAlias = "dict[str, Any]"
+#: A steady state with the model's parameters it is of.
+State: TypeAlias = "tuple[Vehicle, Load, SteadyResult]"
 
 
 def _nest(flat: dict[str, Any]) -> dict[str, Any]:
@@ -59,7 +66,7 @@ def _column(value: Any, size: int) -> np.ndarray:
     return np.full(size, array)
 
 
-def output_columns(vehicle: Vehicle, load: Load, result: dict[str, Any],
+def output_columns(vehicle: Vehicle, load: Load, result: SteadyResult,
                    names: Sequence[str] | None = None,
                    size: int = 1) -> dict[str, Any]:
     """The outputs ``names`` (default all, with the traction outputs where the request
@@ -71,7 +78,7 @@ def output_columns(vehicle: Vehicle, load: Load, result: dict[str, Any],
     return {q.path: _column(q.get(vehicle, load, result), size) for q in quantities}
 
 
-def _has_traction(result: dict[str, Any]) -> bool:
+def _has_traction(result: SteadyResult) -> bool:
     return "traction_max_acceleration_g" in result
 
 
@@ -104,7 +111,7 @@ def _placed(quantity: Quantity) -> tuple[str | None, str, Getter, bool]:
 _LAYOUT = tuple(_placed(q) for q in STEADY_STATE)
 
 
-def steady_state_json(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> bytes:
+def steady_state_json(vehicle: Vehicle, load: Load, result: SteadyResult) -> bytes:
     """The ``/v1/steady-state`` response of one point (floats) as JSON bytes, undefined
     outputs null: the numbers written at once by orjson and spliced into the
     one-response template, as for a batch."""
@@ -120,7 +127,8 @@ def steady_state_json(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> b
     return response
 
 
-def steady_state_response(vehicle: Vehicle, load: Load, result: dict[str, Any]) -> dict[str, Any]:
+def steady_state_response(vehicle: Vehicle, load: Load,
+                          result: SteadyResult) -> dict[str, Any]:
     """The ``/v1/steady-state`` response of one point (floats), undefined ratios null."""
     body: dict[str, Any] = {}
     for group, key, get, nullable in _LAYOUT:

@@ -19,7 +19,7 @@ __all__ = ["ride_result", "ride_document", "ride_grid_points"]
 def ride_result(body: dict[str, Any]) -> dict[str, Any]:
     """The ride of a validated request (plain data), as the response has it."""
     vehicle, inputs = ride_params(body)
-    result: dict[str, Any] = ride(ride_system_of(vehicle), **inputs)
+    result: dict[str, Any] = {**ride(ride_system_of(vehicle), **inputs)}
     road = rough_road(body["road"])
     result["road"] = {"speed": road["speed"], "class": road["road_class"],
                       "roughness": road["roughness"], "waviness": road["waviness"]}
