@@ -32,6 +32,7 @@ from service.api.admission import Admission, MiB
 from service.api.auth import ApiKey
 from service.api.openapi import build_openapi
 from service.api.telemetry import Metrics, Telemetry
+from service.evaluate.errors import too_large
 from service.lazy import numpy as np
 from service.scope import OVER_CAPACITY
 from service.settings import Settings
@@ -110,7 +111,7 @@ class AttitudeApp(FastAPI):
                 if name == b"content-length":
                     if value.isdigit() and int(value) > self.max_body_size:
                         response = problems.problem_response(
-                            413, problems.too_large(self.max_body_size),
+                            413, too_large(self.max_body_size),
                             instance=scope.get("path"))
                         await response(scope, receive, send)
                         return
@@ -127,7 +128,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         # Everything loaded at start-up lives as long as the process: keep it out of
         # the garbage collector's scans, and collect less often than the default of
         # every 700 allocations: requests allocate much and make almost no cycles, so
-        # this costs little memory and saves 10-30 % of a large batch (see bench/).
+        # this costs little memory and spares a large batch most of the collector's
+        # scans of objects that are not garbage.
         # numpy is loaded on first use (service/lazy.py); a server loads it here, once,
         # before it reports ready: Python 3.11's lazy loading is not thread-safe, and
         # the first request should not pay for it.

@@ -10,7 +10,7 @@ run it with :func:`compute`::
 which holds ``cost`` bytes of the process's budget until the answer is sent, and
 runs ``function`` under the request's deadline, evaluation cap and cancellation
 (:mod:`service.model.work`): on the event loop when the estimate is at most
-:data:`INLINE_BYTES` (work of a millisecond or so), else in the threadpool, with
+:data:`INLINE_BYTES` (work shorter than a trip to the threadpool), else there, with
 the client's disconnect watched meanwhile so that work whose client left stops at
 its next :func:`service.model.work.check`.
 
@@ -37,11 +37,11 @@ from typing import TYPE_CHECKING, Any
 from anyio import to_thread
 from fastapi import Request
 
+from service.evaluate.columns import chunk_points, table_elements
+from service.evaluate.errors import ProblemError
 from service.model import work
 
-from .columns import chunk_points
 from .media import CSV, NPZ
-from .problems import ProblemError
 
 if TYPE_CHECKING:
     from prometheus_client import CollectorRegistry
@@ -55,7 +55,7 @@ MiB = 2**20
 #: small sweep).
 SMALL = 4 * MiB
 #: Work estimated at most this runs on the event loop: a 2 000-point linear sweep
-#: or a single steady state with short curves, about a millisecond.
+#: or a single steady state with short curves, work too short to hand to a thread.
 INLINE_BYTES = 512 * 1024
 
 # The measured costs (README, "Sizing the budget"; scripts/measure_costs.py): the
@@ -93,21 +93,6 @@ PER_RIDE_POINT_SERIES = 1_024
 PLOT_BYTES = 48 * MiB
 #: The bytes every heavy request is charged at least (its body, parsed).
 FLOOR = 256 * 1024
-
-
-_CONTAINERS = (dict, list, tuple)
-
-
-def table_elements(tree) -> int:
-    """Numbers in the lists of a request's data (curve breakpoints, profile points,
-    tabulated forces), however deeply nested."""
-    if isinstance(tree, dict):
-        return sum(table_elements(value) for value in tree.values())
-    if isinstance(tree, list | tuple):
-        # a class tuple, not a union: isinstance is several times faster with it
-        nested = [value for value in tree if isinstance(value, _CONTAINERS)]
-        return len(tree) - len(nested) + sum(table_elements(value) for value in nested)
-    return 0
 
 
 def base_elements(body) -> int:

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any
+
 from schemas.fields import with_values
 from service.lazy import numpy as np
 from service.model import work
@@ -10,10 +13,11 @@ from service.model.errors import ModelInputError
 from service.model.quantities import needs_split
 
 from .adapters import steady_state_params
-from .problems import model_error
-from .results import output_columns
+from .errors import model_error
+from .results import State, output_columns
 
-__all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "CHUNK_POINTS"]
+__all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "table_elements",
+           "CHUNK_POINTS"]
 
 #: Points evaluated in one vectorized call: the model's working arrays are those of
 #: one chunk, and the bounds of the work (deadline, cancellation) are checked between
@@ -24,13 +28,30 @@ CHUNK_POINTS = 50_000
 CHUNK_ELEMENTS = 1_000_000
 
 
+_CONTAINERS = (dict, list, tuple)
+
+
+def table_elements(tree: object) -> int:
+    """Numbers in the lists of a request's data (curve breakpoints, profile points,
+    tabulated forces), however deeply nested."""
+    if isinstance(tree, dict):
+        return sum(table_elements(value) for value in tree.values())
+    if isinstance(tree, list | tuple):
+        # a class tuple, not a union: isinstance walks a tuple of classes itself,
+        # where a union is asked through its __instancecheck__
+        nested = [value for value in tree if isinstance(value, _CONTAINERS)]
+        return len(tree) - len(nested) + sum(table_elements(value) for value in nested)
+    return 0
+
+
 def chunk_points(breakpoints: int) -> int:
     """Points of one chunk for a request with ``breakpoints`` table elements."""
     return max(1, min(CHUNK_POINTS, CHUNK_ELEMENTS // max(breakpoints, 1)))
 
 
-def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
-                     offset: int = 0, split: bool = True):
+def evaluate_located(data: dict[str, Any], columns: dict[str, np.ndarray],
+                     prefix: tuple[Any, ...], what: str, offset: int = 0,
+                     split: bool = True) -> State:
     """The steady state of request ``data`` with each dotted path of ``columns`` set to
     its array: ``(vehicle, load, result)``, in one vectorized call.
 
@@ -51,11 +72,12 @@ def evaluate_located(data: dict, columns: dict[str, np.ndarray], prefix: tuple, 
         raise problem from None
 
 
-def evaluate_columns(data: dict, columns: dict[str, np.ndarray], prefix: tuple, what: str,
-                     size: int, names=None, breakpoints: int = 0,
+def evaluate_columns(data: dict[str, Any], columns: dict[str, np.ndarray],
+                     prefix: tuple[Any, ...], what: str, size: int,
+                     names: Sequence[str] | None = None, breakpoints: int = 0,
                      offset: int = 0) -> dict[str, np.ndarray]:
     """The output columns ``names`` (default all) of ``size`` points, as
-    :func:`evaluate_located` and :func:`service.api.results.output_columns` give them,
+    :func:`evaluate_located` and :func:`service.evaluate.results.output_columns` give them,
     evaluated :func:`chunk_points` at a time (for ``breakpoints`` table elements in
     ``data``) with :func:`service.model.work.check` (counting the points) after each:
     the same numbers as one call (the model is evaluated point by point, vectorized)."""
