@@ -20,10 +20,11 @@ from starlette.responses import Response
 
 from schemas import SteadyStateRequest
 from service.api import steady_state as route
-from service.api.adapters import steady_state_params
 from service.api.presets import PRESETS
-from service.api.results import steady_state_json
-from service.api.warnings import field_warnings, steady_values, steady_warnings
+from service.evaluate import steady_state as evaluated
+from service.evaluate.adapters import steady_state_params
+from service.evaluate.results import steady_state_json
+from service.evaluate.warnings import field_warnings, steady_values, steady_warnings
 from service.model.attitude import steady_state
 
 
@@ -74,10 +75,10 @@ def main() -> None:
     for index, item in enumerate(items):
         item["longitudinal"]["force_ratio"] = 1.0 + index / 10_000
     groups: list = []
-    columns = route._batch_columns(items, groups)
-    batch = min(timeit.repeat(lambda: route._batch_warnings(items, columns, groups),
+    columns = evaluated.batch_columns(items, groups)
+    batch = min(timeit.repeat(lambda: evaluated.batch_warnings(items, columns, groups),
                               number=1, repeat=3))
-    plain = min(timeit.repeat(lambda: route._batch_columns(items), number=1, repeat=3))
+    plain = min(timeit.repeat(lambda: evaluated.batch_columns(items), number=1, repeat=3))
     print(f"batch of 10 000: warnings {batch * 1e3:.1f} ms, its columns {plain * 1e3:.1f} ms")
 
 

@@ -530,8 +530,8 @@ def bench_ride(report: Report, args) -> None:
     both in process through the whole app, alternating: the ratio of requests per
     second; and the model's own compute time for the ride."""
     from schemas.ride import RideRequest
-    from service.api.adapters import ride_params
     from service.api.ride import _EXAMPLES
+    from service.evaluate.adapters import ride_params
     from service.main import create_app
     from service.model.ride import ride
     from service.model.systems import ride_system_of
@@ -633,8 +633,8 @@ def bench_body(report: Report, args) -> None:
     from bytes is why JsonRoute hands FastAPI a model rather than decoded objects). That
     a large body is validated once is counted by tests/api/test_body_bounds.py."""
     from schemas import SteadyStateRequest
-    from service.api.adapters import steady_state_params
-    from service.api.results import steady_state_json
+    from service.evaluate.adapters import steady_state_params
+    from service.evaluate.results import steady_state_json
     from service.main import create_app
     from service.settings import Settings
 
@@ -684,8 +684,8 @@ def bench_studies(report: Report, args) -> None:
     a sensitivity request against the evaluation of its N (D + 2) points alone, in calls of
     the request's sizes (time)."""
     from schemas.points import DesignPoint
-    from service.api.analyses import evaluate_outputs, plan_outputs
     from service.api.ride import _EXAMPLES
+    from service.evaluate.analyses import evaluate_outputs, plan_outputs
     from service.main import create_app
     from service.settings import Settings
     from service.studies.sensitivity import matrices_per_call

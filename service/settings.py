@@ -59,7 +59,8 @@ class Settings(BaseSettings):
                               "and replaced [s]")
     memory_in_flight_mib: int = Field(
         800, ge=1, description="Estimated memory of the heavy requests computed or sent at "
-                               "once in one worker; see docs/operations.md, 'Sizing the budget' [MiB]")
+                               "once in one worker; see docs/operations.md, 'Sizing the "
+                               "budget' [MiB]")
     admission_wait_seconds: float = Field(
         10.0, ge=0, description="How long a request waits for the memory budget before a "
                                 "503 with Retry-After [s]")

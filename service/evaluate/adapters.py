@@ -45,7 +45,7 @@ from service.model.road import (
 from service.model.springs import Curve, Linear, Spring, Stop, WithStops
 
 if TYPE_CHECKING:
-    from service.model.params import Value
+    from service.model.values import Value
 
 __all__ = ["body_params", "vehicle_params", "load_params", "steady_state_params", "dynamics_params",
            "ride_params", "rough_road", "response_load", "force_profile", "road_displacement",

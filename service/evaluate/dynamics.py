@@ -14,6 +14,7 @@ from service.model.modes import MODE_FIELDS, modes, ride_indices, ride_rates
 from service.model.nonlinear import nonlinear_time_response
 from service.model.params import Load, Vehicle
 from service.model.response import response_summary, sample_count, system_response
+from service.model.results import SteadyState
 from service.model.road import ISO_8608_BAND
 from service.model.systems import ride_system_of
 from service.model.warnings import rigid_tyres, steady_state_findings
@@ -26,7 +27,6 @@ from .adapters import (
     response_load,
     road_displacement,
 )
-from .results import SteadyResult
 from .warnings import field_warnings, finding_warnings, in_json, output_warnings, steady_values
 
 __all__ = ["modes_document", "TimeRun", "time_run", "response_document", "road_samples"]
@@ -54,7 +54,7 @@ class TimeRun:
     vehicle: Vehicle
     final_load: Load
     run: Mapping[str, Any]
-    steady: SteadyResult
+    steady: SteadyState
     settles: bool
     samples: int
 
@@ -110,7 +110,7 @@ def response_document(computed: TimeRun) -> dict[str, Any]:
 
 
 def _response_warnings(body: dict[str, Any], model: str, vehicle: Vehicle, load: Load,
-                       steady: SteadyResult) -> list[dict[str, Any]]:
+                       steady: SteadyState) -> list[dict[str, Any]]:
     """Numbers outside their unit's range, the 2-DOF body on rigid tyres, and the steady
     state's bounce over 0.3 m, anti over 100 % or a wheel near lift-off."""
     warnings: list[dict[str, Any]] = (

@@ -25,16 +25,14 @@ from service.model.quantities import (
     Quantity,
     by_path,
 )
+from service.model.results import SteadyState
 
-__all__ = ["SteadyResult", "State", "OUTPUTS", "output_columns", "steady_state_json",
+__all__ = ["State", "OUTPUTS", "output_columns", "steady_state_json",
            "steady_state_response", "responses_json"]
 
 
-#: A steady state's result as the model returns it: its quantities by name (floats for
-#: one point, arrays for many).
-SteadyResult: TypeAlias = "dict[str, Any]"
 #: A steady state with the model's parameters it is of.
-State: TypeAlias = "tuple[Vehicle, Load, SteadyResult]"
+State: TypeAlias = "tuple[Vehicle, Load, SteadyState]"
 
 
 def _nest(flat: dict[str, Any]) -> dict[str, Any]:
@@ -66,7 +64,7 @@ def _column(value: Any, size: int) -> np.ndarray:
     return np.full(size, array)
 
 
-def output_columns(vehicle: Vehicle, load: Load, result: SteadyResult,
+def output_columns(vehicle: Vehicle, load: Load, result: SteadyState,
                    names: Sequence[str] | None = None,
                    size: int = 1) -> dict[str, Any]:
     """The outputs ``names`` (default all, with the traction outputs where the request
@@ -78,7 +76,7 @@ def output_columns(vehicle: Vehicle, load: Load, result: SteadyResult,
     return {q.path: _column(q.get(vehicle, load, result), size) for q in quantities}
 
 
-def _has_traction(result: SteadyResult) -> bool:
+def _has_traction(result: SteadyState) -> bool:
     return "traction_max_acceleration_g" in result
 
 
@@ -111,7 +109,7 @@ def _placed(quantity: Quantity) -> tuple[str | None, str, Getter, bool]:
 _LAYOUT = tuple(_placed(q) for q in STEADY_STATE)
 
 
-def steady_state_json(vehicle: Vehicle, load: Load, result: SteadyResult) -> bytes:
+def steady_state_json(vehicle: Vehicle, load: Load, result: SteadyState) -> bytes:
     """The ``/v1/steady-state`` response of one point (floats) as JSON bytes, undefined
     outputs null: the numbers written at once by orjson and spliced into the
     one-response template, as for a batch."""
@@ -128,7 +126,7 @@ def steady_state_json(vehicle: Vehicle, load: Load, result: SteadyResult) -> byt
 
 
 def steady_state_response(vehicle: Vehicle, load: Load,
-                          result: SteadyResult) -> dict[str, Any]:
+                          result: SteadyState) -> dict[str, Any]:
     """The ``/v1/steady-state`` response of one point (floats), undefined ratios null."""
     body: dict[str, Any] = {}
     for group, key, get, nullable in _LAYOUT:

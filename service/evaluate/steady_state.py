@@ -28,7 +28,8 @@ from .tables import Columns
 from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
 
 __all__ = ["ColumnsSpec", "ColumnsPiece", "single_json", "batch_json", "column_rows",
-           "column_breakpoints", "columns_spec", "columns_cut", "columns_chunk", "columns_table"]
+           "column_breakpoints", "columns_spec", "columns_cut", "columns_chunk", "columns_table",
+           "batch_columns", "batch_warnings"]
 
 #: Items of one form: the first of them (a template), their indices in the batch, and
 #: their numbers by dotted path.
@@ -75,7 +76,7 @@ def _leaves(node: dict[str, Any], prefix: str, numbers: dict[str, float],
             form.append((path, tuple(value) if isinstance(value, list) else value))
 
 
-def _batch_columns(items: list[dict[str, Any]],
+def batch_columns(items: list[dict[str, Any]],
                    groups_out: list[Group] | None = None) -> Columns:
     """Every output of every item, in order, as columns.
 
@@ -126,12 +127,12 @@ def batch_json(items: list[dict[str, Any]]) -> bytes:
     """The answer of a validated batch (its items as plain data): each item's steady
     state and warnings, in order."""
     groups: list[Group] = []
-    columns = _batch_columns(items, groups)
-    answer: bytes = responses_json(columns, _batch_warnings(items, columns, groups))
+    columns = batch_columns(items, groups)
+    answer: bytes = responses_json(columns, batch_warnings(items, columns, groups))
     return answer
 
 
-def _batch_warnings(items: list[dict[str, Any]], columns: Columns,
+def batch_warnings(items: list[dict[str, Any]], columns: Columns,
                     groups: list[Group]) -> dict[int, list[dict[str, Any]]]:
     """Each item's warnings, as its single request has them but located in the batch
     (``["body", "items", index, ...]``), by item index. The numbers of each group of

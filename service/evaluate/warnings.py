@@ -18,6 +18,7 @@ from pydantic import BaseModel
 from schemas.fields import UNIT_RULES, implausible
 from service.model.params import Load, Vehicle
 from service.model.quantities import AXLES, STEADY_STATE, by_path
+from service.model.results import SteadyState
 from service.model.warnings import (
     STEADY_STATE_INPUTS,
     Finding,
@@ -27,7 +28,6 @@ from service.model.warnings import (
 )
 
 from .adapters import loc_of
-from .results import SteadyResult
 
 __all__ = ["field_warnings", "output_warnings", "finding_warnings", "steady_values",
            "steady_warnings", "flagged_rows", "with_warnings", "in_json"]
@@ -98,7 +98,7 @@ def finding_warnings(findings: Iterable[Finding], request: dict[str, Any],
             for f in findings]
 
 
-def steady_values(vehicle: Vehicle, load: Load, result: SteadyResult) -> dict[str, Any]:
+def steady_values(vehicle: Vehicle, load: Load, result: SteadyState) -> dict[str, Any]:
     """The outputs of one steady state that its warnings read, by response path."""
     return {q.path: q.get(vehicle, load, result) for q in _READ}
 

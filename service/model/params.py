@@ -4,7 +4,7 @@ Every field is a float or a numpy array (one value per point of a sweep, a batch
 a column request): the model's functions broadcast. The objects only gather
 parameters (as pvlib's ``PVSystem`` does); the physics stays in pure functions.
 The service builds them from a validated request in one place
-(``service/api/adapters.py``). Model errors name parameters by their path here
+(``service/evaluate/adapters.py``). Model errors name parameters by their path here
 (``"front.spring"``, ``"coupling_stiffness"``, ``"body.wheelbase"``).
 """
 

@@ -121,7 +121,7 @@ def load_changes(*, a: Value, b: Value, cg_height: Value, along_force: Value,
 @dataclass(frozen=True)
 class RoadLoad(Load):
     """The tyre forces of :class:`Load` on a graded road, with aerodynamic loads and
-    optionally a traction question. Built by :func:`service.api.adapters.load_params`
+    optionally a traction question. Built by :func:`service.evaluate.adapters.load_params`
     when a request gives ``road``, ``aero`` or ``traction``.
 
     Parameters

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -16,7 +16,7 @@ from .draw import drawing, new_figure, save
 
 @drawing
 def plot_response(time: npt.ArrayLike, bounce: npt.ArrayLike, pitch: npt.ArrayLike,
-                  steady: Mapping[str, float], fmt: str) -> bytes:
+                  steady: Mapping[str, Any], fmt: str) -> bytes:
     """Two panels: bounce [mm] and pitch [deg] against time [s]; steady states dashed."""
     figure, (top, bottom) = new_figure(rows=2)
     for axes, values, scale, name, unit, key in (

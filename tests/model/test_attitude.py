@@ -10,8 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from service.api.adapters import steady_state_params
 from service.api.presets import preset_request
+from service.evaluate.adapters import steady_state_params
 from service.model.attitude import longitudinal_force
 from service.model.attitude import steady_state as solve
 from service.model.errors import ModelInputError
