@@ -631,7 +631,7 @@ def bench_body(report: Report, args) -> None:
     the raw bytes itself and computes the same, in process, alternating: the time
     ratio: it shows what a typed body costs over validating the bytes by hand (validating
     from bytes is why JsonRoute hands FastAPI a model rather than decoded objects). That
-    a large body is validated once is counted by tests/api/test_body_bounds.py."""
+    a large body is validated once is counted by tests/operations/test_body_bounds.py."""
     from schemas import SteadyStateRequest
     from service.evaluate.adapters import steady_state_params
     from service.evaluate.results import steady_state_json

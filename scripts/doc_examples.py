@@ -10,7 +10,7 @@ The convention the documents follow:
 - a command that writes ``docs/figures/NAME.svg`` draws that figure.
 
 The examples of one document run in order, in one working directory, so that one may
-write a file the next reads. ``tests/test_docs.py`` runs them all against a live service;
+write a file the next reads. ``tests/project/test_docs.py`` runs them all against a live service;
 ``scripts/render_figures.py`` runs the drawing ones to draw the figures again.
 """
 

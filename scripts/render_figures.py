@@ -3,7 +3,7 @@ with ``--explorer``).
 
 The paper's Figures 3-16 (corrected) come from the model; every other figure is drawn
 by the document example that writes it (see scripts/doc_examples.py), run against a
-``python -m service`` started here. ``tests/test_docs.py`` draws them all again and
+``python -m service`` started here. ``tests/project/test_docs.py`` draws them all again and
 fails when one differs from the committed file.
 """
 

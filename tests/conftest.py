@@ -191,9 +191,24 @@ def node_env() -> dict:
     return NODE_ENV
 
 
-#: Test modules that are not among the fast ones: live processes, browsers, linters,
-#: generated clients, the container recipe, benchmarks (``make test-fast`` skips them).
-_FAST_FOLDERS = ("model", "api", "jobs")
+#: Test modules whose every test is slow: live processes, browsers, linters, generated
+#: clients, the container recipe, benchmarks, the studies' long solves (``make
+#: test-fast`` skips them). Other modules mark their own slow tests.
+SLOW_MODULES = {
+    "contract/test_contract.py", "contract/test_fuzz.py", "contract/test_generated_client.py",
+    "contract/test_openapi.py", "contract/test_openapi_lint.py",
+    "contract/test_typescript_client.py",
+    "explorer/test_browser.py", "explorer/test_explorer.py",
+    "operations/test_access_line.py", "operations/test_container.py",
+    "operations/test_deploy.py", "operations/test_heavy.py", "operations/test_hostile.py",
+    "operations/test_logs.py", "operations/test_serving.py",
+    "project/test_bench.py", "project/test_docs.py", "project/test_lint.py",
+    "studies/test_pareto.py", "studies/test_sampling.py", "studies/test_sensitivity.py",
+}
+
+
+def _module(path: pathlib.Path) -> str:
+    return path.resolve().relative_to(TESTS).as_posix()
 
 
 def _slow_deselected(config) -> bool:
@@ -202,13 +217,13 @@ def _slow_deselected(config) -> bool:
 
 
 def pytest_ignore_collect(collection_path, config):
-    """Under ``-m "not slow"`` (make test-fast), the test modules outside tests/model and
-    tests/api are not even imported: all their tests are slow (see below), and importing
-    them (schemathesis, playwright, live-server helpers) is most of the collection."""
+    """Under ``-m "not slow"`` (make test-fast), the modules of :data:`SLOW_MODULES` are not
+    even imported: importing them (schemathesis, playwright, live-server helpers) is most
+    of the collection."""
     path = pathlib.Path(collection_path)
     if path.suffix != ".py" or not path.name.startswith("test_"):
         return None
-    if path.parent.name not in _FAST_FOLDERS and _slow_deselected(config):
+    if _slow_deselected(config) and _module(path) in SLOW_MODULES:
         return True
     return None
 
@@ -216,17 +231,17 @@ def pytest_ignore_collect(collection_path, config):
 #: Test modules whose tests judge a live service's latency, memory or CPU under load, or
 #: its workers' signals and restarts: ``make test`` runs them after the others, alone on
 #: the machine (``serial``), since tests running beside them would be the load they see.
-SERIAL_MODULES = {"test_heavy.py", "test_hostile.py", "test_serving.py",
-                  "jobs/test_live.py"}
+SERIAL_MODULES = {"operations/test_heavy.py", "operations/test_hostile.py",
+                  "operations/test_serving.py", "jobs/test_live.py"}
 
 
 def pytest_collection_modifyitems(config, items):
-    """Mark every test outside tests/model and tests/api as ``slow``; tests inside them
-    that start processes, draw figures or derive symbolically carry the mark themselves.
-    Mark the tests of :data:`SERIAL_MODULES` ``serial``."""
+    """Mark the tests of :data:`SLOW_MODULES` ``slow`` (tests elsewhere that start
+    processes, draw figures or derive symbolically carry the mark themselves) and those of
+    :data:`SERIAL_MODULES` ``serial``."""
     for item in items:
-        folder = item.path.parent.name
-        if folder not in _FAST_FOLDERS:
+        module = _module(item.path)
+        if module in SLOW_MODULES:
             item.add_marker(pytest.mark.slow)
-        if item.path.relative_to(TESTS).as_posix() in SERIAL_MODULES:
+        if module in SERIAL_MODULES:
             item.add_marker(pytest.mark.serial)

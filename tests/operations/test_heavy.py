@@ -17,8 +17,8 @@ import orjson
 import pytest
 
 from service.api.presets import preset_request
+from tests.conftest import serving
 
-from .conftest import serving
 from .test_hostile import Probe, baseline_latency, tree_memory, worker_cpu
 
 WRITE_TIMEOUT = 2.0

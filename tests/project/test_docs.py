@@ -15,10 +15,9 @@ import sys
 import pytest
 
 from scripts import doc_examples, render_figures
+from tests.conftest import running_service
 
-from .conftest import running_service
-
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 IMAGE = re.compile(r"!\[[^\]]*\]\(((?:docs/)?(?:figures/[\w.-]+\.svg|explorer\.png))\)")
 
 

@@ -10,8 +10,7 @@ import pytest
 
 from schemas.braking import BrakingResponse
 from service.api.presets import preset_request
-
-from ..conftest import problem
+from tests.conftest import problem
 
 JSON = {"content-type": "application/json"}
 # W = 15000 N, a = 1.2 m, b = 1.4 m, h = 0.6 m, phi = 0.7 (lambda = 0.7/0.3)

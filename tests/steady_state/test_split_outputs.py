@@ -3,7 +3,7 @@
 The split costs solves of its own (two per point uncoupled, four coupled); the pitch,
 bounce and every other output come from the full car's solve alone. Counted by
 wrapping the equilibrium solver; the values compared with the split's own run (which
-tests/model/test_equilibrium.py checks against independent solves).
+tests/steady_state/test_equilibrium.py checks against independent solves).
 """
 
 from __future__ import annotations

@@ -18,8 +18,7 @@ from service.evaluate import columns
 from service.evaluate.columns import CHUNK_ELEMENTS, chunk_points, evaluate_columns
 from service.evaluate.results import OUTPUTS
 from service.model import work
-
-from ..conftest import problem
+from tests.conftest import problem
 
 
 def _sweep(first: int = 30, second: int = 7, curve: bool = False) -> dict:

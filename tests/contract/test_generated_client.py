@@ -20,7 +20,7 @@ import sys
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = pathlib.Path(sys.executable).parent
 PROGRAM = ROOT / "tests" / "python_client" / "calls.py"
 OVERRIDES = {"image/png": "application/octet-stream", "image/svg+xml": "application/octet-stream",

@@ -12,11 +12,11 @@ every operation some 1 300 to 2 000 deterministic cases from the schema's bounds
 required fields and enums, most of them invalid on purpose), once per request body
 schema: the other answer forms of a request (CSV, npz, Parquet, a plot of the same body)
 and the live test run generated cases only. Their coverage cases would be the same
-requests again (the committed document is the served one, tests/test_openapi.py), about
+requests again (the committed document is the served one, tests/contract/test_openapi.py), about
 20 minutes of a run for nothing the first form's run does not check. A sweep's plot
 takes the sweep's body and three fields of what to draw (``x``, ``y``, ``series``): its
 coverage cases were the sweep's again, each drawn (1 700 drawings, 2 minutes); those
-three fields' refusals are tests/api/test_sweeps.py's.
+three fields' refusals are tests/studies/test_sweeps.py's.
 """
 
 from __future__ import annotations
@@ -34,9 +34,9 @@ from schemathesis.specs.openapi.checks import (
     response_schema_conformance,
 )
 
-from .conftest import running_service
+from tests.conftest import running_service
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 LIMITS = {"sweep_max_points": 2000, "response_max_samples": 2000, "batch_max_items": 50,
           "samples_max_points": 2000, "sensitivity_max_evaluations": 2000,
           "design_max_evaluations": 500, "design_max_seconds": 1.0, "job_max_points": 2000}

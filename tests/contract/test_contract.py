@@ -22,7 +22,7 @@ import tomllib
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 CURRENT = ROOT / "openapi" / "openapi.json"
 RELEASED = ROOT / "openapi" / "openapi-1.1.json"
 SCRIPT = ROOT / "tests" / "contract" / "breaking.mjs"
@@ -218,7 +218,7 @@ def test_info_version_is_the_package_version():
 
 @pytest.mark.parametrize("path", ["/v1/ride", "/v1/braking", "/v1/response"])
 def test_the_v1_image_forms_are_named_in_the_changelog(path):
-    # the operations still answer Accept: image/* (tests/api/test_negotiation.py); the
+    # the operations still answer Accept: image/* (tests/operations/test_negotiation.py); the
     # changelog says where their images are documented
     bullets = changelog_bullets((ROOT / "CHANGELOG.md").read_text())
     assert any(_names(bullet, f"POST {path}", "image/png") and f"{path}/plot" in bullet

@@ -8,11 +8,10 @@ import pathlib
 import pytest
 
 from service.api.presets import preset_request
-
-from ..conftest import problem
+from tests.conftest import problem
 
 JSON = {"content-type": "application/json"}
-#: The committed document (tests/test_openapi.py checks that it is the app's).
+#: The committed document (tests/contract/test_openapi.py checks that it is the app's).
 OPENAPI = pathlib.Path(__file__).resolve().parents[2] / "openapi" / "openapi.json"
 
 

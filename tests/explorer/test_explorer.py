@@ -25,10 +25,9 @@ import pytest
 from playwright.sync_api import expect
 
 from service.api.explorer import WEB
+from tests.conftest import running_service
 
-from .conftest import running_service
-
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 BROWSER = shutil.which("chromium") or shutil.which("chromium-browser")
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
          "--disable-component-update", "--no-first-run", "--disable-sync"]

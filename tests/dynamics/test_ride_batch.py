@@ -12,7 +12,7 @@ from service.model.errors import ModelInputError
 from service.model.ride import ride
 from service.model.ride_batch import ride_many
 from service.model.systems import ride_system
-from tests.model.designs import design_arrays
+from tests.designs import design_arrays
 
 
 def _designs(four_dof: bool, count: int, seed: int):

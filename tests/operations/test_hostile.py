@@ -20,7 +20,7 @@ import time
 import httpx
 import pytest
 
-from .conftest import serving
+from tests.conftest import serving
 
 HEAD_TIMEOUT, BODY_TIMEOUT = 2.0, 3.0
 MAX_CONNECTIONS = 40

@@ -25,7 +25,7 @@ import re
 import shutil
 import subprocess
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 SOURCES = ROOT / "tests" / "typescript"
 PROGRAMS = ("client", "hey", "orval")
 #: hey-api's own runtime, copied into its output: not code of the document's

@@ -13,8 +13,7 @@ import httpx
 from service.api.presets import preset_request
 from service.server import gunicorn_options
 from service.settings import Settings
-
-from .conftest import free_port, start_service, wait_until_up
+from tests.conftest import free_port, start_service, wait_until_up
 
 
 def test_gunicorn_configuration():

@@ -16,8 +16,7 @@ from schemas.requests import MAX_CURVE_POINTS
 from schemas.roads import MAX_PROFILE_POINTS
 from service.api.body import DIRECT_ELEMENTS, KEEP, SMALL_BODY, validate_json
 from service.api.presets import preset_request
-
-from ..conftest import problem
+from tests.conftest import problem
 
 
 def straight_curve(stiffness: float, points: int) -> dict:

@@ -8,7 +8,7 @@ import pytest
 from service.model.errors import ModelInputError
 from service.model.modes import Mode, mode_columns, modes, modes_many, ride_indices, ride_rates
 from service.model.systems import LinearSystem, ride_system
-from tests.model.designs import design_arrays
+from tests.designs import design_arrays
 
 
 def _designs(four_dof: bool, count: int, seed: int) -> dict:

@@ -18,8 +18,7 @@ from numpy.testing import assert_allclose
 from schemas import SteadyStateResponse
 from schemas.braking import StatesBrakingResponse
 from service.api.presets import preset_request
-
-from ..conftest import problem
+from tests.conftest import problem
 
 DOC = pathlib.Path(__file__).resolve().parents[2] / "docs" / "PITCH_PLANE.md"
 W, A, B, H, L = 15000.0, 1.2, 1.4, 0.6, 2.6         # the paper's Table 1 car

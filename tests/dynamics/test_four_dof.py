@@ -153,7 +153,7 @@ async def test_two_dof_answer_is_unchanged_but_for_the_model(client):
     assert [mode["name"] for mode in result["modes"]] == ["bounce", "pitch"]
     assert set(result["modes"][0]["shape"]) == {"bounce", "pitch"}
     assert "front_ride_rate" not in result["ride"]
-    # the v1 worked example (tests/api/test_dynamics.py): 1.0655 Hz and 1.6303 Hz
+    # the v1 worked example (tests/dynamics/test_dynamics_route.py): 1.0655 Hz and 1.6303 Hz
     assert result["modes"][0]["natural_frequency"] == pytest.approx(1.0655, abs=5e-5)
     assert result["modes"][1]["natural_frequency"] == pytest.approx(1.6303, abs=5e-5)
 

@@ -10,7 +10,7 @@ import sys
 
 import pytest
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 CAN_GET_WRK = shutil.which("wrk") or (os.geteuid() == 0 and shutil.which("apt-get"))

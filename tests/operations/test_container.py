@@ -18,9 +18,9 @@ import sys
 
 import httpx
 
-from .conftest import free_port, wait_until_up
+from tests.conftest import free_port, wait_until_up
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 DOCKERFILE = (ROOT / "Dockerfile").read_text()
 
 
