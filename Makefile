@@ -59,6 +59,7 @@ lint: $(STAMP) $(NODE_STAMP)
 	$(LINT_ENV) node_modules/.bin/spectral lint -r .spectral.yaml --fail-severity hint openapi/openapi.json
 	$(BIN)/hadolint Dockerfile
 	$(BIN)/kubernetes-validate --strict --quiet deploy/*.yaml
+	$(BIN)/vulture service schemas --min-confidence 80
 
 clean:
 	rm -rf $(VENV) .pytest_cache .hypothesis node_modules
