@@ -24,7 +24,7 @@ import httpx
 import pytest
 from playwright.sync_api import expect
 
-from service.api.explorer import WEB
+from service.api.explorer import MODULES, WEB
 
 from .conftest import running_service
 
@@ -62,6 +62,7 @@ async def test_page_and_assets_are_served_with_a_same_origin_policy(client):
             continue
         asset = await client.get("/" + name)
         assert asset.status_code == 200, name
+    assert re.search(r'<script type="module" src="explorer/explorer.js"></script>', page.text)
     script = await client.get("/explorer/explorer.js")
     assert script.headers["content-type"].startswith("text/javascript")
     assert script.headers["content-security-policy"] == policy
@@ -72,6 +73,62 @@ async def test_an_unknown_asset_is_a_problem_404(client):
     assert response.status_code == 404
     assert response.headers["content-type"] == "application/problem+json"
     assert "secrets.txt" in response.json()["detail"]
+
+
+#: A static import of one module from another: ``import {a, b} from "./name.js";``
+IMPORT = re.compile(r'^import\s*\{[^}]*\}\s*from\s*"([^"]+)";$', re.M)
+
+
+def test_every_module_of_the_page_is_small_and_on_the_served_list():
+    on_disk = sorted(path.name for path in WEB.glob("*.js"))
+    assert on_disk == sorted(MODULES)
+    for name in on_disk:
+        lines = (WEB / name).read_text().count("\n")
+        assert lines <= 800, (name, lines)
+
+
+def test_the_entry_module_imports_every_module_by_a_relative_path():
+    """Each import names a served module as ``./name.js`` (no bundler resolves bare
+    names), and the entry module's imports, followed, reach every module."""
+    reached = set()
+    todo = ["explorer.js"]
+    while todo:
+        name = todo.pop()
+        if name in reached:
+            continue
+        reached.add(name)
+        text = (WEB / name).read_text()
+        assert "require(" not in text and "import(" not in text, name
+        for target in IMPORT.findall(text):
+            assert target.startswith("./") and target.endswith(".js"), (name, target)
+            assert target[2:] in MODULES, (name, target)
+            todo.append(target[2:])
+        # every import statement is one of the static form read above
+        statements = re.findall(r"^import\b.*$", text, re.M)
+        assert len(statements) == len(IMPORT.findall(text)), (name, statements)
+    assert reached == set(MODULES)
+
+
+async def test_every_module_is_served_as_javascript_with_the_pages_policy(client):
+    policy = (await client.get("/explorer")).headers["content-security-policy"]
+    for name in MODULES:
+        response = await client.get(f"/explorer/{name}")
+        assert response.status_code == 200, name
+        assert response.headers["content-type"] == "text/javascript; charset=utf-8", name
+        assert response.headers["content-security-policy"] == policy, name
+        assert response.headers["cache-control"] == "no-cache", name
+        sniffing = {part.strip() for part in response.headers["x-content-type-options"].split(",")}
+        assert sniffing == {"nosniff"}, name
+        assert response.content == (WEB / name).read_bytes(), name
+
+
+@pytest.mark.parametrize("name", ["missing.js", "Explorer.js", "explorer.js.map", "index.html",
+                                  "..%2Fapi%2Fexplorer.py", "%2E%2E%2Fweb%2Fexplorer.js"])
+async def test_an_unknown_name_under_the_pages_folder_is_a_problem_404(client, name):
+    response = await client.get(f"/explorer/{name}")
+    assert response.status_code == 404, name
+    assert response.headers["content-type"] == "application/problem+json"
+    assert response.json()["status"] == 404
 
 
 async def test_the_page_is_not_part_of_the_api_description(client):
@@ -208,6 +265,11 @@ def test_the_page_loads_with_no_request_leaving_the_origin(visit, live_server):
     paths = {urlsplit(url).path for url in v.requested}
     assert {"/", "/explorer/explorer.js", "/openapi.json", "/v1/presets", "/v1/steady-state",
             "/v1/sweeps/plot"} <= paths
+    # the entry module and every module it imports, each once, as they are on disk
+    assert {"/explorer/" + name for name in MODULES} <= paths
+    modules = [path for path in map(lambda url: urlsplit(url).path, v.requested)
+               if path.endswith(".js")]
+    assert sorted(modules) == sorted("/explorer/" + name for name in MODULES)
 
 
 @needs_browser

@@ -1,7 +1,7 @@
 """``GET /`` and ``GET /explorer``: the service's own interactive page.
 
-The page is static HTML, CSS and JavaScript shipped in ``service/web`` (no framework,
-no build step, nothing from another origin). It builds its form from
+The page is static HTML, CSS and JavaScript (ES modules) shipped in ``service/web`` (no
+framework, no bundler, no build step, nothing from another origin). It builds its form from
 ``/openapi.json`` and asks the public API for every number it shows.
 """
 
@@ -24,8 +24,15 @@ WEB = Path(__file__).resolve().parent.parent / "web"
 CSP = ("default-src 'self'; img-src 'self' blob:; object-src 'none'; base-uri 'none'; "
        "form-action 'none'; frame-ancestors 'none'")
 
-#: File name -> media type of each asset the page loads.
-ASSETS = {"explorer.js": "text/javascript; charset=utf-8",
+#: The page's ES modules, served as they are (no bundler): the entry module, which
+#: ``index.html`` loads, and every module it imports, each by its plain file name.
+MODULES = ("explorer.js", "util.js", "units.js", "http.js", "schema.js", "form.js",
+           "problems.js", "tables.js", "charts.js", "panel.js", "steady.js", "sweep.js",
+           "dynamics.js", "ride.js", "braking.js", "design.js", "studies.js", "baseline.js",
+           "state.js")
+
+#: File name -> media type of each asset the page loads: only these names are served.
+ASSETS = {**dict.fromkeys(MODULES, "text/javascript; charset=utf-8"),
           "explorer.css": "text/css; charset=utf-8"}
 
 _HEADERS = {"Content-Security-Policy": CSP, "X-Content-Type-Options": "nosniff",
@@ -50,7 +57,7 @@ async def explorer() -> Response:
 
 @router.get("/explorer/{name}")
 async def explorer_asset(request: Request) -> Response:
-    """One of the page's scripts or style sheets."""
+    """One of the page's script modules or its style sheet."""
     name = request.path_params["name"]
     if name not in ASSETS:
         raise ProblemError(404, f"no explorer asset '{name}'")
