@@ -13,8 +13,9 @@ import {gridTable} from "./tables.js";
 import {shownUnit, toShown} from "./units.js";
 import {fmt, valueAt} from "./util.js";
 
-export let baseline = null;        // {request, answer}: the pinned design and its steady state
+export let baseline = null;  // {request, answer}: the pinned design and its steady state
 
+// The baseline a restored page state names (an import is read-only to its importers).
 export function setBaseline(value) { baseline = value; }
 
 export async function pinBaseline() {

@@ -5,7 +5,7 @@ import {describe, optionNames} from "./schema.js";
 import {fromShown, shownUnit, toShown} from "./units.js";
 import {el, idFor, parseNumber, splitUnit} from "./util.js";
 
-export let form = null;         // the steady-state request's form node
+export let form = null;  // the steady-state request's form node
 let formSchema = null;
 let onEdit = null;
 

@@ -3,8 +3,9 @@
 
 import {splitUnit} from "./util.js";
 
-export let doc = null;          // the OpenAPI document
+export let doc = null;  // the OpenAPI document
 
+// Importers read `doc`; only this module assigns it (an import is read-only there).
 export function setDocument(value) { doc = value; }
 
 function lookup(ref) {

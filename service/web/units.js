@@ -16,6 +16,7 @@ const ENGINEERING = {
 };
 export let units = "SI";
 
+// The units a switch or a restored page state names (an import is read-only to its importers).
 export function setUnits(next) { units = next; }
 
 function conversion(unit) { return units === "Engineering" ? ENGINEERING[unit] : undefined; }
