@@ -62,7 +62,7 @@ async def test_page_and_assets_are_served_with_a_same_origin_policy(client):
             continue
         asset = await client.get("/" + name)
         assert asset.status_code == 200, name
-    assert re.search(r'<script type="module" src="explorer/explorer.js"></script>', page.text)
+    assert '<script type="module" src="explorer/explorer.js"></script>' in page.text
     script = await client.get("/explorer/explorer.js")
     assert script.headers["content-type"].startswith("text/javascript")
     assert script.headers["content-security-policy"] == policy
