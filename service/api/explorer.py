@@ -35,8 +35,9 @@ MODULES = ("explorer.js", "util.js", "units.js", "http.js", "schema.js", "form.j
 ASSETS = {**dict.fromkeys(MODULES, "text/javascript; charset=utf-8"),
           "explorer.css": "text/css; charset=utf-8"}
 
-_HEADERS = {"Content-Security-Policy": CSP, "X-Content-Type-Options": "nosniff",
-            "Referrer-Policy": "no-referrer", "Cache-Control": "no-cache"}
+# X-Content-Type-Options is the edge layer's, on every answer (service/api/security.py)
+_HEADERS = {"Content-Security-Policy": CSP, "Referrer-Policy": "no-referrer",
+            "Cache-Control": "no-cache"}
 
 
 def _file(name: str, media_type: str) -> Response:

@@ -116,8 +116,7 @@ async def test_every_module_is_served_as_javascript_with_the_pages_policy(client
         assert response.headers["content-type"] == "text/javascript; charset=utf-8", name
         assert response.headers["content-security-policy"] == policy, name
         assert response.headers["cache-control"] == "no-cache", name
-        sniffing = {part.strip() for part in response.headers["x-content-type-options"].split(",")}
-        assert sniffing == {"nosniff"}, name
+        assert response.headers["x-content-type-options"] == "nosniff", name
         assert response.content == (WEB / name).read_bytes(), name
 
 
