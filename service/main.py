@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import gc
-from collections.abc import Awaitable, Callable
+from collections.abc import AsyncIterator, Awaitable, Callable
 from contextlib import asynccontextmanager
+from typing import Any
 
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.telemetry import TelemetryConfig
+from starlette.types import Receive, Scope, Send
 
 from service import __version__
 from service.api import (
@@ -96,10 +98,10 @@ class AttitudeApp(FastAPI):
 
     edge: Callable[..., Awaitable[None]] | None = None  # requests enter by it; see create_app
 
-    async def __call__(self, scope, receive, send) -> None:
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         await (self.edge or self.guarded)(scope, receive, send)
 
-    async def guarded(self, scope, receive, send) -> None:
+    async def guarded(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope.get(OVER_CAPACITY):
             response = problems.problem_response(
                 503, "the service has too many open connections; retry shortly",
@@ -124,7 +126,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or Settings()
 
     @asynccontextmanager
-    async def lifespan(app: FastAPI):
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         # Everything loaded at start-up lives as long as the process: keep it out of
         # the garbage collector's scans, and collect less often than the default of
         # every 700 allocations: requests allocate much and make almost no cycles, so
@@ -197,7 +199,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     return app
 
 
-def _cache(app: FastAPI) -> dict:
+def _cache(app: FastAPI) -> dict[str, Any]:
     documented = [model for module in RESOURCES for model in getattr(module, "DOCUMENTED", ())]
     app.openapi_schema = build_openapi(app, documented)
     return app.openapi_schema

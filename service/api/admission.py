@@ -31,11 +31,14 @@ import asyncio
 import math
 import threading
 from collections import deque
-from contextlib import asynccontextmanager
-from typing import TYPE_CHECKING, Any
+from collections.abc import AsyncIterator, Callable
+from contextlib import AbstractAsyncContextManager, asynccontextmanager
+from typing import TYPE_CHECKING, Any, Protocol, TypeVar, TypeVarTuple
 
 from anyio import to_thread
 from fastapi import Request
+from pydantic import BaseModel
+from starlette.types import Scope
 
 from service.evaluate.columns import chunk_points, table_elements
 from service.evaluate.errors import ProblemError
@@ -95,7 +98,18 @@ PLOT_BYTES = 48 * MiB
 FLOOR = 256 * 1024
 
 
-def base_elements(body) -> int:
+T = TypeVar("T")
+Ts = TypeVarTuple("Ts")
+
+
+class Study(Protocol):
+    """A study request: a base request (a pydantic model) varied by the study."""
+
+    @property
+    def base(self) -> BaseModel: ...
+
+
+def base_elements(body: Study) -> int:
     """:func:`table_elements` of a study request's ``base`` (a pydantic model)."""
     return table_elements(body.base.model_dump())
 
@@ -146,11 +160,11 @@ def plot_cost(points: int, breakpoints: int) -> int:
 _DEFERRED = "attitude.admission_releases"
 
 
-def defer_releases(scope) -> list:
+def defer_releases(scope: Scope) -> list[Callable[[], None]]:
     """The list of releases to run once the response to the HTTP request ``scope`` has
     been sent (or failed), not when its route returns: the edge
     (:class:`service.api.telemetry.Telemetry`) runs them after the whole exchange."""
-    releases: list = []
+    releases: list[Callable[[], None]] = []
     scope[_DEFERRED] = releases
     return releases
 
@@ -163,7 +177,7 @@ class Admission:
         self.budget = budget
         self.wait_seconds = wait_seconds
         self.in_use = 0
-        self._waiters: deque[tuple[int, asyncio.Future]] = deque()
+        self._waiters: deque[tuple[int, asyncio.Future[None]]] = deque()
         self._gauge: Any = None
         self._refusals: Any = None
         if registry is not None:
@@ -200,7 +214,7 @@ class Admission:
                 future.set_result(None)
 
     @asynccontextmanager
-    async def hold(self, cost: int, scope: dict | None = None):
+    async def hold(self, cost: int, scope: Scope | None = None) -> AsyncIterator[None]:
         """Hold ``cost`` bytes of the budget for the body of the ``async with`` (and,
         with the ``scope`` of a request under :func:`defer_releases`, until its
         response is sent)."""
@@ -251,10 +265,11 @@ def _mib(size: int) -> str:
     return f"{math.ceil(size / MiB)} MiB"
 
 
-def admit(request: Request, cost: int):
+def admit(request: Request, cost: int) -> AbstractAsyncContextManager[None]:
     """``async with admit(request, cost):`` hold ``cost`` bytes of the process's
     budget (the one of ``request.app``) while computing and sending."""
-    return request.app.state.admission.hold(cost, request.scope)
+    admission: Admission = request.app.state.admission
+    return admission.hold(cost, request.scope)
 
 
 async def _watch_disconnect(request: Request, cancelled: threading.Event) -> None:
@@ -267,14 +282,15 @@ async def _watch_disconnect(request: Request, cancelled: threading.Event) -> Non
             return
 
 
-async def run_bounded(request: Request, function, *args, inline: bool = False):
+async def run_bounded(request: Request, function: Callable[[*Ts], T], *args: *Ts,
+                      inline: bool = False) -> T:
     """``function(*args)`` under the request's deadline and evaluation cap, stopped
     (:class:`service.model.work.WorkCancelled`) once its client has gone; on the event
     loop if ``inline``, else in the threadpool."""
     settings = request.app.state.settings
     cancelled = threading.Event()
 
-    def bounded():
+    def bounded() -> T:
         with work.bounded(seconds=settings.request_deadline_seconds,
                           max_evaluations=settings.work_max_evaluations,
                           cancelled=cancelled):
@@ -289,7 +305,7 @@ async def run_bounded(request: Request, function, *args, inline: bool = False):
         watcher.cancel()
 
 
-async def compute(request: Request, cost: int, function, *args):
+async def compute(request: Request, cost: int, function: Callable[[*Ts], T], *args: *Ts) -> T:
     """``function(*args)`` holding ``cost`` bytes of the budget until the answer is
     sent, bounded, where its cost says (see the module's description)."""
     async with admit(request, cost):

@@ -10,6 +10,8 @@ from __future__ import annotations
 import hashlib
 import hmac
 
+from starlette.types import ASGIApp, Receive, Scope, Send
+
 from .problems import problem_response
 
 __all__ = ["ApiKey", "OWNER", "owner_of"]
@@ -29,13 +31,13 @@ class ApiKey:
     Probes, metrics and docs stay open.
     """
 
-    def __init__(self, app, key: str | list[str], prefix: str = "/v1/") -> None:
+    def __init__(self, app: ASGIApp, key: str | list[str], prefix: str = "/v1/") -> None:
         self.app = app
         keys = [key] if isinstance(key, str) else list(key)
         self.expected = [(k.encode(), owner_of(k)) for k in keys]
         self.prefix = prefix
 
-    async def __call__(self, scope, receive, send) -> None:
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] == "http" and scope["path"].startswith(self.prefix):
             given = next((v for n, v in scope["headers"] if n == b"authorization"), b"")
             # RFC 7235: the scheme is case-insensitive, one or more spaces before the token

@@ -33,8 +33,8 @@ from __future__ import annotations
 import inspect
 import json
 import typing
-from collections.abc import Callable, Coroutine
-from typing import Any, TypeVar
+from collections.abc import Awaitable, Callable, Coroutine
+from typing import Any, TypeAlias, TypeVar, cast
 
 import orjson
 from anyio import to_thread
@@ -45,6 +45,7 @@ from fastapi.routing import APIRoute
 from fastapi.utils import deep_dict_update
 from pydantic import BaseModel, ValidationError
 from starlette.responses import Response
+from starlette.types import ASGIApp, Receive, Scope, Send
 
 from schemas.columns import UNION_TAGS
 from service.evaluate.errors import ProblemError, invalid
@@ -56,6 +57,18 @@ __all__ = ["validate_json", "JsonRoute", "off_loop_if_large", "MAX_KEYS", "KEEP"
 
 M = TypeVar("M", bound=BaseModel)
 T = TypeVar("T")
+D = TypeVar("D")
+
+#: A parsed JSON document.
+Json: TypeAlias = dict[str, "Json"] | list["Json"] | str | int | float | bool | None
+#: Where a node is in a document: keys and indices from its root.
+Path: TypeAlias = tuple[str | int, ...]
+#: An error's location as pydantic gives it (without the leading "body").
+Loc: TypeAlias = list[str | int]
+#: A document's serialiser, for pydantic's JSON validation.
+Dumps: TypeAlias = Callable[[Json], bytes]
+#: The arrays cut from a pruned document: each one's path and elements.
+Cut: TypeAlias = list[tuple[Path, list[Json]]]
 
 #: Most keys of one JSON object; no request model comes near (a test checks).
 MAX_KEYS = 64
@@ -85,15 +98,16 @@ def _is_json(headers: list[tuple[bytes, bytes]]) -> bool:
 class _Found(Exception):
     """Errors found: at most MAX_ERRORS of them, with their count."""
 
-    def __init__(self, errors: list[dict], count: int, complete: bool) -> None:
+    def __init__(self, errors: list[dict[str, Any]], count: int, complete: bool) -> None:
         self.errors, self.count, self.complete = errors, count, complete
 
 
-def _errors(exc: ValidationError, remap=None, keep=None) -> tuple[list[dict], int]:
+def _errors(exc: ValidationError, remap: Callable[[Loc], Loc] | None = None,
+            keep: Callable[[Loc], bool] | None = None) -> tuple[list[dict[str, Any]], int]:
     """The first MAX_ERRORS errors of ``exc`` (those whose location ``keep`` accepts,
     if given), located from "body", and how many there are; an input kept only where
     the problem names it (a short string not among a choice's values)."""
-    out: list[dict] = []
+    out: list[dict[str, Any]] = []
     count = 0
     for error in exc.errors(include_url=False):
         loc = [p for p in error["loc"] if p not in UNION_TAGS]   # as the handler does
@@ -103,7 +117,7 @@ def _errors(exc: ValidationError, remap=None, keep=None) -> tuple[list[dict], in
         count += 1
         if len(out) == MAX_ERRORS:
             continue
-        item: dict = {**error, "loc": ("body", *loc)}
+        item: dict[str, Any] = {**error, "loc": ("body", *loc)}
         given = item.pop("input", None)
         if item["type"] == "literal_error" and isinstance(given, str) and len(given) <= 64:
             item["input"] = given
@@ -111,7 +125,7 @@ def _errors(exc: ValidationError, remap=None, keep=None) -> tuple[list[dict], in
     return out, count
 
 
-def _prune(node, path: tuple, cut: list):
+def _prune(node: Json, path: Path, cut: Cut) -> Json:
     """``node`` with every array cut to its first KEEP elements; the arrays cut, as
     (path, array), in ``cut``. Refuses an object with more than MAX_KEYS keys."""
     if isinstance(node, dict):
@@ -127,18 +141,23 @@ def _prune(node, path: tuple, cut: list):
     return node
 
 
-def _replace(tree, path: tuple, value):
+def _replace(tree: Json, path: Path, value: Json) -> Json:
     """A copy of ``tree`` with the node at ``path`` replaced (containers on the way
-    copied shallowly)."""
+    copied shallowly); ``path`` is one :func:`_prune` found, a key for each object on
+    the way and an index for each array."""
     if not path:
         return value
     head, rest = path[0], path[1:]
-    copy = dict(tree) if isinstance(tree, dict) else list(tree)
-    copy[head] = _replace(tree[head], rest, value)
-    return copy
+    if isinstance(tree, dict):
+        mapping = dict(tree)
+        mapping[cast(str, head)] = _replace(tree[cast(str, head)], rest, value)
+        return mapping
+    array = list(cast(list[Json], tree))
+    array[cast(int, head)] = _replace(array[cast(int, head)], rest, value)
+    return array
 
 
-def _check(model: type[M], doc, dumps) -> M:
+def _check(model: type[M], doc: D, dumps: Callable[[D], bytes]) -> M:
     """``doc`` validated as ``model``; raises :class:`_Found` with its errors."""
     try:
         return model.model_validate_json(dumps(doc))
@@ -147,7 +166,8 @@ def _check(model: type[M], doc, dumps) -> M:
         raise _Found(errors, count, True) from None
 
 
-def _look(model: type[M], doc, dumps, remap, keep) -> M | None:
+def _look(model: type[M], doc: Json, dumps: Dumps, remap: Callable[[Loc], Loc] | None,
+          keep: Callable[[Loc], bool]) -> M | None:
     """``doc`` validated as ``model``; raises :class:`_Found` with the errors whose
     location ``keep`` accepts; None if it accepts none of them."""
     try:
@@ -159,20 +179,20 @@ def _look(model: type[M], doc, dumps, remap, keep) -> M | None:
         return None
 
 
-def _not_above(cut: list):
+def _not_above(cut: Cut) -> Callable[[Loc], bool]:
     """Whether an error's location is off every cut array and its containers: the
     errors of a pruned body that the cut cannot have caused (a rule between paired
     arrays, a curve's point (0, 0), sees only what was kept)."""
     paths = [path for path, _ in cut]
 
-    def keep(loc) -> bool:
+    def keep(loc: Loc) -> bool:
         here = tuple(loc)
         return not any(path[:len(here)] == here for path in paths)
 
     return keep
 
 
-def _windows(model: type[M], pruned, path: tuple, array: list, dumps) -> None:
+def _windows(model: type[M], pruned: Json, path: Path, array: list[Json], dumps: Dumps) -> None:
     """Validate ``array[KEEP:]`` in the frame of ``pruned``, window by window; raise
     :class:`_Found` at the first window with errors of its own elements (a lower bound
     on the count if elements remain after it). Errors elsewhere (a rule pairing the
@@ -183,13 +203,13 @@ def _windows(model: type[M], pruned, path: tuple, array: list, dumps) -> None:
         window = array[start:start + width]
         offset = start
 
-        def inside(loc) -> bool:
+        def inside(loc: Loc) -> bool:
             return (tuple(loc[:depth]) == path and len(loc) > depth
                     and isinstance(loc[depth], int))
 
-        def remap(loc, offset=offset):
-            if inside(loc):
-                return [*loc[:depth], loc[depth] + offset, *loc[depth + 1:]]
+        def remap(loc: Loc, offset: int = offset) -> Loc:
+            if inside(loc):     # which checked that loc[depth] is an index
+                return [*loc[:depth], cast(int, loc[depth]) + offset, *loc[depth + 1:]]
             return loc
 
         try:
@@ -212,7 +232,7 @@ def _count_keys(raw: bytes) -> None:
                           f"this API has more than {MAX_KEYS}", type="too_many_keys")
 
 
-def _parse(raw: bytes):
+def _parse(raw: bytes) -> tuple[Json, Dumps] | None:
     """The parsed body and a matching serialiser; None if orjson and the standard
     library both refuse it (then pydantic reports the malformed JSON)."""
     try:
@@ -239,7 +259,7 @@ def validate_json(raw: bytes, model: type[M]) -> M:
         if parsed is None:
             return _check(model, raw, lambda doc: doc)
         doc, dumps = parsed
-        cut: list = []
+        cut: Cut = []
         try:
             pruned = _prune(doc, (), cut)
         except RecursionError:     # nesting past Python's limit: no model goes so deep
@@ -303,8 +323,9 @@ class JsonRoute(APIRoute):
     """
 
     def __init__(self, path: str, endpoint: Callable[..., Any], *,
-                 response_model: Any = None, responses: dict | None = None,
-                 openapi_extra: dict | None = None, **kwargs: Any) -> None:
+                 response_model: Any = None,
+                 responses: dict[int | str, dict[str, Any]] | None = None,
+                 openapi_extra: dict[str, Any] | None = None, **kwargs: Any) -> None:
         self.body_model, self._call = _typed_body(path, endpoint)
         self.documented: tuple[type[BaseModel], ...] = (self.body_model,)
         responses = dict(responses or {})
@@ -319,7 +340,7 @@ class JsonRoute(APIRoute):
                          responses=responses, openapi_extra=documentation, **kwargs)
         self.app = self._served()
 
-    def _served(self) -> Callable[[Any, Any, Any], Coroutine[Any, Any, None]]:
+    def _served(self) -> ASGIApp:
         """The route's ASGI app: the request to the handler, its response sent.
 
         FastAPI's own (``request_response``) opens two exit stacks for dependencies
@@ -331,7 +352,7 @@ class JsonRoute(APIRoute):
         """
         handler = self.get_route_handler()
 
-        async def app(scope, receive, send) -> None:
+        async def app(scope: Scope, receive: Receive, send: Send) -> None:
             response = await handler(_ValidatedRequest(scope, receive, send))
             await response(scope, receive, send)
 
@@ -358,7 +379,8 @@ class JsonRoute(APIRoute):
         return route_handler
 
 
-def _typed_body(path: str, endpoint: Callable[..., Any]):
+def _typed_body(path: str, endpoint: Callable[..., Any]
+                ) -> tuple[type[BaseModel], Callable[[_ValidatedRequest], Awaitable[Response]]]:
     """The body's model of a JsonRoute's endpoint, and a call of the endpoint with a
     validated request."""
     hints = typing.get_type_hints(endpoint)
@@ -373,11 +395,12 @@ def _typed_body(path: str, endpoint: Callable[..., Any]):
         raise TypeError(f"{path}: a JsonRoute's endpoint is an async function of one body "
                         "(a pydantic model) and perhaps the request, returning a Response")
     name = bodies[0]
+    answer = cast(Callable[..., Awaitable[Response]], endpoint)     # as checked above
 
     async def call(request: _ValidatedRequest) -> Response:
         if requests:
-            return await endpoint(**{name: request.validated, requests[0]: request})
-        return await endpoint(**{name: request.validated})
+            return await answer(**{name: request.validated, requests[0]: request})
+        return await answer(**{name: request.validated})
 
     return hints[name], call
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -71,14 +73,14 @@ async def answer(request: Request, body: BrakingRequest, image: str | None) -> R
     return await compute(request, cost, _answer, data, image)
 
 
-def _cost(data: dict, image: str | None) -> int:
+def _cost(data: dict[str, Any], image: str | None) -> int:
     rates = data["decelerations"]["num"]
     vehicles = len(data["states"]) if data.get("states") is not None else 1
     cost = vehicles * column_cost(rates, 2, table_elements(data.get("suspension")), JSON)
     return cost + (plot_cost(rates, 0) if image is not None else 0)
 
 
-def _answer(data: dict, image: str | None):
+def _answer(data: dict[str, Any], image: str | None) -> Response:
     result = braking_result(data)
     if image is not None:
         from service.plots.braking import plot_braking

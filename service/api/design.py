@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -69,7 +71,7 @@ async def design(body: DesignRequest,
     return json_response(answer)
 
 
-def _base_elements(body: DesignRequest) -> tuple[dict, int]:
+def _base_elements(body: DesignRequest) -> tuple[dict[str, Any], int]:
     """The base as :func:`dumped_base` gives it, and its table elements
     (:func:`service.api.admission.table_elements`: the fields it leaves out hold none)."""
     base = dumped_base(body)

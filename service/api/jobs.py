@@ -8,11 +8,13 @@ import asyncio
 import contextlib
 import math
 import re
-from typing import Any
+from collections.abc import AsyncIterator, Iterator
+from typing import TYPE_CHECKING, Any, NotRequired, TypedDict
 
 import orjson
 from anyio import to_thread
 from fastapi import APIRouter, FastAPI, Request
+from pydantic import BaseModel
 from starlette.responses import Response, StreamingResponse
 
 from schemas.jobs import JobList, JobStatus
@@ -29,6 +31,14 @@ from .media import (
     negotiate,
 )
 from .openapi import binary, operation_id, path_parameter, problems, ref
+
+if TYPE_CHECKING:
+    from collections.abc import Awaitable, Callable, Generator
+
+    from prometheus_client.metrics_core import Metric
+
+    from service.jobs.manager import Manager
+    from service.jobs.records import View
 
 __all__ = ["router", "respond_async", "prefers_async", "install", "start", "stop",
            "PARQUET", "EVENT_SECONDS"]
@@ -71,7 +81,7 @@ def prefers_async(request: Request) -> bool:
     return wanted
 
 
-async def respond_async(request: Request, process_id: str, body) -> Response | None:
+async def respond_async(request: Request, process_id: str, body: BaseModel) -> Response | None:
     """None without ``Prefer: respond-async``; else the job of ``body`` (validated as
     the synchronous route validates it, before the job exists): 201 with its status."""
     if not prefers_async(request):
@@ -98,7 +108,7 @@ def install(app: FastAPI) -> None:
     app.state.metrics.on_registry(lambda registry: registry.register(_Collector(app)))
 
 
-async def _manager(app: FastAPI):
+async def _manager(app: FastAPI) -> Manager:
     if app.state.jobs is None:
         async with app.state.jobs_lock:
             if app.state.jobs is None:
@@ -107,7 +117,8 @@ async def _manager(app: FastAPI):
                 manager = await to_thread.run_sync(Manager, app.state.settings)
                 await to_thread.run_sync(manager.start)
                 app.state.jobs = manager
-    return app.state.jobs
+    jobs: Manager = app.state.jobs
+    return jobs
 
 
 async def start(app: FastAPI) -> None:
@@ -134,13 +145,13 @@ class _Collector:
     def __init__(self, app: FastAPI) -> None:
         self.app = app
 
-    def describe(self):
+    def describe(self) -> list[Metric]:
         return []
 
-    def collect(self):
+    def collect(self) -> Iterator[Metric]:
         from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
 
-        manager = self.app.state.jobs
+        manager: Manager | None = self.app.state.jobs
         jobs = GaugeMetricFamily("jobs", "Jobs by status, in the database shared by the "
                                          "service's processes", labels=["status"])
         counts = manager.store.counts() if manager is not None else dict.fromkeys(_STATUSES, 0)
@@ -160,19 +171,50 @@ class _Collector:
 
 # --- status documents -------------------------------------------------------------------
 
+class _Link(TypedDict):
+    href: str
+    rel: str
+    type: str
+    title: NotRequired[str]
+
+
+class _Count(TypedDict):
+    done: int
+    total: int
+
+
+class _Status(TypedDict):
+    """A job's status document (:class:`schemas.jobs.JobStatus`)."""
+
+    jobID: str
+    processID: str
+    type: str
+    status: str
+    message: str
+    progress: int
+    points: _Count
+    chunks: _Count
+    created: str | None
+    started: str | None
+    finished: str | None
+    updated: str | None
+    links: list[_Link]
+    problem: NotRequired[dict[str, Any]]
+
+
 _RESULT_TYPES = {"columns": (JSON, CSV, NPZ, PARQUET), "document": (JSON,)}
 #: The path segment of each byte form's own results operation.
 _RESULT_FORMS = {CSV: "csv", NPZ: "npz", PARQUET: "parquet"}
 
 
-def _status(job, manager) -> dict:
+def _status(job: View, manager: Manager) -> _Status:
     from service.jobs.records import rfc3339
 
     base = f"/v1/jobs/{job.id}"
     done = job.points_total if job.status == "successful" else job.points_done
     progress = 100 if job.status == "successful" else (
         math.floor(100 * done / job.points_total) if job.points_total else 0)
-    links = [{"href": base, "rel": "self", "type": JSON, "title": "This status"},
+    links: list[_Link] = [{"href": base, "rel": "self", "type": JSON, "title": "This status"},
              {"href": base + "/events", "rel": "monitor", "type": EVENT_STREAM,
               "title": "Progress events"}]
     for index, media_type in enumerate(_RESULT_TYPES[job.kind]):
@@ -180,7 +222,7 @@ def _status(job, manager) -> dict:
         links.append({"href": base + "/results" + suffix,
                       "rel": "results" if index == 0 else "alternate",
                       "type": media_type, "title": "The results"})
-    body = {"jobID": job.id, "processID": job.process_id, "type": "process",
+    body: _Status = {"jobID": job.id, "processID": job.process_id, "type": "process",
             "status": job.status, "message": job.message, "progress": min(progress, 100),
             "points": {"done": done, "total": job.points_total},
             "chunks": {"done": job.chunks_total if job.status == "successful"
@@ -193,7 +235,7 @@ def _status(job, manager) -> dict:
     return body
 
 
-async def _job(request: Request):
+async def _job(request: Request) -> tuple[Manager, View]:
     manager = await _manager(request.app)
     job_id = request.path_params["job_id"]
     job = await to_thread.run_sync(manager.store.get, job_id, request.scope.get(OWNER, ""))
@@ -242,7 +284,7 @@ async def job_status(request: Request) -> Response:
     return json_response(_status(job, manager))
 
 
-def _event(name: str, body: dict) -> bytes:
+def _event(name: str, body: _Status) -> bytes:
     return b"event: " + name.encode() + b"\ndata: " + orjson.dumps(body) + b"\n\n"
 
 
@@ -257,8 +299,8 @@ async def job_events(request: Request) -> Response:
     manager, job = await _job(request)
     owner = request.scope.get(OWNER, "")
 
-    async def events():
-        current = job
+    async def events() -> AsyncIterator[bytes]:
+        current: View | None = job
         while True:
             if current is None:
                 return
@@ -297,7 +339,7 @@ async def job_results(request: Request) -> Response:
     return await _results(manager, job, _result_type(request, job.kind))
 
 
-def _byte_results(media_type: str, name: str):
+def _byte_results(media_type: str, name: str) -> Callable[[Request], Awaitable[Response]]:
     async def results(request: Request) -> Response:
         manager, job = await _job(request)
         if media_type not in _RESULT_TYPES[job.kind]:
@@ -320,7 +362,7 @@ job_results_npz = _byte_results(NPZ, "npz")
 job_results_parquet = _byte_results(PARQUET, "parquet")
 
 
-async def _results(manager, job, media_type: str) -> Response:
+async def _results(manager: Manager, job: View, media_type: str) -> Response:
     if job.status != "successful":
         why = {"failed": "the job failed: " + job.message.removeprefix("failed: "),
                "dismissed": "the job was dismissed and its results deleted"}
@@ -337,11 +379,10 @@ async def _results(manager, job, media_type: str) -> Response:
     return TimedStreamingResponse(_threaded(blocks), media_type=media_type, headers=headers)
 
 
-async def _threaded(blocks):
+async def _threaded(blocks: Generator[bytes, None, None]) -> AsyncIterator[bytes]:
     """Blocks of a generator that reads files, each made off the event loop."""
-    sentinel = object()
-    try:
-        while (block := await to_thread.run_sync(next, blocks, sentinel)) is not sentinel:
+    try:   # None: the generator is exhausted (it yields bytes alone)
+        while (block := await to_thread.run_sync(next, blocks, None)) is not None:
             yield block
     finally:
         blocks.close()
@@ -353,7 +394,8 @@ async def dismiss_job(request: Request) -> Response:
     """A running job stops within 2 s; its results are deleted; status ``dismissed``."""
     manager, job = await _job(request)
     await to_thread.run_sync(manager.dismiss, job.id)
-    job = await to_thread.run_sync(manager.store.get, job.id)
-    return json_response(_status(job, manager))
+    dismissed = await to_thread.run_sync(manager.store.get, job.id)
+    assert dismissed is not None, "a dismissed job keeps its record"
+    return json_response(_status(dismissed, manager))
 
 

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 import orjson
 from fastapi import Request
 from starlette.responses import Response, StreamingResponse
+from starlette.types import Message, Receive, Scope, Send
 
 from service.evaluate.tables import (
     JSON_BLOCK_VALUES,
@@ -110,7 +111,7 @@ def image_format(request: Request) -> str | None:
     return "png" if chosen == PNG else "svg" if chosen == SVG else None
 
 
-def json_response(body, status_code: int = 200) -> Response:
+def json_response(body: object, status_code: int = 200) -> Response:
     """JSON of dicts, lists, floats and numpy arrays (NaN is written as null)."""
     return Response(orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY),
                     status_code=status_code, media_type="application/json")
@@ -129,11 +130,11 @@ class TimedStreamingResponse(StreamingResponse):
     app's ``write_timeout_seconds``; past it the answer is cut short and the
     connection closed, so that a client that does not read cannot pin memory."""
 
-    async def __call__(self, scope, receive, send) -> None:
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         app = scope.get("app")
         timeout = app.state.settings.write_timeout_seconds if app is not None else None
 
-        async def timed_send(message) -> None:
+        async def timed_send(message: Message) -> None:
             try:
                 await asyncio.wait_for(send(message), timeout)
             except TimeoutError:

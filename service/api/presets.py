@@ -7,7 +7,7 @@ bodies of the contract; the routes' examples are these bodies too.
 from __future__ import annotations
 
 import copy
-from typing import Any
+from typing import Any, TypedDict
 
 import orjson
 from fastapi import APIRouter, Request
@@ -42,8 +42,16 @@ def _request(system: str) -> dict[str, Any]:
     }
 
 
+class _Vehicle(TypedDict):
+    """A preset's vehicle: its title, what it is, and its steady-state request (JSON)."""
+
+    title: str
+    description: str
+    request: dict[str, Any]
+
+
 #: The paper's vehicles as ready-to-post request bodies, by preset id.
-PRESETS: dict[str, dict[str, Any]] = {
+PRESETS: dict[str, _Vehicle] = {
     "paper-conventional": {
         "title": "Table 1, conventional suspension",
         "description": "The paper's medium saloon on independent front and rear springs, "
@@ -61,7 +69,7 @@ PRESETS: dict[str, dict[str, Any]] = {
 }
 
 
-def preset_request(preset_id: str) -> dict:
+def preset_request(preset_id: str) -> dict[str, Any]:
     """A deep copy of a preset's request body (raises KeyError for an unknown id)."""
     return copy.deepcopy(PRESETS[preset_id]["request"])
 
@@ -73,14 +81,14 @@ WHEELS = {"front": {"unsprung_mass": 80.0, "tyre_stiffness": 220000.0, "tyre_dam
           "rear": {"unsprung_mass": 70.0, "tyre_stiffness": 220000.0, "tyre_damping": 150.0}}
 
 
-def with_wheels(request: dict) -> dict:
+def with_wheels(request: dict[str, Any]) -> dict[str, Any]:
     """A request whose axles also carry :data:`WHEELS`."""
     suspension = request["suspension"]
     return {**request, "suspension": {**suspension, **{
         side: {**suspension[side], **WHEELS[side]} for side in ("front", "rear")}}}
 
 
-def preset_bodies(preset_id: str) -> dict[str, dict]:
+def preset_bodies(preset_id: str) -> dict[str, dict[str, Any]]:
     """A preset's vehicle as one ready body per endpoint, by the endpoint's path after
     ``/v1/``: the steady-state request as it is for the steady state and the modes;
     with wheels and tyres (:data:`WHEELS`) for the ride (a class C road at 25 m/s, a
@@ -120,7 +128,7 @@ router = APIRouter(prefix="/v1/presets", tags=["presets"],
                    generate_unique_id_function=operation_id)
 
 
-class PresetList(RootModel):
+class PresetList(RootModel[list[Preset]]):
     """All presets."""
 
     # built when the document asks for it: not at start-up
@@ -133,7 +141,7 @@ class PresetList(RootModel):
 DOCUMENTED = (PresetList, Preset)
 
 
-def _preset(preset_id: str) -> dict:
+def _preset(preset_id: str) -> dict[str, Any]:
     preset = PRESETS[preset_id]
     return {"id": preset_id, "title": preset["title"], "description": preset["description"],
             "request": preset_request(preset_id), "bodies": preset_bodies(preset_id)}

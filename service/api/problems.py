@@ -36,7 +36,7 @@ MAX_ERRORS = 100
 
 
 def problem_response(status: int, detail: str, *, instance: str | None = None,
-                     errors: list[dict] | None = None, error_count: int | None = None,
+                     errors: list[dict[str, Any]] | None = None, error_count: int | None = None,
                      headers: dict[str, str] | None = None) -> Response:
     body: dict[str, Any] = {"type": "about:blank", "title": HTTPStatus(status).phrase,
                             "status": status, "detail": detail}
@@ -54,7 +54,7 @@ def problem_response(status: int, detail: str, *, instance: str | None = None,
 _TAG_ERRORS = frozenset({"union_tag_invalid", "union_tag_not_found"})
 
 
-def error_loc(error: dict) -> tuple:
+def error_loc(error: dict[str, Any]) -> tuple[Any, ...]:
     """Where an error is: its ``loc`` without union tags, and for a bad or missing tag
     of a discriminated union the tag field itself (``suspension.type``)."""
     loc = tuple(p for p in error.get("loc", ()) if p not in UNION_TAGS)
@@ -63,7 +63,7 @@ def error_loc(error: dict) -> tuple:
     return loc
 
 
-def _message(error: dict) -> str:
+def _message(error: dict[str, Any]) -> str:
     """An error's message; a choice not among the allowed names what was given (a short
     string only: inputs are otherwise never echoed)."""
     msg = str(error.get("msg", ""))

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from anyio import to_thread
 from fastapi import APIRouter, Request
 from starlette.responses import Response
@@ -37,7 +39,7 @@ _EXAMPLES = {
 }
 
 
-def _answer(body: dict, image: str | None) -> Response:
+def _answer(body: dict[str, Any], image: str | None) -> Response:
     result = ride_result(body)
     if image is not None:
         from service.plots.ride import plot_ride
@@ -77,7 +79,7 @@ async def answer(request: Request, body: RideRequest, image: str | None) -> Resp
 _POLE_POINTS = 4 * 121
 
 
-def _cost(data: dict, image: str | None) -> int:
+def _cost(data: dict[str, Any], image: str | None) -> int:
     """The memory a ride holds: its rms grid (that of :func:`rms_grid` without the
     points about the poles, counted at most), its answered frequencies and seats."""
     grid = ride_grid_points(data) + _POLE_POINTS

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Awaitable, Callable
+
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -65,7 +67,8 @@ async def samples(request: Request, body: SamplesRequest) -> Response:
     return await _samples(request, body, column_media_type(request))
 
 
-def _byte_form(media_type: str, name: str):
+def _byte_form(media_type: str,
+               name: str) -> Callable[[Request, SamplesRequest], Awaitable[Response]]:
     async def form(request: Request, body: SamplesRequest) -> Response:
         return await _samples(request, body, media_type)
 

@@ -36,8 +36,8 @@ def cache_control(method: str, path: str, status: int, private: bool) -> bytes:
     return b"no-store"
 
 
-def with_security_headers(headers: list, method: str, path: str, status: int,
-                          private: bool) -> list:
+def with_security_headers(headers: list[tuple[bytes, bytes]], method: str, path: str,
+                          status: int, private: bool) -> list[tuple[bytes, bytes]]:
     """``headers`` (a response start's, a list of byte pairs) with
     ``X-Content-Type-Options: nosniff`` and, unless the route set its own, the
     ``Cache-Control`` of :func:`cache_control` appended, in place."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from anyio import to_thread
 from fastapi import APIRouter, Request
 from pydantic import BaseModel
@@ -69,22 +71,23 @@ async def steady_state_batch(body: BatchRequest, request: Request) -> Response:
                          _batch_answer, items)
 
 
-def _batch_plan(body: BatchRequest) -> tuple[list[dict], int]:
+def _batch_plan(body: BatchRequest) -> tuple[list[dict[str, Any]], int]:
     """The items as plain data, and the most table elements one of them has."""
     items = body.model_dump(exclude_none=True)["items"]
     return items, max(table_elements(item) for item in items)
 
 
-def _batch_answer(items: list[dict]) -> Response:
+def _batch_answer(items: list[dict[str, Any]]) -> Response:
     return Response(batch_json(items), media_type="application/json")
 
 
-def _columns_cost(data: dict, columns: dict, size: int, media_type: str) -> int:
+def _columns_cost(data: dict[str, Any], columns: dict[str, Any], size: int, media_type: str) -> int:
     return (column_cost(size, len(OUTPUTS), column_breakpoints(data, columns), media_type)
             + size * len(columns) * PER_LIST_NUMBER)
 
 
-def _columns_answer(data: dict, columns: dict, size: int, media_type: str) -> Response:
+def _columns_answer(data: dict[str, Any], columns: dict[str, Any], size: int,
+                    media_type: str) -> Response:
     return columns_response(size, columns_table(data, columns, size), media_type)
 
 

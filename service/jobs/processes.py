@@ -24,54 +24,65 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Generic, TypeVar
+
+from pydantic import BaseModel
 
 from service.evaluate import design, samples, sensitivity, steady_state, sweeps
 from service.evaluate.errors import ProblemError
+from service.settings import Settings
 
 __all__ = ["Process", "PROCESSES", "register", "process", "run_chunk", "ChunkFailure"]
 
+B = TypeVar("B", bound=BaseModel)
+S = TypeVar("S")
+P = TypeVar("P")
+A = TypeVar("A")
+
 
 @dataclass(frozen=True)
-class Process:
-    """A study a job can run."""
+class Process(Generic[B, S, P, A]):
+    """A study a job can run: its request ``B``, spec ``S``, piece ``P`` and a chunk's
+    answer ``A`` (each study's spec and pieces are its own TypedDicts, plain dicts)."""
 
     id: str
     kind: str            # "columns": a {"size", "columns"} answer; "document": one JSON body
-    # each study's spec and pieces are its own TypedDicts (plain dicts)
-    prepare: Callable[[Any, Any], tuple[Any, int]]
-    cut: Callable[[Any, int, int], Any]
-    chunk: Callable[[Any], Any]
+    # the second argument is the setting named by ``limit``, or the settings themselves
+    prepare: Callable[[B, Any], tuple[S, int]]
+    cut: Callable[[S, int, int], P]
+    chunk: Callable[[P], A]
     #: A one-piece study is one chunk whatever its points.
     one_piece: bool = False
     #: The setting passed to ``prepare``; None: the settings.
     limit: str | None = "job_max_points"
     #: A document study in chunks: the function making its document of their answers.
-    finish: Callable[[Any, list[Any]], Any] | None = None
+    finish: Callable[[S, list[A]], object] | None = None
 
-    def prepare_spec(self, body, settings) -> tuple[dict, int]:
+    def prepare_spec(self, body: B, settings: Settings) -> tuple[S, int]:
         return self.prepare(body, settings if self.limit is None
                             else getattr(settings, self.limit))
 
-    def cut_spec(self, spec: dict, start: int, stop: int) -> dict:
+    def cut_spec(self, spec: S, start: int, stop: int) -> P:
         return self.cut(spec, start, stop)
 
-    def finish_document(self, spec: dict, answers: list) -> dict:
+    def finish_document(self, spec: S, answers: list[A]) -> object:
         assert self.finish is not None, f"{self.id} is answered by its one chunk"
         return self.finish(spec, answers)
 
 
-PROCESSES: dict[str, Process] = {}
+#: The processes by id; each is typed by its own study, the registry by none of them.
+PROCESSES: dict[str, Process[Any, Any, Any, Any]] = {}
 
 
-def register(process_id: str, kind: str, prepare: Callable, cut: Callable, chunk: Callable,
+def register(process_id: str, kind: str, prepare: Callable[[B, Any], tuple[S, int]],
+             cut: Callable[[S, int, int], P], chunk: Callable[[P], A],
              one_piece: bool = False, limit: str | None = "job_max_points",
-             finish: Callable | None = None) -> None:
+             finish: Callable[[S, list[A]], object] | None = None) -> None:
     PROCESSES[process_id] = Process(process_id, kind, prepare, cut, chunk, one_piece, limit,
                                     finish)
 
 
-def process(process_id: str) -> Process:
+def process(process_id: str) -> Process[Any, Any, Any, Any]:
     return PROCESSES[process_id]
 
 
@@ -94,10 +105,10 @@ class ChunkFailure:
 
     status: int
     detail: str
-    errors: list | None
+    errors: list[dict[str, Any]] | None
 
 
-def run_chunk(process_id: str, piece: dict):
+def run_chunk(process_id: str, piece: object) -> object:
     """One chunk of ``process_id``: its answer, or its :class:`ChunkFailure`. This is the
     function a Dask worker runs."""
     try:

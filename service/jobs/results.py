@@ -18,7 +18,8 @@ import contextlib
 import os
 import tempfile
 import zipfile
-from collections.abc import Iterator
+from collections.abc import Generator
+from types import ModuleType
 from typing import TYPE_CHECKING, Any
 
 import fsspec
@@ -32,7 +33,7 @@ if TYPE_CHECKING:
     import pyarrow.parquet as pq
 
 
-def _arrow():
+def _arrow() -> tuple[ModuleType, ModuleType]:
     """pyarrow and its Parquet module, imported on first use: a service that runs no
     job does not pay their memory (about 100 MiB resident)."""
     import pyarrow
@@ -51,7 +52,7 @@ FILE_BLOCK = 1 << 20
 class ColumnWriter:
     """Chunks of columns appended as row groups of one Parquet file."""
 
-    def __init__(self, fs, path: str) -> None:
+    def __init__(self, fs: fsspec.AbstractFileSystem, path: str) -> None:
         self.fs, self.path, self.partial = fs, path, path + ".partial"
         self._file: Any = None
         self._writer: Any = None
@@ -128,9 +129,10 @@ class Results:
 
     def document(self, job_id: str) -> bytes:
         with self.fs.open(self._path(job_id, DOCUMENT_NAME), "rb") as file:
-            return file.read()
+            body: bytes = file.read()
+        return body
 
-    def json_blocks(self, job_id: str) -> Iterator[bytes]:
+    def json_blocks(self, job_id: str) -> Generator[bytes, None, None]:
         """``{"size", "columns"}``: one column at a time, one row group of it at a time."""
         with contextlib.closing(self._parquet(job_id)) as parquet:
             size = parquet.metadata.num_rows
@@ -148,7 +150,7 @@ class Results:
                 yield b"]"
             yield b"}}"
 
-    def csv_blocks(self, job_id: str) -> Iterator[bytes]:
+    def csv_blocks(self, job_id: str) -> Generator[bytes, None, None]:
         """The header, then each row group's rows (the synchronous CSV encoder)."""
         with contextlib.closing(self._parquet(job_id)) as parquet:
             names = parquet.schema_arrow.names
@@ -160,7 +162,7 @@ class Results:
                 del table
                 yield from blocks
 
-    def npz_blocks(self, job_id: str) -> Iterator[bytes]:
+    def npz_blocks(self, job_id: str) -> Generator[bytes, None, None]:
         """An uncompressed ``.npz`` (one float64 ``.npy`` per column, as ``numpy.savez``
         writes), built column by column in a temporary file, then streamed."""
         handle, temporary = tempfile.mkstemp(suffix=".npz")
@@ -183,11 +185,12 @@ class Results:
         finally:
             os.unlink(temporary)
 
-    def parquet_blocks(self, job_id: str) -> Iterator[bytes]:
+    def parquet_blocks(self, job_id: str) -> Generator[bytes, None, None]:
         with self.fs.open(self._path(job_id, PARQUET_NAME), "rb") as file:
             while block := file.read(FILE_BLOCK):
                 yield block
 
 
 def _column(parquet: pq.ParquetFile, group: int, name: str) -> np.ndarray:
-    return parquet.read_row_group(group, columns=[name]).column(0).to_numpy()
+    column: np.ndarray = parquet.read_row_group(group, columns=[name]).column(0).to_numpy()
+    return column
