@@ -195,6 +195,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                          fixed=frozenset({app.openapi_url or "/openapi.json"}),
                          prefixes={operations.ASSETS_URL + "/": operations.ASSETS_URL + "/{path}"},
                          routes=routes, private=bool(keys))
+    # FastAPI's documented way to give the app its own OpenAPI document
     app.openapi = lambda: app.openapi_schema or _cache(app)  # type: ignore[method-assign]
     return app
 

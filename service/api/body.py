@@ -102,6 +102,15 @@ class _Found(Exception):
         self.errors, self.count, self.complete = errors, count, complete
 
 
+class _BoundedErrors(RequestValidationError):
+    """A body's first errors, with how many were found (``error_count``) and whether
+    the search for them was complete: what the problem handler reports."""
+
+    def __init__(self, errors: list[dict[str, Any]], count: int, complete: bool) -> None:
+        super().__init__(errors)
+        self.error_count, self.complete = count, complete
+
+
 def _errors(exc: ValidationError, remap: Callable[[Loc], Loc] | None = None,
             keep: Callable[[Loc], bool] | None = None) -> tuple[list[dict[str, Any]], int]:
     """The first MAX_ERRORS errors of ``exc`` (those whose location ``keep`` accepts,
@@ -282,9 +291,7 @@ def validate_json(raw: bytes, model: type[M]) -> M:
                 raise
         return _check(model, raw, lambda doc: doc)
     except _Found as found:
-        error = RequestValidationError(found.errors)
-        error.error_count, error.complete = found.count, found.complete  # type: ignore[attr-defined]
-        raise error from None
+        raise _BoundedErrors(found.errors, found.count, found.complete) from None
 
 
 _NOT_JSON = "the body must be JSON, sent as 'Content-Type: application/json'"

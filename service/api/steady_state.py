@@ -103,6 +103,7 @@ _COLUMNS_EXAMPLE = {"two-force-ratios": {
     openapi_extra=examples(_COLUMNS_EXAMPLE),
     responses={**returns(ColumnsResponse), **_ERRORS},
 )
+# ColumnsRequest is built by columnar(): a value, which mypy takes for no type
 async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
                                request: Request) -> Response:
     """A steady-state request whose numbers may be arrays, one value per row.
@@ -125,6 +126,7 @@ async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
     response_class=Response,
     responses={**returns(None, media_types={CSV: COLUMN_MEDIA[CSV]}), **_ERRORS},
 )
+# ColumnsRequest is built by columnar(): a value, which mypy takes for no type
 async def steady_state_columns_csv(body: ColumnsRequest,  # type: ignore[valid-type]
                                    request: Request) -> Response:
     """The column form's table as CSV: a header row of the dotted output paths, one
@@ -139,6 +141,7 @@ async def steady_state_columns_csv(body: ColumnsRequest,  # type: ignore[valid-t
     response_class=Response,
     responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}), **_ERRORS},
 )
+# ColumnsRequest is built by columnar(): a value, which mypy takes for no type
 async def steady_state_columns_npz(body: ColumnsRequest,  # type: ignore[valid-type]
                                    request: Request) -> Response:
     """The column form's table as an uncompressed ``.npz``, one float64 array per
