@@ -52,8 +52,7 @@ bench: $(STAMP)
 
 lint: $(STAMP) $(NODE_STAMP)
 	$(BIN)/ruff check service schemas tests bench scripts
-	$(BIN)/mypy service schemas
-	$(BIN)/mypy --strict service/model
+	$(BIN)/mypy --strict service schemas
 	$(BIN)/lint-imports
 	$(LINT_ENV) node_modules/.bin/redocly lint --extends recommended openapi/openapi.json
 	$(LINT_ENV) node_modules/.bin/spectral lint -r .spectral.yaml --fail-severity hint openapi/openapi.json

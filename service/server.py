@@ -115,8 +115,8 @@ def configure_limits(settings: Settings) -> None:
 
 
 # uvicorn-worker and gunicorn ship no types: their classes are Any, which strict mypy
-# does not let a class subclass (unused-ignore: the plain, not strict, run allows it)
-class Worker(UvicornWorker):  # type: ignore[misc, unused-ignore]
+# does not let a class subclass
+class Worker(UvicornWorker):  # type: ignore[misc]
     """uvicorn-worker's worker, serving with :class:`DrainingServer`, uvloop and the
     guarded protocol, logging JSON lines."""
 
@@ -165,14 +165,14 @@ def gunicorn_options(settings: Settings) -> dict[str, object]:
     }
 
 
-class DrainingArbiter(Arbiter):  # type: ignore[misc, unused-ignore]  # see Worker
+class DrainingArbiter(Arbiter):  # type: ignore[misc]  # see Worker
     """gunicorn's arbiter with SIGINT handled as SIGTERM: the workers drain."""
 
     def handle_int(self) -> None:
         self.handle_term()
 
 
-class Application(BaseApplication):  # type: ignore[misc, unused-ignore]  # see Worker
+class Application(BaseApplication):  # type: ignore[misc]  # see Worker
     """gunicorn, configured from :class:`Settings` rather than its command line."""
 
     def __init__(self, settings: Settings) -> None:

@@ -77,15 +77,15 @@ class DaskExecutor:
         from distributed import Client
 
         # distributed's Client and its methods carry no annotations: calls strict mypy
-        # flags (unused-ignore: the plain, not strict, run has no such check)
-        self.client = Client(  # type: ignore[no-untyped-call, unused-ignore]
+        # flags
+        self.client = Client(  # type: ignore[no-untyped-call]
             address, timeout=30, set_as_default=False)
         self.retries = retries
 
     @property
     def workers(self) -> int:
         threads: dict[str, int]
-        threads = self.client.nthreads()  # type: ignore[no-untyped-call, unused-ignore]
+        threads = self.client.nthreads()  # type: ignore[no-untyped-call]
         return max(1, sum(threads.values()))
 
     def submit(self, function: Callable[[*_Ts], _R], *args: *_Ts,
@@ -97,7 +97,7 @@ class DaskExecutor:
         return future
 
     def close(self) -> None:
-        self.client.close()  # type: ignore[no-untyped-call, unused-ignore]
+        self.client.close()  # type: ignore[no-untyped-call]
 
 
 def _bounded(cancelled: threading.Event | None, function: Callable[[*_Ts], _R],
