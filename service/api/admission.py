@@ -33,7 +33,7 @@ import threading
 from collections import deque
 from collections.abc import AsyncIterator, Callable
 from contextlib import AbstractAsyncContextManager, asynccontextmanager
-from typing import TYPE_CHECKING, Any, Protocol, TypeVar, TypeVarTuple
+from typing import TYPE_CHECKING, Protocol, TypeVar, TypeVarTuple
 
 from anyio import to_thread
 from fastapi import Request
@@ -47,7 +47,7 @@ from service.model import work
 from .media import CSV, NPZ
 
 if TYPE_CHECKING:
-    from prometheus_client import CollectorRegistry
+    from prometheus_client import CollectorRegistry, Counter, Gauge
 
 __all__ = ["Admission", "admit", "compute", "run_bounded", "defer_releases", "column_cost",
            "batch_cost", "response_cost", "ride_cost", "design_cost", "plot_cost",
@@ -178,8 +178,8 @@ class Admission:
         self.wait_seconds = wait_seconds
         self.in_use = 0
         self._waiters: deque[tuple[int, asyncio.Future[None]]] = deque()
-        self._gauge: Any = None
-        self._refusals: Any = None
+        self._gauge: Gauge | None = None
+        self._refusals: Counter | None = None
         if registry is not None:
             self.register(registry)
 
