@@ -1,11 +1,10 @@
-"""The code passes the linters of ``make lint``, run as its lines run them: ruff with the
-project's rules, mypy in strict mode over the service and the request models."""
+"""The code passes ruff with the project's rules, as ``make lint`` runs it (``make lint``,
+which ``.ci/run`` runs before the tests, also holds mypy --strict and the import
+contracts)."""
 
 import pathlib
 import subprocess
 import sys
-
-import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = pathlib.Path(sys.executable).parent
@@ -14,11 +13,4 @@ BIN = pathlib.Path(sys.executable).parent
 def test_ruff_finds_nothing():
     run = subprocess.run([str(BIN / "ruff"), "check", "service", "schemas", "tests", "bench",
                           "scripts"], cwd=ROOT, capture_output=True, text=True)
-    assert run.returncode == 0, run.stdout + run.stderr
-
-
-@pytest.mark.slow
-def test_mypy_strict_finds_nothing():
-    run = subprocess.run([str(BIN / "mypy"), "--strict", "service", "schemas"], cwd=ROOT,
-                         capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
