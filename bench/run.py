@@ -530,7 +530,7 @@ def bench_ride(report: Report, args) -> None:
     both in process through the whole app, alternating: the ratio of requests per
     second; and the model's own compute time for the ride."""
     from schemas.ride import RideRequest
-    from service.api.ride import _EXAMPLES
+    from service.api.ride import EXAMPLES
     from service.evaluate.adapters import ride_params
     from service.main import create_app
     from service.model.ride import ride
@@ -538,7 +538,7 @@ def bench_ride(report: Report, args) -> None:
     from service.settings import Settings
 
     app = create_app(Settings())
-    ride_request = _EXAMPLES["four-dof"]["value"]
+    ride_request = EXAMPLES["four-dof"]["value"]
     ride_body = orjson.dumps(ride_request)
     steady_body = orjson.dumps(preset_request("paper-conventional"))
     count = 3 if args.tiny else 20
@@ -569,12 +569,12 @@ def bench_stops(report: Report, args) -> None:
     """A 10 s 4-DOF braking response at 1 ms samples with a bump stop (integrated
     numerically, contacts as events) against the same run without it (exact), both
     through the app in process, alternating: the time ratio."""
-    from service.api.dynamics import _RESPONSE_EXAMPLES
+    from service.api.dynamics import RESPONSE_EXAMPLES
     from service.main import create_app
     from service.settings import Settings
 
     app = create_app(Settings())
-    linear = dict(_RESPONSE_EXAMPLES["four-dof-bump"])
+    linear = dict(RESPONSE_EXAMPLES["four-dof-bump"])
     linear.pop("road")
     linear["longitudinal"] = {"acceleration_g": -0.6, "force_ratio": 1.5}
     linear["simulation"] = {"duration": 1.0 if args.tiny else 10.0, "time_step": 0.001,
@@ -684,7 +684,7 @@ def bench_studies(report: Report, args) -> None:
     a sensitivity request against the evaluation of its N (D + 2) points alone, in calls of
     the request's sizes (time)."""
     from schemas.points import DesignPoint
-    from service.api.ride import _EXAMPLES
+    from service.api.ride import EXAMPLES
     from service.evaluate.analyses import evaluate_outputs, plan_outputs
     from service.main import create_app
     from service.settings import Settings
@@ -692,7 +692,7 @@ def bench_studies(report: Report, args) -> None:
 
     runner = asyncio.Runner()
     app = create_app(Settings(points_in_flight=10_000_000, request_deadline_seconds=300.0))
-    ride_request = _EXAMPLES["four-dof"]["value"]
+    ride_request = EXAMPLES["four-dof"]["value"]
     point = {**preset_request("paper-conventional"), "suspension": ride_request["suspension"],
              "ride": {"road": ride_request["road"], "seats": ride_request["seats"]}}
     designs = 20 if args.tiny else 10_000

@@ -21,7 +21,7 @@ router = APIRouter(prefix="/v1", tags=["braking"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 _VEHICLE = {"weight": 15000.0, "a": 1.2, "b": 1.4, "cg_height": 0.6}
-_EXAMPLES = {
+EXAMPLES = {
     "car": {"summary": "A car with 70 % of the braking on the front axle",
             "value": {"vehicle": _VEHICLE, "distribution": {"front_fraction": 0.7},
                       "decelerations": {"start": 0.05, "stop": 1.0, "num": 20},
@@ -52,7 +52,7 @@ def plottable(body: BrakingRequest) -> None:
     response_model=BrakingResponse | StatesBrakingResponse,
     response_model_exclude_unset=True,      # warnings: absent when there are none
     responses=problems(400, 413, 415, 422),
-    openapi_extra=described_examples(_EXAMPLES),
+    openapi_extra=described_examples(EXAMPLES),
 )
 async def braking(body: BrakingRequest, request: Request) -> Response:
     """Axle loads, each axle's adhesion utilisation, the ideal distribution, the

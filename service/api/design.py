@@ -21,7 +21,7 @@ router = APIRouter(prefix="/v1", tags=["design"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 _BASE = PRESETS["paper-conventional"]["request"]
-_EXAMPLES = {
+EXAMPLES = {
     "zero-pitch": {
         "summary": "Zero pitch at 0.8 g with the least change of both derivatives",
         "value": {"base": {**_BASE, "longitudinal": {"acceleration_g": -0.8,
@@ -45,7 +45,7 @@ _EXAMPLES = {
     summary="Solve for the free fields that meet targets on the outputs",
     response_model=DesignResponse | ParetoResponse,
     responses={**problems(400, 413, 415, 422)},
-    openapi_extra=described_examples(_EXAMPLES),
+    openapi_extra=described_examples(EXAMPLES),
 )
 async def design(body: DesignRequest,
                  request: Request) -> Response:

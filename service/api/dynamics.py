@@ -19,15 +19,15 @@ router = APIRouter(prefix="/v1", tags=["dynamics"], route_class=JsonRoute,
                    generate_unique_id_function=operation_id)
 
 _ERRORS = problems(400, 413, 415, 422)
-_MODES_EXAMPLES = {pid: {"vehicle": p["request"]["vehicle"],
+MODES_EXAMPLES = {pid: {"vehicle": p["request"]["vehicle"],
                          "suspension": p["request"]["suspension"]}
                    for pid, p in PRESETS.items()}
-_MODES_EXAMPLES["a-steady-state-request"] = PRESETS["paper-conventional"]["request"]
-_RESPONSE_EXAMPLES = {pid: {**p["request"], "simulation": {"duration": 4.0, "time_step": 0.005,
+MODES_EXAMPLES["a-steady-state-request"] = PRESETS["paper-conventional"]["request"]
+RESPONSE_EXAMPLES = {pid: {**p["request"], "simulation": {"duration": 4.0, "time_step": 0.005,
                                                            "rise_time": 0.2}}
                       for pid, p in PRESETS.items()}
 _PAPER = PRESETS["paper-conventional"]["request"]
-_RESPONSE_EXAMPLES["four-dof-bump"] = {
+RESPONSE_EXAMPLES["four-dof-bump"] = {
     "vehicle": _PAPER["vehicle"],
     "suspension": {**_PAPER["suspension"],
                    **{side: {**_PAPER["suspension"][side], "unsprung_mass": mass,
@@ -38,7 +38,7 @@ _RESPONSE_EXAMPLES["four-dof-bump"] = {
 
 
 @router.post("/modes", summary="Vibration modes and ride indices",
-             response_model=ModesResponse, openapi_extra=examples(_MODES_EXAMPLES),
+             response_model=ModesResponse, openapi_extra=examples(MODES_EXAMPLES),
              responses=_ERRORS)
 async def vibration_modes(body: ModesRequest) -> Response:
     """Natural and damped frequencies, damping ratios, shapes and nodes of the modes:
@@ -60,7 +60,7 @@ def _response(request: TimeResponseRequest, max_samples: int, image: str | None)
 
 
 @router.post("/response", summary="Time response from rest to a longitudinal force and a road",
-             response_model=TimeResponse, openapi_extra=examples(_RESPONSE_EXAMPLES),
+             response_model=TimeResponse, openapi_extra=examples(RESPONSE_EXAMPLES),
              responses=_ERRORS)
 async def time_response(request: Request, body: TimeResponseRequest) -> Response:
     """Bounce, pitch, their accelerations and each axle's suspension deflection (with

@@ -80,7 +80,7 @@ def path_parameter(name: str, schema: dict[str, Any], description: str) -> dict[
 
     Routes take path parameters from ``request.path_params`` rather than as typed
     function arguments: FastAPI's analysis of a typed argument imports its
-    pydantic v1 compatibility layer, about 15 ms of start-up.
+    pydantic v1 compatibility layer, a cost at every start-up.
     """
     return {"parameters": [{"name": name, "in": "path", "required": True,
                             "schema": schema, "description": description}]}

@@ -4,8 +4,8 @@ operations' answers drawn, SVG by default or PNG by ``Accept``.
 Each takes the body of its JSON operation and computes what that operation does; an
 image is an operation of its own so that no 200 of the document mixes JSON with
 images (a generated client reads one way per operation). The v1 forms, ``Accept:
-image/*`` on the JSON operations themselves, still answer images for existing callers
-but are no longer documented there.
+image/*`` on the JSON operations themselves, answer images too, undocumented, so that
+v1 callers keep working.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ def _format(request: Request) -> str:
 
 @router.post("/ride/plot", tags=["ride"], summary="The ride's transmissibilities drawn",
              response_class=Response, responses={**returns(None, media_types=IMAGES), **_ERRORS},
-             openapi_extra=described_examples(ride._EXAMPLES))
+             openapi_extra=described_examples(ride.EXAMPLES))
 async def ride_plot(body: RideRequest, request: Request) -> Response:
     """The body of ``POST /v1/ride``; its transmissibilities drawn, SVG or PNG."""
     return await ride.answer(request, body, _format(request))
@@ -43,7 +43,7 @@ async def ride_plot(body: RideRequest, request: Request) -> Response:
              summary="The brake balance's adhesion utilisation drawn against UN ECE R13",
              response_class=Response, responses={**returns(None, media_types=IMAGES), **_ERRORS},
              openapi_extra=described_examples({  # a plot draws one vehicle
-                 name: example for name, example in braking._EXAMPLES.items()
+                 name: example for name, example in braking.EXAMPLES.items()
                  if "states" not in example["value"]}))
 async def braking_plot(body: BrakingRequest, request: Request) -> Response:
     """The body of ``POST /v1/braking``; each axle's adhesion utilisation against the
@@ -54,7 +54,7 @@ async def braking_plot(body: BrakingRequest, request: Request) -> Response:
 @router.post("/response/plot", tags=["dynamics"], summary="The time response's bounce and "
              "pitch drawn", response_class=Response,
              responses={**returns(None, media_types=IMAGES), **_ERRORS},
-             openapi_extra=examples(dynamics._RESPONSE_EXAMPLES))
+             openapi_extra=examples(dynamics.RESPONSE_EXAMPLES))
 async def time_response_plot(body: TimeResponseRequest, request: Request) -> Response:
     """The body of ``POST /v1/response``; bounce and pitch against time with their
     steady states, SVG or PNG."""

@@ -23,7 +23,7 @@ router = APIRouter(prefix="/v1", tags=["ride"], route_class=JsonRoute,
 _PAPER = PRESETS["paper-conventional"]["request"]
 _WHEELS = {"front": {"unsprung_mass": 80.0, "tyre_stiffness": 220000.0, "tyre_damping": 150.0},
            "rear": {"unsprung_mass": 70.0, "tyre_stiffness": 220000.0, "tyre_damping": 150.0}}
-_EXAMPLES = {
+EXAMPLES = {
     "four-dof": {
         "summary": "The paper's conventional car with wheels and tyres on a class C road",
         "value": {"vehicle": _PAPER["vehicle"],
@@ -53,7 +53,7 @@ def _answer(body: dict[str, Any], image: str | None) -> Response:
     summary="Ride on a rough road: transmissibilities, rms values and ISO 2631-1 comfort",
     response_model=RideResponse,
     responses=problems(400, 413, 415, 422),
-    openapi_extra=described_examples(_EXAMPLES),
+    openapi_extra=described_examples(EXAMPLES),
 )
 async def ride_on_road(body: RideRequest,
                        request: Request) -> Response:

@@ -34,14 +34,14 @@ router = APIRouter(prefix="/v1", tags=["steady state"], route_class=JsonRoute,
 #: Models the answers refer to (see openapi.py).
 DOCUMENTED = (SteadyStateResponse, BatchResponse, ColumnsResponse)
 
-_EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
+EXAMPLES = {preset_id: preset["request"] for preset_id, preset in PRESETS.items()}
 _ERRORS = problems(400, 413, 415, 422)
 
 
 @router.post(
     "/steady-state",
     summary="Steady-state bounce and pitch under a longitudinal force",
-    openapi_extra=examples(_EXAMPLES),
+    openapi_extra=examples(EXAMPLES),
     responses={**returns(SteadyStateResponse), **_ERRORS},
 )
 async def steady_state_single(body: SteadyStateRequest) -> Response:
@@ -55,7 +55,7 @@ async def steady_state_single(body: SteadyStateRequest) -> Response:
 @router.post(
     "/steady-state/batch",
     summary="Many steady states in one call",
-    openapi_extra=examples({"both-presets": {"items": list(_EXAMPLES.values())}}),
+    openapi_extra=examples({"both-presets": {"items": list(EXAMPLES.values())}}),
     responses={**returns(BatchResponse), **_ERRORS},
 )
 async def steady_state_batch(body: BatchRequest, request: Request) -> Response:

@@ -35,7 +35,7 @@ if TYPE_CHECKING:
 
 def _arrow() -> tuple[ModuleType, ModuleType]:
     """pyarrow and its Parquet module, imported on first use: a service that runs no
-    job does not pay their memory (about 100 MiB resident)."""
+    job does not hold their memory, a large share of a worker's."""
     import pyarrow
     import pyarrow.parquet
 
