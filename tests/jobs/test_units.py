@@ -149,6 +149,7 @@ def test_every_process_is_the_evaluation_layers():
             assert function.__module__.startswith("service.evaluate."), function
 
 
+@pytest.mark.slow  # a fresh interpreter
 def test_a_workers_preload_loads_no_http():
     # in a fresh interpreter: a Dask worker runs chunks, never a route
     import subprocess
@@ -161,6 +162,7 @@ def test_a_workers_preload_loads_no_http():
     assert run.returncode == 0, run.stdout + run.stderr
 
 
+@pytest.mark.slow  # a fresh interpreter
 def test_a_workers_preload_loads_every_process_module_and_numpy():
     # in a fresh interpreter, as `dask worker --preload service.jobs.preload` imports it
     import subprocess

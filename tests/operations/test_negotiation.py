@@ -104,6 +104,7 @@ async def test_q_values_on_the_column_operations(client, path, body):
     assert answer.headers["content-type"].startswith(CSV)
 
 
+@pytest.mark.slow  # figures
 @pytest.mark.parametrize("path,body", [("/v1/ride", RIDE), ("/v1/braking", BRAKING),
                                        ("/v1/response", RESPONSE)])
 async def test_plot_operations_draw_what_the_v1_accept_forms_draw(client, path, body):

@@ -138,6 +138,7 @@ def any_axles(draw):
     return Axle(spring, draw(geometries()))
 
 
+@pytest.mark.slow  # a long hypothesis sweep
 @settings(max_examples=500, deadline=None)
 @given(axle=any_axles(), force=st.one_of(st.floats(-3e4, 3e4), st.just(math.inf)),
        change=st.floats(-5e3, 5e3))

@@ -157,6 +157,7 @@ async def test_steady_state_sweeps_answer_as_before(client):
     assert list(response.json()["columns"]) == ["vehicle.cg_height", *OUTPUTS]
 
 
+@pytest.mark.slow  # a figure
 async def test_sweep_plot_of_a_ride_output(client):
     response = await client.post("/v1/sweeps/plot", json={
         "base": design_point(), "axes": [{"parameter": "suspension.front.damping",
