@@ -1,5 +1,8 @@
 """``/v1/jobs``: long studies run as jobs, and the ``Prefer: respond-async`` hook of the
 study routes (:func:`respond_async`). Thin: the jobs themselves are :mod:`service.jobs`.
+
+A job store that cannot be read or written is a 503 with ``Retry-After``
+(:func:`_store`), and :func:`store_ready` tells ``/readyz``.
 """
 
 from __future__ import annotations
@@ -31,7 +34,7 @@ from .media import (
 from .openapi import binary, operation_id, path_parameter, problems, ref
 
 __all__ = ["router", "respond_async", "prefers_async", "install", "start", "stop",
-           "PARQUET", "EVENT_SECONDS"]
+           "store_ready", "PARQUET", "EVENT_SECONDS"]
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], generate_unique_id_function=operation_id)
 
@@ -82,8 +85,7 @@ async def respond_async(request: Request, process_id: str, body) -> Response | N
     settings = request.app.state.settings
     spec, points = await to_thread.run_sync(process(process_id).prepare_spec, body, settings)
     owner = request.scope.get(OWNER, "")
-    job = await to_thread.run_sync(manager.create, process_id, owner, spec, points,
-                                   request.url.path)
+    job = await _store(manager.create, process_id, owner, spec, points, request.url.path)
     headers = {"Location": f"/v1/jobs/{job.id}", "Preference-Applied": "respond-async"}
     return Response(orjson.dumps(_status(job, manager)), status_code=201,
                     media_type="application/json", headers=headers)
@@ -104,10 +106,52 @@ async def _manager(app: FastAPI):
             if app.state.jobs is None:
                 from service.jobs.manager import Manager
 
-                manager = await to_thread.run_sync(Manager, app.state.settings)
+                manager = await _store(Manager, app.state.settings)
                 await to_thread.run_sync(manager.start)
                 app.state.jobs = manager
     return app.state.jobs
+
+
+def _unavailable(detail: str) -> ProblemError:
+    from service.jobs.records import RETRY_SECONDS
+
+    return ProblemError(503, detail, headers={"Retry-After": str(RETRY_SECONDS)})
+
+
+async def _store(function, *args):
+    """``function(*args)`` off the event loop; a job store that cannot be read or
+    written is a 503 that says so, with ``Retry-After``."""
+    from service.jobs.records import StoreUnavailable
+
+    try:
+        return await to_thread.run_sync(function, *args)
+    except StoreUnavailable as error:
+        raise _unavailable(error.detail) from None
+
+
+async def store_ready(app: FastAPI) -> bool:
+    """Whether the job store can be read and written (a probe reused for a second:
+    :meth:`service.jobs.records.Store.probe`). While the jobs start, ready; when they
+    could not start, they are started again, at most once a probe's time."""
+    from service.jobs.records import PROBE_SECONDS
+
+    manager = app.state.jobs
+    if manager is None:
+        starting = getattr(app.state, "jobs_starting", None)
+        if starting is None or not starting.done() or (
+                not starting.cancelled() and starting.exception() is None):
+            return True
+        now = asyncio.get_running_loop().time()
+        if now - getattr(app.state, "jobs_retried", -PROBE_SECONDS) < PROBE_SECONDS:
+            return False
+        app.state.jobs_retried = now
+        try:
+            manager = await _manager(app)
+        except Exception:
+            return False
+    store = manager.store
+    problem = store.probe() if store.probed() else await to_thread.run_sync(store.probe)
+    return problem is None
 
 
 async def start(app: FastAPI) -> None:
@@ -140,10 +184,16 @@ class _Collector:
     def collect(self):
         from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
 
+        from service.jobs.records import StoreUnavailable
+
         manager = self.app.state.jobs
         jobs = GaugeMetricFamily("jobs", "Jobs by status, in the database shared by the "
                                          "service's processes", labels=["status"])
-        counts = manager.store.counts() if manager is not None else dict.fromkeys(_STATUSES, 0)
+        try:
+            counts = (manager.store.counts() if manager is not None
+                      else dict.fromkeys(_STATUSES, 0))
+        except StoreUnavailable:          # unknown while the store is away: not reported
+            counts = {}
         for status, count in counts.items():
             jobs.add_metric([status], count)
         yield jobs
@@ -196,7 +246,7 @@ def _status(job, manager) -> dict:
 async def _job(request: Request):
     manager = await _manager(request.app)
     job_id = request.path_params["job_id"]
-    job = await to_thread.run_sync(manager.store.get, job_id, request.scope.get(OWNER, ""))
+    job = await _store(manager.store.get, job_id, request.scope.get(OWNER, ""))
     if job is None:
         raise ProblemError(404, f"no job {job_id[:64]!r}")
     return manager, job
@@ -227,8 +277,7 @@ async def list_jobs(request: Request) -> Response:
     if not text.isdigit() or not 1 <= int(text) <= 1000:
         raise invalid(["limit"], "limit must be an integer from 1 to 1000", where="query")
     manager = await _manager(request.app)
-    jobs = await to_thread.run_sync(manager.store.owned, request.scope.get(OWNER, ""), status,
-                                    int(text))
+    jobs = await _store(manager.store.owned, request.scope.get(OWNER, ""), status, int(text))
     return json_response({"jobs": [_status(job, manager) for job in jobs],
                           "links": [{"href": "/v1/jobs", "rel": "self", "type": JSON}]})
 
@@ -268,7 +317,10 @@ async def job_events(request: Request) -> Response:
                 return
             yield _event("progress", body)
             await asyncio.sleep(EVENT_SECONDS)
-            current = await to_thread.run_sync(manager.store.get, current.id, owner)
+            try:
+                current = await _store(manager.store.get, current.id, owner)
+            except ProblemError:      # the store is away: the stream ends, to be asked again
+                return
 
     return TimedStreamingResponse(events(), media_type=EVENT_STREAM,
                                   headers={"X-Accel-Buffering": "no"})
@@ -352,8 +404,8 @@ async def _threaded(blocks):
 async def dismiss_job(request: Request) -> Response:
     """A running job stops within 2 s; its results are deleted; status ``dismissed``."""
     manager, job = await _job(request)
-    await to_thread.run_sync(manager.dismiss, job.id)
-    job = await to_thread.run_sync(manager.store.get, job.id)
+    await _store(manager.dismiss, job.id)
+    job = await _store(manager.store.get, job.id)
     return json_response(_status(job, manager))
 
 

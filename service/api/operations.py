@@ -14,6 +14,7 @@ from fastapi.staticfiles import StaticFiles
 from starlette.responses import HTMLResponse, JSONResponse, Response
 from starlette.routing import Mount
 
+from .jobs import store_ready
 from .openapi import operation_id, status_returns
 
 router = APIRouter(tags=["operations"], generate_unique_id_function=operation_id)
@@ -38,8 +39,9 @@ async def healthz() -> JSONResponse:
 @router.head("/readyz", include_in_schema=False)
 async def readyz(request: Request) -> JSONResponse:
     """200 when ready; 503 while starting or draining after SIGTERM."""
+    # and while the job store cannot be read or written (a probe reused for a second)
     state = request.app.state
-    if state.ready and not state.draining:
+    if state.ready and not state.draining and await store_ready(request.app):
         return JSONResponse({"status": "ready"})
     return JSONResponse({"status": "unavailable"}, status_code=503)
 

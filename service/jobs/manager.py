@@ -14,33 +14,44 @@ died is taken over. A job is taken over when its runner's heartbeat is older tha
 gone (a restart on the same data directory), or when it was let go by a process that
 stopped (runner empty). Taking over runs it again from its first chunk (chunks are
 deterministic), at most :data:`MAX_ATTEMPTS` times; then it is failed with a message.
+
+Faults end jobs, never runners: a results store that cannot be written (a full disk,
+a read-only folder, a bucket away) or a job store that cannot be written fails the job
+running with a problem that says what failed, and its partial files are closed and
+removed; the runner takes the next job. A failure that the store cannot record is
+logged and recorded by the watch thread once the store answers again; a job that
+could not be read to start is queued again then. At start, results with no record
+and successful records whose results are gone are deleted, and counted in the log.
 """
 
 from __future__ import annotations
 
 import collections
+import errno
 import logging
 import os
+import re
 import socket
 import threading
 import time
 import uuid
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, NotRequired, TypedDict
+from typing import TYPE_CHECKING, Any, NotRequired, TypedDict, TypeVar, TypeVarTuple
 
 import orjson
 
 from .chunks import chunk_ranges
 from .executors import make_executor
 from .processes import ChunkFailure, process, run_chunk
-from .records import ACTIVE, Store, View, database_url
+from .records import ACTIVE, Store, StoreUnavailable, View, database_url
 from .results import Results
 
 if TYPE_CHECKING:
     from service.settings import Settings
 
     from .executors import ChunkFuture
+    from .results import ColumnWriter
 
 __all__ = ["Manager", "JobProblem", "BEAT", "MAX_ATTEMPTS"]
 
@@ -52,6 +63,8 @@ BEAT = 0.5
 MAX_ATTEMPTS = 3
 #: Seconds over which the points-per-second figure is averaged.
 RATE_WINDOW = 10.0
+#: The name of a job's folder in the results store (its id).
+_JOB_ID = re.compile(r"^[0-9a-f]{32}$")
 
 
 class _Dismissed(Exception):
@@ -91,6 +104,26 @@ class JobProblem:
         return body
 
 
+def _errno(error: BaseException | None) -> int | None:
+    """The OS error number behind ``error`` (pyarrow and fsspec wrap OSErrors)."""
+    seen: set[int] = set()
+    while error is not None and id(error) not in seen:
+        seen.add(id(error))
+        if isinstance(error, OSError) and error.errno:
+            return error.errno
+        error = error.__cause__ or error.__context__
+    return None
+
+
+def storage_problem(error: BaseException) -> JobProblem:
+    """The problem of a job whose results could not be written: 507 for a full
+    file system or quota, else 503; the OS's words for the cause."""
+    code = _errno(error)
+    reason = os.strerror(code) if code else (str(error).strip() or type(error).__name__)
+    status = 507 if code in (errno.ENOSPC, errno.EDQUOT) else 503
+    return JobProblem(status, f"the results store could not be written: {reason}")
+
+
 def _alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
@@ -122,6 +155,11 @@ class Manager:
         self.chunks_done = 0
         self._rate: collections.deque[tuple[float, int]] = collections.deque()
         self._lock = threading.Lock()
+        #: Failures the store could not record: job id -> (problem, instance).
+        self._unrecorded: dict[str, tuple[JobProblem, str | None]] = {}
+        #: Jobs that could not be read to start: queued again once the store answers.
+        self._parked: set[str] = set()
+        self._store_fault: str | None = None
         self.started = False
 
     # --- life of the manager ---------------------------------------------------------
@@ -130,7 +168,11 @@ class Manager:
         if self.started:
             return
         self.started = True
-        self.take_over()
+        try:
+            self.clean_up()
+            self.take_over()
+        except StoreUnavailable as error:     # the watch thread takes over once it answers
+            log.warning("jobs: start-up: %s", error.detail)
         for index in range(self.settings.job_runners):
             self._thread(self._run_loop, f"job-runner-{index}")
         self._thread(self._watch_loop, "job-watch")
@@ -149,11 +191,14 @@ class Manager:
             self.wake.notify_all()
         for thread in self.threads:
             thread.join(timeout=5)
-        for job in self.store.active():
-            if job.runner == self.runner:
-                self.store.change(job.id, only_if=ACTIVE, holder=self.runner,
-                                  status="accepted", runner="",
-                                  message="waiting: the service that ran it stopped")
+        try:
+            for job in self.store.active():
+                if job.runner == self.runner:
+                    self.store.change(job.id, only_if=ACTIVE, holder=self.runner,
+                                      status="accepted", runner="",
+                                      message="waiting: the service that ran it stopped")
+        except StoreUnavailable as error:     # the next process takes them over
+            log.warning("jobs: stopping: %s", error.detail)
         self.executor.close()
         self.store.close()
 
@@ -199,6 +244,35 @@ class Manager:
                 self._rate.popleft()
             return sum(points for _, points in self._rate) / RATE_WINDOW
 
+    # --- cleaning up -----------------------------------------------------------------
+
+    def clean_up(self) -> tuple[int, int]:
+        """Delete the results that no record names and the records of successful jobs
+        whose results are gone; one log line with both counts.
+
+        The results are listed before the records are read: a job's record is written
+        before its results, so a folder listed has its record in the later read."""
+        fs, root = self.results.fs, self.results.root
+        try:
+            listed = fs.ls(root, detail=False)
+        except FileNotFoundError:
+            listed = []
+        folders = {name.rstrip("/").rsplit("/", 1)[-1] for name in listed}
+        folders = {name for name in folders if _JOB_ID.match(name)}
+        known = self.store.kinds()
+        orphans = sorted(folders - set(known))
+        for job_id in orphans:
+            self.results.delete(job_id)
+        lost = 0
+        for job_id, kind in self.store.kinds("successful").items():
+            if (job_id not in folders or not self.results.exists(job_id, kind)) \
+                    and self.store.remove(job_id, only_if=("successful",)):
+                self.results.delete(job_id)
+                lost += 1
+        log.info("jobs: start-up clean-up: %d results with no record deleted, %d records "
+                 "of successful jobs whose results were gone deleted", len(orphans), lost)
+        return len(orphans), lost
+
     # --- taking over -----------------------------------------------------------------
 
     def _orphaned(self, job: View, now: float) -> bool:
@@ -241,6 +315,10 @@ class Manager:
         while not self.stopping.wait(BEAT):
             try:
                 self.store.beat(self.runner)
+                if self._store_fault is not None:
+                    log.warning("jobs: the job store answers again")
+                    self._store_fault = None
+                self._record_failures()
                 for job_id, event in list(self.cancels.items()):
                     job = self.store.get(job_id)
                     if job is None or job.status not in ACTIVE:
@@ -249,8 +327,29 @@ class Manager:
                 if time.monotonic() - last_take_over > min(5.0, self.settings.job_stale_seconds):
                     last_take_over = time.monotonic()
                     self.take_over()
-            except Exception:  # a database that is away for a while: try again next beat
+            except StoreUnavailable as error:   # away for a while: try again next beat
+                if error.detail != self._store_fault:
+                    log.warning("jobs: %s", error.detail)
+                self._store_fault = error.detail
+            except Exception:
                 log.exception("jobs: watch failed")
+
+    def _record_failures(self) -> None:
+        """Record the failures the store could not, and queue again the jobs that
+        could not be read to start."""
+        with self._lock:
+            unrecorded, self._unrecorded = self._unrecorded, {}
+            parked, self._parked = self._parked, set()
+        try:
+            while unrecorded:
+                job_id, (problem, instance) = next(iter(unrecorded.items()))
+                self._record_failure(job_id, problem, instance)
+                del unrecorded[job_id]
+        finally:
+            with self._lock:
+                self._unrecorded = {**unrecorded, **self._unrecorded}
+        for job_id in parked:
+            self._enqueue(job_id)
 
     # --- running ---------------------------------------------------------------------
 
@@ -264,20 +363,42 @@ class Manager:
                 job_id = self.queue.popleft()
             try:
                 self._run(job_id)
-            except Exception:
+            except Exception:     # a runner outlives whatever one job meets
                 log.exception("job %s failed unexpectedly", job_id)
-                job = self.store.get(job_id)
-                if job is not None and job.status in ACTIVE:
-                    self._fail(job_id, JobProblem(500, "internal error"), self.instance(job))
+                self._fail(job_id, JobProblem(500, "internal error"), None)
 
     def _fail(self, job_id: str, problem: JobProblem, instance: str | None) -> None:
-        self.results.delete(job_id)
+        """Delete the job's results and record it failed; a store that cannot record
+        it is logged, and the watch thread records it once the store answers."""
+        try:
+            self.results.delete(job_id)
+        except Exception:
+            log.exception("job %s: its results could not be deleted", job_id)
+        try:
+            self._record_failure(job_id, problem, instance)
+        except StoreUnavailable as error:
+            log.error("job %s failed (%s); the store could not record it, recorded once "
+                      "it answers: %s", job_id, problem.detail, error.detail)
+            with self._lock:
+                self._unrecorded[job_id] = (problem, instance)
+
+    def _record_failure(self, job_id: str, problem: JobProblem, instance: str | None) -> None:
         self.store.change(job_id, only_if=ACTIVE, status="failed", finished=time.time(),
                           problem=orjson.dumps(problem.body(instance)).decode(),
                           message=f"failed: {problem.detail}")
 
+    def _park(self, job_id: str, error: StoreUnavailable) -> None:
+        log.warning("job %s waits for the job store: %s", job_id, error.detail)
+        self.cancels.pop(job_id, None)
+        with self._lock:
+            self._parked.add(job_id)
+
     def _run(self, job_id: str) -> None:
-        job = self.store.get(job_id)
+        try:
+            job = self.store.get(job_id)
+        except StoreUnavailable as error:
+            self._park(job_id, error)
+            return
         cancel = self.cancels.setdefault(job_id, threading.Event())
         if job is None or job.status not in ACTIVE or job.runner != self.runner:
             self.cancels.pop(job_id, None)
@@ -285,18 +406,25 @@ class Manager:
         proc = process(job.process_id)
         stored = orjson.loads(job.request)
         spec, instance = stored["spec"], stored["instance"]
-        if not self.store.change(job_id, only_if=ACTIVE, holder=self.runner, status="running",
-                                 started=time.time(), message="running"):
+        try:
+            if not self.store.change(job_id, only_if=ACTIVE, holder=self.runner,
+                                     status="running", started=time.time(), message="running"):
+                self.cancels.pop(job_id, None)
+                return
+        except StoreUnavailable as error:
+            self._park(job_id, error)
             return
         ranges = ([(0, job.points_total)] if proc.one_piece
                   else chunk_ranges(job.points_total, self.settings.job_chunk_points))
         window = max(1, self.settings.job_chunks_in_flight)
-        writer = self.results.writer(job_id) if proc.kind == "columns" else None
+        writer: ColumnWriter | None = None
         answers: list[Any] = []              # a document study's chunks, for its finish
         # a chunk's answer: its columns, its document, or a ChunkFailure
         pending: collections.deque[tuple[int, int, ChunkFuture[Any]]] = collections.deque()
         submitted = done_points = done_chunks = 0
         try:
+            if proc.kind == "columns":
+                writer = _storing(self.results.writer, job_id)
             while pending or submitted < len(ranges):
                 while submitted < len(ranges) and len(pending) < window:
                     start, stop = ranges[submitted]
@@ -315,12 +443,12 @@ class Manager:
                 if isinstance(answer, ChunkFailure):
                     raise _Failed(JobProblem(answer.status, answer.detail, answer.errors))
                 if writer is not None:
-                    writer.write(answer)
+                    _storing(writer.write, answer)
                 elif proc.finish is not None:
                     answers.append(answer)
                 else:
-                    self.results.write_document(
-                        job_id, orjson.dumps(answer, option=orjson.OPT_SERIALIZE_NUMPY))
+                    _storing(self.results.write_document, job_id,
+                             orjson.dumps(answer, option=orjson.OPT_SERIALIZE_NUMPY))
                 del answer
                 done_points += stop - start
                 done_chunks += 1
@@ -331,12 +459,12 @@ class Manager:
                                          points_done=done_points, chunks_done=done_chunks):
                     raise _Dismissed
             if writer is not None:
-                writer.close()
+                _storing(writer.close)
             if proc.finish is not None:
                 document = proc.finish_document(spec, answers)
                 del answers[:]
-                self.results.write_document(
-                    job_id, orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY))
+                _storing(self.results.write_document, job_id,
+                         orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY))
             self.store.change(job_id, only_if=("running",), holder=self.runner,
                               status="successful", finished=time.time(),
                               message="successful: results ready")
@@ -347,12 +475,20 @@ class Manager:
                 writer.abort()
             if not self.stopping.is_set():
                 self.results.delete(job_id)
-        except _Failed as failure:
+        except Exception as error:
             for _, _, future in pending:
                 future.cancel()
             if writer is not None:
                 writer.abort()
-            self._fail(job_id, failure.problem, instance)
+            if isinstance(error, _Failed | StoreUnavailable):
+                problem = (error.problem if isinstance(error, _Failed)
+                           else JobProblem(503, error.detail))
+                if problem.status >= 500:
+                    log.warning("job %s failed: %s", job_id, problem.detail)
+            else:
+                log.exception("job %s failed unexpectedly", job_id)
+                problem = JobProblem(500, "internal error")
+            self._fail(job_id, problem, instance)
         finally:
             self.cancels.pop(job_id, None)
 
@@ -361,3 +497,16 @@ class _Failed(Exception):
     def __init__(self, problem: JobProblem) -> None:
         super().__init__(problem.detail)
         self.problem = problem
+
+
+_A = TypeVarTuple("_A")
+_T = TypeVar("_T")
+
+
+def _storing(write: Callable[[*_A], _T], *args: *_A) -> _T:
+    """``write(*args)``, a write to the results store: its failure fails the job with
+    a problem that says the results store could not be written."""
+    try:
+        return write(*args)
+    except Exception as error:
+        raise _Failed(storage_problem(error)) from error

@@ -3,15 +3,29 @@
 
 The database is the truth of what was asked and what is done; the executor's own
 view (threads, the Dask scheduler) is the truth of what runs. The schema is created
-on start (``create_all``: one table, no migration yet).
+on start (``create_all``: one table, no migration yet), on a SQLite file that is
+missing or empty too.
+
+A database that cannot be read or written raises :class:`StoreUnavailable` (never
+the driver's error): the routes answer it with a 503, a runner fails the job it was
+running. A SQLite file opened at start is watched: deleted or truncated under the
+service, the store is unavailable until the file is back. A SQLite file on a
+read-only folder (WAL mode cannot open it there) is read through an immutable,
+read-only connection: the records of finished jobs stay readable.
 """
 
 from __future__ import annotations
 
 import datetime as dt
+import functools
+import os
+import sqlite3
+import threading
 import time
+import urllib.parse
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, TypedDict, Unpack
+from typing import TYPE_CHECKING, Any, Concatenate, ParamSpec, TypedDict, TypeVar, Unpack
 
 from sqlalchemy import (
     Float,
@@ -25,14 +39,22 @@ from sqlalchemy import (
     select,
     update,
 )
-from sqlalchemy.engine import Engine
+from sqlalchemy import exc as sql_errors
+from sqlalchemy.engine import Engine, make_url
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
+from sqlalchemy.pool import NullPool, QueuePool
 
 if TYPE_CHECKING:
     from sqlalchemy.engine.interfaces import DBAPIConnection
     from sqlalchemy.pool import ConnectionPoolEntry
 
-__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Store", "database_url"]
+__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Store", "StoreUnavailable",
+           "database_url", "RETRY_SECONDS", "PROBE_SECONDS"]
+
+#: Seconds a client is told to wait (``Retry-After``) while the store is unavailable.
+RETRY_SECONDS = 5
+#: Seconds a probe of the store (readiness, the SQLite file's identity) is reused.
+PROBE_SECONDS = 1.0
 
 #: The statuses of OGC API - Processes' statusInfo.
 STATUSES = ("accepted", "running", "successful", "failed", "dismissed")
@@ -145,22 +167,212 @@ def rfc3339(stamp: float | None) -> str | None:
         "+00:00", "Z")
 
 
+class StoreUnavailable(Exception):
+    """The job database cannot be read or written; ``detail`` says what failed."""
+
+    def __init__(self, detail: str) -> None:
+        super().__init__(detail)
+        self.detail = detail
+
+
+def _fault(error: BaseException) -> bool:
+    """Whether ``error`` is the database's fault (away, broken, read-only, its file
+    gone), not a bug of the caller (an integrity error)."""
+    if isinstance(error, sql_errors.IntegrityError):
+        return False
+    return isinstance(error, (sql_errors.DatabaseError, sql_errors.InterfaceError,
+                              sql_errors.TimeoutError, sqlite3.Error, OSError))
+
+
+def _reason(error: BaseException) -> str:
+    cause = getattr(error, "orig", None) or error
+    words = str(cause).strip().splitlines()
+    return words[0] if words else type(cause).__name__
+
+
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
+
+def _guarded(doing: str) -> Callable[[Callable[Concatenate[Store, _P], _R]],
+                                     Callable[Concatenate[Store, _P], _R]]:
+    """A store method whose database faults raise :class:`StoreUnavailable` saying
+    that the store could not be ``doing`` ("read", "written")."""
+    def wrap(method: Callable[Concatenate[Store, _P], _R]) -> Callable[Concatenate[Store, _P], _R]:
+        @functools.wraps(method)
+        def guarded(self: Store, *args: _P.args, **kwargs: _P.kwargs) -> _R:
+            self._watch(doing)
+            try:
+                return method(self, *args, **kwargs)
+            except Exception as error:
+                if not _fault(error):
+                    raise
+                self.engine.dispose()     # the next operation opens the database afresh
+                raise StoreUnavailable(f"the job store could not be {doing}: "
+                                       f"{_reason(error)}{self._folder_read_only()}"
+                                       ) from error
+        return guarded
+    return wrap
+
+
+def _sqlite_file(url: str) -> str | None:
+    """The path of the SQLite file of ``url``; None for another database, an in-memory
+    one or a URL with options (opened as given)."""
+    parsed = make_url(url)
+    if parsed.get_backend_name() != "sqlite" or parsed.query:
+        return None
+    if not parsed.database or parsed.database == ":memory:":
+        return None
+    return os.path.abspath(parsed.database)
+
+
 class Store:
     """The job table: every read and write of a record, each in its own transaction."""
 
     def __init__(self, url: str) -> None:
         self.url = url
+        self.path = _sqlite_file(url)
+        self._identity: tuple[int, int] | None = None
+        self._reader: Engine | None = None
+        self._probe_lock = threading.Lock()
+        self._probed: tuple[float, str | None] = (-PROBE_SECONDS, None)
         sqlite = url.startswith("sqlite")
         options: dict[str, Any] = ({"connect_args": {"check_same_thread": False, "timeout": 30}}
                          if sqlite else {"pool_pre_ping": True})
+        if self.path is not None:
+            # opened read-write, never created: a file deleted under the service is not
+            # made again, empty, by the next connection
+            options = {"creator": self._connect, "poolclass": QueuePool}
+            url = "sqlite://"
         self.engine: Engine = create_engine(url, **options)
         if sqlite:
             event.listen(self.engine, "connect", _sqlite_pragmas)
-        _Base.metadata.create_all(self.engine)
+        self._create()
+
+    def _connect(self) -> sqlite3.Connection:
+        assert self.path is not None
+        return sqlite3.connect(f"file:{urllib.parse.quote(self.path)}?mode=rw", uri=True,
+                               check_same_thread=False, timeout=30)
+
+    def _create(self) -> None:
+        """The schema, on a new, empty or existing database; on a SQLite file that
+        can only be read, nothing (its records are read read-only)."""
+        try:
+            if self.path is not None:
+                sqlite3.connect(self.path).close()         # a missing file, made empty
+            _Base.metadata.create_all(self.engine)
+        except Exception as error:
+            if not _fault(error):
+                raise
+            self.engine.dispose()
+            reader = self._read_only()
+            try:
+                if reader is None:
+                    raise error
+                with reader.connect() as connection:
+                    connection.execute(select(func.count()).select_from(Job)).scalar()
+            except Exception:
+                raise StoreUnavailable(f"the job store could not be opened: "
+                                       f"{_reason(error)}") from error
+        if self.path is not None:
+            found = os.stat(self.path)
+            self._identity = (found.st_dev, found.st_ino)
+
+    def _read_only(self) -> Engine | None:
+        """An engine that reads the SQLite file without writing anything (not even
+        the WAL's shared memory): for a file on a read-only folder."""
+        if self.path is None or not os.path.exists(self.path):
+            return None
+        if self._reader is None:
+            path = self.path
+            self._reader = create_engine(
+                "sqlite://", poolclass=NullPool,
+                creator=lambda: sqlite3.connect(
+                    f"file:{urllib.parse.quote(path)}?mode=ro&immutable=1", uri=True,
+                    check_same_thread=False))
+        return self._reader
+
+    def _watch(self, doing: str) -> None:
+        """For a SQLite file: unavailable while the file opened is gone or empty; a
+        file put back in its place is opened afresh."""
+        if self._identity is None or self.path is None:
+            return
+        try:
+            found = os.stat(self.path)
+        except FileNotFoundError:
+            self.engine.dispose()
+            raise StoreUnavailable(f"the job store could not be {doing}: its database file "
+                                   f"{self.path} is gone") from None
+        if found.st_size == 0:
+            self.engine.dispose()
+            raise StoreUnavailable(f"the job store could not be {doing}: its database file "
+                                   f"{self.path} is empty")
+        if (found.st_dev, found.st_ino) != self._identity:
+            self.engine.dispose()
+            self._identity = (found.st_dev, found.st_ino)
+
+    def _folder_read_only(self) -> str:
+        """Words saying that the SQLite file's folder is on a read-only file system or
+        not writable, if it is."""
+        if self.path is None:
+            return ""
+        folder = os.path.dirname(self.path)
+        try:
+            read_only = (os.statvfs(folder).f_flag & os.ST_RDONLY
+                         or not os.access(folder, os.W_OK))
+        except OSError:
+            return ""
+        return f" (its folder {folder} is read-only)" if read_only else ""
+
+    def _reading(self, read: Callable[[Session], _R]) -> _R:
+        """``read`` in a session; on a database that cannot be opened for writing,
+        in a read-only session of its file."""
+        try:
+            with Session(self.engine) as session:
+                return read(session)
+        except Exception as error:
+            reader = self._read_only() if _fault(error) else None
+            if reader is None:
+                raise
+            try:
+                with Session(reader) as session:
+                    return read(session)
+            except Exception:
+                raise error from None
 
     def close(self) -> None:
         self.engine.dispose()
+        if self._reader is not None:
+            self._reader.dispose()
 
+    def probe(self) -> str | None:
+        """Why the store cannot be read and written now, None when it can; a probe is
+        reused for :data:`PROBE_SECONDS`."""
+        with self._probe_lock:
+            stamp, problem = self._probed
+            if time.monotonic() - stamp < PROBE_SECONDS:
+                return problem
+        try:
+            self._write_probe()
+            problem = None
+        except StoreUnavailable as error:
+            problem = error.detail
+        with self._probe_lock:
+            self._probed = (time.monotonic(), problem)
+        return problem
+
+    def probed(self) -> bool:
+        """Whether :meth:`probe` answers from its last probe, without the database."""
+        return time.monotonic() - self._probed[0] < PROBE_SECONDS
+
+    @_guarded("written")
+    def _write_probe(self) -> None:
+        # an update of no row: it takes the write lock (a read-only database refuses
+        # it) and needs the table, and changes nothing
+        with Session(self.engine) as session, session.begin():
+            session.execute(update(Job).where(Job.id == "").values(updated=Job.updated))
+
+    @_guarded("written")
     def add(self, **fields: Unpack[JobFields]) -> View:
         now = time.time()
         job = Job(**{"status": "accepted", "message": "", "points_done": 0, "chunks_done": 0,
@@ -171,22 +383,25 @@ class Store:
             session.flush()
             return _view(job)
 
+    @_guarded("read")
     def get(self, job_id: str, owner: str | None = None) -> View | None:
-        with Session(self.engine) as session:
+        def read(session: Session) -> View | None:
             job = session.get(Job, job_id)
             if job is None or (owner is not None and job.owner != owner):
                 return None
             return _view(job)
+        return self._reading(read)
 
+    @_guarded("read")
     def owned(self, owner: str, status: str | None = None, limit: int = 100) -> list[View]:
         """The jobs of ``owner``, newest first."""
         query = select(Job).where(Job.owner == owner)
         if status is not None:
             query = query.where(Job.status == status)
         query = query.order_by(Job.created.desc(), Job.id.desc()).limit(limit)
-        with Session(self.engine) as session:
-            return [_view(job) for job in session.scalars(query)]
+        return self._reading(lambda session: [_view(job) for job in session.scalars(query)])
 
+    @_guarded("written")
     def change(self, job_id: str, only_if: tuple[str, ...] | None = None,
                holder: str | None = None, **fields: Unpack[JobFields]) -> bool:
         """Set ``fields`` of a job (``updated`` too); with ``only_if``, only while its
@@ -201,17 +416,28 @@ class Store:
             result = session.execute(query.values(updated=time.time(), **fields))
             return bool(result.rowcount)  # type: ignore[attr-defined]
 
+    @_guarded("written")
     def beat(self, runner: str) -> None:
         """The heartbeat of every active job ``runner`` holds."""
         with Session(self.engine) as session, session.begin():
             session.execute(update(Job).where(Job.runner == runner, Job.status.in_(ACTIVE))
                             .values(heartbeat=time.time()))
 
+    @_guarded("read")
     def active(self) -> list[View]:
-        with Session(self.engine) as session:
-            return [_view(job) for job in session.scalars(
-                select(Job).where(Job.status.in_(ACTIVE)).order_by(Job.created))]
+        return self._reading(lambda session: [_view(job) for job in session.scalars(
+            select(Job).where(Job.status.in_(ACTIVE)).order_by(Job.created))])
 
+    @_guarded("read")
+    def kinds(self, status: str | None = None) -> dict[str, str]:
+        """The kind of every job (in ``status``), by id."""
+        query = select(Job.id, Job.kind)
+        if status is not None:
+            query = query.where(Job.status == status)
+        return self._reading(lambda session: {job_id: kind for job_id, kind
+                                              in session.execute(query)})
+
+    @_guarded("written")
     def claim(self, job_id: str, old_runner: str, new_runner: str) -> bool:
         """Take over an active job from ``old_runner`` (one claimant wins)."""
         with Session(self.engine) as session, session.begin():
@@ -221,16 +447,24 @@ class Store:
                 .values(runner=new_runner, heartbeat=time.time(), updated=time.time()))
             return bool(result.rowcount)  # type: ignore[attr-defined]
 
+    @_guarded("read")
     def counts(self) -> dict[str, int]:
         """How many jobs are in each status."""
-        with Session(self.engine) as session:
+        def read(session: Session) -> dict[str, int]:
             rows = session.execute(select(Job.status, func.count()).group_by(Job.status))
-            found = {status: count for status, count in rows}
+            return {status: count for status, count in rows}
+        found = self._reading(read)
         return {status: found.get(status, 0) for status in STATUSES}
 
-    def remove(self, job_id: str) -> None:
+    @_guarded("written")
+    def remove(self, job_id: str, only_if: tuple[str, ...] | None = None) -> bool:
+        """Delete a job's record (with ``only_if``, only while in one of those
+        statuses); whether it was deleted."""
+        query = delete(Job).where(Job.id == job_id)
+        if only_if is not None:
+            query = query.where(Job.status.in_(only_if))
         with Session(self.engine) as session, session.begin():
-            session.execute(delete(Job).where(Job.id == job_id))
+            return bool(session.execute(query).rowcount)  # type: ignore[attr-defined]
 
 
 def _sqlite_pragmas(connection: DBAPIConnection, _record: ConnectionPoolEntry) -> None:

@@ -74,9 +74,13 @@ class ColumnWriter:
             self.fs.mv(self.partial, self.path)
 
     def abort(self) -> None:
+        """Close what is open (each on its own: a full disk fails the writer's close,
+        and the file must close still) and remove the partial file."""
         with contextlib.suppress(Exception):
             if self._writer is not None:
                 self._writer.close()
+        with contextlib.suppress(Exception):
+            if self._file is not None:
                 self._file.close()
         with contextlib.suppress(FileNotFoundError, OSError):
             self.fs.rm(self.partial)
