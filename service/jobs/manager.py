@@ -482,7 +482,7 @@ class Manager:
                 writer.abort()
             if isinstance(error, _Failed | StoreUnavailable):
                 problem = (error.problem if isinstance(error, _Failed)
-                           else JobProblem(503, error.detail))
+                           else JobProblem(507 if error.full else 503, error.detail))
                 if problem.status >= 500:
                     log.warning("job %s failed: %s", job_id, problem.detail)
             else:

@@ -17,6 +17,7 @@ read-only connection: the records of finished jobs stay readable.
 from __future__ import annotations
 
 import datetime as dt
+import errno
 import functools
 import os
 import sqlite3
@@ -168,11 +169,17 @@ def rfc3339(stamp: float | None) -> str | None:
 
 
 class StoreUnavailable(Exception):
-    """The job database cannot be read or written; ``detail`` says what failed."""
+    """The job database cannot be read or written; ``detail`` says what failed,
+    ``full`` whether its disk is full."""
 
-    def __init__(self, detail: str) -> None:
+    def __init__(self, detail: str, full: bool = False) -> None:
         super().__init__(detail)
         self.detail = detail
+        self.full = full
+
+
+#: SQLite's result code of a full disk (SQLITE_FULL).
+_SQLITE_FULL = 13
 
 
 def _fault(error: BaseException) -> bool:
@@ -182,6 +189,12 @@ def _fault(error: BaseException) -> bool:
         return False
     return isinstance(error, (sql_errors.DatabaseError, sql_errors.InterfaceError,
                               sql_errors.TimeoutError, sqlite3.Error, OSError))
+
+
+def _full(error: BaseException) -> bool:
+    cause = getattr(error, "orig", None) or error
+    return (getattr(cause, "sqlite_errorcode", None) == _SQLITE_FULL
+            or getattr(cause, "errno", None) == errno.ENOSPC)
 
 
 def _reason(error: BaseException) -> str:
@@ -209,8 +222,8 @@ def _guarded(doing: str) -> Callable[[Callable[Concatenate[Store, _P], _R]],
                     raise
                 self.engine.dispose()     # the next operation opens the database afresh
                 raise StoreUnavailable(f"the job store could not be {doing}: "
-                                       f"{_reason(error)}{self._folder_read_only()}"
-                                       ) from error
+                                       f"{_reason(error)}{self._folder_read_only()}",
+                                       _full(error)) from error
         return guarded
     return wrap
 

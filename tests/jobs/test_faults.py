@@ -124,22 +124,34 @@ def _backup(path, to) -> None:
         source.backup(copy)
 
 
-async def test_a_full_results_store_fails_the_job_and_the_runner_goes_on(jobs_app, small_fs):
-    app = jobs_app(results_url=str(small_fs), job_runners=1, job_chunk_points=10_000)
+@pytest.mark.parametrize("on_it", ["results", "data"])
+async def test_a_full_results_store_fails_the_job_and_the_runner_goes_on(jobs_app, small_fs,
+                                                                         on_it):
+    # the results alone on the small file system, or the whole data folder (the
+    # records' database beside them)
+    where = ({"results_url": str(small_fs)} if on_it == "results"
+             else {"data_dir": str(small_fs), "results_url": str(small_fs / "results")})
+    app = jobs_app(**where, job_runners=1, job_chunk_points=10_000)
+    results = small_fs if on_it == "results" else small_fs / "results"
     async with app.router.lifespan_context(app), _client(app) as client:
         # 90 000 points of every output: tens of MiB of Parquet, in chunks of 10 000
         status = await wait_final(client, await _submit(client, 300))
         assert status["status"] == "failed", status
         assert status["problem"]["status"] == 507
-        assert status["problem"]["detail"] == RESULTS_FAILED + "No space left on device"
+        # whichever write met the full disk first: the results' or the record's
+        assert status["problem"]["detail"] in (
+            RESULTS_FAILED + "No space left on device",
+            STORE_FAILED + "written: database or disk is full")
+        if on_it == "results":
+            assert status["problem"]["detail"].startswith(RESULTS_FAILED)
         assert status["message"] == "failed: " + status["problem"]["detail"]
         failed = problem(await client.get(f"/v1/jobs/{status['jobID']}/results"), 409)
-        assert "No space left on device" in failed["detail"]
-        assert _leftovers(small_fs) == []             # closed and removed: the space is back
-        assert shutil.disk_usage(small_fs).used < 64 * 1024
+        assert status["problem"]["detail"] in failed["detail"]
+        assert _leftovers(results) == []              # closed and removed: the space is back
+        assert shutil.disk_usage(small_fs).used < 256 * 1024
         assert _runners_alive(app)
         ok = await _small_job_succeeds(client)        # the one runner takes the next job
-        assert _leftovers(small_fs) == [str(small_fs / ok["jobID"] / "results.parquet")]
+        assert _leftovers(results) == [str(results / ok["jobID"] / "results.parquet")]
         assert (await client.get("/readyz")).status_code == 200
 
 
@@ -283,6 +295,26 @@ async def test_start_up_deletes_stray_results_and_records_without_results(jobs_a
         assert lines == ["jobs: start-up clean-up: 1 results with no record deleted, 1 "
                          "records of successful jobs whose results were gone deleted"]
     assert sorted(os.listdir(results)) == sorted([kept["jobID"], "not-a-job"])
+
+
+async def test_a_store_that_cannot_open_at_start_up_is_503_until_it_can(jobs_app, tmp_path):
+    # an empty database file on a read-only folder: no schema can be made, nothing read
+    data = tmp_path / "data"
+    data.mkdir()
+    (data / "jobs.sqlite").write_bytes(b"")
+    (data / "results").mkdir()
+    app = jobs_app(data_dir=str(data), job_runners=1)
+    with contextlib.ExitStack() as fault:
+        fault.enter_context(read_only(data))
+        async with app.router.lifespan_context(app), _client(app) as client:
+            refused = _unavailable(await client.get("/v1/jobs"))
+            assert refused["detail"].startswith(STORE_FAILED + "opened: ")
+            _unavailable(await client.post("/v1/sweeps", json=sweep_body(3), headers=ASYNC))
+            await _readiness(client, 503)
+            assert (await client.get("/healthz")).status_code == 200
+            fault.close()                        # the folder writable again
+            await _readiness(client, 200)        # the jobs start once the store opens
+            await _small_job_succeeds(client)
 
 
 def _client(app):
