@@ -105,31 +105,53 @@ def _tool(name: str) -> str:
     return found
 
 
+class Postgres:
+    """A PostgreSQL cluster in a temporary directory, which may be stopped and started
+    again (a database that goes away and comes back)."""
+
+    def __init__(self) -> None:
+        self.initdb, self.pg_ctl = _tool("initdb"), _tool("pg_ctl")
+        self.root = tempfile.mkdtemp(prefix="attitude-pg-")
+        os.chmod(self.root, 0o755)
+        self.data = os.path.join(self.root, "data")
+        self.as_user: list[str] = []
+        if os.geteuid() == 0:
+            shutil.chown(self.root, "postgres", "postgres")
+            self.as_user = ["runuser", "-u", "postgres", "--"]
+        self.port = free_port()
+        self.url = f"postgresql://postgres@127.0.0.1:{self.port}/postgres"
+        subprocess.run([*self.as_user, self.initdb, "-D", self.data, "-A", "trust", "-U",
+                        "postgres", "--no-sync"], check=True, capture_output=True, timeout=120)
+
+    def start(self) -> None:
+        options = f"-p {self.port} -k {self.root} -c listen_addresses=127.0.0.1 -c fsync=off"
+        subprocess.run([*self.as_user, self.pg_ctl, "-D", self.data, "-o", options, "-l",
+                        os.path.join(self.root, "log"), "-w", "-t", "60", "start"],
+                       check=True, capture_output=True, timeout=90)
+
+    def stop(self) -> None:
+        subprocess.run([*self.as_user, self.pg_ctl, "-D", self.data, "-m", "immediate", "-w",
+                        "stop"], capture_output=True, timeout=60)
+
+
+@contextlib.contextmanager
+def postgres_server():
+    """A started :class:`Postgres`, stopped and deleted after. As root, initdb and pg_ctl
+    run as the ``postgres`` user (PostgreSQL refuses to run as root)."""
+    server = Postgres()
+    try:
+        server.start()
+        yield server
+    finally:
+        server.stop()
+        shutil.rmtree(server.root, ignore_errors=True)
+
+
 @contextlib.contextmanager
 def postgres():
-    """A PostgreSQL cluster in a temporary directory: its URL. As root, initdb and pg_ctl
-    run as the ``postgres`` user (PostgreSQL refuses to run as root)."""
-    initdb, pg_ctl = _tool("initdb"), _tool("pg_ctl")
-    root = tempfile.mkdtemp(prefix="attitude-pg-")
-    os.chmod(root, 0o755)
-    data = os.path.join(root, "data")
-    as_user: list[str] = []
-    if os.geteuid() == 0:
-        shutil.chown(root, "postgres", "postgres")
-        as_user = ["runuser", "-u", "postgres", "--"]
-    port = free_port()
-    subprocess.run([*as_user, initdb, "-D", data, "-A", "trust", "-U", "postgres",
-                    "--no-sync"], check=True, capture_output=True, timeout=120)
-    options = f"-p {port} -k {root} -c listen_addresses=127.0.0.1 -c fsync=off"
-    subprocess.run([*as_user, pg_ctl, "-D", data, "-o", options, "-l",
-                    os.path.join(root, "log"), "-w", "-t", "60", "start"], check=True,
-                   capture_output=True, timeout=90)
-    try:
-        yield f"postgresql://postgres@127.0.0.1:{port}/postgres"
-    finally:
-        subprocess.run([*as_user, pg_ctl, "-D", data, "-m", "immediate", "-w", "stop"],
-                       capture_output=True, timeout=60)
-        shutil.rmtree(root, ignore_errors=True)
+    """A PostgreSQL cluster in a temporary directory: its URL."""
+    with postgres_server() as server:
+        yield server.url
 
 
 class Dask:

@@ -25,6 +25,7 @@ from service.api import jobs as jobs_api
 from tests.conftest import problem
 
 from .conftest import ASYNC, sweep_body, wait_final
+from .live import postgres_server
 
 ROOT = os.geteuid() == 0
 STORE_FAILED = "the job store could not be "
@@ -314,6 +315,26 @@ async def test_a_store_that_cannot_open_at_start_up_is_503_until_it_can(jobs_app
             assert (await client.get("/healthz")).status_code == 200
             fault.close()                        # the folder writable again
             await _readiness(client, 200)        # the jobs start once the store opens
+            await _small_job_succeeds(client)
+
+
+async def test_a_postgresql_store_that_goes_away_is_503_until_it_comes_back(jobs_app):
+    with postgres_server() as server:
+        app = jobs_app(database_url=server.url, job_runners=1)
+        async with app.router.lifespan_context(app), _client(app) as client:
+            done = await _small_job_succeeds(client)
+            path = f"/v1/jobs/{done['jobID']}"
+            await _readiness(client, 200)
+            server.stop()
+            away = _unavailable(await client.get(path))
+            assert away["detail"].startswith(STORE_FAILED + "read: ")
+            assert "127.0.0.1" in away["detail"]
+            _unavailable(await client.post("/v1/sweeps", json=sweep_body(3), headers=ASYNC))
+            await _readiness(client, 503)
+            assert _runners_alive(app)
+            server.start()
+            await _readiness(client, 200, timeout=10)
+            assert (await client.get(path)).json() == done
             await _small_job_succeeds(client)
 
 
