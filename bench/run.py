@@ -816,6 +816,26 @@ def bench_studies(report: Report, args) -> None:
     report.ratio(f"sensitivity, {n * (len(parameters) + 2)} evaluations: request / "
                  "evaluations alone", ratios, 1.10, higher=False)
 
+    # Sobol' indices at scale against the same number of points asked as a sample: the
+    # indices' own work (the scrambled matrices, the estimators) over the evaluations
+    for n in ([2**8] if args.tiny else [2**14, 2**16]):
+        points = n * (len(parameters) + 2)
+        sensitivity = orjson.dumps({"base": steady, "parameters": parameters,
+                                    "outputs": ["pitch_deg", "bounce"], "samples": n,
+                                    "seed": 1})
+        sample = orjson.dumps({"base": steady, "parameters": parameters,
+                               "outputs": ["pitch_deg", "bounce"],
+                               "sampling": {"method": "sobol", "count": points, "seed": 1}})
+        seconds("/v1/sensitivity", [sensitivity])
+        seconds("/v1/samples", [sample], npz)
+        ratios = []
+        for _ in range(args.runs):
+            sampled = seconds("/v1/samples", [sample], npz)
+            indices = seconds("/v1/sensitivity", [sensitivity])
+            ratios.append(indices / sampled)
+        report.ratio(f"sensitivity at N = 2^{n.bit_length() - 1} ({points} evaluations) / "
+                     "a sample of as many points (npz), time", ratios, 1.10, higher=False)
+
     n = 16 if args.tiny else 256
     parameters = [{"parameter": "suspension.front.damping", "min": 4000.0, "max": 12000.0},
                   {"parameter": "suspension.rear.damping", "min": 4000.0, "max": 12000.0}]

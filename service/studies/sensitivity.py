@@ -45,11 +45,10 @@ CONFIDENCE_LEVEL = 0.95
 #: 64 x 64 bit matrix per dimension: five times the set-up, for digits below 2^-30.
 SOBOL_BITS = 30
 #: Points of one call of the evaluated function at most, made of whole matrices of
-#: Saltelli's scheme (a matrix of more points is one call). The steady state's working
-#: arrays of a larger call, freed, go back to the system, and a request's worker thread
-#: page-faults them in again (8 192 samples of 3 parameters: 1 250 to 1 600 faults a
-#: request in calls of 24 576 or 40 960 points, about half the evaluations' time; none
-#: in calls of 16 384); fewer, larger calls save each call's fixed cost.
+#: Saltelli's scheme (a matrix of more points is one call). glibc maps large allocations
+#: of their own: the working arrays of a much larger call, freed, go back to the system
+#: and the next call page-faults them in again; fewer, larger calls save each call's
+#: fixed cost. This size keeps the arrays in the heap (bench/run.py, ``--only studies``).
 CALL_POINTS = 2**14
 
 
