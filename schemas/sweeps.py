@@ -21,7 +21,8 @@ class Axis(StrictModel):
 
     parameter: str = Field(
         description="Dotted path of a numeric field of the base request, e.g. "
-                    "'longitudinal.force_ratio' or 'suspension.front.instant_centre.height'")
+                    "'longitudinal.force_ratio' or 'suspension.front.instant_centre.height'; "
+                    "'vehicle.wheelbase' moves a and b with it (a/L held), as in every study")
     values: list[float] | None = Field(
         None, min_length=1, description="The values, in the field's unit; or give start, "
                                         "stop and num instead [as the field]")

@@ -18,7 +18,6 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from schemas.fields import with_values
 from service.lazy import numpy as np
 from service.model import work
 from service.model.attitude import steady_state
@@ -28,6 +27,7 @@ from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 
 from .adapters import loc_of, steady_state_params
 from .errors import ProblemError, invalid
+from .parameters import study_point
 from .results import State, output_columns
 
 if TYPE_CHECKING:
@@ -108,7 +108,7 @@ def _point_problem(exc: ModelInputError, prefix: tuple[Any, ...], columns: dict[
 def _steady(base: dict[str, Any], columns: dict[str, Any], prefix: tuple[Any, ...], what: str,
             split: bool = True, offset: int = 0) -> State:
     try:
-        vehicle, load = steady_state_params(with_values(base, columns))
+        vehicle, load = steady_state_params(study_point(base, columns))
         return vehicle, load, steady_state(vehicle, load, split=split)
     except ModelInputError as exc:
         raise _point_problem(exc, prefix, columns, exc.index or 0, what,
@@ -158,7 +158,7 @@ def _modes(base: dict[str, Any], columns: dict[str, Any], size: int, names: list
     keys = [_key(name) for name in names]
 
     def run(block: dict[str, Any], count: int, first: int) -> dict[str, Any]:
-        data = with_values(base, block) if block else base
+        data = study_point(base, block) if block else base
         try:
             system = ride_system_of(dynamics_params(data, geometry=False))
             model = (data.get("modes") or {}).get("model")
@@ -194,7 +194,7 @@ def _ride(base: dict[str, Any], columns: dict[str, Any], size: int, names: list[
     from .adapters import ride_params
 
     def run(block: dict[str, Any], count: int, first: int) -> dict[str, Any]:
-        data = with_values(base, block) if block else base
+        data = study_point(base, block) if block else base
         try:
             vehicle, given = ride_params(_ride_body(data))
             system = ride_system_of(vehicle)

@@ -14,6 +14,7 @@ from service.model.quantities import needs_split
 
 from .adapters import steady_state_params
 from .errors import model_error
+from .parameters import study_point
 from .results import State, output_columns
 
 __all__ = ["evaluate_located", "evaluate_columns", "chunk_points", "table_elements",
@@ -51,7 +52,7 @@ def chunk_points(breakpoints: int) -> int:
 
 def evaluate_located(data: dict[str, Any], columns: dict[str, np.ndarray],
                      prefix: tuple[Any, ...], what: str, offset: int = 0,
-                     split: bool = True) -> State:
+                     split: bool = True, study: bool = False) -> State:
     """The steady state of request ``data`` with each dotted path of ``columns`` set to
     its array: ``(vehicle, load, result)``, in one vectorized call.
 
@@ -59,10 +60,14 @@ def evaluate_located(data: dict[str, Any], columns: dict[str, np.ndarray],
     with its column values; ``prefix`` locates ``data`` in the request (``("base",)``
     for a sweep); ``offset`` is the index of the columns' first element in the whole
     (a chunk of a job names the point as the whole request would); ``split=False``
-    when no output needs the pitch's split (:func:`service.model.attitude.nonlinear`).
+    when no output needs the pitch's split (:func:`service.model.attitude.nonlinear`);
+    ``study`` when ``data`` is a study's base and ``columns`` its parameters (set as
+    :func:`service.evaluate.parameters.study_point` sets them), not a column request's
+    own rows.
     """
+    set_values = study_point if study else with_values
     try:
-        vehicle, load = steady_state_params(with_values(data, columns))
+        vehicle, load = steady_state_params(set_values(data, columns))
         return vehicle, load, steady_state(vehicle, load, split=split)
     except ModelInputError as exc:
         index = exc.index or 0
@@ -75,17 +80,18 @@ def evaluate_located(data: dict[str, Any], columns: dict[str, np.ndarray],
 def evaluate_columns(data: dict[str, Any], columns: dict[str, np.ndarray],
                      prefix: tuple[Any, ...], what: str, size: int,
                      names: Sequence[str] | None = None, breakpoints: int = 0,
-                     offset: int = 0) -> dict[str, np.ndarray]:
+                     offset: int = 0, study: bool = False) -> dict[str, np.ndarray]:
     """The output columns ``names`` (default all) of ``size`` points, as
     :func:`evaluate_located` and :func:`service.evaluate.results.output_columns` give them,
     evaluated :func:`chunk_points` at a time (for ``breakpoints`` table elements in
     ``data``) with :func:`service.model.work.check` (counting the points) after each:
-    the same numbers as one call (the model is evaluated point by point, vectorized)."""
+    the same numbers as one call (the model is evaluated point by point, vectorized);
+    ``study`` as for :func:`evaluate_located`."""
     chunk = chunk_points(breakpoints)
     split = needs_split(names)
     if size <= chunk:
         vehicle, load, result = evaluate_located(data, columns, prefix, what, offset=offset,
-                                                 split=split)
+                                                 split=split, study=study)
         outputs = output_columns(vehicle, load, result, names, size=size)
         work.check(size)
         return outputs
@@ -94,7 +100,8 @@ def evaluate_columns(data: dict[str, Any], columns: dict[str, np.ndarray],
         stop = min(start + chunk, size)
         part = {path: values[start:stop] for path, values in columns.items()}
         vehicle, load, result = evaluate_located(data, part, prefix, what,
-                                                 offset=offset + start, split=split)
+                                                 offset=offset + start, split=split,
+                                                 study=study)
         outputs = output_columns(vehicle, load, result, names, size=stop - start)
         del vehicle, load, result
         for name, values in outputs.items():

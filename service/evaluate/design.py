@@ -10,7 +10,7 @@ import math
 from typing import Any, Protocol, TypedDict
 
 from schemas.design import DesignRequest
-from schemas.fields import get_in, with_values
+from schemas.fields import get_in
 from schemas.points import DesignPoint
 from service.lazy import numpy as np
 from service.model import work
@@ -24,7 +24,7 @@ from .adapters import steady_state_params
 from .analyses import Plan, evaluate_outputs, plan_outputs
 from .columns import evaluate_located
 from .errors import invalid, model_error
-from .parameters import numeric_field, out_of_range
+from .parameters import numeric_field, out_of_range, study_point
 from .results import State, output_columns, steady_state_response
 from .warnings import field_warnings, in_json, steady_values, steady_warnings
 
@@ -103,7 +103,7 @@ class _Outputs:
         # the pitch's split of a nonlinear car only where an output asks for it (the
         # answer's own steady state, on floats, has it)
         vehicle, load, result = evaluate_located(self.base, columns, ("base",),
-                                                 "design point", split=self.split)
+                                                 "design point", split=self.split, study=True)
         values = output_columns(vehicle, load, result, self.names, size=len(points))
         return np.column_stack([values[name] for name in self.names])
 
@@ -119,7 +119,7 @@ class _Outputs:
         key = np.asarray(x, dtype=float).tobytes()
         if self.last is None or self.last[0] != key:
             values = {path: float(v) for path, v in zip(self.paths, x)}
-            data = with_values(self.base, values)
+            data = study_point(self.base, values)
             try:
                 vehicle, load = steady_state_params(data)
                 state = (vehicle, load, steady_state(vehicle, load))

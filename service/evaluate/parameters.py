@@ -2,7 +2,8 @@
 
 One home for the checks that a path names a numeric field of the steady-state
 request that the base sets, and that values lie within that field's own Pydantic
-bounds; each failure is a 422 whose ``loc`` the caller gives.
+bounds; each failure is a 422 whose ``loc`` the caller gives; and for how a study's
+values are set in its base (:func:`study_point`: a wheelbase moves the axles with it).
 """
 
 from __future__ import annotations
@@ -14,12 +15,12 @@ from typing import Annotated, Any
 from pydantic import TypeAdapter, ValidationError
 from pydantic.fields import FieldInfo
 
-from schemas.fields import field_at, get_in, is_number_field
+from schemas.fields import field_at, get_in, is_number_field, with_values
 from schemas.points import DesignPoint
 
 from .errors import invalid
 
-__all__ = ["numeric_field", "out_of_range"]
+__all__ = ["numeric_field", "out_of_range", "study_point", "WHEELBASE"]
 
 
 _ADAPTERS: dict[int, tuple[FieldInfo, TypeAdapter[Any]]] = {}
@@ -76,3 +77,37 @@ def out_of_range(field: FieldInfo, values: Sequence[float]) -> tuple[int, str] |
         msg = error["msg"]
         return int(error["loc"][0]), f"{msg[0].lower()}{msg[1:]}"
     return None
+
+
+#: The study parameter that sets other fields with it (see :func:`study_point`).
+WHEELBASE = "vehicle.wheelbase"
+
+
+def study_point(base: dict[str, Any], values: dict[str, Any]) -> dict[str, Any]:
+    """The design point ``base`` with each dotted path of ``values`` set (numbers or
+    arrays): the one way a sweep, a sample, a sensitivity study or a design sets its
+    parameters.
+
+    A wheelbase ``L'`` is a length of the car, not a field to set alone (the request
+    requires ``a + b = L``): the c.g.'s distances move with it, ``a' = a L'/L`` and
+    ``b' = L' - a'``, so the c.g. keeps its place as a fraction of the wheelbase
+    (``a/L`` held) and the wheelbase check holds to rounding. Where the study also sets
+    one of ``a`` and ``b``, the other is ``L'`` less it; where it sets both, they are as
+    set and the model checks their sum. Other fields (the pitch inertia, the seats'
+    ``x``) are as the base gives them.
+    """
+    if WHEELBASE not in values:
+        return with_values(base, values)
+    vehicle = base["vehicle"]
+    wheelbase = values[WHEELBASE]
+    moved: dict[str, Any] = {}
+    if "vehicle.a" in values and "vehicle.b" not in values:
+        moved["vehicle.b"] = wheelbase - values["vehicle.a"]
+    elif "vehicle.b" in values and "vehicle.a" not in values:
+        moved["vehicle.a"] = wheelbase - values["vehicle.b"]
+    elif "vehicle.a" not in values:
+        given = vehicle.get("wheelbase")
+        front = vehicle["a"] * wheelbase / (vehicle["a"] + vehicle["b"] if given is None
+                                            else given)
+        moved = {"vehicle.a": front, "vehicle.b": wheelbase - front}
+    return with_values(base, {**values, **moved})

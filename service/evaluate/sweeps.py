@@ -131,7 +131,7 @@ def sweep_chunk(piece: SweepPiece) -> Columns:
                                               ("base",), "grid point", offset=start)}
     outputs = evaluate_columns(piece["base"], columns, ("base",), "grid point", stop - start,
                                names=piece["outputs"], offset=start,
-                               breakpoints=table_elements(piece["base"]))
+                               breakpoints=table_elements(piece["base"]), study=True)
     return {**columns, **outputs}
 
 
