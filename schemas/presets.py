@@ -9,6 +9,7 @@ from .design import DesignRequest
 from .requests import ModesRequest, SteadyStateRequest
 from .ride import RideRequest
 from .simulation import TimeResponseRequest
+from .studies import SamplesRequest, SensitivityRequest
 from .sweeps import SweepRequest
 
 __all__ = ["PresetBodies", "Preset"]
@@ -29,6 +30,8 @@ class PresetBodies(BaseModel):
     braking: BrakingRequest = Field(description=_READY.format("/v1/braking"))
     design: DesignRequest = Field(description=_READY.format("/v1/design"))
     sweeps: SweepRequest = Field(description=_READY.format("/v1/sweeps"))
+    samples: SamplesRequest = Field(description=_READY.format("/v1/samples"))
+    sensitivity: SensitivityRequest = Field(description=_READY.format("/v1/sensitivity"))
 
 
 class Preset(BaseModel):

@@ -96,7 +96,9 @@ def preset_bodies(preset_id: str) -> dict[str, dict[str, Any]]:
     forces' distribution for the brake balance; zero pitch by both derivatives with the
     least bounce for the design (which takes more than 100 % anti-dive, and says so in
     its warnings); Table 2's
-    force ratios against the rear derivative for a sweep."""
+    force ratios against the rear derivative for a sweep; the tolerances of
+    :func:`study_parameters` around the vehicle's own values for the samples (the
+    c.g. height normal) and the sensitivity."""
     request = preset_request(preset_id)
     wheeled = with_wheels(request)
     derivatives = [{"parameter": f"suspension.{side}.derivative", "min": -0.5, "max": 0.5}
@@ -120,7 +122,53 @@ def preset_bodies(preset_id: str) -> dict[str, dict[str, Any]]:
                              "values": [1.0, 1.2, 1.4, 1.5, 1.7]},
                             {"parameter": "suspension.rear.derivative",
                              "values": [-0.5, 0.0, 0.5]}]},
+        "samples": {"base": copy.deepcopy(request), "parameters": samples_parameters(request),
+                    "sampling": {"method": "sobol", "count": 1024, "seed": 1},
+                    "outputs": list(STUDY_OUTPUTS)},
+        "sensitivity": {"base": copy.deepcopy(request),
+                        "parameters": study_parameters(request),
+                        "outputs": list(STUDY_OUTPUTS), "samples": 512, "seed": 1},
     }
+
+
+#: What the study bodies ask of each design: the attitude and the springs' travel.
+STUDY_OUTPUTS = ("pitch_deg", "bounce", "front.deflection", "rear.deflection")
+#: A production spread of a spring's rate, relative [-]; of the c.g. height with the
+#: load [m]; of a derivative with the geometry's tolerances [-].
+SPRING_SPREAD, CG_SPREAD, DERIVATIVE_SPREAD = 0.1, 0.05, 0.1
+
+
+def study_parameters(request: dict[str, Any]) -> list[dict[str, Any]]:
+    """Uniform ranges around a preset's own values: each spring within
+    :data:`SPRING_SPREAD` of its rate, each derivative within :data:`DERIVATIVE_SPREAD`,
+    the c.g. height within :data:`CG_SPREAD` and the wheelbase within 0.1 m (a and b
+    moved with it, a/L held)."""
+    vehicle, suspension = request["vehicle"], request["suspension"]
+
+    def around(path: str, value: float, spread: float) -> dict[str, Any]:
+        return {"parameter": path, "min": round(value - spread, 6),
+                "max": round(value + spread, 6)}
+
+    springs = [around(f"suspension.{side}.stiffness", suspension[side]["stiffness"],
+                      SPRING_SPREAD * suspension[side]["stiffness"]) for side in ("front", "rear")]
+    derivatives = [around(f"suspension.{side}.derivative", suspension[side]["derivative"],
+                          DERIVATIVE_SPREAD) for side in ("front", "rear")]
+    return [*springs, *derivatives,
+            around("vehicle.cg_height", vehicle["cg_height"], CG_SPREAD),
+            around("vehicle.wheelbase", vehicle["wheelbase"], 0.1)]
+
+
+def samples_parameters(request: dict[str, Any]) -> list[dict[str, Any]]:
+    """The ranges of :func:`study_parameters` for a tolerance analysis, the c.g. height
+    normal about its own value (a standard deviation of a third of its range, truncated
+    to the range)."""
+    parameters = study_parameters(request)
+    for parameter in parameters:
+        if parameter["parameter"] == "vehicle.cg_height":
+            parameter.update(distribution="normal",
+                             mean=request["vehicle"]["cg_height"],
+                             std=round(CG_SPREAD / 3, 6))
+    return parameters
 
 
 
@@ -163,7 +211,8 @@ async def list_presets() -> Response:
 async def get_preset(request: Request) -> Response:
     """One preset by id: ``paper-conventional`` or ``paper-coupled``: its steady-state
     ``request``, and in ``bodies`` one body per endpoint (``steady-state``, ``modes``,
-    ``ride``, ``response``, ``braking``, ``design``, ``sweeps``), each answered 200 as
+    ``ride``, ``response``, ``braking``, ``design``, ``sweeps``, ``samples``,
+    ``sensitivity``), each answered 200 as
     it is; the ride and response bodies add wheels and tyres, which Table 1 does not
     give."""
     preset_id = request.path_params["preset_id"]

@@ -30,7 +30,7 @@ def _at(warnings: list[dict], code: str, loc: list) -> list[dict]:
 async def test_every_body_of_every_preset_is_answered_200_without_warnings(client, preset_id):
     preset = (await client.get(f"/v1/presets/{preset_id}")).json()
     assert set(preset["bodies"]) == {"steady-state", "modes", "ride", "response", "braking",
-                                     "design", "sweeps"}
+                                     "design", "sweeps", "samples", "sensitivity"}
     assert preset["bodies"]["steady-state"] == preset["request"]
     for endpoint, body in preset["bodies"].items():
         response = await client.post(f"/v1/{endpoint}", json=body)
