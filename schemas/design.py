@@ -13,10 +13,16 @@ from .sweeps import Output
 from .warnings import Warnings
 
 __all__ = ["FreeField", "DesignTarget", "DesignObjective", "DesignRequest",
-           "TargetResult", "DesignResponse", "ParetoDesign", "ParetoResponse", "MAX_FREE"]
+           "TargetResult", "DesignResponse", "ParetoDesign", "ParetoResponse", "MAX_FREE",
+           "GENERATIONS_REFUSED"]
 
 #: The most free fields of one design [-].
 MAX_FREE = 8
+#: Why a design's ``generations`` is refused.
+GENERATIONS_REFUSED = (
+    "generations is not used: the Pareto front is an epsilon-constraint sweep of the design "
+    "optimiser (no evolutionary search, so no generations); leave it out, and set "
+    "population, the epsilon steps per constrained objective, for a finer front")
 
 
 class FreeField(StrictModel):
@@ -111,9 +117,11 @@ class DesignRequest(StrictModel):
                                        "objective (the front's resolution); absent: 12 "
                                        "(two objectives) or 5 (three) [-]")
     generations: int | None = Field(
-        None, ge=1, le=1000, description="With objectives: accepted for an evolutionary "
-                                         "search; the epsilon-constraint sweep does not use "
-                                         "it [-]")
+        None, ge=1, le=1000,
+        description="Refused (422) when given: the front is an epsilon-constraint sweep of "
+                    "the design optimiser, which has no generations to run; its "
+                    "resolution is population. Kept in the schema so that typed clients of "
+                    "earlier versions still build [-]")
     seed: int | None = Field(None, ge=0, le=2**32 - 1,
                              description="With objectives: the search's seed (the sweep is "
                                          "deterministic whatever it is) [-]")
@@ -132,6 +140,15 @@ class DesignRequest(StrictModel):
             if len(set(outputs)) != len(outputs):
                 raise ValueError("each objective must name a different output")
         return self
+
+    @field_validator("generations")
+    @classmethod
+    def _no_generations(cls, generations: int | None) -> int | None:
+        # an evolutionary search's option that the epsilon-constraint sweep has nothing
+        # to do with: taking it and answering the same front would hide that
+        if generations is not None:
+            raise ValueError(GENERATIONS_REFUSED)
+        return generations
 
     @field_validator("free")
     @classmethod

@@ -84,6 +84,9 @@ BAD = [
     ({**_body(), "objectives": None, "population": 4,
       "targets": [{"output": "pitch", "equals": 0.0}]}, [], "go with objectives"),
     ({**_body(), "objectives": None}, [], "at least one target"),
+    ({**_body(), "generations": 50}, ["generations"], "epsilon-constraint sweep"),
+    ({**_body(), "generations": 50, "objectives": None,
+      "targets": [{"output": "pitch", "equals": 0.0}]}, ["generations"], "population"),
 ]
 
 
