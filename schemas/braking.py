@@ -123,8 +123,12 @@ class ResultModel(BaseModel):
 class AxlePair(ResultModel):
     """One array per axle, at each braking rate."""
 
-    front: list[float] = Field(description="Front axle (index 1) [as named]")
-    rear: list[float] = Field(description="Rear axle (index 2) [as named]")
+    front: list[float | None] = Field(
+        description="Front axle (index 1); null at a rate that needs no brake force "
+                    "[as named]")
+    rear: list[float | None] = Field(
+        description="Rear axle (index 2); null at a rate that needs no brake force "
+                    "[as named]")
 
 
 class MaxDeceleration(ResultModel):
@@ -159,9 +163,12 @@ class Regulation(ResultModel):
 class BrakingAttitude(ResultModel):
     """The steady-state attitude at each braking rate (``longitudinal.acceleration_g = -z``)."""
 
-    bounce: list[float] = Field(description="Steady-state bounce Z, down positive [m]")
-    pitch_deg: list[float] = Field(description="Steady-state pitch theta, nose-up positive "
-                                               "[deg]")
+    bounce: list[float | None] = Field(
+        description="Steady-state bounce Z, down positive; null at a rate that needs no "
+                    "brake force [m]")
+    pitch_deg: list[float | None] = Field(
+        description="Steady-state pitch theta, nose-up positive; null at a rate that "
+                    "needs no brake force [deg]")
 
 
 class BrakingResponse(ResultModel):
@@ -169,19 +176,25 @@ class BrakingResponse(ResultModel):
 
     critical_deceleration: float | None = Field(
         description="z* = (phi L - b)/h, where both axles lock together; null if not > 0 [g]")
-    deceleration: list[float] = Field(description="Braking rates z [g]")
+    deceleration: list[float] = Field(
+        description="Braking rates z; uphill, those at or below sin(alpha) need no brake "
+                    "force (the grade alone provides them): their per-rate numbers are "
+                    "null, and a 'no_brake_force' warning says so [g]")
     axle_load: AxlePair | None = Field(
         description="Axle normal loads N1 = W (b + z h)/L, N2 = W (a - z h)/L; null "
                     "without weight or mass [N]")
-    ideal_front_fraction: list[float] = Field(
+    ideal_front_fraction: list[float | None] = Field(
         description="phi_ideal = (b + z h)/L, the front share at which both axles use the "
-                    "same adhesion [-]")
+                    "same adhesion; null at a rate that needs no brake force [-]")
     adhesion_utilisation: AxlePair = Field(
         description="f1 = phi z L/(b + z h), f2 = (1 - phi) z L/(a - z h), the friction "
                     "each axle needs [-]")
-    locks_first: list[Literal["front", "rear", "both"]] = Field(
-        description="The axle of higher utilisation, which locks first; 'both' at z*")
-    efficiency: list[float] = Field(description="Braking efficiency z/max(f1, f2) [-]")
+    locks_first: list[Literal["front", "rear", "both"] | None] = Field(
+        description="The axle of higher utilisation, which locks first; 'both' at z*; "
+                    "null at a rate that needs no brake force")
+    efficiency: list[float | None] = Field(
+        description="Braking efficiency z/max(f1, f2); null at a rate that needs no "
+                    "brake force [-]")
     max_deceleration: list[MaxDeceleration] = Field(
         description="For each adhesion of the request")
     regulation: Regulation

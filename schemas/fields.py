@@ -10,9 +10,13 @@ Sweeps, column requests and the design endpoint all use these.
 
 Each number field declares its unit at the end of its description (:func:`split_unit`);
 :data:`UNIT_RULES` gives the plausible range of a unit, which the answers' ``units``
-warnings check (:func:`implausible`). The rule of metres covers only the lengths marked
-as travels where they are declared (``Annotated[float, TRAVEL]``): a stop's clearance,
-a curve's deflections, a road's heights; not a dimension of the car.
+warnings check (:func:`implausible`). A field may carry its own rule in its annotation
+(``Annotated[float, DIMENSION]``), which replaces its unit's: lengths have no rule of
+their own (a road's distances may be kilometres), so each length says what it is, a
+travel (:data:`TRAVEL`: a stop's clearance, a curve's deflections, a road's heights),
+a dimension of the car (:data:`DIMENSION`) or an instant centre's coordinate
+(:data:`REACH`); a weight has :data:`WEIGHT`, as forces in general have no rule. The
+table of the rules: docs/WARNINGS.md.
 """
 
 from __future__ import annotations
@@ -31,7 +35,8 @@ if TYPE_CHECKING:                 # the schemas import no numpy: only its types
     import numpy.typing as npt
 
 __all__ = ["annotation_args", "is_optional", "nested_models", "is_number_field", "field_at",
-           "split_unit", "Travel", "TRAVEL", "UnitRule", "UNIT_RULES", "unit_rule",
+           "split_unit", "Travel", "TRAVEL", "UnitRule", "UNIT_RULES", "DIMENSION", "REACH",
+           "WEIGHT", "unit_rule",
            "unit_checks", "rule_at", "implausible",
            "get_in", "with_values", "array_leaves", "Data", "Loc", "CheckTree"]
 
@@ -189,13 +194,16 @@ TRAVEL = Travel()
 class UnitRule:
     """A plausible range of the numbers of one unit: a number outside it is probably
     in another unit (mm or N/mm typed as SI). ``low``: a nonzero magnitude below it;
-    ``high``: a magnitude above it; ``travel_only``: only for travels."""
+    ``high``: a magnitude above it; ``travel_only``: only for travels; ``hint``: the
+    slip suspected (the unit's own when empty). A field's annotation may carry a rule
+    (``Annotated[float, DIMENSION]``): then it is that field's rule."""
 
     unit: str
     what: str
     low: float | None = None
     high: float | None = None
     travel_only: bool = False
+    hint: str = ""
 
     def breaks(self, value: float) -> bool:
         """Whether ``value`` lies outside the plausible range."""
@@ -217,24 +225,49 @@ class UnitRule:
     def message(self, value: float) -> str:
         limit = (f"under {self.low:g} {self.unit}" if self.low is not None
                  and abs(value) < self.low else f"over {self.high:g} {self.unit}")
-        return f"{self.what} of {value:g} {self.unit} is {limit}: {_HINT[self.unit]}"
+        return f"{self.what} of {value:g} {self.unit} is {limit}: {self.suspect(value)}"
+
+    def suspect(self, value: float) -> str:
+        """The slip suspected of ``value``, in words ("millimetres typed as metres?")."""
+        return self.hint or _HINT[self.unit]
 
 
 _HINT = {"m": "millimetres typed as metres?", "N/m": "N/mm typed as N/m?",
-         "kg": "grams, or a weight in N, typed as kilograms?"}
+         "kg": "grams, or a weight in N, typed as kilograms?",
+         "N s/m": "N s/mm typed as N s/m?", "m/s": "km/h typed as m/s?"}
 
-#: The plausible ranges by unit (API.md "Warnings"): a travel over 0.3 m, a stiffness
-#: under 1 000 N/m, a mass over 100 t.
+#: The plausible ranges by unit (API.md "Warnings"; docs/WARNINGS.md): a travel over
+#: 0.3 m, a stiffness under 1 000 N/m, a damping under 100 N s/m, a mass over 100 t, a
+#: speed over 100 m/s (360 km/h). Other units (forces, g, %, areas) have none.
 UNIT_RULES: dict[str, UnitRule] = {
     "m": UnitRule("m", "a travel", high=0.3, travel_only=True),
     "N/m": UnitRule("N/m", "a stiffness", low=1000.0),
+    "N s/m": UnitRule("N s/m", "a damping", low=100.0),
     "kg": UnitRule("kg", "a mass", high=100_000.0),
+    "m/s": UnitRule("m/s", "a speed", high=100.0),
 }
+
+#: The rule of a dimension of the car (a, b, the wheelbase, the c.g. height, a wheel's
+#: radius, a height of the body): over 20 m, longer than any road vehicle's wheelbase
+#: (a coach's is about 7 m), so that millimetres (a = 1200) stand out.
+DIMENSION = UnitRule("m", "a dimension of the car", high=20.0)
+#: The rule of an instant centre's coordinate: over 100 m. A side-view instant centre
+#: lies far away for a small anti (about 40 m for 1 %), so it gets more room than a
+#: dimension; a distance in millimetres (2 000 for 2 m) is still far beyond it.
+REACH = UnitRule("m", "an instant centre's coordinate", high=100.0)
+#: The rule of a vehicle's weight: under 2 000 N (a 204 kg vehicle), lighter than any
+#: car, so that a mass in kg typed as the weight in N (1 500) stands out.
+WEIGHT = UnitRule("N", "a weight", low=2000.0,
+                  hint="a mass in kg typed as a weight in N?")
 
 
 def unit_rule(field: FieldInfo) -> UnitRule | None:
-    """The plausibility rule of a number field, from its declared unit (and, for a
-    length, whether it is a travel); None when its unit has none."""
+    """The plausibility rule of a number field: the rule its annotation carries, else
+    its declared unit's (for a length, only if it is a travel); None when there is
+    none."""
+    own = next((m for m in field.metadata if isinstance(m, UnitRule)), None)
+    if own is not None:
+        return own
     rule = UNIT_RULES.get(split_unit(field.description)[1] or "")
     if rule is None or (rule.travel_only and TRAVEL not in field.metadata):
         return None

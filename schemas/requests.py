@@ -14,7 +14,7 @@ from typing import Annotated, Literal, Self
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
-from .fields import TRAVEL
+from .fields import DIMENSION, REACH, TRAVEL, WEIGHT
 
 __all__ = [
     "StrictModel", "Vehicle", "InstantCentre", "SpringCurve", "Stop", "DerivativeCurve", "Axle",
@@ -54,7 +54,7 @@ class Vehicle(StrictModel):
     """The rigid body: weight or mass (not both), pitch inertia, c.g. position."""
 
 
-    weight: float | None = Field(
+    weight: Annotated[float | None, WEIGHT] = Field(
         None, gt=0, description="Vehicle weight W; or give mass instead, not both [N]")
     mass: float | None = Field(
         None, gt=0, description="Vehicle mass M = W/g; or give weight instead, not both [kg]")
@@ -62,11 +62,14 @@ class Vehicle(StrictModel):
         None, gt=0,
         description="Pitch mass moment of inertia I_y about the c.g.; needed for dynamics "
                     "[kg m^2]")
-    a: float = Field(gt=0, description="Distance a from the c.g. to the front axle [m]")
-    b: float = Field(gt=0, description="Distance b from the c.g. to the rear axle [m]")
-    wheelbase: float | None = Field(
+    a: Annotated[float, DIMENSION] = Field(
+        gt=0, description="Distance a from the c.g. to the front axle [m]")
+    b: Annotated[float, DIMENSION] = Field(
+        gt=0, description="Distance b from the c.g. to the rear axle [m]")
+    wheelbase: Annotated[float | None, DIMENSION] = Field(
         None, gt=0, description="Wheelbase L; optional, must equal a + b within 1 mm [m]")
-    cg_height: float = Field(gt=0, description="Height h of the c.g. above the ground [m]")
+    cg_height: Annotated[float, DIMENSION] = Field(
+        gt=0, description="Height h of the c.g. above the ground [m]")
 
     @model_validator(mode="after")
     def _weight_or_mass(self) -> Self:
@@ -78,10 +81,10 @@ class Vehicle(StrictModel):
 class InstantCentre(StrictModel):
     """The side-view instant centre (SVIC) of a wheel."""
 
-    distance: float = Field(
+    distance: Annotated[float, REACH] = Field(
         gt=0, description="Horizontal distance of the SVIC from the tyre contact patch, "
                           "towards the c.g. [m]")
-    height: float = Field(description="Height of the SVIC above the ground [m]")
+    height: Annotated[float, REACH] = Field(description="Height of the SVIC above the ground [m]")
 
 
 #: Most points of one tabulated curve (a spring curve, a derivative curve) [-].
@@ -179,7 +182,7 @@ class Axle(StrictModel):
     torque_reaction: Literal["outboard", "inboard"] = Field(
         "outboard", description="With instant_centre: 'outboard' (torque reacted by the "
                                 "upright) or 'inboard' (by the body; needs wheel_radius)")
-    wheel_radius: float | None = Field(
+    wheel_radius: Annotated[float | None, DIMENSION] = Field(
         None, gt=0, description="Loaded wheel radius, for an inboard torque reaction [m]")
     tyre_stiffness: float | None = Field(
         None, gt=0, description="Tyre vertical stiffness Kt of the axle (both tyres), in "
@@ -323,7 +326,7 @@ class Aero(StrictModel):
                                  "101.325 kPa [kg/m^3]")
     drag_area: float = Field(ge=0, description="Drag area CdA; the drag D = rho CdA v^2/2 "
                                                "acts rearward [m^2]")
-    drag_height: float = Field(
+    drag_height: Annotated[float, DIMENSION] = Field(
         ge=0, description="Height hd of the drag's line of action above the ground [m]")
     lift_area: LiftArea | None = Field(
         None, description="Lift areas per axle, L_i = rho ClA_i v^2/2 on the body at that "

@@ -18,7 +18,7 @@ from service.model.warnings import braking_findings
 from .adapters import body_params
 from .columns import evaluate_located
 from .errors import ProblemError, invalid, model_error
-from .warnings import field_warnings, in_json
+from .warnings import field_warnings, in_json, slips_blamed
 
 __all__ = ["attitude", "braking_result", "braking_document"]
 
@@ -49,6 +49,13 @@ def braking_result(request: dict[str, Any]) -> dict[str, Any]:
     with ``states``, each state's and the regulation over all."""
     if request.get("states") is not None:
         return _states(request)
+    with slips_blamed(request, BrakingRequest):
+        return _one_vehicle(request)
+
+
+def _one_vehicle(request: dict[str, Any]) -> dict[str, Any]:
+    """The brake balance of a request of one vehicle; uphill, the rates the grade alone
+    provides have null attitudes (as the model's NaN numbers become nulls)."""
     body = body_params(request["vehicle"])
     front_fraction = float(Load.split(1.0, **request["distribution"]).front_force)
     rates = request["decelerations"]
@@ -63,7 +70,22 @@ def braking_result(request: dict[str, Any]) -> dict[str, Any]:
     answer: dict[str, Any] = {**result, "attitude": (
         attitude(request, front_fraction, z) if request.get("suspension") is not None
         else None)}
+    unbraked = _unbraked(result["efficiency"])
+    if unbraked:                                 # no axle brakes there: none locks
+        answer["locks_first"] = [None if i in unbraked else axle
+                                 for i, axle in enumerate(result["locks_first"])]
+    if answer["attitude"] is not None and unbraked:
+        answer["attitude"] = {name: [None if i in unbraked else value
+                                     for i, value in enumerate(values)]
+                              for name, values in answer["attitude"].items()}
     return answer
+
+
+def _unbraked(efficiency: Any) -> set[int]:
+    """The rates that need no brake force (the grade alone provides them): those whose
+    efficiency the model leaves undefined, NaN (every other number is checked
+    finite)."""
+    return {int(i) for i in np.flatnonzero(np.isnan(np.asarray(efficiency, dtype=float)))}
 
 
 def _states(request: dict[str, Any]) -> dict[str, Any]:
@@ -93,10 +115,32 @@ def _states(request: dict[str, Any]) -> dict[str, Any]:
 
 
 def _lists(tree: Any) -> Any:
-    """The result with its arrays as lists, for the response model."""
+    """The result with its arrays as lists, for the response model; a number the model
+    leaves undefined (NaN: a rate that needs no brake force) as None, JSON's null."""
     if isinstance(tree, dict):
         return {key: _lists(value) for key, value in tree.items()}
-    return tree.tolist() if hasattr(tree, "tolist") else tree
+    if hasattr(tree, "tolist"):
+        tree = tree.tolist()
+    if isinstance(tree, list):
+        return [None if isinstance(x, float) and math.isnan(x) else x for x in tree]
+    return tree
+
+
+def _no_force(data: dict[str, Any], answer: dict[str, Any]) -> list[dict[str, Any]]:
+    """The note of the rates the grade alone provides: nulls in the answer, at the
+    rates' field."""
+    unbraked = sorted(_unbraked(answer["efficiency"]))
+    if not unbraked:
+        return []
+    z = answer["deceleration"]
+    grade = data["road"]["grade_percent"]
+    rates = (f"z = {z[unbraked[0]]:.4g} g" if len(unbraked) == 1 else
+             f"the {len(unbraked)} rates z = {z[unbraked[0]]:.4g} to {z[unbraked[-1]]:.4g} g")
+    return [{"code": "no_brake_force", "loc": ["body", "decelerations"], "message": (
+        f"at {rates} the {grade:g} % grade alone decelerates the car (z <= sin(alpha) = "
+        f"{math.sin(float(grade_angle(grade))):.4g} g): no brake force is needed, so the "
+        "axle loads, ideal shares, utilisations, efficiencies, locking axles and attitudes "
+        "there are null")}]
 
 
 def _warnings(data: dict[str, Any], result: dict[str, Any]) -> list[dict[str, Any]]:
@@ -113,6 +157,8 @@ def _warnings(data: dict[str, Any], result: dict[str, Any]) -> list[dict[str, An
             answer["deceleration"], answer["axle_load"],
             None if body.weight is None else float(body.weight), float(body.a), float(body.b))
         warnings += [{"code": f.code, "message": f.message, "loc": list(loc)} for f in findings]
+    for _, _, answer in answers[:1]:            # the states share their rates and road
+        warnings += _no_force(data, answer)
     return warnings
 
 

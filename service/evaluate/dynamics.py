@@ -27,15 +27,23 @@ from .adapters import (
     response_load,
     road_displacement,
 )
-from .warnings import field_warnings, finding_warnings, in_json, output_warnings, steady_values
+from .warnings import (
+    field_warnings,
+    finding_warnings,
+    in_json,
+    output_warnings,
+    slips_blamed,
+    steady_values,
+)
 
 __all__ = ["modes_document", "TimeRun", "time_run", "response_document", "road_samples"]
 
 
 def modes_document(body: dict[str, Any]) -> dict[str, Any]:
     """The modes answer of a validated request (plain data), with its warnings."""
-    system = ride_system_of(dynamics_params(body, geometry=False))
-    modal = modes(system)
+    with slips_blamed(body, ModesRequest):
+        system = ride_system_of(dynamics_params(body, geometry=False))
+        modal = modes(system)
     document = {"model": system.model,
                 "modes": [{name: getattr(mode, name) for name in MODE_FIELDS}
                           for mode in modal],
@@ -64,6 +72,12 @@ def time_run(request: TimeResponseRequest, max_samples: int) -> TimeRun:
     simulation = request.simulation
     count = sample_count(simulation.duration, simulation.time_step, max_samples)
     body = request.model_dump()
+    with slips_blamed(body, TimeResponseRequest):
+        return _time_run(request, body, count)
+
+
+def _time_run(request: TimeResponseRequest, body: dict[str, Any], count: int) -> TimeRun:
+    simulation = request.simulation
     vehicle, load = dynamics_params(body), response_load(body)
     time = np.arange(count) * simulation.time_step
     profile, final = force_profile(body["simulation"])

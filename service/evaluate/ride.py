@@ -11,15 +11,16 @@ from service.model.systems import ride_system_of
 from service.model.warnings import rigid_tyres
 
 from .adapters import ride_params, rough_road
-from .warnings import field_warnings, finding_warnings, in_json
+from .warnings import field_warnings, finding_warnings, in_json, slips_blamed
 
 __all__ = ["ride_result", "ride_document", "ride_grid_points"]
 
 
 def ride_result(body: dict[str, Any]) -> dict[str, Any]:
     """The ride of a validated request (plain data), as the response has it."""
-    vehicle, inputs = ride_params(body)
-    result: dict[str, Any] = {**ride(ride_system_of(vehicle), **inputs)}
+    with slips_blamed(body, RideRequest):
+        vehicle, inputs = ride_params(body)
+        result: dict[str, Any] = {**ride(ride_system_of(vehicle), **inputs)}
     road = rough_road(body["road"])
     result["road"] = {"speed": road["speed"], "class": road["road_class"],
                       "roughness": road["roughness"], "waviness": road["waviness"]}

@@ -25,7 +25,14 @@ from .columns import evaluate_columns, table_elements
 from .errors import ProblemError, invalid, model_error
 from .results import output_columns, responses_json, steady_state_json
 from .tables import Columns
-from .warnings import field_warnings, flagged_rows, steady_values, steady_warnings, with_warnings
+from .warnings import (
+    field_warnings,
+    flagged_rows,
+    slips_blamed,
+    steady_values,
+    steady_warnings,
+    with_warnings,
+)
 
 __all__ = ["ColumnsSpec", "ColumnsPiece", "single_json", "batch_json", "column_rows",
            "column_breakpoints", "columns_spec", "columns_cut", "columns_chunk", "columns_table",
@@ -54,8 +61,9 @@ class ColumnsPiece(ColumnsSpec):
 def single_json(data: dict[str, Any]) -> bytes:
     """The answer of one validated steady-state request (plain data, ``None`` left
     out), with its warnings."""
-    vehicle, load = steady_state_params(data)
-    result = steady_state(vehicle, load)
+    with slips_blamed(data, SteadyStateRequest):
+        vehicle, load = steady_state_params(data)
+        result = steady_state(vehicle, load)
     warnings = (field_warnings(data, SteadyStateRequest)
                 + steady_warnings(steady_values(vehicle, load, result), data))
     answer: bytes = with_warnings(steady_state_json(vehicle, load, result), warnings)

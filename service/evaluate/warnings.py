@@ -9,14 +9,16 @@ an answer with nothing to say is the same as before.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
 import orjson
 from pydantic import BaseModel
 
 from schemas.fields import UNIT_RULES, implausible
-from service.model.params import Load, Vehicle
+from service.model.errors import ModelInputError
+from service.model.params import STANDARD_GRAVITY, Load, Vehicle
 from service.model.quantities import AXLES, STEADY_STATE, by_path
 from service.model.results import SteadyState
 from service.model.warnings import (
@@ -24,14 +26,20 @@ from service.model.warnings import (
     Finding,
     near_lift_off,
     over_anti,
+    pitch_inertia_findings,
     steady_state_findings,
 )
 
 from .adapters import loc_of
+from .errors import ProblemError, located, model_error, summary
 
 __all__ = ["field_warnings", "output_warnings", "finding_warnings", "steady_values",
-           "steady_warnings", "flagged_rows", "with_warnings", "in_json"]
+           "steady_warnings", "flagged_rows", "with_warnings", "in_json", "slips_blamed",
+           "LARGE_TRAVEL"]
 
+#: The code of an answer's length over the travel rule's limit: a finding about the
+#: answer, never a ``units`` warning (which is about a number the request typed).
+LARGE_TRAVEL = "large_travel"
 #: The steady state's outputs that are lengths [m] (bounce, deflections): all travels,
 #: checked against the length rule.
 _LENGTH_OUTPUTS = tuple(q for q in STEADY_STATE if q.unit == "m")
@@ -40,19 +48,87 @@ _LENGTH = UNIT_RULES["m"]
 _READ = (*_LENGTH_OUTPUTS, *(by_path(path) for path in STEADY_STATE_INPUTS))
 #: An axle's geometry fields, any one of which its anti % comes from.
 _GEOMETRY = ("anti_percent", "derivative", "instant_centre", "derivative_curve")
+#: The vehicle fields the pitch inertia's check reads: when one of them has its own
+#: ``units`` warning, the inertia's ratio only echoes that slip and is not reported.
+_BODY = ("weight", "mass", "a", "b", "pitch_inertia")
 
 
 def _warning(code: str, message: str, loc: Iterable[Any]) -> dict[str, Any]:
     return {"code": code, "message": message, "loc": list(loc)}
 
 
+#: One slip of a request: its loc (from the data's root), what is suspected in a few
+#: words ("600 m: millimetres typed as metres?") and the whole message.
+_Slip = tuple[tuple[Any, ...], str, str]
+
+
+def _slips(data: dict[str, Any], model: type[BaseModel]) -> list[_Slip]:
+    """Every number of validated ``data`` (of ``model``) outside its unit's plausible
+    range, and every vehicle's pitch inertia outside its band."""
+    found: list[_Slip] = [
+        (loc, f"{value:g} {rule.unit}: {rule.suspect(value)}",
+         f"{'.'.join(map(str, loc))}: {rule.message(value)}")
+        for loc, rule, value in implausible(data, model)]
+    flagged = {loc for loc, _, _ in found}
+    vehicles: list[tuple[tuple[Any, ...], Any]] = [(("vehicle",), data.get("vehicle"))]
+    states = data.get("states")
+    if isinstance(states, list):
+        vehicles += [(("states", index, "vehicle"), state.get("vehicle"))
+                     for index, state in enumerate(states) if isinstance(state, dict)]
+    for loc, vehicle in vehicles:
+        if not isinstance(vehicle, dict) or any((*loc, name) in flagged for name in _BODY):
+            continue
+        numbers: dict[str, Any] = {name: vehicle.get(name) for name in _BODY}
+        if not all(isinstance(numbers[name], float | int) for name in ("a", "b",
+                                                                       "pitch_inertia")):
+            continue                       # no inertia, or a column of them
+        weight, mass = numbers["weight"], numbers["mass"]
+        if isinstance(mass, float | int):
+            body_mass = float(mass)
+        elif isinstance(weight, float | int):
+            body_mass = float(weight) / STANDARD_GRAVITY
+        else:
+            continue
+        for finding in pitch_inertia_findings(body_mass, float(numbers["a"]),
+                                              float(numbers["b"]),
+                                              float(numbers["pitch_inertia"])):
+            at = (*loc, "pitch_inertia")
+            found.append((at, finding.message, f"{'.'.join(map(str, at))}: {finding.message}"))
+    return found
+
+
 def field_warnings(data: dict[str, Any], model: type[BaseModel],
                    prefix: tuple[Any, ...] = ("body",)) -> list[dict[str, Any]]:
     """A ``units`` warning per number of validated ``data`` (of ``model``) outside its
-    unit's plausible range, located from ``prefix``."""
-    return [_warning("units", f"{'.'.join(map(str, loc))}: {rule.message(value)}",
-                     (*prefix, *loc))
-            for loc, rule, value in implausible(data, model)]
+    unit's plausible range, and per pitch inertia outside its band of ``M (L/2)^2``,
+    located from ``prefix``."""
+    return [_warning("units", message, (*prefix, *loc))
+            for loc, _, message in _slips(data, model)]
+
+
+@contextmanager
+def slips_blamed(data: dict[str, Any], model: type[BaseModel],
+                 prefix: tuple[Any, ...] = ()) -> Iterator[None]:
+    """Refusals of a request with a likely unit slip blamed on the slip: a 422 raised
+    inside (a model error or a problem) becomes a 422 whose first error names the input
+    that looks mistyped and what is suspected, the refusal's own reason after it. A
+    request with no slip is refused as before. ``prefix``: where ``data`` is in the
+    body."""
+    try:
+        yield
+    except (ModelInputError, ProblemError) as exc:
+        slips = _slips(data, model)
+        if not slips:
+            raise
+        problem = model_error(exc, prefix) if isinstance(exc, ModelInputError) else exc
+        if problem.status != 422:
+            raise
+        reason = problem.errors[0]["msg"] if problem.errors else problem.detail
+        errors = [{"loc": located(("body", *prefix, *loc)),
+                   "msg": f"{suspect} (the likely cause of the refusal: {reason})",
+                   "type": "value_error"} for loc, suspect, _ in slips]
+        errors += problem.errors or []
+        raise ProblemError(422, summary(errors), errors, problem.headers) from None
 
 
 def _float(value: Any) -> float:
@@ -64,16 +140,18 @@ def _float(value: Any) -> float:
 
 def output_warnings(values: dict[str, Any],
                     prefix: tuple[Any, ...] = ("response",)) -> list[dict[str, Any]]:
-    """A ``units`` warning per length of an answer (by its dotted path in ``values``)
-    over the length rule's limit (never for an undefined one, NaN)."""
+    """A ``large_travel`` warning per length of an answer (by its dotted path in
+    ``values``) over the travel rule's limit (never for an undefined one, NaN): the
+    answer's own number, which the request may well mean."""
     limit = _LENGTH.high
     warnings = []
     for path, value in values.items():
         number = _float(value)
         if abs(number) > limit:          # type: ignore[operator]  # the rule has a high
             warnings.append(_warning(
-                "units", f"{path} is {number:.6g} m, over {limit:g} m: millimetres typed "
-                         "as metres, or a stiffness in N/mm typed as N/m?",
+                LARGE_TRAVEL, f"{path} is {number:.6g} m, over {limit:g} m: more travel "
+                              "than a car's suspension has; are the stiffnesses right, "
+                              "and are stops missing?",
                 (*prefix, *path.split("."))))
     return warnings
 

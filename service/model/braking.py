@@ -382,7 +382,9 @@ def brake_balance(*, a: float, b: float, cg_height: float, front_fraction: float
     grade : float
         Road angle alpha, uphill positive [rad]: the loads, utilisations, limits and
         z* of :func:`service.model.pitchplane.graded_braking`; the regulation is
-        checked on level ground, where R13 defines it.
+        checked on level ground, where R13 defines it. Uphill, a rate at or below
+        ``sin(alpha)`` needs no brake force: its axle loads, ideal share, utilisations
+        and efficiency are NaN, and its ``locks_first`` is ``'none'``.
 
     Returns
     -------
@@ -447,12 +449,14 @@ def _graded_balance(*, a: float, b: float, cg_height: float, front_fraction: flo
                                 decelerations=decelerations, adhesion=adhesion, grade=grade,
                                 weight=weight)
     limit, rear, front = result.pop("max_deceleration")
+    braked = result.pop("braked")
     f1, f2 = result["adhesion_utilisation"]["front"], result["adhesion_utilisation"]["rear"]
     loads = result["axle_load"]
-    _check_finite({"adhesion_utilisation": (f1, f2),
-                   "ideal_front_fraction": result["ideal_front_fraction"],
-                   "efficiency": result["efficiency"], "max_deceleration": limit,
-                   **({"axle_load": (loads["front"], loads["rear"])} if loads else {})})
+    _check_finite({"adhesion_utilisation": (f1[braked], f2[braked]),  # NaN: no brake force
+                   "ideal_front_fraction": result["ideal_front_fraction"][braked],
+                   "efficiency": result["efficiency"][braked], "max_deceleration": limit,
+                   **({"axle_load": (loads["front"][braked], loads["rear"][braked])}
+                      if loads else {})})
     critical = result["critical_deceleration"]
     if critical is not None and not math.isfinite(critical):
         raise ModelInputError("the inputs are of a magnitude that makes "
@@ -466,7 +470,7 @@ def _graded_balance(*, a: float, b: float, cg_height: float, front_fraction: flo
         "ideal_front_fraction": result["ideal_front_fraction"],
         "adhesion_utilisation": result["adhesion_utilisation"],
         "efficiency": result["efficiency"],
-        "locks_first": locks_first(f1, f2).tolist(),
+        "locks_first": np.where(braked, locks_first(f1, f2), "none").tolist(),
         "max_deceleration": [{"adhesion": float(m), "deceleration": float(r), "locks": str(k)}
                              for m, r, k in zip(mu, limit, _which(rear, front))],
         "regulation": {"category": category, "passes": not failures, "failures": failures},

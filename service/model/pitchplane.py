@@ -342,7 +342,10 @@ def graded_braking(*, a: float, b: float, cg_height: float, front_fraction: floa
     - efficiency ``(z - s)/(c max(f1, f2))``, the brake force over the adhesion the
       most demanding axle would give the whole normal load (1 at the ideal share).
 
-    With ``alpha = 0`` each is the level formula.
+    With ``alpha = 0`` each is the level formula. Uphill, the rates ``z <= s`` are
+    those the grade alone provides (``B <= 0``: no brake force is needed, and the brakes
+    cannot give less): their axle loads, utilisations, ideal shares and efficiencies
+    are NaN, and ``braked`` is False there.
 
     Parameters
     ----------
@@ -351,8 +354,8 @@ def graded_braking(*, a: float, b: float, cg_height: float, front_fraction: floa
     front_fraction : float
         phi = Fx1/Fx of the brake force [-].
     decelerations : array
-        Braking rates z [g]; each above ``sin(alpha)`` (a brake force is needed) and
-        below ``a c/h + s`` (the rear axle keeps some load).
+        Braking rates z [g]; each below ``a c/h + s`` (the rear axle keeps some load);
+        those at or below ``sin(alpha)`` need no brake force (NaN in the answer).
     adhesion : array
         mu [-].
     grade : float
@@ -363,19 +366,15 @@ def graded_braking(*, a: float, b: float, cg_height: float, front_fraction: floa
     Returns
     -------
     dict
-        As :func:`service.model.braking.brake_balance`, without ``regulation``.
+        As :func:`service.model.braking.brake_balance`, without ``regulation``, and
+        ``braked``: whether each rate needs a brake force (``z > sin(alpha)``).
     """
     z = np.asarray(decelerations, dtype=float)
     mu = np.asarray(adhesion, dtype=float)
     wheelbase, h, phi = a + b, cg_height, front_fraction
     c, s = math.cos(grade), math.sin(grade)
-    brake = z - s
-    index = first_true_index(~(brake > 0))
-    if index is not None:
-        raise ModelInputError(
-            f"at z = {float(z[index]):g} g the grade alone decelerates the car by "
-            f"sin(alpha) = {s:g} g: no brake force is needed; brake at higher rates",
-            parameter="decelerations", index=index)
+    braked = z - s > 0
+    brake = np.where(braked, z - s, np.nan)       # B/W; undefined where no brake acts
     top = a * c / h + s
     index = first_true_index(~(z < top))
     if index is not None:
@@ -409,4 +408,5 @@ def graded_braking(*, a: float, b: float, cg_height: float, front_fraction: floa
         "adhesion_utilisation": {"front": f1, "rear": f2},
         "efficiency": brake / (c * np.maximum(f1, f2)),
         "max_deceleration": (limit, rear_limit, front_limit),
+        "braked": braked,
     }

@@ -3,10 +3,12 @@
 Pure checks on the model's own numbers: more than 100 % anti at an axle (the body
 rises there under braking, or squats less than nothing under drive), a wheel load
 under 10 % of its static load (the tyre is close to lifting off), the dynamics solved
-on rigid tyres. Each finding names the model parameter or output it concerns, in the
-model's vocabulary (``"front.geometry"``, ``"front"``); the service maps it to the
-request's ``loc``. Checks of a number against its unit's plausible range belong to
-the schemas' field declarations (``schemas/fields.py``), not here.
+on rigid tyres, a pitch inertia far from the body's ``M (L/2)^2``. Each finding names
+the model parameter or output it concerns, in the model's vocabulary
+(``"front.geometry"``, ``"front"``); the service maps it to the request's ``loc``.
+Checks of a number against its unit's plausible range belong to the schemas' field
+declarations (``schemas/fields.py``), not here: the inertia's band is here, as it
+reads the mass and the c.g. distances together.
 """
 
 from __future__ import annotations
@@ -18,12 +20,18 @@ from .quantities import AXLES
 
 __all__ = ["ANTI_LIMIT_PERCENT", "LIFT_OFF_FRACTION", "Finding", "over_anti", "near_lift_off",
            "static_axle_loads", "STEADY_STATE_INPUTS", "steady_state_findings", "rigid_tyres",
-           "lift_off_findings", "braking_findings"]
+           "lift_off_findings", "braking_findings", "INERTIA_BAND", "pitch_inertia_findings"]
 
 #: Anti-dive, anti-lift or anti-squat above which an axle is reported [%].
 ANTI_LIMIT_PERCENT = 100.0
 #: Share of its static load under which a wheel load is reported [-].
 LIFT_OFF_FRACTION = 0.10
+#: The plausible pitch inertia as a share of ``M (L/2)^2`` [-]. ``I_y = M k^2`` with the
+#: dynamic index ``k^2/(a b)`` of road vehicles near 1 (about 0.8 to 1.2), and
+#: ``a b = (L/2)^2`` at an even weight split (0.36 (L/2)^2 at a/L = 0.1): a real car lies
+#: near 1, a generous 0.1 to 3 leaves room for odd ones, and a slip of the inertia's
+#: unit (g m^2, kg cm^2, kg mm^2: a factor of 1 000 or more) falls far outside.
+INERTIA_BAND = (0.1, 3.0)
 
 
 @dataclass(frozen=True)
@@ -132,3 +140,21 @@ def braking_findings(deceleration: Any, axle_load: dict[str, Any] | None, weight
                 {name: loads[index] if name == axle else static[name] for name in AXLES},
                 static, f" at z = {float(deceleration[index]):.4g} g") if f.concerns == axle]
     return findings
+
+
+def pitch_inertia_findings(mass: float, a: float, b: float,
+                           pitch_inertia: float) -> list[Finding]:
+    """A ``units`` finding when a pitch inertia [kg m^2] is outside :data:`INERTIA_BAND`
+    of ``M (L/2)^2`` for the mass [kg] and the c.g. distances [m]."""
+    reference = mass * ((a + b) / 2) ** 2
+    ratio = pitch_inertia / reference
+    low, high = INERTIA_BAND
+    if low <= ratio <= high:
+        return []
+    suspect = ("an inertia in kg cm^2, kg mm^2 or g m^2 typed as kg m^2?" if ratio > high
+               else "an inertia in t m^2 typed as kg m^2, or a weight in N typed as the "
+                    "mass?")
+    return [Finding("units", "vehicle.pitch_inertia",
+                    f"a pitch inertia of {pitch_inertia:g} kg m^2 is {ratio:.3g} times "
+                    f"M (L/2)^2 = {reference:.6g} kg m^2, outside {low:g} to {high:g} "
+                    f"times: {suspect}")]

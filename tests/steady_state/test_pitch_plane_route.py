@@ -440,7 +440,7 @@ async def test_braking_bad_states(client):
                                              {"name": "b", "vehicle": vehicle}]},
              "exactly one"),
             ({"vehicle": vehicle, "road": {"grade_percent": 8.0},
-              "decelerations": {"start": 0.05, "stop": 0.5, "num": 4}}, "no brake force")):
+              "decelerations": {"start": 0.05, "stop": 2.5, "num": 4}}, "no load")):
         result = problem(await client.post("/v1/braking", json={
             "distribution": {"front_fraction": 0.7}, **body}), 422)
         assert words in result["detail"] or any(words in e["msg"] for e in result["errors"]), \

@@ -98,27 +98,44 @@ def _covered(tree, prefix=()):
             yield ".".join((*prefix, key)), sub.unit
 
 
-def test_the_lengths_a_rule_covers_are_the_travels_and_every_stiffness_and_mass_is_covered():
-    # the declared decision: of the fields in metres, the travels (stop clearances, curve
-    # deflections, road heights) and no dimension of the car or distance along the road
-    covered = {}
+def test_every_length_a_rule_covers_is_a_travel_a_dimension_or_an_instant_centre():
+    # the declared decision: the travels (stop clearances, curve deflections, road
+    # heights) over 0.3 m, the car's dimensions over 20 m, the instant centres over
+    # 100 m; no distance along the road (a profile may be kilometres long)
+    covered, rules = {}, {}
     for model in (SteadyStateRequest, ModesRequest, RideRequest, TimeResponseRequest,
                   BrakingRequest):
-        covered.update(_covered(unit_checks(model)))
+        tree = dict(_covered(unit_checks(model)))
+        covered.update(tree)
+        rules.update({path: rule_at(model, tuple(path.split(".")))[1] for path in tree})
     lengths = {path for path, unit in covered.items() if unit == "m"}
+    by_limit = {limit: {path for path in lengths if rules[path].high == limit}
+                for limit in (0.3, 20.0, 100.0)}
     axles = {f"suspension.{side}.{field}" for side in ("front", "rear")
              for field in ("spring_curve.deflection", "derivative_curve.deflection",
                            "bump_stop.clearance", "rebound_stop.clearance")}
-    assert lengths == axles | {"road.bump.height", "road.profile.height"}
+    assert by_limit[0.3] == axles | {"road.bump.height", "road.profile.height"}
+    assert by_limit[20.0] == {"vehicle.a", "vehicle.b", "vehicle.wheelbase",
+                              "vehicle.cg_height", "aero.drag_height",
+                              "suspension.front.wheel_radius", "suspension.rear.wheel_radius"}
+    assert by_limit[100.0] == {f"suspension.{side}.instant_centre.{name}"
+                               for side in ("front", "rear") for name in ("distance", "height")}
+    assert lengths == by_limit[0.3] | by_limit[20.0] | by_limit[100.0]
+    assert not {"road.profile.distance", "road.bump.start", "road.bump.length"} & lengths
     for side in ("front", "rear"):
         for field in ("stiffness", "tyre_stiffness", "bump_stop.stiffness",
                       "rebound_stop.stiffness"):
             assert covered[f"suspension.{side}.{field}"] == "N/m"
+        for field in ("damping", "tyre_damping"):
+            assert covered[f"suspension.{side}.{field}"] == "N s/m"
         assert covered[f"suspension.{side}.unsprung_mass"] == "kg"
     assert covered["suspension.coupling_stiffness"] == "N/m"
     assert covered["vehicle.mass"] == "kg"
-    assert "vehicle.a" not in covered and "vehicle.cg_height" not in covered
-    assert rule_at(SteadyStateRequest, ("vehicle", "a")) is None
+    assert covered["vehicle.weight"] == "N"
+    assert covered["road.speed"] == covered["aero.speed"] == "m/s"
+    # a force in general has no rule (a small braking force is real): only the weight
+    assert "longitudinal.force" not in covered and "longitudinal.front_force" not in covered
+    assert rule_at(SteadyStateRequest, ("vehicle", "a"))[1].high == 20.0
     assert rule_at(SteadyStateRequest, ("vehicle", "mass"))[1].unit == "kg"
 
 
@@ -133,6 +150,6 @@ def test_implausible_reads_validated_data_and_names_a_tables_first_element():
         "longitudinal": {"force": -100.0, "force_ratio": 1.0}}).model_dump(exclude_none=True)
     found = {loc: (rule.unit, value) for loc, rule, value in implausible(data,
                                                                           SteadyStateRequest)}
-    assert found == {("vehicle", "mass"): ("kg", 150000.0),
+    assert found == {("vehicle", "mass"): ("kg", 150000.0), ("vehicle", "a"): ("m", 1200.0),
                      ("suspension", "front", "spring_curve", "deflection", 0): ("m", -0.5),
                      ("suspension", "rear", "stiffness"): ("N/m", 60.0)}

@@ -14,7 +14,8 @@ from service.api.presets import PRESETS, preset_request
 
 G = 9.80665
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-CODES = {"units", "anti_over_100", "rigid_tyres", "wheel_near_lift_off"}
+CODES = {"units", "anti_over_100", "rigid_tyres", "wheel_near_lift_off", "large_travel",
+         "no_brake_force"}
 
 
 def _warnings(response) -> list[dict]:
@@ -171,8 +172,10 @@ async def test_an_answer_deflection_over_0_3_m(client, acceleration_g, warned):
     deflection = response.json()["front"]["deflection"]
     assert deflection == pytest.approx(_front_deflection(acceleration_g), rel=1e-9)
     assert (deflection > 0.3) is warned
-    found = _at(_warnings(response), "units", ["response", "front", "deflection"])
+    found = _at(_warnings(response), "large_travel", ["response", "front", "deflection"])
     assert bool(found) is warned
+    # a finding about the answer, never a unit slip of the request
+    assert not [w for w in _warnings(response) if w["code"] == "units"]
 
 
 # --- anti over 100 % ----------------------------------------------------------------------
@@ -271,7 +274,7 @@ async def test_design_warnings_are_located_in_its_base_and_its_result(client):
             "targets": [{"output": "pitch_deg", "equals": 0.0}]}
     warnings = _warnings(await client.post("/v1/design", json=body))
     assert _at(warnings, "units", ["body", "base", "suspension", "rear", "stiffness"])
-    assert _at(warnings, "units", ["response", "result", "rear", "deflection"])
+    assert _at(warnings, "large_travel", ["response", "result", "rear", "deflection"])
 
 
 async def test_batch_items_carry_their_own_warnings_located_in_the_batch(client):
@@ -283,7 +286,7 @@ async def test_batch_items_carry_their_own_warnings_located_in_the_batch(client)
     assert "warnings" not in results[0]
     assert _at(results[1]["warnings"], "units",
                ["body", "items", 1, "suspension", "front", "stiffness"])
-    assert _at(results[1]["warnings"], "units", ["response", "results", 1, "front",
+    assert _at(results[1]["warnings"], "large_travel", ["response", "results", 1, "front",
                                                  "deflection"])
     assert [w["loc"] for w in results[2]["warnings"]] == [
         ["body", "items", 2, "suspension", "rear", "derivative"]]
