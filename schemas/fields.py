@@ -277,10 +277,18 @@ def unit_rule(field: FieldInfo) -> UnitRule | None:
 _CHECKS: dict[type[BaseModel], CheckTree] = {}
 
 
+def _item_models(field: FieldInfo) -> list[type[BaseModel]]:
+    """The models of a list field's items (a request's load states), empty for others."""
+    return [item for arg in annotation_args(field.annotation)
+            if typing.get_origin(arg) is list
+            for item in annotation_args(typing.get_args(arg)[0])
+            if isinstance(item, type) and issubclass(item, BaseModel)]
+
+
 def unit_checks(model: type[BaseModel]) -> CheckTree:
-    """The fields of ``model`` (through nested models and every member of a union) that
-    a unit rule covers, as a tree of the data's keys: ``{key: (loc key, rule or
-    subtree)}``; built once per model."""
+    """The fields of ``model`` (through nested models, every member of a union and the
+    items of a list of models) that a unit rule covers, as a tree of the data's keys:
+    ``{key: (loc key, rule or subtree)}``; built once per model."""
     checks = _CHECKS.get(model)
     if checks is None:
         def walk(inner: type[BaseModel], tree: CheckTree) -> CheckTree:
@@ -288,7 +296,7 @@ def unit_checks(model: type[BaseModel]) -> CheckTree:
                 rule = unit_rule(field)
                 if rule is not None:
                     tree.setdefault(name, (field.alias or name, rule))
-                for member in nested_models(field):
+                for member in (*nested_models(field), *_item_models(field)):
                     _, subtree = tree.setdefault(name, (field.alias or name, {}))
                     if isinstance(subtree, dict):
                         walk(member, subtree)
@@ -340,6 +348,10 @@ def _check(node: Data, tree: CheckTree, loc: Loc,
         if not isinstance(sub, UnitRule):
             if isinstance(value, dict):
                 _check(value, sub, (*loc, name), found)
+            elif isinstance(value, list):              # a list of models, item by item
+                for index, item in enumerate(value):
+                    if isinstance(item, dict):
+                        _check(item, sub, (*loc, name, index), found)
         elif isinstance(value, list):
             index = next((i for i, number in enumerate(value) if sub.breaks(number)), None)
             if index is not None:

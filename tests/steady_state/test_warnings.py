@@ -115,9 +115,11 @@ def test_every_length_a_rule_covers_is_a_travel_a_dimension_or_an_instant_centre
              for field in ("spring_curve.deflection", "derivative_curve.deflection",
                            "bump_stop.clearance", "rebound_stop.clearance")}
     assert by_limit[0.3] == axles | {"road.bump.height", "road.profile.height"}
-    assert by_limit[20.0] == {"vehicle.a", "vehicle.b", "vehicle.wheelbase",
-                              "vehicle.cg_height", "aero.drag_height",
-                              "suspension.front.wheel_radius", "suspension.rear.wheel_radius"}
+    dimensions = {"a", "b", "wheelbase", "cg_height"}
+    assert by_limit[20.0] == {
+        *(f"vehicle.{name}" for name in dimensions),
+        *(f"states.vehicle.{name}" for name in dimensions),    # each load state's vehicle
+        "aero.drag_height", "suspension.front.wheel_radius", "suspension.rear.wheel_radius"}
     assert by_limit[100.0] == {f"suspension.{side}.instant_centre.{name}"
                                for side in ("front", "rear") for name in ("distance", "height")}
     assert lengths == by_limit[0.3] | by_limit[20.0] | by_limit[100.0]
@@ -131,7 +133,7 @@ def test_every_length_a_rule_covers_is_a_travel_a_dimension_or_an_instant_centre
         assert covered[f"suspension.{side}.unsprung_mass"] == "kg"
     assert covered["suspension.coupling_stiffness"] == "N/m"
     assert covered["vehicle.mass"] == "kg"
-    assert covered["vehicle.weight"] == "N"
+    assert covered["vehicle.weight"] == covered["states.vehicle.weight"] == "N"
     assert covered["road.speed"] == covered["aero.speed"] == "m/s"
     # a force in general has no rule (a small braking force is real): only the weight
     assert "longitudinal.force" not in covered and "longitudinal.front_force" not in covered
