@@ -349,9 +349,9 @@ def _check(node: Data, tree: CheckTree, loc: Loc,
             if isinstance(value, dict):
                 _check(value, sub, (*loc, name), found)
             elif isinstance(value, list):              # a list of models, item by item
-                for index, item in enumerate(value):
+                for position, item in enumerate(value):
                     if isinstance(item, dict):
-                        _check(item, sub, (*loc, name, index), found)
+                        _check(item, sub, (*loc, name, position), found)
         elif isinstance(value, list):
             index = next((i for i, number in enumerate(value) if sub.breaks(number)), None)
             if index is not None:
