@@ -136,11 +136,11 @@ def _no_force(data: dict[str, Any], answer: dict[str, Any]) -> list[dict[str, An
     grade = data["road"]["grade_percent"]
     rates = (f"z = {z[unbraked[0]]:.4g} g" if len(unbraked) == 1 else
              f"the {len(unbraked)} rates z = {z[unbraked[0]]:.4g} to {z[unbraked[-1]]:.4g} g")
-    return [{"code": "no_brake_force", "loc": ["body", "decelerations"], "message": (
+    return [{"code": "no_brake_force", "message": (
         f"at {rates} the {grade:g} % grade alone decelerates the car (z <= sin(alpha) = "
         f"{math.sin(float(grade_angle(grade))):.4g} g): no brake force is needed, so the "
         "axle loads, ideal shares, utilisations, efficiencies, locking axles and attitudes "
-        "there are null")}]
+        "there are null"), "loc": ["body", "decelerations"]}]
 
 
 def _warnings(data: dict[str, Any], result: dict[str, Any]) -> list[dict[str, Any]]:
