@@ -22,7 +22,7 @@ from service.model.quantities import TRACTION_OUTPUTS
 
 from .adapters import steady_state_params
 from .columns import evaluate_columns, table_elements
-from .errors import ProblemError, invalid, model_error
+from .errors import ProblemError, invalid
 from .results import output_columns, responses_json, steady_state_json
 from .tables import Columns
 from .warnings import (
@@ -125,7 +125,8 @@ def batch_columns(items: list[dict[str, Any]],
         work.check(len(indices))
     if failures:
         first, error = min(failures, key=lambda failure: failure[0])
-        raise model_error(error, prefix=("items", first))
+        with slips_blamed(items[first], SteadyStateRequest, ("items", first)):
+            raise error
     if groups_out is not None:
         groups_out.extend(groups.values())
     return columns

@@ -119,6 +119,8 @@ def slips_blamed(data: dict[str, Any], model: type[BaseModel],
     except (ModelInputError, ProblemError) as exc:
         slips = _slips(data, model)
         if not slips:
+            if isinstance(exc, ModelInputError) and prefix:
+                raise model_error(exc, prefix) from None
             raise
         problem = model_error(exc, prefix) if isinstance(exc, ModelInputError) else exc
         if problem.status != 422:

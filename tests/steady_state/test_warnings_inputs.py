@@ -230,3 +230,19 @@ async def test_the_coupled_car_braking_at_0_8_g_has_a_large_travel_and_no_unit_s
     assert front > 0.3
     assert [w["code"] for w in warnings] == ["large_travel"]
     assert warnings[0]["loc"] == ["response", "front", "deflection"]
+
+
+async def test_a_batch_item_refused_for_a_slip_is_blamed_at_that_item(client):
+    items = [preset_request("paper-conventional") for _ in range(3)]
+    items[2]["vehicle"]["cg_height"] = 600.0
+    response = await client.post("/v1/steady-state/batch", json={"items": items})
+    assert response.status_code == 422
+    errors = response.json()["errors"]
+    assert errors[0]["loc"] == ["body", "items", 2, "vehicle", "cg_height"]
+    assert errors[1]["loc"] == ["body", "items", 2, "suspension", "rear"]
+    # no slip: the axle, as before
+    items[2]["vehicle"]["cg_height"] = 0.6
+    items[2]["longitudinal"]["acceleration_g"] = -3.0
+    response = await client.post("/v1/steady-state/batch", json={"items": items})
+    assert [e["loc"] for e in response.json()["errors"]] == [
+        ["body", "items", 2, "suspension", "rear"]]
