@@ -62,13 +62,16 @@ def _warning(code: str, message: str, loc: Iterable[Any]) -> dict[str, Any]:
 _Slip = tuple[tuple[Any, ...], str, str]
 
 
-def _slips(data: dict[str, Any], model: type[BaseModel]) -> list[_Slip]:
+def _slips(data: dict[str, Any], model: type[BaseModel],
+           relative: bool = True) -> list[_Slip]:
     """Every number of validated ``data`` (of ``model``) outside its unit's plausible
-    range, and every vehicle's pitch inertia outside its band."""
+    range, and (``relative``) every vehicle's pitch inertia outside its band."""
     found: list[_Slip] = [
         (loc, f"{value:g} {rule.unit}: {rule.suspect(value)}",
          f"{'.'.join(map(str, loc))}: {rule.message(value)}")
         for loc, rule, value in implausible(data, model)]
+    if not relative:
+        return found
     flagged = {loc for loc, _, _ in found}
     vehicles: list[tuple[tuple[Any, ...], Any]] = [(("vehicle",), data.get("vehicle"))]
     states = data.get("states")
@@ -117,7 +120,9 @@ def slips_blamed(data: dict[str, Any], model: type[BaseModel],
     try:
         yield
     except (ModelInputError, ProblemError) as exc:
-        slips = _slips(data, model)
+        # the inertia's band is relative to the mass and the wheelbase: out of it, which
+        # of the numbers slipped is not known, so it warns but is never blamed
+        slips = _slips(data, model, relative=False)
         if not slips:
             if isinstance(exc, ModelInputError) and prefix:
                 raise model_error(exc, prefix) from None
