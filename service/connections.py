@@ -30,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 import orjson
 from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol
 
+from schemas.problem_types import type_of
 from service.scope import OVER_CAPACITY
 
 if TYPE_CHECKING:
@@ -58,7 +59,7 @@ LIMITS = Limits()
 
 def _problem(status: int, detail: str) -> bytes:
     """A complete HTTP/1.1 response: problem+json, ``Connection: close``."""
-    body = orjson.dumps({"type": "about:blank", "title": HTTPStatus(status).phrase,
+    body = orjson.dumps({"type": type_of(status), "title": HTTPStatus(status).phrase,
                          "status": status, "detail": detail})
     head = (f"HTTP/1.1 {status} {HTTPStatus(status).phrase}\r\n"
             "content-type: application/problem+json\r\n"

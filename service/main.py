@@ -23,6 +23,7 @@ from service.api import (
     paper,
     plots,
     presets,
+    problem_pages,
     problems,
     ride,
     samples,
@@ -46,7 +47,7 @@ GC_THRESHOLDS = (50_000, 20, 100)
 
 #: The resource modules, each with its ``router``, in the order routes are matched.
 RESOURCES = (steady_state, sweeps, samples, sensitivity, design, jobs, dynamics, ride, braking,
-             plots, presets, paper, operations, explorer)
+             plots, presets, paper, operations, problem_pages, explorer)
 
 DESCRIPTION = (
     "Steady-state bounce and pitch of a two-axle vehicle under braking or drive, for "
@@ -75,6 +76,8 @@ TAGS = [
     {"name": "presets", "description": "The paper's Table 1 vehicles, ready to post"},
     {"name": "paper", "description": "The paper's study and figures, recomputed"},
     {"name": "operations", "description": "Probes and metrics"},
+    {"name": "problems", "description": "The kinds of problem: the pages a problem's "
+                                        "`type` names"},
 ]
 
 #: FastAPI's OpenTelemetry instrumentation switched off (``ATTITUDE_OPENTELEMETRY``).
@@ -105,7 +108,8 @@ class AttitudeApp(FastAPI):
         if scope.get(OVER_CAPACITY):
             response = problems.problem_response(
                 503, "the service has too many open connections; retry shortly",
-                instance=scope.get("path"), headers={"Retry-After": "1", "Connection": "close"})
+                instance=scope.get("path"), headers={"Retry-After": "1", "Connection": "close"},
+                kind="too-many-connections")
             await response(scope, receive, send)
             return
         if scope["type"] == "http" and self.max_body_size is not None:

@@ -76,10 +76,11 @@ def prefers_async(request: Request) -> bool:
             name, equals, value = (s.strip() for s in preference.partition("="))
             if not _TOKEN.match(name):
                 raise ProblemError(400, f"the Prefer header is not a list of preferences "
-                                        f"(RFC 7240): {part[:64]!r}")
+                                        f"(RFC 7240): {part[:64]!r}", kind="bad-header")
             if name.lower() == "respond-async":
                 if equals:
-                    raise ProblemError(400, "the preference respond-async takes no value")
+                    raise ProblemError(400, "the preference respond-async takes no value",
+                                       kind="bad-header")
                 wanted = True
     return wanted
 
@@ -126,7 +127,8 @@ async def _manager(app: FastAPI) -> Manager:
 def _unavailable(detail: str) -> ProblemError:
     from service.jobs.records import RETRY_SECONDS
 
-    return ProblemError(503, detail, headers={"Retry-After": str(RETRY_SECONDS)})
+    return ProblemError(503, detail, headers={"Retry-After": str(RETRY_SECONDS)},
+                        kind="store-unavailable")
 
 
 _T = TypeVar("_T")

@@ -20,6 +20,7 @@ from starlette.responses import Response
 from starlette.routing import Match
 
 from schemas.columns import UNION_TAGS
+from schemas.problem_types import Kind, type_of
 from service.evaluate.errors import ProblemError, located, model_error, summary, too_large
 from service.model.errors import ModelInputError
 from service.model.work import WorkCancelled, WorkLimitExceeded
@@ -37,8 +38,11 @@ MAX_ERRORS = 100
 
 def problem_response(status: int, detail: str, *, instance: str | None = None,
                      errors: list[dict[str, Any]] | None = None, error_count: int | None = None,
-                     headers: dict[str, str] | None = None) -> Response:
-    body: dict[str, Any] = {"type": "about:blank", "title": HTTPStatus(status).phrase,
+                     headers: dict[str, str] | None = None,
+                     kind: Kind | None = None) -> Response:
+    """The problem+json of ``status``; its ``type`` the page of ``kind`` (by default the
+    status's own kind: :mod:`schemas.problem_types`)."""
+    body: dict[str, Any] = {"type": type_of(status, kind), "title": HTTPStatus(status).phrase,
                             "status": status, "detail": detail}
     if instance is not None:
         body["instance"] = instance
@@ -92,7 +96,7 @@ async def _on_validation(request: Request, exc: RequestValidationError) -> Respo
 
 async def _on_problem(request: Request, exc: ProblemError) -> Response:
     return problem_response(exc.status, exc.detail, instance=request.url.path,
-                            errors=exc.errors, headers=exc.headers)
+                            errors=exc.errors, headers=exc.headers, kind=exc.kind)
 
 
 async def _on_model_error(request: Request, exc: ModelInputError) -> Response:
@@ -146,9 +150,9 @@ async def _on_work_limit(request: Request, exc: WorkLimitExceeded) -> Response:
     if exc.limit == "deadline":
         return problem_response(
             503, f"{exc}: the service stopped it; ask for less work (a smaller grid, "
-                 "fewer samples, shorter curves)", instance=request.url.path)
+                 "fewer samples, shorter curves)", instance=request.url.path, kind="deadline")
     return problem_response(422, f"{exc}: the service stopped it; ask for less work",
-                            instance=request.url.path)
+                            instance=request.url.path, kind="work-limit")
 
 
 async def _on_unexpected(request: Request, exc: Exception) -> Response:

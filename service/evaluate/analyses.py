@@ -27,7 +27,7 @@ from service.model.errors import ModelInputError
 from service.model.quantities import TRACTION_OUTPUTS, analysis_of, needs_split
 
 from .adapters import loc_of, steady_state_params
-from .errors import ProblemError, invalid
+from .errors import ProblemError, invalid, model_kind
 from .results import State, output_columns
 
 if TYPE_CHECKING:
@@ -100,7 +100,7 @@ def _point_problem(exc: ModelInputError, prefix: tuple[Any, ...], columns: dict[
     loc = (*prefix, *_loc(analysis, exc.parameter))
     point = ", ".join(f"{path}={values[index]:g}" for path, values in columns.items())
     problem = invalid(loc, f"{what} {offset + index} ({point}): {exc}" if columns
-                      else str(exc))
+                      else str(exc), kind=model_kind(exc))
     problem.index = index  # type: ignore[attr-defined]
     return problem
 

@@ -41,6 +41,8 @@ from typing import TYPE_CHECKING, Any, NotRequired, TypedDict, TypeVar, TypeVarT
 
 import orjson
 
+from schemas.problem_types import Kind, type_of
+
 from .chunks import chunk_ranges
 from .executors import make_executor
 from .processes import ChunkFailure, process, run_chunk
@@ -90,11 +92,14 @@ class JobProblem:
     status: int
     detail: str
     errors: list[dict[str, Any]] | None = None
+    #: The kind of problem (schemas/problem_types.py); None: the status's own.
+    kind: Kind | None = None
 
     def body(self, instance: str | None) -> ProblemBody:
         from http import HTTPStatus
 
-        body: ProblemBody = {"type": "about:blank", "title": HTTPStatus(self.status).phrase,
+        body: ProblemBody = {"type": type_of(self.status, self.kind),
+                             "title": HTTPStatus(self.status).phrase,
                       "status": self.status, "detail": self.detail}
         if instance is not None:
             body["instance"] = instance
@@ -120,8 +125,9 @@ def storage_problem(error: BaseException) -> JobProblem:
     file system or quota, else 503; the OS's words for the cause."""
     code = _errno(error)
     reason = os.strerror(code) if code else (str(error).strip() or type(error).__name__)
-    status = 507 if code in (errno.ENOSPC, errno.EDQUOT) else 503
-    return JobProblem(status, f"the results store could not be written: {reason}")
+    full = code in (errno.ENOSPC, errno.EDQUOT)
+    return JobProblem(507 if full else 503, f"the results store could not be written: {reason}",
+                      kind="storage-full" if full else "store-unavailable")
 
 
 def _alive(pid: int) -> bool:
@@ -298,7 +304,7 @@ class Manager:
             self.results.delete(job.id)
             if job.status == "running" and job.attempts + 1 >= MAX_ATTEMPTS:
                 problem = JobProblem(500, f"the job's process stopped {job.attempts + 1} "
-                                          "times while running it")
+                                          "times while running it", kind="job-process-lost")
                 self._fail(job.id, problem, self.instance(job))
                 continue
             attempts = job.attempts + (job.status == "running")
@@ -441,7 +447,8 @@ class Manager:
                 pending.popleft()
                 answer = future.result()
                 if isinstance(answer, ChunkFailure):
-                    raise _Failed(JobProblem(answer.status, answer.detail, answer.errors))
+                    raise _Failed(JobProblem(answer.status, answer.detail, answer.errors,
+                                             answer.kind))
                 if writer is not None:
                     _storing(writer.write, answer)
                 elif proc.finish is not None:
@@ -482,7 +489,9 @@ class Manager:
                 writer.abort()
             if isinstance(error, _Failed | StoreUnavailable):
                 problem = (error.problem if isinstance(error, _Failed)
-                           else JobProblem(507 if error.full else 503, error.detail))
+                           else JobProblem(507 if error.full else 503, error.detail,
+                                           kind="storage-full" if error.full
+                                           else "store-unavailable"))
                 if problem.status >= 500:
                     log.warning("job %s failed: %s", job_id, problem.detail)
             else:

@@ -28,6 +28,7 @@ from typing import Any, Generic, TypeVar
 
 from pydantic import BaseModel
 
+from schemas.problem_types import Kind
 from service.evaluate import design, samples, sensitivity, steady_state, sweeps
 from service.evaluate.errors import ProblemError
 from service.settings import Settings
@@ -106,6 +107,7 @@ class ChunkFailure:
     status: int
     detail: str
     errors: list[dict[str, Any]] | None
+    kind: Kind | None = None
 
 
 def run_chunk(process_id: str, piece: object) -> object:
@@ -114,4 +116,4 @@ def run_chunk(process_id: str, piece: object) -> object:
     try:
         return PROCESSES[process_id].chunk(piece)
     except ProblemError as exc:
-        return ChunkFailure(exc.status, exc.detail, exc.errors)
+        return ChunkFailure(exc.status, exc.detail, exc.errors, exc.kind)
