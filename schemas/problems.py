@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from .problem_types import KINDS, PROBLEMS_PATH
+from .problem_types import BLANK, KINDS, PROBLEMS_PATH
 
 __all__ = ["ErrorItem", "Problem", "ProblemType", "ProblemTypes"]
 
@@ -12,7 +12,7 @@ _TYPE = (f"URI reference of the problem type: {PROBLEMS_PATH}/<kind>, relative t
          "answering server, whose page says when the problem happens and what to do "
          f"(the registry: GET {PROBLEMS_PATH}). The kinds: "
          + ", ".join(f"{kind} ({entry.status})" for kind, entry in KINDS.items())
-         + ". A status with no kind of its own would be 'about:blank' (RFC 9457)")
+         + f". A status with no kind of its own would be '{BLANK}' (RFC 9457)")
 
 
 class ErrorItem(BaseModel):
@@ -31,7 +31,7 @@ class Problem(BaseModel):
     model_config = ConfigDict(defer_build=True)
 
     # RFC 9457: a problem without a type is about:blank; the service always sends one
-    type: str = Field("about:blank", description=_TYPE)
+    type: str = Field(BLANK, description=_TYPE)
     title: str = Field(description="Short summary of the problem type")
     status: int = Field(description="HTTP status code")
     detail: str = Field(description="Explanation of this occurrence")

@@ -15,6 +15,7 @@ import httpx
 import pytest
 
 from schemas import Problem
+from schemas.problem_types import KINDS
 from service.main import create_app
 from service.settings import Settings
 
@@ -64,13 +65,20 @@ def samples_body(count: int = 256, **changes) -> dict:
     return body
 
 
+#: Each registered problem type URI and its kind.
+PROBLEM_TYPES = {kind.type: kind for kind in KINDS.values()}
+
+
 def problem(response, status: int) -> dict:
-    """The problem+json body of ``response``, checked: its status, media type and schema."""
+    """The problem+json body of ``response``, checked: its status, media type and schema,
+    and a ``type`` of the registry's whose kind is answered with that status."""
     assert response.status_code == status, response.text
     assert response.headers["content-type"] == "application/problem+json"
     body = response.json()
     Problem.model_validate(body)
     assert body["status"] == status and body["title"] and body["detail"]
+    assert body["type"] in PROBLEM_TYPES, body
+    assert PROBLEM_TYPES[body["type"]].status == status, body
     return body
 
 

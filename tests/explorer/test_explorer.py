@@ -574,7 +574,7 @@ def test_the_form_follows_a_changed_schema_with_no_edit(visit, live_server):
     assert choice.locator("option:checked").inner_text() == "coupled"
 
     # a union's errors name the variant's tag in `loc`: the message still finds the field
-    problem = {"type": "about:blank", "title": "Unprocessable Entity", "status": 422,
+    problem = {"type": "/problems/validation", "title": "Unprocessable Entity", "status": 422,
                "detail": "suspension.coupled.front.stiffness: Input should be greater than 0",
                "errors": [{"loc": ["body", "suspension", "coupled", "front", "stiffness"],
                            "msg": "Input should be greater than 0", "type": "greater_than"}]}
