@@ -100,6 +100,7 @@ def _unavailable(response) -> dict:
     body = problem(response, 503)
     assert int(response.headers["retry-after"]) > 0
     assert body["detail"].startswith(STORE_FAILED), body
+    assert body["type"] == "/problems/store-unavailable"
     return body
 
 
@@ -139,6 +140,7 @@ async def test_a_full_results_store_fails_the_job_and_the_runner_goes_on(jobs_ap
         status = await wait_final(client, await _submit(client, 300))
         assert status["status"] == "failed", status
         assert status["problem"]["status"] == 507
+        assert status["problem"]["type"] == "/problems/storage-full"
         # whichever write met the full disk first: the results' or the record's
         assert status["problem"]["detail"] in (
             RESULTS_FAILED + "No space left on device",
@@ -169,6 +171,7 @@ async def test_a_read_only_results_folder_fails_new_jobs_and_serves_finished_one
             status = await wait_final(client, await _submit(client))
             assert status["status"] == "failed", status
             assert status["problem"]["status"] == 503
+            assert status["problem"]["type"] == "/problems/store-unavailable"
             reason = ("Read-only file system" if ROOT else "Permission denied")
             assert status["problem"]["detail"] == RESULTS_FAILED + reason
             again = await client.get(f"/v1/jobs/{done['jobID']}/results", headers={
@@ -268,6 +271,7 @@ async def test_a_database_deleted_under_a_running_job(jobs_app, tmp_path):
         status = await wait_final(client, location, timeout=10)
         assert status["status"] == "failed", status
         assert status["problem"]["status"] == 503
+        assert status["problem"]["type"] == "/problems/store-unavailable"
         assert status["problem"]["detail"] == (f"{STORE_FAILED}written: its database file "
                                                f"{database} is gone")
         await _small_job_succeeds(client)
