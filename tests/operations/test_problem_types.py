@@ -405,3 +405,9 @@ def test_openapi_lists_the_pages_and_the_kinds():
     for name, kind in KINDS.items():
         assert f"{name} ({kind.status})" in description
     assert set(PROBLEM_TYPES) == {f"{PROBLEMS_PATH}/{name}" for name in KINDS}
+
+
+def test_the_operations_page_lists_every_kind():
+    text = (ROOT / "docs" / "operations.md").read_text()
+    for kind in KINDS.values():
+        assert f"| `{kind.type}` | {kind.status} | {kind.title} |" in text, kind.name
