@@ -1,7 +1,7 @@
 """A Python client generated from openapi/openapi.json calls every operation of a live server.
 
 openapi-python-client reads only JSON, text/plain and application/octet-stream bodies:
-it is told to read CSV as text and NPZ, SVG and PNG as files (its documented
+it is told to read CSV and HTML as text and NPZ, SVG and PNG as files (its documented
 ``content_type_overrides``). It must print no warning; tests/python_client/calls.py
 must type-check under ``mypy --strict`` (no cast, no ignore: errors are let through
 only in the generator's fixed ``client.py``, whose context-manager methods do not meet
@@ -26,7 +26,8 @@ PROGRAM = ROOT / "tests" / "python_client" / "calls.py"
 OVERRIDES = {"image/png": "application/octet-stream", "image/svg+xml": "application/octet-stream",
              "application/x-npz": "application/octet-stream",
              "application/vnd.apache.parquet": "application/octet-stream",
-             "text/csv": "text/plain", "text/event-stream": "text/plain"}
+             "text/csv": "text/plain", "text/event-stream": "text/plain",
+             "text/html": "text/plain"}
 
 
 @pytest.fixture(scope="module")

@@ -34,6 +34,7 @@ from attitude_client.api.jobs import (
 from attitude_client.api.operations import healthz, metrics, readyz
 from attitude_client.api.paper import paper_figure, paper_study
 from attitude_client.api.presets import get_preset, list_presets
+from attitude_client.api.problems import list_problem_types, problem_type_page
 from attitude_client.api.ride import ride_on_road, ride_plot
 from attitude_client.api.steady_state import (
     steady_state_batch,
@@ -66,6 +67,8 @@ from attitude_client.models import (
     ModesResponse,
     Preset,
     Problem,
+    ProblemTypePageKind,
+    ProblemTypes,
     ReadyzResponse200,
     RideRequest,
     RideResponse,
@@ -147,6 +150,11 @@ def main(base_url: str) -> None:
     assert ok(healthz.sync(client=client), HealthzResponse200, "healthz").status == "ok"
     assert ok(readyz.sync(client=client), ReadyzResponse200, "readyz").status == "ready"
     assert "admission_bytes_budget" in ok(metrics.sync(client=client), str, "metrics")
+    kinds = ok(list_problem_types.sync(client=client), ProblemTypes, "list_problem_types")
+    assert "/problems/wheel-lift" in [kind.type_ for kind in kinds.problems], kinds
+    page = ok(problem_type_page.sync(ProblemTypePageKind.WHEEL_LIFT, client=client), str,
+              "problem_type_page")
+    assert "<h1>A wheel lifts off</h1>" in page, page
 
     presets = list_presets.sync(client=client)
     assert isinstance(presets, list), presets

@@ -38,6 +38,14 @@ check(data(await client.GET("/readyz"), "readyz").status === "ready", "readyz sa
 const metrics: string = data(await client.GET("/metrics", { parseAs: "text" }), "metrics");
 check(metrics.includes("admission_bytes_budget"), "metrics in the text format");
 
+// The kinds of problem, and the page a problem's type names
+const kinds = data(await client.GET("/problems"), "list_problem_types");
+check(kinds.problems.some((k) => k.type === "/problems/wheel-lift"), "wheel-lift is a kind");
+const page: string = data(await client.GET("/problems/{kind}",
+                                           { params: { path: { kind: "wheel-lift" } },
+                                             parseAs: "text" }), "problem_type_page");
+check(page.includes("<h1>A wheel lifts off</h1>"), "the wheel-lift page");
+
 // Presets: the two Table 1 vehicles, each a ready-to-post request
 const presets: Schemas["PresetList"] = data(await client.GET("/v1/presets"), "list_presets");
 check(presets.map((p) => p.id).join() === "paper-conventional,paper-coupled", "preset ids");

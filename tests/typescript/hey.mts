@@ -42,6 +42,14 @@ check(data(await sdk.readyz(), "readyz").status === "ready", "readyz says ready"
 const metrics: string = data(await sdk.metrics(), "metrics");
 check(metrics.includes("admission_bytes_budget"), "metrics in the text format");
 
+// The kinds of problem, and the page a problem's type names
+const kinds = data(await sdk.listProblemTypes(), "list_problem_types");
+check(kinds.problems.some((k) => k.type === "/problems/wheel-lift"), "wheel-lift is a kind");
+const page = data(await sdk.problemTypePage({ path: { kind: "wheel-lift" } }),
+                  "problem_type_page");
+check(typeof page === "string" && page.includes("<h1>A wheel lifts off</h1>"),
+      "the wheel-lift page");
+
 // Presets: the two Table 1 vehicles, each a ready-to-post request
 const presets: PresetList = data(await sdk.listPresets(), "list_presets");
 check(presets.map((p) => p.id).join() === "paper-conventional,paper-coupled", "preset ids");

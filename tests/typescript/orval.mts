@@ -45,6 +45,13 @@ check(data(await o.readyz(), "readyz").status === "ready", "readyz says ready");
 const metrics: string = data(await o.metrics(), "metrics");
 check(metrics.includes("admission_bytes_budget"), "metrics in the text format");
 
+// The kinds of problem, and the page a problem's type names
+const kinds = data(await o.listProblemTypes(), "list_problem_types");
+check(kinds.problems.some((k) => k.type === "/problems/wheel-lift"), "wheel-lift is a kind");
+const page = data(await o.problemTypePage("wheel-lift"), "problem_type_page");
+check(typeof page === "string" && page.includes("<h1>A wheel lifts off</h1>"),
+      "the wheel-lift page");
+
 // Presets: the two Table 1 vehicles, each a ready-to-post request
 const presets: PresetList = data(await o.listPresets(), "list_presets");
 check(presets.map((p) => p.id).join() === "paper-conventional,paper-coupled", "preset ids");
