@@ -135,7 +135,9 @@ def slips_blamed(data: dict[str, Any], model: type[BaseModel],
                    "msg": f"{suspect} (the likely cause of the refusal: {reason})",
                    "type": "value_error"} for loc, suspect, _ in slips]
         errors += problem.errors or []
-        raise ProblemError(422, summary(errors), errors, problem.headers) from None
+        # the refusal's own kind (a wheel lift stays one): the slip is its likely cause
+        raise ProblemError(422, summary(errors), errors, problem.headers,
+                           kind=problem.kind) from None
 
 
 def _float(value: Any) -> float:
