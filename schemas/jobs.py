@@ -44,6 +44,10 @@ class JobStatus(BaseModel):
     started: str | None = Field(None, description="When it began to run (RFC 3339)")
     finished: str | None = Field(None, description="When it ended (RFC 3339)")
     updated: str = Field(description="When its record last changed (RFC 3339)")
+    expires: str | None = Field(
+        None, description="When a finished job and its results are deleted, "
+                          "ATTITUDE_JOB_RETENTION_SECONDS after it finished (RFC 3339); "
+                          "absent while it is active")
     links: list[JobLink] = Field(description="Itself, its events and its results")
     problem: dict[str, Any] | None = Field(
         None, description="A failed job's problem+json: what the synchronous request would "

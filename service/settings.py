@@ -114,3 +114,16 @@ class Settings(BaseSettings):
     job_stale_seconds: float = Field(
         15.0, gt=0, description="A running job whose process has not been heard of for this "
                                 "long is taken over by another [s]")
+    job_retention_seconds: float = Field(
+        7 * 24 * 3600.0, gt=0, description="A finished job (successful, failed, dismissed) "
+                                           "and its results are deleted this long after it "
+                                           "finished [s]")
+    job_max_active: int = Field(
+        4, ge=1, description="Most accepted or running jobs per key (without keys: in all); "
+                             "more: 429 with Retry-After")
+    job_max_stored: int = Field(
+        100, ge=1, description="Most stored jobs per key (without keys: in all), every job "
+                               "not dismissed; more: 429")
+    job_max_bytes: int = Field(
+        5 * 1024**3, ge=1, description="Most bytes of results stored per key (without keys: "
+                                       "in all); a submission once they are reached: 429 [B]")

@@ -2,7 +2,10 @@
 study routes (:func:`respond_async`). Thin: the jobs themselves are :mod:`service.jobs`.
 
 A job store that cannot be read or written is a 503 with ``Retry-After``
-(:func:`_store`), and :func:`store_ready` tells ``/readyz``.
+(:func:`_store`), and :func:`store_ready` tells ``/readyz``. A submission over one of
+its key's quotas is a 429 naming the quota (:func:`_store` too); every operation that
+offers ``Prefer: respond-async`` documents it (:func:`install`). A job past its
+expiry is gone (404) even before the watch thread has deleted it.
 """
 
 from __future__ import annotations
@@ -11,6 +14,7 @@ import asyncio
 import contextlib
 import math
 import re
+import time
 from collections.abc import AsyncIterator, Iterator
 from typing import TYPE_CHECKING, Any, NotRequired, TypedDict, TypeVar, TypeVarTuple
 
@@ -20,6 +24,7 @@ from fastapi import APIRouter, FastAPI, Request
 from pydantic import BaseModel
 from starlette.responses import Response, StreamingResponse
 
+from schemas import Problem
 from schemas.jobs import JobList, JobStatus
 from service.evaluate.errors import ProblemError, invalid
 
@@ -33,7 +38,7 @@ from .media import (
     json_response,
     negotiate,
 )
-from .openapi import binary, operation_id, path_parameter, problems, ref
+from .openapi import PROBLEM_MEDIA_TYPE, binary, operation_id, path_parameter, problems, ref
 
 if TYPE_CHECKING:
     from collections.abc import Awaitable, Callable, Generator
@@ -103,11 +108,35 @@ async def respond_async(request: Request, process_id: str, body: BaseModel) -> R
 
 # --- the manager of the app -------------------------------------------------------------
 
+#: The 429 of a submission over its key's quotas, as an operation's ``responses``.
+QUOTA_RESPONSE: dict[int | str, dict[str, Any]] = {429: {
+    "description": "Over one of the key's job quotas (Prefer: respond-async): "
+                   "ATTITUDE_JOB_MAX_ACTIVE, ATTITUDE_JOB_MAX_STORED or "
+                   "ATTITUDE_JOB_MAX_BYTES, named in the detail",
+    "content": {PROBLEM_MEDIA_TYPE: {"schema": ref(Problem)}},
+    "headers": {"Retry-After": {
+        "description": "Seconds to wait before submitting again (sent for the quota of "
+                       "active jobs, which ending jobs free; the others need jobs "
+                       "dismissed)", "schema": {"type": "integer", "minimum": 1}}}}}
+
+
 def install(app: FastAPI) -> None:
-    """The app's jobs: made on start-up or on first use; their figures on /metrics."""
+    """The app's jobs: made on start-up or on first use; their figures on /metrics; the
+    429 of the quotas in the document of every operation that runs a job under
+    ``Prefer: respond-async`` (its description says so, or it is a byte form of one
+    that does)."""
+    from fastapi.routing import APIRoute
+
     app.state.jobs = None
     app.state.jobs_lock = asyncio.Lock()
     app.state.metrics.on_registry(lambda registry: registry.register(_Collector(app)))
+    routes = [route for route in app.routes if isinstance(route, APIRoute)]
+    studies = {route.path for route in routes if "respond-async" in (route.description or "")}
+    # a study's byte forms (/csv, /npz, /parquet) run the same job under the preference
+    forms = {f"{path}/{form}" for path in studies for form in ("csv", "npz", "parquet")}
+    for route in routes:
+        if route.path in studies | forms and "POST" in (route.methods or ()):
+            route.responses.update(QUOTA_RESPONSE)
 
 
 async def _manager(app: FastAPI) -> Manager:
@@ -136,12 +165,16 @@ _Ts = TypeVarTuple("_Ts")
 async def _store(function: Callable[[*_Ts], _T], *args: *_Ts) -> _T:
     """``function(*args)`` off the event loop; a job store that cannot be read or
     written is a 503 that says so, with ``Retry-After``."""
-    from service.jobs.records import StoreUnavailable
+    from service.jobs.records import QuotaExceeded, StoreUnavailable
 
     try:
         return await to_thread.run_sync(function, *args)
     except StoreUnavailable as error:
         raise _unavailable(error.detail) from None
+    except QuotaExceeded as error:
+        headers = ({"Retry-After": str(error.retry_after)} if error.retry_after is not None
+                   else None)
+        raise ProblemError(429, error.detail, headers=headers) from None
 
 
 async def store_ready(app: FastAPI) -> bool:
@@ -186,8 +219,14 @@ async def stop(app: FastAPI) -> None:
         app.state.jobs = None
 
 
+#: Upper bounds of the buckets of ``job_owner_jobs``: owners by their stored jobs.
+OWNER_BUCKETS = (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000)
+
+
 class _Collector:
-    """``jobs{status}``, ``job_chunks_done_total``, ``job_points_per_second``,
+    """``jobs{status}``, ``job_bytes{status}``, ``job_owner_jobs`` (a histogram of the
+    owners' stored jobs: how many owners have how many, never who),
+    ``job_expired_total``, ``job_chunks_done_total``, ``job_points_per_second``,
     ``job_queue_length``."""
 
     def __init__(self, app: FastAPI) -> None:
@@ -197,7 +236,11 @@ class _Collector:
         return []
 
     def collect(self) -> Iterator[Metric]:
-        from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
+        from prometheus_client.core import (
+            CounterMetricFamily,
+            GaugeMetricFamily,
+            HistogramMetricFamily,
+        )
 
         from service.jobs.records import StoreUnavailable
 
@@ -212,6 +255,28 @@ class _Collector:
         for status, count in counts.items():
             jobs.add_metric([status], count)
         yield jobs
+        stored = GaugeMetricFamily("job_bytes", "Bytes of job results stored, by status "
+                                                "(written so far, for running jobs)",
+                                   labels=["status"])
+        owners = HistogramMetricFamily("job_owner_jobs", "Owners (API keys; without keys "
+                                       "the one anonymous owner) by their stored jobs")
+        try:
+            sizes = (manager.store.bytes_by_status() if manager is not None
+                     else dict.fromkeys(_STATUSES, 0))
+            per_owner = manager.store.jobs_per_owner() if manager is not None else []
+        except StoreUnavailable:
+            sizes, per_owner = {}, None
+        for status, size in sizes.items():
+            stored.add_metric([status], size)
+        yield stored
+        if per_owner is not None:
+            buckets = [(str(float(bound)), sum(count <= bound for count in per_owner))
+                       for bound in OWNER_BUCKETS]
+            owners.add_metric([], [*buckets, ("+Inf", len(per_owner))], sum(per_owner))
+        yield owners
+        yield CounterMetricFamily("job_expired", "Expired jobs (records and results) deleted "
+                                                 "by this process",
+                                  value=manager.expired if manager else 0)
         yield CounterMetricFamily("job_chunks_done", "Job chunks computed and written by "
                                                      "this process",
                                   value=manager.chunks_done if manager else 0)
@@ -253,6 +318,7 @@ class _Status(TypedDict):
     finished: str | None
     updated: str | None
     links: list[_Link]
+    expires: NotRequired[str | None]
     problem: NotRequired[dict[str, Any]]
 
 
@@ -284,6 +350,9 @@ def _status(job: View, manager: Manager) -> _Status:
             "created": rfc3339(job.created), "started": rfc3339(job.started),
             "finished": rfc3339(job.finished), "updated": rfc3339(job.updated),
             "links": links}
+    expires = manager.expires(job)
+    if expires is not None:
+        body["expires"] = rfc3339(expires)
     if job.problem:
         body["problem"] = orjson.loads(job.problem)
     return body
@@ -293,9 +362,15 @@ async def _job(request: Request) -> tuple[Manager, View]:
     manager = await _manager(request.app)
     job_id = request.path_params["job_id"]
     job = await _store(manager.store.get, job_id, request.scope.get(OWNER, ""))
-    if job is None:
+    if job is None or _expired(job, manager):
         raise ProblemError(404, f"no job {job_id[:64]!r}")
     return manager, job
+
+
+def _expired(job: View, manager: Manager) -> bool:
+    """Whether the job is past its expiry (to be deleted at the next sweep)."""
+    expires = manager.expires(job)
+    return expires is not None and expires <= time.time()
 
 
 _JOB_ID = path_parameter("job_id", {"type": "string"}, "The job's id")
@@ -324,7 +399,8 @@ async def list_jobs(request: Request) -> Response:
         raise invalid(["limit"], "limit must be an integer from 1 to 1000", where="query")
     manager = await _manager(request.app)
     jobs = await _store(manager.store.owned, request.scope.get(OWNER, ""), status, int(text))
-    return json_response({"jobs": [_status(job, manager) for job in jobs],
+    return json_response({"jobs": [_status(job, manager) for job in jobs
+                                   if not _expired(job, manager)],
                           "links": [{"href": "/v1/jobs", "rel": "self", "type": JSON}]})
 
 

@@ -22,6 +22,15 @@ removed; the runner takes the next job. A failure that the store cannot record i
 logged and recorded by the watch thread once the store answers again; a job that
 could not be read to start is queued again then. At start, results with no record
 and successful records whose results are gone are deleted, and counted in the log.
+
+Quotas, fairness, retention: a submission over one of its owner's quotas (active
+jobs, stored jobs, bytes of results) is refused (:class:`~.records.QuotaExceeded`)
+in the transaction that would add it. The runners take the queued jobs round-robin
+across owners (:class:`FairQueue`): one key's queue never holds back another's job.
+Each process runs the jobs it accepted or took over, so the round is per process; a
+flood sent to one process does not reach the others' queues. A finished job expires
+``job_retention_seconds`` after it finished: the watch thread deletes its record,
+then its results (a folder whose record is gone is cleaned up at the next start).
 """
 
 from __future__ import annotations
@@ -44,7 +53,7 @@ import orjson
 from .chunks import chunk_ranges
 from .executors import make_executor
 from .processes import ChunkFailure, process, run_chunk
-from .records import ACTIVE, Store, StoreUnavailable, View, database_url
+from .records import ACTIVE, FINAL, Quotas, Store, StoreUnavailable, View, database_url
 from .results import Results
 
 if TYPE_CHECKING:
@@ -53,7 +62,7 @@ if TYPE_CHECKING:
     from .executors import ChunkFuture
     from .results import ColumnWriter
 
-__all__ = ["Manager", "JobProblem", "BEAT", "MAX_ATTEMPTS"]
+__all__ = ["Manager", "JobProblem", "FairQueue", "BEAT", "MAX_ATTEMPTS", "SWEEP_SECONDS"]
 
 log = logging.getLogger("service.jobs")
 
@@ -63,6 +72,8 @@ BEAT = 0.5
 MAX_ATTEMPTS = 3
 #: Seconds over which the points-per-second figure is averaged.
 RATE_WINDOW = 10.0
+#: Most seconds between two sweeps of expired jobs (less with a short retention).
+SWEEP_SECONDS = 10.0
 #: The name of a job's folder in the results store (its id).
 _JOB_ID = re.compile(r"^[0-9a-f]{32}$")
 
@@ -124,6 +135,39 @@ def storage_problem(error: BaseException) -> JobProblem:
     return JobProblem(status, f"the results store could not be written: {reason}")
 
 
+class FairQueue:
+    """Queued jobs, taken round-robin across owners: the oldest job of the owner
+    served least recently (an owner never served first). The owners are the
+    configured keys, so their turns are few to remember. Not locked: used under the
+    manager's condition."""
+
+    def __init__(self) -> None:
+        self._queues: dict[str, collections.deque[tuple[int, str]]] = {}
+        self._served: dict[str, int] = {}
+        self._count = 0            # a sequence: arrival of jobs and turns of owners
+
+    def append(self, job_id: str, owner: str) -> None:
+        self._count += 1
+        self._queues.setdefault(owner, collections.deque()).append((self._count, job_id))
+
+    def popleft(self) -> tuple[str, str]:
+        """The next job and its owner (IndexError when none is queued)."""
+        if not self._queues:
+            raise IndexError("no job queued")
+        owner = min(self._queues,
+                    key=lambda name: (self._served.get(name, 0), self._queues[name][0][0]))
+        queue = self._queues[owner]
+        _, job_id = queue.popleft()
+        self._count += 1
+        self._served[owner] = self._count
+        if not queue:
+            del self._queues[owner]
+        return job_id, owner
+
+    def __len__(self) -> int:
+        return sum(len(queue) for queue in self._queues.values())
+
+
 def _alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
@@ -147,18 +191,23 @@ class Manager:
         self.runner = f"{self.host}:{os.getpid()}:{uuid.uuid4().hex[:8]}"
         self.executor = make_executor(settings.dask_scheduler, settings.job_workers,
                                       settings.job_retries)
-        self.queue: collections.deque[str] = collections.deque()
+        self.queue = FairQueue()
         self.wake = threading.Condition()
         self.cancels: dict[str, threading.Event] = {}
         self.stopping = threading.Event()
         self.threads: list[threading.Thread] = []
         self.chunks_done = 0
+        #: Jobs this process deleted as expired.
+        self.expired = 0
+        self.quotas = Quotas(settings.job_max_active, settings.job_max_stored,
+                             settings.job_max_bytes)
         self._rate: collections.deque[tuple[float, int]] = collections.deque()
         self._lock = threading.Lock()
         #: Failures the store could not record: job id -> (problem, instance).
         self._unrecorded: dict[str, tuple[JobProblem, str | None]] = {}
-        #: Jobs that could not be read to start: queued again once the store answers.
-        self._parked: set[str] = set()
+        #: Jobs that could not be read to start (id -> owner): queued again once the
+        #: store answers.
+        self._parked: dict[str, str] = {}
         self._store_fault: str | None = None
         self.started = False
 
@@ -208,16 +257,17 @@ class Manager:
                instance: str) -> View:
         proc = process(process_id)
         chunks = 1 if proc.one_piece else len(chunk_ranges(points, self.settings.job_chunk_points))
-        job = self.store.add(id=uuid.uuid4().hex, process_id=process_id, owner=owner,
-                             request=orjson.dumps({"spec": spec, "instance": instance}).decode(),
-                             points_total=points, chunks_total=chunks, kind=proc.kind,
-                             runner=self.runner, message="accepted: waiting to run")
-        self._enqueue(job.id)
+        job = self.store.add_within(
+            self.quotas, id=uuid.uuid4().hex, process_id=process_id, owner=owner,
+            request=orjson.dumps({"spec": spec, "instance": instance}).decode(),
+            points_total=points, chunks_total=chunks, kind=proc.kind, runner=self.runner,
+            message="accepted: waiting to run")
+        self._enqueue(job.id, owner)
         return job
 
     def dismiss(self, job_id: str) -> None:
         """Stop a job and delete its results."""
-        self.store.change(job_id, status="dismissed", finished=time.time(),
+        self.store.change(job_id, status="dismissed", finished=time.time(), stored_bytes=0,
                           message="dismissed: stopped and its results deleted")
         event = self.cancels.get(job_id)
         if event is not None:
@@ -228,14 +278,21 @@ class Manager:
         instance: str = orjson.loads(job.request)["instance"]
         return instance
 
-    def _enqueue(self, job_id: str) -> None:
+    def expires(self, job: View) -> float | None:
+        """When a finished job expires (POSIX time); None while it is active."""
+        if job.status not in FINAL or job.finished is None:
+            return None
+        return job.finished + self.settings.job_retention_seconds
+
+    def _enqueue(self, job_id: str, owner: str) -> None:
         with self.wake:
             self.cancels.setdefault(job_id, threading.Event())
-            self.queue.append(job_id)
+            self.queue.append(job_id, owner)
             self.wake.notify()
 
     def queue_length(self) -> int:
-        return len(self.queue)
+        with self.wake:
+            return len(self.queue)
 
     def points_per_second(self) -> float:
         now = time.monotonic()
@@ -308,10 +365,27 @@ class Manager:
                                       "from its first chunk" if job.status == "running"
                                       else "accepted: waiting to run")
             log.warning("job %s taken over from %s", job.id, job.runner or "(none)")
-            self._enqueue(job.id)
+            self._enqueue(job.id, job.owner)
+
+    def sweep(self) -> int:
+        """Delete the jobs expired: each record, then its results (a process that
+        stops between the two leaves a folder that the next start cleans up); how
+        many this call deleted. Several processes may sweep at once: the one whose
+        delete removed the record deletes the results."""
+        swept = 0
+        for job_id in self.store.expired(time.time() - self.settings.job_retention_seconds):
+            if self.store.remove(job_id, only_if=FINAL):
+                self.results.delete(job_id)
+                swept += 1
+        if swept:
+            with self._lock:
+                self.expired += swept
+            log.info("jobs: %d expired jobs deleted, records and results", swept)
+        return swept
 
     def _watch_loop(self) -> None:
-        last_take_over = time.monotonic()
+        last_take_over = last_sweep = time.monotonic()
+        every = max(BEAT, min(SWEEP_SECONDS, self.settings.job_retention_seconds / 2))
         while not self.stopping.wait(BEAT):
             try:
                 self.store.beat(self.runner)
@@ -327,6 +401,9 @@ class Manager:
                 if time.monotonic() - last_take_over > min(5.0, self.settings.job_stale_seconds):
                     last_take_over = time.monotonic()
                     self.take_over()
+                if time.monotonic() - last_sweep >= every:
+                    last_sweep = time.monotonic()
+                    self.sweep()
             except StoreUnavailable as error:   # away for a while: try again next beat
                 if error.detail != self._store_fault:
                     log.warning("jobs: %s", error.detail)
@@ -339,7 +416,7 @@ class Manager:
         could not be read to start."""
         with self._lock:
             unrecorded, self._unrecorded = self._unrecorded, {}
-            parked, self._parked = self._parked, set()
+            parked, self._parked = self._parked, {}
         try:
             while unrecorded:
                 job_id, (problem, instance) = next(iter(unrecorded.items()))
@@ -348,8 +425,8 @@ class Manager:
         finally:
             with self._lock:
                 self._unrecorded = {**unrecorded, **self._unrecorded}
-        for job_id in parked:
-            self._enqueue(job_id)
+        for job_id, owner in parked.items():
+            self._enqueue(job_id, owner)
 
     # --- running ---------------------------------------------------------------------
 
@@ -360,9 +437,9 @@ class Manager:
                     self.wake.wait(1.0)
                 if self.stopping.is_set():
                     return
-                job_id = self.queue.popleft()
+                job_id, owner = self.queue.popleft()
             try:
-                self._run(job_id)
+                self._run(job_id, owner)
             except Exception:     # a runner outlives whatever one job meets
                 log.exception("job %s failed unexpectedly", job_id)
                 self._fail(job_id, JobProblem(500, "internal error"), None)
@@ -384,20 +461,21 @@ class Manager:
 
     def _record_failure(self, job_id: str, problem: JobProblem, instance: str | None) -> None:
         self.store.change(job_id, only_if=ACTIVE, status="failed", finished=time.time(),
+                          stored_bytes=0,
                           problem=orjson.dumps(problem.body(instance)).decode(),
                           message=f"failed: {problem.detail}")
 
-    def _park(self, job_id: str, error: StoreUnavailable) -> None:
+    def _park(self, job_id: str, owner: str, error: StoreUnavailable) -> None:
         log.warning("job %s waits for the job store: %s", job_id, error.detail)
         self.cancels.pop(job_id, None)
         with self._lock:
-            self._parked.add(job_id)
+            self._parked[job_id] = owner
 
-    def _run(self, job_id: str) -> None:
+    def _run(self, job_id: str, owner: str) -> None:
         try:
             job = self.store.get(job_id)
         except StoreUnavailable as error:
-            self._park(job_id, error)
+            self._park(job_id, owner, error)
             return
         cancel = self.cancels.setdefault(job_id, threading.Event())
         if job is None or job.status not in ACTIVE or job.runner != self.runner:
@@ -412,7 +490,7 @@ class Manager:
                 self.cancels.pop(job_id, None)
                 return
         except StoreUnavailable as error:
-            self._park(job_id, error)
+            self._park(job_id, owner, error)
             return
         ranges = ([(0, job.points_total)] if proc.one_piece
                   else chunk_ranges(job.points_total, self.settings.job_chunk_points))
@@ -456,7 +534,8 @@ class Manager:
                     self.chunks_done += 1
                     self._rate.append((time.monotonic(), stop - start))
                 if not self.store.change(job_id, only_if=("running",), holder=self.runner,
-                                         points_done=done_points, chunks_done=done_chunks):
+                                         points_done=done_points, chunks_done=done_chunks,
+                                         stored_bytes=writer.bytes if writer else 0):
                     raise _Dismissed
             if writer is not None:
                 _storing(writer.close)
@@ -465,8 +544,9 @@ class Manager:
                 del answers[:]
                 _storing(self.results.write_document, job_id,
                          orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY))
+            stored = _storing(self.results.stored_bytes, job_id)
             self.store.change(job_id, only_if=("running",), holder=self.runner,
-                              status="successful", finished=time.time(),
+                              status="successful", finished=time.time(), stored_bytes=stored,
                               message="successful: results ready")
         except _Dismissed:
             for _, _, future in pending:

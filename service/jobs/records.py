@@ -3,8 +3,8 @@
 
 The database is the truth of what was asked and what is done; the executor's own
 view (threads, the Dask scheduler) is the truth of what runs. The schema is created
-on start (``create_all``: one table, no migration yet), on a SQLite file that is
-missing or empty too.
+on start (``create_all``: one table; a column added since is added to an older
+table), on a SQLite file that is missing or empty too.
 
 A database that cannot be read or written raises :class:`StoreUnavailable` (never
 the driver's error): the routes answer it with a 503, a runner fails the job it was
@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Concatenate, ParamSpec, TypedDict, TypeVar, Unpack
 
 from sqlalchemy import (
+    BigInteger,
     Float,
     Integer,
     String,
@@ -37,7 +38,9 @@ from sqlalchemy import (
     delete,
     event,
     func,
+    inspect,
     select,
+    text,
     update,
 )
 from sqlalchemy import exc as sql_errors
@@ -49,13 +52,16 @@ if TYPE_CHECKING:
     from sqlalchemy.engine.interfaces import DBAPIConnection
     from sqlalchemy.pool import ConnectionPoolEntry
 
-__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Store", "StoreUnavailable",
-           "database_url", "RETRY_SECONDS", "PROBE_SECONDS"]
+__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Quotas", "QuotaExceeded",
+           "Store", "StoreUnavailable", "database_url", "RETRY_SECONDS", "PROBE_SECONDS",
+           "QUOTA_RETRY_SECONDS"]
 
 #: Seconds a client is told to wait (``Retry-After``) while the store is unavailable.
 RETRY_SECONDS = 5
 #: Seconds a probe of the store (readiness, the SQLite file's identity) is reused.
 PROBE_SECONDS = 1.0
+#: Seconds a client over its quota of active jobs is told to wait (``Retry-After``).
+QUOTA_RETRY_SECONDS = 10
 
 #: The statuses of OGC API - Processes' statusInfo.
 STATUSES = ("accepted", "running", "successful", "failed", "dismissed")
@@ -91,6 +97,12 @@ class Job(_Base):
     runner: Mapped[str] = mapped_column(String(128), default="")     # host:pid:token
     heartbeat: Mapped[float] = mapped_column(Float)
     attempts: Mapped[int] = mapped_column(Integer, default=0)
+    #: Bytes of its results on the results store (written so far, while it runs).
+    stored_bytes: Mapped[int] = mapped_column(BigInteger, default=0, server_default="0")
+
+
+#: Columns added to the table since it was first made: added to an older table on start.
+_ADDED = {"stored_bytes": "BIGINT NOT NULL DEFAULT 0"}
 
 
 @dataclass(frozen=True)
@@ -116,6 +128,7 @@ class View:
     runner: str
     heartbeat: float
     attempts: int
+    stored_bytes: int
 
 
 _FIELDS = tuple(View.__dataclass_fields__)
@@ -143,6 +156,7 @@ class JobFields(TypedDict, total=False):
     runner: str
     heartbeat: float
     attempts: int
+    stored_bytes: int
 
 
 def _view(job: Job) -> View:
@@ -166,6 +180,28 @@ def rfc3339(stamp: float | None) -> str | None:
         return None
     return dt.datetime.fromtimestamp(stamp, dt.UTC).isoformat(timespec="milliseconds").replace(
         "+00:00", "Z")
+
+
+@dataclass(frozen=True)
+class Quotas:
+    """The most one owner may have: active jobs, stored jobs (every job not dismissed)
+    and bytes of results stored."""
+
+    active: int
+    stored: int
+    bytes: int
+
+
+class QuotaExceeded(Exception):
+    """A submission over one of its owner's :class:`Quotas`: ``setting`` names it,
+    ``detail`` says it with the numbers, ``retry_after`` is the seconds to wait when
+    waiting helps (None when only deleting jobs does)."""
+
+    def __init__(self, setting: str, detail: str, retry_after: int | None) -> None:
+        super().__init__(detail)
+        self.setting = setting
+        self.detail = detail
+        self.retry_after = retry_after
 
 
 class StoreUnavailable(Exception):
@@ -274,6 +310,7 @@ class Store:
             if self.path is not None:
                 sqlite3.connect(self.path).close()         # a missing file, made empty
             _Base.metadata.create_all(self.engine)
+            self._add_columns()
         except Exception as error:
             if not _fault(error):
                 raise
@@ -290,6 +327,22 @@ class Store:
         if self.path is not None:
             found = os.stat(self.path)
             self._identity = (found.st_dev, found.st_ino)
+
+    def _add_columns(self) -> None:
+        """The columns of :data:`_ADDED` that an older table lacks (one statement each,
+        valid in SQLite and PostgreSQL); a column another process added meanwhile is
+        no error."""
+        present = {column["name"] for column in inspect(self.engine).get_columns("jobs")}
+        for name, declaration in _ADDED.items():
+            if name in present:
+                continue
+            try:
+                with self.engine.begin() as connection:
+                    connection.execute(text(f"ALTER TABLE jobs ADD COLUMN {name} {declaration}"))
+            except sql_errors.DatabaseError:
+                present = {column["name"] for column in inspect(self.engine).get_columns("jobs")}
+                if name not in present:
+                    raise
 
     def _read_only(self) -> Engine | None:
         """An engine that reads the SQLite file without writing anything (not even
@@ -396,6 +449,32 @@ class Store:
             session.flush()
             return _view(job)
 
+    @_guarded("written")
+    def add_within(self, quotas: Quotas, **fields: Unpack[JobFields]) -> View:
+        """:meth:`add` a job unless its owner is at one of ``quotas``: then
+        :class:`QuotaExceeded`. The owner's jobs are counted and the job added in one
+        transaction that holds the owner's lock (SQLite: the database's write lock;
+        PostgreSQL: an advisory lock on the owner), so that processes submitting at
+        once cannot pass a quota together."""
+        owner = fields["owner"]
+        now = time.time()
+        job = Job(**{"status": "accepted", "message": "", "points_done": 0, "chunks_done": 0,
+                     "created": now, "updated": now, "heartbeat": now, "attempts": 0,
+                     "stored_bytes": 0, **fields})
+        with Session(self.engine) as session, session.begin():
+            if self.engine.dialect.name == "postgresql":
+                session.execute(select(func.pg_advisory_xact_lock(func.hashtext(owner))))
+            else:        # a write first: the write lock, before anything is read
+                session.execute(update(Job).where(Job.id == "").values(updated=Job.updated))
+            active, stored, used = session.execute(
+                select(func.count().filter(Job.status.in_(ACTIVE)), func.count(),
+                       func.coalesce(func.sum(Job.stored_bytes), 0))
+                .where(Job.owner == owner, Job.status != "dismissed")).one()
+            _check(quotas, int(active), int(stored), int(used))
+            session.add(job)
+            session.flush()
+            return _view(job)
+
     @_guarded("read")
     def get(self, job_id: str, owner: str | None = None) -> View | None:
         def read(session: Session) -> View | None:
@@ -469,6 +548,31 @@ class Store:
         found = self._reading(read)
         return {status: found.get(status, 0) for status in STATUSES}
 
+    @_guarded("read")
+    def bytes_by_status(self) -> dict[str, int]:
+        """Bytes of results stored, by status (written so far, for running jobs)."""
+        def read(session: Session) -> dict[str, int]:
+            rows = session.execute(select(Job.status,
+                                          func.coalesce(func.sum(Job.stored_bytes), 0))
+                                   .group_by(Job.status))
+            return {status: int(total) for status, total in rows}
+        found = self._reading(read)
+        return {status: found.get(status, 0) for status in STATUSES}
+
+    @_guarded("read")
+    def jobs_per_owner(self) -> list[int]:
+        """How many jobs each owner has stored (not dismissed): one count per owner,
+        never the owner."""
+        query = select(func.count()).where(Job.status != "dismissed").group_by(Job.owner)
+        return self._reading(lambda session: [int(count) for count in session.scalars(query)])
+
+    @_guarded("read")
+    def expired(self, before: float, limit: int = 1000) -> list[str]:
+        """The finished jobs that finished before ``before``, oldest first."""
+        query = (select(Job.id).where(Job.status.in_(FINAL), Job.finished < before)
+                 .order_by(Job.finished).limit(limit))
+        return self._reading(lambda session: list(session.scalars(query)))
+
     @_guarded("written")
     def remove(self, job_id: str, only_if: tuple[str, ...] | None = None) -> bool:
         """Delete a job's record (with ``only_if``, only while in one of those
@@ -478,6 +582,25 @@ class Store:
             query = query.where(Job.status.in_(only_if))
         with Session(self.engine) as session, session.begin():
             return bool(session.execute(query).rowcount)  # type: ignore[attr-defined]
+
+
+def _check(quotas: Quotas, active: int, stored: int, used: int) -> None:
+    """:class:`QuotaExceeded` for the first of ``quotas`` an owner with these jobs is at."""
+    if active >= quotas.active:
+        raise QuotaExceeded("ATTITUDE_JOB_MAX_ACTIVE",
+                            f"{active} active jobs, the most a key may have "
+                            f"(ATTITUDE_JOB_MAX_ACTIVE): submit again once one has ended or "
+                            f"been dismissed", QUOTA_RETRY_SECONDS)
+    if stored >= quotas.stored:
+        raise QuotaExceeded("ATTITUDE_JOB_MAX_STORED",
+                            f"{stored} stored jobs, the most a key may have "
+                            f"(ATTITUDE_JOB_MAX_STORED): dismiss (DELETE) jobs to make room",
+                            None)
+    if used >= quotas.bytes:
+        raise QuotaExceeded("ATTITUDE_JOB_MAX_BYTES",
+                            f"{used} bytes of results stored, at or over the {quotas.bytes} "
+                            f"a key may have (ATTITUDE_JOB_MAX_BYTES): dismiss (DELETE) jobs "
+                            f"to make room", None)
 
 
 def _sqlite_pragmas(connection: DBAPIConnection, _record: ConnectionPoolEntry) -> None:

@@ -67,6 +67,11 @@ class ColumnWriter:
         self._writer.write_table(table, row_group_size=max(1, table.num_rows))
         self.rows += table.num_rows
 
+    @property
+    def bytes(self) -> int:
+        """Bytes of the file written so far."""
+        return int(self._file.tell()) if self._file is not None else 0
+
     def close(self) -> None:
         """Finish the file and give it its name."""
         if self._writer is not None:
@@ -112,6 +117,13 @@ class Results:
     def delete(self, job_id: str) -> None:
         with contextlib.suppress(FileNotFoundError, OSError):
             self.fs.rm(f"{self.root}/{job_id}", recursive=True)
+
+    def stored_bytes(self, job_id: str) -> int:
+        """Bytes of a job's results on the store (every file of its folder)."""
+        try:
+            return int(self.fs.du(f"{self.root}/{job_id}", total=True))
+        except FileNotFoundError:
+            return 0
 
     def exists(self, job_id: str, kind: str) -> bool:
         name = PARQUET_NAME if kind == "columns" else DOCUMENT_NAME
