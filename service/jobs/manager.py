@@ -266,8 +266,10 @@ class Manager:
         return job
 
     def dismiss(self, job_id: str) -> None:
-        """Stop a job and delete its results."""
-        self.store.change(job_id, status="dismissed", finished=time.time(), stored_bytes=0,
+        """Stop a job and delete its results; a job dismissed already stays as it is
+        (its expiry too)."""
+        self.store.change(job_id, only_if=("accepted", "running", "successful", "failed"),
+                          status="dismissed", finished=time.time(), stored_bytes=0,
                           message="dismissed: stopped and its results deleted")
         event = self.cancels.get(job_id)
         if event is not None:

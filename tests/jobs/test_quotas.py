@@ -234,6 +234,35 @@ async def test_one_keys_queue_does_not_hold_back_another_keys_job(jobs_app, gate
         # first come, first served would run key b's job last; in turns it is next
         order = sorted(started, key=started.__getitem__)
         assert order == [a_first, b_job, *a_queued]
+        assert store.get(b_job.rsplit("/", 1)[-1]).finished <= started[a_queued[0]]
+
+
+async def test_a_flood_from_one_key_meets_its_quota_and_the_other_key_runs_next(jobs_app,
+                                                                                gate):
+    import httpx
+
+    app = jobs_app(job_max_active=4, api_keys=KEYS)     # two runners
+    # the lifespan, as a server starts: its start-up loads numpy before requests come
+    async with app.router.lifespan_context(app), httpx.AsyncClient(
+            transport=httpx.ASGITransport(app=app), base_url="http://testserver") as client:
+        flood = await asyncio.gather(*(_submit(client, _bearer("key-a")) for _ in range(20)))
+        accepted = [r.headers["location"] for r in flood if r.status_code == 201]
+        refused = [problem(r, 429) for r in flood if r.status_code != 201]
+        assert len(accepted) == 4 and len(refused) == 16
+        assert all(body["detail"].startswith("4 active jobs") for body in refused)
+        b_job = await _created(client, _bearer("key-b"))
+        gate.set()
+        for location in accepted:
+            await wait_final(client, location, headers=_bearer("key-a"))
+        assert (await wait_final(client, b_job, headers=_bearer("key-b")))["status"] == (
+            "successful")
+        store = app.state.jobs.store
+        started = sorted((store.get(location.rsplit("/", 1)[-1]).started, location)
+                         for location in [*accepted, b_job])
+        # two of key a's jobs were taken first, then key b's and a's third on the two
+        # runners as they came free (which one records its start first varies); first
+        # come, first served would run b's last, after a's fourth
+        assert b_job in {location for _, location in started[2:4]}
 
 
 async def _status_is(client, location, status, key) -> bool:
