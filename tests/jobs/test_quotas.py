@@ -308,6 +308,10 @@ async def test_active_jobs_have_no_expiry_and_a_dismissed_one_has(jobs_client, g
         dismissed = (await client.delete(location)).json()
         assert _stamp(dismissed["expires"]) - _stamp(dismissed["finished"]) == (
             pytest.approx(3600.0, abs=2e-3))
+        await asyncio.sleep(0.01)
+        again = (await client.delete(location)).json()     # dismissed already: as it was
+        assert (again["finished"], again["expires"]) == (dismissed["finished"],
+                                                         dismissed["expires"])
 
 
 # --- metrics and the document ---------------------------------------------------------
