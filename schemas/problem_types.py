@@ -32,7 +32,7 @@ Kind = Literal[
     "validation", "wheel-lift", "no-unique-equilibrium", "not-converged", "overflow",
     "model-domain", "work-limit", "malformed-body", "bad-header", "unauthorized",
     "not-found", "method-not-allowed", "not-acceptable", "request-timeout",
-    "job-conflict", "too-large", "unsupported-media-type", "headers-too-large",
+    "job-conflict", "job-quota", "too-large", "unsupported-media-type", "headers-too-large",
     "internal-error", "job-process-lost", "over-budget", "deadline",
     "too-many-connections", "store-unavailable", "storage-full",
 ]
@@ -154,6 +154,14 @@ _KINDS = (
         "after it failed, or after it was dismissed.",
         "Wait until the job's status is successful (poll it or follow its events); "
         "a failed job's problem says why it failed.", default=True),
+    ProblemKind(
+        "job-quota", 429, "A job quota is full",
+        "A key (or, without keys, the one anonymous owner) has as many active jobs, "
+        "stored jobs or bytes of results as the service allows "
+        "(ATTITUDE_JOB_MAX_ACTIVE, ATTITUDE_JOB_MAX_STORED, ATTITUDE_JOB_MAX_BYTES); "
+        "the detail names the quota.",
+        "For active jobs, wait (Retry-After) until one ends; for stored jobs or bytes, "
+        "dismiss (DELETE) finished jobs you no longer need.", default=True),
     ProblemKind(
         "too-large", 413, "The request is too large",
         "The body is larger than the service accepts, or it holds more items or rows "

@@ -176,7 +176,7 @@ async def _store(function: Callable[[*_Ts], _T], *args: *_Ts) -> _T:
     except QuotaExceeded as error:
         headers = ({"Retry-After": str(error.retry_after)} if error.retry_after is not None
                    else None)
-        raise ProblemError(429, error.detail, headers=headers) from None
+        raise ProblemError(429, error.detail, headers=headers, kind="job-quota") from None
 
 
 async def store_ready(app: FastAPI) -> bool:
