@@ -28,7 +28,12 @@ Two paths:
   finds a feasible point (from the base, then from the bounds' midpoint and
   corners, in a fixed order, until one is feasible); SLSQP then minimises the
   objective subject to the targets from that point. Infeasible problems answer the
-  point of least squared violation found.
+  point of least squared violation found. An optimizer's answer counts clipped to the
+  bounds and, where the targets fail there, on the bounds it lies within
+  :data:`~service.model.design_search.BOUND_TOLERANCE` of (bounded least squares stops
+  short of a bound by its own tolerance, so a target met only on a bound would
+  otherwise be missed); where SLSQP's answer fails the targets, feasibility is
+  restored from that answer rather than its start being kept unannounced.
 
 Every step is deterministic: the same problem gives the same answer, unless the
 wall-time cap stops the search (the evaluation cap is deterministic).
@@ -197,7 +202,7 @@ def met_each(targets: list[Target], v: np.ndarray) -> np.ndarray:
 
 
 class Counted:
-    """``f`` in the normalised variables, counted and capped, the last call cached."""
+    """``f`` in the normalised variables, counted and capped, the last calls cached."""
 
     def __init__(self, f: Callable[[np.ndarray], np.ndarray], base: np.ndarray,
                  scale: np.ndarray, max_evaluations: int, max_seconds: float) -> None:
@@ -220,10 +225,12 @@ class Counted:
         return np.asarray(self.f(self.base + u * self.scale), dtype=float).reshape(len(u), -1)
 
     def at(self, u: np.ndarray) -> np.ndarray:
-        """Outputs at one normalised point (cached: optimizers ask twice)."""
+        """Outputs at one normalised point (cached: optimizers ask twice; the last two
+        points, as an answer and its point on the bounds are asked in turn)."""
         key = np.asarray(u, dtype=float).tobytes()
         if key not in self._cache:
-            self._cache = {key: self.points(u)[0]}
+            y = self.points(u)[0]
+            self._cache = {**dict(list(self._cache.items())[-1:]), key: y}
         return self._cache[key]
 
     def jacobian(self, u: np.ndarray, lower: np.ndarray,

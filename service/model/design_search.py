@@ -15,11 +15,21 @@ from service.lazy import numpy as np
 if TYPE_CHECKING:
     from .design import Counted, Problem
 
-__all__ = ["Model", "search", "objective_scale", "objective_value"]
+__all__ = ["Model", "search", "objective_scale", "objective_value",
+           "BOUND_TOLERANCE"]
 
 #: An objective in ``(u, y)`` and its gradient in ``(u, y, jacobian)``.
 _Fun: TypeAlias = "Callable[[np.ndarray, np.ndarray], Any]"
 _Grad: TypeAlias = "Callable[[np.ndarray, np.ndarray, np.ndarray], Any]"
+#: How near a bound, in the normalised variables (each field's range is 1), an
+#: optimizer's answer that fails the targets is tried on that bound [-]. Bounded
+#: ``least_squares`` ("trf") keeps its iterates strictly inside the bounds and stops
+#: when its scaled gradient, about the squared residual there, is under ``gtol``: a
+#: residual near ``sqrt(1e-15) ~ 3e-8`` output units, short of a target met only on
+#: the bound by ``3e-8/slope`` (slope: the output's change over the range), which is
+#: more than the targets' own slack allows. 1e-4 of the range covers slopes down to
+#: 3e-4 output units; a point on the bound is kept only if it ranks better.
+BOUND_TOLERANCE = 1e-4
 #: Corners tried as starts beyond the base and the midpoint (the first in a fixed
 #: order: 2^n grows too fast to try all for 8 free parameters).
 _MAX_CORNERS = 16
@@ -165,13 +175,46 @@ def objective_value(problem: Problem, u: np.ndarray, y: np.ndarray) -> float:
     return {"minimize": value, "maximize": -value, "minimize_abs": abs(value)}[o.sense]
 
 
+def _onto_bounds(u: np.ndarray, low: list[float], high: list[float]) -> np.ndarray:
+    """``u`` with each coordinate within :data:`BOUND_TOLERANCE` of a bound (or past
+    it) set to that bound, on floats."""
+    out = []
+    for x, lo, hi in zip(u.tolist(), low, high):
+        out.append(lo if x - lo <= BOUND_TOLERANCE else hi if hi - x <= BOUND_TOLERANCE
+                   else x)
+    return np.array(out)
+
+
+def _accepted(consider: Callable[[np.ndarray], tuple[int, float]], problem: Problem,
+              u: np.ndarray) -> tuple[tuple[int, float], np.ndarray]:
+    """An optimizer's answer considered where it is (clipped to the bounds) and, when
+    the targets fail there, on the bounds it is within tolerance of: the rank and the
+    point that earned it."""
+    u = np.clip(u, problem.lower, problem.upper)
+    rank = consider(u)
+    if rank[0] == 0:
+        return rank, u
+    on = _onto_bounds(u, problem.low, problem.high)
+    if on.tobytes() == u.tobytes():
+        return rank, u
+    rank_on = consider(on)
+    return (rank_on, on) if rank_on < rank else (rank, u)
+
+
 def search(model: Model, problem: Problem, base_start: np.ndarray,
-            consider: Callable[[np.ndarray], tuple[int, float]], scale: float) -> None:
-    """Feasibility from each start in turn until one is met, then optimality."""
+           consider: Callable[[np.ndarray], tuple[int, float]], scale: float) -> None:
+    """Feasibility from each start in turn until one is met, then optimality.
+
+    Each optimizer's answer counts where it is or on the bounds it is within
+    tolerance of (:func:`_accepted`); where SLSQP's answer fails the targets,
+    feasibility is restored from that answer (not from its start), so that a met
+    point near the optimum competes with the start."""
     for u0 in _starts(problem, base_start):
-        u = _feasible(model, u0)
-        if consider(u)[0] == 0:
+        rank, u = _accepted(consider, problem, _feasible(model, u0))
+        if rank[0] == 0:
             if problem.objective is None and not problem.targets:
                 return
-            consider(_optimal(model, u, scale))
+            u_best = _optimal(model, u, scale)
+            if _accepted(consider, problem, u_best)[0][0] != 0:
+                _accepted(consider, problem, _feasible(model, u_best))
             return

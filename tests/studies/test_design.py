@@ -236,3 +236,49 @@ def test_linear_equalities_are_numpys_to_the_last_bit():
             assert same_bits(s.x, reference), seed
             compared += 1
     assert compared >= 25
+
+
+# --- an answer on a bound ----------------------------------------------------------
+
+def curved_in_the_first(x):
+    """y1 = x1 + 0.1 x1^2 (rising on [-0.5, 1]), y2 = |x|^2."""
+    x = np.atleast_2d(x)
+    return np.column_stack([x[:, 0] + 0.1 * x[:, 0] ** 2, (x ** 2).sum(axis=1)])
+
+
+@pytest.mark.parametrize("target", [Target(0, low=1.1), Target(0, equals=1.1, tolerance=0.0)],
+                         ids=["limit", "equality"])
+@pytest.mark.parametrize("objective", [None, Objective(1, "minimize")], ids=["least", "min"])
+def test_a_target_met_only_on_a_bound_is_met_there(target, objective):
+    # y1 >= 1.1 (or = 1.1) holds on [-0.5, 1]^5 only at x1 = 1, the top of its range: the
+    # least change from 0, and the least |x|^2, is (1, 0, 0, 0, 0); no corner start of
+    # the search lies there (the first 16 have x1 = -0.5)
+    n = 5
+    s = solve(curved_in_the_first, np.zeros(n), np.full(n, -0.5), np.ones(n), [target],
+              objective)
+    assert s.met and not s.linear and s.stopped_by is None
+    assert s.x[0] == 1.0                             # on the bound, not short of it
+    np.testing.assert_allclose(s.x[1:], 0.0, atol=1e-6)
+    assert s.violations[0] <= 1e-12
+    assert np.all(s.x >= -0.5) and np.all(s.x <= 1.0)
+    assert s.evaluations < 1000
+
+
+def test_a_limit_met_only_on_the_lower_bound_is_met_there():
+    # y1 = x1 + 0.1 x1^2 <= -0.475 holds on [-0.5, 1] only at x1 = -0.5
+    n = 5
+    s = solve(curved_in_the_first, np.zeros(n), np.full(n, -0.5), np.ones(n),
+              [Target(0, high=-0.475)])
+    assert s.met and s.x[0] == -0.5
+    np.testing.assert_allclose(s.x[1:], 0.0, atol=1e-6)
+
+
+def test_targets_out_of_reach_past_a_bound_answer_the_bound_unmet():
+    # y1 >= 1.2 is out of reach (y1 <= 1.1 on the box): not met, and the point of least
+    # violation is on the bound x1 = 1, violating by 0.1 (not the start, x1 = 0)
+    n = 3
+    s = solve(curved_in_the_first, np.zeros(n), np.full(n, -0.5), np.ones(n),
+              [Target(0, low=1.2)])
+    assert not s.met and s.stopped_by is None
+    assert s.x[0] == 1.0
+    np.testing.assert_allclose(s.violations, [0.1], atol=1e-12)

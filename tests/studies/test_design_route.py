@@ -361,3 +361,28 @@ async def test_the_search_on_a_nonlinear_car_leaves_out_the_split_it_does_not_ne
     monkeypatch.setattr(design, "needs_split", lambda names: True)
     second = await client.post("/v1/design", json=request)
     assert second.content == first.content
+
+
+async def test_a_limit_met_only_at_the_top_of_a_range_is_met_there(client):
+    # anti % = 100 (Fx1/Fx) D1 L/h falls with h: with D1 = 0.003 at 0.6 g (0.67 % at
+    # h = 0.7 m, small enough that the target's slack is 1e-9 %), anti <= its value at
+    # 0.7 m holds on [0.5, 0.7] only at h = 0.7, the top of the range; the other free
+    # fields leave anti as it is, so the least change keeps them at their base values
+    # (the search's corner starts all have h = 0.5)
+    z, d1 = 0.6, 0.003
+    base = base_at(z, front={"derivative": d1})
+    limit = 100.0 * 0.6 * d1 * L / 0.7
+    free = [("vehicle.cg_height", 0.5, 0.7), (REAR, -0.5, 0.5),
+            ("suspension.front.stiffness", 30000.0, 50000.0),
+            ("suspension.rear.stiffness", 50000.0, 70000.0),
+            ("suspension.front.damping", 5000.0, 10000.0)]
+    answer = await post(client, body(base, free, [{"output": "front.anti_percent",
+                                                   "max": limit}]))
+    assert answer["met"] is True and answer["method"] == "optimizer"
+    values = answer["values"]
+    assert values["vehicle.cg_height"] == pytest.approx(0.7, rel=1e-15)
+    assert answer["targets"][0]["value"] == pytest.approx(limit, rel=1e-12)
+    assert answer["targets"][0]["violation"] <= 1e-12
+    for path, start in [(REAR, 0.5), ("suspension.front.stiffness", K1),
+                        ("suspension.rear.stiffness", K2), ("suspension.front.damping", 8000.0)]:
+        assert values[path] == pytest.approx(start, rel=1e-6), path
