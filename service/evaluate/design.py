@@ -1,6 +1,6 @@
 """Design: the free fields' values that meet targets on the outputs (the design
 optimiser of :mod:`service.model.design`), or the Pareto front of several objectives
-(:func:`service.studies.pareto.epsilon_front`); the answer's steady state at the
+(:func:`service.studies.pareto.design_front`); the answer's steady state at the
 solution, with its warnings.
 """
 
@@ -15,10 +15,10 @@ from schemas.points import DesignPoint
 from service.lazy import numpy as np
 from service.model import work
 from service.model.attitude import steady_state
-from service.model.design import Objective, Target, met_each, solve
+from service.model.design import Objective, Target, solve
 from service.model.errors import ModelInputError
 from service.model.quantities import by_path, needs_split
-from service.studies.pareto import epsilon_front
+from service.studies.pareto import design_front
 
 from .adapters import steady_state_params
 from .analyses import Plan, evaluate_outputs, plan_outputs
@@ -140,24 +140,13 @@ def _finite(value: float) -> float | None:
 _STEPS = {2: 12, 3: 5}
 
 
-def _epsilon_targets(column: int, sense: str, eps: float) -> list[Target]:
-    """``g <= eps`` on the objective output ``column`` as a target on the output."""
-    if sense == "maximize":
-        return [Target(column, low=-eps)]
-    if sense == "minimize_abs":
-        return [Target(column, low=-eps, high=eps)]
-    return [Target(column, high=eps)]
-
-
 def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: float,
                   base: dict[str, Any] | None = None) -> dict[str, Any]:
     """The response of a validated design request with ``objectives``: the
-    epsilon-constraint sweep of the design optimiser
-    (:func:`service.studies.pareto.epsilon_front`), the targets as constraints; the
+    epsilon-constraint sweep of the design optimiser with lexicographic second solves
+    (:func:`service.studies.pareto.design_front`), the targets as constraints; the
     caps bound the whole sweep. ``base``: the request's base as :func:`dumped_base`
     gives it, if already made."""
-    import time
-
     if base is None:
         base = dumped_base(request)
     paths, x_base, lower, upper = _free(base, request)
@@ -172,39 +161,17 @@ def pareto_answer(request: DesignRequest, max_evaluations: int, max_seconds: flo
     outputs = _Outputs(base, paths, names, plan)
     targets = [Target(column[t.output], equals=t.equals, tolerance=t.tolerance,
                       low=t.min, high=t.max) for t in request.targets]
-    senses = [o.sense for o in objectives]
-    used: dict[str, Any] = {"evaluations": 0, "stopped_by": None}
-    deadline = time.monotonic() + max_seconds
-
-    def solve_one(index: int, eps: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, bool]:
-        extra = [] if eps is None else [
-            t for j, e in enumerate(eps, start=1)
-            for t in _epsilon_targets(column[objectives[j].output], senses[j], float(e))]
-        left = max_evaluations - used["evaluations"]
-        seconds = deadline - time.monotonic()
-        if left < 1 or seconds <= 0:
-            used["stopped_by"] = "evaluations" if left < 1 else "seconds"
-            return x_base, np.full(len(objectives), np.nan), False
-        solution = solve(outputs, x_base, lower, upper, targets + extra,
-                         Objective(column[objectives[index].output], senses[index]),
-                         max_evaluations=left, max_seconds=seconds)
-        assert solution is not None, "solve answers None only when exact_only"
-        used["evaluations"] += solution.evaluations
-        if solution.stopped_by is not None:
-            used["stopped_by"] = solution.stopped_by
-        values = np.array([solution.outputs[column[o.output]] for o in objectives])
-        met = bool(np.all(met_each(targets, solution.violations[:len(targets)])))
-        return solution.x, values, met and bool(np.all(np.isfinite(values)))
-
     steps = request.population or _STEPS[len(objectives)]
-    front = epsilon_front(solve_one, senses, steps)
+    front = design_front(outputs, x_base, lower, upper, targets,
+                         [Objective(column[o.output], o.sense) for o in objectives], steps,
+                         max_evaluations=max_evaluations, max_seconds=max_seconds)
     pareto = []
-    for x, _ in front:
+    for x, _ in front.designs:
         at = outputs(np.atleast_2d(x))[0]
         pareto.append({"values": {path: float(v) for path, v in zip(paths, x)},
                        "outputs": {name: _finite(float(at[column[name]])) for name in names}})
-    return in_json({"pareto": pareto, "evaluations": used["evaluations"],
-                    "method": "epsilon-constraint", "stopped_by": used["stopped_by"]},
+    return in_json({"pareto": pareto, "evaluations": front.evaluations,
+                    "method": "epsilon-constraint", "stopped_by": front.stopped_by},
                    field_warnings(base, DesignPoint, _BASE_LOC))
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from service.api.presets import preset_request
@@ -73,6 +74,74 @@ async def test_targets_constrain_the_front(client):
     found = (await client.post("/v1/design", json=body)).json()
     assert found["pareto"]
     assert all(abs(d["outputs"]["front.anti_percent"]) <= 40.0 + 1e-6 for d in found["pareto"])
+
+
+def hand_pitch_both(x1: float, x2: float) -> float:
+    """:func:`hand_pitch` with the rear derivative ``x2`` free too."""
+    transfer = FX * H / L
+    d1, d2 = (FX1 * x1 - transfer) / K1, (FX2 * x2 + transfer) / K2
+    return (d2 - d1) / L
+
+
+async def test_both_derivatives_free_end_in_pareto_optimal_points(client):
+    # |pitch| against |anti %| with D1 and D2 in [-1, 1]: anti depends on D1 alone and
+    # pitch falls as D2 falls (Fx2 < 0) for any D1 in [0, x*], so every Pareto point
+    # has D2 = -1, the bottom of its range: from D1 = x*, zero pitch with the least
+    # anti (pitch(x*, -1) = 0), to D1 = 0, no anti with the least pitch. A zero-pitch
+    # end with D2 above -1 has zero pitch too but more anti: weakly dominated
+    body = _body(free=[{"parameter": "suspension.front.derivative", "min": -1.0, "max": 1.0},
+                       {"parameter": "suspension.rear.derivative", "min": -1.0, "max": 1.0}])
+    found = (await client.post("/v1/design", json=body)).json()
+    assert found["stopped_by"] is None
+    front = found["pareto"]
+    assert len(front) >= 8
+    c1 = hand_pitch_both(1.0, -1.0) - hand_pitch_both(0.0, -1.0)
+    zero = -hand_pitch_both(0.0, -1.0) / c1
+    assert 0 < zero < 1
+    p0, a_star = abs(hand_pitch_both(0.0, -1.0)), abs(hand_anti(zero))
+    for design in front:
+        x1 = design["values"]["suspension.front.derivative"]
+        assert design["values"]["suspension.rear.derivative"] == pytest.approx(-1.0, abs=1e-6)
+        assert -1e-6 <= x1 <= zero + 1e-6
+        pitch, anti = abs(design["outputs"]["pitch"]), abs(design["outputs"]["front.anti_percent"])
+        assert pitch == pytest.approx(p0 * (1 - anti / a_star), abs=1e-6 * p0)
+    first, last = front[0], front[-1]
+    assert abs(first["outputs"]["pitch"]) == pytest.approx(0.0, abs=1e-6 * p0)
+    assert abs(first["outputs"]["front.anti_percent"]) == pytest.approx(a_star, rel=1e-6)
+    assert abs(last["outputs"]["front.anti_percent"]) == pytest.approx(0.0, abs=1e-6 * a_star)
+    assert abs(last["outputs"]["pitch"]) == pytest.approx(p0, rel=1e-6)
+
+
+def dominated_by_any(point: np.ndarray, others: np.ndarray, scale: np.ndarray) -> bool:
+    """Whether a row of ``others`` is no worse than ``point`` in both objectives (to
+    1e-9 of each objective's ``scale``: rounding) and better in one by more than 1e-6
+    of its scale."""
+    no_worse = np.all(others <= point + 1e-9 * scale, axis=1)
+    better = np.any(others < point - 1e-6 * scale, axis=1)
+    return bool(np.any(no_worse & better))
+
+
+@pytest.mark.parametrize("changes", [{}, {"targets": [{"output": "front.anti_percent",
+                                                       "min": -40.0, "max": 40.0}]}],
+                         ids=["free", "anti limited"])
+async def test_no_design_dominates_a_front_point(client, changes):
+    # the invariant on the route's own examples: no two front points dominate each
+    # other, and no design of a fine grid of D1 over its range (the objectives by hand)
+    # that meets the targets dominates one
+    body = _body(**changes)
+    front = (await client.post("/v1/design", json=body)).json()["pareto"]
+    assert front
+    g = np.array([[abs(d["outputs"]["pitch"]), abs(d["outputs"]["front.anti_percent"])]
+                  for d in front])
+    grid = np.linspace(-1.0, 1.0, 200_001)
+    pitch = np.abs(hand_pitch(0.0) + (hand_pitch(1.0) - hand_pitch(0.0)) * grid)
+    anti = np.abs(hand_anti(1.0) * grid)
+    meets = anti <= 40.0 if changes else np.ones_like(grid, dtype=bool)
+    designs = np.column_stack([pitch, anti])[meets]
+    scale = np.max(np.abs(designs), axis=0)
+    for i, point in enumerate(g):
+        assert not dominated_by_any(point, np.delete(g, i, axis=0), scale), point
+        assert not dominated_by_any(point, designs, scale), point
 
 
 BAD = [
