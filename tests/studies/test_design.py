@@ -282,3 +282,50 @@ def test_targets_out_of_reach_past_a_bound_answer_the_bound_unmet():
     assert not s.met and s.stopped_by is None
     assert s.x[0] == 1.0
     np.testing.assert_allclose(s.violations, [0.1], atol=1e-12)
+
+
+def test_an_answer_past_a_bound_by_the_optimizers_tolerance_is_clipped_and_met(monkeypatch):
+    # an optimizer whose answer oversteps the top of x1's range by 1e-9 (of the range):
+    # the point clipped to the bound meets y1 >= 1.1 (met only at x1 = 1), so it is the
+    # answer, on the bound
+    import service.model.design_search as search
+
+    found = search._feasible
+
+    def overstepping(model, u0):
+        u = found(model, u0).copy()
+        u[0] = model.problem.upper[0] + 1e-9
+        return u
+
+    monkeypatch.setattr(search, "_feasible", overstepping)
+    n = 5
+    s = solve(curved_in_the_first, np.zeros(n), np.full(n, -0.5), np.ones(n),
+              [Target(0, low=1.1)])
+    assert s.met and s.x[0] == 1.0
+    np.testing.assert_allclose(s.x[1:], 0.0, atol=1e-6)
+
+
+def test_an_optimum_that_fails_the_targets_is_not_answered_by_its_start(monkeypatch):
+    # least y2 = |x|^2 with y1 = x1 + 0.1 x1^2 >= 0.21 on [-1, 1]^2, from the feasible
+    # base (0.9, 0.9): SLSQP made to end short of the limit (infeasible by 1e-6 of the
+    # range in x1), so that its answer fails the target; feasibility restored from
+    # that answer gives a met point far better than SLSQP's start, which is not answered
+    import service.model.design_search as search
+
+    optimal = search._optimal
+    starts = []
+
+    def short(model, u0, scale):
+        starts.append(np.array(u0, dtype=float))
+        u = optimal(model, u0, scale).copy()
+        u[0] -= 1e-6
+        return u
+
+    monkeypatch.setattr(search, "_optimal", short)
+    s = solve(curved_in_the_first, [0.9, 0.9], [-1.0, -1.0], [1.0, 1.0],
+              [Target(0, low=0.21)], Objective(1, "minimize"))
+    assert s.met
+    assert s.outputs[0] >= 0.21 - 1e-9
+    start = 0.9 + starts[0] * 2.0                 # SLSQP's start in the fields' units
+    np.testing.assert_allclose(start, [0.9, 0.9], atol=1e-6)
+    assert s.outputs[1] < 0.25 * float(start @ start)
