@@ -4,7 +4,8 @@ With objectives ``g_1 .. g_k`` to minimise (``minimize`` as is, ``maximize`` neg
 ``minimize_abs`` as ``|value|``), a design dominates another when it is no worse in
 every objective and better in one. The epsilon-constraint method (Haimes et al.,
 1971) minimises ``g_1`` subject to ``g_j <= eps_j`` (j > 1) for a grid of ``eps``
-between each ``g_j``'s best value alone and its value at the best ``g_1``. A solution
+between each ``g_j``'s best value alone and its worst at the designs best in one
+objective (with two objectives, its value at the best ``g_1``). A solution
 of such a problem is only weakly Pareto-optimal: where the minimisers of ``g_1``
 under the limits form a set (a flat objective, a limit that does not bind), the one
 found may be beaten in another objective at no cost in ``g_1``, and the front would
@@ -214,7 +215,7 @@ def design_front(f: Callable[[FloatArray], FloatArray], base: FloatArray, lower:
             used["stopped_by"] = "evaluations" if left < 1 else "seconds"
             return base, np.full(len(objectives), np.nan), False
         solution = solve(f, base if start is None else start, lower, upper, targets + extra,
-                         Objective(objectives[index].column, senses[index]),
+                         objectives[index],
                          max_evaluations=left, max_seconds=seconds)
         assert solution is not None, "solve answers None only when exact_only"
         used["evaluations"] += solution.evaluations
