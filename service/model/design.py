@@ -272,7 +272,7 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
           upper: np.ndarray,
           targets: list[Target], objective: Objective | None = None, *,
           max_evaluations: int = 10_000, max_seconds: float = 10.0,
-          exact_only: bool = False) -> Solution | None:
+          exact_only: bool = False, polish: bool = False) -> Solution | None:
     """The free parameters that meet ``targets`` with the best ``objective``.
 
     Parameters
@@ -296,6 +296,11 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
         Answer None unless the problem is linear equalities with the default
         objective: the case whose work is bounded (one probe, a linear solve and one
         check), so that a caller may run it at once and hand others to a thread.
+    polish : bool
+        Search from the base alone, trying no other start, with fewer SLSQP
+        iterations: for a base that meets the targets already and is near optimal (a
+        lexicographic second solve's, from the first's answer), whose search costs
+        one start, not all of them.
 
     Returns
     -------
@@ -341,11 +346,13 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
             if equalities:
                 consider(linear_equalities(problem, y0, slope, start))
             else:
-                search(model, problem, start, consider, scale=objective_scale(problem, y0))
+                search(model, problem, start, consider, scale=objective_scale(problem, y0),
+                       polish=polish)
         else:
             model = Model(counted, problem)
             y0 = counted.at(start)
-            search(model, problem, start, consider, scale=objective_scale(problem, y0))
+            search(model, problem, start, consider, scale=objective_scale(problem, y0),
+                   polish=polish)
     except _Capped as exc:
         stopped_by = exc.which
     if best["y"] is None:

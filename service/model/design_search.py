@@ -30,6 +30,12 @@ _Grad: TypeAlias = "Callable[[np.ndarray, np.ndarray, np.ndarray], Any]"
 #: more than the targets' own slack allows. 1e-4 of the range covers slopes down to
 #: 3e-4 output units; a point on the bound is kept only if it ranks better.
 BOUND_TOLERANCE = 1e-4
+#: SLSQP's iterations in a search, and in a polish (:func:`search`): a polish starts
+#: at a point already met and near optimal (a lexicographic second solve's), where a
+#: degenerate problem (its objective held at its best) would spend every iteration
+#: on gains of rounding's order.
+_ITERATIONS = 200
+_POLISH_ITERATIONS = 10
 #: Corners tried as starts beyond the base and the midpoint (the first in a fixed
 #: order: 2^n grows too fast to try all for 8 free parameters).
 _MAX_CORNERS = 16
@@ -115,8 +121,10 @@ def _objective(problem: Problem, scale: float) -> tuple[_Fun, _Grad]:
             (lambda u, y, jac: 2.0 * y[o.column] * jac[o.column] / scale ** 2))
 
 
-def _optimal(model: Model, u0: np.ndarray, scale: float) -> np.ndarray:
-    """SLSQP on the objective subject to the targets, from the feasible ``u0``."""
+def _optimal(model: Model, u0: np.ndarray, scale: float,
+             iterations: int = _ITERATIONS) -> np.ndarray:
+    """SLSQP on the objective subject to the targets, from the feasible ``u0``, for at
+    most ``iterations`` iterations."""
     from scipy.optimize import minimize
 
     p = model.problem
@@ -145,7 +153,7 @@ def _optimal(model: Model, u0: np.ndarray, scale: float) -> np.ndarray:
         return grad(u, y, jac)
 
     result = minimize(f, u0, jac=g, method="SLSQP", bounds=list(zip(p.lower, p.upper)),
-                      constraints=constraints, options={"ftol": 1e-14, "maxiter": 200})
+                      constraints=constraints, options={"ftol": 1e-14, "maxiter": iterations})
     u_best: np.ndarray = np.clip(result.x, p.lower, p.upper)
     return u_best
 
@@ -202,19 +210,23 @@ def _accepted(consider: Callable[[np.ndarray], tuple[int, float]], problem: Prob
 
 
 def search(model: Model, problem: Problem, base_start: np.ndarray,
-           consider: Callable[[np.ndarray], tuple[int, float]], scale: float) -> None:
-    """Feasibility from each start in turn until one is met, then optimality.
+           consider: Callable[[np.ndarray], tuple[int, float]], scale: float,
+           polish: bool = False) -> None:
+    """Feasibility from each start in turn until one is met, then optimality; with
+    ``polish``, from the base's start alone and with fewer SLSQP iterations.
 
     Each optimizer's answer counts where it is or on the bounds it is within
     tolerance of (:func:`_accepted`); where SLSQP's answer fails the targets,
     feasibility is restored from that answer (not from its start), so that a met
     point near the optimum competes with the start."""
-    for u0 in _starts(problem, base_start):
+    starts = iter([base_start]) if polish else _starts(problem, base_start)
+    iterations = _POLISH_ITERATIONS if polish else _ITERATIONS
+    for u0 in starts:
         rank, u = _accepted(consider, problem, _feasible(model, u0))
         if rank[0] == 0:
             if problem.objective is None and not problem.targets:
                 return
-            u_best = _optimal(model, u, scale)
+            u_best = _optimal(model, u, scale, iterations)
             if _accepted(consider, problem, u_best)[0][0] != 0:
                 _accepted(consider, problem, _feasible(model, u_best))
             return

@@ -215,8 +215,8 @@ def design_front(f: Callable[[FloatArray], FloatArray], base: FloatArray, lower:
             used["stopped_by"] = "evaluations" if left < 1 else "seconds"
             return base, np.full(len(objectives), np.nan), False
         solution = solve(f, base if start is None else start, lower, upper, targets + extra,
-                         objectives[index],
-                         max_evaluations=left, max_seconds=seconds)
+                         objectives[index], max_evaluations=left, max_seconds=seconds,
+                         polish=start is not None)
         assert solution is not None, "solve answers None only when exact_only"
         used["evaluations"] += solution.evaluations
         if solution.stopped_by is not None:

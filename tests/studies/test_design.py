@@ -315,9 +315,9 @@ def test_an_optimum_that_fails_the_targets_is_not_answered_by_its_start(monkeypa
     optimal = search._optimal
     starts = []
 
-    def short(model, u0, scale):
+    def short(model, u0, scale, *args):
         starts.append(np.array(u0, dtype=float))
-        u = optimal(model, u0, scale).copy()
+        u = optimal(model, u0, scale, *args).copy()
         u[0] -= 1e-6
         return u
 
