@@ -33,7 +33,8 @@ Two paths:
   :data:`~service.model.design_search.BOUND_TOLERANCE` of (bounded least squares stops
   short of a bound by its own tolerance, so a target met only on a bound would
   otherwise be missed); where SLSQP's answer fails the targets, feasibility is
-  restored from that answer rather than its start being kept unannounced.
+  restored from that answer, so that a met point near the optimum competes with
+  SLSQP's start.
 
 Every step is deterministic: the same problem gives the same answer, unless the
 wall-time cap stops the search (the evaluation cap is deterministic).
