@@ -28,7 +28,13 @@ Two paths:
   finds a feasible point (from the base, then from the bounds' midpoint and
   corners, in a fixed order, until one is feasible); SLSQP then minimises the
   objective subject to the targets from that point. Infeasible problems answer the
-  point of least squared violation found.
+  point of least squared violation found. An optimizer's answer counts clipped to the
+  bounds and, where the targets fail there, on the bounds it lies within
+  :data:`~service.model.design_search.BOUND_TOLERANCE` of (bounded least squares stops
+  short of a bound by its own tolerance, so a target met only on a bound would
+  otherwise be missed); where SLSQP's answer fails the targets, feasibility is
+  restored from that answer, so that a met point near the optimum competes with
+  SLSQP's start.
 
 Every step is deterministic: the same problem gives the same answer, unless the
 wall-time cap stops the search (the evaluation cap is deterministic).
@@ -197,7 +203,7 @@ def met_each(targets: list[Target], v: np.ndarray) -> np.ndarray:
 
 
 class Counted:
-    """``f`` in the normalised variables, counted and capped, the last call cached."""
+    """``f`` in the normalised variables, counted and capped, the last calls cached."""
 
     def __init__(self, f: Callable[[np.ndarray], np.ndarray], base: np.ndarray,
                  scale: np.ndarray, max_evaluations: int, max_seconds: float) -> None:
@@ -220,10 +226,12 @@ class Counted:
         return np.asarray(self.f(self.base + u * self.scale), dtype=float).reshape(len(u), -1)
 
     def at(self, u: np.ndarray) -> np.ndarray:
-        """Outputs at one normalised point (cached: optimizers ask twice)."""
+        """Outputs at one normalised point (cached: optimizers ask twice; the last two
+        points, as an answer and its point on the bounds are asked in turn)."""
         key = np.asarray(u, dtype=float).tobytes()
         if key not in self._cache:
-            self._cache = {key: self.points(u)[0]}
+            y = self.points(u)[0]
+            self._cache = {**dict(list(self._cache.items())[-1:]), key: y}
         return self._cache[key]
 
     def jacobian(self, u: np.ndarray, lower: np.ndarray,
@@ -265,7 +273,7 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
           upper: np.ndarray,
           targets: list[Target], objective: Objective | None = None, *,
           max_evaluations: int = 10_000, max_seconds: float = 10.0,
-          exact_only: bool = False) -> Solution | None:
+          exact_only: bool = False, polish: bool = False) -> Solution | None:
     """The free parameters that meet ``targets`` with the best ``objective``.
 
     Parameters
@@ -289,6 +297,11 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
         Answer None unless the problem is linear equalities with the default
         objective: the case whose work is bounded (one probe, a linear solve and one
         check), so that a caller may run it at once and hand others to a thread.
+    polish : bool
+        Search from the base alone, trying no other start, with fewer SLSQP
+        iterations: for a base that meets the targets already and is near optimal (a
+        lexicographic second solve's, from the first's answer), whose search costs
+        one start, not all of them.
 
     Returns
     -------
@@ -334,11 +347,13 @@ def solve(f: Callable[[np.ndarray], np.ndarray], base: np.ndarray, lower: np.nda
             if equalities:
                 consider(linear_equalities(problem, y0, slope, start))
             else:
-                search(model, problem, start, consider, scale=objective_scale(problem, y0))
+                search(model, problem, start, consider, scale=objective_scale(problem, y0),
+                       polish=polish)
         else:
             model = Model(counted, problem)
             y0 = counted.at(start)
-            search(model, problem, start, consider, scale=objective_scale(problem, y0))
+            search(model, problem, start, consider, scale=objective_scale(problem, y0),
+                   polish=polish)
     except _Capped as exc:
         stopped_by = exc.which
     if best["y"] is None:
