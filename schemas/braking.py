@@ -20,7 +20,7 @@ DEFAULT_ADHESION = (0.3, 0.5, 0.8, 1.0)
 
 
 class Distribution(StrictModel):
-    """The installed brake balance, in either form of ``longitudinal``."""
+    """The installed brake balance, in either form of `longitudinal`."""
 
     front_fraction: float | None = Field(
         None, ge=0, le=1, description="Front share of the brake force, Fx1/Fx, in [0, 1] [-]")
@@ -161,7 +161,7 @@ class Regulation(ResultModel):
 
 
 class BrakingAttitude(ResultModel):
-    """The steady-state attitude at each braking rate (``longitudinal.acceleration_g = -z``)."""
+    """The steady-state attitude at each braking rate (`longitudinal.acceleration_g = -z`)."""
 
     bounce: list[float | None] = Field(
         description="Steady-state bounce Z, down positive; null at a rate that needs no "

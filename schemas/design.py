@@ -37,7 +37,7 @@ class FreeField(StrictModel):
 
 
 class DesignTarget(StrictModel):
-    """A target on one output: ``equals`` (within ``tolerance``), or ``min`` and/or ``max``."""
+    """A target on one output: `equals` (within `tolerance`), or `min` and/or `max`."""
 
     output: Output = Field(description="The output, by dotted response path")
     equals: float | None = Field(

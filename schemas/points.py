@@ -46,7 +46,7 @@ class ModesInputs(StrictModel):
 
 class BrakingInputs(StrictModel):
     """The brake balance's inputs, evaluated at the design's own braking rate
-    (``-longitudinal.acceleration_g``) and distribution."""
+    (`-longitudinal.acceleration_g`) and distribution."""
 
     adhesion: float = Field(gt=0, le=2, description="Road adhesion coefficient mu [-]")
     category: Literal["M1", "N1"] = Field(

@@ -345,7 +345,7 @@ class Traction(StrictModel):
 
 class SteadyLongitudinal(Longitudinal):
     """The longitudinal ground force and its front-rear distribution; with a front- or
-    rear-drive ``traction`` the distribution is the drive's, and none is given."""
+    rear-drive `traction` the distribution is the drive's, and none is given."""
 
     @model_validator(mode="after")
     def _one_form(self) -> Self:        # replaces Longitudinal's: the distribution optional here

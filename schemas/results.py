@@ -193,7 +193,7 @@ class AxleSeries(ResultModel):
     stop_force: list[float] = Field(
         description="Force in the bump stop (> 0) or rebound stop (< 0); 0 when clear [N]")
     tyre_load_change: list[float] | None = Field(
-        description="Dynamic tyre load Kt*t + Ct*t', more load positive; null for 2-DOF [N]")
+        description="Dynamic tyre load `Kt*t + Ct*t'`, more load positive; null for 2-DOF [N]")
     wheel: list[float] | None = Field(
         description="Wheel (unsprung) displacement from static, down positive; null for "
                     "2-DOF [m]")

@@ -61,7 +61,7 @@ class Band(StrictModel):
 
 class RideInputs(StrictModel):
     """The ride's inputs besides the car: the road, the seats and the rms band (a
-    design point's ``ride``, and part of ``/v1/ride``'s body)."""
+    design point's `ride`, and part of `/v1/ride`'s body)."""
 
     road: RoughRoad = Field(description="The ISO 8608 road and the speed")
     seats: list[Seat] = Field(default_factory=list, max_length=16,

@@ -17,7 +17,7 @@ __all__ = ["Axis", "SweepRequest", "SweepPlotRequest"]
 
 
 class Axis(StrictModel):
-    """One swept parameter: explicit ``values``, or ``start``/``stop``/``num``."""
+    """One swept parameter: explicit `values`, or `start`/`stop`/`num`."""
 
     parameter: str = Field(
         description="Dotted path of a numeric field of the base request, e.g. "
@@ -65,7 +65,7 @@ class SweepRequest(StrictModel):
 
 
 class SweepPlotRequest(SweepRequest):
-    """A sweep drawn as curves of ``y`` against ``x``, one per value of ``series``."""
+    """A sweep drawn as curves of `y` against `x`, one per value of `series`."""
 
     x: str = Field(description="The axis parameter on the horizontal axis")
     y: Output = Field(description="The output column on the vertical axis")

@@ -58,7 +58,7 @@ async def braking(body: BrakingRequest, request: Request) -> Response:
     """Axle loads, each axle's adhesion utilisation, the ideal distribution, the
     critical rate z*, which axle locks first, the efficiency, the largest rate on
     each road, and the regulation's failing ranges; with a suspension, bounce and
-    pitch at each rate. ``POST /v1/braking/plot`` plots the utilisation curves
+    pitch at each rate. `POST /v1/braking/plot` plots the utilisation curves
     against the regulation's bounds."""
     return await answer(request, body, image_format(request))
 

@@ -49,12 +49,12 @@ EXAMPLES = {
 )
 async def design(body: DesignRequest,
                  request: Request) -> Response:
-    """The values of the ``free`` fields, within their bounds, that meet every target,
-    with the smallest normalised change from the base (or the best ``objective``);
+    """The values of the `free` fields, within their bounds, that meet every target,
+    with the smallest normalised change from the base (or the best `objective`);
     the steady state there. Problems linear in the free fields are solved as linear
     algebra; others by scipy.optimize from a fixed set of starts. Targets that cannot
-    all be met answer ``met: false`` and the point of least squared violation.
-    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``)."""
+    all be met answer `met: false` and the point of least squared violation.
+    `Prefer: respond-async` runs it as a job (`/v1/jobs`)."""
     if (job := await respond_async(request, "design", body)) is not None:
         return job
     settings = request.app.state.settings

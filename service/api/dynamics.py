@@ -66,7 +66,7 @@ async def time_response(request: Request, body: TimeResponseRequest) -> Response
     """Bounce, pitch, their accelerations and each axle's suspension deflection (with
     unsprung masses also the wheels and tyre loads) against time, from rest under a
     ramped or tabulated longitudinal force and a road (a table, a cosine bump or
-    pothole, a random ISO 8608 road); ``POST /v1/response/plot`` plots bounce and
+    pothole, a random ISO 8608 road); `POST /v1/response/plot` plots bounce and
     pitch. Linear cars are integrated exactly; with spring curves, stops or
     derivative curves numerically, each kink (a stop contact) located as an event."""
     return await answer(request, body, image_format(request))

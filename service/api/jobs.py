@@ -391,7 +391,7 @@ _STATUS_RESPONSE: dict[int | str, dict[str, Any]] = {200: {"description": "The j
                  "schema": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 100},
                  "description": "Most jobs listed"}]})
 async def list_jobs(request: Request) -> Response:
-    """The jobs made with the caller's key (``?status=``, ``?limit=``)."""
+    """The jobs made with the caller's key (`?status=`, `?limit=`)."""
     status = request.query_params.get("status")
     if status is not None and status not in _STATUSES:
         raise invalid(["status"], f"status must be one of {', '.join(_STATUSES)}",
@@ -425,8 +425,8 @@ def _event(name: str, body: _Status) -> bytes:
                              "content": {EVENT_STREAM: {"schema": {"type": "string"}}}},
                        **problems(404)}, openapi_extra=_JOB_ID)
 async def job_events(request: Request) -> Response:
-    """``event: progress`` with the status at least every 2 s while the job is accepted
-    or running, then ``event: status`` with its final status, and the stream ends."""
+    """`event: progress` with the status at least every 2 s while the job is accepted
+    or running, then `event: status` with its final status, and the stream ends."""
     manager, job = await _job(request)
     owner = request.scope.get(OWNER, "")
 
@@ -466,9 +466,9 @@ def _result_type(request: Request, kind: str) -> str:
                        **problems(404, 406, 409)}, openapi_extra=_JOB_ID)
 async def job_results(request: Request) -> Response:
     """The JSON answer the synchronous request gives, byte for byte; 409 until
-    successful. ``/results/csv``, ``/results/npz`` and ``/results/parquet`` give a column
-    job's results as CSV (the synchronous request's, byte for byte), ``.npz`` or Parquet
-    (one row group per chunk), as does this operation with that ``Accept``."""
+    successful. `/results/csv`, `/results/npz` and `/results/parquet` give a column
+    job's results as CSV (the synchronous request's, byte for byte), `.npz` or Parquet
+    (one row group per chunk), as does this operation with that `Accept`."""
     manager, job = await _job(request)
     return await _results(manager, job, _result_type(request, job.kind))
 
@@ -525,7 +525,7 @@ async def _threaded(blocks: Generator[bytes, None, None]) -> AsyncIterator[bytes
 @router.delete("/{job_id}", summary="Stop a job and delete its results",
                responses={**_STATUS_RESPONSE, **problems(404)}, openapi_extra=_JOB_ID)
 async def dismiss_job(request: Request) -> Response:
-    """A running job stops within 2 s; its results are deleted; status ``dismissed``."""
+    """A running job stops within 2 s; its results are deleted; status `dismissed`."""
     manager, job = await _job(request)
     await _store(manager.dismiss, job.id)
     dismissed = await _store(manager.store.get, job.id)

@@ -43,7 +43,7 @@ def _figure(number: int, fmt: str) -> bytes:
             openapi_extra=path_parameter("number", {"type": "integer"},
                                          f"Figure number, {FIRST} to {LAST}"))
 async def paper_figure(request: Request) -> Response:
-    """SVG, or PNG with ``Accept: image/png``."""
+    """SVG, or PNG with `Accept: image/png`."""
     text = request.path_params["number"]
     # ASCII digits only: int() would also take " 5", "1_0" and other scripts' digits
     digits = text[1:] if text.startswith("-") else text

@@ -35,7 +35,7 @@ def _format(request: Request) -> str:
              response_class=Response, responses={**returns(None, media_types=IMAGES), **_ERRORS},
              openapi_extra=described_examples(ride.EXAMPLES))
 async def ride_plot(body: RideRequest, request: Request) -> Response:
-    """The body of ``POST /v1/ride``; its transmissibilities drawn, SVG or PNG."""
+    """The body of `POST /v1/ride`; its transmissibilities drawn, SVG or PNG."""
     return await ride.answer(request, body, _format(request))
 
 
@@ -46,7 +46,7 @@ async def ride_plot(body: RideRequest, request: Request) -> Response:
                  name: example for name, example in braking.EXAMPLES.items()
                  if "states" not in example["value"]}))
 async def braking_plot(body: BrakingRequest, request: Request) -> Response:
-    """The body of ``POST /v1/braking``; each axle's adhesion utilisation against the
+    """The body of `POST /v1/braking`; each axle's adhesion utilisation against the
     regulation's bounds, SVG or PNG."""
     return await braking.answer(request, body, _format(request))
 
@@ -56,6 +56,6 @@ async def braking_plot(body: BrakingRequest, request: Request) -> Response:
              responses={**returns(None, media_types=IMAGES), **_ERRORS},
              openapi_extra=examples(dynamics.RESPONSE_EXAMPLES))
 async def time_response_plot(body: TimeResponseRequest, request: Request) -> Response:
-    """The body of ``POST /v1/response``; bounce and pitch against time with their
+    """The body of `POST /v1/response`; bounce and pitch against time with their
     steady states, SVG or PNG."""
     return await dynamics.answer(request, body, _format(request))

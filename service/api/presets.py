@@ -209,10 +209,10 @@ async def list_presets() -> Response:
             responses={**returns(Preset), **problems(404)},
             openapi_extra=path_parameter("preset_id", {"type": "string"}, "Preset id"))
 async def get_preset(request: Request) -> Response:
-    """One preset by id: ``paper-conventional`` or ``paper-coupled``: its steady-state
-    ``request``, and in ``bodies`` one body per endpoint (``steady-state``, ``modes``,
-    ``ride``, ``response``, ``braking``, ``design``, ``sweeps``, ``samples``,
-    ``sensitivity``), each answered 200 as
+    """One preset by id: `paper-conventional` or `paper-coupled`: its steady-state
+    `request`, and in `bodies` one body per endpoint (`steady-state`, `modes`,
+    `ride`, `response`, `braking`, `design`, `sweeps`, `samples`,
+    `sensitivity`), each answered 200 as
     it is; the ride and response bodies add wheels and tyres, which Table 1 does not
     give."""
     preset_id = request.path_params["preset_id"]

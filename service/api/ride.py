@@ -61,7 +61,7 @@ async def ride_on_road(body: RideRequest,
     else the 2-DOF body) to an ISO 8608 road at a speed, the rear wheel meeting the
     front wheel's road L/V later; rms values over the band; Wk- and We-weighted comfort,
     the vibration total value and the ISO 2631-1 Annex C reactions, at the c.g. and
-    each seat. ``POST /v1/ride/plot`` plots the transmissibilities."""
+    each seat. `POST /v1/ride/plot` plots the transmissibilities."""
     return await answer(request, body, image_format(request))
 
 

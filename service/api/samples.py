@@ -58,11 +58,11 @@ def _answer(request: SamplesRequest, max_points: int, media_type: str) -> Respon
 )
 async def samples(request: Request, body: SamplesRequest) -> Response:
     """The outputs at quasi-random (or random) points of the parameters' distributions,
-    seeded: one column per parameter and output, with ``summary``.
+    seeded: one column per parameter and output, with `summary`.
 
-    ``POST /v1/samples/csv``, ``/v1/samples/npz`` and ``/v1/samples/parquet`` answer the
-    columns alone as CSV, numpy's ``.npz`` or Parquet (as does this operation with that
-    ``Accept``). ``Prefer: respond-async`` runs it as a job (``/v1/jobs``; its result is
+    `POST /v1/samples/csv`, `/v1/samples/npz` and `/v1/samples/parquet` answer the
+    columns alone as CSV, numpy's `.npz` or Parquet (as does this operation with that
+    `Accept`). `Prefer: respond-async` runs it as a job (`/v1/jobs`; its result is
     the JSON answer)."""
     return await _samples(request, body, column_media_type(request))
 
@@ -74,7 +74,7 @@ def _byte_form(media_type: str,
 
     form.__name__ = f"samples_{name}"
     form.__doc__ = (f"The sampled columns alone (no summary) as {name.upper()}: the "
-                    "parameters' and outputs' columns of ``POST /v1/samples``.")
+                    "parameters' and outputs' columns of `POST /v1/samples`.")
     return router.post(f"/samples/{name}", summary=f"Sampled designs' columns, as {name}",
                        response_class=Response, openapi_extra=examples(_EXAMPLE),
                        responses={**returns(None, media_types={media_type:

@@ -43,7 +43,7 @@ def _answer(request: SensitivityRequest, max_evaluations: int) -> Response:
 async def sensitivity(request: Request, body: SensitivityRequest) -> Response:
     """First-order and total Sobol' indices of each output over independent uniform
     parameters, with asymptotic 95 % confidence half-widths: N (D + 2) evaluations.
-    ``Prefer: respond-async`` runs it as a job (``/v1/jobs``)."""
+    `Prefer: respond-async` runs it as a job (`/v1/jobs`)."""
     if (job := await respond_async(request, "sensitivity", body)) is not None:
         return job
     limit = request.app.state.settings.sensitivity_max_evaluations

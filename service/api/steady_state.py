@@ -46,7 +46,7 @@ _ERRORS = problems(400, 413, 415, 422)
 )
 async def steady_state_single(body: SteadyStateRequest) -> Response:
     """Bounce, pitch, its breakdown into load transfer and geometry, and per-axle results;
-    ``warnings`` when a number looks like another unit, an axle has more than 100 %
+    `warnings` when a number looks like another unit, an axle has more than 100 %
     anti or a wheel is near lift-off."""
     return Response(single_json(body.model_dump(exclude_none=True)),
                     media_type="application/json")
@@ -109,10 +109,10 @@ async def steady_state_columns(body: ColumnsRequest,  # type: ignore[valid-type]
     """A steady-state request whose numbers may be arrays, one value per row.
 
     Scalars apply to every row. The answer holds one array per output, named by its
-    dotted response path, as for sweeps; ``POST /v1/steady-state/columns/csv`` and
-    ``/npz`` answer the same table as CSV and as numpy's ``.npz``. For many rows this
-    is far cheaper to parse, compute and write than a batch of objects (``Prefer:
-    respond-async`` runs it as a job, ``/v1/jobs``); use a batch
+    dotted response path, as for sweeps; `POST /v1/steady-state/columns/csv` and
+    `/npz` answer the same table as CSV and as numpy's `.npz`. For many rows this
+    is far cheaper to parse, compute and write than a batch of objects (`Prefer:
+    respond-async` runs it as a job, `/v1/jobs`); use a batch
     when rows differ in structure (suspension type, derivative or instant centre,
     distribution form).
     """
@@ -144,7 +144,7 @@ async def steady_state_columns_csv(body: ColumnsRequest,  # type: ignore[valid-t
 # ColumnsRequest is built by columnar(): a value, which mypy takes for no type
 async def steady_state_columns_npz(body: ColumnsRequest,  # type: ignore[valid-type]
                                    request: Request) -> Response:
-    """The column form's table as an uncompressed ``.npz``, one float64 array per
+    """The column form's table as an uncompressed `.npz`, one float64 array per
     output (NaN where undefined)."""
     return await _columns(body, request, NPZ)
 

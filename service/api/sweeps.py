@@ -72,9 +72,9 @@ def _sweep_response(request: SweepRequest, max_points: int, media_type: str) -> 
 async def sweep(request: Request, body: SweepRequest) -> Response:
     """Every output as a column over the grid.
 
-    ``POST /v1/sweeps/csv`` answers the same grid as CSV, ``POST /v1/sweeps/npz`` as
-    numpy's uncompressed ``.npz`` (one float64 array per column: the fastest for big
-    grids). ``Prefer: respond-async`` runs it as a job (``/v1/jobs``).
+    `POST /v1/sweeps/csv` answers the same grid as CSV, `POST /v1/sweeps/npz` as
+    numpy's uncompressed `.npz` (one float64 array per column: the fastest for big
+    grids). `Prefer: respond-async` runs it as a job (`/v1/jobs`).
     """
     return await _sweep(request, body, column_media_type(request))
 
@@ -94,7 +94,7 @@ async def sweep_csv(request: Request, body: SweepRequest) -> Response:
              responses={**returns(None, media_types={NPZ: COLUMN_MEDIA[NPZ]}),
                         **problems(400, 413, 415, 422)})
 async def sweep_npz(request: Request, body: SweepRequest) -> Response:
-    """The grid as an uncompressed ``.npz``, one float64 array per column (NaN where
+    """The grid as an uncompressed `.npz`, one float64 array per column (NaN where
     an output is undefined)."""
     return await _sweep(request, body, NPZ)
 
@@ -146,7 +146,7 @@ def _plot(request: SweepPlotRequest, max_points: int, png: bool) -> Response:
     responses={**returns(None, media_types=IMAGES), **problems(400, 413, 415, 422)},
 )
 async def sweep_plot(request: Request, body: SweepPlotRequest) -> Response:
-    """Output ``y`` against axis ``x``, one curve per ``series`` value; SVG or PNG."""
+    """Output `y` against axis `x`, one curve per `series` value; SVG or PNG."""
     limit = request.app.state.settings.sweep_max_points
     cost = plot_cost(min(grid_size(body), PLOT_MAX_POINTS),
                      await off_loop_if_large(request, base_elements, body))
