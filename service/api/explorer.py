@@ -25,11 +25,12 @@ CSP = ("default-src 'self'; img-src 'self' blob:; object-src 'none'; base-uri 'n
        "form-action 'none'; frame-ancestors 'none'")
 
 #: The page's ES modules, served as they are (no bundler): the entry module, which
-#: ``index.html`` loads, and every module it imports, each by its plain file name.
+#: ``index.html`` loads, and every module it imports, each by its plain file name;
+#: ``markdown-it.js`` is the browser build of the markdown-it package.json pins.
 MODULES = ("explorer.js", "util.js", "units.js", "http.js", "schema.js", "form.js",
            "problems.js", "tables.js", "charts.js", "panel.js", "steady.js", "sweep.js",
            "dynamics.js", "ride.js", "braking.js", "design.js", "studies.js", "baseline.js",
-           "state.js")
+           "state.js", "help.js", "markdown-it.js")
 
 #: File name -> media type of each asset the page loads: only these names are served.
 ASSETS = {**dict.fromkeys(MODULES, "text/javascript; charset=utf-8"),

@@ -1,6 +1,7 @@
 // The request form, built from a schema: one node per field, nested objects as
 // fieldsets, unions as a select of their options.
 
+import {helpNode} from "./help.js";
 import {describe, optionNames} from "./schema.js";
 import {fromShown, shownUnit, toShown} from "./units.js";
 import {el, idFor, parseNumber, splitUnit} from "./util.js";
@@ -17,7 +18,7 @@ function fieldShell(path, name, info, required) {
   const label = el("label", {for: id}, words(name),
     unit ? el("span", {class: "unit", "data-si": unit, text: ` [${shownUnit(unit)}]`}) : null,
     required ? null : el("span", {class: "optional", text: " optional"}));
-  const help = text ? el("small", {class: "help", id: id + "-help", text}) : null;
+  const help = text ? helpNode(text, {id: id + "-help"}) : null;
   const error = el("div", {class: "error", id: id + "-error"});
   const wrapper = el("div", {class: "field", "data-path": path, "data-kind": info.kind}, label);
   return {id, wrapper, help, error, unit, describedBy: [help && help.id, error.id].filter(Boolean).join(" ")};
@@ -125,7 +126,7 @@ export function objectNode(path, name, info, required, onChange, bare = false) {
       toggle = el("input", {type: "checkbox", id: idFor("f", path) + "-on"});
       legend.append(el("label", {for: toggle.id}, toggle, " " + words(name)));
     }
-    if (text || unit) legend.append(el("small", {class: "help", text: " " + text + (unit ? ` [${unit}]` : "")}));
+    if (text || unit) legend.append(" ", helpNode(text + (unit ? ` [${unit}]` : "")));
     box.append(legend);
   }
   box.append(error, body);
@@ -174,7 +175,7 @@ function choiceNode(path, name, info, required, onChange) {
   const {text} = splitUnit(info.description);
   const box = el("fieldset", {class: "group", "data-path": path, "data-kind": "choice"},
     el("legend", {}, el("label", {for: id}, words(name) + " "), select,
-      text ? el("small", {class: "help", text: " " + text}) : null),
+      text ? " " : null, text ? helpNode(text) : null),
     el("div", {class: "error", id: idFor("f", path) + "-error"}));
   let current = null;
   const show = (index, value) => {

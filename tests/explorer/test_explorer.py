@@ -78,12 +78,35 @@ async def test_an_unknown_asset_is_a_problem_404(client):
 IMPORT = re.compile(r'^import\s*\{[^}]*\}\s*from\s*"([^"]+)";$', re.M)
 
 
+#: Libraries copied as their authors build them for browsers (package.json pins each):
+#: file name -> (npm package, the file in it). They are read as they are shipped, not
+#: kept small, so the size rule of the page's own modules does not hold them.
+VENDORED = {"markdown-it.js": ("markdown-it", "dist/browser/markdown-it.esm.min.mjs")}
+
+
 def test_every_module_of_the_page_is_small_and_on_the_served_list():
     on_disk = sorted(path.name for path in WEB.glob("*.js"))
     assert on_disk == sorted(MODULES)
     for name in on_disk:
+        if name in VENDORED:
+            continue
         lines = (WEB / name).read_text().count("\n")
         assert lines <= 800, (name, lines)
+
+
+@pytest.mark.parametrize("name", sorted(VENDORED))
+def test_a_vendored_library_is_the_pinned_packages_own_build(name):
+    package, build = VENDORED[name]
+    pinned = json.loads((ROOT / "package.json").read_text())["dependencies"][package]
+    assert re.fullmatch(r"\d+\.\d+\.\d+", pinned), pinned      # an exact version
+    text = (WEB / name).read_text()
+    # its licence header, kept, names the version package.json pins
+    assert text.startswith(f"/*! {package} {pinned} ") and "@license MIT */" in text.split("\n")[0]
+    installed = ROOT / "node_modules" / package
+    if not (installed / build).exists():
+        pytest.skip(f"{package} is not installed here (.ci/run runs npm ci)")
+    assert json.loads((installed / "package.json").read_text())["version"] == pinned
+    assert (WEB / name).read_bytes() == (installed / build).read_bytes()
 
 
 def test_the_entry_module_imports_every_module_by_a_relative_path():
@@ -134,11 +157,21 @@ async def test_the_page_is_not_part_of_the_api_description(client):
     assert not {"/", "/explorer", "/explorer/{name}"} & set(paths)
 
 
+#: A vendored library's licence header, ``/*! name version <home page> @license ... */``.
+LICENCE_HEADER = re.compile(r"\A/\*! [^\n]*? @license [^\n]*?\*/\n")
+
+
 def test_no_file_of_the_page_names_another_origin():
     for path in WEB.iterdir():
         text = path.read_text()
         # the SVG namespace is a name, not a resource
         text = text.replace('"http://www.w3.org/2000/svg"', "")
+        if path.name in VENDORED:
+            # a licence header names the library's home page, which nothing loads; and
+            # markdown-it's link finder writes a scheme before a found address
+            # (`http://${...}`), which names no host
+            assert LICENCE_HEADER.match(text), path.name
+            text = LICENCE_HEADER.sub("", text).replace("`http://${", "`${")
         assert not re.search(r"https?://|//[a-z0-9.-]+\.[a-z]{2,}/", text, re.I), path.name
 
 
@@ -268,6 +301,45 @@ def test_the_page_loads_with_no_request_leaving_the_origin(visit, live_server):
     modules = [path for path in map(lambda url: urlsplit(url).path, v.requested)
                if path.endswith(".js")]
     assert sorted(modules) == sorted("/explorer/" + name for name in MODULES)
+
+
+@needs_browser
+def test_help_texts_show_the_descriptions_commonmark_formatted(visit):
+    v = visit()
+    page = v.open()
+    doc = json.loads((ROOT / "openapi" / "openapi.json").read_text())
+    description = doc["components"]["schemas"]["SteadyLongitudinal"]["description"]
+    spans = re.findall(r"`([^`]+)`", description)
+    assert spans                     # the document's inline code, written in CommonMark
+    help_ = page.locator('fieldset[data-path="longitudinal"] > legend .help')
+    assert help_.locator("code").all_inner_texts() == spans
+    # no help text on the page shows markup as it is written
+    texts = page.locator(".help").all_inner_texts()
+    assert len(texts) > 20
+    assert not [text for text in texts if "`" in text or "**" in text], texts
+
+
+@needs_browser
+def test_help_shows_paragraphs_lists_and_links_and_never_a_descriptions_html(visit):
+    v = visit()
+    page = v.open()
+    shown = page.evaluate("""async () => {
+      const {helpNode} = await import(new URL("explorer/help.js", document.baseURI).href);
+      const show = (text) => { const n = helpNode(text); return [n.tagName, n.innerHTML]; };
+      return {
+        inline: show("Give `x` in *metres*; see [the sweep](#sweep)."),
+        blocks: show("First.\\n\\n- one\\n- two"),
+        hostile: show('<img src=x onerror="window.hit=1"> <b>b</b> [go](javascript:window.hit=2)'),
+        hit: window.hit ?? null};
+    }""")
+    # the CommonMark spec's HTML of each text
+    assert shown["inline"] == ["SMALL", 'Give <code>x</code> in <em>metres</em>; see '
+                               '<a href="#sweep">the sweep</a>.']
+    assert shown["blocks"] == ["DIV", "<p>First.</p>\n<ul>\n<li>one</li>\n<li>two</li>\n</ul>\n"]
+    tag, html = shown["hostile"]
+    assert tag == "SMALL" and "<img" not in html and "<b>" not in html and "<a" not in html
+    assert html.startswith("&lt;img src=x")           # shown as text
+    assert shown["hit"] is None
 
 
 @needs_browser
