@@ -32,7 +32,8 @@ Kind = Literal[
     "validation", "wheel-lift", "no-unique-equilibrium", "not-converged", "overflow",
     "model-domain", "work-limit", "malformed-body", "bad-header", "unauthorized",
     "not-found", "method-not-allowed", "not-acceptable", "request-timeout",
-    "job-conflict", "job-quota", "too-large", "unsupported-media-type", "headers-too-large",
+    "job-conflict", "job-quota", "stream-limit", "too-large", "unsupported-media-type",
+    "headers-too-large",
     "internal-error", "job-process-lost", "over-budget", "deadline",
     "too-many-connections", "store-unavailable", "storage-full",
 ]
@@ -162,6 +163,14 @@ _KINDS = (
         "the detail names the quota.",
         "For active jobs, wait (Retry-After) until one ends; for stored jobs or bytes, "
         "dismiss (DELETE) finished jobs you no longer need.", default=True),
+    ProblemKind(
+        "stream-limit", 429, "Too many event streams open",
+        "A job's event stream was asked for while the job, or the key (without keys: "
+        "the one anonymous owner), has as many streams open as the service allows "
+        "(ATTITUDE_JOB_EVENT_STREAMS_PER_JOB, ATTITUDE_JOB_EVENT_STREAMS_PER_KEY); the "
+        "detail names the limit.",
+        "Close a stream you no longer read and retry after the Retry-After seconds, or "
+        "poll the job's status (GET /v1/jobs/{jobID}) instead."),
     ProblemKind(
         "too-large", 413, "The request is too large",
         "The body is larger than the service accepts, or it holds more items or rows "

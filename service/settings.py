@@ -127,3 +127,12 @@ class Settings(BaseSettings):
     job_max_bytes: int = Field(
         5 * 1024**3, ge=1, description="Most bytes of results stored per key (without keys: "
                                        "in all); a submission once they are reached: 429 [B]")
+    job_event_streams_per_key: int = Field(
+        8, ge=1, description="Most event streams of active jobs open at once per key (without "
+                             "keys: in all), in each process; more: 429 with Retry-After")
+    job_event_streams_per_job: int = Field(
+        4, ge=1, description="Most event streams open at once on one job, in each process; "
+                             "more: 429 with Retry-After")
+    job_event_stream_seconds: float = Field(
+        600.0, gt=0, description="An event stream of a job still active this long after it "
+                                 "opened ends with a timeout event [s]")

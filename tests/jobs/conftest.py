@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import asyncio
+import threading
 import time
 
 import httpx
@@ -61,3 +62,30 @@ async def wait_final(client, location: str, timeout: float = 60.0, headers=None)
             return status
         await asyncio.sleep(0.05)
     raise AssertionError(f"job {location} not finished in {timeout} s")
+
+
+class Gate(threading.Event):
+    """Set: job chunks run; ``entered`` is set once a chunk waits at the gate."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.entered = threading.Event()
+
+
+@pytest.fixture
+def gate(monkeypatch):
+    """A :class:`Gate` that every job chunk waits at (at most 30 s): jobs stay active
+    until it is set; set after the test, so that no executor thread stays blocked."""
+    from service.jobs import manager as manager_module
+
+    opened = Gate()
+    run_chunk = manager_module.run_chunk
+
+    def gated(process_id, piece):
+        opened.entered.set()
+        opened.wait(30)
+        return run_chunk(process_id, piece)
+
+    monkeypatch.setattr(manager_module, "run_chunk", gated)
+    yield opened
+    opened.set()
