@@ -1,7 +1,8 @@
 """Event streams of jobs, capped, in process on a real SQLite file: the caps per job and
 per key (429 ``stream-limit`` with Retry-After, room again once a stream closes), a stuck
 job's stream ending at its timeout, a finishing job's with its final status, each
-stream's memory, and the counts back to zero once every stream has closed.
+stream's memory, and the counts back to zero once every stream has closed; and, on
+the real server over TCP, a client that leaves giving its place back.
 
 httpx's in-process transport hands over an answer once it is complete, so the streams
 that must stay open while others are asked for are read on the app's ASGI interface
@@ -12,15 +13,18 @@ from __future__ import annotations
 import asyncio
 import gc
 import json
+import time
 import tracemalloc
 
 import httpx
 import orjson
+import pytest
 
 from service.api.presets import preset_request
 from tests.conftest import problem
 
 from .conftest import ASYNC, sweep_body
+from .live import service
 
 KEYS = ["key-a", "key-b"]
 OPENAPI_PATH = "/v1/jobs/{job_id}/events"
@@ -233,3 +237,38 @@ async def test_the_limit_is_in_the_document(jobs_app):
         assert "Retry-After" in response["headers"]
         page = await client.get("/problems/stream-limit")
         assert page.status_code == 200 and "Too many event streams open" in page.text
+
+
+def _open_streams(client: httpx.Client) -> float:
+    for line in client.get("/metrics").text.splitlines():
+        if line.startswith("job_event_streams "):
+            return float(line.split()[1])
+    raise AssertionError("no job_event_streams")
+
+
+@pytest.mark.slow
+def test_a_client_that_leaves_gives_its_place_back(tmp_path):
+    """Over TCP, on the real server: a client that closes its connection mid-stream
+    frees its place (the server learns of it by its next write, within a second)."""
+    with service(data_dir=tmp_path, job_chunk_points=20_000, job_chunks_in_flight=1,
+                 job_event_streams_per_job=1) as live, \
+            httpx.Client(base_url=live.url, timeout=30) as client:
+        response = client.post("/v1/sweeps", json=sweep_body(3000, outputs=["bounce"]),
+                               headers=ASYNC)                        # 9 M points: seconds
+        assert response.status_code == 201, response.text
+        location = response.headers["location"]
+        with httpx.Client(base_url=live.url, timeout=30) as leaving, \
+                leaving.stream("GET", location + "/events") as stream:
+            lines = stream.iter_lines()    # kept: httpx closes a stream whose lines are let go
+            assert next(lines).startswith("event: progress")
+            _limited(client.get(location + "/events"), "ATTITUDE_JOB_EVENT_STREAMS_PER_JOB")
+            assert _open_streams(client) == 1
+        deadline = time.monotonic() + 5
+        while _open_streams(client) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert _open_streams(client) == 0
+        with client.stream("GET", location + "/events") as again:
+            assert again.status_code == 200          # room again for the job
+            lines = again.iter_lines()
+            assert next(lines).startswith("event: progress")
+        client.delete(location)
