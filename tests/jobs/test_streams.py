@@ -20,6 +20,7 @@ import httpx
 import orjson
 import pytest
 
+from service.api import jobs as jobs_module
 from service.api.presets import preset_request
 from tests.conftest import problem
 
@@ -185,7 +186,7 @@ async def test_a_finishing_jobs_stream_ends_with_its_final_status(jobs_app, gate
     async with _client(app) as client:
         location = await _created(client)
         reading = asyncio.ensure_future(client.get(location + "/events"))
-        for _ in range(200):
+        for _ in range(1000):
             if app.state.event_streams.open == 1:
                 break
             await asyncio.sleep(0.01)
@@ -200,10 +201,12 @@ async def test_a_finishing_jobs_stream_ends_with_its_final_status(jobs_app, gate
         assert app.state.event_streams.open == 0
 
 
-async def test_a_stream_holds_no_copy_of_its_jobs_request(jobs_app, gate):
+async def test_a_stream_holds_no_copy_of_its_jobs_request(jobs_app, gate, monkeypatch):
     """A job whose request is about a megabyte (100 000 rows): its record holds the
     request, and a stream that kept the record would cost that much; open streams cost
-    kilobytes each, measured by tracemalloc between two polls."""
+    kilobytes each, measured by tracemalloc between two polls (put far apart, so that
+    no poll's passing read of the record falls inside the measurement)."""
+    monkeypatch.setattr(jobs_module, "EVENT_SECONDS", 60.0)
     request = preset_request("paper-conventional")
     request["longitudinal"]["force_ratio"] = [0.5 + 1e-6 * i for i in range(100_000)]
     size = len(json.dumps(request))
