@@ -8,14 +8,12 @@ import asyncio
 import datetime as dt
 import os
 import sqlite3
-import threading
 import time
 import uuid
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from service.jobs import manager as manager_module
 from service.jobs.manager import FairQueue
 from service.jobs.records import QuotaExceeded, Quotas, Store
 from tests.conftest import problem
@@ -31,22 +29,6 @@ STUDIES = ("/v1/sweeps", "/v1/samples", "/v1/sensitivity", "/v1/design",
 
 def _bearer(key: str) -> dict[str, str]:
     return {"Authorization": f"Bearer {key}"}
-
-
-@pytest.fixture
-def gate(monkeypatch):
-    """An event that every job chunk waits for (at most 30 s): jobs stay active until
-    it is set; set after the test, so that no executor thread stays blocked."""
-    opened = threading.Event()
-    run_chunk = manager_module.run_chunk
-
-    def gated(process_id, piece):
-        opened.wait(30)
-        return run_chunk(process_id, piece)
-
-    monkeypatch.setattr(manager_module, "run_chunk", gated)
-    yield opened
-    opened.set()
 
 
 async def _submit(client, headers=None, points_per_axis: int = 3):
