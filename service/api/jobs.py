@@ -158,7 +158,7 @@ async def _manager(app: FastAPI) -> Manager:
 
 
 def _unavailable(detail: str) -> ProblemError:
-    from service.jobs.records import RETRY_SECONDS
+    from service.jobs.store_faults import RETRY_SECONDS
 
     return ProblemError(503, detail, headers={"Retry-After": str(RETRY_SECONDS)},
                         kind="store-unavailable")
@@ -171,7 +171,8 @@ _Ts = TypeVarTuple("_Ts")
 async def _store(function: Callable[[*_Ts], _T], *args: *_Ts) -> _T:
     """``function(*args)`` off the event loop; a job store that cannot be read or
     written is a 503 that says so, with ``Retry-After``."""
-    from service.jobs.records import QuotaExceeded, StoreUnavailable
+    from service.jobs.quotas import QuotaExceeded
+    from service.jobs.store_faults import StoreUnavailable
 
     try:
         return await to_thread.run_sync(function, *args)
@@ -248,7 +249,7 @@ class _Collector:
             HistogramMetricFamily,
         )
 
-        from service.jobs.records import StoreUnavailable
+        from service.jobs.store_faults import StoreUnavailable
 
         manager: Manager | None = self.app.state.jobs
         jobs = GaugeMetricFamily("jobs", "Jobs by status, in the database shared by the "

@@ -24,39 +24,40 @@ could not be read to start is queued again then. At start, results with no recor
 and successful records whose results are gone are deleted, and counted in the log.
 
 Quotas, fairness, retention: a submission over one of its owner's quotas (active
-jobs, stored jobs, bytes of results) is refused (:class:`~.records.QuotaExceeded`)
+jobs, stored jobs, bytes of results) is refused (:class:`~.quotas.QuotaExceeded`)
 in the transaction that would add it. The runners take the queued jobs round-robin
-across owners (:class:`FairQueue`): one key's queue never holds back another's job.
+across owners (:class:`~.queue.FairQueue`): one key's queue never holds back another's job.
 Each process runs the jobs it accepted or took over, so the round is per process; a
 flood sent to one process does not reach the others' queues. A finished job expires
 ``job_retention_seconds`` after it finished: the watch thread deletes its record,
-then its results (a folder whose record is gone is cleaned up at the next start).
+then its results (a folder whose record is gone is cleaned up at the next start;
+:mod:`.cleanup`).
 """
 
 from __future__ import annotations
 
 import collections
-import errno
 import logging
 import os
-import re
 import socket
 import threading
 import time
 import uuid
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, NotRequired, TypedDict, TypeVar, TypeVarTuple
+from typing import TYPE_CHECKING, Any
 
 import orjson
 
-from schemas.problem_types import Kind, type_of
-
 from .chunks import chunk_ranges
+from .cleanup import clean_up_stores, sweep_expired
 from .executors import make_executor
+from .problems import JobFailed, JobProblem, storing
 from .processes import ChunkFailure, process, run_chunk
-from .records import ACTIVE, FINAL, Quotas, Store, StoreUnavailable, View, database_url
+from .queue import FairQueue
+from .quotas import Quotas
+from .records import ACTIVE, FINAL, Store, View, database_url
 from .results import Results
+from .store_faults import StoreUnavailable
 
 if TYPE_CHECKING:
     from service.settings import Settings
@@ -64,7 +65,7 @@ if TYPE_CHECKING:
     from .executors import ChunkFuture
     from .results import ColumnWriter
 
-__all__ = ["Manager", "JobProblem", "FairQueue", "BEAT", "MAX_ATTEMPTS", "SWEEP_SECONDS"]
+__all__ = ["Manager", "BEAT", "MAX_ATTEMPTS", "SWEEP_SECONDS"]
 
 log = logging.getLogger("service.jobs")
 
@@ -76,102 +77,10 @@ MAX_ATTEMPTS = 3
 RATE_WINDOW = 10.0
 #: Most seconds between two sweeps of expired jobs (less with a short retention).
 SWEEP_SECONDS = 10.0
-#: The name of a job's folder in the results store (its id).
-_JOB_ID = re.compile(r"^[0-9a-f]{32}$")
 
 
 class _Dismissed(Exception):
     pass
-
-
-class ProblemBody(TypedDict):
-    """A failed job's problem+json (RFC 9457), as the synchronous request answers it."""
-
-    type: str
-    title: str
-    status: int
-    detail: str
-    instance: NotRequired[str]
-    errors: NotRequired[list[dict[str, Any]]]
-    error_count: NotRequired[int]
-
-
-@dataclass
-class JobProblem:
-    """The problem+json a failed job carries."""
-
-    status: int
-    detail: str
-    errors: list[dict[str, Any]] | None = None
-    #: The kind of problem (schemas/problem_types.py); None: the status's own.
-    kind: Kind | None = None
-
-    def body(self, instance: str | None) -> ProblemBody:
-        from http import HTTPStatus
-
-        body: ProblemBody = {"type": type_of(self.status, self.kind),
-                             "title": HTTPStatus(self.status).phrase,
-                      "status": self.status, "detail": self.detail}
-        if instance is not None:
-            body["instance"] = instance
-        if self.errors is not None:
-            body["errors"] = self.errors
-            body["error_count"] = len(self.errors)
-        return body
-
-
-def _errno(error: BaseException | None) -> int | None:
-    """The OS error number behind ``error`` (pyarrow and fsspec wrap OSErrors)."""
-    seen: set[int] = set()
-    while error is not None and id(error) not in seen:
-        seen.add(id(error))
-        if isinstance(error, OSError) and error.errno:
-            return error.errno
-        error = error.__cause__ or error.__context__
-    return None
-
-
-def storage_problem(error: BaseException) -> JobProblem:
-    """The problem of a job whose results could not be written: 507 for a full
-    file system or quota, else 503; the OS's words for the cause."""
-    code = _errno(error)
-    reason = os.strerror(code) if code else (str(error).strip() or type(error).__name__)
-    full = code in (errno.ENOSPC, errno.EDQUOT)
-    return JobProblem(507 if full else 503, f"the results store could not be written: {reason}",
-                      kind="storage-full" if full else "store-unavailable")
-
-
-class FairQueue:
-    """Queued jobs, taken round-robin across owners: the oldest job of the owner
-    served least recently (an owner never served first). The owners are the
-    configured keys, so their turns are few to remember. Not locked: used under the
-    manager's condition."""
-
-    def __init__(self) -> None:
-        self._queues: dict[str, collections.deque[tuple[int, str]]] = {}
-        self._served: dict[str, int] = {}
-        self._count = 0            # a sequence: arrival of jobs and turns of owners
-
-    def append(self, job_id: str, owner: str) -> None:
-        self._count += 1
-        self._queues.setdefault(owner, collections.deque()).append((self._count, job_id))
-
-    def popleft(self) -> tuple[str, str]:
-        """The next job and its owner (IndexError when none is queued)."""
-        if not self._queues:
-            raise IndexError("no job queued")
-        owner = min(self._queues,
-                    key=lambda name: (self._served.get(name, 0), self._queues[name][0][0]))
-        queue = self._queues[owner]
-        _, job_id = queue.popleft()
-        self._count += 1
-        self._served[owner] = self._count
-        if not queue:
-            del self._queues[owner]
-        return job_id, owner
-
-    def __len__(self) -> int:
-        return sum(len(queue) for queue in self._queues.values())
 
 
 def _alive(pid: int) -> bool:
@@ -312,31 +221,8 @@ class Manager:
     # --- cleaning up -----------------------------------------------------------------
 
     def clean_up(self) -> tuple[int, int]:
-        """Delete the results that no record names and the records of successful jobs
-        whose results are gone; one log line with both counts.
-
-        The results are listed before the records are read: a job's record is written
-        before its results, so a folder listed has its record in the later read."""
-        fs, root = self.results.fs, self.results.root
-        try:
-            listed = fs.ls(root, detail=False)
-        except FileNotFoundError:
-            listed = []
-        folders = {name.rstrip("/").rsplit("/", 1)[-1] for name in listed}
-        folders = {name for name in folders if _JOB_ID.match(name)}
-        known = self.store.kinds()
-        orphans = sorted(folders - set(known))
-        for job_id in orphans:
-            self.results.delete(job_id)
-        lost = 0
-        for job_id, kind in self.store.kinds("successful").items():
-            if (job_id not in folders or not self.results.exists(job_id, kind)) \
-                    and self.store.remove(job_id, only_if=("successful",)):
-                self.results.delete(job_id)
-                lost += 1
-        log.info("jobs: start-up clean-up: %d results with no record deleted, %d records "
-                 "of successful jobs whose results were gone deleted", len(orphans), lost)
-        return len(orphans), lost
+        """The start-up clean-up of both stores (:func:`~.cleanup.clean_up_stores`)."""
+        return clean_up_stores(self.store, self.results)
 
     # --- taking over -----------------------------------------------------------------
 
@@ -376,15 +262,10 @@ class Manager:
             self._enqueue(job.id, job.owner)
 
     def sweep(self) -> int:
-        """Delete the jobs expired: each record, then its results (a process that
-        stops between the two leaves a folder that the next start cleans up); how
-        many this call deleted. Several processes may sweep at once: the one whose
-        delete removed the record deletes the results."""
-        swept = 0
-        for job_id in self.store.expired(time.time() - self.settings.job_retention_seconds):
-            if self.store.remove(job_id, only_if=FINAL):
-                self.results.delete(job_id)
-                swept += 1
+        """Delete the jobs expired (:func:`~.cleanup.sweep_expired`); how many this
+        call deleted."""
+        swept = sweep_expired(self.store, self.results,
+                              time.time() - self.settings.job_retention_seconds)
         if swept:
             with self._lock:
                 self.expired += swept
@@ -510,7 +391,7 @@ class Manager:
         submitted = done_points = done_chunks = 0
         try:
             if proc.kind == "columns":
-                writer = _storing(self.results.writer, job_id)
+                writer = storing(self.results.writer, job_id)
             while pending or submitted < len(ranges):
                 while submitted < len(ranges) and len(pending) < window:
                     start, stop = ranges[submitted]
@@ -527,14 +408,14 @@ class Manager:
                 pending.popleft()
                 answer = future.result()
                 if isinstance(answer, ChunkFailure):
-                    raise _Failed(JobProblem(answer.status, answer.detail, answer.errors,
+                    raise JobFailed(JobProblem(answer.status, answer.detail, answer.errors,
                                              answer.kind))
                 if writer is not None:
-                    _storing(writer.write, answer)
+                    storing(writer.write, answer)
                 elif proc.finish is not None:
                     answers.append(answer)
                 else:
-                    _storing(self.results.write_document, job_id,
+                    storing(self.results.write_document, job_id,
                              orjson.dumps(answer, option=orjson.OPT_SERIALIZE_NUMPY))
                 del answer
                 done_points += stop - start
@@ -547,13 +428,13 @@ class Manager:
                                          stored_bytes=writer.bytes if writer else 0):
                     raise _Dismissed
             if writer is not None:
-                _storing(writer.close)
+                storing(writer.close)
             if proc.finish is not None:
                 document = proc.finish_document(spec, answers)
                 del answers[:]
-                _storing(self.results.write_document, job_id,
+                storing(self.results.write_document, job_id,
                          orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY))
-            stored = _storing(self.results.stored_bytes, job_id)
+            stored = storing(self.results.stored_bytes, job_id)
             self.store.change(job_id, only_if=("running",), holder=self.runner,
                               status="successful", finished=time.time(), stored_bytes=stored,
                               message="successful: results ready")
@@ -569,8 +450,8 @@ class Manager:
                 future.cancel()
             if writer is not None:
                 writer.abort()
-            if isinstance(error, _Failed | StoreUnavailable):
-                problem = (error.problem if isinstance(error, _Failed)
+            if isinstance(error, JobFailed | StoreUnavailable):
+                problem = (error.problem if isinstance(error, JobFailed)
                            else JobProblem(507 if error.full else 503, error.detail,
                                            kind="storage-full" if error.full
                                            else "store-unavailable"))
@@ -582,22 +463,3 @@ class Manager:
             self._fail(job_id, problem, instance)
         finally:
             self.cancels.pop(job_id, None)
-
-
-class _Failed(Exception):
-    def __init__(self, problem: JobProblem) -> None:
-        super().__init__(problem.detail)
-        self.problem = problem
-
-
-_A = TypeVarTuple("_A")
-_T = TypeVar("_T")
-
-
-def _storing(write: Callable[[*_A], _T], *args: *_A) -> _T:
-    """``write(*args)``, a write to the results store: its failure fails the job with
-    a problem that says the results store could not be written."""
-    try:
-        return write(*args)
-    except Exception as error:
-        raise _Failed(storage_problem(error)) from error

@@ -6,27 +6,22 @@ view (threads, the Dask scheduler) is the truth of what runs. The schema is crea
 on start (``create_all``: one table; a column added since is added to an older
 table), on a SQLite file that is missing or empty too.
 
-A database that cannot be read or written raises :class:`StoreUnavailable` (never
-the driver's error): the routes answer it with a 503, a runner fails the job it was
-running. A SQLite file opened at start is watched: deleted or truncated under the
-service, the store is unavailable until the file is back. A SQLite file on a
-read-only folder (WAL mode cannot open it there) is read through an immutable,
-read-only connection: the records of finished jobs stay readable.
+A database that cannot be read or written raises
+:class:`~.store_faults.StoreUnavailable` (never the driver's error): the routes answer
+it with a 503, a runner fails the job it was running. Its SQLite file is watched and
+read read-only when it cannot be written (:mod:`.store_faults`); an owner's quotas
+are checked in the transaction that adds a job (:mod:`.quotas`).
 """
 
 from __future__ import annotations
 
 import datetime as dt
-import errno
-import functools
 import os
 import sqlite3
 import threading
 import time
-import urllib.parse
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Concatenate, ParamSpec, TypedDict, TypeVar, Unpack
+from typing import TYPE_CHECKING, Any, TypedDict, Unpack
 
 from sqlalchemy import (
     BigInteger,
@@ -44,24 +39,22 @@ from sqlalchemy import (
     update,
 )
 from sqlalchemy import exc as sql_errors
-from sqlalchemy.engine import Engine, make_url
+from sqlalchemy.engine import Engine
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
-from sqlalchemy.pool import NullPool, QueuePool
+from sqlalchemy.pool import QueuePool
+
+from .quotas import Quotas, check
+from .store_faults import SqliteFile, StoreUnavailable, _fault, _guarded, _reason, _sqlite_file
 
 if TYPE_CHECKING:
     from sqlalchemy.engine.interfaces import DBAPIConnection
     from sqlalchemy.pool import ConnectionPoolEntry
 
-__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Quotas", "QuotaExceeded",
-           "Store", "StoreUnavailable", "database_url", "RETRY_SECONDS", "PROBE_SECONDS",
-           "QUOTA_RETRY_SECONDS"]
+__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Store", "View", "database_url",
+           "rfc3339", "PROBE_SECONDS"]
 
-#: Seconds a client is told to wait (``Retry-After``) while the store is unavailable.
-RETRY_SECONDS = 5
 #: Seconds a probe of the store (readiness, the SQLite file's identity) is reused.
 PROBE_SECONDS = 1.0
-#: Seconds a client over its quota of active jobs is told to wait (``Retry-After``).
-QUOTA_RETRY_SECONDS = 10
 
 #: The statuses of OGC API - Processes' statusInfo.
 STATUSES = ("accepted", "running", "successful", "failed", "dismissed")
@@ -182,100 +175,7 @@ def rfc3339(stamp: float | None) -> str | None:
         "+00:00", "Z")
 
 
-@dataclass(frozen=True)
-class Quotas:
-    """The most one owner may have: active jobs, stored jobs (every job not dismissed)
-    and bytes of results stored."""
-
-    active: int
-    stored: int
-    bytes: int
-
-
-class QuotaExceeded(Exception):
-    """A submission over one of its owner's :class:`Quotas`: ``setting`` names it,
-    ``detail`` says it with the numbers, ``retry_after`` is the seconds to wait when
-    waiting helps (None when only deleting jobs does)."""
-
-    def __init__(self, setting: str, detail: str, retry_after: int | None) -> None:
-        super().__init__(detail)
-        self.setting = setting
-        self.detail = detail
-        self.retry_after = retry_after
-
-
-class StoreUnavailable(Exception):
-    """The job database cannot be read or written; ``detail`` says what failed,
-    ``full`` whether its disk is full."""
-
-    def __init__(self, detail: str, full: bool = False) -> None:
-        super().__init__(detail)
-        self.detail = detail
-        self.full = full
-
-
-#: SQLite's result code of a full disk (SQLITE_FULL).
-_SQLITE_FULL = 13
-
-
-def _fault(error: BaseException) -> bool:
-    """Whether ``error`` is the database's fault (away, broken, read-only, its file
-    gone), not a bug of the caller (an integrity error)."""
-    if isinstance(error, sql_errors.IntegrityError):
-        return False
-    return isinstance(error, (sql_errors.DatabaseError, sql_errors.InterfaceError,
-                              sql_errors.TimeoutError, sqlite3.Error, OSError))
-
-
-def _full(error: BaseException) -> bool:
-    cause = getattr(error, "orig", None) or error
-    return (getattr(cause, "sqlite_errorcode", None) == _SQLITE_FULL
-            or getattr(cause, "errno", None) == errno.ENOSPC)
-
-
-def _reason(error: BaseException) -> str:
-    cause = getattr(error, "orig", None) or error
-    words = str(cause).strip().splitlines()
-    return words[0] if words else type(cause).__name__
-
-
-_P = ParamSpec("_P")
-_R = TypeVar("_R")
-
-
-def _guarded(doing: str) -> Callable[[Callable[Concatenate[Store, _P], _R]],
-                                     Callable[Concatenate[Store, _P], _R]]:
-    """A store method whose database faults raise :class:`StoreUnavailable` saying
-    that the store could not be ``doing`` ("read", "written")."""
-    def wrap(method: Callable[Concatenate[Store, _P], _R]) -> Callable[Concatenate[Store, _P], _R]:
-        def guarded(self: Store, /, *args: _P.args, **kwargs: _P.kwargs) -> _R:
-            self._watch(doing)
-            try:
-                return method(self, *args, **kwargs)
-            except Exception as error:
-                if not _fault(error):
-                    raise
-                self.engine.dispose()     # the next operation opens the database afresh
-                raise StoreUnavailable(f"the job store could not be {doing}: "
-                                       f"{_reason(error)}{self._folder_read_only()}",
-                                       _full(error)) from error
-        functools.update_wrapper(guarded, method)
-        return guarded
-    return wrap
-
-
-def _sqlite_file(url: str) -> str | None:
-    """The path of the SQLite file of ``url``; None for another database, an in-memory
-    one or a URL with options (opened as given)."""
-    parsed = make_url(url)
-    if parsed.get_backend_name() != "sqlite" or parsed.query:
-        return None
-    if not parsed.database or parsed.database == ":memory:":
-        return None
-    return os.path.abspath(parsed.database)
-
-
-class Store:
+class Store(SqliteFile):
     """The job table: every read and write of a record, each in its own transaction."""
 
     def __init__(self, url: str) -> None:
@@ -297,11 +197,6 @@ class Store:
         if sqlite:
             event.listen(self.engine, "connect", _sqlite_pragmas)
         self._create()
-
-    def _connect(self) -> sqlite3.Connection:
-        assert self.path is not None
-        return sqlite3.connect(f"file:{urllib.parse.quote(self.path)}?mode=rw", uri=True,
-                               check_same_thread=False, timeout=30)
 
     def _create(self) -> None:
         """The schema, on a new, empty or existing database; on a SQLite file that
@@ -343,68 +238,6 @@ class Store:
                 present = {column["name"] for column in inspect(self.engine).get_columns("jobs")}
                 if name not in present:
                     raise
-
-    def _read_only(self) -> Engine | None:
-        """An engine that reads the SQLite file without writing anything (not even
-        the WAL's shared memory): for a file on a read-only folder."""
-        if self.path is None or not os.path.exists(self.path):
-            return None
-        if self._reader is None:
-            path = self.path
-            self._reader = create_engine(
-                "sqlite://", poolclass=NullPool,
-                creator=lambda: sqlite3.connect(
-                    f"file:{urllib.parse.quote(path)}?mode=ro&immutable=1", uri=True,
-                    check_same_thread=False))
-        return self._reader
-
-    def _watch(self, doing: str) -> None:
-        """For a SQLite file: unavailable while the file opened is gone or empty; a
-        file put back in its place is opened afresh."""
-        if self._identity is None or self.path is None:
-            return
-        try:
-            found = os.stat(self.path)
-        except FileNotFoundError:
-            self.engine.dispose()
-            raise StoreUnavailable(f"the job store could not be {doing}: its database file "
-                                   f"{self.path} is gone") from None
-        if found.st_size == 0:
-            self.engine.dispose()
-            raise StoreUnavailable(f"the job store could not be {doing}: its database file "
-                                   f"{self.path} is empty")
-        if (found.st_dev, found.st_ino) != self._identity:
-            self.engine.dispose()
-            self._identity = (found.st_dev, found.st_ino)
-
-    def _folder_read_only(self) -> str:
-        """Words saying that the SQLite file's folder is on a read-only file system or
-        not writable, if it is."""
-        if self.path is None:
-            return ""
-        folder = os.path.dirname(self.path)
-        try:
-            read_only = (os.statvfs(folder).f_flag & os.ST_RDONLY
-                         or not os.access(folder, os.W_OK))
-        except OSError:
-            return ""
-        return f" (its folder {folder} is read-only)" if read_only else ""
-
-    def _reading(self, read: Callable[[Session], _R]) -> _R:
-        """``read`` in a session; on a database that cannot be opened for writing,
-        in a read-only session of its file."""
-        try:
-            with Session(self.engine) as session:
-                return read(session)
-        except Exception as error:
-            reader = self._read_only() if _fault(error) else None
-            if reader is None:
-                raise
-            try:
-                with Session(reader) as session:
-                    return read(session)
-            except Exception:
-                raise error from None
 
     def close(self) -> None:
         self.engine.dispose()
@@ -452,10 +285,10 @@ class Store:
     @_guarded("written")
     def add_within(self, quotas: Quotas, **fields: Unpack[JobFields]) -> View:
         """:meth:`add` a job unless its owner is at one of ``quotas``: then
-        :class:`QuotaExceeded`. The owner's jobs are counted and the job added in one
-        transaction that holds the owner's lock (SQLite: the database's write lock;
-        PostgreSQL: an advisory lock on the owner), so that processes submitting at
-        once cannot pass a quota together."""
+        :class:`~.quotas.QuotaExceeded`. The owner's jobs are counted and the job added
+        in one transaction that holds the owner's lock (SQLite: the database's write
+        lock; PostgreSQL: an advisory lock on the owner), so that processes submitting
+        at once cannot pass a quota together."""
         owner = fields["owner"]
         now = time.time()
         job = Job(**{"status": "accepted", "message": "", "points_done": 0, "chunks_done": 0,
@@ -470,7 +303,7 @@ class Store:
                 select(func.count().filter(Job.status.in_(ACTIVE)), func.count(),
                        func.coalesce(func.sum(Job.stored_bytes), 0))
                 .where(Job.owner == owner, Job.status != "dismissed")).one()
-            _check(quotas, int(active), int(stored), int(used))
+            check(quotas, int(active), int(stored), int(used))
             session.add(job)
             session.flush()
             return _view(job)
@@ -582,25 +415,6 @@ class Store:
             query = query.where(Job.status.in_(only_if))
         with Session(self.engine) as session, session.begin():
             return bool(session.execute(query).rowcount)  # type: ignore[attr-defined]
-
-
-def _check(quotas: Quotas, active: int, stored: int, used: int) -> None:
-    """:class:`QuotaExceeded` for the first of ``quotas`` an owner with these jobs is at."""
-    if active >= quotas.active:
-        raise QuotaExceeded("ATTITUDE_JOB_MAX_ACTIVE",
-                            f"{active} active jobs, the most a key may have "
-                            f"(ATTITUDE_JOB_MAX_ACTIVE): submit again once one has ended or "
-                            f"been dismissed", QUOTA_RETRY_SECONDS)
-    if stored >= quotas.stored:
-        raise QuotaExceeded("ATTITUDE_JOB_MAX_STORED",
-                            f"{stored} stored jobs, the most a key may have "
-                            f"(ATTITUDE_JOB_MAX_STORED): dismiss (DELETE) jobs to make room",
-                            None)
-    if used >= quotas.bytes:
-        raise QuotaExceeded("ATTITUDE_JOB_MAX_BYTES",
-                            f"{used} bytes of results stored, at or over the {quotas.bytes} "
-                            f"a key may have (ATTITUDE_JOB_MAX_BYTES): dismiss (DELETE) jobs "
-                            f"to make room", None)
 
 
 def _sqlite_pragmas(connection: DBAPIConnection, _record: ConnectionPoolEntry) -> None:

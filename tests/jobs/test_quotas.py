@@ -14,8 +14,9 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from service.jobs.manager import FairQueue
-from service.jobs.records import QuotaExceeded, Quotas, Store
+from service.jobs.queue import FairQueue
+from service.jobs.quotas import QuotaExceeded, Quotas
+from service.jobs.records import Store
 from tests.conftest import problem
 
 from .conftest import ASYNC, sweep_body, wait_final

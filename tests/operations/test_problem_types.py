@@ -21,7 +21,7 @@ from service.api.admission import SMALL, Admission
 from service.api.presets import preset_request
 from service.connections import _problem
 from service.evaluate.errors import MODEL_KINDS, ProblemError, model_kind
-from service.jobs.manager import JobProblem, storage_problem
+from service.jobs.problems import JobProblem, storage_problem
 from service.model.errors import ModelInputError
 from service.model.work import WorkLimitExceeded
 from service.scope import OVER_CAPACITY
