@@ -47,7 +47,7 @@ if TYPE_CHECKING:
     from starlette.types import Receive, Scope, Send
 
     from service.jobs.manager import Manager
-    from service.jobs.records import View
+    from service.jobs.table import View
 
 __all__ = ["router", "respond_async", "prefers_async", "install", "start", "stop",
            "store_ready", "PARQUET", "EVENT_SECONDS"]

@@ -5,6 +5,7 @@
   ``design``, ``samples``, ``sensitivity``): each process is the functions of the
   evaluation layer (:mod:`service.evaluate`) that its synchronous route itself uses;
 - :mod:`.records`: the job records (SQLAlchemy 2: SQLite by default, PostgreSQL);
+- :mod:`.table`: the job table, its records read out and the statuses of a job;
 - :mod:`.store_faults`: a job store that cannot be read or written, its SQLite file
   watched and read read-only when it cannot be written;
 - :mod:`.quotas`: what one owner may have active and stored;

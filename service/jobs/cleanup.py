@@ -8,7 +8,7 @@ import logging
 import re
 from typing import TYPE_CHECKING
 
-from .records import FINAL
+from .table import FINAL
 
 if TYPE_CHECKING:
     from .records import Store

@@ -55,9 +55,10 @@ from .problems import JobFailed, JobProblem, storing
 from .processes import ChunkFailure, process, run_chunk
 from .queue import FairQueue
 from .quotas import Quotas
-from .records import ACTIVE, FINAL, Store, View, database_url
+from .records import Store, database_url
 from .results import Results
 from .store_faults import StoreUnavailable
+from .table import ACTIVE, FINAL, View
 
 if TYPE_CHECKING:
     from service.settings import Settings

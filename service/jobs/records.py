@@ -2,9 +2,9 @@
 3) in deployment, so that every pod sees every job.
 
 The database is the truth of what was asked and what is done; the executor's own
-view (threads, the Dask scheduler) is the truth of what runs. The schema is created
-on start (``create_all``: one table; a column added since is added to an older
-table), on a SQLite file that is missing or empty too.
+view (threads, the Dask scheduler) is the truth of what runs. The schema
+(:mod:`.table`) is created on start (``create_all``: one table; a column added since
+is added to an older table), on a SQLite file that is missing or empty too.
 
 A database that cannot be read or written raises
 :class:`~.store_faults.StoreUnavailable` (never the driver's error): the routes answer
@@ -20,141 +20,26 @@ import os
 import sqlite3
 import threading
 import time
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, TypedDict, Unpack
+from typing import TYPE_CHECKING, Any, Unpack
 
-from sqlalchemy import (
-    BigInteger,
-    Float,
-    Integer,
-    String,
-    Text,
-    create_engine,
-    delete,
-    event,
-    func,
-    inspect,
-    select,
-    text,
-    update,
-)
+from sqlalchemy import create_engine, delete, event, func, inspect, select, text, update
 from sqlalchemy import exc as sql_errors
 from sqlalchemy.engine import Engine
-from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
+from sqlalchemy.orm import Session
 from sqlalchemy.pool import QueuePool
 
 from .quotas import Quotas, check
 from .store_faults import SqliteFile, StoreUnavailable, _fault, _guarded, _reason, _sqlite_file
+from .table import ACTIVE, ADDED, FINAL, STATUSES, Base, Job, JobFields, View, view_of
 
 if TYPE_CHECKING:
     from sqlalchemy.engine.interfaces import DBAPIConnection
     from sqlalchemy.pool import ConnectionPoolEntry
 
-__all__ = ["ACTIVE", "FINAL", "STATUSES", "Job", "JobFields", "Store", "View", "database_url",
-           "rfc3339", "PROBE_SECONDS"]
+__all__ = ["Store", "database_url", "rfc3339", "PROBE_SECONDS"]
 
 #: Seconds a probe of the store (readiness, the SQLite file's identity) is reused.
 PROBE_SECONDS = 1.0
-
-#: The statuses of OGC API - Processes' statusInfo.
-STATUSES = ("accepted", "running", "successful", "failed", "dismissed")
-ACTIVE = ("accepted", "running")
-FINAL = ("successful", "failed", "dismissed")
-
-
-class _Base(DeclarativeBase):
-    pass
-
-
-class Job(_Base):
-    """One job: what was asked (process, request), by whom, and how far it is."""
-
-    __tablename__ = "jobs"
-
-    id: Mapped[str] = mapped_column(String(32), primary_key=True)
-    process_id: Mapped[str] = mapped_column(String(32))
-    owner: Mapped[str] = mapped_column(String(64), index=True)
-    status: Mapped[str] = mapped_column(String(16), index=True)
-    message: Mapped[str] = mapped_column(Text, default="")
-    request: Mapped[str] = mapped_column(Text)           # the validated request, JSON
-    problem: Mapped[str | None] = mapped_column(Text, nullable=True)   # problem+json
-    points_total: Mapped[int] = mapped_column(Integer)
-    points_done: Mapped[int] = mapped_column(Integer, default=0)
-    chunks_total: Mapped[int] = mapped_column(Integer)
-    chunks_done: Mapped[int] = mapped_column(Integer, default=0)
-    kind: Mapped[str] = mapped_column(String(16))        # "columns" or "document"
-    created: Mapped[float] = mapped_column(Float, index=True)
-    started: Mapped[float | None] = mapped_column(Float, nullable=True)
-    finished: Mapped[float | None] = mapped_column(Float, nullable=True)
-    updated: Mapped[float] = mapped_column(Float)
-    runner: Mapped[str] = mapped_column(String(128), default="")     # host:pid:token
-    heartbeat: Mapped[float] = mapped_column(Float)
-    attempts: Mapped[int] = mapped_column(Integer, default=0)
-    #: Bytes of its results on the results store (written so far, while it runs).
-    stored_bytes: Mapped[int] = mapped_column(BigInteger, default=0, server_default="0")
-
-
-#: Columns added to the table since it was first made: added to an older table on start.
-_ADDED = {"stored_bytes": "BIGINT NOT NULL DEFAULT 0"}
-
-
-@dataclass(frozen=True)
-class View:
-    """A record read out of its session."""
-
-    id: str
-    process_id: str
-    owner: str
-    status: str
-    message: str
-    request: str
-    problem: str | None
-    points_total: int
-    points_done: int
-    chunks_total: int
-    chunks_done: int
-    kind: str
-    created: float
-    started: float | None
-    finished: float | None
-    updated: float
-    runner: str
-    heartbeat: float
-    attempts: int
-    stored_bytes: int
-
-
-_FIELDS = tuple(View.__dataclass_fields__)
-
-
-class JobFields(TypedDict, total=False):
-    """Columns of a job to set (:meth:`Store.add`, :meth:`Store.change`)."""
-
-    id: str
-    process_id: str
-    owner: str
-    status: str
-    message: str
-    request: str
-    problem: str | None
-    points_total: int
-    points_done: int
-    chunks_total: int
-    chunks_done: int
-    kind: str
-    created: float
-    started: float | None
-    finished: float | None
-    updated: float
-    runner: str
-    heartbeat: float
-    attempts: int
-    stored_bytes: int
-
-
-def _view(job: Job) -> View:
-    return View(**{name: getattr(job, name) for name in _FIELDS})
-
 
 def database_url(url: str | None, data_dir: str) -> str:
     """The SQLAlchemy URL: ``url`` (``postgresql://`` meaning psycopg 3), else a SQLite
@@ -204,7 +89,7 @@ class Store(SqliteFile):
         try:
             if self.path is not None:
                 sqlite3.connect(self.path).close()         # a missing file, made empty
-            _Base.metadata.create_all(self.engine)
+            Base.metadata.create_all(self.engine)
             self._add_columns()
         except Exception as error:
             if not _fault(error):
@@ -224,11 +109,11 @@ class Store(SqliteFile):
             self._identity = (found.st_dev, found.st_ino)
 
     def _add_columns(self) -> None:
-        """The columns of :data:`_ADDED` that an older table lacks (one statement each,
+        """The columns of :data:`~.table.ADDED` that an older table lacks (one statement each,
         valid in SQLite and PostgreSQL); a column another process added meanwhile is
         no error."""
         present = {column["name"] for column in inspect(self.engine).get_columns("jobs")}
-        for name, declaration in _ADDED.items():
+        for name, declaration in ADDED.items():
             if name in present:
                 continue
             try:
@@ -280,7 +165,7 @@ class Store(SqliteFile):
         with Session(self.engine) as session, session.begin():
             session.add(job)
             session.flush()
-            return _view(job)
+            return view_of(job)
 
     @_guarded("written")
     def add_within(self, quotas: Quotas, **fields: Unpack[JobFields]) -> View:
@@ -306,7 +191,7 @@ class Store(SqliteFile):
             check(quotas, int(active), int(stored), int(used))
             session.add(job)
             session.flush()
-            return _view(job)
+            return view_of(job)
 
     @_guarded("read")
     def get(self, job_id: str, owner: str | None = None) -> View | None:
@@ -314,7 +199,7 @@ class Store(SqliteFile):
             job = session.get(Job, job_id)
             if job is None or (owner is not None and job.owner != owner):
                 return None
-            return _view(job)
+            return view_of(job)
         return self._reading(read)
 
     @_guarded("read")
@@ -324,7 +209,7 @@ class Store(SqliteFile):
         if status is not None:
             query = query.where(Job.status == status)
         query = query.order_by(Job.created.desc(), Job.id.desc()).limit(limit)
-        return self._reading(lambda session: [_view(job) for job in session.scalars(query)])
+        return self._reading(lambda session: [view_of(job) for job in session.scalars(query)])
 
     @_guarded("written")
     def change(self, job_id: str, only_if: tuple[str, ...] | None = None,
@@ -350,7 +235,7 @@ class Store(SqliteFile):
 
     @_guarded("read")
     def active(self) -> list[View]:
-        return self._reading(lambda session: [_view(job) for job in session.scalars(
+        return self._reading(lambda session: [view_of(job) for job in session.scalars(
             select(Job).where(Job.status.in_(ACTIVE)).order_by(Job.created))])
 
     @_guarded("read")
