@@ -20,7 +20,7 @@ import httpx
 import orjson
 import pytest
 
-from service.api import jobs as jobs_module
+from service.api import job_events as events_module
 from service.api.presets import preset_request
 from tests.conftest import problem
 
@@ -206,7 +206,7 @@ async def test_a_stream_holds_no_copy_of_its_jobs_request(jobs_app, gate, monkey
     request, and a stream that kept the record would cost that much; open streams cost
     kilobytes each, measured by tracemalloc between two polls (put far apart, so that
     no poll's passing read of the record falls inside the measurement)."""
-    monkeypatch.setattr(jobs_module, "EVENT_SECONDS", 60.0)
+    monkeypatch.setattr(events_module, "EVENT_SECONDS", 60.0)
     request = preset_request("paper-conventional")
     request["longitudinal"]["force_ratio"] = [0.5 + 1e-6 * i for i in range(100_000)]
     size = len(json.dumps(request))
