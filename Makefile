@@ -35,9 +35,10 @@ test: $(STAMP)
 	$(BIN)/python -m pytest -n $(TEST_PROCESSES) -m "not serial" $(PYTEST_ARGS)
 	$(BIN)/python -m pytest -m serial $(PYTEST_ARGS)
 
-# The physics and API tests alone, in process: seconds, for the edit-test loop.
+# The tests not marked slow, in process: seconds, for the edit-test loop (schemathesis's
+# plugin left unloaded: only the slow fuzz tests use it, and it loads a second's imports).
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -m "not slow" -q $(PYTEST_ARGS)
+	$(BIN)/python -m pytest -m "not slow" -q -p no:schemathesis $(PYTEST_ARGS)
 
 openapi: $(STAMP)
 	$(BIN)/python scripts/update_openapi.py

@@ -200,13 +200,15 @@ def node_env() -> dict:
 
 
 #: Test modules whose every test is slow: live processes, browsers, linters, generated
-#: clients, the container recipe, benchmarks, the studies' long solves (``make
-#: test-fast`` skips them). Other modules mark their own slow tests.
+#: clients, the container recipe, benchmarks, the studies' long solves, the job stores
+#: under faults, floods and expiry (real file systems and databases, waits on the
+#: runners' timers); ``make test-fast`` skips them. Other modules mark their own.
 SLOW_MODULES = {
     "contract/test_contract.py", "contract/test_fuzz.py", "contract/test_generated_client.py",
     "contract/test_openapi.py", "contract/test_openapi_lint.py",
     "contract/test_typescript_client.py",
     "explorer/test_browser.py", "explorer/test_explorer.py",
+    "jobs/test_faults.py", "jobs/test_quotas.py", "jobs/test_streams.py",
     "operations/test_access_line.py", "operations/test_container.py",
     "operations/test_deploy.py", "operations/test_heavy.py", "operations/test_hostile.py",
     "operations/test_logs.py", "operations/test_serving.py",

@@ -128,6 +128,7 @@ async def test_downhill_and_level_have_no_nulls(client):
         assert "warnings" not in answer
 
 
+@pytest.mark.slow  # a figure
 async def test_the_uphill_plot_is_drawn(client):
     response = await client.post("/v1/braking", json=BODY, headers={"accept": "image/svg+xml"})
     assert response.status_code == 200, response.text[:300]
