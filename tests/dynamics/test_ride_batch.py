@@ -46,10 +46,9 @@ def _flat(answer: dict, index: int | None = None) -> dict:
     return out
 
 
-@pytest.mark.parametrize("four_dof", [False, True])
-def test_each_design_is_its_own_ride(four_dof):
-    systems, inputs = _designs(four_dof, 12, seed=3 + four_dof)
-    batch = ride_many(systems, inputs)
+def _assert_each_its_own_ride(systems, inputs, rel):
+    """Every number of each design's ride alone equals its row of the batch, to ``rel``."""
+    batch = ride_many(list(systems), list(inputs))
     for i, (system, given) in enumerate(zip(systems, inputs)):
         single = _flat(ride(system, **given))
         assert set(single) == set(_flat(batch))
@@ -58,7 +57,13 @@ def test_each_design_is_its_own_ride(four_dof):
             if want is None:
                 assert got is None, name
             else:
-                assert got == pytest.approx(want, rel=1e-9, abs=0), (name, i)
+                assert got == pytest.approx(want, rel=rel, abs=0), (name, i)
+
+
+@pytest.mark.parametrize("four_dof", [False, True])
+def test_each_design_is_its_own_ride(four_dof):
+    systems, inputs = _designs(four_dof, 12, seed=3 + four_dof)
+    _assert_each_its_own_ride(systems, inputs, rel=1e-9)
 
 
 def test_chunks_are_the_whole(monkeypatch):
@@ -185,15 +190,6 @@ def test_random_designs_ride_the_same_alone_and_in_a_batch(four_dof):
     @hypothesis.given(st.lists(ride_designs(four_dof), min_size=1, max_size=3))
     def agree(designs):
         systems, inputs = zip(*designs)
-        batch = ride_many(list(systems), list(inputs))
-        for i, (system, given_) in enumerate(designs):
-            single = _flat(ride(system, **given_))
-            assert set(single) == set(_flat(batch))
-            for name, want in single.items():
-                got = _flat(batch, i)[name]
-                if want is None:
-                    assert got is None, name
-                else:
-                    assert got == pytest.approx(want, rel=1e-12, abs=0), (name, i)
+        _assert_each_its_own_ride(systems, inputs, rel=1e-12)
 
     agree()
