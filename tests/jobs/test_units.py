@@ -176,3 +176,13 @@ def test_a_workers_preload_loads_every_process_module_and_numpy():
             "raise SystemExit(1 if missing else 0)")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
+
+
+def test_the_job_table_its_view_and_its_writable_fields_name_the_same_columns():
+    # three declarations the type checker needs apart (a table, a frozen view, keyword
+    # types): a column added to one and not the others is caught here
+    from service.jobs.table import Job, JobFields, View
+
+    columns = [column.name for column in Job.__table__.columns]
+    assert list(View.__dataclass_fields__) == columns
+    assert list(JobFields.__annotations__) == columns
