@@ -60,7 +60,7 @@ from .whole_car_matrix import (
     sprung_weight,
 )
 from .whole_car_outputs import keys, linear_outputs, split_rows
-from .whole_car_point import plain_rows
+from .whole_car_point import newton_rows, plain_rows
 
 if TYPE_CHECKING:
     from .params import Load, Vehicle
@@ -429,7 +429,11 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
         names = tuple(names[i] for i in rows_of)
     linear = vehicle.front.linear and vehicle.rear.linear
     if not linear:
-        from .whole_car_nonlinear import corner_numbers, corner_parts  # built on this
+        from .whole_car_nonlinear import (  # built on this module
+            corner_numbers,
+            corner_parts,
+            take_corners,
+        )
 
         values += corner_numbers(vehicle)        # their shapes are the sweep's too
     result: Any
@@ -437,13 +441,16 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
             interconnection is None or interconnection.ndim == 2):     # one point: floats
         plain, point = (plain_rows(p, interconnection, split, scalar=True)
                         if linear and p["ct1"] == 0 and p["ct2"] == 0 else (False, []))
+        parts = None if linear else corner_parts(vehicle, (), 0, 1)
         if plain:                                      # the usual case, in floats
             result = dict(zip(names, point if rows_of is None
                               else [point[i] for i in rows_of]))
+        elif not linear and not (rest := newton_rows(
+                p, interconnection, parts, split, rows_of, out := np.empty((len(names), 1)))
+                ).size:
+            result = dict(zip(names, out[:, 0].tolist()))
         else:
-            result = _general_point(p, values, interconnection, split, names,
-                                    None if linear else corner_parts(vehicle, (), 0, 1),
-                                    rows_of)
+            result = _general_point(p, values, interconnection, split, names, parts, rows_of)
     else:
         shapes = [np.shape(v) for v in values]
         if interconnection is not None:
@@ -462,22 +469,25 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
             ic = (matrices[start:stop] if matrices is not None
                   else None if interconnection is None else interconnection[None])
             rest = np.arange(stop - start)
-            if rigid:
-                rest = _plain_chunk({name: float(p[name]) if np.ndim(p[name]) == 0
-                                     else flat_chunk(full[name], start, stop)
-                                     for name in _NAMES},
-                                    interconnection if matrices is None else ic, split,
-                                    rows[:, start:stop], rows_of)
+            parts = None if linear else corner_parts(vehicle, shape, start, stop)
+            if rigid or not linear:
+                flat = {name: float(p[name]) if np.ndim(p[name]) == 0
+                        else flat_chunk(full[name], start, stop) for name in _NAMES}
+                plain_ic = interconnection if matrices is None else ic
+                rest = (_plain_chunk(flat, plain_ic, split, rows[:, start:stop], rows_of)
+                        if rigid else newton_rows(flat, plain_ic, parts, split, rows_of,
+                                                  rows[:, start:stop]))
                 if rest.size == 0:
                     continue
                 ic = ic[rest] if matrices is not None and ic is not None else ic
+                if parts is not None and rest.size < stop - start:
+                    parts = take_corners(parts, rest)
             chunk = {name: np.ascontiguousarray(flat_chunk(value, start, stop))[rest]
                      if rest.size < stop - start else
                      np.ascontiguousarray(flat_chunk(value, start, stop))
                      for name, value in full.items()}
             try:
-                solved = _chunk(chunk, ic, split, 0, None if linear
-                                else corner_parts(vehicle, shape, start, stop))
+                solved = _chunk(chunk, ic, split, 0, parts)
                 rows[:, start + rest] = solved if rows_of is None else solved[rows_of]
             except ModelInputError as error:  # its index among the chunk's points left
                 if error.index is not None:

@@ -27,7 +27,7 @@ from typing import Any
 import numba
 import numpy as np
 
-__all__ = ["MARGIN", "PARAMETERS", "ROWS", "plain_kernel"]
+__all__ = ["MARGIN", "PARAMETERS", "ROWS", "given_rows", "plain_kernel"]
 
 #: Loads and clearances within this share of the weight (of the travel) of a
 #: condition's bound are left to the general path [-].
@@ -179,16 +179,10 @@ def _lift(j: int, kcol: Any, kjj: Any, kdiag: float, n0j: float, s: Any, inv: An
 
 
 @_inline
-def _state(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
-    """A point's state from its parameters ``v`` (:data:`PARAMETERS`) and
-    interconnection entries ``ic`` (row by row; used where ``has_ic``): whether it is
-    plain, the body's bounce, pitch and roll, the split's five rows (zeros without
-    ``split``) and the numbers the other rows are made of (:func:`_rows`)."""
-    a, b, h, k1, k2, kc, tf, tr, bar_f, bar_r, hr_f, hr_r = v[:12]
-    x1, x2, fx1, fx2, fy1, fy2, dw1, dw2, w, ws = v[14:]
-    wheelbase = a + b
-    y = (-(tf / 2.0), tf / 2.0, -(tr / 2.0), tr / 2.0)
-    # the corner matrix (service.model.whole_car_matrix.corner_matrix, the same terms)
+def _corner_matrix(v: Any, ic: Any, has_ic: bool) -> Any:
+    """The corner matrix's rows of the parameters ``v`` and the interconnection ``ic``
+    (:func:`service.model.whole_car_matrix.corner_matrix`, the same terms)."""
+    k1, k2, kc, tf, tr, bar_f, bar_r = v[3], v[4], v[5], v[6], v[7], v[8], v[9]
     kf, kr = k1 / 2.0, k2 / 2.0
     bf, br, kh = bar_f / (tf * tf), bar_r / (tr * tr), kc / 2.0
     zero = 0.0 * kh
@@ -201,7 +195,34 @@ def _state(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
         k1_ = (k1_[0] + ic[4], k1_[1] + ic[5], k1_[2] + ic[6], k1_[3] + ic[7])
         k2_ = (k2_[0] + ic[8], k2_[1] + ic[9], k2_[2] + ic[10], k2_[3] + ic[11])
         k3 = (k3[0] + ic[12], k3[1] + ic[13], k3[2] + ic[14], k3[3] + ic[15])
-    k = (k0, k1_, k2_, k3)
+    return k0, k1_, k2_, k3
+
+
+@_inline
+def _roll_of(k: Any, y: Any, ws: float, h1: float) -> Any:
+    """The axles' roll stiffnesses of the corner matrix ``k`` (rows), their sum and the
+    roll gradient's denominator ``K_phi - W_s h1``."""
+    moments = (y[0] * (k[0][0] * y[0] + k[0][1] * y[1] + k[0][2] * y[2] + k[0][3] * y[3]),
+               y[1] * (k[1][0] * y[0] + k[1][1] * y[1] + k[1][2] * y[2] + k[1][3] * y[3]),
+               y[2] * (k[2][0] * y[0] + k[2][1] * y[1] + k[2][2] * y[2] + k[2][3] * y[3]),
+               y[3] * (k[3][0] * y[0] + k[3][1] * y[1] + k[3][2] * y[2] + k[3][3] * y[3]))
+    k_front, k_rear = moments[0] + moments[1], moments[2] + moments[3]
+    k_roll = k_front + k_rear
+    return k_front, k_rear, k_roll, k_roll - ws * h1
+
+
+@_inline
+def _state(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
+    """A point's state from its parameters ``v`` (:data:`PARAMETERS`) and
+    interconnection entries ``ic`` (row by row; used where ``has_ic``): whether it is
+    plain, the body's bounce, pitch and roll, the split's five rows (zeros without
+    ``split``) and the numbers the other rows are made of (:func:`_rows`)."""
+    a, b, h, k1, k2, kc, tf, tr, bar_f, bar_r, hr_f, hr_r = v[:12]
+    x1, x2, fx1, fx2, fy1, fy2, dw1, dw2, w, ws = v[14:]
+    wheelbase = a + b
+    y = (-(tf / 2.0), tf / 2.0, -(tr / 2.0), tr / 2.0)
+    k = _corner_matrix(v, ic, has_ic)
+    k0, k1_, k2_, k3 = k
     kj = (_kj_row(k0, a, b, y), _kj_row(k1_, a, b, y), _kj_row(k2_, a, b, y),
           _kj_row(k3, a, b, y))
     half = 2.0 * wheelbase
@@ -268,13 +289,7 @@ def _state(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
     total = (change[0] - change[1]) + (change[2] - change[3])     # likewise the LLTD's
     plain = plain & ((fy1 + fy2 == 0) | (abs(total) > _SMALL * (
         abs(change[0] - change[1]) + abs(change[2] - change[3]))))
-    moments = (y[0] * (k[0][0] * y[0] + k[0][1] * y[1] + k[0][2] * y[2] + k[0][3] * y[3]),
-               y[1] * (k[1][0] * y[0] + k[1][1] * y[1] + k[1][2] * y[2] + k[1][3] * y[3]),
-               y[2] * (k[2][0] * y[0] + k[2][1] * y[1] + k[2][2] * y[2] + k[2][3] * y[3]),
-               y[3] * (k[3][0] * y[0] + k[3][1] * y[1] + k[3][2] * y[2] + k[3][3] * y[3]))
-    k_front, k_rear = moments[0] + moments[1], moments[2] + moments[3]
-    k_roll = k_front + k_rear
-    denominator = k_roll - ws * h1
+    k_front, k_rear, k_roll, denominator = _roll_of(k, y, ws, h1)
     plain = plain & (denominator != 0)
     th00 = theta1 = theta2 = effect1 = effect2 = 0.0
     if split:
@@ -301,9 +316,7 @@ def _rows(v: Any, state: Any) -> Any:
     """The other rows of a plain point (:func:`service.model.whole_car_outputs.outputs`
     of a no-lift state on rigid tyres: no tyre deflection, no stop force, no lift):
     the corners', the axles' and the car's but the body's motion."""
-    a, b, h, tf, tr, hr_f, hr_r = v[0], v[1], v[2], v[6], v[7], v[10], v[11]
-    x1, x2, fx1, fx2, fy1, fy2, dw1, dw2, w = v[14:23]
-    wheelbase = a + b
+    w = v[22]
     q0, q1, q2 = state[1]
     jq, change, loads, s, n0, kj, k_front, k_rear, k_roll, h1, denominator = state[3]
     geometry = (s[0] * (n0[0] + kj[0][0] * q0 + kj[0][1] * q1 + kj[0][2] * q2),
@@ -313,6 +326,23 @@ def _rows(v: Any, state: Any) -> Any:
     tyre = (change[0] * 0.0, change[1] * 0.0, change[2] * 0.0, change[3] * 0.0)
     stop = (0.0 * jq[0], 0.0 * jq[1], 0.0 * jq[2], 0.0 * jq[3])
     lifted = 0.0 * w
+    return _rows_of(v, jq, tyre, stop, change, loads, geometry,
+                    (lifted, lifted, lifted, lifted), v[14], v[15],
+                    state[1], (k_front, k_rear, k_roll, h1, denominator))
+
+
+@_inline
+def _rows_of(v: Any, d: Any, tyre: Any, stop: Any, change: Any, loads: Any, geometry: Any,
+             lifted: Any, der1: float, der2: float, q: Any, roll: Any) -> Any:
+    """The rows of :func:`service.model.whole_car_outputs.outputs` but the body's
+    motion, of a state without a lifted corner: its corners' deflections ``d``, tyre
+    deflections, stop forces, load changes, loads and geometry forces, the axles'
+    derivatives, the body's ``q`` and the car's :func:`_roll_of` with ``h1``."""
+    a, b, h, tf, tr, hr_f, hr_r = v[0], v[1], v[2], v[6], v[7], v[10], v[11]
+    fx1, fx2, fy1, fy2, dw1, dw2, w = v[16:23]
+    q0, q1 = q[0], q[1]
+    k_front, k_rear, k_roll, h1, denominator = roll
+    wheelbase = a + b
     fx, fy = fx1 + fx2, fy1 + fy2
     outer = 1.0 if fy >= 0 else -1.0
     ratio = wheelbase / h
@@ -321,15 +351,15 @@ def _rows(v: Any, state: Any) -> Any:
     geometric_f = outer * (fy1 * hr_f / tf)
     geometric_r = outer * (fy2 * hr_r / tr)
     h_ra = h - h1
-    corners = jq + tyre + stop + change + loads + (lifted, lifted, lifted, lifted)
-    axles = ((jq[0] + jq[1]) / 2.0, (jq[2] + jq[3]) / 2.0,
+    corners = d + tyre + stop + change + loads + lifted
+    axles = ((d[0] + d[1]) / 2.0, (d[2] + d[3]) / 2.0,
              (tyre[0] + tyre[1]) / 2.0, (tyre[2] + tyre[3]) / 2.0,
              stop[0] + stop[1], stop[2] + stop[3],
              change[0] + change[1], change[2] + change[3],
              loads[0] + loads[1], loads[2] + loads[3],
              geometry[0] + geometry[1] + dw1, geometry[2] + geometry[3] + dw2,
-             x1 + 0.0 * total_f, x2 + 0.0 * total_r,
-             _percent(ratio * fx1 * x1, fx), _percent(ratio * -fx2 * x2, fx),
+             der1 + 0.0 * total_f, der2 + 0.0 * total_r,
+             _percent(ratio * fx1 * der1, fx), _percent(ratio * -fx2 * der2, fx),
              total_f, total_r, geometric_f, geometric_r,
              total_f - geometric_f, total_r - geometric_r, k_front, k_rear)
     car = (_percent(total_f, total_f + total_r) if fy != 0 else _NAN,
@@ -367,6 +397,42 @@ def _every(p: Any, ic: Any, has_ic: bool, split: bool, o: Any) -> None:
         for r in range(5):
             o[_SPLIT + r, i] = state[2][r]
         o[ROWS, i] = 1.0 if state[0] else 0.0
+
+
+@_jit
+def _given(p: Any, ic: Any, has_ic: bool, x: Any, change: Any, stop: Any, geometry: Any,
+           der: Any, lifted: Any, pitches: Any, kept: Any, o: Any) -> None:
+    """The rows ``kept`` of states solved elsewhere (:func:`given_rows`) into ``o``."""
+    for i in range(p.shape[1]):
+        v = _parameters_of(p, i)
+        a, b, h, hr_f, hr_r, w, ws = v[0], v[1], v[2], v[10], v[11], v[22], v[23]
+        k = _corner_matrix(v, (ic[0, i], ic[1, i], ic[2, i], ic[3, i], ic[4, i], ic[5, i],
+                               ic[6, i], ic[7, i], ic[8, i], ic[9, i], ic[10, i], ic[11, i],
+                               ic[12, i], ic[13, i], ic[14, i], ic[15, i]), has_ic)
+        wheelbase = a + b
+        y = (-(v[6] / 2.0), v[6] / 2.0, -(v[7] / 2.0), v[7] / 2.0)
+        h1 = h - (b * hr_f + a * hr_r) / wheelbase
+        k_front, k_rear, k_roll, denominator = _roll_of(k, y, ws, h1)
+        half = 2.0 * wheelbase
+        n0 = (w * b / half, w * b / half, w * a / half, w * a / half)
+        ct = (v[12], v[12], v[13], v[13])
+        ch = (change[0, i], change[1, i], change[2, i], change[3, i])
+        rows = _rows_of(v, (x[3, i], x[4, i], x[5, i], x[6, i]),
+                        (ch[0] * ct[0], ch[1] * ct[1], ch[2] * ct[2], ch[3] * ct[3]),
+                        (stop[0, i], stop[1, i], stop[2, i], stop[3, i]), ch,
+                        (n0[0] + ch[0], n0[1] + ch[1], n0[2] + ch[2], n0[3] + ch[3]),
+                        (geometry[0, i], geometry[1, i], geometry[2, i], geometry[3, i]),
+                        (lifted[0, i], lifted[1, i], lifted[2, i], lifted[3, i]),
+                        der[0, i], der[1, i], (x[0, i], x[1, i], x[2, i]),
+                        (k_front, k_rear, k_roll, h1, denominator))
+        th00, th10, th01, pitch = pitches[0, i], pitches[1, i], pitches[2, i], x[1, i]
+        # the symmetric split (service.model.whole_car_outputs.split_rows)
+        theta1 = (th10 - th00 + pitch - th01) / 2.0
+        theta2 = (th01 - th00 + pitch - th10) / 2.0
+        every = rows[:48] + (x[0, i], x[1, i], x[2, i]) + rows[48:] + (
+            th00, theta1, theta2, _percent(theta1, th00), _percent(theta2, th00))
+        for r in range(kept.size):
+            o[r, i] = every[kept[r]]
 
 
 # The two kernels below read only the parameters and write four rows each, without
@@ -417,3 +483,17 @@ def plain_kernel(p: Any, ic: Any, split: bool, every: bool) -> Any:
                   for part in (theta1, theta2)]
     return np.stack([motion[0], motion[1], motion[2], th00, theta1, theta2, *effect,
                      theta[3]])
+
+
+def given_rows(p: Any, ic: Any, x: Any, change: Any, stop: Any, geometry: Any, der: Any,
+               lifted: Any, pitches: Any, kept: list[int]) -> Any:
+    """The rows ``kept`` of :func:`service.model.whole_car_outputs.keys` (with the split
+    where ``pitches`` is given) of no-lift states solved elsewhere: the parameters
+    ``p`` and ``ic`` as for :func:`plain_kernel`, each state's ``x = (q, d)`` (7 x
+    points), its corners' load changes, stop forces, geometry forces and lift (4 x
+    points), the axles' derivatives (2 x points) and the split's pitches with both
+    geometries off, the front's alone on and the rear's (3 x points, or None)."""
+    o = np.empty((len(kept), p.shape[1]))
+    _given(p, p[:16] if ic is None else ic, ic is not None, x, change, stop, geometry, der,
+           lifted, x[:3] if pitches is None else pitches, np.asarray(kept, dtype=np.int64), o)
+    return o

@@ -45,7 +45,7 @@ if TYPE_CHECKING:
     from .whole_car import _Car
 
 __all__ = ["TOLERANCE", "MAX_ITERATIONS", "Corners", "corner_numbers", "corner_parts",
-           "nonlinear_rows"]
+           "nonlinear_rows", "take_corners"]
 
 #: Relative tolerance of every equation of the nonlinear car [-].
 TOLERANCE = 1e-10
@@ -183,6 +183,12 @@ def _take(part: Any, rows: Any) -> Any:
     return replace(part, **changes)
 
 
+def take_corners(parts: Corners, rows: Any) -> Corners:
+    """Flat :class:`Corners` at the points ``rows`` of theirs alone."""
+    return Corners(tuple(_take(part, rows) for part in parts.springs),
+                   tuple(_take(part, rows) for part in parts.geometries))
+
+
 #: What :func:`nonlinear_rows` reads of the states' evaluations.
 _KEPT = ("change", "tangent", "base", "loads", "stop", "D")
 #: The share of the weight (of the travel) by which a no-lift state's loads and the
@@ -199,8 +205,7 @@ def _subset(car: _Car, parts: Corners, klin: FloatArray, rows: Any
     """The car, corners and linear corner matrices of the points ``rows`` alone."""
     sub = SimpleNamespace(p={key: value[rows] for key, value in car.p.items()},
                           **{name: getattr(car, name)[rows] for name in _CAR_FIELDS})
-    return sub, Corners(tuple(_take(part, rows) for part in parts.springs),
-                        tuple(_take(part, rows) for part in parts.geometries)), klin[rows]
+    return sub, take_corners(parts, rows), klin[rows]
 
 
 def _newton(car: _Car, parts: Corners, klin: FloatArray, x: FloatArray, lifted: FloatArray,

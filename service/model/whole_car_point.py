@@ -19,7 +19,7 @@ from service.lazy import numpy as np
 
 from .whole_car_outputs import SPLIT_KEYS, keys
 
-__all__ = ["plain_rows", "warm"]
+__all__ = ["newton_rows", "plain_rows", "warm"]
 
 #: The rows of an answer without the split's five.
 _UNSPLIT_ROWS = len(keys(False))
@@ -40,6 +40,19 @@ def _interconnection(interconnection: Any, size: int) -> Any:
     return np.ascontiguousarray(matrices.reshape(size, 16).T)
 
 
+def _inputs(p: dict[str, Any], interconnection: Any, size: int = 1) -> tuple[Any, Any]:
+    """The kernels' parameters (rows of ``PARAMETERS``) and interconnection entries of
+    a chunk of at least ``size`` points: ``p`` floats and flat arrays of one size."""
+    from .whole_car_kernel import PARAMETERS
+
+    size = max(size, max(np.size(p[name]) for name in PARAMETERS),
+               len(interconnection) if np.ndim(interconnection) == 3 else 1)
+    parameters = np.empty((len(PARAMETERS), size))
+    for row, name in zip(parameters, PARAMETERS):
+        row[...] = p[name]
+    return parameters, _interconnection(interconnection, size)
+
+
 def plain_rows(p: dict[str, Any], interconnection: Any, split: bool, *, scalar: bool,
                rows_of: list[int] | None = None, out: Any = None) -> tuple[Any, Any]:
     """Where the answer is plain and its rows there (the order of
@@ -56,12 +69,7 @@ def plain_rows(p: dict[str, Any], interconnection: Any, split: bool, *, scalar: 
         parameters = np.array([p[name] for name in PARAMETERS], dtype=float)[:, None]
         rows = plain_kernel(parameters, _interconnection(interconnection, 1), split, True)
         return bool(rows[-1, 0] == 1.0), rows[:count, 0].tolist()
-    size = max(max(np.size(p[name]) for name in PARAMETERS),
-               len(interconnection) if np.ndim(interconnection) == 3 else 1)
-    parameters = np.empty((len(PARAMETERS), size))
-    for row, name in zip(parameters, PARAMETERS):
-        row[...] = p[name]
-    matrices = _interconnection(interconnection, parameters.shape[1])
+    parameters, matrices = _inputs(p, interconnection)
     kept = list(range(count)) if rows_of is None else rows_of
     every = matrices is not None or not _BODY.issuperset(kept)
     rows = plain_kernel(parameters, matrices, split, every)
@@ -69,6 +77,27 @@ def plain_rows(p: dict[str, Any], interconnection: Any, split: bool, *, scalar: 
     for target, key in enumerate(kept):
         out[target] = rows[key if every else _COMPACT[key]]
     return plain, out
+
+
+def newton_rows(p: dict[str, Any], interconnection: Any, parts: Any, split: bool,
+                rows_of: list[int] | None, out: Any) -> Any:
+    """Write the rows of the plain points of a nonlinear car's chunk
+    (:mod:`service.model.whole_car_newton`) into ``out`` (as :func:`plain_rows`; ``p``
+    with the springs' static rates, ``parts`` the chunk's flat
+    :class:`~service.model.whole_car_nonlinear.Corners`) and answer the indices of
+    the other points, the batched path's."""
+    from .whole_car_kernel import given_rows
+    from .whole_car_newton import newton_states
+
+    parameters, matrices = _inputs(p, interconnection, out.shape[1])
+    states = newton_states(parameters, matrices, parts, split)
+    if states is None:
+        return np.arange(parameters.shape[1])
+    count = _UNSPLIT_ROWS + (len(SPLIT_KEYS) if split else 0)
+    out[...] = given_rows(parameters, matrices, states["x"], states["change"], states["stop"],
+                          states["geometry"], states["derivatives"], states["lifted"],
+                          states["pitches"], list(range(count)) if rows_of is None else rows_of)
+    return np.flatnonzero(~states["plain"])
 
 
 def warm() -> None:
