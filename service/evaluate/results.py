@@ -33,6 +33,7 @@ from service.model.results import SteadyState
 from service.model.ride_tracks import nested
 
 __all__ = ["State", "OUTPUTS", "output_count", "output_columns", "steady_state_json",
+           "response_paths", "response_values",
            "steady_state_response", "responses_json", "Reader", "reader"]
 
 
@@ -178,12 +179,31 @@ _READ = reader(STEADY_STATE)
 _WHOLE_READ = reader(WHOLE_CAR_STEADY_STATE)
 
 
-def steady_state_json(vehicle: Vehicle, load: Load, result: SteadyState) -> bytes:
+def response_paths(whole_car: bool) -> tuple[str, ...]:
+    """The dotted paths of a one-point response's outputs, in the order of
+    :func:`response_values`: the whole car's or the pitch-plane car's."""
+    return _WHOLE_OUTPUTS if whole_car else _PATHS
+
+
+def response_values(vehicle: Vehicle, load: Load, result: SteadyState) -> list[Any]:
+    """The values of a one-point response's outputs in its order (the paths of
+    :func:`response_paths`), as each getter gives them: read once for the answer and
+    its warnings."""
+    return (_WHOLE_READ if _whole_car(result) else _READ)(vehicle, load, result)
+
+
+_PATHS = tuple(q.path for q in STEADY_STATE)
+
+
+def steady_state_json(vehicle: Vehicle, load: Load, result: SteadyState,
+                      values: list[Any] | None = None) -> bytes:
     """The ``/v1/steady-state`` response of one point (floats) as JSON bytes, undefined
     outputs null: the numbers written at once by orjson and spliced into the
-    one-response template, as for a batch."""
+    one-response template, as for a batch. ``values``: :func:`response_values` of the
+    point, when already read."""
     whole = _whole_car(result)
-    values = (_WHOLE_READ if whole else _READ)(vehicle, load, result)
+    if values is None:
+        values = (_WHOLE_READ if whole else _READ)(vehicle, load, result)
     try:
         numbers = orjson.dumps(values)
     except TypeError:          # numpy scalars or one-element arrays of a nonlinear solve

@@ -23,7 +23,7 @@ from service.model.quantities import TRACTION_OUTPUTS, WHOLE_CAR_OUTPUTS
 from .adapters import steady_state_params
 from .columns import evaluate_columns, table_elements
 from .errors import ProblemError, invalid
-from .results import output_columns, responses_json, steady_state_json
+from .results import output_columns, response_values, responses_json, steady_state_json
 from .tables import Columns
 from .warnings import (
     field_warnings,
@@ -64,9 +64,10 @@ def single_json(data: dict[str, Any]) -> bytes:
     with slips_blamed(data, SteadyStateRequest):
         vehicle, load = steady_state_params(data)
         result = steady_state(vehicle, load)
+    values = response_values(vehicle, load, result)      # read once for both
     warnings = (field_warnings(data, SteadyStateRequest)
-                + steady_warnings(steady_values(vehicle, load, result), data))
-    answer: bytes = with_warnings(steady_state_json(vehicle, load, result), warnings)
+                + steady_warnings(steady_values(vehicle, load, result, values), data))
+    answer: bytes = with_warnings(steady_state_json(vehicle, load, result, values), warnings)
     return answer
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
+from operator import itemgetter
 from typing import Any
 
 import orjson
@@ -33,7 +34,7 @@ from service.model.warnings import (
 
 from .adapters import loc_of
 from .errors import ProblemError, located, model_error, summary
-from .results import reader
+from .results import reader, response_paths
 
 __all__ = ["field_warnings", "output_warnings", "finding_warnings", "steady_values",
            "steady_warnings", "flagged_rows", "with_warnings", "in_json", "slips_blamed",
@@ -207,10 +208,17 @@ def finding_warnings(findings: Iterable[Finding], request: dict[str, Any],
             for f in findings]
 
 
-def steady_values(vehicle: Vehicle, load: Load, result: SteadyState) -> dict[str, Any]:
+def steady_values(vehicle: Vehicle, load: Load, result: SteadyState,
+                  response: list[Any] | None = None) -> dict[str, Any]:
     """The outputs of one steady state that its warnings read, by response path (with
-    the whole car's corners where it is one)."""
-    paths, read = _WHOLE_READER if "roll" in result else _READER
+    the whole car's corners where it is one); ``response``: the point's
+    :func:`~service.evaluate.results.response_values`, when already read (they hold
+    every output read here), picked from rather than read again."""
+    whole = "roll" in result
+    if response is not None:
+        paths, pick = _WHOLE_PICK if whole else _PICK
+        return dict(zip(paths, pick(response)))
+    paths, read = _WHOLE_READER if whole else _READER
     return dict(zip(paths, read(vehicle, load, result)))
 
 
@@ -218,6 +226,18 @@ def steady_values(vehicle: Vehicle, load: Load, result: SteadyState) -> dict[str
 #: car's, and the whole car's.
 _READER = (tuple(q.path for q in _READ), reader(_READ))
 _WHOLE_READER = (tuple(q.path for q in (*_READ, *_WHOLE_READ)), reader((*_READ, *_WHOLE_READ)))
+
+
+def _picker(paths: tuple[str, ...], whole_car: bool) -> tuple[tuple[str, ...], Any]:
+    """``paths`` and the ``itemgetter`` of their places among a response's values
+    (every path the warnings read is one of the response's)."""
+    places = response_paths(whole_car)
+    return paths, itemgetter(*(places.index(path) for path in paths))
+
+
+#: The same paths, picked from a response's values.
+_PICK = _picker(_READER[0], False)
+_WHOLE_PICK = _picker(_WHOLE_READER[0], True)
 
 
 def steady_warnings(values: dict[str, Any], request: dict[str, Any],

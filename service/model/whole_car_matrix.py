@@ -13,7 +13,7 @@ are ``(..., 4, 4)`` and ``(..., 4, 3)``.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any, cast
+from typing import TYPE_CHECKING, Any
 
 from service.lazy import numpy as np
 
@@ -220,13 +220,16 @@ def _clearly_sound(vehicle: Vehicle) -> bool:
     ``_CLEAR_MINOR``, every asymmetry under a tenth of the tolerance); any doubt is
     left to the check itself, which alone refuses."""
     body, front, rear = vehicle.body, vehicle.front, vehicle.rear
-    numbers = (body.a, body.b, body.cg_height, front.track, rear.track,
-               front.spring.static_rate, rear.spring.static_rate, front.anti_roll_bar,
-               rear.anti_roll_bar, vehicle.coupling_stiffness, front.roll_centre_height,
-               rear.roll_centre_height)
-    if set(map(type, numbers)) != {float} or body.mass is None:     # floats only
+    a, b, tf, tr = body.a, body.b, front.track, rear.track
+    k1, k2 = front.spring.static_rate, rear.spring.static_rate
+    bar_f, bar_r, kc = front.anti_roll_bar, rear.anti_roll_bar, vehicle.coupling_stiffness
+    # floats only (each parameter the check reads, exactly of type float)
+    if not (type(a) is float and type(b) is float and type(body.cg_height) is float
+            and type(tf) is float and type(tr) is float and type(k1) is float
+            and type(k2) is float and type(bar_f) is float and type(bar_r) is float
+            and type(kc) is float and type(front.roll_centre_height) is float
+            and type(rear.roll_centre_height) is float) or body.mass is None:
         return False
-    a, b, _, tf, tr, k1, k2, bar_f, bar_r, kc, _, _ = cast("tuple[float, ...]", numbers)
     if not (tf > 0 and tr > 0):
         return False
     ic = vehicle.interconnection
@@ -248,9 +251,26 @@ def _clearly_sound(vehicle: Vehicle) -> bool:
                  [b * (kj[2][c] + kj[3][c]) - a * (kj[0][c] + kj[1][c]) for c in range(3)],
                  [y[0] * kj[0][c] + y[1] * kj[1][c] + y[2] * kj[2][c] + y[3] * kj[3][c]
                   for c in range(3)]]
-    shift = float(sprung_weight(vehicle)) * (body.cg_height - float(roll_axis_height(vehicle)))
-    stiffness[2][2] -= shift
+    stiffness[2][2] -= _roll_shift(vehicle)
     return _clearly_definite(k) and _clearly_definite(stiffness)
+
+
+def _roll_shift(vehicle: Vehicle) -> float:
+    """The c.g. shift of roll ``W h1`` [N m/rad] of one point whose numbers are floats
+    (:func:`_clearly_sound` has seen to it), as :func:`check_whole_car` takes it off
+    the body's roll stiffness: the sprung weight (:func:`sprung_weight`) times the
+    c.g.'s height over the roll axis (:func:`roll_axis_height`), the same operations
+    in the same order, written out (two calls fewer on every request)."""
+    body, front, rear = vehicle.body, vehicle.front, vehicle.rear
+    mass = body.mass
+    assert mass is not None, "the whole car needs the mass"
+    if front.unsprung_mass is not None:
+        mass = mass - front.unsprung_mass
+    if rear.unsprung_mass is not None:
+        mass = mass - rear.unsprung_mass
+    height = ((body.b * front.roll_centre_height + body.a * rear.roll_centre_height)
+              / (body.a + body.b))
+    return float(mass * STANDARD_GRAVITY) * (float(body.cg_height) - float(height))
 
 
 #: The leading minor of a unit-diagonal matrix above which :func:`_clearly_sound`
@@ -292,9 +312,7 @@ def _clearly_sound_uncoupled(vehicle: Vehicle, a: float, b: float, tf: float, tr
             and k1 * k2 * (a + b) ** 2 > _CLEAR_MINOR * bounce * pitch):
         return False
     roll = k1 * tf * tf / 4.0 + bar_f + k2 * tr * tr / 4.0 + bar_r
-    shift = float(sprung_weight(vehicle)) * (
-        vehicle.body.cg_height - float(roll_axis_height(vehicle)))
-    return bool(roll - shift > _CLEAR_MINOR * abs(roll))
+    return bool(roll - _roll_shift(vehicle) > _CLEAR_MINOR * abs(roll))
 
 
 def _clearly_definite(m: list[list[float]]) -> bool:

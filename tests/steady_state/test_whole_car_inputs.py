@@ -414,3 +414,32 @@ async def test_bars_and_roll_centres_without_a_track_change_no_byte(client):
         answer = await client.post(path, json=barred)
         assert answer.status_code == expected.status_code == 200
         assert answer.content == expected.content, path
+
+
+@pytest.mark.parametrize("whole", [False, True])
+def test_the_warnings_read_the_answers_own_values(whole):
+    """The warnings' outputs picked from the answer's values (read once for both) are
+    the model's result keys the answer places, for the pitch-plane car and the whole
+    car's corners."""
+    from service.evaluate.results import response_paths, response_values
+    from service.evaluate.warnings import steady_values
+
+    body = whole_car() if whole else preset_request("paper-conventional")
+    vehicle, load = steady_state_params(dumped(body))
+    from service.model.attitude import steady_state
+
+    result = steady_state(vehicle, load)
+    values = response_values(vehicle, load, result)
+    assert len(values) == len(response_paths(whole))
+    picked = steady_values(vehicle, load, result, values)
+    assert picked == steady_values(vehicle, load, result)
+    assert picked["bounce"] == result["bounce"]
+    for axle in ("front", "rear"):
+        assert picked[f"{axle}.wheel_load"] == result[f"{axle}_wheel_load"]
+        assert picked[f"{axle}.load_change"] == result[f"{axle}_load_change"]
+    for corner in CORNERS if whole else ():
+        for name in ("deflection", "lifted", "wheel_load", "load_change"):
+            assert picked[f"corners.{corner}.{name}"] == result[f"{corner}_{name}"]
+    assert ("corners.front_left.lifted" in picked) is whole
+    assert (steady_state_json(vehicle, load, result, values)
+            == steady_state_json(vehicle, load, result))

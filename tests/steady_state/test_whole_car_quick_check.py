@@ -105,3 +105,45 @@ def test_the_closed_form_agrees_with_the_cofactors_over_cars(bar_f, k1, mass):
     if quick:
         assert full is None
     assert outcome(vehicle) == full
+
+
+@pytest.mark.parametrize("unsprung", [(None, None), (40.0, None), (40.0, 35.0)])
+def test_the_quick_checks_roll_shift_is_the_sprung_weight_over_the_roll_axis(unsprung):
+    """``W_s h1``: the body's mass less the unsprung masses given, times g, times the
+    c.g.'s height over the roll axis ``(b h_rf + a h_rr)/L`` (MODEL_NOTES section 7)."""
+    import dataclasses
+
+    vehicle = car(8000.0)
+    vehicle = dataclasses.replace(
+        vehicle, front=dataclasses.replace(vehicle.front, unsprung_mass=unsprung[0]),
+        rear=dataclasses.replace(vehicle.rear, unsprung_mass=unsprung[1]))
+    sprung = 1500.0 - sum(m for m in unsprung if m is not None)
+    expected = sprung * STANDARD_GRAVITY * (H - (B * HR_F + A * HR_R) / (A + B))
+    assert whole_car_matrix._roll_shift(vehicle) == pytest.approx(expected, rel=1e-14)
+
+
+@pytest.mark.parametrize("where", ["a", "track", "spring", "bar", "roll_centre", "cg"])
+def test_a_number_that_is_not_a_float_is_left_to_the_full_check(where):
+    """The quick check reads plain floats only: a numpy number anywhere sends the car
+    to the full check, which passes the same sound car."""
+    import dataclasses
+
+    vehicle = car(8000.0)
+    assert whole_car_matrix._clearly_sound(vehicle) is True
+    number = np.float64
+    front = vehicle.front
+    if where == "a":
+        vehicle = dataclasses.replace(vehicle, body=Body(number(A), B, H, mass=1500.0))
+    elif where == "cg":
+        vehicle = dataclasses.replace(vehicle, body=Body(A, B, number(H), mass=1500.0))
+    elif where == "track":
+        front = dataclasses.replace(front, track=number(TRACK))
+    elif where == "spring":
+        front = dataclasses.replace(front, spring=Linear(number(K1)))
+    elif where == "bar":
+        front = dataclasses.replace(front, anti_roll_bar=number(8000.0))
+    else:
+        front = dataclasses.replace(front, roll_centre_height=number(HR_F))
+    vehicle = dataclasses.replace(vehicle, front=front)
+    assert whole_car_matrix._clearly_sound(vehicle) is False
+    assert outcome(vehicle) is None
