@@ -24,6 +24,10 @@ def given_fields(model: BaseModel, *names: str) -> list[str]:
 
 def exactly_one(model: BaseModel, names: tuple[str, ...], what: str) -> None:
     """Raise ValueError unless exactly one of the fields ``names`` of ``model`` is given."""
+    if len(names) == 2:      # of two fields exactly one is given when one is None, not both
+        first, second = names
+        if (getattr(model, first) is None) is not (getattr(model, second) is None):
+            return
     given = [name for name in names if getattr(model, name) is not None]
     if len(given) != 1:
         listed = ", ".join(f"'{n}'" for n in names)

@@ -24,7 +24,7 @@ from service.model.geometry import (
     derivative_from_svic,
 )
 from service.model.geometry import Curve as GeometryCurve
-from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle
+from service.model.params import STANDARD_GRAVITY, Axle, Body, Load, Vehicle, split_force
 from service.model.pitchplane import (
     AIR_DENSITY,
     DRIVES,
@@ -284,31 +284,39 @@ def vehicle_params(data: dict[str, Any], geometry: bool = True) -> Vehicle:
 def load_params(data: dict[str, Any]) -> Load:
     """The :class:`Load` of a request's ``longitudinal`` (with its ``vehicle``); on a
     grade, with aero or with traction the :class:`RoadLoad` of :func:`road_load_params`."""
-    return _with_lateral(_longitudinal_load(data), data)
+    longitudinal = _longitudinal_load(data)
+    lateral = _lateral_forces(data)        # after the longitudinal load: its refusals first
+    if isinstance(longitudinal, tuple):    # the usual load: built once, lateral forces in
+        return Load(*longitudinal) if lateral is None else Load(*longitudinal, *lateral)
+    if lateral is None:
+        return longitudinal
+    return dataclasses.replace(longitudinal, front_lateral_force=lateral[0],
+                               rear_lateral_force=lateral[1])
 
 
-def _longitudinal_load(data: dict[str, Any]) -> Load:
+def _longitudinal_load(data: dict[str, Any]) -> Load | tuple[Value, Value]:
+    """The road load of a request, or the axle forces ``(Fx1, Fx2)`` of a level road."""
     if (_grade_percent(data) is not None or data.get("aero") is not None
             or data.get("traction") is not None):
         return road_load_params(data)
     longitudinal, vehicle = data["longitudinal"], data["vehicle"]
     if longitudinal.get("front_force") is not None:
-        return Load(longitudinal["front_force"], longitudinal["rear_force"])
+        return longitudinal["front_force"], longitudinal["rear_force"]
     force = longitudinal.get("force")
     if force is None:
         force = longitudinal_force(longitudinal["acceleration_g"], weight=vehicle.get("weight"),
                                    mass=vehicle.get("mass"))
-    return Load.split(force, force_ratio=longitudinal.get("force_ratio"),
-                      front_fraction=longitudinal.get("front_fraction"))
+    return split_force(force, force_ratio=longitudinal.get("force_ratio"),
+                       front_fraction=longitudinal.get("front_fraction"))
 
 
-def _with_lateral(load: Load, data: dict[str, Any]) -> Load:
-    """``load`` with the axle forces Fy1, Fy2 of a request's ``lateral``: ``Fy`` given or
-    ``acceleration_g W``, ``Fy1 = front_fraction Fy`` (default ``b/L``, the share of a
-    steady turn), ``Fy2 = Fy - Fy1``; the load's own class (a road load) kept."""
+def _lateral_forces(data: dict[str, Any]) -> tuple[Value, Value] | None:
+    """The axle forces ``(Fy1, Fy2)`` of a request's ``lateral`` (None without one):
+    ``Fy`` given or ``acceleration_g W``, ``Fy1 = front_fraction Fy`` (default ``b/L``,
+    the share of a steady turn), ``Fy2 = Fy - Fy1``."""
     lateral = data.get("lateral")
     if lateral is None:
-        return load
+        return None
     vehicle = data["vehicle"]
     force = lateral.get("force")
     if force is None:
@@ -318,9 +326,7 @@ def _with_lateral(load: Load, data: dict[str, Any]) -> Load:
     if fraction is None:
         fraction = vehicle["b"] / (vehicle["a"] + vehicle["b"])
     front = fraction * force
-    if type(load) is Load:          # the usual load: built, not copied field by field
-        return Load(load.front_force, load.rear_force, front, force - front)
-    return dataclasses.replace(load, front_lateral_force=front, rear_lateral_force=force - front)
+    return front, force - front
 
 
 def _grade_percent(data: dict[str, Any]) -> float | None:

@@ -65,12 +65,15 @@ def _whole_car(result: Any) -> bool:
     return "roll" in result
 
 
-def _booleans(tokens: list[bytes]) -> list[bytes]:
-    """A whole car's number tokens with its yes-or-no outputs as JSON booleans."""
+def _booleans(tokens: list[bytes], values: list[Any] | None = None) -> list[bytes]:
+    """A whole car's number tokens with its yes-or-no outputs as JSON booleans;
+    ``values``: the floats the tokens were written of, when at hand (orjson writes a
+    finite float's shortest repr, which reads back as the same float)."""
     for index in _BOOLEANS:
         token = tokens[index]
         if token != b"null":
-            tokens[index] = b"true" if float(token) > 0.5 else b"false"
+            number = float(token) if values is None else values[index]
+            tokens[index] = b"true" if number > 0.5 else b"false"
     return tokens
 
 
@@ -207,9 +210,10 @@ def steady_state_json(vehicle: Vehicle, load: Load, result: SteadyState,
     try:
         numbers = orjson.dumps(values)
     except TypeError:          # numpy scalars or one-element arrays of a nonlinear solve
-        numbers = orjson.dumps([float(np.ravel(value)[0]) for value in values])
+        values = [float(np.ravel(value)[0]) for value in values]
+        numbers = orjson.dumps(values)
     tokens = numbers[1:-1].split(b",")
-    response = (_WHOLE_TEMPLATE % tuple(_booleans(tokens)) if whole
+    response = (_WHOLE_TEMPLATE % tuple(_booleans(tokens, values)) if whole
                 else _TEMPLATE % tuple(tokens))
     if _has_traction(result):
         response = _with_traction(response, {q.path: np.ravel(q.get(vehicle, load, result))[0]

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from .values import Value
 
 __all__ = ["STANDARD_GRAVITY", "WHEELBASE_TOLERANCE", "Body", "Axle", "Vehicle", "Load",
-           "check_suspension"]
+           "split_force", "check_suspension"]
 
 #: Standard gravity g [m/s^2] (ISO 80000-3), used to convert weight and mass.
 STANDARD_GRAVITY = 9.80665
@@ -210,14 +210,21 @@ class Load:
         """Split a total force Fx [N] by ``force_ratio`` lambda = Fx1/Fx2 [-] (the
         paper's Table 2 definition; its eq. (11) substitutes the reciprocal: erratum 1)
         or by ``front_fraction`` Fx1/Fx [-]: exactly one of the two."""
-        if (force_ratio is None) == (front_fraction is None):
-            raise ModelInputError("give exactly one of force_ratio and front_fraction",
-                                  parameter="load")
-        if front_fraction is None:
-            assert force_ratio is not None
-            front_fraction = force_ratio / (1.0 + force_ratio)
-        front = force * front_fraction
-        return cls(front, force - front)
+        return cls(*split_force(force, force_ratio=force_ratio, front_fraction=front_fraction))
+
+
+def split_force(force: Value, *, force_ratio: Value | None = None,
+                front_fraction: Value | None = None) -> tuple[Value, Value]:
+    """``(Fx1, Fx2)`` [N] of :meth:`Load.split`, for a caller that adds more to the load
+    than the axle forces (one load built, not two)."""
+    if (force_ratio is None) == (front_fraction is None):
+        raise ModelInputError("give exactly one of force_ratio and front_fraction",
+                              parameter="load")
+    if front_fraction is None:
+        assert force_ratio is not None
+        front_fraction = force_ratio / (1.0 + force_ratio)
+    front = force * front_fraction
+    return front, force - front
 
 
 @cache

@@ -134,6 +134,32 @@ def test_a_road_load_keeps_its_class_with_a_lateral_force():
     assert_allclose(load.lateral_force, 3000.0)
 
 
+
+@pytest.mark.parametrize("longitudinal", [
+    {"acceleration_g": -0.5, "force_ratio": 1.5},
+    {"force": -4000.0, "front_fraction": 0.7},
+    {"front_force": -2500.0, "rear_force": -1500.0}])
+def test_the_longitudinal_forces_are_kept_beside_the_lateral(longitudinal):
+    """Each form of the longitudinal force gives the same axle forces with a lateral
+    force as without one: Fx1 = lambda/(1 + lambda) Fx, front_fraction Fx, or as given."""
+    body = whole_car(force=7500.0)
+    body["longitudinal"] = longitudinal
+    fx = longitudinal.get("force", -0.5 * 15000.0)
+    front = {"force_ratio": 1.5 / 2.5 * fx, "front_fraction": 0.7 * fx}
+    expected = ((longitudinal["front_force"], longitudinal["rear_force"])
+                if "front_force" in longitudinal else
+                next((value, fx - value) for key, value in front.items() if key in longitudinal))
+    load = load_params(dumped(body))
+    assert type(load).__name__ == "Load"
+    assert_allclose((load.front_force, load.rear_force), expected)
+    assert_allclose((load.front_lateral_force, load.rear_lateral_force),
+                    (7500.0 * 1.4 / 2.6, 7500.0 * 1.2 / 2.6))
+    without = dumped({**body, "vehicle": {k: v for k, v in body["vehicle"].items()
+                                          if k != "track"}, "lateral": None})
+    plain = load_params(without)
+    assert (plain.front_force, plain.rear_force) == (load.front_force, load.rear_force)
+    assert plain.front_lateral_force == 0.0 and plain.rear_lateral_force == 0.0
+
 # --- refusals at the field --------------------------------------------------------------
 
 def _problem(response, loc):
