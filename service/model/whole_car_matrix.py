@@ -106,9 +106,11 @@ def sprung_weight(vehicle: Vehicle) -> Value:
     """The body's weight [N]: the mass less the axles' unsprung masses given, times g."""
     mass = vehicle.body.mass
     assert mass is not None, "the whole car needs the mass"
-    for axle in (vehicle.front, vehicle.rear):
-        if axle.unsprung_mass is not None:
-            mass = mass - axle.unsprung_mass
+    front, rear = vehicle.front.unsprung_mass, vehicle.rear.unsprung_mass
+    if front is not None:
+        mass = mass - front
+    if rear is not None:
+        mass = mass - rear
     return mass * STANDARD_GRAVITY
 
 
@@ -259,18 +261,12 @@ def _roll_shift(vehicle: Vehicle) -> float:
     """The c.g. shift of roll ``W h1`` [N m/rad] of one point whose numbers are floats
     (:func:`_clearly_sound` has seen to it), as :func:`check_whole_car` takes it off
     the body's roll stiffness: the sprung weight (:func:`sprung_weight`) times the
-    c.g.'s height over the roll axis (:func:`roll_axis_height`), the same operations
-    in the same order, written out (two calls fewer on every request)."""
+    c.g.'s height over the roll axis (:func:`roll_axis_height`, the same operations in
+    the same order, written out: a call fewer on every request)."""
     body, front, rear = vehicle.body, vehicle.front, vehicle.rear
-    mass = body.mass
-    assert mass is not None, "the whole car needs the mass"
-    if front.unsprung_mass is not None:
-        mass = mass - front.unsprung_mass
-    if rear.unsprung_mass is not None:
-        mass = mass - rear.unsprung_mass
     height = ((body.b * front.roll_centre_height + body.a * rear.roll_centre_height)
               / (body.a + body.b))
-    return float(mass * STANDARD_GRAVITY) * (float(body.cg_height) - float(height))
+    return float(sprung_weight(vehicle)) * (float(body.cg_height) - float(height))
 
 
 #: The leading minor of a unit-diagonal matrix above which :func:`_clearly_sound`
