@@ -134,6 +134,32 @@ def test_a_road_load_keeps_its_class_with_a_lateral_force():
     assert_allclose(load.lateral_force, 3000.0)
 
 
+
+@pytest.mark.parametrize("longitudinal", [
+    {"acceleration_g": -0.5, "force_ratio": 1.5},
+    {"force": -4000.0, "front_fraction": 0.7},
+    {"front_force": -2500.0, "rear_force": -1500.0}])
+def test_the_longitudinal_forces_are_kept_beside_the_lateral(longitudinal):
+    """Each form of the longitudinal force gives the same axle forces with a lateral
+    force as without one: Fx1 = lambda/(1 + lambda) Fx, front_fraction Fx, or as given."""
+    body = whole_car(force=7500.0)
+    body["longitudinal"] = longitudinal
+    fx = longitudinal.get("force", -0.5 * 15000.0)
+    front = {"force_ratio": 1.5 / 2.5 * fx, "front_fraction": 0.7 * fx}
+    expected = ((longitudinal["front_force"], longitudinal["rear_force"])
+                if "front_force" in longitudinal else
+                next((value, fx - value) for key, value in front.items() if key in longitudinal))
+    load = load_params(dumped(body))
+    assert type(load).__name__ == "Load"
+    assert_allclose((load.front_force, load.rear_force), expected)
+    assert_allclose((load.front_lateral_force, load.rear_lateral_force),
+                    (7500.0 * 1.4 / 2.6, 7500.0 * 1.2 / 2.6))
+    without = dumped({**body, "vehicle": {k: v for k, v in body["vehicle"].items()
+                                          if k != "track"}, "lateral": None})
+    plain = load_params(without)
+    assert (plain.front_force, plain.rear_force) == (load.front_force, load.rear_force)
+    assert plain.front_lateral_force == 0.0 and plain.rear_lateral_force == 0.0
+
 # --- refusals at the field --------------------------------------------------------------
 
 def _problem(response, loc):
@@ -414,3 +440,32 @@ async def test_bars_and_roll_centres_without_a_track_change_no_byte(client):
         answer = await client.post(path, json=barred)
         assert answer.status_code == expected.status_code == 200
         assert answer.content == expected.content, path
+
+
+@pytest.mark.parametrize("whole", [False, True])
+def test_the_warnings_read_the_answers_own_values(whole):
+    """The warnings' outputs picked from the answer's values (read once for both) are
+    the model's result keys the answer places, for the pitch-plane car and the whole
+    car's corners."""
+    from service.evaluate.results import response_paths, response_values
+    from service.evaluate.warnings import steady_values
+
+    body = whole_car() if whole else preset_request("paper-conventional")
+    vehicle, load = steady_state_params(dumped(body))
+    from service.model.attitude import steady_state
+
+    result = steady_state(vehicle, load)
+    values = response_values(vehicle, load, result)
+    assert len(values) == len(response_paths(whole))
+    picked = steady_values(vehicle, load, result, values)
+    assert picked == steady_values(vehicle, load, result)
+    assert picked["bounce"] == result["bounce"]
+    for axle in ("front", "rear"):
+        assert picked[f"{axle}.wheel_load"] == result[f"{axle}_wheel_load"]
+        assert picked[f"{axle}.load_change"] == result[f"{axle}_load_change"]
+    for corner in CORNERS if whole else ():
+        for name in ("deflection", "lifted", "wheel_load", "load_change"):
+            assert picked[f"corners.{corner}.{name}"] == result[f"{corner}_{name}"]
+    assert ("corners.front_left.lifted" in picked) is whole
+    assert (steady_state_json(vehicle, load, result, values)
+            == steady_state_json(vehicle, load, result))
