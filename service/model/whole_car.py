@@ -33,11 +33,11 @@ states are one state (their loads agree within ``SAME_TOLERANCE W``): that one
 answers. No state: the car would tip (two wheels off, which the small-angle
 model cannot follow); two different states: refused, never one picked.
 
-On rigid tyres the usual point, whose no-lift state holds with a margin and whose
-single-lift states are far from holding, is answered without these systems
-(:mod:`service.model.whole_car_point`, three unknowns: one point in plain floats, a
-sweep's chunk elementwise with its constants as floats); only the other points are
-solved as above, so lift, its uniqueness and the refusals are decided here alone.
+The usual point is answered without these systems by compiled loops
+(:mod:`service.model.whole_car_point`: on rigid tyres the no-lift state's three
+unknowns; a nonlinear car's states iterated point by point), where every decision
+clears its bound by a margin; only the other points are solved as above, so the
+refusals and every close call are decided here alone.
 """
 
 from __future__ import annotations
@@ -362,12 +362,9 @@ def _chunk(p: dict[str, FloatArray], interconnection: FloatArray | None, split: 
     return rows
 
 
-def _plain_chunk(p: dict[str, Any], interconnection: Any, split: bool, out: FloatArray,
-                 rows_of: list[int] | None) -> Any:
-    """Write the rows of a chunk's plain points into ``out`` (keys x points) by
-    :func:`service.model.whole_car_point.plain_rows` (``p`` the chunk's arrays, its
-    constant parameters floats; ``rows_of``: the rows of the keys ``out`` holds, None
-    all) and answer the indices of the other points."""
+def _plain_chunk(p: dict[str, Any], interconnection: Any, parts: Any, split: bool,
+                 rows_of: list[int] | None, out: FloatArray) -> Any:
+    """:func:`newton_rows` of a linear chunk on rigid tyres, by :func:`plain_rows`."""
     plain, _ = plain_rows(p, interconnection, split, scalar=False, rows_of=rows_of, out=out)
     plain = np.broadcast_to(np.asarray(plain, dtype=bool), (out.shape[1],))
     return np.flatnonzero(~plain)
@@ -376,12 +373,27 @@ def _plain_chunk(p: dict[str, Any], interconnection: Any, split: bool, out: Floa
 def _general_point(p: dict[str, Any], values: list[Any], interconnection: Any, split: bool,
                    names: tuple[str, ...], parts: Any, rows_of: list[int] | None
                    ) -> dict[str, Any]:
-    """One point (floats) by the batched path: a chunk of one (``rows_of``: the rows
-    of ``names``, None all)."""
+    """One point (floats) by the batched path: a chunk of one."""
     flat = np.array(values[:len(_NAMES)])[:, None]
     rows = _chunk(dict(zip(_NAMES, flat)), None if interconnection is None
                   else interconnection[None], split, 0, parts)
     return dict(zip(names, (rows[:, 0] if rows_of is None else rows[rows_of, 0]).tolist()))
+
+
+def _one_point(p: dict[str, Any], values: list[Any], interconnection: Any, split: bool,
+               names: tuple[str, ...], parts: Any, rows_of: list[int] | None
+               ) -> dict[str, Any]:
+    """One point (floats): plain in a compiled loop, else by the batched path (``parts``:
+    a nonlinear car's corners, else None; ``rows_of``: the rows of ``names``, None all)."""
+    if parts is None and p["ct1"] == 0 and p["ct2"] == 0:
+        plain, point = plain_rows(p, interconnection, split, scalar=True)
+        if plain:                                      # the usual case, in floats
+            return dict(zip(names, point if rows_of is None else [point[i] for i in rows_of]))
+    elif parts is not None:
+        out = np.empty((len(names), 1))
+        if not newton_rows(p, interconnection, parts, split, rows_of, out).size:
+            return dict(zip(names, out[:, 0].tolist()))
+    return _general_point(p, values, interconnection, split, names, parts, rows_of)
 
 
 def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
@@ -429,28 +441,14 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
         names = tuple(names[i] for i in rows_of)
     linear = vehicle.front.linear and vehicle.rear.linear
     if not linear:
-        from .whole_car_nonlinear import (  # built on this module
-            corner_numbers,
-            corner_parts,
-            take_corners,
-        )
+        from .whole_car_nonlinear import corner_numbers, corner_parts, take_corners
 
         values += corner_numbers(vehicle)        # their shapes are the sweep's too
     result: Any
     if (set(map(type, values)) == _FLOAT or all(isinstance(v, float) for v in values)) and (
             interconnection is None or interconnection.ndim == 2):     # one point: floats
-        plain, point = (plain_rows(p, interconnection, split, scalar=True)
-                        if linear and p["ct1"] == 0 and p["ct2"] == 0 else (False, []))
-        parts = None if linear else corner_parts(vehicle, (), 0, 1)
-        if plain:                                      # the usual case, in floats
-            result = dict(zip(names, point if rows_of is None
-                              else [point[i] for i in rows_of]))
-        elif not linear and not (rest := newton_rows(
-                p, interconnection, parts, split, rows_of, out := np.empty((len(names), 1)))
-                ).size:
-            result = dict(zip(names, out[:, 0].tolist()))
-        else:
-            result = _general_point(p, values, interconnection, split, names, parts, rows_of)
+        result = _one_point(p, values, interconnection, split, names,
+                            None if linear else corner_parts(vehicle, (), 0, 1), rows_of)
     else:
         shapes = [np.shape(v) for v in values]
         if interconnection is not None:
@@ -473,10 +471,9 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
             if rigid or not linear:
                 flat = {name: float(p[name]) if np.ndim(p[name]) == 0
                         else flat_chunk(full[name], start, stop) for name in _NAMES}
-                plain_ic = interconnection if matrices is None else ic
-                rest = (_plain_chunk(flat, plain_ic, split, rows[:, start:stop], rows_of)
-                        if rigid else newton_rows(flat, plain_ic, parts, split, rows_of,
-                                                  rows[:, start:stop]))
+                rest = (_plain_chunk if rigid else newton_rows)(
+                    flat, interconnection if matrices is None else ic, parts, split, rows_of,
+                    rows[:, start:stop])
                 if rest.size == 0:
                     continue
                 ic = ic[rest] if matrices is not None and ic is not None else ic

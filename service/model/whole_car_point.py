@@ -1,10 +1,12 @@
-"""The plain case of the linear whole car on rigid tyres, without the batched systems.
+"""The plain cases of the whole car, without the batched systems.
 
 :func:`plain_rows` answers the rows of :func:`service.model.whole_car._chunk` where
-the answer is plain (:mod:`service.model.whole_car_kernel`: the no-lift state holds
-and no single-lift state comes near holding) and says where it is; the other points
-(a lift, a refusal, a singular system) are the general batched path's, which alone
-decides them: the fast path can only agree with it.
+a linear car on rigid tyres is plain (:mod:`service.model.whole_car_kernel`: the
+no-lift state holds and no single-lift state comes near holding) and says where it
+is; :func:`newton_rows` does the same for a car with tyres, spring curves, stops or
+derivative curves (:mod:`service.model.whole_car_states`). The other points (a lift
+too near to tell, a refusal, a singular system) are the general batched path's,
+which alone decides them: the fast paths can only agree with it.
 
 One point and a chunk of a sweep go through the same compiled loop, so a point
 answers the same bits alone as in a sweep or a batch. The kernel is compiled (or read
@@ -82,12 +84,12 @@ def plain_rows(p: dict[str, Any], interconnection: Any, split: bool, *, scalar: 
 def newton_rows(p: dict[str, Any], interconnection: Any, parts: Any, split: bool,
                 rows_of: list[int] | None, out: Any) -> Any:
     """Write the rows of the plain points of a nonlinear car's chunk
-    (:mod:`service.model.whole_car_newton`) into ``out`` (as :func:`plain_rows`; ``p``
+    (:mod:`service.model.whole_car_states`) into ``out`` (as :func:`plain_rows`; ``p``
     with the springs' static rates, ``parts`` the chunk's flat
     :class:`~service.model.whole_car_nonlinear.Corners`) and answer the indices of
     the other points, the batched path's."""
     from .whole_car_kernel import given_rows
-    from .whole_car_newton import newton_states
+    from .whole_car_states import newton_states
 
     parameters, matrices = _inputs(p, interconnection, out.shape[1])
     states = newton_states(parameters, matrices, parts, split)
@@ -102,10 +104,16 @@ def newton_rows(p: dict[str, Any], interconnection: Any, parts: Any, split: bool
 
 def warm() -> None:
     """Compile the kernels (or read them from the cache)."""
+    from .geometry import Constant
+    from .springs import Linear, Stop, WithStops
     from .whole_car_kernel import PARAMETERS
+    from .whole_car_nonlinear import Corners
 
     p = {name: 1.0 for name in PARAMETERS}
     for split in (False, True):
         plain_rows(p, None, split, scalar=True)
         plain_rows(p, None, split, scalar=False, rows_of=[keys(False).index("pitch")],
                    out=np.empty((1, 1)))
+    spring = WithStops(Linear(1.0), Stop(1.0, 1.0), Stop(1.0, 1.0))
+    newton_rows(p, None, Corners((spring, spring), (Constant(0.0), Constant(0.0))), True,
+                None, np.empty((len(keys(True)), 1)))

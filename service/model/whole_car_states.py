@@ -1,0 +1,407 @@
+"""The plain case of the nonlinear whole car, compiled point by point.
+
+The same equations and iteration as :mod:`service.model.whole_car_nonlinear` (spring
+curves, stops and derivative curves at the corners; its residual, scales, Jacobian,
+damped Newton steps and tolerances), for one point at a time: the linear car at the
+springs' static rates starts it, the no-lift state is iterated, and a point is plain
+where every step of the batched path would decide it the same way with room to spare:
+
+- its corners' net rates are positive and its stiffness with every corner at its
+  smallest positive definite by a margin (uniqueness, section 1);
+- the no-lift state converges (:mod:`service.model.whole_car_newton`); where its
+  loads clear zero by ``NEAR`` of the weight, the linear car's lifted wheels sit in
+  the ground by that share of their travel and it is stable, it answers (the
+  single-lift states are left unsolved there, as in the batched path);
+- elsewhere every single-lift state is iterated too and the states are chosen as
+  :func:`service.model.whole_car.choose` does: the first that holds and is stable,
+  another holding one the same state;
+- every condition, stability and comparison clears its bound by a margin
+  (:mod:`service.model.whole_car_stability`) and, with the split, the three variants
+  converge.
+
+Every other point goes to the batched path, which alone decides refusals (no state,
+two states, not unique) and convergence failures. The answer's rows are made by
+:func:`service.model.whole_car_kernel.given_rows`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .geometry import Constant
+from .geometry import Curve as GeometryCurve
+from .springs import Curve, Linear, WithStops
+from .whole_car_newton import _back, _columns, _inline, _jit, _newton, _solve
+from .whole_car_stability import MARGIN as _MARGIN
+from .whole_car_stability import _stable, _unique
+
+__all__ = ["newton_states"]
+
+_NEAR = 1e-2
+#: :mod:`service.model.whole_car`'s: a load counts as non-negative down to this share of
+#: the weight, a lifted wheel as clear up to this share of the travel, two states as one
+#: within this share of the weight [-].
+_LOAD_TOLERANCE = 1e-9
+_LENGTH_TOLERANCE = 1e-9
+_SAME_TOLERANCE = 1e-6
+#: No corner lifted: an int64, not a literal, so that the compiled helpers taking a
+#: corner are compiled once, not once more for the literal.
+_NONE = np.int64(-1)
+
+
+@_jit
+def _start(cn: Any, g: Any, k: Any, x1: float, x2: float) -> Any:
+    """The linear car at static rates (:meth:`service.model.whole_car._Car.system`):
+    whether its systems are regular, its no-lift state and its four single-lift
+    states by the Sherman-Morrison form of :func:`service.model.whole_car._all_states`."""
+    kref, shift = g[0], g[1]
+    c = (cn[0][6] * x1 + cn[0][4], cn[1][6] * x1 + cn[1][4], cn[2][6] * x2 + cn[2][4],
+         cn[3][6] * x2 + cn[3][4])
+    s = (c[0] / (cn[0][3] + c[0]), c[1] / (cn[1][3] + c[1]), c[2] / (cn[2][3] + c[2]),
+         c[3] / (cn[3][3] + c[3]))
+    net = (_scaled(1.0 - s[0], k[0]), _scaled(1.0 - s[1], k[1]), _scaled(1.0 - s[2], k[2]),
+           _scaled(1.0 - s[3], k[3]))
+    b0, b1, b2 = _columns(net[0], net[1], net[2], net[3], cn)
+    sn = (s[0] * cn[0][2], s[1] * cn[1][2], s[2] * cn[2][2], s[3] * cn[3][2])
+    r = (g[3] + (sn[0] + sn[1] + sn[2] + sn[3]),
+         g[4] + (-cn[0][0] * sn[0] + -cn[1][0] * sn[1] + -cn[2][0] * sn[2]
+                 + -cn[3][0] * sn[3]),
+         g[5] + (cn[0][1] * sn[0] + cn[1][1] * sn[1] + cn[2][1] * sn[2] + cn[3][1] * sn[3]))
+    rows = ((0.0, 0.0, 0.0, b0[0], b0[1], b0[2], b0[3], r[0], 0.0, 0.0, 0.0, 0.0),
+            (0.0, 0.0, 0.0, b1[0], b1[1], b1[2], b1[3], r[1], 0.0, 0.0, 0.0, 0.0),
+            (0.0, 0.0, -shift, b2[0], b2[1], b2[2], b2[3], r[2], 0.0, 0.0, 0.0, 0.0),
+            _ground_row(0, cn, kref, net[0], sn[0]), _ground_row(1, cn, kref, net[1], sn[1]),
+            _ground_row(2, cn, kref, net[2], sn[2]), _ground_row(3, cn, kref, net[3], sn[3]))
+    r0 = (rows[3][7], rows[4][7], rows[5][7], rows[6][7])
+    regular, t = _solve(rows)
+    x0 = _back(t, 7)
+    ok0, l0 = _lift_state(0, _back(t, 8), x0, _lift_row(0, cn, g, k, s), r0, cn)
+    ok1, l1 = _lift_state(1, _back(t, 9), x0, _lift_row(1, cn, g, k, s), r0, cn)
+    ok2, l2 = _lift_state(2, _back(t, 10), x0, _lift_row(2, cn, g, k, s), r0, cn)
+    ok3, l3 = _lift_state(3, _back(t, 11), x0, _lift_row(3, cn, g, k, s), r0, cn)
+    return regular & ok0 & ok1 & ok2 & ok3, x0, (l0, l1, l2, l3)
+
+
+@_inline
+def _scaled(f: float, row: Any) -> Any:
+    """The 4-row ``f row``."""
+    return (f * row[0], f * row[1], f * row[2], f * row[3])
+
+
+@_inline
+def _ground_row(j: int, cn: Any, kref: float, net: Any, sn: float) -> Any:
+    """Corner ``j``'s row of the linear car's no-lift system, with the unit column
+    ``8 + j`` of the Sherman-Morrison form."""
+    c = cn[j]
+    ct = c[5]
+    return (kref, -kref * c[0], kref * c[1], -kref * ((1.0 if j == 0 else 0.0) + ct * net[0]),
+            -kref * ((1.0 if j == 1 else 0.0) + ct * net[1]),
+            -kref * ((1.0 if j == 2 else 0.0) + ct * net[2]),
+            -kref * ((1.0 if j == 3 else 0.0) + ct * net[3]), -kref * ct * sn,
+            1.0 if j == 0 else 0.0, 1.0 if j == 1 else 0.0, 1.0 if j == 2 else 0.0,
+            1.0 if j == 3 else 0.0)
+
+
+@_inline
+def _lift_state(j: int, y: Any, x0: Any, wj: Any, r0: Any, cn: Any) -> Any:
+    """Corner ``j``'s single-lift state from the no-lift state ``x0`` and
+    ``y = A0^-1 e_j``, and whether its denominator is not of rounding's size."""
+    moved = -cn[j][2] - r0[j]
+    z = (x0[0] + moved * y[0], x0[1] + moved * y[1], x0[2] + moved * y[2],
+         x0[3] + moved * y[3], x0[4] + moved * y[4], x0[5] + moved * y[5],
+         x0[6] + moved * y[6])
+    denominator = 1.0 + (wj[0] * y[0] + wj[1] * y[1] + wj[2] * y[2] + wj[3] * y[3]
+                         + wj[4] * y[4] + wj[5] * y[5] + wj[6] * y[6])
+    t = (wj[0] * z[0] + wj[1] * z[1] + wj[2] * z[2] + wj[3] * z[3] + wj[4] * z[4]
+         + wj[5] * z[5] + wj[6] * z[6]) / denominator
+    return abs(denominator) > _MARGIN, (z[0] - y[0] * t, z[1] - y[1] * t, z[2] - y[2] * t,
+                                        z[3] - y[3] * t, z[4] - y[4] * t, z[5] - y[5] * t,
+                                        z[6] - y[6] * t)
+
+
+@_inline
+def _lift_row(j: int, cn: Any, g: Any, k: Any, s: Any) -> Any:
+    """A lift's change of corner ``j``'s row of the no-lift system."""
+    kref, c = g[0], cn[j]
+    net = ((1.0 - s[j]) * k[j][0], (1.0 - s[j]) * k[j][1], (1.0 - s[j]) * k[j][2],
+           (1.0 - s[j]) * k[j][3])
+    return (-kref, kref * c[0], -kref * c[1],
+            k[j][0] + kref * ((1.0 if j == 0 else 0.0) + c[5] * net[0]),
+            k[j][1] + kref * ((1.0 if j == 1 else 0.0) + c[5] * net[1]),
+            k[j][2] + kref * ((1.0 if j == 2 else 0.0) + c[5] * net[2]),
+            k[j][3] + kref * ((1.0 if j == 3 else 0.0) + c[5] * net[3]))
+
+
+@_inline
+def _constants(v: Any, ic: Any) -> Any:
+    """A point's ``cn``, ``g``, ``klin`` and the linear car's corner matrix at static
+    rates (:class:`service.model.whole_car._Car`'s terms)."""
+    a, b, h, k1, k2, kc, tf, tr = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]
+    bar_f, bar_r, hr_f, hr_r, ct1, ct2 = v[8], v[9], v[10], v[11], v[12], v[13]
+    fx1, fx2, fy1, fy2, dw1, dw2, w, ws = v[16], v[17], v[18], v[19], v[20], v[21], v[22], v[23]
+    wheelbase = a + b
+    half = 2.0 * wheelbase
+    front_axle, rear_axle = w * b / wheelbase + dw1, w * a / wheelbase + dw2
+    ef, er = 2.0 * hr_f / tf, 2.0 * hr_r / tr
+    cn = ((a, -(tf / 2.0), w * b / half, front_axle, -fy1 * ef, ct1, fx1),
+          (a, tf / 2.0, w * b / half, front_axle, fy1 * ef, ct1, fx1),
+          (-b, -(tr / 2.0), w * a / half, rear_axle, -fy2 * er, ct2, fx2),
+          (-b, tr / 2.0, w * a / half, rear_axle, fy2 * er, ct2, fx2))
+    h1 = h - (b * hr_f + a * hr_r) / wheelbase
+    g = ((abs(k1) + abs(k2)) / 4.0 + 1.0, ws * h1, w, dw1 + dw2, b * dw2 - a * dw1,
+         -(fy1 + fy2) * h)
+    bf, br, kh = bar_f / (tf * tf), bar_r / (tr * tr), kc / 2.0
+    klin = ((bf + ic[0], -bf + ic[1], kh + ic[2], 0.0 + ic[3]),
+            (-bf + ic[4], bf + ic[5], 0.0 + ic[6], kh + ic[7]),
+            (kh + ic[8], 0.0 + ic[9], br + ic[10], -br + ic[11]),
+            (0.0 + ic[12], kh + ic[13], -br + ic[14], br + ic[15]))
+    kf, kr = k1 / 2.0, k2 / 2.0
+    k = ((klin[0][0] + kf, klin[0][1], klin[0][2], klin[0][3]),
+         (klin[1][0], klin[1][1] + kf, klin[1][2], klin[1][3]),
+         (klin[2][0], klin[2][1], klin[2][2] + kr, klin[2][3]),
+         (klin[3][0], klin[3][1], klin[3][2], klin[3][3] + kr))
+    return cn, g, klin, k
+
+
+@_inline
+def _holds(x: Any, corners: Any, lifted: Any, cn: Any, g: Any) -> Any:
+    """Whether a solved state's conditions hold (every load at least
+    ``-LOAD_TOLERANCE W``, a lifted wheel clear of the ground), and whether one is
+    within :data:`_MARGIN` of its bound (the batched path's to tell)."""
+    w = g[2]
+    holds, close = True, False
+    bound = -_LOAD_TOLERANCE * w
+    for k in range(4):
+        if k != lifted:                      # a lifted corner's load is 0, exactly
+            load = cn[k][2] + corners[k][4]
+            holds = holds & (load >= bound)
+            close = close | (abs(load - bound) <= _MARGIN * abs(w))
+    if lifted >= 0:
+        travel = 0.0
+        for k in range(4):
+            u = x[0] - cn[k][0] * x[1] + cn[k][1] * x[2]
+            travel = max(travel, abs(u) + abs(x[3 + k]) + cn[k][2] * cn[k][5])
+        c = cn[lifted]
+        wheel = x[0] - c[0] * x[1] + c[1] * x[2] - x[3 + lifted]
+        bound = -c[2] * c[5] + _LENGTH_TOLERANCE * travel
+        holds = holds & (wheel <= bound)
+        close = close | (abs(wheel - bound) <= _MARGIN * travel)
+    return holds, close
+
+
+@_inline
+def _far(corners: Any, lifts: Any, cn: Any, g: Any) -> bool:
+    """Whether the single-lift states are far from holding
+    (:func:`service.model.whole_car_nonlinear._far`)."""
+    far = True
+    for k in range(4):
+        far = far & (cn[k][2] + corners[k][4] >= _NEAR * g[2])
+    for j in range(4):
+        x = lifts[j]
+        travel = 0.0
+        for k in range(4):
+            u = x[0] - cn[k][0] * x[1] + cn[k][1] * x[2]
+            travel = max(travel, abs(u) + abs(x[3 + k]) + cn[k][2] * cn[k][5])
+        wheel = x[0] - cn[j][0] * x[1] + cn[j][1] * x[2] - x[3 + j]
+        far = far & (wheel > -cn[j][2] * cn[j][5] + _NEAR * travel)
+    return far
+
+
+@_inline
+def _keep(state: int, x: Any, corners: Any, xs: Any, cs: Any) -> None:
+    """Store a state's ``x`` and corners' numbers as ``state`` of ``xs`` and ``cs``."""
+    for j in range(7):
+        xs[state, j] = x[j]
+    for c in range(4):
+        for j in range(8):
+            cs[state, c, j] = corners[c][j]
+
+
+@_jit
+def _choose(x: Any, corners: Any, holds: bool, near: bool, lifts: Any, cn: Any, g: Any,
+            klin: Any, sv: Any, meta: Any, tab: Any, xs: Any, cs: Any) -> Any:
+    """Every contact state of a point whose no-lift state (``x``, its conditions
+    ``holds`` and ``near`` its bounds) is not plainly the answer, chosen as the batched
+    path chooses (:func:`service.model.whole_car.choose`), into ``xs`` and ``cs``: the
+    chosen state (0 none lifted, ``j + 1`` corner ``j``; -1 none) and whether a
+    condition, a stability or a comparison of two states came too near its bound to
+    tell (the batched path's, as are no state and two)."""
+    _keep(0, x, corners, xs, cs)
+    held = holds and not near and _stable(corners, _NONE, cn, g, klin)
+    chosen = 0 if held else -1
+    close = near
+    for j in range(4):
+        ok, xj, cj = _newton(lifts[j], j, 1.0, 1.0, cn, g, klin, sv, meta, tab)
+        hj, nj = _holds(xj, cj, j, cn, g)
+        close = close | (ok and nj)
+        _keep(j + 1, xj, cj, xs, cs)
+        if ok and hj and not nj and _stable(cj, j, cn, g, klin):
+            if chosen < 0:
+                chosen = j + 1
+            else:                            # another state: the same one, or two
+                for c in range(4):
+                    gap = abs((0.0 if c == j else cn[c][2] + cj[c][4])
+                              - (0.0 if c == chosen - 1 else cn[c][2] + cs[chosen, c, 4]))
+                    close = close | (gap > _SAME_TOLERANCE / 2.0 * abs(g[2]))
+    return chosen, close
+
+
+@_jit
+def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: bool,
+            out: Any) -> None:
+    """Every point's state into ``out`` (rows: plain 1/0, x 7, change 4, stop 4,
+    geometry 4, derivatives 2, lifted 4, pitches 3)."""
+    m, work = np.empty((4, 4)), np.empty((4, 4))
+    xs, cs = np.empty((5, 7)), np.empty((5, 4, 8))
+    points = np.empty(tab.shape[1] * 2 + 3)
+    last, unique = (0.0,) * 37, False
+    for i in range(p.shape[1]):
+        out[0, i] = 0.0
+        v = p[:, i]
+        col = i if has_ic else 0
+        cn, g, klin, k = _constants(v, (ic[0, col], ic[1, col], ic[2, col], ic[3, col],
+                                        ic[4, col], ic[5, col], ic[6, col], ic[7, col],
+                                        ic[8, col], ic[9, col], ic[10, col], ic[11, col],
+                                        ic[12, col], ic[13, col], ic[14, col], ic[15, col]))
+        sv = ((sp[0, i], sp[1, i], sp[2, i], sp[3, i], sp[4, i], sp[5, i]),
+              (sp[6, i], sp[7, i], sp[8, i], sp[9, i], sp[10, i], sp[11, i]))
+        # uniqueness reads the springs, geometries, bars and corners alone (and Fx
+        # where a derivative varies): a sweep's points mostly share them
+        key = _unique_key(cn, g, klin, sv, meta)
+        if i == 0 or key != last:
+            unique = _unique(cn, g, klin, sv, meta, tab, points, m, work)
+            last = key
+        if not unique:
+            continue
+        regular, x0, lifts = _start(cn, g, k, v[14], v[15])
+        if not regular:
+            continue
+        ok, x, corners = _newton(x0, _NONE, 1.0, 1.0, cn, g, klin, sv, meta, tab)
+        if not ok:
+            continue
+        holds, near = _holds(x, corners, _NONE, cn, g)
+        if holds and not near and _far(corners, lifts, cn, g) and _stable(
+                corners, _NONE, cn, g, klin):
+            chosen = 0
+            _keep(0, x, corners, xs, cs)
+        else:
+            chosen, close = _choose(x, corners, holds, near, lifts, cn, g, klin, sv, meta,
+                                    tab, xs, cs)
+            if chosen < 0 or close:
+                continue
+        lifted = chosen - 1
+        converged = True
+        for j in range(7):
+            out[1 + j, i] = xs[chosen, j]
+            converged = converged & np.isfinite(xs[chosen, j])
+        if split:
+            xc = (xs[chosen, 0], xs[chosen, 1], xs[chosen, 2], xs[chosen, 3], xs[chosen, 4],
+                  xs[chosen, 5], xs[chosen, 6])
+            for variant in range(3):
+                on0, on1 = (0.0, 0.0) if variant == 0 else ((1.0, 0.0) if variant == 1
+                                                           else (0.0, 1.0))
+                ok, xv, _ = _newton(xc, lifted, on0, on1, cn, g, klin, sv, meta, tab)
+                converged = converged & ok
+                out[26 + variant, i] = xv[1]
+        for c in range(4):
+            up = c == lifted
+            out[8 + c, i] = -cn[c][2] if up else cs[chosen, c, 4]
+            out[12 + c, i] = cs[chosen, c, 5]
+            out[16 + c, i] = 0.0 if up else cs[chosen, c, 2] - cs[chosen, c, 7]
+            out[22 + c, i] = 1.0 if up else 0.0
+        out[20, i] = (cs[chosen, 0, 6] + cs[chosen, 1, 6]) / 2.0
+        out[21, i] = (cs[chosen, 2, 6] + cs[chosen, 3, 6]) / 2.0
+        out[0, i] = 1.0 if converged else 0.0
+
+
+@_inline
+def _unique_key(cn: Any, g: Any, klin: Any, sv: Any, meta: Any) -> Any:
+    """What :func:`_unique` reads of a point."""
+    f, r = sv
+    fx1 = cn[0][6] if meta[0][3] else 0.0
+    fx2 = cn[2][6] if meta[1][3] else 0.0
+    return (f[0], f[1], f[2], f[3], f[4], r[0], r[1], r[2], r[3], r[4], fx1, fx2, g[1],
+            cn[0][0], cn[0][1], cn[1][0], cn[1][1], cn[2][0], cn[2][1], cn[3][0], cn[3][1],
+            klin[0][0], klin[0][1], klin[0][2], klin[0][3], klin[1][0], klin[1][1],
+            klin[1][2], klin[1][3], klin[2][0], klin[2][1], klin[2][2], klin[2][3],
+            klin[3][0], klin[3][1], klin[3][2], klin[3][3])
+
+
+def _table(tab: Any, row: int, x: Any, y: Any) -> int:
+    """Write a table's points, values and slopes into ``tab``'s rows from ``row``: its
+    length."""
+    tab[row, :len(x)] = x
+    tab[row + 1, :len(x)] = y
+    tab[row + 2, :len(x) - 1] = np.diff(y) / np.diff(x)
+    return len(x)
+
+
+def _parts(parts: Any, size: int) -> Any:
+    """The kernel's ``sp`` (12 x points), ``meta`` and ``tab`` of the axles' flat springs
+    and geometries (:class:`service.model.whole_car_nonlinear.Corners`), or None for a
+    kind it does not know."""
+    sp = np.zeros((12, size))
+    width = max([2] + [len(t.deflections) for t in (*parts.springs, *parts.geometries,
+                                                    *(getattr(p, "spring", None)
+                                                      for p in parts.springs))
+                       if isinstance(t, (Curve, GeometryCurve))])
+    tab = np.zeros((12, width))
+    meta = []
+    for axle, (spring, geometry) in enumerate(zip(parts.springs, parts.geometries)):
+        row = 6 * axle
+        stops = spring if isinstance(spring, WithStops) else None
+        base = spring.spring if stops is not None else spring
+        kind = [0, 0, 0, 0, 2, 2]
+        if isinstance(base, Linear):
+            sp[row] = base.stiffness
+        elif isinstance(base, Curve):
+            kind[0], kind[4] = 1, _table(tab, row, base.deflections, base.forces)
+        else:
+            return None
+        for column, stop in ((1, None if stops is None else stops.bump),
+                             (3, None if stops is None else stops.rebound)):
+            if stop is not None:
+                kind[(column + 1) // 2] = 1
+                sp[row + column], sp[row + column + 1] = stop.clearance, stop.stiffness
+        if isinstance(geometry, Constant):
+            sp[row + 5] = geometry.value
+        elif isinstance(geometry, GeometryCurve):
+            kind[3], kind[5] = 1, _table(tab, row + 3, geometry.deflections,
+                                         geometry.derivatives)
+        else:
+            return None
+        meta.append(tuple(kind))
+    return sp, tuple(meta), tab
+
+
+#: The rows of the kernel's answer, by what they hold.
+_ROWS: dict[str, Any] = {
+    "plain": 0, "x": slice(1, 8), "change": slice(8, 12), "stop": slice(12, 16),
+    "geometry": slice(16, 20), "derivatives": slice(20, 22), "lifted": slice(22, 26),
+    "pitches": slice(26, 29)}
+
+
+def newton_states(p: Any, ic: Any, parts: Any, split: bool) -> Any:
+    """The plain points' states of the parameters ``p`` (:data:`whole_car_kernel.PARAMETERS`
+    x points, the springs' static rates as ``k1, k2``) and the interconnection ``ic``
+    (16 x points, or None) with the axles' flat springs and geometries ``parts``: a
+    dict of ``plain`` (bool, per point) and, meaningful where plain, the state's ``x``
+    (7 x points), the corners' ``change``, ``stop`` and ``geometry`` forces and
+    ``lifted`` (4 x points each), the axles' ``derivatives`` (2 x points) and the
+    split's ``pitches`` (3 x points; None without ``split``); None where the parts are
+    of a kind the kernel does not know."""
+    size = p.shape[1]
+    arrays = _parts(parts, size)
+    if arrays is None:
+        return None
+    sp, meta, tab = arrays
+    out = np.empty((29, size))
+    _kernel(p, np.zeros((16, 1)) if ic is None else ic, ic is not None, sp, meta, tab,
+            split, out)
+    states = {key: out[rows] for key, rows in _ROWS.items()}
+    states["plain"] = states["plain"] == 1.0
+    if not split:
+        states["pitches"] = None
+    return states
