@@ -140,15 +140,8 @@ def _stable(corners: Any, lifted: Any, cn: Any, g: Any, klin: Any) -> Any:
     t = (_tangent(0, corners, klin), _tangent(1, corners, klin), _tangent(2, corners, klin),
          _tangent(3, corners, klin))
     ct = (cn[0][5], cn[1][5], cn[2][5], cn[3][5])
-    if lifted < 0:                           # (T^-1 + C)^-1 = (I + T C)^-1 T
-        regular, m = _solve4(((1.0 + t[0][0] * ct[0], t[0][1] * ct[1], t[0][2] * ct[2],
-                               t[0][3] * ct[3]) + t[0],
-                              (t[1][0] * ct[0], 1.0 + t[1][1] * ct[1], t[1][2] * ct[2],
-                               t[1][3] * ct[3]) + t[1],
-                              (t[2][0] * ct[0], t[2][1] * ct[1], 1.0 + t[2][2] * ct[2],
-                               t[2][3] * ct[3]) + t[2],
-                              (t[3][0] * ct[0], t[3][1] * ct[1], t[3][2] * ct[2],
-                               1.0 + t[3][3] * ct[3]) + t[3]))
+    if lifted < 0:
+        return _series_definite(t, ct, cn, g)
     else:
         regular, f = _solve4((t[0] + (1.0, 0.0, 0.0, 0.0), t[1] + (0.0, 1.0, 0.0, 0.0),
                               t[2] + (0.0, 0.0, 1.0, 0.0), t[3] + (0.0, 0.0, 0.0, 1.0)))
@@ -161,6 +154,22 @@ def _stable(corners: Any, lifted: Any, cn: Any, g: Any, klin: Any) -> Any:
         regular = regular & ok
         m = (_without(0, lifted, inverse[0]), _without(1, lifted, inverse[1]),
              _without(2, lifted, inverse[2]), _without(3, lifted, inverse[3]))
+    return regular and _definite3(_stiffness(m, cn, g))
+
+
+@_inline
+def _series_definite(t: Any, ct: Any, cn: Any, g: Any) -> Any:
+    """Whether ``J^T (T^-1 + C)^-1 J - W_s h1 e3 e3^T`` of the corner matrix ``t``
+    (rows) and the tyres' compliances ``ct`` is positive definite by a margin."""
+    # (T^-1 + C)^-1 = (I + T C)^-1 T: one solve
+    regular, m = _solve4(((1.0 + t[0][0] * ct[0], t[0][1] * ct[1], t[0][2] * ct[2],
+                           t[0][3] * ct[3]) + t[0],
+                          (t[1][0] * ct[0], 1.0 + t[1][1] * ct[1], t[1][2] * ct[2],
+                           t[1][3] * ct[3]) + t[1],
+                          (t[2][0] * ct[0], t[2][1] * ct[1], 1.0 + t[2][2] * ct[2],
+                           t[2][3] * ct[3]) + t[2],
+                          (t[3][0] * ct[0], t[3][1] * ct[1], t[3][2] * ct[2],
+                           1.0 + t[3][3] * ct[3]) + t[3]))
     return regular and _definite3(_stiffness(m, cn, g))
 
 
@@ -198,7 +207,8 @@ def _unique(cn: Any, g: Any, klin: Any, sv: Any, meta: Any, tab: Any, points: An
             m: Any, work: Any) -> bool:
     """Whether each corner's net rate ``f'(d)/2 - |Fx_axle D'(d)|`` is positive on every
     segment of its curves, and the car stiff with every corner at its smallest, by a
-    margin (:func:`service.model.whole_car_nonlinear._check_unique`)."""
+    margin (:func:`service.model.whole_car_nonlinear._check_unique`); and whether then
+    the no-lift state is stable at every deflection (:func:`_stable`), by a margin."""
     for j in range(4):
         for k in range(4):
             m[j, k] = klin[j][k]
@@ -238,13 +248,19 @@ def _unique(cn: Any, g: Any, klin: Any, sv: Any, meta: Any, tab: Any, points: An
                 least = min(least, rate - slope)
                 size = max(size, abs(rate) + slope)
         if not least > _MARGIN * size:
-            return False
+            return False, False
         m[2 * axle, 2 * axle] += least
         m[2 * axle + 1, 2 * axle + 1] += least
     if not _definite(m, 4, work):
-        return False
+        return False, False
+    # every state's corner matrix T holds at least these rates (T - K_min is a
+    # nonnegative diagonal), and (T^-1 + C)^-1 grows with T: the no-lift state of
+    # every deflection is stable where it is stable with K_min
+    least = ((m[0, 0], m[0, 1], m[0, 2], m[0, 3]), (m[1, 0], m[1, 1], m[1, 2], m[1, 3]),
+             (m[2, 0], m[2, 1], m[2, 2], m[2, 3]), (m[3, 0], m[3, 1], m[3, 2], m[3, 3]))
+    stable = _series_definite(least, (cn[0][5], cn[1][5], cn[2][5], cn[3][5]), cn, g)
     _body(m, 4, (0, 1, 2, 3), cn, g, work)
     for j in range(3):
         for k in range(3):
             m[j, k] = work[j, k]
-    return _definite(m, 3, work)
+    return _definite(m, 3, work), stable

@@ -256,7 +256,7 @@ def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: 
     m, work = np.empty((4, 4)), np.empty((4, 4))
     xs, cs = np.empty((5, 7)), np.empty((5, 4, 8))
     points = np.empty(tab.shape[1] * 2 + 3)
-    last, unique = (0.0,) * 37, False
+    last, unique, stable = (0.0,) * 39, False, False
     for i in range(p.shape[1]):
         out[0, i] = 0.0
         v = p[:, i]
@@ -271,7 +271,7 @@ def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: 
         # where a derivative varies): a sweep's points mostly share them
         key = _unique_key(cn, g, klin, sv, meta)
         if i == 0 or key != last:
-            unique = _unique(cn, g, klin, sv, meta, tab, points, m, work)
+            unique, stable = _unique(cn, g, klin, sv, meta, tab, points, m, work)
             last = key
         if not unique:
             continue
@@ -282,8 +282,8 @@ def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: 
         if not ok:
             continue
         holds, near = _holds(x, corners, _NONE, cn, g)
-        if holds and not near and _far(corners, lifts, cn, g) and _stable(
-                corners, _NONE, cn, g, klin):
+        if holds and not near and _far(corners, lifts, cn, g) and (stable or _stable(
+                corners, _NONE, cn, g, klin)):
             chosen = 0
             _keep(0, x, corners, xs, cs)
         else:
@@ -318,11 +318,12 @@ def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: 
 
 @_inline
 def _unique_key(cn: Any, g: Any, klin: Any, sv: Any, meta: Any) -> Any:
-    """What :func:`_unique` reads of a point."""
+    """What :func:`_unique` reads of a point (the tyres too: its stability)."""
     f, r = sv
     fx1 = cn[0][6] if meta[0][3] else 0.0
     fx2 = cn[2][6] if meta[1][3] else 0.0
     return (f[0], f[1], f[2], f[3], f[4], r[0], r[1], r[2], r[3], r[4], fx1, fx2, g[1],
+            cn[0][5], cn[2][5],
             cn[0][0], cn[0][1], cn[1][0], cn[1][1], cn[2][0], cn[2][1], cn[3][0], cn[3][1],
             klin[0][0], klin[0][1], klin[0][2], klin[0][3], klin[1][0], klin[1][1],
             klin[1][2], klin[1][3], klin[2][0], klin[2][1], klin[2][2], klin[2][3],
