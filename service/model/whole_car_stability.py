@@ -204,7 +204,7 @@ def _without(k: int, lifted: Any, row: Any) -> Any:
 
 @_jit
 def _unique(cn: Any, g: Any, klin: Any, sv: Any, meta: Any, tab: Any, points: Any,
-            m: Any, work: Any) -> bool:
+            m: Any, work: Any) -> Any:
     """Whether each corner's net rate ``f'(d)/2 - |Fx_axle D'(d)|`` is positive on every
     segment of its curves, and the car stiff with every corner at its smallest, by a
     margin (:func:`service.model.whole_car_nonlinear._check_unique`); and whether then
@@ -256,9 +256,9 @@ def _unique(cn: Any, g: Any, klin: Any, sv: Any, meta: Any, tab: Any, points: An
     # every state's corner matrix T holds at least these rates (T - K_min is a
     # nonnegative diagonal), and (T^-1 + C)^-1 grows with T: the no-lift state of
     # every deflection is stable where it is stable with K_min
-    least = ((m[0, 0], m[0, 1], m[0, 2], m[0, 3]), (m[1, 0], m[1, 1], m[1, 2], m[1, 3]),
-             (m[2, 0], m[2, 1], m[2, 2], m[2, 3]), (m[3, 0], m[3, 1], m[3, 2], m[3, 3]))
-    stable = _series_definite(least, (cn[0][5], cn[1][5], cn[2][5], cn[3][5]), cn, g)
+    smallest = ((m[0, 0], m[0, 1], m[0, 2], m[0, 3]), (m[1, 0], m[1, 1], m[1, 2], m[1, 3]),
+                (m[2, 0], m[2, 1], m[2, 2], m[2, 3]), (m[3, 0], m[3, 1], m[3, 2], m[3, 3]))
+    stable = _series_definite(smallest, (cn[0][5], cn[1][5], cn[2][5], cn[3][5]), cn, g)
     _body(m, 4, (0, 1, 2, 3), cn, g, work)
     for j in range(3):
         for k in range(3):
