@@ -94,6 +94,11 @@ def test_wheel_in_a_fresh_venv_serves_with_the_container_command(tmp_path, proje
                                 "suspension-attitude"], cwd=tmp_path, env=clean,
                                capture_output=True, text=True, check=True).stdout
     assert str(venv) in installed and "service/__main__.py" in installed
+    # as the image's build does after its install: the model's loops compiled into the
+    # installed package's cache, so that the start only reads them
+    warm = "from service.model.compiled import warm; warm()"
+    assert f'python -c "{warm}"' in DOCKERFILE
+    subprocess.run([str(python), "-c", warm], check=True, timeout=900, cwd=tmp_path, env=clean)
 
     port = free_port()
     env = {**os.environ, **dockerfile_env(), "ATTITUDE_PORT": str(port),
