@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Any
 
 import numba
+import numpy as np
 
 __all__: list[str] = []
 
@@ -308,8 +309,24 @@ def _newton(x: Any, lifted: Any, on0: float, on1: float, cn: Any, g: Any, klin: 
     """The damped Newton iteration of :mod:`service.model.whole_car_nonlinear` on the
     state with the corner ``lifted`` (-1: none) from ``x``: whether it converged, the
     solution and its corners' numbers."""
-    r, scale, corners = _evaluate(x, lifted, on0, on1, cn, g, klin, sv, meta, tab)
-    for _ in range(_ITERATIONS):
+    # one evaluation, written once (the compiler inlines it): the start, then every
+    # trial of every step
+    base, step, factor, merit = x, (0.0,) * 7, 1.0, np.inf
+    r, scale, corners = (0.0,) * 7, (1.0,) * 7, ((0.0,) * 8,) * 4
+    steps = halvings = 0
+    while True:
+        trial = _moved(base, factor, step)
+        rt, st, ct = _evaluate(trial, lifted, on0, on1, cn, g, klin, sv, meta, tab)
+        worse = _merit(rt, scale) > merit
+        if worse and halvings < _HALVINGS - 1:
+            factor, halvings = factor / 2.0, halvings + 1
+            continue
+        # as the batched path: a step that never reduced the residual is taken at the
+        # last factor, the evaluation kept that of the last trial
+        x = _moved(base, factor / 2.0, step) if worse else trial
+        r, scale, corners = rt, st, ct
+        if steps == _ITERATIONS:
+            return False, x, corners
         done = True
         for j in range(7):
             done = done & (abs(r[j]) <= _TOLERANCE * scale[j])
@@ -318,20 +335,8 @@ def _newton(x: Any, lifted: Any, on0: float, on1: float, cn: Any, g: Any, klin: 
         regular, t = _solve(_jacobian(corners, lifted, cn, g, klin, r))
         if not regular:
             return False, x, corners
-        step = _back(t, 7)
-        merit = _merit(r, scale)
-        factor = 1.0
-        rt, st, ct = r, scale, corners
-        for _h in range(_HALVINGS):
-            rt, st, ct = _evaluate(_moved(x, factor, step), lifted, on0, on1, cn, g, klin, sv,
-                                   meta, tab)
-            if not _merit(rt, scale) > merit:
-                break
-            factor = factor / 2.0
-        # as the batched path: a step that never reduced the residual is taken at the
-        # last factor, the evaluation kept that of the last trial
-        x, r, scale, corners = _moved(x, factor, step), rt, st, ct
-    return False, x, corners
+        base, step, factor, merit = x, _back(t, 7), 1.0, _merit(r, scale)
+        steps, halvings = steps + 1, 0
 
 
 @_inline
