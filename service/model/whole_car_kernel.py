@@ -335,9 +335,9 @@ def _rows(v: Any, state: Any) -> Any:
 def _rows_of(v: Any, d: Any, tyre: Any, stop: Any, change: Any, loads: Any, geometry: Any,
              lifted: Any, der1: float, der2: float, q: Any, roll: Any) -> Any:
     """The rows of :func:`service.model.whole_car_outputs.outputs` but the body's
-    motion, of a state without a lifted corner: its corners' deflections ``d``, tyre
-    deflections, stop forces, load changes, loads and geometry forces, the axles'
-    derivatives, the body's ``q`` and the car's :func:`_roll_of` with ``h1``."""
+    motion, of a state: its corners' deflections ``d``, tyre deflections, stop forces,
+    load changes, loads, geometry forces and lift (1.0 or 0.0), the axles' derivatives,
+    the body's ``q`` and the car's :func:`_roll_of` with ``h1``."""
     a, b, h, tf, tr, hr_f, hr_r = v[0], v[1], v[2], v[6], v[7], v[10], v[11]
     fx1, fx2, fy1, fy2, dw1, dw2, w = v[16:23]
     q0, q1 = q[0], q[1]

@@ -47,23 +47,6 @@ def _definite(m: Any, n: int, work: Any) -> bool:
 
 
 @_inline
-def _body(m: Any, n: int, ground: Any, cn: Any, g: Any, out: Any) -> None:
-    """``J_G^T m J_G`` less ``W_s h1`` in roll into ``out`` (3 x 3) of the corner
-    matrix ``m`` (``n`` x ``n``) of the corners ``ground``."""
-    for p in range(3):
-        for q in range(3):
-            total = 0.0
-            for j in range(n):
-                cj = cn[ground[j]]
-                jp = 1.0 if p == 0 else (-cj[0] if p == 1 else cj[1])
-                for k in range(n):
-                    ck = cn[ground[k]]
-                    total += jp * m[j, k] * (1.0 if q == 0 else (-ck[0] if q == 1 else ck[1]))
-            out[p, q] = total
-    out[2, 2] -= g[1]
-
-
-@_inline
 def _sub8(r: Any, f: float, p: Any) -> Any:
     """The 8-row ``r - f p``."""
     return (r[0] - f * p[0], r[1] - f * p[1], r[2] - f * p[2], r[3] - f * p[3],
@@ -259,8 +242,4 @@ def _unique(cn: Any, g: Any, klin: Any, sv: Any, meta: Any, tab: Any, points: An
     smallest = ((m[0, 0], m[0, 1], m[0, 2], m[0, 3]), (m[1, 0], m[1, 1], m[1, 2], m[1, 3]),
                 (m[2, 0], m[2, 1], m[2, 2], m[2, 3]), (m[3, 0], m[3, 1], m[3, 2], m[3, 3]))
     stable = _series_definite(smallest, (cn[0][5], cn[1][5], cn[2][5], cn[3][5]), cn, g)
-    _body(m, 4, (0, 1, 2, 3), cn, g, work)
-    for j in range(3):
-        for k in range(3):
-            m[j, k] = work[j, k]
-    return _definite(m, 3, work), stable
+    return _definite3(_stiffness(smallest, cn, g)), stable
