@@ -3,8 +3,10 @@
 The equations of :mod:`service.model.whole_car_nonlinear` for one point (its residual
 and scales, its Jacobian, its damped steps, halvings and tolerances, a lifted corner's
 row ``N0_j + F_j = 0``): :func:`_newton` iterates one state from a start, in numba's
-compiled loops, for :mod:`service.model.whole_car_states`. The linear systems are solved
-by elimination with partial pivoting on tuples (the compiler keeps them in registers).
+compiled loops, for :mod:`service.model.whole_car_states`. The linear systems are
+reduced by the body's rigid motion at three corners on the ground to four equations in
+the corners' deflections (:func:`_factor`), solved on tuples (the compiler keeps them in
+registers).
 Numba's cache does not follow calls into other modules: :func:`service.model.compiled.warm`
 drops the cached loops of the modules that call these when this one changes.
 """
@@ -69,8 +71,8 @@ def _spring(d: float, s: Any, mt: Any, tab: Any, axle: int) -> Any:
                  + tab[row + 2, n - 2] * max(d - tab[row, n - 1], 0.0))
         rate = tab[row + 2, j]
     else:
-        force, rate = s[0] * d, s[0] + 0.0 * d
-    stop = 0.0 * d
+        force, rate = s[0] * d, s[0]
+    stop = 0.0
     if mt[1]:
         stop = stop + s[2] * max(d - s[1], 0.0)
         rate = rate + (s[2] if d >= s[1] else 0.0)
@@ -85,7 +87,7 @@ def _geometry(d: float, s: Any, mt: Any, tab: Any, axle: int) -> Any:
     """An axle's derivative dX/dZ at the deflection ``d`` and its slope
     (:mod:`service.model.geometry`)."""
     if not mt[3]:
-        return s[5] + 0.0 * d, 0.0 * d
+        return s[5], 0.0
     row, n = 6 * axle + 3, mt[5]
     j = _segment(tab, row, n, d)
     inside = (d >= tab[row, 0]) & (d < tab[row, n - 1])
@@ -106,7 +108,8 @@ def _corner(k: int, x: Any, lifted: Any, on: float, c: Any, g: Any, kl: Any, s: 
     forces = force / 2.0 + (kl[0] * x[3] + kl[1] * x[4] + kl[2] * x[5] + kl[3] * x[6])
     xk, yk, n0, axle_load, lateral, ct, fx = c
     cc = fx * derivative + lateral
-    sigma = axle_load / (axle_load + cc)
+    inverse = 1.0 / (axle_load + cc)
+    sigma = axle_load * inverse
     base = n0 + forces
     up = k == lifted
     load = 0.0 if up else sigma * base
@@ -118,7 +121,7 @@ def _corner(k: int, x: Any, lifted: Any, on: float, c: Any, g: Any, kl: Any, s: 
     else:
         residual = kref * (u - d - ct * change)
         size = kref * (abs(u) + abs(d) + ct * (abs(change) + _FLOOR * n0)) + 1e-300
-    dsigma = -axle_load * fx * slope / (axle_load + cc) ** 2
+    dsigma = -sigma * fx * slope * inverse
     return residual, size, (sigma, rate / 2.0, base, dsigma, change, stop / 2.0,
                             derivative, load)
 
@@ -148,23 +151,6 @@ def _evaluate(x: Any, lifted: Any, on0: float, on1: float, cn: Any, g: Any, klin
              + abs(ch[3]) * abs(ys[3]) + abs(e2) + floor + abs(shift * x[2]))
     return ((body0, body1, body2, r0, r1, r2, r3), (size0, size1, size2, s0, s1, s2, s3),
             (c0, c1, c2, c3))
-
-
-@_inline
-def _row(k: int, corners: Any, lifted: Any, cn: Any, g: Any, klin: Any, rhs: float) -> Any:
-    """Corner ``k``'s row of the residual's Jacobian at an evaluation, with ``rhs``."""
-    kref, c, kl = g[0], cn[k], klin[k]
-    if k == lifted:                          # N0_k + F_k = 0: the tangent's row
-        rate = corners[k][1]
-        return (0.0, 0.0, 0.0, kl[0] + (rate if k == 0 else 0.0),
-                kl[1] + (rate if k == 1 else 0.0), kl[2] + (rate if k == 2 else 0.0),
-                kl[3] + (rate if k == 3 else 0.0), rhs, 0.0, 0.0, 0.0, 0.0)
-    dl = _loads_row(k, corners, lifted, klin)
-    ct = c[5]
-    return (kref, -kref * c[0], kref * c[1], -kref * ((1.0 if k == 0 else 0.0) + ct * dl[0]),
-            -kref * ((1.0 if k == 1 else 0.0) + ct * dl[1]),
-            -kref * ((1.0 if k == 2 else 0.0) + ct * dl[2]),
-            -kref * ((1.0 if k == 3 else 0.0) + ct * dl[3]), rhs, 0.0, 0.0, 0.0, 0.0)
 
 
 @_inline
@@ -200,31 +186,6 @@ def _columns(d0: Any, d1: Any, d2: Any, d3: Any, cn: Any) -> Any:
 
 
 @_inline
-def _jacobian(corners: Any, lifted: Any, cn: Any, g: Any, klin: Any, r: Any) -> Any:
-    """The residual's Jacobian at an evaluation as rows, ``-r`` their right-hand side."""
-    d0 = _loads_row(0, corners, lifted, klin)
-    d1 = _loads_row(1, corners, lifted, klin)
-    d2 = _loads_row(2, corners, lifted, klin)
-    d3 = _loads_row(3, corners, lifted, klin)
-    b0, b1, b2 = _columns(d0, d1, d2, d3, cn)
-    return ((0.0, 0.0, 0.0, b0[0], b0[1], b0[2], b0[3], -r[0], 0.0, 0.0, 0.0, 0.0),
-            (0.0, 0.0, 0.0, b1[0], b1[1], b1[2], b1[3], -r[1], 0.0, 0.0, 0.0, 0.0),
-            (0.0, 0.0, -g[1], b2[0], b2[1], b2[2], b2[3], -r[2], 0.0, 0.0, 0.0, 0.0),
-            _row(0, corners, lifted, cn, g, klin, -r[3]),
-            _row(1, corners, lifted, cn, g, klin, -r[4]),
-            _row(2, corners, lifted, cn, g, klin, -r[5]),
-            _row(3, corners, lifted, cn, g, klin, -r[6]))
-
-
-@_inline
-def _sub(r: Any, f: float, p: Any) -> Any:
-    """The row ``r - f p``."""
-    return (r[0] - f * p[0], r[1] - f * p[1], r[2] - f * p[2], r[3] - f * p[3],
-            r[4] - f * p[4], r[5] - f * p[5], r[6] - f * p[6], r[7] - f * p[7],
-            r[8] - f * p[8], r[9] - f * p[9], r[10] - f * p[10], r[11] - f * p[11])
-
-
-@_inline
 def _pivot(c: int, top: Any, other: Any) -> Any:
     """The two rows, the one of the larger entry in column ``c`` first."""
     if abs(other[c]) > abs(top[c]):
@@ -233,65 +194,169 @@ def _pivot(c: int, top: Any, other: Any) -> Any:
 
 
 @_inline
-def _eliminate(c: int, top: Any, other: Any) -> Any:
-    """``other`` with its column ``c`` eliminated by ``top``."""
-    return _sub(other, other[c] / top[c], top)
-
-
-@_jit
-def _solve(a: Any) -> Any:
-    """Elimination with partial pivoting of the 7 x 7 system whose rows ``a`` hold its
-    right-hand sides in columns 7 to 11: whether it was regular, and the triangular
-    rows (:func:`_back` solves them)."""
-    r0, r1, r2, r3, r4, r5, r6 = a
-    r0, r1 = _pivot(0, r0, r1)
-    r0, r2 = _pivot(0, r0, r2)
-    r0, r3 = _pivot(0, r0, r3)
-    r0, r4 = _pivot(0, r0, r4)
-    r0, r5 = _pivot(0, r0, r5)
-    r0, r6 = _pivot(0, r0, r6)
-    r1, r2, r3 = _eliminate(0, r0, r1), _eliminate(0, r0, r2), _eliminate(0, r0, r3)
-    r4, r5, r6 = _eliminate(0, r0, r4), _eliminate(0, r0, r5), _eliminate(0, r0, r6)
-    r1, r2 = _pivot(1, r1, r2)
-    r1, r3 = _pivot(1, r1, r3)
-    r1, r4 = _pivot(1, r1, r4)
-    r1, r5 = _pivot(1, r1, r5)
-    r1, r6 = _pivot(1, r1, r6)
-    r2, r3, r4 = _eliminate(1, r1, r2), _eliminate(1, r1, r3), _eliminate(1, r1, r4)
-    r5, r6 = _eliminate(1, r1, r5), _eliminate(1, r1, r6)
-    r2, r3 = _pivot(2, r2, r3)
-    r2, r4 = _pivot(2, r2, r4)
-    r2, r5 = _pivot(2, r2, r5)
-    r2, r6 = _pivot(2, r2, r6)
-    r3, r4 = _eliminate(2, r2, r3), _eliminate(2, r2, r4)
-    r5, r6 = _eliminate(2, r2, r5), _eliminate(2, r2, r6)
-    r3, r4 = _pivot(3, r3, r4)
-    r3, r5 = _pivot(3, r3, r5)
-    r3, r6 = _pivot(3, r3, r6)
-    r4, r5, r6 = _eliminate(3, r3, r4), _eliminate(3, r3, r5), _eliminate(3, r3, r6)
-    r4, r5 = _pivot(4, r4, r5)
-    r4, r6 = _pivot(4, r4, r6)
-    r5, r6 = _eliminate(4, r4, r5), _eliminate(4, r4, r6)
-    r5, r6 = _pivot(5, r5, r6)
-    r6 = _eliminate(5, r5, r6)
-    regular = ((r0[0] != 0.0) & (r1[1] != 0.0) & (r2[2] != 0.0) & (r3[3] != 0.0)
-               & (r4[4] != 0.0) & (r5[5] != 0.0) & (r6[6] != 0.0))
-    return regular, (r0, r1, r2, r3, r4, r5, r6)
+def _swap(flag: bool, a: Any, b: Any) -> Any:
+    """``a, b``, exchanged where ``flag``."""
+    return (b, a) if flag else (a, b)
 
 
 @_inline
-def _back(t: Any, c: int) -> Any:
-    """The solution of the right-hand side in column ``c`` of triangular rows ``t``."""
-    r0, r1, r2, r3, r4, r5, r6 = t
-    x6 = r6[c] / r6[6]
-    x5 = (r5[c] - r5[6] * x6) / r5[5]
-    x4 = (r4[c] - r4[5] * x5 - r4[6] * x6) / r4[4]
-    x3 = (r3[c] - r3[4] * x4 - r3[5] * x5 - r3[6] * x6) / r3[3]
-    x2 = (r2[c] - r2[3] * x3 - r2[4] * x4 - r2[5] * x5 - r2[6] * x6) / r2[2]
-    x1 = (r1[c] - r1[2] * x2 - r1[3] * x3 - r1[4] * x4 - r1[5] * x5 - r1[6] * x6) / r1[1]
-    x0 = (r0[c] - r0[1] * x1 - r0[2] * x2 - r0[3] * x3 - r0[4] * x4 - r0[5] * x5
-          - r0[6] * x6) / r0[0]
-    return (x0, x1, x2, x3, x4, x5, x6)
+def _less(r: Any, f: float, p: Any) -> Any:
+    """The 4-row ``r - f p``."""
+    return (r[0] - f * p[0], r[1] - f * p[1], r[2] - f * p[2], r[3] - f * p[3])
+
+
+@_inline
+def _lu(r0: Any, r1: Any, r2: Any, r3: Any) -> Any:
+    """Elimination with partial pivoting of the 4 x 4 rows: whether it was regular,
+    and the triangular rows, multipliers and exchanges :func:`_lu_solve` replays."""
+    s1 = abs(r1[0]) > abs(r0[0])
+    r0, r1 = _swap(s1, r0, r1)
+    s2 = abs(r2[0]) > abs(r0[0])
+    r0, r2 = _swap(s2, r0, r2)
+    s3 = abs(r3[0]) > abs(r0[0])
+    r0, r3 = _swap(s3, r0, r3)
+    l1, l2, l3 = r1[0] / r0[0], r2[0] / r0[0], r3[0] / r0[0]
+    r1, r2, r3 = _less(r1, l1, r0), _less(r2, l2, r0), _less(r3, l3, r0)
+    s4 = abs(r2[1]) > abs(r1[1])
+    r1, r2 = _swap(s4, r1, r2)
+    s5 = abs(r3[1]) > abs(r1[1])
+    r1, r3 = _swap(s5, r1, r3)
+    l4, l5 = r2[1] / r1[1], r3[1] / r1[1]
+    r2, r3 = _less(r2, l4, r1), _less(r3, l5, r1)
+    s6 = abs(r3[2]) > abs(r2[2])
+    r2, r3 = _swap(s6, r2, r3)
+    l6 = r3[2] / r2[2]
+    r3 = _less(r3, l6, r2)
+    regular = (r0[0] != 0.0) & (r1[1] != 0.0) & (r2[2] != 0.0) & (r3[3] != 0.0)
+    return regular, ((r0, r1, r2, r3), (l1, l2, l3, l4, l5, l6), (s1, s2, s3, s4, s5, s6))
+
+
+@_inline
+def _lu_solve(f: Any, b: Any) -> Any:
+    """The solution of the right-hand side ``b`` (4) of the rows :func:`_lu` eliminated."""
+    u, m, s = f
+    b0, b1, b2, b3 = b
+    b0, b1 = _swap(s[0], b0, b1)
+    b0, b2 = _swap(s[1], b0, b2)
+    b0, b3 = _swap(s[2], b0, b3)
+    b1, b2, b3 = b1 - m[0] * b0, b2 - m[1] * b0, b3 - m[2] * b0
+    b1, b2 = _swap(s[3], b1, b2)
+    b1, b3 = _swap(s[4], b1, b3)
+    b2, b3 = b2 - m[3] * b1, b3 - m[4] * b1
+    b2, b3 = _swap(s[5], b2, b3)
+    b3 = b3 - m[5] * b2
+    x3 = b3 / u[3][3]
+    x2 = (b2 - u[2][3] * x3) / u[2][2]
+    x1 = (b1 - u[1][2] * x2 - u[1][3] * x3) / u[1][1]
+    x0 = (b0 - u[0][1] * x1 - u[0][2] * x2 - u[0][3] * x3) / u[0][0]
+    return (x0, x1, x2, x3)
+
+
+@_inline
+def _inverse3(a: Any, b: Any, c: Any) -> Any:
+    """The determinant of the 3 x 3 matrix of rows ``a, b, c`` and its inverse's rows."""
+    c0 = b[1] * c[2] - b[2] * c[1]
+    c1 = b[2] * c[0] - b[0] * c[2]
+    c2 = b[0] * c[1] - b[1] * c[0]
+    det = a[0] * c0 + a[1] * c1 + a[2] * c2
+    f = 1.0 / det
+    return det, ((c0 * f, (a[2] * c[1] - a[1] * c[2]) * f, (a[1] * b[2] - a[2] * b[1]) * f),
+                 (c1 * f, (a[0] * c[2] - a[2] * c[0]) * f, (a[2] * b[0] - a[0] * b[2]) * f),
+                 (c2 * f, (a[1] * c[0] - a[0] * c[1]) * f, (a[0] * b[1] - a[1] * b[0]) * f))
+
+
+@_inline
+def _others(e: int, t: Any) -> Any:
+    """The entries of the 4-tuple ``t`` but the ``e``-th, in order."""
+    if e == 0:
+        return (t[1], t[2], t[3])
+    if e == 1:
+        return (t[0], t[2], t[3])
+    if e == 2:
+        return (t[0], t[1], t[3])
+    return (t[0], t[1], t[2])
+
+
+@_inline
+def _comb3(c: Any, rows: Any) -> Any:
+    """``c[0] rows[0] + c[1] rows[1] + c[2] rows[2]`` of three 4-rows."""
+    return (c[0] * rows[0][0] + c[1] * rows[1][0] + c[2] * rows[2][0],
+            c[0] * rows[0][1] + c[1] * rows[1][1] + c[2] * rows[2][1],
+            c[0] * rows[0][2] + c[1] * rows[1][2] + c[2] * rows[2][2],
+            c[0] * rows[0][3] + c[1] * rows[1][3] + c[2] * rows[2][3])
+
+
+# The systems (the residual's Jacobian, the linear car's) have one form in the body's
+# motion u = (z, theta, phi) and the corners' deflections d:
+#   body rows        sum_k J_k^T L_k d - W_s h1 phi e3 = r_b        (L_k: row k of dN/dd)
+#   a corner down    kref (J_k u - (e_k + ct_k L_k) d) = r_k        (J_k = (1, -x_k, y_k))
+#   a lifted corner  T_j d = r_j                                    (T_j: row j of dF/dd)
+# Three corners on the ground give u = G^-1 ((e + ct L)_P d + r_P / kref), G the 3 x 3
+# of their J_k (regular for any three corners of a car with a track and a wheelbase);
+# the fourth corner's row (the warp, or the lifted corner's) and the body's three are
+# then four equations in d, eliminated with partial pivoting.
+@_inline
+def _factor(dl: Any, lifted: Any, top: Any, cn: Any, g: Any) -> Any:
+    """The reduced system of the rows ``dl`` (L_k, 4 x 4; the lifted corner's 0) and the
+    lifted corner's ``top`` (T_j; unread without one): whether it is regular, and what
+    :func:`_apply` reads."""
+    b0, b1, b2 = _columns(dl[0], dl[1], dl[2], dl[3], cn)
+    m = ((1.0 + cn[0][5] * dl[0][0], cn[0][5] * dl[0][1], cn[0][5] * dl[0][2],
+          cn[0][5] * dl[0][3]),
+         (cn[1][5] * dl[1][0], 1.0 + cn[1][5] * dl[1][1], cn[1][5] * dl[1][2],
+          cn[1][5] * dl[1][3]),
+         (cn[2][5] * dl[2][0], cn[2][5] * dl[2][1], 1.0 + cn[2][5] * dl[2][2],
+          cn[2][5] * dl[2][3]),
+         (cn[3][5] * dl[3][0], cn[3][5] * dl[3][1], cn[3][5] * dl[3][2],
+          1.0 + cn[3][5] * dl[3][3]))
+    j = ((1.0, -cn[0][0], cn[0][1]), (1.0, -cn[1][0], cn[1][1]), (1.0, -cn[2][0], cn[2][1]),
+         (1.0, -cn[3][0], cn[3][1]))
+    e = 3 if lifted < 0 else lifted
+    jp, mp = _others(e, j), _others(e, m)
+    det, gi = _inverse3(jp[0], jp[1], jp[2])
+    q = (_comb3(gi[0], mp), _comb3(gi[1], mp), _comb3(gi[2], mp))
+    if lifted < 0:
+        w = _comb3(j[e], q)
+        last = (w[0] - m[e][0], w[1] - m[e][1], w[2] - m[e][2], w[3] - m[e][3])
+    else:
+        last = top
+    regular, lu = _lu(b0, b1, _less(b2, g[1], q[2]), last)
+    return regular & (det != 0.0), (gi, q, j[e], lu)
+
+
+@_inline
+def _apply(f: Any, lifted: Any, g: Any, rb: Any, rc: Any) -> Any:
+    """The solution ``(u, d)`` of the system :func:`_factor` reduced for the body's
+    right-hand sides ``rb`` (3) and the corners' ``rc`` (4)."""
+    gi, q, je, lu = f
+    kref = g[0]
+    e = 3 if lifted < 0 else lifted
+    h = _others(e, rc)
+    h = (h[0] / kref, h[1] / kref, h[2] / kref)
+    p = (gi[0][0] * h[0] + gi[0][1] * h[1] + gi[0][2] * h[2],
+         gi[1][0] * h[0] + gi[1][1] * h[1] + gi[1][2] * h[2],
+         gi[2][0] * h[0] + gi[2][1] * h[1] + gi[2][2] * h[2])
+    last = rc[e] if lifted >= 0 else rc[e] / kref - (je[0] * p[0] + je[1] * p[1]
+                                                      + je[2] * p[2])
+    d = _lu_solve(lu, (rb[0], rb[1], rb[2] + g[1] * p[2], last))
+    return (q[0][0] * d[0] + q[0][1] * d[1] + q[0][2] * d[2] + q[0][3] * d[3] + p[0],
+            q[1][0] * d[0] + q[1][1] * d[1] + q[1][2] * d[2] + q[1][3] * d[3] + p[1],
+            q[2][0] * d[0] + q[2][1] * d[1] + q[2][2] * d[2] + q[2][3] * d[3] + p[2],
+            d[0], d[1], d[2], d[3])
+
+
+@_jit
+def _step(corners: Any, lifted: Any, cn: Any, g: Any, klin: Any, r: Any) -> Any:
+    """The Newton step ``-J^-1 r`` at an evaluation, and whether ``J`` was regular."""
+    dl = (_loads_row(0, corners, lifted, klin), _loads_row(1, corners, lifted, klin),
+          _loads_row(2, corners, lifted, klin), _loads_row(3, corners, lifted, klin))
+    top = (0.0, 0.0, 0.0, 0.0)
+    if lifted >= 0:                          # N0_j + F_j = 0: the tangent's row
+        kl, rate = klin[lifted], corners[lifted][1]
+        top = (kl[0] + (rate if lifted == 0 else 0.0), kl[1] + (rate if lifted == 1 else 0.0),
+               kl[2] + (rate if lifted == 2 else 0.0), kl[3] + (rate if lifted == 3 else 0.0))
+    regular, f = _factor(dl, lifted, top, cn, g)
+    return regular, _apply(f, lifted, g, (-r[0], -r[1], -r[2]), (-r[3], -r[4], -r[5], -r[6]))
 
 
 @_inline
@@ -332,10 +397,10 @@ def _newton(x: Any, lifted: Any, on0: float, on1: float, cn: Any, g: Any, klin: 
             done = done & (abs(r[j]) <= _TOLERANCE * scale[j])
         if done:
             return True, x, corners
-        regular, t = _solve(_jacobian(corners, lifted, cn, g, klin, r))
+        regular, step = _step(corners, lifted, cn, g, klin, r)
         if not regular:
             return False, x, corners
-        base, step, factor, merit = x, _back(t, 7), 1.0, _merit(r, scale)
+        base, factor, merit = x, 1.0, _merit(r, scale)
         steps, halvings = steps + 1, 0
 
 

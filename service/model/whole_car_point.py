@@ -30,6 +30,9 @@ _UNSPLIT_ROWS = len(keys(False))
 _COMPACT = {keys(True).index(key): at for at, key in enumerate(
     ("bounce", "pitch", "roll", *SPLIT_KEYS))}
 _BODY = frozenset(_COMPACT)
+#: The rows of the body's bounce, pitch and roll, and the rows of a state's ``x``
+#: (``q, d``) that hold them.
+_MOTION = {keys(True).index(key): at for at, key in enumerate(("bounce", "pitch", "roll"))}
 
 
 def _interconnection(interconnection: Any, size: int) -> Any:
@@ -91,14 +94,20 @@ def newton_rows(p: dict[str, Any], interconnection: Any, parts: Any, split: bool
     from .whole_car_kernel import given_rows
     from .whole_car_states import newton_states
 
+    count = _UNSPLIT_ROWS + (len(SPLIT_KEYS) if split else 0)
+    kept = list(range(count)) if rows_of is None else rows_of
+    motion = set(kept) <= _MOTION.keys()
     parameters, matrices = _inputs(p, interconnection, out.shape[1])
-    states = newton_states(parameters, matrices, parts, split)
+    states = newton_states(parameters, matrices, parts, split, motion)
     if states is None:
         return np.arange(parameters.shape[1])
-    count = _UNSPLIT_ROWS + (len(SPLIT_KEYS) if split else 0)
-    out[...] = given_rows(parameters, matrices, states["x"], states["change"], states["stop"],
-                          states["geometry"], states["derivatives"], states["lifted"],
-                          states["pitches"], list(range(count)) if rows_of is None else rows_of)
+    if motion:                               # the body's motion alone: the state's own
+        for target, key in enumerate(kept):
+            out[target] = states["x"][_MOTION[key]]
+    else:
+        out[...] = given_rows(parameters, matrices, states["x"], states["change"],
+                              states["stop"], states["geometry"], states["derivatives"],
+                              states["lifted"], states["pitches"], kept)
     return np.flatnonzero(~states["plain"])
 
 

@@ -33,7 +33,7 @@ import numpy as np
 from .geometry import Constant
 from .geometry import Curve as GeometryCurve
 from .springs import Curve, Linear, WithStops
-from .whole_car_newton import _back, _columns, _inline, _jit, _newton, _solve
+from .whole_car_newton import _apply, _factor, _inline, _jit, _newton
 from .whole_car_stability import MARGIN as _MARGIN
 from .whole_car_stability import _stable, _unique
 
@@ -56,31 +56,32 @@ def _start(cn: Any, g: Any, k: Any, x1: float, x2: float) -> Any:
     """The linear car at static rates (:meth:`service.model.whole_car._Car.system`):
     whether its systems are regular, its no-lift state and its four single-lift
     states by the Sherman-Morrison form of :func:`service.model.whole_car._all_states`."""
-    kref, shift = g[0], g[1]
+    kref = g[0]
     c = (cn[0][6] * x1 + cn[0][4], cn[1][6] * x1 + cn[1][4], cn[2][6] * x2 + cn[2][4],
          cn[3][6] * x2 + cn[3][4])
     s = (c[0] / (cn[0][3] + c[0]), c[1] / (cn[1][3] + c[1]), c[2] / (cn[2][3] + c[2]),
          c[3] / (cn[3][3] + c[3]))
     net = (_scaled(1.0 - s[0], k[0]), _scaled(1.0 - s[1], k[1]), _scaled(1.0 - s[2], k[2]),
            _scaled(1.0 - s[3], k[3]))
-    b0, b1, b2 = _columns(net[0], net[1], net[2], net[3], cn)
     sn = (s[0] * cn[0][2], s[1] * cn[1][2], s[2] * cn[2][2], s[3] * cn[3][2])
-    r = (g[3] + (sn[0] + sn[1] + sn[2] + sn[3]),
-         g[4] + (-cn[0][0] * sn[0] + -cn[1][0] * sn[1] + -cn[2][0] * sn[2]
-                 + -cn[3][0] * sn[3]),
-         g[5] + (cn[0][1] * sn[0] + cn[1][1] * sn[1] + cn[2][1] * sn[2] + cn[3][1] * sn[3]))
-    rows = ((0.0, 0.0, 0.0, b0[0], b0[1], b0[2], b0[3], r[0], 0.0, 0.0, 0.0, 0.0),
-            (0.0, 0.0, 0.0, b1[0], b1[1], b1[2], b1[3], r[1], 0.0, 0.0, 0.0, 0.0),
-            (0.0, 0.0, -shift, b2[0], b2[1], b2[2], b2[3], r[2], 0.0, 0.0, 0.0, 0.0),
-            _ground_row(0, cn, kref, net[0], sn[0]), _ground_row(1, cn, kref, net[1], sn[1]),
-            _ground_row(2, cn, kref, net[2], sn[2]), _ground_row(3, cn, kref, net[3], sn[3]))
-    r0 = (rows[3][7], rows[4][7], rows[5][7], rows[6][7])
-    regular, t = _solve(rows)
-    x0 = _back(t, 7)
-    ok0, l0 = _lift_state(0, _back(t, 8), x0, _lift_row(0, cn, g, k, s), r0, cn)
-    ok1, l1 = _lift_state(1, _back(t, 9), x0, _lift_row(1, cn, g, k, s), r0, cn)
-    ok2, l2 = _lift_state(2, _back(t, 10), x0, _lift_row(2, cn, g, k, s), r0, cn)
-    ok3, l3 = _lift_state(3, _back(t, 11), x0, _lift_row(3, cn, g, k, s), r0, cn)
+    rb = (g[3] + (sn[0] + sn[1] + sn[2] + sn[3]),
+          g[4] + (-cn[0][0] * sn[0] + -cn[1][0] * sn[1] + -cn[2][0] * sn[2]
+                  + -cn[3][0] * sn[3]),
+          g[5] + (cn[0][1] * sn[0] + cn[1][1] * sn[1] + cn[2][1] * sn[2] + cn[3][1] * sn[3]))
+    r0 = (-kref * cn[0][5] * sn[0], -kref * cn[1][5] * sn[1], -kref * cn[2][5] * sn[2],
+          -kref * cn[3][5] * sn[3])
+    # the no-lift system is the residual's Jacobian at the static rates: L_k = net_k
+    regular, f = _factor(net, _NONE, net[0], cn, g)
+    x0 = _apply(f, _NONE, g, rb, r0)
+    zero = (0.0, 0.0, 0.0)
+    ok0, l0 = _lift_state(0, _apply(f, _NONE, g, zero, (1.0, 0.0, 0.0, 0.0)), x0,
+                          _lift_row(0, cn, g, k, s), r0, cn)
+    ok1, l1 = _lift_state(1, _apply(f, _NONE, g, zero, (0.0, 1.0, 0.0, 0.0)), x0,
+                          _lift_row(1, cn, g, k, s), r0, cn)
+    ok2, l2 = _lift_state(2, _apply(f, _NONE, g, zero, (0.0, 0.0, 1.0, 0.0)), x0,
+                          _lift_row(2, cn, g, k, s), r0, cn)
+    ok3, l3 = _lift_state(3, _apply(f, _NONE, g, zero, (0.0, 0.0, 0.0, 1.0)), x0,
+                          _lift_row(3, cn, g, k, s), r0, cn)
     return regular & ok0 & ok1 & ok2 & ok3, x0, (l0, l1, l2, l3)
 
 
@@ -88,20 +89,6 @@ def _start(cn: Any, g: Any, k: Any, x1: float, x2: float) -> Any:
 def _scaled(f: float, row: Any) -> Any:
     """The 4-row ``f row``."""
     return (f * row[0], f * row[1], f * row[2], f * row[3])
-
-
-@_inline
-def _ground_row(j: int, cn: Any, kref: float, net: Any, sn: float) -> Any:
-    """Corner ``j``'s row of the linear car's no-lift system, with the unit column
-    ``8 + j`` of the Sherman-Morrison form."""
-    c = cn[j]
-    ct = c[5]
-    return (kref, -kref * c[0], kref * c[1], -kref * ((1.0 if j == 0 else 0.0) + ct * net[0]),
-            -kref * ((1.0 if j == 1 else 0.0) + ct * net[1]),
-            -kref * ((1.0 if j == 2 else 0.0) + ct * net[2]),
-            -kref * ((1.0 if j == 3 else 0.0) + ct * net[3]), -kref * ct * sn,
-            1.0 if j == 0 else 0.0, 1.0 if j == 1 else 0.0, 1.0 if j == 2 else 0.0,
-            1.0 if j == 3 else 0.0)
 
 
 @_inline
@@ -250,9 +237,10 @@ def _choose(x: Any, corners: Any, holds: bool, near: bool, lifts: Any, cn: Any, 
 
 @_jit
 def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: bool,
-            out: Any) -> None:
+            motion: bool, out: Any) -> None:
     """Every point's state into ``out`` (rows: plain 1/0, x 7, change 4, stop 4,
-    geometry 4, derivatives 2, lifted 4, pitches 3)."""
+    geometry 4, derivatives 2, lifted 4, pitches 3; with ``motion`` the first eight and
+    the pitches alone)."""
     m, work = np.empty((4, 4)), np.empty((4, 4))
     xs, cs = np.empty((5, 7)), np.empty((5, 4, 8))
     points = np.empty(tab.shape[1] * 2 + 3)
@@ -282,38 +270,48 @@ def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: 
         if not ok:
             continue
         holds, near = _holds(x, corners, _NONE, cn, g)
-        if holds and not near and _far(corners, lifts, cn, g) and (stable or _stable(
-                corners, _NONE, cn, g, klin)):
-            chosen = 0
-            _keep(0, x, corners, xs, cs)
-        else:
+        if not (holds and not near and _far(corners, lifts, cn, g) and (stable or _stable(
+                corners, _NONE, cn, g, klin))):
             chosen, close = _choose(x, corners, holds, near, lifts, cn, g, klin, sv, meta,
                                     tab, xs, cs)
             if chosen < 0 or close:
                 continue
-        lifted = chosen - 1
+            if chosen > 0:                   # a lifted state: its numbers, as tuples
+                x = (xs[chosen, 0], xs[chosen, 1], xs[chosen, 2], xs[chosen, 3],
+                     xs[chosen, 4], xs[chosen, 5], xs[chosen, 6])
+                corners = (_corner_of(cs, chosen, 0), _corner_of(cs, chosen, 1),
+                           _corner_of(cs, chosen, 2), _corner_of(cs, chosen, 3))
+            lifted = np.int64(chosen - 1)
+        else:
+            lifted = _NONE
         converged = True
         for j in range(7):
-            out[1 + j, i] = xs[chosen, j]
-            converged = converged & np.isfinite(xs[chosen, j])
+            out[1 + j, i] = x[j]
+            converged = converged & np.isfinite(x[j])
         if split:
-            xc = (xs[chosen, 0], xs[chosen, 1], xs[chosen, 2], xs[chosen, 3], xs[chosen, 4],
-                  xs[chosen, 5], xs[chosen, 6])
             for variant in range(3):
                 on0, on1 = (0.0, 0.0) if variant == 0 else ((1.0, 0.0) if variant == 1
                                                            else (0.0, 1.0))
-                ok, xv, _ = _newton(xc, lifted, on0, on1, cn, g, klin, sv, meta, tab)
+                ok, xv, _ = _newton(x, lifted, on0, on1, cn, g, klin, sv, meta, tab)
                 converged = converged & ok
                 out[26 + variant, i] = xv[1]
-        for c in range(4):
-            up = c == lifted
-            out[8 + c, i] = -cn[c][2] if up else cs[chosen, c, 4]
-            out[12 + c, i] = cs[chosen, c, 5]
-            out[16 + c, i] = 0.0 if up else cs[chosen, c, 2] - cs[chosen, c, 7]
-            out[22 + c, i] = 1.0 if up else 0.0
-        out[20, i] = (cs[chosen, 0, 6] + cs[chosen, 1, 6]) / 2.0
-        out[21, i] = (cs[chosen, 2, 6] + cs[chosen, 3, 6]) / 2.0
+        if not motion:
+            for c in range(4):
+                up = c == lifted
+                out[8 + c, i] = -cn[c][2] if up else corners[c][4]
+                out[12 + c, i] = corners[c][5]
+                out[16 + c, i] = 0.0 if up else corners[c][2] - corners[c][7]
+                out[22 + c, i] = 1.0 if up else 0.0
+            out[20, i] = (corners[0][6] + corners[1][6]) / 2.0
+            out[21, i] = (corners[2][6] + corners[3][6]) / 2.0
         out[0, i] = 1.0 if converged else 0.0
+
+
+@_inline
+def _corner_of(cs: Any, state: int, c: int) -> Any:
+    """Corner ``c``'s numbers of the state ``state`` kept in ``cs``."""
+    return (cs[state, c, 0], cs[state, c, 1], cs[state, c, 2], cs[state, c, 3],
+            cs[state, c, 4], cs[state, c, 5], cs[state, c, 6], cs[state, c, 7])
 
 
 @_inline
@@ -384,7 +382,7 @@ _ROWS: dict[str, Any] = {
     "pitches": slice(26, 29)}
 
 
-def newton_states(p: Any, ic: Any, parts: Any, split: bool) -> Any:
+def newton_states(p: Any, ic: Any, parts: Any, split: bool, motion: bool = False) -> Any:
     """The plain points' states of the parameters ``p`` (:data:`whole_car_kernel.PARAMETERS`
     x points, the springs' static rates as ``k1, k2``) and the interconnection ``ic``
     (16 x points, or None) with the axles' flat springs and geometries ``parts``: a
@@ -392,7 +390,8 @@ def newton_states(p: Any, ic: Any, parts: Any, split: bool) -> Any:
     (7 x points), the corners' ``change``, ``stop`` and ``geometry`` forces and
     ``lifted`` (4 x points each), the axles' ``derivatives`` (2 x points) and the
     split's ``pitches`` (3 x points; None without ``split``); None where the parts are
-    of a kind the kernel does not know."""
+    of a kind the kernel does not know. With ``motion`` only ``plain``, ``x`` and
+    ``pitches`` are written."""
     size = p.shape[1]
     arrays = _parts(parts, size)
     if arrays is None:
@@ -400,7 +399,7 @@ def newton_states(p: Any, ic: Any, parts: Any, split: bool) -> Any:
     sp, meta, tab = arrays
     out = np.empty((29, size))
     _kernel(p, np.zeros((16, 1)) if ic is None else ic, ic is not None, sp, meta, tab,
-            split, out)
+            split, motion, out)
     states = {key: out[rows] for key, rows in _ROWS.items()}
     states["plain"] = states["plain"] == 1.0
     if not split:

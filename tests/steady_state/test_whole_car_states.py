@@ -135,3 +135,51 @@ def test_stale_cached_loops_are_dropped(tmp_path):
     os.utime(tmp_path / "whole_car_newton.py", None)     # the called module changes
     assert sorted(compiled.drop_stale(tmp_path)) == sorted(old)
     assert kept.exists() and not any(path.exists() for path in old)
+
+
+SYSTEMS = st.fixed_dictionaries({
+    "a": span(0.8, 2.0), "b": span(0.8, 2.0), "tf": span(1.2, 1.8), "tr": span(1.2, 1.8),
+    "kref": span(1e3, 1e5), "shift": span(-5e3, 5e3), "lifted": st.integers(-1, 3),
+    "ct": st.lists(span(0.0, 1e-5), min_size=4, max_size=4),
+    "seed": st.integers(0, 2**32 - 1),
+})
+
+
+@settings(max_examples=60, deadline=None)
+@given(SYSTEMS)
+def test_the_reduced_solve_equals_the_whole_system(s):
+    """The Newton steps' and the start's systems, reduced by the body's rigid motion
+    at three corners on the ground (whole_car_newton._factor and _apply), solve the
+    7 x 7 system of the form the module's comment states, assembled here by rows and
+    solved by LAPACK."""
+    from service.model.whole_car_newton import _apply, _factor
+
+    rng = np.random.default_rng(s["seed"])
+    x = (s["a"], s["a"], -s["b"], -s["b"])
+    y = (-s["tf"] / 2.0, s["tf"] / 2.0, -s["tr"] / 2.0, s["tr"] / 2.0)
+    cn = tuple((x[k], y[k], 0.0, 0.0, 0.0, s["ct"][k], 0.0) for k in range(4))
+    g = (s["kref"], s["shift"], 0.0, 0.0, 0.0, 0.0)
+    lifted = np.int64(s["lifted"])
+    rates = rng.uniform(1e4, 1e5, (4, 4)) * np.where(np.eye(4) > 0, 1.0, 0.2)
+    dl = np.where((np.arange(4) == s["lifted"])[:, None], 0.0, rates)
+    top = tuple(rng.uniform(1e4, 1e5, 4))
+    rb, rc = tuple(rng.normal(size=3) * 1e3), tuple(rng.normal(size=4) * 1e3)
+
+    jac = np.column_stack([np.ones(4), -np.array(x), np.array(y)])
+    a = np.zeros((7, 7))
+    a[:3, 3:] = jac.T @ dl
+    a[2, 2] = -s["shift"]
+    for k in range(4):
+        if k == s["lifted"]:
+            a[3 + k, 3:] = top
+        else:
+            a[3 + k, :3] = s["kref"] * jac[k]
+            a[3 + k, 3:] = -s["kref"] * (np.eye(4)[k] + s["ct"][k] * dl[k])
+    assume(np.linalg.cond(a) < 1e10)
+    expected = np.linalg.solve(a, np.concatenate([rb, rc]))
+
+    regular, factors = _factor(tuple(map(tuple, dl)), lifted, top, cn, g)
+    assert regular
+    got = np.array(_apply(factors, lifted, g, rb, rc))
+    np.testing.assert_allclose(got, expected, rtol=1e-8,
+                               atol=1e-10 * np.abs(expected).max())
