@@ -35,7 +35,7 @@ model cannot follow); two different states: refused, never one picked.
 
 The usual point is answered without these systems by compiled loops
 (:mod:`service.model.whole_car_point`: on rigid tyres the no-lift state's three
-unknowns; a nonlinear car's states iterated point by point), where every decision
+unknowns; on tyres or nonlinear, the states iterated point by point), where every decision
 clears its bound by a margin; only the other points are solved as above, so the
 refusals and every close call are decided here alone.
 """
@@ -366,8 +366,7 @@ def _plain_chunk(p: dict[str, Any], interconnection: Any, parts: Any, split: boo
                  rows_of: list[int] | None, out: FloatArray) -> Any:
     """:func:`newton_rows` of a linear chunk on rigid tyres, by :func:`plain_rows`."""
     plain, _ = plain_rows(p, interconnection, split, scalar=False, rows_of=rows_of, out=out)
-    plain = np.broadcast_to(np.asarray(plain, dtype=bool), (out.shape[1],))
-    return np.flatnonzero(~plain)
+    return np.flatnonzero(~np.broadcast_to(np.asarray(plain, dtype=bool), (out.shape[1],)))
 
 
 def _general_point(p: dict[str, Any], values: list[Any], interconnection: Any, split: bool,
@@ -381,19 +380,21 @@ def _general_point(p: dict[str, Any], values: list[Any], interconnection: Any, s
 
 
 def _one_point(p: dict[str, Any], values: list[Any], interconnection: Any, split: bool,
-               names: tuple[str, ...], parts: Any, rows_of: list[int] | None
-               ) -> dict[str, Any]:
+               names: tuple[str, ...], parts: Any, rows_of: list[int] | None,
+               linear: bool) -> dict[str, Any]:
     """One point (floats): plain in a compiled loop, else by the batched path (``parts``:
-    a nonlinear car's corners, else None; ``rows_of``: the rows of ``names``, None all)."""
-    if parts is None and p["ct1"] == 0 and p["ct2"] == 0:
+    the corners of a car on tyres or nonlinear, for the Newton loop, else None;
+    ``rows_of``: the rows of ``names``, None all; ``linear``: solved in closed form)."""
+    if parts is None:
         plain, point = plain_rows(p, interconnection, split, scalar=True)
         if plain:                                      # the usual case, in floats
             return dict(zip(names, point if rows_of is None else [point[i] for i in rows_of]))
-    elif parts is not None:
+    else:
         out = np.empty((len(names), 1))
         if not newton_rows(p, interconnection, parts, split, rows_of, out).size:
             return dict(zip(names, out[:, 0].tolist()))
-    return _general_point(p, values, interconnection, split, names, parts, rows_of)
+    return _general_point(p, values, interconnection, split, names,
+                          None if linear else parts, rows_of)
 
 
 def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
@@ -440,15 +441,17 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
         rows_of = [i for i, key in enumerate(names) if key in wanted]
         names = tuple(names[i] for i in rows_of)
     linear = vehicle.front.linear and vehicle.rear.linear
-    if not linear:
+    newton = not linear or (vehicle.front.tyre_stiffness is not None   # on tyres or
+                            or vehicle.rear.tyre_stiffness is not None)  # nonlinear
+    if newton:
         from .whole_car_nonlinear import corner_numbers, corner_parts, take_corners
 
-        values += corner_numbers(vehicle)        # their shapes are the sweep's too
+        values += [] if linear else corner_numbers(vehicle)   # shaped as the sweep
     result: Any
     if (set(map(type, values)) == _FLOAT or all(isinstance(v, float) for v in values)) and (
             interconnection is None or interconnection.ndim == 2):     # one point: floats
-        result = _one_point(p, values, interconnection, split, names,
-                            None if linear else corner_parts(vehicle, (), 0, 1), rows_of)
+        result = _one_point(p, values, interconnection, split, names, corner_parts(
+            vehicle, (), 0, 1) if newton else None, rows_of, linear)
     else:
         shapes = [np.shape(v) for v in values]
         if interconnection is not None:
@@ -460,31 +463,28 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
         matrices = None
         if interconnection is not None and interconnection.ndim > 2:
             matrices = np.broadcast_to(interconnection, (*shape, 4, 4)).reshape(size, 4, 4)
-        rigid = linear and not (np.any(full["ct1"] != 0) or np.any(full["ct2"] != 0))
         rows = np.empty((len(names), size))
         for start in range(0, max(size, 1), CHUNK):
             stop = min(start + CHUNK, size)
             ic = (matrices[start:stop] if matrices is not None
                   else None if interconnection is None else interconnection[None])
-            rest = np.arange(stop - start)
-            parts = None if linear else corner_parts(vehicle, shape, start, stop)
-            if rigid or not linear:
-                flat = {name: float(p[name]) if np.ndim(p[name]) == 0
-                        else flat_chunk(full[name], start, stop) for name in _NAMES}
-                rest = (_plain_chunk if rigid else newton_rows)(
-                    flat, interconnection if matrices is None else ic, parts, split, rows_of,
-                    rows[:, start:stop])
-                if rest.size == 0:
-                    continue
-                ic = ic[rest] if matrices is not None and ic is not None else ic
-                if parts is not None and rest.size < stop - start:
-                    parts = take_corners(parts, rest)
+            parts = corner_parts(vehicle, shape, start, stop) if newton else None
+            flat = {name: float(p[name]) if np.ndim(p[name]) == 0
+                    else flat_chunk(full[name], start, stop) for name in _NAMES}
+            rest = (newton_rows if newton else _plain_chunk)(
+                flat, interconnection if matrices is None else ic, parts, split, rows_of,
+                rows[:, start:stop])
+            if rest.size == 0:
+                continue
+            ic = ic[rest] if matrices is not None and ic is not None else ic
+            if parts is not None and rest.size < stop - start:
+                parts = take_corners(parts, rest)
             chunk = {name: np.ascontiguousarray(flat_chunk(value, start, stop))[rest]
                      if rest.size < stop - start else
                      np.ascontiguousarray(flat_chunk(value, start, stop))
                      for name, value in full.items()}
             try:
-                solved = _chunk(chunk, ic, split, 0, parts)
+                solved = _chunk(chunk, ic, split, 0, None if linear else parts)
                 rows[:, start + rest] = solved if rows_of is None else solved[rows_of]
             except ModelInputError as error:  # its index among the chunk's points left
                 if error.index is not None:

@@ -27,7 +27,7 @@ from typing import Any
 import numba
 import numpy as np
 
-__all__ = ["MARGIN", "PARAMETERS", "ROWS", "given_rows", "plain_kernel"]
+__all__ = ["MARGIN", "PARAMETERS", "ROWS", "SMALL", "given_rows", "plain_kernel"]
 
 #: Loads and clearances within this share of the weight (of the travel) of a
 #: condition's bound are left to the general path [-].
@@ -36,7 +36,7 @@ MARGIN = 1e-7
 #: left to the general path [-].
 _REGULAR = 1e-9
 #: A quotient's denominator below this share of its terms is of their rounding's size.
-_SMALL = 1e-9
+SMALL = 1e-9
 #: A corner load counts as non-negative down to this share of the weight
 #: (``whole_car.LOAD_TOLERANCE``), a lifted wheel as clear up to this share of the
 #: travel (``whole_car.LENGTH_TOLERANCE``) [-].
@@ -287,7 +287,7 @@ def _state(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
                           width, clear, low)
     plain = plain & regular & (not near)
     total = (change[0] - change[1]) + (change[2] - change[3])     # likewise the LLTD's
-    plain = plain & ((fy1 + fy2 == 0) | (abs(total) > _SMALL * (
+    plain = plain & ((fy1 + fy2 == 0) | (abs(total) > SMALL * (
         abs(change[0] - change[1]) + abs(change[2] - change[3]))))
     k_front, k_rear, k_roll, denominator = _roll_of(k, y, ws, h1)
     plain = plain & (denominator != 0)
@@ -302,7 +302,7 @@ def _state(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
         th01, d01 = _pitch_of(kj, a, b, y, s01, n0, roll, e)
         # theta0 of rounding's size: the effectiveness, a ratio of such numbers, is
         # the general path's to tell (a NaN of 0/0 or its rounding)
-        plain = plain & (abs(th00) > _SMALL * (abs(th10) + abs(th01) + abs(q1))) & (
+        plain = plain & (abs(th00) > SMALL * (abs(th10) + abs(th01) + abs(q1))) & (
             ok00 & ok10 & ok01 & (d00 != 0) & (d10 != 0) & (d01 != 0))
         theta1 = (th10 - th00 + q1 - th01) / 2.0
         theta2 = (th01 - th00 + q1 - th10) / 2.0

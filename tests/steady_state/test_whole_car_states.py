@@ -53,14 +53,17 @@ CARS = st.fixed_dictionaries({
 })
 
 
-def chunk_of(c):
-    """A turn through the lift of a random car: the chunk's parameters, corners and
-    interconnection, as :func:`service.model.whole_car.whole_car` hands them on."""
+def chunk_of(c, linear=False):
+    """A turn through the lift of a random car (``linear``: its springs linear, its
+    derivatives constant): the chunk's parameters, corners and interconnection, as
+    :func:`service.model.whole_car.whole_car` hands them on."""
     front = WithStops(Linear(c["k1"]), bump=Stop(c["bump"], c["stop_rate"]),
                       rebound=Stop(c["rebound"], c["stop_rate"]))
     rear = REAR_CURVE if c["curve"] else WithStops(Linear(52000.0), bump=Stop(
         c["bump"], c["stop_rate"]))
     geometry = (FRONT_GEOMETRY, PAPER_GEOMETRY[1]) if c["geometry"] else PAPER_GEOMETRY
+    if linear:
+        front, rear, geometry = Linear(c["k1"]), Linear(52000.0), PAPER_GEOMETRY
     vehicle = whole(front, rear, geometry=geometry, tyres=(c["kt"], c["kt"]),
                     bars=(c["bar_f"], 2000.0), centres=(c["hr_f"], 0.1),
                     tracks=(1.55, 1.45))
@@ -72,12 +75,14 @@ def chunk_of(c):
     return chunk, parts, c["roll"] * np.outer(ROLL, ROLL)
 
 
-def compare(chunk, parts, ic, split):
+def compare(chunk, parts, ic, split, linear=False):
+    """The compiled loop's rows against the batched path's (``linear``: its closed
+    form): the points it answered and the chunk's size."""
     rows = len(keys(split))
     out = np.empty((rows, chunk["w"].size))
     rest = newton_rows(chunk, ic, parts, split, None, out)
     try:
-        batched = wc._chunk(chunk, ic[None], split, 0, parts)
+        batched = wc._chunk(chunk, ic[None], split, 0, None if linear else parts)
     except ModelInputError as error:      # refused: the compiled loop left it alone
         assert error.index in rest, error
         return None
@@ -108,6 +113,18 @@ def test_a_compiled_answer_is_the_batched_one_through_the_lift(c, split):
     compare(chunk, parts, ic, split)
 
 
+@pytest.mark.slow  # hypothesis
+@settings(derandomize=True, max_examples=40, deadline=None,
+          suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
+@given(CARS.filter(lambda c: c["kt"] is not None), st.booleans())
+def test_a_linear_car_on_tyres_is_answered_as_in_closed_form(c, split):
+    # a linear car on tyres goes through the same loop: its answers are the batched
+    # path's closed form (five linear solves and the choice among the states)
+    chunk, parts, ic = chunk_of(c, linear=True)
+    found = compare(chunk, parts, ic, split, linear=True)
+    assume(found is not None)
+
+
 def test_the_usual_turns_are_answered_by_the_compiled_loop():
     # the bench's car in turns from 0 to 0.6 g and a stop, through the lift: every
     # point answered by the compiled loop, equal to the batched path
@@ -116,6 +133,9 @@ def test_the_usual_turns_are_answered_by_the_compiled_loop():
          "roll": 0.0, "ax": -0.8, "reach": 0.6}
     for ax in (-0.8, -0.3, 0.0, 0.3):
         plain, size = compare(*chunk_of({**c, "ax": ax}), split=True)
+        assert plain == size, ax
+        plain, size = compare(*chunk_of({**c, "ax": ax}, linear=True), split=True,
+                              linear=True)
         assert plain == size, ax
 
 
