@@ -305,8 +305,7 @@ class Manager:
                     self._store_fault = None
                 self._record_failures()
                 for job_id, event in list(self.cancels.items()):
-                    job = self.store.get(job_id)
-                    if job is None or job.status not in ACTIVE:
+                    if self.store.status(job_id) not in ACTIVE:     # gone, or ended
                         event.set()
                         self.cancels.pop(job_id, None)
                 if time.monotonic() - last_take_over > min(5.0, self.settings.job_stale_seconds):

@@ -203,6 +203,12 @@ class Store(SqliteFile):
         return self._reading(read)
 
     @_guarded("read")
+    def status(self, job_id: str) -> str | None:
+        """A job's status alone (None: no such job), without reading its request."""
+        query = select(Job.status).where(Job.id == job_id)
+        return self._reading(lambda session: session.execute(query).scalar_one_or_none())
+
+    @_guarded("read")
     def owned(self, owner: str, status: str | None = None, limit: int = 100) -> list[View]:
         """The jobs of ``owner``, newest first."""
         query = select(Job).where(Job.owner == owner)
