@@ -5,8 +5,9 @@ a linear car on rigid tyres is plain (:mod:`service.model.whole_car_kernel`: the
 no-lift state holds and no single-lift state comes near holding) and says where it
 is; :func:`newton_rows` does the same for a car with tyres, spring curves, stops or
 derivative curves (:mod:`service.model.whole_car_states`). The other points (a lift
-too near to tell, a refusal, a singular system) are the general batched path's,
-which alone decides them: the fast paths can only agree with it.
+too near to tell, a refusal, a singular system, a ratio of rounding-size numbers) are
+the general batched path's, which alone decides them: the fast paths can only agree
+with it.
 
 One point and a chunk of a sweep go through the same compiled loop, so a point
 answers the same bits alone as in a sweep or a batch. The kernel is compiled (or read
