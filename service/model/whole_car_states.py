@@ -71,7 +71,7 @@ def _start(cn: Any, g: Any, k: Any, x1: float, x2: float) -> Any:
     r0 = (-kref * cn[0][5] * sn[0], -kref * cn[1][5] * sn[1], -kref * cn[2][5] * sn[2],
           -kref * cn[3][5] * sn[3])
     # the no-lift system is the residual's Jacobian at the static rates: L_k = net_k
-    regular, f = _factor(net, _NONE, net[0], cn, g)
+    regular, f = _factor(net, _NONE, (0.0, 0.0, 0.0, 0.0), cn, g)
     x0 = _apply(f, _NONE, g, rb, r0)
     zero = (0.0, 0.0, 0.0)
     ok0, l0 = _lift_state(0, _apply(f, _NONE, g, zero, (1.0, 0.0, 0.0, 0.0)), x0,
