@@ -21,7 +21,7 @@ __all__ = ["warm"]
 
 #: The modules whose compiled loops call into others' (by file name, without ``.py``).
 _CALLS = {"whole_car_stability": ("whole_car_newton",),
-          "whole_car_states": ("whole_car_newton", "whole_car_stability")}
+          "whole_car_states": ("whole_car_kernel", "whole_car_newton", "whole_car_stability")}
 
 
 def drop_stale(folder: Path = Path(__file__).parent) -> list[Path]:

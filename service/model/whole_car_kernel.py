@@ -179,17 +179,26 @@ def _lift(j: int, kcol: Any, kjj: Any, kdiag: float, n0j: float, s: Any, inv: An
 
 
 @_inline
-def _corner_matrix(v: Any, ic: Any, has_ic: bool) -> Any:
-    """The corner matrix's rows of the parameters ``v`` and the interconnection ``ic``
-    (:func:`service.model.whole_car_matrix.corner_matrix`, the same terms)."""
-    k1, k2, kc, tf, tr, bar_f, bar_r = v[3], v[4], v[5], v[6], v[7], v[8], v[9]
-    kf, kr = k1 / 2.0, k2 / 2.0
+def _linkage(v: Any) -> Any:
+    """The rows of the corner matrix's bars and front-rear coupling of the parameters
+    ``v`` (:func:`service.model.whole_car_matrix.corner_matrix`, the same terms)."""
+    kc, tf, tr, bar_f, bar_r = v[5], v[6], v[7], v[8], v[9]
     bf, br, kh = bar_f / (tf * tf), bar_r / (tr * tr), kc / 2.0
     zero = 0.0 * kh
-    k0 = (kf + bf, -bf, kh, zero)
-    k1_ = (-bf, kf + bf, zero, kh)
-    k2_ = (kh, zero, kr + br, -br)
-    k3 = (zero, kh, -br, kr + br)
+    return ((bf, -bf, kh, zero), (-bf, bf, zero, kh), (kh, zero, br, -br),
+            (zero, kh, -br, br))
+
+
+@_inline
+def _corner_matrix(v: Any, ic: Any, has_ic: bool) -> Any:
+    """The corner matrix's rows of the parameters ``v`` and the interconnection ``ic``:
+    the springs' rates on :func:`_linkage`'s diagonal."""
+    kf, kr = v[3] / 2.0, v[4] / 2.0
+    r0, r1, r2, r3 = _linkage(v)
+    k0 = (kf + r0[0], r0[1], r0[2], r0[3])
+    k1_ = (r1[0], kf + r1[1], r1[2], r1[3])
+    k2_ = (r2[0], r2[1], kr + r2[2], r2[3])
+    k3 = (r3[0], r3[1], r3[2], kr + r3[3])
     if has_ic:
         k0 = (k0[0] + ic[0], k0[1] + ic[1], k0[2] + ic[2], k0[3] + ic[3])
         k1_ = (k1_[0] + ic[4], k1_[1] + ic[5], k1_[2] + ic[6], k1_[3] + ic[7])

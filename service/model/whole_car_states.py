@@ -33,6 +33,7 @@ import numpy as np
 from .geometry import Constant
 from .geometry import Curve as GeometryCurve
 from .springs import Curve, Linear, WithStops
+from .whole_car_kernel import _linkage
 from .whole_car_newton import _apply, _factor, _inline, _jit, _newton
 from .whole_car_stability import MARGIN as _MARGIN
 from .whole_car_stability import _stable, _unique
@@ -125,8 +126,8 @@ def _lift_row(j: int, cn: Any, g: Any, k: Any, s: Any) -> Any:
 def _constants(v: Any, ic: Any) -> Any:
     """A point's ``cn``, ``g``, ``klin`` and the linear car's corner matrix at static
     rates (:class:`service.model.whole_car._Car`'s terms)."""
-    a, b, h, k1, k2, kc, tf, tr = v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]
-    bar_f, bar_r, hr_f, hr_r, ct1, ct2 = v[8], v[9], v[10], v[11], v[12], v[13]
+    a, b, h, k1, k2, tf, tr = v[0], v[1], v[2], v[3], v[4], v[6], v[7]
+    hr_f, hr_r, ct1, ct2 = v[10], v[11], v[12], v[13]
     fx1, fx2, fy1, fy2, dw1, dw2, w, ws = v[16], v[17], v[18], v[19], v[20], v[21], v[22], v[23]
     wheelbase = a + b
     half = 2.0 * wheelbase
@@ -139,11 +140,11 @@ def _constants(v: Any, ic: Any) -> Any:
     h1 = h - (b * hr_f + a * hr_r) / wheelbase
     g = ((abs(k1) + abs(k2)) / 4.0 + 1.0, ws * h1, w, dw1 + dw2, b * dw2 - a * dw1,
          -(fy1 + fy2) * h)
-    bf, br, kh = bar_f / (tf * tf), bar_r / (tr * tr), kc / 2.0
-    klin = ((bf + ic[0], -bf + ic[1], kh + ic[2], 0.0 + ic[3]),
-            (-bf + ic[4], bf + ic[5], 0.0 + ic[6], kh + ic[7]),
-            (kh + ic[8], 0.0 + ic[9], br + ic[10], -br + ic[11]),
-            (0.0 + ic[12], kh + ic[13], -br + ic[14], br + ic[15]))
+    r0, r1, r2, r3 = _linkage(v)
+    klin = ((r0[0] + ic[0], r0[1] + ic[1], r0[2] + ic[2], r0[3] + ic[3]),
+            (r1[0] + ic[4], r1[1] + ic[5], r1[2] + ic[6], r1[3] + ic[7]),
+            (r2[0] + ic[8], r2[1] + ic[9], r2[2] + ic[10], r2[3] + ic[11]),
+            (r3[0] + ic[12], r3[1] + ic[13], r3[2] + ic[14], r3[3] + ic[15]))
     kf, kr = k1 / 2.0, k2 / 2.0
     k = ((klin[0][0] + kf, klin[0][1], klin[0][2], klin[0][3]),
          (klin[1][0], klin[1][1] + kf, klin[1][2], klin[1][3]),

@@ -142,7 +142,8 @@ def test_the_usual_turns_are_answered_by_the_compiled_loop():
 def test_stale_cached_loops_are_dropped(tmp_path):
     cache = tmp_path / "__pycache__"
     cache.mkdir()
-    for name in ("whole_car_newton", "whole_car_stability", "whole_car_states"):
+    for name in ("whole_car_kernel", "whole_car_newton", "whole_car_stability",
+                 "whole_car_states"):
         (tmp_path / f"{name}.py").write_text("")
         os.utime(tmp_path / f"{name}.py", (time.time() - 200, time.time() - 200))
     old = [cache / "whole_car_states._kernel-1.py311.nbi",
