@@ -105,34 +105,11 @@ def newton_rows(p: dict[str, Any], interconnection: Any, parts: Any, split: bool
     if motion:                               # the body's motion alone: the state's own
         for target, key in enumerate(kept):
             out[target] = states["x"][_MOTION[key]]
-        return np.flatnonzero(~states["plain"])
-    out[...] = given_rows(parameters, matrices, states["x"], states["change"],
-                          states["stop"], states["geometry"], states["derivatives"],
-                          states["lifted"], states["pitches"], kept)
-    return np.flatnonzero(~states["plain"] | _rounding(parameters, states))
-
-
-def _rounding(parameters: Any, states: Any) -> Any:
-    """Where a ratio of the answer is one of rounding's size (the batched path's to
-    answer, as :func:`plain_rows` leaves it): the LLTD of lateral transfers within
-    ``SMALL`` of the weight, or cancelling between the axles; the effectiveness of a
-    theta0 within ``SMALL`` of the pitches it is made of, or of a longitudinal force
-    within ``SMALL`` of the weight (the geometry's share of the residual then falls
-    below the iteration's floor, and the split's variants would not move)."""
-    from .whole_car_kernel import PARAMETERS, SMALL
-
-    def row(name: str) -> Any:
-        return parameters[PARAMETERS.index(name)]
-
-    change, w = states["change"], abs(row("w"))
-    front, rear = change[0] - change[1], change[2] - change[3]
-    size, fy, fx = abs(front) + abs(rear), row("fy1") + row("fy2"), row("fx1") + row("fx2")
-    small = (fy != 0) & ((size <= SMALL * w) | (abs(front + rear) <= SMALL * size))
-    if states["pitches"] is not None:
-        th00, th10, th01 = states["pitches"]
-        small |= ((fx != 0) & (abs(fx) <= SMALL * w)) | (th00 != 0) & (
-            abs(th00) <= SMALL * (abs(th10) + abs(th01) + abs(states["x"][1])))
-    return small
+    else:
+        out[...] = given_rows(parameters, matrices, states["x"], states["change"],
+                              states["stop"], states["geometry"], states["derivatives"],
+                              states["lifted"], states["pitches"], kept)
+    return np.flatnonzero(~states["plain"])
 
 
 def warm() -> None:

@@ -17,7 +17,9 @@ where every step of the batched path would decide it the same way with room to s
   another holding one the same state;
 - every condition, stability and comparison clears its bound by a margin
   (:mod:`service.model.whole_car_stability`) and, with the split, the three variants
-  converge.
+  converge;
+- no ratio of the answer is one of rounding-size numbers (:func:`_rounding`), whichever
+  rows are asked.
 
 Every other point goes to the batched path, which alone decides refusals (no state,
 two states, not unique) and convergence failures. The answer's rows are made by
@@ -33,7 +35,7 @@ import numpy as np
 from .geometry import Constant
 from .geometry import Curve as GeometryCurve
 from .springs import Curve, Linear, WithStops
-from .whole_car_kernel import _linkage
+from .whole_car_kernel import SMALL, _linkage
 from .whole_car_newton import _apply, _factor, _inline, _jit, _newton
 from .whole_car_stability import MARGIN as _MARGIN
 from .whole_car_stability import _stable, _unique
@@ -305,7 +307,31 @@ def _kernel(p: Any, ic: Any, has_ic: bool, sp: Any, meta: Any, tab: Any, split: 
                 out[22 + c, i] = 1.0 if up else 0.0
             out[20, i] = (corners[0][6] + corners[1][6]) / 2.0
             out[21, i] = (corners[2][6] + corners[3][6]) / 2.0
-        out[0, i] = 1.0 if converged else 0.0
+        plain = converged and not _rounding(v, x, corners, lifted, cn, split, (
+            out[26, i], out[27, i], out[28, i]))
+        out[0, i] = 1.0 if plain else 0.0
+
+
+@_inline
+def _rounding(v: Any, x: Any, corners: Any, lifted: Any, cn: Any, split: bool,
+              pitches: Any) -> bool:
+    """Whether a ratio of the answer is one of rounding's size (the batched path's to
+    answer, as the rigid car's kernel leaves it): the LLTD of lateral transfers within
+    ``SMALL`` of the weight, or cancelling between the axles; with the split, the
+    effectiveness of a theta0 within ``SMALL`` of the pitches it is made of, or of a
+    longitudinal force within ``SMALL`` of the weight (the geometry's share of the
+    residual then falls below the iteration's floor, and the variants do not move)."""
+    ch = (-cn[0][2] if lifted == 0 else corners[0][4], -cn[1][2] if lifted == 1
+          else corners[1][4], -cn[2][2] if lifted == 2 else corners[2][4],
+          -cn[3][2] if lifted == 3 else corners[3][4])
+    front, rear = ch[0] - ch[1], ch[2] - ch[3]
+    size, w, fx, fy = abs(front) + abs(rear), abs(v[22]), v[16] + v[17], v[18] + v[19]
+    small = fy != 0 and (size <= SMALL * w or abs(front + rear) <= SMALL * size)
+    if split:
+        th00, th10, th01 = pitches[0], pitches[1], pitches[2]
+        small = small or (fx != 0 and abs(fx) <= SMALL * w) or (th00 != 0 and abs(
+            th00) <= SMALL * (abs(th10) + abs(th01) + abs(x[1])))
+    return bool(small)
 
 
 @_inline
