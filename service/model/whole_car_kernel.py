@@ -27,7 +27,7 @@ from typing import Any
 import numba
 import numpy as np
 
-__all__ = ["MARGIN", "PARAMETERS", "ROWS", "SMALL", "given_rows", "plain_kernel"]
+__all__ = ["MARGIN", "PARAMETERS", "ROWS", "SMALL", "plain_kernel"]
 
 #: Loads and clearances within this share of the weight (of the travel) of a
 #: condition's bound are left to the general path [-].
@@ -408,42 +408,6 @@ def _every(p: Any, ic: Any, has_ic: bool, split: bool, o: Any) -> None:
         o[ROWS, i] = 1.0 if state[0] else 0.0
 
 
-@_jit
-def _given(p: Any, ic: Any, has_ic: bool, x: Any, change: Any, stop: Any, geometry: Any,
-           der: Any, lifted: Any, pitches: Any, kept: Any, o: Any) -> None:
-    """The rows ``kept`` of states solved elsewhere (:func:`given_rows`) into ``o``."""
-    for i in range(p.shape[1]):
-        v = _parameters_of(p, i)
-        a, b, h, hr_f, hr_r, w, ws = v[0], v[1], v[2], v[10], v[11], v[22], v[23]
-        k = _corner_matrix(v, (ic[0, i], ic[1, i], ic[2, i], ic[3, i], ic[4, i], ic[5, i],
-                               ic[6, i], ic[7, i], ic[8, i], ic[9, i], ic[10, i], ic[11, i],
-                               ic[12, i], ic[13, i], ic[14, i], ic[15, i]), has_ic)
-        wheelbase = a + b
-        y = (-(v[6] / 2.0), v[6] / 2.0, -(v[7] / 2.0), v[7] / 2.0)
-        h1 = h - (b * hr_f + a * hr_r) / wheelbase
-        k_front, k_rear, k_roll, denominator = _roll_of(k, y, ws, h1)
-        half = 2.0 * wheelbase
-        n0 = (w * b / half, w * b / half, w * a / half, w * a / half)
-        ct = (v[12], v[12], v[13], v[13])
-        ch = (change[0, i], change[1, i], change[2, i], change[3, i])
-        rows = _rows_of(v, (x[3, i], x[4, i], x[5, i], x[6, i]),
-                        (ch[0] * ct[0], ch[1] * ct[1], ch[2] * ct[2], ch[3] * ct[3]),
-                        (stop[0, i], stop[1, i], stop[2, i], stop[3, i]), ch,
-                        (n0[0] + ch[0], n0[1] + ch[1], n0[2] + ch[2], n0[3] + ch[3]),
-                        (geometry[0, i], geometry[1, i], geometry[2, i], geometry[3, i]),
-                        (lifted[0, i], lifted[1, i], lifted[2, i], lifted[3, i]),
-                        der[0, i], der[1, i], (x[0, i], x[1, i], x[2, i]),
-                        (k_front, k_rear, k_roll, h1, denominator))
-        th00, th10, th01, pitch = pitches[0, i], pitches[1, i], pitches[2, i], x[1, i]
-        # the symmetric split (service.model.whole_car_outputs.split_rows)
-        theta1 = (th10 - th00 + pitch - th01) / 2.0
-        theta2 = (th01 - th00 + pitch - th10) / 2.0
-        every = rows[:48] + (x[0, i], x[1, i], x[2, i]) + rows[48:] + (
-            th00, theta1, theta2, _percent(theta1, th00), _percent(theta2, th00))
-        for r in range(kept.size):
-            o[r, i] = every[kept[r]]
-
-
 # The two kernels below read only the parameters and write four rows each, without
 # branches: the compiler then runs them on several points at once (SIMD), which it
 # cannot where a loop reads or writes more arrays than it checks for overlap.
@@ -493,16 +457,3 @@ def plain_kernel(p: Any, ic: Any, split: bool, every: bool) -> Any:
     return np.stack([motion[0], motion[1], motion[2], th00, theta1, theta2, *effect,
                      theta[3]])
 
-
-def given_rows(p: Any, ic: Any, x: Any, change: Any, stop: Any, geometry: Any, der: Any,
-               lifted: Any, pitches: Any, kept: list[int]) -> Any:
-    """The rows ``kept`` of :func:`service.model.whole_car_outputs.keys` (with the split
-    where ``pitches`` is given) of no-lift states solved elsewhere: the parameters
-    ``p`` and ``ic`` as for :func:`plain_kernel`, each state's ``x = (q, d)`` (7 x
-    points), its corners' load changes, stop forces, geometry forces and lift (4 x
-    points), the axles' derivatives (2 x points) and the split's pitches with both
-    geometries off, the front's alone on and the rear's (3 x points, or None)."""
-    o = np.empty((len(kept), p.shape[1]))
-    _given(p, p[:16] if ic is None else ic, ic is not None, x, change, stop, geometry, der,
-           lifted, x[:3] if pitches is None else pitches, np.asarray(kept, dtype=np.int64), o)
-    return o

@@ -92,8 +92,7 @@ def newton_rows(p: dict[str, Any], interconnection: Any, parts: Any, split: bool
     with the springs' static rates, ``parts`` the chunk's flat
     :class:`~service.model.whole_car_nonlinear.Corners`) and answer the indices of
     the other points, the batched path's."""
-    from .whole_car_kernel import given_rows
-    from .whole_car_states import newton_states
+    from .whole_car_states import given_rows, newton_states
 
     count = _UNSPLIT_ROWS + (len(SPLIT_KEYS) if split else 0)
     kept = list(range(count)) if rows_of is None else rows_of

@@ -23,7 +23,7 @@ where every step of the batched path would decide it the same way with room to s
 
 Every other point goes to the batched path, which alone decides refusals (no state,
 two states, not unique) and convergence failures. The answer's rows are made by
-:func:`service.model.whole_car_kernel.given_rows`.
+:func:`given_rows`.
 """
 
 from __future__ import annotations
@@ -35,12 +35,20 @@ import numpy as np
 from .geometry import Constant
 from .geometry import Curve as GeometryCurve
 from .springs import Curve, Linear, WithStops
-from .whole_car_kernel import SMALL, _linkage
+from .whole_car_kernel import (
+    SMALL,
+    _corner_matrix,
+    _linkage,
+    _parameters_of,
+    _percent,
+    _roll_of,
+    _rows_of,
+)
 from .whole_car_newton import _apply, _factor, _inline, _jit, _newton
 from .whole_car_stability import MARGIN as _MARGIN
 from .whole_car_stability import _stable, _unique
 
-__all__ = ["newton_states"]
+__all__ = ["given_rows", "newton_states"]
 
 _NEAR = 1e-2
 #: :mod:`service.model.whole_car`'s: a load counts as non-negative down to this share of
@@ -432,3 +440,53 @@ def newton_states(p: Any, ic: Any, parts: Any, split: bool, motion: bool = False
     if not split:
         states["pitches"] = None
     return states
+
+
+@_jit
+def _given(p: Any, ic: Any, has_ic: bool, x: Any, change: Any, stop: Any, geometry: Any,
+           der: Any, lifted: Any, pitches: Any, kept: Any, o: Any) -> None:
+    """The rows ``kept`` of the states (:func:`given_rows`) into ``o``."""
+    for i in range(p.shape[1]):
+        v = _parameters_of(p, i)
+        a, b, h, hr_f, hr_r, w, ws = v[0], v[1], v[2], v[10], v[11], v[22], v[23]
+        k = _corner_matrix(v, (ic[0, i], ic[1, i], ic[2, i], ic[3, i], ic[4, i], ic[5, i],
+                               ic[6, i], ic[7, i], ic[8, i], ic[9, i], ic[10, i], ic[11, i],
+                               ic[12, i], ic[13, i], ic[14, i], ic[15, i]), has_ic)
+        wheelbase = a + b
+        y = (-(v[6] / 2.0), v[6] / 2.0, -(v[7] / 2.0), v[7] / 2.0)
+        h1 = h - (b * hr_f + a * hr_r) / wheelbase
+        k_front, k_rear, k_roll, denominator = _roll_of(k, y, ws, h1)
+        half = 2.0 * wheelbase
+        n0 = (w * b / half, w * b / half, w * a / half, w * a / half)
+        ct = (v[12], v[12], v[13], v[13])
+        ch = (change[0, i], change[1, i], change[2, i], change[3, i])
+        rows = _rows_of(v, (x[3, i], x[4, i], x[5, i], x[6, i]),
+                        (ch[0] * ct[0], ch[1] * ct[1], ch[2] * ct[2], ch[3] * ct[3]),
+                        (stop[0, i], stop[1, i], stop[2, i], stop[3, i]), ch,
+                        (n0[0] + ch[0], n0[1] + ch[1], n0[2] + ch[2], n0[3] + ch[3]),
+                        (geometry[0, i], geometry[1, i], geometry[2, i], geometry[3, i]),
+                        (lifted[0, i], lifted[1, i], lifted[2, i], lifted[3, i]),
+                        der[0, i], der[1, i], (x[0, i], x[1, i], x[2, i]),
+                        (k_front, k_rear, k_roll, h1, denominator))
+        th00, th10, th01, pitch = pitches[0, i], pitches[1, i], pitches[2, i], x[1, i]
+        # the symmetric split (service.model.whole_car_outputs.split_rows)
+        theta1 = (th10 - th00 + pitch - th01) / 2.0
+        theta2 = (th01 - th00 + pitch - th10) / 2.0
+        every = rows[:48] + (x[0, i], x[1, i], x[2, i]) + rows[48:] + (
+            th00, theta1, theta2, _percent(theta1, th00), _percent(theta2, th00))
+        for r in range(kept.size):
+            o[r, i] = every[kept[r]]
+
+
+def given_rows(p: Any, ic: Any, x: Any, change: Any, stop: Any, geometry: Any, der: Any,
+               lifted: Any, pitches: Any, kept: list[int]) -> Any:
+    """The rows ``kept`` of :func:`service.model.whole_car_outputs.keys` (with the split
+    where ``pitches`` is given) of the states :func:`newton_states` solved: the
+    parameters ``p`` and ``ic`` as there, each state's ``x = (q, d)`` (7 x points), its
+    corners' load changes, stop forces, geometry forces and lift (4 x points), the axles'
+    derivatives (2 x points) and the split's pitches with both geometries off, the
+    front's alone on and the rear's (3 x points, or None)."""
+    o = np.empty((len(kept), p.shape[1]))
+    _given(p, p[:16] if ic is None else ic, ic is not None, x, change, stop, geometry, der,
+           lifted, x[:3] if pitches is None else pitches, np.asarray(kept, dtype=np.int64), o)
+    return o
