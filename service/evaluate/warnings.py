@@ -176,6 +176,11 @@ def output_warnings(values: dict[str, Any],
     ``values``) over the travel rule's limit (never for an undefined one, NaN): the
     answer's own number, which the request may well mean."""
     limit = _LENGTH.high
+    try:          # the usual answer: none over (a NaN first leaves the call to the loop)
+        if max(map(abs, values.values()), default=0.0) <= limit:   # type: ignore[operator]
+            return []
+    except (TypeError, ValueError):      # arrays of several elements: the loop tells
+        pass
     warnings = []
     for path, value in values.items():
         number = value if type(value) is float else _float(value)

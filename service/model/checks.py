@@ -70,10 +70,10 @@ def check_finite(result: Mapping[str, Any]) -> None:
         if _arrays_finite(result):
             return
     else:
-        try:                               # one point, all finite: the usual case
-            if all(map(math.isfinite, result.values())):
+        try:           # one point, all finite: the usual case (a sum keeps a NaN or
+            if math.isfinite(sum(result.values())):       # an infinity of a term)
                 return
-        except TypeError:                  # arrays among the results
+        except (TypeError, ValueError):    # arrays among the results
             if _arrays_finite(result):
                 return
     for name, value in result.items():

@@ -60,7 +60,7 @@ from .whole_car_matrix import (
     sprung_weight,
 )
 from .whole_car_outputs import keys, linear_outputs, split_rows
-from .whole_car_point import newton_rows, plain_rows
+from .whole_car_point import newton_rows, plain_rows, point_rows
 
 if TYPE_CHECKING:
     from .params import Load, Vehicle
@@ -87,8 +87,8 @@ _NAMES = ("a", "b", "h", "k1", "k2", "kc", "tf", "tr", "bar_f", "bar_r", "hr_f",
           "ct1", "ct2", "x1", "x2", "fx1", "fx2", "fy1", "fy2", "dw1", "dw2", "w", "ws")
 
 
-def _parameters(vehicle: Vehicle, load: Load) -> dict[str, Any]:
-    """The car's and the load's numbers, by the names of :data:`_NAMES`."""
+def _parameters(vehicle: Vehicle, load: Load) -> list[Any]:
+    """The car's and the load's numbers, in the order of :data:`_NAMES`."""
     body, front, rear = vehicle.body, vehicle.front, vehicle.rear
     weight = body.weight
     if weight is None:
@@ -100,16 +100,14 @@ def _parameters(vehicle: Vehicle, load: Load) -> dict[str, Any]:
     def compliance(kt: Any) -> Any:
         return 0.0 if kt is None else 2.0 / kt          # a corner's tyre: Kt/2
 
-    return {"a": body.a, "b": body.b, "h": body.cg_height,
-            "k1": front.spring.static_rate, "k2": rear.spring.static_rate,
-            "kc": vehicle.coupling_stiffness, "tf": front.track, "tr": rear.track,
-            "bar_f": front.anti_roll_bar, "bar_r": rear.anti_roll_bar,
-            "hr_f": front.roll_centre_height, "hr_r": rear.roll_centre_height,
-            "ct1": compliance(front.tyre_stiffness), "ct2": compliance(rear.tyre_stiffness),
-            "x1": _at_static(front.geometry), "x2": _at_static(rear.geometry),
-            "fx1": load.front_force, "fx2": load.rear_force,
-            "fy1": load.front_lateral_force, "fy2": load.rear_lateral_force,
-            "dw1": dw1, "dw2": dw2, "w": weight, "ws": sprung_weight(vehicle)}
+    return [body.a, body.b, body.cg_height, front.spring.static_rate,
+            rear.spring.static_rate, vehicle.coupling_stiffness, front.track, rear.track,
+            front.anti_roll_bar, rear.anti_roll_bar, front.roll_centre_height,
+            rear.roll_centre_height, compliance(front.tyre_stiffness),
+            compliance(rear.tyre_stiffness), _at_static(front.geometry),
+            _at_static(rear.geometry), load.front_force, load.rear_force,
+            load.front_lateral_force, load.rear_lateral_force, dw1, dw2, weight,
+            sprung_weight(vehicle)]
 
 
 def _at_static(geometry: Any) -> Any:
@@ -365,11 +363,11 @@ def _chunk(p: dict[str, FloatArray], interconnection: FloatArray | None, split: 
 def _plain_chunk(p: dict[str, Any], interconnection: Any, parts: Any, split: bool,
                  rows_of: list[int] | None, out: FloatArray) -> Any:
     """:func:`newton_rows` of a linear chunk on rigid tyres, by :func:`plain_rows`."""
-    plain, _ = plain_rows(p, interconnection, split, scalar=False, rows_of=rows_of, out=out)
+    plain, _ = plain_rows(p, interconnection, split, rows_of, out)
     return np.flatnonzero(~np.broadcast_to(np.asarray(plain, dtype=bool), (out.shape[1],)))
 
 
-def _general_point(p: dict[str, Any], values: list[Any], interconnection: Any, split: bool,
+def _general_point(values: list[Any], interconnection: Any, split: bool,
                    names: tuple[str, ...], parts: Any, rows_of: list[int] | None
                    ) -> dict[str, Any]:
     """One point (floats) by the batched path: a chunk of one."""
@@ -379,22 +377,24 @@ def _general_point(p: dict[str, Any], values: list[Any], interconnection: Any, s
     return dict(zip(names, (rows[:, 0] if rows_of is None else rows[rows_of, 0]).tolist()))
 
 
-def _one_point(p: dict[str, Any], values: list[Any], interconnection: Any, split: bool,
+def _one_point(values: list[Any], interconnection: Any, split: bool,
                names: tuple[str, ...], parts: Any, rows_of: list[int] | None,
                linear: bool) -> dict[str, Any]:
-    """One point (floats): plain in a compiled loop, else by the batched path (``parts``:
+    """One point (floats: ``values`` of :func:`_parameters`, then the corners' numbers
+    of a nonlinear car): plain in a compiled loop, else by the batched path (``parts``:
     the corners of a car on tyres or nonlinear, for the Newton loop, else None;
     ``rows_of``: the rows of ``names``, None all; ``linear``: solved in closed form)."""
     if parts is None:
-        plain, point = plain_rows(p, interconnection, split, scalar=True)
+        plain, point = point_rows(values, interconnection, split)
         if plain:                                      # the usual case, in floats
             return dict(zip(names, point if rows_of is None else [point[i] for i in rows_of]))
     else:
         out = np.empty((len(names), 1))
-        if not newton_rows(p, interconnection, parts, split, rows_of, out).size:
+        if not newton_rows(dict(zip(_NAMES, values)), interconnection, parts, split,
+                           rows_of, out).size:
             return dict(zip(names, out[:, 0].tolist()))
-    return _general_point(p, values, interconnection, split, names,
-                          None if linear else parts, rows_of)
+    return _general_point(values, interconnection, split, names, None if linear else parts,
+                          rows_of)
 
 
 def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
@@ -429,10 +429,9 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
         equilibrium cannot be shown unique or does not converge
         (:mod:`service.model.whole_car_nonlinear`); where a result overflows.
     """
-    p = _parameters(vehicle, load)
+    values = _parameters(vehicle, load)
     interconnection = (None if vehicle.interconnection is None
                        else np.asarray(vehicle.interconnection, dtype=float))
-    values = [p[name] for name in _NAMES]
     names = keys(split)
     traction = isinstance(load, RoadLoad) and load.adhesion is not None
     rows_of = None
@@ -450,9 +449,10 @@ def whole_car(vehicle: Vehicle, load: Load, *, split: bool = True,
     result: Any
     if (set(map(type, values)) == _FLOAT or all(isinstance(v, float) for v in values)) and (
             interconnection is None or interconnection.ndim == 2):     # one point: floats
-        result = _one_point(p, values, interconnection, split, names, corner_parts(
+        result = _one_point(values, interconnection, split, names, corner_parts(
             vehicle, (), 0, 1) if newton else None, rows_of, linear)
     else:
+        p = dict(zip(_NAMES, values))
         shapes = [np.shape(v) for v in values]
         if interconnection is not None:
             shapes.append(interconnection.shape[:-2])

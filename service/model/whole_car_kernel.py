@@ -8,9 +8,10 @@ with ``t_j = -M^-1 J^T (1 - s) K e_j``, and ``(K d)_j = -N0_j`` gives ``gamma``:
 single-lift states are the no-lift state moved along one direction each (the
 Sherman-Morrison form of the batched path, one 3x3 inverse for all five).
 
-:func:`plain_kernel` answers, per point, whether it is plain (the no-lift state holds
-with a margin, no single-lift state comes near holding, every system is regular and
-no quotient has a zero denominator) and there its answer's rows (those of
+:func:`plain_kernel` (and :func:`plain_point`, one point in tuples of floats) answers,
+per point, whether it is plain (the no-lift state holds with a margin, no single-lift
+state comes near holding, every system is regular and no quotient has a zero
+denominator) and there its answer's rows (those of
 :func:`service.model.whole_car_outputs.outputs` for a no-lift state). The points that
 are not plain go to the general batched path, which alone decides lift and refusals.
 
@@ -27,7 +28,7 @@ from typing import Any
 import numba
 import numpy as np
 
-__all__ = ["MARGIN", "PARAMETERS", "ROWS", "SMALL", "plain_kernel"]
+__all__ = ["MARGIN", "PARAMETERS", "ROWS", "SMALL", "plain_kernel", "plain_point"]
 
 #: Loads and clearances within this share of the weight (of the travel) of a
 #: condition's bound are left to the general path [-].
@@ -406,6 +407,16 @@ def _every(p: Any, ic: Any, has_ic: bool, split: bool, o: Any) -> None:
         for r in range(5):
             o[_SPLIT + r, i] = state[2][r]
         o[ROWS, i] = 1.0 if state[0] else 0.0
+
+
+@_jit
+def plain_point(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
+    """One point's rows as :func:`_every` writes them, :data:`ROWS` and the plain row
+    last, of its parameters ``v`` and interconnection entries ``ic`` as tuples of
+    floats: a request's point, passed and answered without arrays."""
+    state = _state(v, ic, has_ic, split)
+    rows = _rows(v, state)
+    return rows[:48] + state[1] + rows[48:] + state[2] + (1.0 if state[0] else 0.0,)
 
 
 # The two kernels below read only the parameters and write four rows each, without

@@ -50,6 +50,9 @@ CAR_KEYS = ("bounce", "pitch", "roll", "lltd_front_percent", "roll_stiffness",
              "bounce_gradient")
 #: The pitch components of the symmetric split.
 SPLIT_KEYS = ("theta0", "theta1", "theta2", "front_effectiveness", "rear_effectiveness")
+#: The keys without and with the split, by ``split``.
+_KEYS = {False: CORNER_KEYS + AXLE_KEYS + CAR_KEYS,
+         True: CORNER_KEYS + AXLE_KEYS + CAR_KEYS + SPLIT_KEYS}
 
 
 def split_rows(pitches: FloatArray, pitch: FloatArray) -> FloatArray:
@@ -66,7 +69,7 @@ def split_rows(pitches: FloatArray, pitch: FloatArray) -> FloatArray:
 
 def keys(split: bool) -> tuple[str, ...]:
     """The keys of the rows of :func:`service.model.whole_car._chunk`."""
-    return CORNER_KEYS + AXLE_KEYS + CAR_KEYS + (SPLIT_KEYS if split else ())
+    return _KEYS[split]
 
 
 def outputs(car: _Car, x: FloatArray, change: FloatArray, geometry: FloatArray,

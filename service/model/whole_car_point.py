@@ -3,26 +3,28 @@
 :func:`plain_rows` answers the rows of :func:`service.model.whole_car._chunk` where
 a linear car on rigid tyres is plain (:mod:`service.model.whole_car_kernel`: the
 no-lift state holds and no single-lift state comes near holding) and says where it
-is; :func:`newton_rows` does the same for a car with tyres, spring curves, stops or
-derivative curves (:mod:`service.model.whole_car_states`). The other points (a lift
-too near to tell, a refusal, a singular system, a ratio of rounding-size numbers) are
-the general batched path's, which alone decides them: the fast paths can only agree
-with it.
+is, and :func:`point_rows` those of one point, in floats; :func:`newton_rows` does
+the same for a car with tyres, spring curves, stops or derivative curves
+(:mod:`service.model.whole_car_states`). The other points (a lift too near to tell, a
+refusal, a singular system, a ratio of rounding-size numbers) are the general batched
+path's, which alone decides them: the fast paths can only agree with it.
 
-One point and a chunk of a sweep go through the same compiled loop, so a point
-answers the same bits alone as in a sweep or a batch. The kernel is compiled (or read
+One point and a chunk of a sweep go through compiled loops of the same inlined steps
+(IEEE arithmetic in the written order), so a point answers the same bits alone as in
+a sweep or a batch. The kernel is compiled (or read
 from numba's cache) on first use: :func:`warm` does it at a server's start-up.
 """
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 from service.lazy import numpy as np
 
 from .whole_car_outputs import SPLIT_KEYS, keys
 
-__all__ = ["newton_rows", "plain_rows", "warm"]
+__all__ = ["newton_rows", "plain_rows", "point_rows", "warm"]
 
 #: The rows of an answer without the split's five.
 _UNSPLIT_ROWS = len(keys(False))
@@ -34,6 +36,8 @@ _BODY = frozenset(_COMPACT)
 #: The rows of the body's bounce, pitch and roll, and the rows of a state's ``x``
 #: (``q, d``) that hold them.
 _MOTION = {keys(True).index(key): at for at, key in enumerate(("bounce", "pitch", "roll"))}
+#: The interconnection entries of a car without one.
+_NO_IC = (0.0,) * 16
 
 
 def _interconnection(interconnection: Any, size: int) -> Any:
@@ -59,26 +63,40 @@ def _inputs(p: dict[str, Any], interconnection: Any, size: int = 1) -> tuple[Any
     return parameters, _interconnection(interconnection, size)
 
 
-def plain_rows(p: dict[str, Any], interconnection: Any, split: bool, *, scalar: bool,
-               rows_of: list[int] | None = None, out: Any = None) -> tuple[Any, Any]:
-    """Where the answer is plain and its rows there (the order of
-    :func:`service.model.whole_car_outputs.keys`; meaningless elsewhere) of a linear car
-    on rigid tyres; ``p`` the parameters of :mod:`service.model.whole_car` (floats, or
-    floats and flat arrays of one size) and ``interconnection`` a (4, 4) array, a
-    (m, 4, 4) one or None. ``scalar``: one point, answered as a bool and a list of
-    floats; else a bool array over the chunk and the rows written into ``out`` (keys x
-    points; ``rows_of`` the rows of the keys it holds, None all), answered as ``out``."""
-    from .whole_car_kernel import PARAMETERS, plain_kernel  # numba: loaded on first use
+@functools.cache
+def _kernels() -> tuple[Any, Any]:
+    """The kernel's loops for a chunk and for a point (numba: loaded on first use)."""
+    from .whole_car_kernel import plain_kernel, plain_point
 
+    return plain_kernel, plain_point
+
+
+def point_rows(values: list[float], interconnection: Any, split: bool
+               ) -> tuple[bool, tuple[float, ...]]:
+    """Whether one point of a linear car on rigid tyres is plain, and its rows there
+    (the order of :func:`service.model.whole_car_outputs.keys`, the plain row last;
+    meaningless elsewhere): ``values`` its parameters (floats, in the order of
+    :data:`~service.model.whole_car_kernel.PARAMETERS`), ``interconnection`` a (4, 4)
+    array or None. The rows are those of :func:`plain_rows`, the same bits."""
+    entries = (_NO_IC if interconnection is None
+               else tuple(np.asarray(interconnection, dtype=float).ravel().tolist()))
+    point = _kernels()[1](tuple(values), entries, interconnection is not None, split)
+    return point[-1] == 1.0, point
+
+
+def plain_rows(p: dict[str, Any], interconnection: Any, split: bool,
+               rows_of: list[int] | None, out: Any) -> tuple[Any, Any]:
+    """Where the answer of a chunk of a linear car on rigid tyres is plain (a bool
+    array) and its rows there (meaningless elsewhere), written into ``out`` (keys x
+    points, the order of :func:`service.model.whole_car_outputs.keys`; ``rows_of`` the
+    rows of the keys it holds, None all) and answered as ``out``; ``p`` the parameters
+    of :mod:`service.model.whole_car` (floats and flat arrays of one size) and
+    ``interconnection`` a (4, 4) array, a (m, 4, 4) one or None."""
     count = _UNSPLIT_ROWS + (len(SPLIT_KEYS) if split else 0)
-    if scalar:
-        parameters = np.array([p[name] for name in PARAMETERS], dtype=float)[:, None]
-        rows = plain_kernel(parameters, _interconnection(interconnection, 1), split, True)
-        return bool(rows[-1, 0] == 1.0), rows[:count, 0].tolist()
     parameters, matrices = _inputs(p, interconnection)
     kept = list(range(count)) if rows_of is None else rows_of
     every = matrices is not None or not _BODY.issuperset(kept)
-    rows = plain_kernel(parameters, matrices, split, every)
+    rows = _kernels()[0](parameters, matrices, split, every)
     plain = rows[-1] == 1.0
     for target, key in enumerate(kept):
         out[target] = rows[key if every else _COMPACT[key]]
@@ -120,9 +138,8 @@ def warm() -> None:
 
     p = {name: 1.0 for name in PARAMETERS}
     for split in (False, True):
-        plain_rows(p, None, split, scalar=True)
-        plain_rows(p, None, split, scalar=False, rows_of=[keys(False).index("pitch")],
-                   out=np.empty((1, 1)))
+        point_rows([1.0] * len(PARAMETERS), None, split)
+        plain_rows(p, None, split, [keys(False).index("pitch")], np.empty((1, 1)))
     spring = WithStops(Linear(1.0), Stop(1.0, 1.0), Stop(1.0, 1.0))
     newton_rows(p, None, Corners((spring, spring), (Constant(0.0), Constant(0.0))), True,
                 None, np.empty((len(keys(True)), 1)))

@@ -28,8 +28,8 @@ CORNERS = ("front_left", "front_right", "rear_left", "rear_right")
 
 def reference(vehicle, load):
     """The states ``x = (q, d)`` whose conditions hold, each with its lifted corner."""
-    p = wc._parameters(vehicle, load)
-    flat = {name: np.atleast_1d(np.asarray(p[name], dtype=float)) for name in wc._NAMES}
+    flat = {name: np.atleast_1d(np.asarray(value, dtype=float))
+            for name, value in zip(wc._NAMES, wc._parameters(vehicle, load))}
     car = wc._Car(flat, None)
     parts = wn.corner_parts(vehicle, (), 0, 1)
     klin = corner_matrix(0.0, 0.0, flat["tf"], flat["tr"], flat["bar_f"], flat["bar_r"],

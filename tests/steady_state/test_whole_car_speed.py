@@ -73,6 +73,7 @@ def build(c, tyres=None):
 def general_only():
     """Every point by the general batched path, every car by the full check."""
     with mock.patch.object(whole_car_module, "plain_rows", lambda *args, **kwargs: (False, [])), \
+            mock.patch.object(whole_car_module, "point_rows", lambda *args: (False, ())), \
             mock.patch.object(whole_car_matrix, "_clearly_sound", lambda vehicle: False):
         yield
 
@@ -81,15 +82,17 @@ def general_only():
 def counting():
     """Count the points the fast path answers."""
     counts = {"plain": 0, "asked": 0}
-    original = whole_car_module.plain_rows
 
-    def spy(*args, **kwargs):
-        plain, rows = original(*args, **kwargs)
-        counts["plain"] += int(np.sum(plain))
-        counts["asked"] += int(np.size(plain))
-        return plain, rows
+    def spy(original):
+        def counted(*args, **kwargs):
+            plain, rows = original(*args, **kwargs)
+            counts["plain"] += int(np.sum(plain))
+            counts["asked"] += int(np.size(plain))
+            return plain, rows
+        return counted
 
-    with mock.patch.object(whole_car_module, "plain_rows", spy):
+    with mock.patch.object(whole_car_module, "plain_rows", spy(whole_car_module.plain_rows)), \
+            mock.patch.object(whole_car_module, "point_rows", spy(whole_car_module.point_rows)):
         yield counts
 
 

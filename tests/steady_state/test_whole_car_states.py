@@ -68,9 +68,10 @@ def chunk_of(c, linear=False):
                     bars=(c["bar_f"], 2000.0), centres=(c["hr_f"], 0.1),
                     tracks=(1.55, 1.45))
     ay = np.linspace(-c["reach"], c["reach"], 13)
-    p = wc._parameters(vehicle, turn(c["ax"] * W, ay * W))
-    chunk = {name: np.ascontiguousarray(np.broadcast_to(np.asarray(p[name], dtype=float),
-                                                        ay.shape)) for name in wc._NAMES}
+    values = wc._parameters(vehicle, turn(c["ax"] * W, ay * W))
+    chunk = {name: np.ascontiguousarray(np.broadcast_to(np.asarray(value, dtype=float),
+                                                        ay.shape))
+             for name, value in zip(wc._NAMES, values)}
     parts = wn.corner_parts(vehicle, ay.shape, 0, ay.size)
     return chunk, parts, c["roll"] * np.outer(ROLL, ROLL)
 
