@@ -55,6 +55,7 @@ _WHOLE_LENGTHS = tuple(q for q in WHOLE_CAR if q.unit == "m" and q.path.startswi
 #: The paths of the lengths of the pitch-plane car's answer and of the whole car's corners.
 _LENGTH_PATHS = tuple(q.path for q in _LENGTH_OUTPUTS)
 _WHOLE_LENGTH_PATHS = tuple(q.path for q in _WHOLE_LENGTHS)
+_WHOLE_LENGTHS_OF = itemgetter(*_WHOLE_LENGTH_PATHS)
 _WHOLE_READ = (*_WHOLE_LENGTHS, *(q for q in WHOLE_CAR if q.boolean or q.path.endswith(
     (".wheel_load", ".load_change")) and q.path.startswith("corners.")))
 #: An axle's geometry fields, any one of which its anti % comes from.
@@ -253,9 +254,8 @@ def steady_warnings(values: dict[str, Any], request: dict[str, Any],
     from ``answer``), anti over 100 % and wheels near lift off (at the request's fields,
     from ``prefix``)."""
     lengths = {path: values[path] for path in _LENGTH_PATHS}
-    for path in _WHOLE_LENGTH_PATHS:
-        if path in values:
-            lengths[path] = values[path]
+    if _WHOLE_LENGTH_PATHS[0] in values:               # the whole car's: all its corners
+        lengths.update(zip(_WHOLE_LENGTH_PATHS, _WHOLE_LENGTHS_OF(values)))
     return (output_warnings(lengths, answer)
             + finding_warnings(steady_state_findings(values), request, prefix)
             + lift_warnings(values, answer, prefix))
