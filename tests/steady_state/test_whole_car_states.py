@@ -91,7 +91,8 @@ def compare(chunk, parts, ic, split, linear=False):
     for key, got, expected in zip(keys(split), out[:, plain], batched[:, plain]):
         assert np.array_equal(np.isnan(got), np.isnan(expected)), key
         finite = ~np.isnan(expected)
-        size = np.max(np.abs(expected[finite]), initial=0.0)
+        # an overflowed ratio (a force of 1e-300 W) is compared, not a scale
+        size = np.max(np.abs(expected[np.isfinite(expected)]), initial=0.0)
         # forces are differences of loads of the weight's size: exact to its rounding
         floor = 1e-10 * W if any(word in key for word in FORCES) else 1e-12
         np.testing.assert_allclose(got[finite], expected[finite], rtol=1e-8,
