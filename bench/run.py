@@ -903,7 +903,12 @@ def main(argv: list[str]) -> int:
     finally:
         for process in (service, *others):
             process.terminate()
-            process.wait(timeout=30)
+        for process in (service, *others):
+            try:
+                process.wait(timeout=30)
+            except subprocess.TimeoutExpired:   # deaf to SIGTERM (compiling): killed
+                process.kill()
+                process.wait()
         answers_file.unlink()
     if "sweep" in parts:
         bench_sweep(report, args)
