@@ -48,9 +48,6 @@ PARAMETERS = ("a", "b", "h", "k1", "k2", "kc", "tf", "tr", "bar_f", "bar_r", "hr
               "ct1", "ct2", "x1", "x2", "fx1", "fx2", "fy1", "fy2", "dw1", "dw2", "w", "ws")
 #: The rows of an answer with the split (:func:`service.model.whole_car_outputs.keys`).
 ROWS = 64
-#: The rows of the body's bounce, pitch and roll, and the first of the split's.
-_MOTION = (48, 49, 50)
-_SPLIT = 59
 _NAN = np.nan
 
 _inline = numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -383,6 +380,14 @@ _NO_IC = (0.0,) * 16
 
 
 @_inline
+def _answer(rows: Any, q: Any, split: Any) -> Any:
+    """A point's :data:`ROWS` rows in the order of
+    :func:`service.model.whole_car_outputs.keys`: the corners' and axles' of ``rows``
+    (:func:`_rows_of`), the body's bounce, pitch and roll ``q``, the car's, the split's."""
+    return rows[:48] + q + rows[48:] + split
+
+
+@_inline
 def _parameters_of(p: Any, i: int) -> Any:
     """Point ``i``'s parameters (column ``i`` of ``p``, :data:`PARAMETERS`' order)."""
     return (p[0, i], p[1, i], p[2, i], p[3, i], p[4, i], p[5, i], p[6, i], p[7, i], p[8, i],
@@ -398,14 +403,9 @@ def _every(p: Any, ic: Any, has_ic: bool, split: bool, o: Any) -> None:
         state = _state(v, (ic[0, i], ic[1, i], ic[2, i], ic[3, i], ic[4, i], ic[5, i],
                            ic[6, i], ic[7, i], ic[8, i], ic[9, i], ic[10, i], ic[11, i],
                            ic[12, i], ic[13, i], ic[14, i], ic[15, i]), has_ic, split)
-        rows = _rows(v, state)
-        for r in range(48):
-            o[r, i] = rows[r]
-        o[48, i], o[49, i], o[50, i] = state[1]
-        for r in range(8):
-            o[51 + r, i] = rows[48 + r]
-        for r in range(5):
-            o[_SPLIT + r, i] = state[2][r]
+        every = _answer(_rows(v, state), state[1], state[2])
+        for r in range(ROWS):
+            o[r, i] = every[r]
         o[ROWS, i] = 1.0 if state[0] else 0.0
 
 
@@ -415,8 +415,7 @@ def plain_point(v: Any, ic: Any, has_ic: bool, split: bool) -> Any:
     last, of its parameters ``v`` and interconnection entries ``ic`` as tuples of
     floats: a request's point, passed and answered without arrays."""
     state = _state(v, ic, has_ic, split)
-    rows = _rows(v, state)
-    return rows[:48] + state[1] + rows[48:] + state[2] + (1.0 if state[0] else 0.0,)
+    return _answer(_rows(v, state), state[1], state[2]) + (1.0 if state[0] else 0.0,)
 
 
 # The two kernels below read only the parameters and write four rows each, without

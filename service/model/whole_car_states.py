@@ -37,6 +37,7 @@ from .geometry import Curve as GeometryCurve
 from .springs import Curve, Linear, WithStops
 from .whole_car_kernel import (
     SMALL,
+    _answer,
     _corner_matrix,
     _linkage,
     _parameters_of,
@@ -472,8 +473,8 @@ def _given(p: Any, ic: Any, has_ic: bool, x: Any, change: Any, stop: Any, geomet
         # the symmetric split (service.model.whole_car_outputs.split_rows)
         theta1 = (th10 - th00 + pitch - th01) / 2.0
         theta2 = (th01 - th00 + pitch - th10) / 2.0
-        every = rows[:48] + (x[0, i], x[1, i], x[2, i]) + rows[48:] + (
-            th00, theta1, theta2, _percent(theta1, th00), _percent(theta2, th00))
+        every = _answer(rows, (x[0, i], x[1, i], x[2, i]), (
+            th00, theta1, theta2, _percent(theta1, th00), _percent(theta2, th00)))
         for r in range(kept.size):
             o[r, i] = every[kept[r]]
 
